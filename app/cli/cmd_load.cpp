@@ -1,0 +1,114 @@
+// exostudio-cli load: the wearer's arm load torque curve and its summary (SPEC section 3).
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+#include "output.hpp"
+#include "wearer_flags.hpp"
+
+namespace exo::cli {
+namespace {
+
+struct LoadFlags {
+  WearerFlags wearer;
+  double elbow_deg = 0.0;
+  double tool_kg = 0.0;
+  std::optional<double> tool_m;
+  double step_deg = 1.0;
+  OutputFlags out;
+};
+
+void runLoad(const LoadFlags& f) {
+  const Wearer wearer = makeWearerFromFlags(f.wearer);
+  LoadCase load;
+  load.elbow_flexion_rad = degToRad(f.elbow_deg);
+  load.tool_mass_kg = f.tool_kg;
+  load.tool_distance_m = f.tool_m;
+  requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
+  const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
+  const std::vector<double> tau = calcLoadCurve(wearer, load, grid);
+  const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
+  const double target = calcTargetTorque(wearer);
+  const double inertia = calcArmInertia(wearer, load);
+  const auto warnings = checkFit(wearer.spec, fitRangeBowdenCable());
+  std::vector<double> grid_deg;
+  for (double t : grid) grid_deg.push_back(std::round(radToDeg(t) * 1e9) / 1e9);  // 11, not 10.999999
+
+  writeCsvIfAsked(f.out, {{"angle_deg", "torque_Nm"}, {grid_deg, tau}});
+  if (f.out.json) {
+    nlohmann::json j;
+    j["command"] = "load";
+    j["inputs"] = wearerInputsJson(wearer.spec);
+    j["inputs"]["elbow_deg"] = f.elbow_deg;
+    j["inputs"]["tool_kg"] = f.tool_kg;
+    j["inputs"]["tool_m"] = f.tool_m ? nlohmann::json(*f.tool_m) : nlohmann::json(nullptr);
+    j["inputs"]["step_deg"] = f.step_deg;
+    nlohmann::json segs = nlohmann::json::array();
+    for (int i = 0; i < kSegmentCount; ++i) {
+      const SegmentParams& s = wearer.segments[static_cast<std::size_t>(i)];
+      segs.push_back({{"name", toString(static_cast<Segment>(i))},
+                      {"mass_kg", s.mass_kg},
+                      {"length_m", s.length_m},
+                      {"com_m", s.com_m},
+                      {"gyration_m", s.gyration_m}});
+    }
+    j["segments"] = segs;
+    j["arm_inertia_kgm2"] = inertia;
+    j["peak_torque_Nm"] = peak.torque_Nm;
+    j["peak_angle_deg"] = radToDeg(peak.angle_rad);
+    j["target_torque_Nm"] = target;
+    j["target_rule"] = "0.5 * tau_load(90 deg), straight arm, no tool (seed 002)";
+    j["warnings"] = warnings;
+    j["curve"] = {{"angle_deg", toJsonArray(grid_deg)}, {"torque_Nm", toJsonArray(tau)}};
+    printJson(j);
+    return;
+  }
+  const WearerSpec& sp = wearer.spec;
+  std::cout << "Wearer: " << formatNumber(sp.height_m) << " m, " << formatNumber(sp.mass_kg)
+            << " kg, " << (sp.sex == Sex::Male ? "male" : "female") << ", "
+            << getSegmentTable(sp.table, sp.sex).citation << "\n\n";
+  std::printf("%-10s %10s %11s %9s\n", "segment", "mass (kg)", "length (m)", "COM (m)");
+  for (int i = 0; i < kSegmentCount; ++i) {
+    const SegmentParams& s = wearer.segments[static_cast<std::size_t>(i)];
+    std::printf("%-10s %10.3f %11.3f %9.3f\n", toString(static_cast<Segment>(i)).c_str(),
+                s.mass_kg, s.length_m, s.com_m);
+  }
+  std::printf("\nElbow flexion %.1f deg, tool %.2f kg\n", f.elbow_deg, f.tool_kg);
+  std::printf("Arm inertia about the shoulder: %.4f kg m^2\n", inertia);
+  std::printf("Peak load torque: %.2f N m at %.1f deg\n", peak.torque_Nm, radToDeg(peak.angle_rad));
+  std::printf("Target torque for the semi-active device (50 %% of tau_load(90 deg), straight arm, "
+              "no tool): %.2f N m\n\n",
+              target);
+  std::printf("%10s %11s\n", "angle_deg", "torque_Nm");
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (std::fmod(grid_deg[i] + 1e-9, 15.0) < 1e-6 || i + 1 == grid.size())
+      std::printf("%10.1f %11.3f\n", grid_deg[i], tau[i]);
+  }
+  for (const auto& w : warnings) std::cout << "warning: " << w << '\n';
+}
+
+void registerLoad(CLI::App& app) {
+  static LoadFlags flags;
+  auto* cmd = app.add_subcommand("load", "Arm load torque tau_load(theta) of a wearer, 0-180 deg");
+  addWearerFlags(cmd, flags.wearer, true);
+  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0 = straight, 0-150")
+      ->capture_default_str();
+  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass held in the hand (kg), 0-25")
+      ->capture_default_str();
+  cmd->add_option("--tool-m", flags.tool_m,
+                  "Tool distance from the shoulder along the arm (m); default the hand COM");
+  cmd->add_option("--step-deg", flags.step_deg, "Angle step of the curve (deg)")
+      ->capture_default_str();
+  addOutputFlags(cmd, flags.out);
+  cmd->callback([] { runLoad(flags); });
+}
+
+}  // namespace
+EXO_CLI_COMMAND(load, registerLoad);
+}  // namespace exo::cli

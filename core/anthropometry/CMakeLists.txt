@@ -1,0 +1,1 @@
+exo_core_area(anthropometry LIBS exo::common)

@@ -1,0 +1,92 @@
+#pragma once
+// Gravitational shoulder torque of the arm (SPEC section 3).
+//
+// Planar model in the sagittal plane. theta is shoulder flexion (0 = hanging, pi/2 = forward
+// horizontal, pi = straight up); the upper arm points at theta, the forearm and hand at
+// theta + phi (phi = elbow flexion, 0 = straight). A point at distance s along a segment has
+// horizontal distance s sin(angle) from its proximal joint, so the shoulder torque is
+//
+//     tau_load(theta) = g [ A sin(theta) + B sin(theta + phi) ]
+//
+// with A the first moment (kg m) of everything carried by the upper arm about the shoulder,
+// including the elbow-borne mass of forearm, hand and tool at the upper-arm length, and B the
+// first moment of forearm, hand and tool about the elbow. For phi = 0 this is the straight-arm
+// formula g sin(theta) (sum m_i d_i + m_t d_t). Positive torque pulls the arm down, i.e. it is
+// the torque an assist must supply to hold the arm.
+//
+// A tool is a point mass at the hand's COM, or at `tool_distance_m` measured along the arm chain
+// from the shoulder (upper arm, then forearm and hand in line): docs/decisions.md D3.
+// Arm-borne device parts (cuff, arm link) are point masses on the upper arm.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exo/anthropometry/wearer.hpp"
+#include "exo/common/param.hpp"
+
+namespace exo {
+
+/// A device part carried by the upper arm.
+struct ArmBorneMass {
+  std::string name;          ///< e.g. "cuff"
+  double mass_kg = 0.0;
+  double distance_m = 0.0;   ///< COM distance from the shoulder along the upper arm (m)
+  bool operator==(const ArmBorneMass&) const = default;
+};
+
+/// The posture and payload of a task. SI units.
+struct LoadCase {
+  double elbow_flexion_rad = 0.0;         ///< phi, 0 = straight arm
+  double tool_mass_kg = 0.0;              ///< 0 = no tool
+  std::optional<double> tool_distance_m;  ///< along the arm chain; empty = at the hand COM
+  std::vector<ArmBorneMass> device_masses;
+  bool operator==(const LoadCase&) const = default;
+};
+
+/// Metadata: "elbow_flexion" (0-150 deg), "tool_mass_kg" (0-25 kg), "tool_distance_m"
+/// (0.05-1.5 m), "device_mass_kg" (0-5 kg), "device_distance_m" (0-0.5 m, and at most the
+/// wearer's upper-arm length).
+const std::vector<ParamMeta>& loadCaseParams();
+
+/// Checks every field of `load` against its metadata and against the wearer (a device mass must
+/// sit on the upper arm). Throws InputError.
+void checkLoadCase(const Wearer& wearer, const LoadCase& load);
+
+/// First moments of the model above (kg m). Torque = g (upper sin(theta) + distal sin(theta+phi)).
+struct LoadMoments {
+  double upper_kgm = 0.0;   ///< A: about the shoulder, along the upper arm
+  double distal_kgm = 0.0;  ///< B: about the elbow, along forearm and hand
+  double phi_rad = 0.0;     ///< elbow flexion
+};
+
+/// Validates and reduces a wearer and load case to the two first moments.
+LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load);
+
+/// tau_load (N m) at shoulder flexion theta (rad).
+double calcLoadTorque(const LoadMoments& m, double theta_rad);
+double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_rad);
+
+/// tau_load at each angle of `theta_rad`.
+std::vector<double> calcLoadCurve(const Wearer& wearer, const LoadCase& load,
+                                  const std::vector<double>& theta_rad);
+
+/// Moment of inertia of the arm (segments, tool, device parts) about the shoulder's
+/// flexion axis (kg m^2), at the load case's elbow flexion.
+double calcArmInertia(const Wearer& wearer, const LoadCase& load);
+
+/// The peak of tau_load over theta in [0, pi] and its angle (closed form).
+struct LoadPeak {
+  double torque_Nm = 0.0;
+  double angle_rad = 0.0;
+};
+LoadPeak calcLoadPeak(const LoadMoments& m);
+
+/// The semi-active device's desired peak torque tau_d = 0.5 tau_load(90 deg) for a straight arm
+/// without tool (seed 002, eq. 6-7; SPEC table III).
+double calcTargetTorque(const Wearer& wearer, double fraction = 0.5);
+
+/// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
+std::vector<double> makeAngleGrid(double step_rad, double max_rad);
+
+}  // namespace exo

@@ -1,0 +1,132 @@
+#include "exo/anthropometry/arm_load.hpp"
+
+#include <cmath>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+
+namespace exo {
+
+const std::vector<ParamMeta>& loadCaseParams() {
+  static const std::vector<ParamMeta> params{
+      {"elbow_flexion", "Elbow flexion", "phi", units::degree(), 0.0, 0.0, degToRad(150.0),
+       degToRad(5.0), 0, "Elbow flexion; 0 = straight arm, forearm at theta + phi"},
+      {"tool_mass_kg", "Tool mass", "m_t", units::kilogram(), 0.0, 0.0, 25.0, 0.1, 2,
+       "Mass of the tool held in the hand; 0 = no tool"},
+      {"tool_distance_m", "Tool distance", "d_t", units::metre(), 0.7, 0.05, 1.5, 0.01, 3,
+       "Tool COM distance from the shoulder along the arm; default the hand's COM"},
+      {"device_mass_kg", "Device part mass", "m_d", units::kilogram(), 0.0, 0.0, 5.0, 0.01, 3,
+       "Mass of a device part carried by the upper arm (cuff, arm link)"},
+      {"device_distance_m", "Device part distance", "d_d", units::metre(), 0.15, 0.0, 0.5,
+       0.005, 3, "COM distance of the device part from the shoulder along the upper arm"},
+  };
+  return params;
+}
+
+void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
+  const auto& p = loadCaseParams();
+  checkParam(p[0], load.elbow_flexion_rad);
+  checkParam(p[1], load.tool_mass_kg);
+  if (load.tool_distance_m) checkParam(p[2], *load.tool_distance_m);
+  const double upper_len = wearer.get(Segment::UpperArm).length_m;
+  for (const auto& d : load.device_masses) {
+    checkParam(p[3], d.mass_kg);
+    checkParam(p[4], d.distance_m);
+    requireInRange("Device part distance on the upper arm of this wearer", "device_distance_m",
+                   d.distance_m, 0.0, upper_len, "m");
+  }
+}
+
+LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load) {
+  checkLoadCase(wearer, load);
+  const SegmentParams& ua = wearer.get(Segment::UpperArm);
+  const SegmentParams& fa = wearer.get(Segment::Forearm);
+  const SegmentParams& hd = wearer.get(Segment::Hand);
+  LoadMoments m;
+  m.phi_rad = load.elbow_flexion_rad;
+  m.upper_kgm = ua.mass_kg * ua.com_m + (fa.mass_kg + hd.mass_kg) * ua.length_m;
+  m.distal_kgm = fa.mass_kg * fa.com_m + hd.mass_kg * (fa.length_m + hd.com_m);
+  for (const auto& d : load.device_masses) m.upper_kgm += d.mass_kg * d.distance_m;
+  if (load.tool_mass_kg > 0.0) {
+    // Position along the chain: on the upper arm, or past the elbow in line with the forearm.
+    const double s = load.tool_distance_m.value_or(ua.length_m + fa.length_m + hd.com_m);
+    if (s <= ua.length_m) {
+      m.upper_kgm += load.tool_mass_kg * s;
+    } else {
+      m.upper_kgm += load.tool_mass_kg * ua.length_m;
+      m.distal_kgm += load.tool_mass_kg * (s - ua.length_m);
+    }
+  }
+  return m;
+}
+
+double calcLoadTorque(const LoadMoments& m, double theta_rad) {
+  return kGravity * (m.upper_kgm * std::sin(theta_rad) + m.distal_kgm * std::sin(theta_rad + m.phi_rad));
+}
+
+double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_rad) {
+  return calcLoadTorque(calcLoadMoments(wearer, load), theta_rad);
+}
+
+std::vector<double> calcLoadCurve(const Wearer& wearer, const LoadCase& load,
+                                  const std::vector<double>& theta_rad) {
+  const LoadMoments m = calcLoadMoments(wearer, load);
+  std::vector<double> tau;
+  tau.reserve(theta_rad.size());
+  for (double t : theta_rad) tau.push_back(calcLoadTorque(m, t));
+  return tau;
+}
+
+double calcArmInertia(const Wearer& wearer, const LoadCase& load) {
+  const LoadMoments unused = calcLoadMoments(wearer, load);  // validates
+  (void)unused;
+  const SegmentParams& ua = wearer.get(Segment::UpperArm);
+  const SegmentParams& fa = wearer.get(Segment::Forearm);
+  const SegmentParams& hd = wearer.get(Segment::Hand);
+  const double c = std::cos(load.elbow_flexion_rad);
+  const double L = ua.length_m;
+  // Squared distance from the shoulder of a point s past the elbow, in line with the forearm.
+  auto distal2 = [&](double s) { return L * L + s * s + 2.0 * L * s * c; };
+  double inertia = ua.inertiaCom() + ua.mass_kg * ua.com_m * ua.com_m;
+  inertia += fa.inertiaCom() + fa.mass_kg * distal2(fa.com_m);
+  inertia += hd.inertiaCom() + hd.mass_kg * distal2(fa.length_m + hd.com_m);
+  for (const auto& d : load.device_masses) inertia += d.mass_kg * d.distance_m * d.distance_m;
+  if (load.tool_mass_kg > 0.0) {
+    const double s = load.tool_distance_m.value_or(L + fa.length_m + hd.com_m);
+    inertia += load.tool_mass_kg * (s <= L ? s * s : distal2(s - L));
+  }
+  return inertia;
+}
+
+LoadPeak calcLoadPeak(const LoadMoments& m) {
+  // A sin(t) + B sin(t + phi) = C sin(t + psi) with C cos(psi) = A + B cos(phi),
+  // C sin(psi) = B sin(phi); the maximum over [0, pi] is at t = pi/2 - psi when that lies
+  // inside, else at an end point.
+  const double cx = m.upper_kgm + m.distal_kgm * std::cos(m.phi_rad);
+  const double cy = m.distal_kgm * std::sin(m.phi_rad);
+  double t = kPi / 2.0 - std::atan2(cy, cx);
+  if (t < 0.0) t = 0.0;
+  if (t > kPi) t = kPi;
+  LoadPeak best{calcLoadTorque(m, t), t};
+  for (double end : {0.0, kPi}) {
+    const double v = calcLoadTorque(m, end);
+    if (v > best.torque_Nm) best = {v, end};
+  }
+  return best;
+}
+
+double calcTargetTorque(const Wearer& wearer, double fraction) {
+  return fraction * calcLoadTorque(wearer, LoadCase{}, kPi / 2.0);
+}
+
+std::vector<double> makeAngleGrid(double step_rad, double max_rad) {
+  requireInRange("Angle step", "step", radToDeg(step_rad), 1e-3, 45.0, "deg");
+  std::vector<double> grid;
+  const auto n = static_cast<std::size_t>(std::floor(max_rad / step_rad + 1e-9));
+  grid.reserve(n + 2);
+  for (std::size_t i = 0; i <= n; ++i) grid.push_back(static_cast<double>(i) * step_rad);
+  if (max_rad - grid.back() > 1e-12) grid.push_back(max_rad);
+  return grid;
+}
+
+}  // namespace exo

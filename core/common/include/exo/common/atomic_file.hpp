@@ -1,0 +1,18 @@
+#pragma once
+// Atomic file replacement: write to a temporary file in the target's directory, flush it to
+// disk, then rename over the target. A crash or kill at any point leaves either the old file or
+// the new one, never a half-written file.
+
+#include <string>
+#include <string_view>
+
+namespace exo {
+
+/// Writes `content` to `path` atomically. Throws std::runtime_error naming the path and the
+/// system error on failure; the previous file, if any, is then untouched.
+void writeFileAtomic(const std::string& path, std::string_view content);
+
+/// Reads a whole file. Throws std::runtime_error naming the path when it cannot be read.
+std::string readFile(const std::string& path);
+
+}  // namespace exo

@@ -1,0 +1,22 @@
+#pragma once
+// Tables as CSV: a header row of column names (units in the names, e.g. "angle_deg"), then one
+// row per sample. Numbers are written with 9 significant digits, '.' as decimal point.
+
+#include <string>
+#include <vector>
+
+namespace exo {
+
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;  ///< columns[c][row]
+};
+
+/// The table as CSV text. Throws std::invalid_argument when columns differ in length or the
+/// header does not match the column count.
+std::string formatCsv(const CsvTable& table);
+
+/// Writes the table atomically (see atomic_file.hpp).
+void writeCsv(const std::string& path, const CsvTable& table);
+
+}  // namespace exo

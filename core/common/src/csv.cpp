@@ -1,0 +1,34 @@
+#include "exo/common/csv.hpp"
+
+#include <stdexcept>
+
+#include "exo/common/atomic_file.hpp"
+#include "exo/common/format.hpp"
+
+namespace exo {
+
+std::string formatCsv(const CsvTable& table) {
+  if (table.header.size() != table.columns.size())
+    throw std::invalid_argument("CSV table has " + std::to_string(table.header.size()) +
+                                " names for " + std::to_string(table.columns.size()) + " columns");
+  const std::size_t rows = table.columns.empty() ? 0 : table.columns.front().size();
+  for (const auto& c : table.columns)
+    if (c.size() != rows) throw std::invalid_argument("CSV columns differ in length");
+  std::string out;
+  for (std::size_t c = 0; c < table.header.size(); ++c) out += (c ? "," : "") + table.header[c];
+  out += '\n';
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      if (c) out += ',';
+      out += formatNumber(table.columns[c][r], 9);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void writeCsv(const std::string& path, const CsvTable& table) {
+  writeFileAtomic(path, formatCsv(table));
+}
+
+}  // namespace exo

@@ -1,0 +1,3 @@
+exo_add_gtest(test_anthropometry
+  SOURCES test_tables.cpp test_wearer.cpp test_arm_load.cpp
+  LIBS exo::anthropometry)

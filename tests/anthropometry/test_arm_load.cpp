@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+
+using namespace exo;
+
+namespace {
+Wearer defaultWearer() { return makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}); }
+}  // namespace
+
+// SPEC table III (seed 002): tau_d = 0.5 tau_load(90 deg), straight arm, no tool, within 2 %.
+// The residual is the Winter segment sum (0.0420 M H) against the paper's 0.0424 M H.
+struct TableIIIRow {
+  double mass_kg, height_m, tau_d_Nm;
+};
+class TableIII : public ::testing::TestWithParam<TableIIIRow> {};
+
+TEST_P(TableIII, TargetTorqueWithinTwoPercent) {
+  const TableIIIRow r = GetParam();
+  const double tau = calcTargetTorque(makeWearer({r.height_m, r.mass_kg}));
+  EXPECT_NEAR(tau, r.tau_d_Nm, 0.02 * r.tau_d_Nm) << "computed " << tau;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed002, TableIII,
+                         ::testing::Values(TableIIIRow{85, 1.75, 6.30}, TableIIIRow{66, 1.88, 5.26},
+                                           TableIIIRow{65, 1.65, 4.55}, TableIIIRow{68, 1.70, 4.90},
+                                           TableIIIRow{77, 1.75, 5.71}),
+                         [](const auto& p) { return "W" + std::to_string(static_cast<int>(p.param.mass_kg)); });
+
+TEST(ArmLoad, StraightArmFormulaEqualsGeneralModelAtZeroElbowFlexion) {
+  const Wearer w = defaultWearer();
+  const auto& s = w.segments;
+  // g sin(theta) sum m_i d_i, with d_i the COM distance from the shoulder along the straight arm.
+  const double moment = s[0].mass_kg * s[0].com_m +
+                        s[1].mass_kg * (s[0].length_m + s[1].com_m) +
+                        s[2].mass_kg * (s[0].length_m + s[1].length_m + s[2].com_m);
+  const double tool = 2.0, dt = 0.65;
+  LoadCase load;
+  load.tool_mass_kg = tool;
+  load.tool_distance_m = dt;
+  for (double deg = 0.0; deg <= 180.0; deg += 7.5) {
+    const double th = degToRad(deg);
+    EXPECT_NEAR(calcLoadTorque(w, LoadCase{}, th), kGravity * std::sin(th) * moment, 1e-12);
+    EXPECT_NEAR(calcLoadTorque(w, load, th), kGravity * std::sin(th) * (moment + tool * dt), 1e-12);
+  }
+}
+
+TEST(ArmLoad, StraightArmWithoutToolIsSymmetricAbout90Degrees) {
+  const Wearer w = defaultWearer();
+  for (double d = 0.0; d <= 90.0; d += 1.0)
+    EXPECT_NEAR(calcLoadTorque(w, {}, degToRad(90.0 - d)), calcLoadTorque(w, {}, degToRad(90.0 + d)), 1e-12);
+  const LoadPeak p = calcLoadPeak(calcLoadMoments(w, {}));
+  EXPECT_NEAR(radToDeg(p.angle_rad), 90.0, 1e-9);
+}
+
+TEST(ArmLoad, ElbowFlexionMovesThePeakEarlierAndMatchesAGridSearch) {
+  const Wearer w = defaultWearer();
+  LoadCase load;
+  load.elbow_flexion_rad = degToRad(90.0);
+  const LoadMoments m = calcLoadMoments(w, load);
+  const LoadPeak p = calcLoadPeak(m);
+  double best = -1.0, best_t = 0.0;
+  for (double t : makeAngleGrid(degToRad(0.01), kPi)) {
+    const double v = calcLoadTorque(m, t);
+    if (v > best) best = v, best_t = t;
+  }
+  EXPECT_NEAR(p.torque_Nm, best, 1e-6);
+  EXPECT_NEAR(p.angle_rad, best_t, degToRad(0.02));
+  EXPECT_LT(radToDeg(p.angle_rad), 90.0);  // the forearm points up first
+  // At theta = 0 with the forearm horizontal the forearm and hand moment alone acts.
+  EXPECT_NEAR(calcLoadTorque(m, 0.0), kGravity * m.distal_kgm, 1e-12);
+}
+
+TEST(ArmLoad, ToolAtTheHandComEqualsExplicitDistance) {
+  const Wearer w = defaultWearer();
+  const auto& s = w.segments;
+  LoadCase a, b;
+  a.tool_mass_kg = b.tool_mass_kg = 1.5;
+  a.elbow_flexion_rad = b.elbow_flexion_rad = degToRad(40.0);
+  b.tool_distance_m = s[0].length_m + s[1].length_m + s[2].com_m;
+  for (double deg : {10.0, 60.0, 120.0})
+    EXPECT_NEAR(calcLoadTorque(w, a, degToRad(deg)), calcLoadTorque(w, b, degToRad(deg)), 1e-12);
+}
+
+TEST(ArmLoad, ArmBorneDeviceMassAddsItsOwnMoment) {
+  // Seed 000: 0.08 kg of arm-borne parts cost about 0.1 N m.
+  const Wearer w = defaultWearer();
+  LoadCase load;
+  load.device_masses.push_back({"cuff", 0.08, 0.13});
+  const double extra = calcLoadTorque(w, load, kPi / 2) - calcLoadTorque(w, {}, kPi / 2);
+  EXPECT_NEAR(extra, kGravity * 0.08 * 0.13, 1e-12);
+  EXPECT_NEAR(extra, 0.1, 0.01);
+}
+
+TEST(ArmLoad, InertiaOfAStraightArmIsTheParallelAxisSum) {
+  const Wearer w = defaultWearer();
+  const auto& s = w.segments;
+  const double d1 = s[0].com_m, d2 = s[0].length_m + s[1].com_m,
+               d3 = s[0].length_m + s[1].length_m + s[2].com_m;
+  const double expected = s[0].inertiaCom() + s[0].mass_kg * d1 * d1 + s[1].inertiaCom() +
+                          s[1].mass_kg * d2 * d2 + s[2].inertiaCom() + s[2].mass_kg * d3 * d3;
+  EXPECT_NEAR(calcArmInertia(w, {}), expected, 1e-12);
+  LoadCase bent;
+  bent.elbow_flexion_rad = degToRad(90.0);
+  EXPECT_LT(calcArmInertia(w, bent), expected);  // flexing brings mass closer to the shoulder
+  EXPECT_GT(calcArmInertia(w, {}), 0.2);         // about 0.3 kg m^2 for 70 kg, 1.75 m
+  EXPECT_LT(calcArmInertia(w, {}), 0.5);
+}
+
+// Winter and de Leva for one wearer (1.75 m, 70 kg, male), both figures stated: Winter's
+// segment sum gives tau_load(90) = 10.30 N m, de Leva 10.17 N m: de Leva's lighter arm (4.94 %
+// against 5.0 % of body mass) with its more distal upper-arm COM nearly cancel. Within 2 %.
+TEST(ArmLoad, WinterVersusDeLevaForOneWearer) {
+  const double winter = calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}), {}, kPi / 2);
+  const double deleva = calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::DeLeva1996}), {}, kPi / 2);
+  EXPECT_NEAR(winter, 10.30, 0.005);
+  EXPECT_NEAR(deleva, 10.17, 0.005);
+  EXPECT_NEAR(deleva / winter, 1.0, 0.02);
+}
+
+struct BadLoad {
+  const char* field;
+  LoadCase load;
+};
+class LoadBadInput : public ::testing::TestWithParam<BadLoad> {};
+
+TEST_P(LoadBadInput, IsRejectedNamingTheField) {
+  const BadLoad& b = GetParam();
+  try {
+    calcLoadTorque(defaultWearer(), b.load, 1.0);
+    FAIL() << "accepted bad " << b.field;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), b.field);
+    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos);
+  }
+}
+
+namespace {
+LoadCase withElbow(double v) { LoadCase l; l.elbow_flexion_rad = v; return l; }
+LoadCase withTool(double m, std::optional<double> d = std::nullopt) {
+  LoadCase l; l.tool_mass_kg = m; l.tool_distance_m = d; return l;
+}
+LoadCase withDevice(double m, double d) { LoadCase l; l.device_masses.push_back({"cuff", m, d}); return l; }
+const double kNan = std::nan("");
+const double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+std::string badLoadName(const ::testing::TestParamInfo<BadLoad>& info) {
+  return std::string(info.param.field) + "_" + std::to_string(info.index);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllFields, LoadBadInput,
+    ::testing::Values(BadLoad{"elbow_flexion", withElbow(kNan)}, BadLoad{"elbow_flexion", withElbow(-0.1)},
+                      BadLoad{"elbow_flexion", withElbow(degToRad(170))}, BadLoad{"elbow_flexion", withElbow(kInf)},
+                      BadLoad{"tool_mass_kg", withTool(kNan)}, BadLoad{"tool_mass_kg", withTool(-1)},
+                      BadLoad{"tool_mass_kg", withTool(300)}, BadLoad{"tool_mass_kg", withTool(kInf)},
+                      BadLoad{"tool_distance_m", withTool(1, kNan)}, BadLoad{"tool_distance_m", withTool(1, 0.0)},
+                      BadLoad{"tool_distance_m", withTool(1, -0.5)}, BadLoad{"tool_distance_m", withTool(1, 7.0)},
+                      BadLoad{"device_mass_kg", withDevice(kNan, 0.1)}, BadLoad{"device_mass_kg", withDevice(-0.1, 0.1)},
+                      BadLoad{"device_mass_kg", withDevice(50, 0.1)}, BadLoad{"device_distance_m", withDevice(0.1, kNan)},
+                      BadLoad{"device_distance_m", withDevice(0.1, -0.01)},
+                      BadLoad{"device_distance_m", withDevice(0.1, 0.45)}),  // past the elbow
+    badLoadName);
+
+TEST(AngleGrid, CoversTheRangeInclusiveAndRejectsBadSteps) {
+  const auto g = makeAngleGrid(degToRad(1.0), kPi);
+  ASSERT_EQ(g.size(), 181u);
+  EXPECT_DOUBLE_EQ(g.front(), 0.0);
+  EXPECT_NEAR(g.back(), kPi, 1e-12);
+  EXPECT_EQ(makeAngleGrid(degToRad(0.1), kPi).size(), 1801u);
+  EXPECT_EQ(makeAngleGrid(degToRad(7.0), kPi).back(), kPi);  // 180 is not a multiple of 7
+  EXPECT_THROW(makeAngleGrid(0.0, kPi), InputError);
+  EXPECT_THROW(makeAngleGrid(-0.1, kPi), InputError);
+  EXPECT_THROW(makeAngleGrid(std::nan(""), kPi), InputError);
+}
