@@ -1,0 +1,60 @@
+#pragma once
+// One interface for every torque generator (SPEC section 4).
+//
+// Model apart from data: a Mechanism is stateless and immutable; its parameters are a value
+// (ParamValues, SI, in the order of params()) passed to every calculation. The metadata in
+// params() is the single source of truth for panels, validation, CLI --set and file schemas.
+//
+// theta is shoulder flexion (rad, 0 = arm hanging, pi = straight up, SPEC 2); torque is positive
+// when it lifts the arm (N m); energy is the spring's stored energy (J).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exo/common/param.hpp"
+
+namespace exo::torque {
+
+/// Parameter values in the order of Mechanism::params(), SI units.
+using ParamValues = std::vector<double>;
+
+/// A torque curve on an angle grid. When the parameter set leaves the mechanism's geometry at
+/// any sample, invalid_reason says why (naming the parameter or the geometric condition and the
+/// angle) and torque_Nm / energy_J are empty: an invalid set never reaches a plot as NaN.
+struct Curve {
+  std::vector<double> theta_rad;
+  std::vector<double> torque_Nm;
+  std::vector<double> energy_J;  ///< stored spring energy E(theta)
+  std::string invalid_reason;
+  bool valid() const { return invalid_reason.empty(); }
+};
+
+class Mechanism {
+ public:
+  virtual ~Mechanism() = default;
+  /// Machine name used in presets, files and the CLI: "spring_cam", "pulley", "motorised".
+  virtual std::string id() const = 0;
+  /// Human name with its source, e.g. "Spring-cam with Bowden cable (Ding et al. 2023)".
+  virtual std::string title() const = 0;
+  /// Metadata of every parameter, in ParamValues order.
+  virtual const std::vector<ParamMeta>& params() const = 0;
+  /// Empty when `p` is a valid parameter set (every value within its metadata range and the
+  /// geometry closes at every angle in [0, pi]); otherwise the reason.
+  virtual std::string checkParams(const ParamValues& p) const = 0;
+  /// Torque and stored energy at each angle of `theta_rad` (see Curve for invalid sets).
+  virtual Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const = 0;
+
+  /// The defaults of params().
+  ParamValues defaults() const;
+  /// Index of the parameter `key`; throws InputError naming the mechanism's parameters.
+  std::size_t indexOf(const std::string& key) const;
+};
+
+/// The mechanism with this id ("spring_cam", "pulley", "motorised"); throws InputError otherwise.
+std::unique_ptr<Mechanism> makeMechanism(const std::string& id);
+
+/// Ids of every mechanism, for help texts and menus.
+std::vector<std::string> mechanismIds();
+
+}  // namespace exo::torque
