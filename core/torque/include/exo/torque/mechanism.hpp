@@ -9,6 +9,7 @@
 // when it lifts the arm (N m); energy is the spring's stored energy (J).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ class Mechanism {
   virtual std::string checkParams(const ParamValues& p) const = 0;
   /// Torque and stored energy at each angle of `theta_rad` (see Curve for invalid sets).
   virtual Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const = 0;
+  /// The critical angle theta_c between assistance phase I (low torque) and phase II, where the
+  /// mechanism has one (the pulley generators); empty otherwise. `p` must be valid.
+  virtual std::optional<double> calcCriticalAngle(const ParamValues& p) const {
+    (void)p;
+    return std::nullopt;
+  }
 
   /// The defaults of params().
   ParamValues defaults() const;
