@@ -51,12 +51,30 @@ class Mechanism {
     (void)p;
     return std::nullopt;
   }
+  /// True when energy_J is the integral of the torque (E(theta) = integral from theta to pi of
+  /// tau), as for every physical model. False only for literal transcriptions kept for
+  /// comparison that break virtual work (spring_cam_paper, docs/decisions-torque-a.md D-TORQUE-2).
+  virtual bool isEnergyConsistent() const { return true; }
 
   /// The defaults of params().
   ParamValues defaults() const;
   /// Index of the parameter `key`; throws InputError naming the mechanism's parameters.
   std::size_t indexOf(const std::string& key) const;
 };
+
+/// Additions (torque-a). Parameter access by key, for CLI --set, presets and the fitters.
+
+/// Empty when `p` has one finite value per parameter, each within its metadata range;
+/// otherwise the checkParam message of the first offending value (naming key, value, range).
+std::string findRangeProblem(const Mechanism& mech, const ParamValues& p);
+
+/// The value (SI) of parameter `key` in `p`; InputError for an unknown key or a wrong-size `p`.
+double getParam(const Mechanism& mech, const ParamValues& p, const std::string& key);
+
+/// `p` with parameter `key` set to `value_si`, checked by checkParam (InputError naming the
+/// key, the value and the range in display units).
+ParamValues setParam(const Mechanism& mech, ParamValues p, const std::string& key,
+                     double value_si);
 
 /// The mechanism with this id ("spring_cam", "pulley", "motorised"); throws InputError otherwise.
 std::unique_ptr<Mechanism> makeMechanism(const std::string& id);
