@@ -1,0 +1,144 @@
+// Metrics of any mechanism (see metrics.hpp). Everything is computed from calcCurve, so a new
+// mechanism gets them without code of its own.
+
+#include "exo/torque/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+
+namespace exo::torque {
+
+namespace {
+constexpr int kCoarseSamples = 361;  // 0.5 deg over [0, pi]
+constexpr int kFineSamples = 41;     // over +- one coarse step: 0.025 deg
+
+std::vector<double> uniformGrid(double from, double to, int n) {
+  std::vector<double> g(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) g[static_cast<std::size_t>(i)] = from + (to - from) * i / (n - 1);
+  g.back() = to;
+  return g;
+}
+
+std::size_t argmax(const std::vector<double>& v) {
+  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+}  // namespace
+
+double metricsGridStep() { return kPi / (kCoarseSamples - 1); }
+
+std::optional<Peak> findPeak(const Mechanism& mech, const ParamValues& p) {
+  const Curve coarse = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
+  if (!coarse.valid()) return std::nullopt;
+  const std::size_t i = argmax(coarse.torque_Nm);
+  if (i == 0 || i + 1 == coarse.torque_Nm.size())
+    return Peak{coarse.torque_Nm[i], coarse.theta_rad[i]};  // at an end of the range
+  const Curve fine =
+      mech.calcCurve(p, uniformGrid(coarse.theta_rad[i - 1], coarse.theta_rad[i + 1], kFineSamples));
+  if (!fine.valid()) return std::nullopt;
+  const auto& f = fine.torque_Nm;
+  const std::size_t j = argmax(f);
+  if (j == 0 || j + 1 == f.size()) return Peak{f[j], fine.theta_rad[j]};
+  const double h = fine.theta_rad[1] - fine.theta_rad[0];
+  const double curv = f[j - 1] - 2.0 * f[j] + f[j + 1];
+  if (!(curv < 0.0)) return Peak{f[j], fine.theta_rad[j]};  // flat top: the sample itself
+  const double shift = 0.5 * (f[j - 1] - f[j + 1]) / curv;  // in steps, within [-0.5, 0.5]
+  return Peak{f[j] - 0.125 * (f[j - 1] - f[j + 1]) * (f[j - 1] - f[j + 1]) / curv,
+              fine.theta_rad[j] + shift * h};
+}
+
+std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_rad) {
+  std::vector<Zone> zones;
+  const auto& th = curve.theta_rad;
+  const auto& tau = curve.torque_Nm;
+  if (tau.empty()) return zones;
+  auto isZero = [&](std::size_t i) { return tau[i] <= kZeroTorqueTol_Nm; };
+  // Edge between sample a (assisting) and b (zero): where the line through a and its assisting
+  // neighbour away from b reaches zero, clamped into [a, b].
+  auto edge = [&](std::size_t a, std::size_t b) {
+    const std::size_t c = b > a ? (a > 0 ? a - 1 : a) : (a + 1 < tau.size() ? a + 1 : a);
+    double x = th[b];
+    if (c != a && !isZero(c) && tau[c] != tau[a]) {
+      x = th[a] + tau[a] * (th[a] - th[c]) / (tau[c] - tau[a]);
+    }
+    return std::clamp(x, std::min(th[a], th[b]), std::max(th[a], th[b]));
+  };
+  std::size_t start = 0;
+  double from = th.front();
+  for (std::size_t i = 1; i <= tau.size(); ++i) {
+    if (i < tau.size() && isZero(i) == isZero(start)) continue;
+    const bool zero = isZero(start);
+    const double to = i < tau.size() ? (zero ? edge(i, i - 1) : edge(i - 1, i)) : th.back();
+    if (zero) {
+      zones.push_back({from, to, "zero"});
+    } else if (critical_rad && *critical_rad > from && *critical_rad < to) {
+      zones.push_back({from, *critical_rad, "phase_I"});
+      zones.push_back({*critical_rad, to, "phase_II"});
+    } else if (critical_rad) {
+      zones.push_back({from, to, to <= *critical_rad ? "phase_I" : "phase_II"});
+    } else {
+      zones.push_back({from, to, "assist"});
+    }
+    from = to;
+    start = i;
+  }
+  return zones;
+}
+
+Metrics calcMetrics(const Mechanism& mech, const ParamValues& p) {
+  const Curve curve = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
+  if (!curve.valid()) throw InputError("params", curve.invalid_reason);
+  Metrics m;
+  m.peak = *findPeak(mech, p);
+  m.critical_rad = mech.calcCriticalAngle(p);
+  m.zones = findZones(curve, m.critical_rad);
+  m.max_energy_J = *std::max_element(curve.energy_J.begin(), curve.energy_J.end());
+  return m;
+}
+
+std::vector<std::optional<double>> calcAssistFraction(const Curve& curve,
+                                                      const std::vector<double>& load_Nm) {
+  std::vector<std::optional<double>> out(curve.torque_Nm.size());
+  if (load_Nm.size() != curve.torque_Nm.size())
+    throw std::invalid_argument("calcAssistFraction: load and torque differ in length");
+  double max_load = 0.0;
+  for (double l : load_Nm) max_load = std::max(max_load, l);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (load_Nm[i] > 0.01 * max_load && load_Nm[i] > 0.0) out[i] = curve.torque_Nm[i] / load_Nm[i];
+  return out;
+}
+
+std::vector<Sensitivity> calcSensitivities(const Mechanism& mech, const ParamValues& p) {
+  const auto base = findPeak(mech, p);
+  if (!base) throw InputError("params", mech.checkParams(p));
+  std::vector<Sensitivity> out;
+  const auto& metas = mech.params();
+  for (std::size_t i = 0; i < metas.size(); ++i) {
+    Sensitivity s;
+    s.key = metas[i].key;
+    const double h = kSensitivityRelStep * (metas[i].max_value - metas[i].min_value);
+    s.step_si = h;
+    ParamValues up = p, down = p;
+    up[i] = p[i] + h;
+    down[i] = p[i] - h;
+    const std::optional<Peak> pu = up[i] <= metas[i].max_value ? findPeak(mech, up) : std::nullopt;
+    const std::optional<Peak> pd =
+        down[i] >= metas[i].min_value ? findPeak(mech, down) : std::nullopt;
+    if (pu && pd) {
+      s.dpeak_Nm = (pu->torque_Nm - pd->torque_Nm) / (2.0 * h);
+      s.dpata_rad = (pu->angle_rad - pd->angle_rad) / (2.0 * h);
+    } else if (pu || pd) {
+      s.central = false;
+      const Peak& q = pu ? *pu : *pd;
+      const double dh = pu ? h : -h;
+      s.dpeak_Nm = (q.torque_Nm - base->torque_Nm) / dh;
+      s.dpata_rad = (q.angle_rad - base->angle_rad) / dh;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace exo::torque
