@@ -1,0 +1,30 @@
+#pragma once
+// Reading numeric CSV tables (the counterpart of csv.hpp): a header row of column names, then
+// one row of numbers per line. Blank lines and lines starting with '#' are skipped; "\r\n" line
+// ends are accepted. The reader never throws and never crashes: every problem is an error entry
+// naming the line (1-based), the column and the offending text.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace exo {
+
+struct CsvReadResult {
+  std::vector<std::string> header;           ///< as written, trimmed
+  std::vector<std::vector<double>> columns;  ///< columns[c][row], one per required column
+  std::vector<std::size_t> lines;            ///< source line of each row
+  std::vector<std::string> errors;           ///< "line 4: ..."; empty = success
+  bool ok() const { return errors.empty(); }
+};
+
+/// Parses `text`, keeping the `required` columns (in that order; other columns are ignored but
+/// must still be numbers). A missing required column, a row with the wrong number of fields, a
+/// field that is not a finite number, or no data rows at all are errors. At most 20 errors are
+/// listed (then "... and N more").
+CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& required);
+
+/// Reads and parses a file; a file that cannot be read is an error entry.
+CsvReadResult readCsvFile(const std::string& path, const std::vector<std::string>& required);
+
+}  // namespace exo

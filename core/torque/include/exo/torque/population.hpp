@@ -1,0 +1,46 @@
+#pragma once
+// Population view: for one mechanism configuration, the assist fraction tau / tau_load at the
+// task angle over a grid of wearers (stature x mass x sex), and which of them fall inside a
+// band of their load. The assist torque does not depend on the wearer; the load does.
+
+#include <vector>
+
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/torque/mechanism.hpp"
+
+namespace exo::torque {
+
+struct PopulationGrid {
+  double height_min_m = 1.50, height_max_m = 2.00;
+  int height_count = 11;   ///< >= 1 (1 = height_min only)
+  double mass_min_kg = 45.0, mass_max_kg = 120.0;
+  int mass_count = 16;
+  std::vector<Sex> sexes{Sex::Male, Sex::Female};
+  SegmentTableId table = SegmentTableId::Winter2009;
+  LoadCase load;           ///< posture and tool, the same for every wearer
+};
+
+struct PopulationCell {
+  double height_m = 0.0;
+  double mass_kg = 0.0;
+  Sex sex = Sex::Male;
+  double load_Nm = 0.0;    ///< tau_load at the task angle
+  double fraction = 0.0;   ///< assist / load
+  bool inside = false;     ///< band_lo <= fraction <= band_hi
+};
+
+struct PopulationResult {
+  double task_rad = 0.0;
+  double assist_Nm = 0.0;  ///< the mechanism's torque at the task angle
+  double band_lo = 0.0, band_hi = 0.0;  ///< fractions, e.g. 0.3 and 0.7
+  std::vector<PopulationCell> cells;     ///< sex-major, then height, then mass
+  std::size_t inside_count = 0;
+};
+
+/// InputError for an invalid parameter set, a task angle outside (0, 180) deg, a band outside
+/// [0, 10] or with lo > hi, or a grid outside the wearer model's input ranges.
+PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
+                                const PopulationGrid& grid, double band_lo = 0.3,
+                                double band_hi = 0.7);
+
+}  // namespace exo::torque

@@ -1,0 +1,52 @@
+#include "exo/torque/population.hpp"
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+
+namespace exo::torque {
+
+PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
+                                const PopulationGrid& grid, double band_lo, double band_hi) {
+  requireInRange("Task angle", "task_deg", radToDeg(task_rad), 1.0, 179.0, "deg");
+  requireInRange("Band lower edge", "band_lo_percent", band_lo * 100.0, 0.0, 1000.0, "%");
+  requireInRange("Band upper edge", "band_hi_percent", band_hi * 100.0, band_lo * 100.0, 1000.0,
+                 "%");
+  requireInRange("Stature grid size", "height_count", grid.height_count, 1, 1000, "");
+  requireInRange("Mass grid size", "mass_count", grid.mass_count, 1, 1000, "");
+  const Curve c = mech.calcCurve(p, {task_rad});
+  if (!c.valid()) throw InputError("params", c.invalid_reason);
+  PopulationResult out;
+  out.task_rad = task_rad;
+  out.assist_Nm = c.torque_Nm[0];
+  out.band_lo = band_lo;
+  out.band_hi = band_hi;
+  auto at = [](double lo, double hi, int n, int i) {
+    return n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+  };
+  out.cells.reserve(grid.sexes.size() * static_cast<std::size_t>(grid.height_count) *
+                    static_cast<std::size_t>(grid.mass_count));
+  for (Sex sex : grid.sexes) {
+    for (int ih = 0; ih < grid.height_count; ++ih) {
+      for (int im = 0; im < grid.mass_count; ++im) {
+        WearerSpec spec;
+        spec.height_m = at(grid.height_min_m, grid.height_max_m, grid.height_count, ih);
+        spec.mass_kg = at(grid.mass_min_kg, grid.mass_max_kg, grid.mass_count, im);
+        spec.sex = sex;
+        spec.table = grid.table;
+        const Wearer w = makeWearer(spec);
+        PopulationCell cell;
+        cell.height_m = spec.height_m;
+        cell.mass_kg = spec.mass_kg;
+        cell.sex = sex;
+        cell.load_Nm = calcLoadTorque(w, grid.load, task_rad);
+        cell.fraction = cell.load_Nm > 0.0 ? out.assist_Nm / cell.load_Nm : 0.0;
+        cell.inside = cell.load_Nm > 0.0 && cell.fraction >= band_lo && cell.fraction <= band_hi;
+        out.inside_count += cell.inside ? 1 : 0;
+        out.cells.push_back(cell);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace exo::torque
