@@ -1,0 +1,11 @@
+# The studio: document, main window and the exostudio executable.
+set(CMAKE_AUTOMOC ON)
+add_library(exo_studio STATIC studio_document.cpp studio_document.hpp main_window.cpp main_window.hpp)
+target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exo_studio PUBLIC exo::widgets)
+exo_set_warnings(exo_studio)
+
+add_executable(exostudio main.cpp)
+target_link_libraries(exostudio PRIVATE exo_studio)
+exo_set_warnings(exostudio)
+install(TARGETS exostudio RUNTIME DESTINATION bin)

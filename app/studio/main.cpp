@@ -1,0 +1,58 @@
+// exostudio: the desktop studio. --version and --help are answered before any display is
+// needed; --screenshot FILE renders the window once to a PNG and exits (README, checks).
+
+#include <QApplication>
+#include <QTimer>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "exo/common/version.hpp"
+#include "main_window.hpp"
+
+namespace {
+void printHelp() {
+  std::printf(
+      "Usage: exostudio [--version] [--help] [--screenshot FILE.png]\n\n"
+      "Exo Studio %s: design studio for shoulder exoskeletons.\n"
+      "Starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
+      "  --version           print the version and exit (no display needed)\n"
+      "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
+      "Command-line models without a window: exostudio-cli --help\n",
+      exo::kVersion);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string screenshot;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--version") == 0) {
+      std::printf("exostudio %s\n", exo::kVersion);
+      return 0;
+    }
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      printHelp();
+      return 0;
+    }
+    if (std::strcmp(argv[i], "--screenshot") == 0 && i + 1 < argc) {
+      screenshot = argv[++i];
+    } else if (argv[i][0] == '-' && std::strncmp(argv[i], "-platform", 9) != 0) {
+      std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n", argv[i]);
+      return 2;
+    }
+  }
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("Exo Studio");
+  QApplication::setApplicationVersion(exo::kVersion);
+  QApplication::setOrganizationName("ExoStudio");
+  exo::studio::MainWindow window;
+  window.show();
+  if (!screenshot.empty()) {
+    QTimer::singleShot(500, &window, [&] {
+      const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
+      if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
+      QApplication::exit(ok ? 0 : 1);
+    });
+  }
+  return app.exec();
+}

@@ -1,0 +1,37 @@
+#pragma once
+// The studio's main window: the wearer panel on the left, the live torque plot in the middle,
+// a summary of the numbers that matter beside it.
+
+#include <QMainWindow>
+
+class QLabel;
+
+namespace exo::widgets {
+class CurvePlot;
+class WearerPanel;
+}  // namespace exo::widgets
+
+namespace exo::studio {
+
+class StudioDocument;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  StudioDocument* document() const { return doc_; }
+  widgets::WearerPanel* wearerPanel() const { return panel_; }
+  widgets::CurvePlot* plot() const { return plot_; }
+  QLabel* summary() const { return summary_; }
+
+ private:
+  void showResult();
+
+  StudioDocument* doc_;
+  widgets::WearerPanel* panel_;
+  widgets::CurvePlot* plot_;
+  QLabel* summary_;
+};
+
+}  // namespace exo::studio

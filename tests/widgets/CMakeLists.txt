@@ -1,0 +1,1 @@
+exo_add_qtest(test_widgets SOURCES test_widgets.cpp LIBS exo::widgets)

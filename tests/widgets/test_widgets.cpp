@@ -1,0 +1,104 @@
+// Widgets driven for real under the offscreen platform: metadata-generated editors, the wearer
+// panel and the curve plot.
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLineSeries>
+#include <QSignalSpy>
+#include <QValueAxis>
+
+#include "exo/common/units.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/wearer_panel.hpp"
+#include "qt_test_main.hpp"
+
+using namespace exo;
+using namespace exo::widgets;
+
+class TestWidgets : public QObject {
+  Q_OBJECT
+ private slots:
+  void editorComesFromMetadataInDisplayUnits() {
+    const ParamMeta& elbow = loadCaseParams()[0];  // stored in rad, shown in deg
+    ParamEditor e(elbow);
+    QCOMPARE(e.objectName(), QString("elbow_flexion"));
+    QCOMPARE(e.suffix(), QString(" deg"));
+    QCOMPARE(e.maximum(), 150.0);
+    QCOMPARE(e.minimum(), 0.0);
+    e.setValueSi(degToRad(45.0));
+    QCOMPARE(e.value(), 45.0);
+    QVERIFY(qAbs(e.valueSi() - degToRad(45.0)) < 1e-12);
+    QVERIFY(e.toolTip().contains("Elbow flexion"));
+  }
+
+  void editorSignalsOnlyRealChanges() {
+    ParamEditor e(wearerParams()[0]);
+    QSignalSpy spy(&e, &ParamEditor::valueSiChanged);
+    e.setValueSi(1.80);
+    QCOMPARE(spy.count(), 1);
+    QVERIFY(qAbs(spy.at(0).at(0).toDouble() - 1.80) < 1e-12);
+    e.setValueSi(1.80);
+    QCOMPARE(spy.count(), 1);
+    e.setValueSi(9.0);  // clamped to the metadata maximum 2.30 m
+    QCOMPARE(e.value(), 2.30);
+  }
+
+  void panelEmitsOncePerChangeAndReadsBackSi() {
+    WearerPanel p;
+    QSignalSpy spy(&p, &WearerPanel::changed);
+    auto* mass = p.findChild<ParamEditor*>("mass_kg");
+    QVERIFY(mass);
+    mass->setValue(85.0);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(p.wearerSpec().mass_kg, 85.0);
+    p.findChild<QComboBox*>("table")->setCurrentIndex(1);
+    QCOMPARE(spy.count(), 2);
+    QVERIFY(p.wearerSpec().table == SegmentTableId::DeLeva1996);
+    auto* elbow = p.findChild<ParamEditor*>("elbow_flexion");
+    elbow->setValue(30.0);
+    QCOMPARE(spy.count(), 3);
+    QVERIFY(qAbs(p.loadCase().elbow_flexion_rad - degToRad(30.0)) < 1e-12);
+  }
+
+  void panelToolDistanceOnlyWhenNotAtTheHand() {
+    WearerPanel p;
+    auto* at_hand = p.findChild<QCheckBox*>("tool_at_hand");
+    auto* dist = p.findChild<ParamEditor*>("tool_distance_m");
+    QVERIFY(!dist->isEnabled());
+    QVERIFY(!p.loadCase().tool_distance_m.has_value());
+    at_hand->setChecked(false);
+    QVERIFY(dist->isEnabled());
+    QVERIFY(p.loadCase().tool_distance_m.has_value());
+  }
+
+  void setValuesIsSilentAndShowsTheValues() {
+    WearerPanel p;
+    QSignalSpy spy(&p, &WearerPanel::changed);
+    LoadCase l;
+    l.tool_mass_kg = 2.0;
+    l.tool_distance_m = 0.6;
+    p.setValues({1.65, 60.0, Sex::Female, SegmentTableId::DeLeva1996}, l);
+    QCOMPARE(spy.count(), 0);
+    QVERIFY(p.wearerSpec() == (WearerSpec{1.65, 60.0, Sex::Female, SegmentTableId::DeLeva1996}));
+    QVERIFY(p.loadCase() == l);
+  }
+
+  void plotReplacesCurvesByIdAndScalesTheAxis() {
+    CurvePlot plot;
+    std::vector<double> x{0, 90, 180}, y{0, 10.3, 0};
+    plot.setCurve("load", "Arm load", x, y, QPen(Qt::blue));
+    QCOMPARE(plot.curve("load")->count(), 3);
+    QCOMPARE(plot.curve("load")->at(1), QPointF(90, 10.3));
+    QCOMPARE(plot.axisY()->max(), 12.0);  // ceil(1.1 * 10.3)
+    QCOMPARE(plot.axisX()->titleText(), QString("Shoulder flexion θ (deg)"));
+    QVERIFY(plot.axisY()->titleText().contains("N·m"));
+    plot.setCurve("load", "Arm load", {0, 180}, {0, 0}, QPen(Qt::blue));
+    QCOMPARE(plot.curve("load")->count(), 2);
+    plot.removeCurve("load");
+    QVERIFY(!plot.curve("load"));
+  }
+};
+
+EXO_QTEST_MAIN(TestWidgets)
+#include "test_widgets.moc"

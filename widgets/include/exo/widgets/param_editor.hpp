@@ -1,0 +1,32 @@
+#pragma once
+// A spin box generated from a parameter's metadata (exo::ParamMeta): range, step, decimals and
+// unit come from the metadata, the value is shown in display units (mm, deg) and read back in
+// SI. This is how every numeric editor of the studio is made (one source of truth).
+
+#include <QDoubleSpinBox>
+
+#include "exo/common/param.hpp"
+
+namespace exo::widgets {
+
+class ParamEditor : public QDoubleSpinBox {
+  Q_OBJECT
+ public:
+  explicit ParamEditor(ParamMeta meta, QWidget* parent = nullptr);
+
+  const ParamMeta& meta() const { return meta_; }
+  /// The value in SI units.
+  double valueSi() const;
+  /// Sets the value from SI units (clamped to the range by the spin box).
+  void setValueSi(double value_si);
+
+ signals:
+  /// Emitted only when the SI value really changes.
+  void valueSiChanged(double value_si);
+
+ private:
+  ParamMeta meta_;
+  double last_si_;
+};
+
+}  // namespace exo::widgets

@@ -1,0 +1,104 @@
+#include "exo/widgets/curve_plot.hpp"
+
+#include <QChart>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+namespace exo::widgets {
+
+CurvePlot::CurvePlot(QWidget* parent) : QChartView(parent) {
+  auto* chart = new QChart;
+  chart->setTitle(tr("Shoulder torque"));
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  axis_x_ = new QValueAxis;
+  axis_x_->setTitleText(tr("Shoulder flexion θ (deg)"));
+  axis_x_->setRange(0.0, 180.0);
+  axis_x_->setTickCount(10);
+  axis_x_->setLabelFormat("%.0f");
+  axis_y_ = new QValueAxis;
+  axis_y_->setTitleText(tr("Torque (N·m)"));
+  axis_y_->setRange(0.0, 1.0);
+  axis_y_->setLabelFormat("%.1f");
+  chart->addAxis(axis_x_, Qt::AlignBottom);
+  chart->addAxis(axis_y_, Qt::AlignLeft);
+  setChart(chart);
+  setRenderHint(QPainter::Antialiasing);
+  setMinimumSize(480, 320);
+}
+
+void CurvePlot::setCurve(const QString& id, const QString& label, const std::vector<double>& x_deg,
+                         const std::vector<double>& y_Nm, const QPen& pen) {
+  QLineSeries* s = curves_.value(id, nullptr);
+  if (!s) {
+    s = new QLineSeries;
+    s->setObjectName(id);
+    chart()->addSeries(s);
+    s->attachAxis(axis_x_);
+    s->attachAxis(axis_y_);
+    curves_.insert(id, s);
+  }
+  s->setName(label);
+  s->setPen(pen);
+  QList<QPointF> points;
+  const std::size_t n = std::min(x_deg.size(), y_Nm.size());
+  points.reserve(static_cast<qsizetype>(n));
+  for (std::size_t i = 0; i < n; ++i) points.append(QPointF(x_deg[i], y_Nm[i]));
+  s->replace(points);  // one signal, not one per point
+  rescaleY();
+}
+
+void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
+                          const QColor& color) {
+  QScatterSeries* s = markers_.value(id, nullptr);
+  if (!s) {
+    s = new QScatterSeries;
+    s->setObjectName(id);
+    s->setMarkerSize(9.0);
+    chart()->addSeries(s);
+    s->attachAxis(axis_x_);
+    s->attachAxis(axis_y_);
+    markers_.insert(id, s);
+  }
+  s->setName(label);
+  s->setColor(color);
+  s->setBorderColor(color.darker());
+  s->replace(QList<QPointF>{QPointF(x_deg, y_Nm)});
+  rescaleY();
+}
+
+void CurvePlot::removeCurve(const QString& id) {
+  if (QLineSeries* s = curves_.take(id)) {
+    chart()->removeSeries(s);
+    delete s;
+  }
+  if (QScatterSeries* m = markers_.take(id)) {
+    chart()->removeSeries(m);
+    delete m;
+  }
+  rescaleY();
+}
+
+QLineSeries* CurvePlot::curve(const QString& id) const { return curves_.value(id, nullptr); }
+QScatterSeries* CurvePlot::marker(const QString& id) const { return markers_.value(id, nullptr); }
+
+void CurvePlot::rescaleY() {
+  double lo = 0.0, hi = 1.0;
+  auto widen = [&](const QList<QPointF>& pts) {
+    for (const QPointF& p : pts) {
+      lo = std::min(lo, p.y());
+      hi = std::max(hi, p.y());
+    }
+  };
+  for (QLineSeries* s : curves_) widen(s->points());
+  for (QScatterSeries* s : markers_) widen(s->points());
+  // Round the top up to a whole number of N m with a little headroom, so the axis does not
+  // jump for small changes while a value is being dragged.
+  const double top = std::ceil(hi * 1.1);
+  const double bottom = lo < 0.0 ? std::floor(lo * 1.1) : 0.0;
+  axis_y_->setRange(bottom, top);
+}
+
+}  // namespace exo::widgets
