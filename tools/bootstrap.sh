@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Exo Studio set-up on Debian 12, as root (or with sudo). Idempotent: installs only what is
+# missing, then configures and builds (Release, Ninja) in build/.
+#
+#   tools/bootstrap.sh studio   install, build, start the studio on the default wearer
+#   tools/bootstrap.sh test     install, build, run the whole test suite (ctest), then the
+#                               core and CLI tests again under ASan+UBSan (build-asan/)
+#   tools/bootstrap.sh build    install and build only
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+
+packages=(
+  build-essential cmake ninja-build pkg-config git dpkg-dev file
+  qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-svg-dev libqt6opengl6-dev qt6-qpa-plugins
+  libeigen3-dev libassimp-dev libopencv-dev libopencv-contrib-dev
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libsodium-dev
+  clang libclang-rt-14-dev
+  xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]} == 0)); then
+    echo "bootstrap: all ${#packages[@]} Debian packages present"
+    return
+  fi
+  echo "bootstrap: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake args...]
+  local dir=$1
+  shift
+  cmake -S "$here" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir"
+}
+
+have_display() { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }
+
+case "${1:-}" in
+  studio)
+    install_missing
+    build build
+    if have_display; then
+      exec build/app/studio/exostudio
+    fi
+    echo "bootstrap: no display; running the studio under Xvfb and saving build/studio.png"
+    xvfb-run -a -s "-screen 0 1400x900x24" build/app/studio/exostudio --screenshot build/studio.png
+    echo "bootstrap: screenshot in $here/build/studio.png"
+    ;;
+  test)
+    install_missing
+    start=$(date +%s)
+    build build -DEXOSTUDIO_WERROR=ON
+    ctest --test-dir build --output-on-failure -j2
+    # Core and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer: any report fails.
+    build build-asan -DCMAKE_BUILD_TYPE=Debug -DEXOSTUDIO_SANITIZE=ON -DEXOSTUDIO_BUILD_GUI=OFF \
+      -DEXOSTUDIO_WERROR=ON
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      ctest --test-dir build-asan --output-on-failure -j2
+    echo "bootstrap: build and tests took $(($(date +%s) - start)) s"
+    ;;
+  build)
+    install_missing
+    build build
+    ;;
+  *)
+    sed -n '2,10p' "$0"
+    exit 2
+    ;;
+esac
