@@ -15,3 +15,5 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # Source tree assets (presets, schema) for tests and for running from the build tree.
 set(EXOSTUDIO_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
+# Uninitialised Eigen matrices read as NaN in debug builds, so a missed initialisation shows.
+add_compile_definitions($<$<CONFIG:Debug>:EIGEN_INITIALIZE_MATRICES_BY_NAN>)
