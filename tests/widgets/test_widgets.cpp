@@ -10,6 +10,7 @@
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/param_form.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "qt_test_main.hpp"
 
@@ -82,6 +83,20 @@ class TestWidgets : public QObject {
     QCOMPARE(spy.count(), 0);
     QVERIFY(p.wearerSpec() == (WearerSpec{1.65, 60.0, Sex::Female, SegmentTableId::DeLeva1996}));
     QVERIFY(p.loadCase() == l);
+  }
+
+  void formIsGeneratedFromMetadataAndSilentUpdatesDoNotHideLaterEdits() {
+    ParamForm form(wearerParams());
+    QCOMPARE(form.values().size(), wearerParams().size());
+    QVERIFY(form.editor("height_m"));
+    QVERIFY(!form.editor("nope"));
+    QSignalSpy spy(&form, &ParamForm::changed);
+    form.setValues({1.80, 80.0});
+    QCOMPARE(spy.count(), 0);
+    QCOMPARE(form.values(), (std::vector<double>{1.80, 80.0}));
+    form.editor("height_m")->setValue(1.75);  // back to the old default: a real change
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.at(0).at(0).toInt(), 0);
   }
 
   void plotReplacesCurvesByIdAndScalesTheAxis() {

@@ -26,6 +26,9 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
 
 double ParamEditor::valueSi() const { return meta_.unit.fromDisplay(value()); }
 
-void ParamEditor::setValueSi(double value_si) { setValue(meta_.unit.toDisplay(value_si)); }
+void ParamEditor::setValueSi(double value_si) {
+  setValue(meta_.unit.toDisplay(value_si));
+  last_si_ = valueSi();  // also when signals are blocked, so the next real edit is compared right
+}
 
 }  // namespace exo::widgets

@@ -17,7 +17,8 @@ class ParamEditor : public QDoubleSpinBox {
   const ParamMeta& meta() const { return meta_; }
   /// The value in SI units.
   double valueSi() const;
-  /// Sets the value from SI units (clamped to the range by the spin box).
+  /// Sets the value from SI units (clamped to the range by the spin box). With signals blocked
+  /// it is a silent update: the next change is measured from this value.
   void setValueSi(double value_si);
 
  signals:
