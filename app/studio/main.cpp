@@ -13,9 +13,9 @@
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--screenshot FILE.png]\n\n"
+      "Usage: exostudio [--version] [--help] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
-      "Starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
+      "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
@@ -25,6 +25,7 @@ void printHelp() {
 
 int main(int argc, char** argv) {
   std::string screenshot;
+  std::string project;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -36,9 +37,13 @@ int main(int argc, char** argv) {
     }
     if (std::strcmp(argv[i], "--screenshot") == 0 && i + 1 < argc) {
       screenshot = argv[++i];
-    } else if (argv[i][0] == '-' && std::strncmp(argv[i], "-platform", 9) != 0) {
+    } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
+      ++i;  // Qt's own option, handled by QApplication
+    } else if (argv[i][0] == '-') {
       std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n", argv[i]);
       return 2;
+    } else {
+      project = argv[i];
     }
   }
   QApplication app(argc, argv);
@@ -47,6 +52,8 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("ExoStudio");
   exo::studio::MainWindow window;
   window.show();
+  if (!project.empty() && !window.openFile(QString::fromStdString(project)))
+    std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
   if (!screenshot.empty()) {
     QTimer::singleShot(500, &window, [&] {
       const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");

@@ -2,6 +2,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QUndoStack>
 #include <QDockWidget>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -42,8 +46,63 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
+  buildMenus();
+  connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
+  connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
+  connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
+  showResult();
+  updateTitle();
+  resize(1200, 720);
+}
+
+namespace {
+// The name of the first field that differs, for the undo history ("Change Body mass").
+QString changedField(const config::Project& a, const config::Project& b) {
+  const auto& wp = wearerParams();
+  const auto& lp = loadCaseParams();
+  auto name = [](const ParamMeta& m) { return QString::fromStdString(m.label); };
+  if (a.wearer.height_m != b.wearer.height_m) return name(wp[0]);
+  if (a.wearer.mass_kg != b.wearer.mass_kg) return name(wp[1]);
+  if (a.wearer.sex != b.wearer.sex) return QObject::tr("Sex");
+  if (a.wearer.table != b.wearer.table) return QObject::tr("Segment table");
+  if (a.task.elbow_flexion_rad != b.task.elbow_flexion_rad) return name(lp[0]);
+  if (a.task.tool_mass_kg != b.task.tool_mass_kg) return name(lp[1]);
+  if (a.task.tool_distance_m != b.task.tool_distance_m) return name(lp[2]);
+  return QObject::tr("Device part");
+}
+}  // namespace
+
+void MainWindow::onPanelChanged() {
+  config::Project next = doc_->project();
+  next.wearer = panel_->wearerSpec();
+  next.task = panel_->loadCase();
+  doc_->edit(next, tr("Change %1").arg(changedField(doc_->project(), next)));
+}
+
+void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+  file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+    if (confirmDiscard()) doc_->reset();
+  });
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+    if (!confirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
+                                                      tr("Exo Studio projects (*.exoproj)"));
+    if (!path.isEmpty()) openFile(path);
+  });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Exo Studio"), this, [this] {
     QMessageBox::about(this, tr("About Exo Studio"),
@@ -51,15 +110,68 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                           "support the arm in overhead work.</p>")
                            .arg(QString::fromUtf8(kVersion)));
   });
+}
 
-  connect(panel_, &widgets::WearerPanel::changed, this,
-          [this] { doc_->setWearerAndLoad(panel_->wearerSpec(), panel_->loadCase()); });
-  connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
-  showResult();
-  resize(1200, 720);
+bool MainWindow::openFile(const QString& path) {
+  QString error;
+  if (doc_->open(path, &error)) {
+    lastError_.clear();
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    return true;
+  }
+  statusBar()->showMessage(tr("Could not open %1").arg(path));
+  if (isVisible() && QGuiApplication::platformName() != "offscreen")
+    QMessageBox::warning(this, tr("Could not open the project"), error);
+  lastError_ = error;
+  return false;
+}
+
+bool MainWindow::save() {
+  if (doc_->filePath().isEmpty()) return saveAs();
+  QString error;
+  if (doc_->save(doc_->filePath(), &error)) {
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->filePath()), 5000);
+    return true;
+  }
+  QMessageBox::warning(this, tr("Could not save the project"), error);
+  return false;
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project"), doc_->filePath(),
+                                              tr("Exo Studio projects (*.exoproj)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(".exoproj")) path += ".exoproj";
+  QString error;
+  if (doc_->save(path, &error)) return true;
+  QMessageBox::warning(this, tr("Could not save the project"), error);
+  return false;
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!doc_->isModified()) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them first?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (confirmDiscard()) event->accept();
+  else event->ignore();
+}
+
+void MainWindow::updateTitle() {
+  const QString name =
+      doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
+  setWindowTitle(tr("%1[*] — Exo Studio").arg(name));
+  setWindowModified(doc_->isModified());
 }
 
 void MainWindow::showResult() {
+  panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  updateTitle();
   const LoadResult& r = doc_->loadResult();
   if (!r.error.isEmpty()) {
     panel_->setMessage(r.error, true);

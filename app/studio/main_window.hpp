@@ -25,9 +25,24 @@ class MainWindow : public QMainWindow {
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
 
- private:
-  void showResult();
+  /// Opens a project file; on failure shows why and keeps the current project.
+  bool openFile(const QString& path);
+  /// Why the last openFile() failed (empty after a success).
+  QString lastError() const { return lastError_; }
 
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void showResult();
+  void updateTitle();
+  void onPanelChanged();
+  bool saveAs();
+  bool save();
+  bool confirmDiscard();
+
+  QString lastError_;
   StudioDocument* doc_;
   widgets::WearerPanel* panel_;
   widgets::CurvePlot* plot_;

@@ -1,7 +1,9 @@
 #pragma once
-// The studio's document: the one owner of what the user is designing (for now the wearer and
-// the task's load case) and of the results derived from it. Panels edit it through setters;
-// views listen to changed(). Results are recomputed once per real change.
+// The studio's document: the one owner of what the user is designing (a config::Project: the
+// wearer, the task's load case and, later, the mechanism) and of the results derived from it.
+// Panels change it through edit(), which goes through the undo stack; views listen to
+// changed(). Results are recomputed once per real change. Files are read whole or not at all
+// and written atomically.
 
 #include <QObject>
 #include <QString>
@@ -9,6 +11,9 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/config/project_file.hpp"
+
+class QUndoStack;
 
 namespace exo::studio {
 
@@ -30,22 +35,39 @@ class StudioDocument : public QObject {
  public:
   explicit StudioDocument(QObject* parent = nullptr);
 
-  const WearerSpec& wearer() const { return wearer_; }
-  const LoadCase& loadCase() const { return load_; }
+  const config::Project& project() const { return project_; }
+  const WearerSpec& wearer() const { return project_.wearer; }
+  const LoadCase& loadCase() const { return project_.task; }
   const LoadResult& loadResult() const { return result_; }
+  QUndoStack* undoStack() const { return undo_; }
 
-  /// Changes wearer and load case together; emits changed() once if anything differs.
-  void setWearerAndLoad(const WearerSpec& wearer, const LoadCase& load);
+  /// A user's edit: becomes one undoable step (consecutive edits of the same field merge).
+  void edit(const config::Project& next, const QString& what);
+
+  /// Replaces the project without an undo step (used by undo/redo and by open()).
+  void setProject(const config::Project& project);
+
+  /// Opens a project file. On failure the document is unchanged and `error` says why.
+  bool open(const QString& path, QString* error);
+  /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
+  bool save(const QString& path, QString* error);
+  /// Back to the built-in default wearer, with a fresh undo history and no file.
+  void reset();
+
+  QString filePath() const { return file_path_; }
+  bool isModified() const;
 
  signals:
   void changed();
+  void fileChanged();
 
  private:
   void recompute();
 
-  WearerSpec wearer_;
-  LoadCase load_;
+  config::Project project_;
   LoadResult result_;
+  QUndoStack* undo_;
+  QString file_path_;
 };
 
 }  // namespace exo::studio

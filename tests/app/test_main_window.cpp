@@ -4,6 +4,10 @@
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include "exo/common/atomic_file.hpp"
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
@@ -87,6 +91,72 @@ class TestStudio : public QObject {
     QVERIFY(message->text().contains("fit range"));
     QVERIFY(qAbs(maxY(w.plot()->curve("load")) -
                  calcLoadTorque(makeWearer({1.95, 70.0}), {}, kPi / 2)) < 1e-6);
+  }
+
+  void undoAndRedoGoBackThroughEditsAndUpdateThePanel() {
+    studio::MainWindow w;
+    auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
+    mass->setValue(80.0);
+    mass->setValue(90.0);  // same field: merges into one undo step
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion")->setValue(45.0);
+    QUndoStack* undo = w.document()->undoStack();
+    QCOMPARE(undo->count(), 2);
+    QCOMPARE(undo->undoText(), QString("Change Elbow flexion"));
+    QVERIFY(w.isWindowModified());
+    undo->undo();
+    undo->undo();
+    QCOMPARE(mass->value(), 70.0);  // the panel shows the restored value
+    QVERIFY(qAbs(maxY(w.plot()->curve("load")) - 10.30) < 0.005);
+    QVERIFY(!w.isWindowModified());
+    undo->redo();
+    QCOMPARE(mass->value(), 90.0);
+  }
+
+  void saveAndOpenRoundTripTheProject() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("fitting.exoproj");
+    QString error;
+    {
+      studio::MainWindow w;
+      w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.82);
+      w.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->setValue(2.5);
+      QVERIFY(w.document()->save(path, &error));
+      QVERIFY(!w.isWindowModified());
+      QVERIFY(w.windowTitle().startsWith("fitting.exoproj"));
+    }
+    studio::MainWindow w2;
+    QVERIFY(w2.openFile(path));
+    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->value(), 1.82);
+    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->value(), 2.5);
+    QCOMPARE(w2.document()->undoStack()->count(), 0);
+  }
+
+  void aBadProjectFileIsRefusedAndLosesNothing() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.exoproj");
+    exo::writeFileAtomic(path.toStdString(), R"({"format": "exostudio-project", "version": 1,
+      "wearer": {"height_m": 17.5, "mass_kg": 70, "sex": "m", "table": "winter"}})");
+    studio::MainWindow w;
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(77.0);
+    QVERIFY(!w.openFile(path));
+    QVERIFY(w.lastError().contains("height_m"));
+    QVERIFY(w.lastError().contains("broken.exoproj"));
+    QCOMPARE(w.document()->wearer().mass_kg, 77.0);  // the edit in progress is kept
+    QCOMPARE(w.document()->undoStack()->count(), 1);
+  }
+
+  void aProjectWithAnInputErrorIsNotSaved() {
+    QTemporaryDir dir;
+    studio::MainWindow w;
+    auto* panel = w.wearerPanel();
+    panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
+    panel->findChild<widgets::ParamEditor*>("device_distance_m")->setValue(0.45);
+    panel->findChild<widgets::ParamEditor*>("device_mass_kg")->setValue(0.5);
+    QString error;
+    QVERIFY(!w.document()->save(dir.filePath("x.exoproj"), &error));
+    QVERIFY(error.contains("device_distance_m"));
+    QVERIFY(!QFile::exists(dir.filePath("x.exoproj")));
+    w.document()->undoStack()->setClean();  // let the window close without asking
   }
 };
 

@@ -1,0 +1,1 @@
+exo_add_gtest(test_project_file SOURCES test_project_file.cpp LIBS exo::config)

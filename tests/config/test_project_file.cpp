@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "exo/common/atomic_file.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/config/project_file.hpp"
+
+using namespace exo;
+using namespace exo::config;
+
+namespace {
+Project sample() {
+  Project p;
+  p.wearer = {1.68, 61.5, Sex::Female, SegmentTableId::DeLeva1996};
+  p.task.elbow_flexion_rad = degToRad(35.0);
+  p.task.tool_mass_kg = 1.2;
+  p.task.tool_distance_m = 0.62;
+  p.task.device_masses.push_back({"cuff", 0.08, 0.13});
+  p.mechanism = ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.2}, {"alpha", 0.7}}};
+  return p;
+}
+
+std::string expectError(const std::string& body, const std::string& needle) {
+  try {
+    parseProject(body, "p.exoproj");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("p.exoproj"), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted: " << body;
+  return {};
+}
+}  // namespace
+
+TEST(ProjectFile, RoundTripsExactly) {
+  const Project p = sample();
+  EXPECT_EQ(parseProject(formatProject(p)), p);
+  Project bare;  // defaults, no tool distance, no mechanism
+  EXPECT_EQ(parseProject(formatProject(bare)), bare);
+}
+
+TEST(ProjectFile, SavesAtomicallyAndReadsBack) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("exo_project_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "wearer.exoproj").string();
+  writeProject(path, sample());
+  EXPECT_EQ(readProject(path), sample());
+  fs::remove_all(dir);
+}
+
+TEST(ProjectFile, BadFilesNameTheKeyAndTheProblem) {
+  const std::string good = formatProject(sample());
+  expectError("{\"format\": ", "is not valid JSON");
+  expectError("[1, 2]", "must be a JSON object");
+  expectError(R"({"format": "other", "version": 1})", "'format' must be \"exostudio-project\"");
+  expectError(R"({"format": "exostudio-project", "version": 7})", "'version' is 7");
+  expectError(R"({"format": "exostudio-project", "version": 1})", "'wearer' is missing");
+  std::string s = good;
+  s.replace(s.find("\"height_m\": 1.68"), 16, "\"height_m\": \"tall\"");
+  expectError(s, "'wearer.height_m' must be a number");
+  s = good;
+  s.replace(s.find("\"height_m\": 1.68"), 16, "\"height_m\": 16.8");
+  const std::string msg = expectError(s, "height_m");
+  EXPECT_NE(msg.find("1.2 to 2.3 m"), std::string::npos) << msg;
+  s = good;
+  s.replace(s.find("\"sex\": \"f\""), 10, "\"sex\": \"q\"");
+  expectError(s, "'q'");
+  s = good;
+  s.replace(s.find("\"distance_m\": 0.13"), 18, "\"distance_m\": 0.9");
+  expectError(s, "device_distance_m");
+  s = good;
+  s.replace(s.find("\"beta\": 0.2"), 11, "\"beta\": \"x\"");
+  expectError(s, "'mechanism.params.beta' must be a number");
+}
+
+TEST(ProjectFile, MissingFileNamesThePath) {
+  try {
+    readProject("/nonexistent/x.exoproj");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.exoproj"), std::string::npos);
+  }
+}
