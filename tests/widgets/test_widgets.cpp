@@ -105,7 +105,8 @@ class TestWidgets : public QObject {
     plot.setCurve("load", "Arm load", x, y, QPen(Qt::blue));
     QCOMPARE(plot.curve("load")->count(), 3);
     QCOMPARE(plot.curve("load")->at(1), QPointF(90, 10.3));
-    QCOMPARE(plot.axisY()->max(), 12.0);  // ceil(1.1 * 10.3)
+    QCOMPARE(plot.axisY()->max(), 15.0);  // 1.1 * 10.3 = 11.33, rounded to nice ticks 0, 5, 10, 15
+    QCOMPARE(plot.axisY()->min(), 0.0);
     QCOMPARE(plot.axisX()->titleText(), QString("Shoulder flexion θ (deg)"));
     QVERIFY(plot.axisY()->titleText().contains("N·m"));
     plot.setCurve("load", "Arm load", {0, 180}, {0, 0}, QPen(Qt::blue));

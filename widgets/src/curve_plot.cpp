@@ -94,11 +94,10 @@ void CurvePlot::rescaleY() {
   };
   for (QLineSeries* s : curves_) widen(s->points());
   for (QScatterSeries* s : markers_) widen(s->points());
-  // Round the top up to a whole number of N m with a little headroom, so the axis does not
-  // jump for small changes while a value is being dragged.
-  const double top = std::ceil(hi * 1.1);
-  const double bottom = lo < 0.0 ? std::floor(lo * 1.1) : 0.0;
-  axis_y_->setRange(bottom, top);
+  // A little headroom, then round to nice tick values (1, 2, 2.5, 5 x 10^n) so the axis does
+  // not jump for small changes while a value is being dragged, and 0 stays a grid line.
+  axis_y_->setRange(lo < 0.0 ? lo * 1.1 : 0.0, hi * 1.1);
+  axis_y_->applyNiceNumbers();
 }
 
 }  // namespace exo::widgets

@@ -52,7 +52,7 @@ FitRange fitRangeBowdenCable() {
 std::vector<std::string> checkFit(const WearerSpec& spec, const FitRange& range) {
   std::vector<std::string> warnings;
   if (spec.height_m < range.min_height_m || spec.height_m > range.max_height_m) {
-    warnings.push_back("stature (height_m) = " + formatNumber(spec.height_m) +
+    warnings.push_back("Stature (height_m) = " + formatNumber(spec.height_m) +
                        " m is outside the fit range of the " + range.device + ": " +
                        formatNumber(range.min_height_m) + " to " +
                        formatNumber(range.max_height_m) + " m; the device may not fit");
