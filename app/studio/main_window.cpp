@@ -1,0 +1,219 @@
+#include "main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QUndoStack>
+#include <QDockWidget>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "exo/common/units.hpp"
+#include "exo/common/version.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/wearer_panel.hpp"
+#include "studio_document.hpp"
+
+namespace exo::studio {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("Exo Studio"));
+  doc_ = new StudioDocument(this);
+  panel_ = new widgets::WearerPanel;
+  panel_->setValues(doc_->wearer(), doc_->loadCase());
+  plot_ = new widgets::CurvePlot;
+  summary_ = new QLabel;
+  summary_->setObjectName("summary");
+  summary_->setTextFormat(Qt::RichText);
+  summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  summary_->setMinimumWidth(230);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* central = new QWidget;
+  auto* layout = new QHBoxLayout(central);
+  layout->addWidget(plot_, 1);
+  layout->addWidget(summary_);
+  setCentralWidget(central);
+
+  auto* dock = new QDockWidget(tr("Wearer and task"));
+  dock->setObjectName("wearer_dock");
+  dock->setWidget(panel_);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  buildMenus();
+  connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
+  connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
+  connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
+  showResult();
+  updateTitle();
+  resize(1200, 720);
+}
+
+namespace {
+// The name of the first field that differs, for the undo history ("Change Body mass").
+QString changedField(const config::Project& a, const config::Project& b) {
+  const auto& wp = wearerParams();
+  const auto& lp = loadCaseParams();
+  auto name = [](const ParamMeta& m) { return QString::fromStdString(m.label); };
+  if (a.wearer.height_m != b.wearer.height_m) return name(wp[0]);
+  if (a.wearer.mass_kg != b.wearer.mass_kg) return name(wp[1]);
+  if (a.wearer.sex != b.wearer.sex) return QObject::tr("Sex");
+  if (a.wearer.table != b.wearer.table) return QObject::tr("Segment table");
+  if (a.task.elbow_flexion_rad != b.task.elbow_flexion_rad) return name(lp[0]);
+  if (a.task.tool_mass_kg != b.task.tool_mass_kg) return name(lp[1]);
+  if (a.task.tool_distance_m != b.task.tool_distance_m) return name(lp[2]);
+  return QObject::tr("Device part");
+}
+}  // namespace
+
+void MainWindow::onPanelChanged() {
+  config::Project next = doc_->project();
+  next.wearer = panel_->wearerSpec();
+  next.task = panel_->loadCase();
+  doc_->edit(next, tr("Change %1").arg(changedField(doc_->project(), next)));
+}
+
+void MainWindow::buildMenus() {
+  auto* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+    if (confirmDiscard()) doc_->reset();
+  });
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+    if (!confirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
+                                                      tr("Exo Studio projects (*.exoproj)"));
+    if (!path.isEmpty()) openFile(path);
+  });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  auto* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Exo Studio"), this, [this] {
+    QMessageBox::about(this, tr("About Exo Studio"),
+                       tr("<b>Exo Studio %1</b><p>Design studio for shoulder exoskeletons that "
+                          "support the arm in overhead work.</p>")
+                           .arg(QString::fromUtf8(kVersion)));
+  });
+}
+
+bool MainWindow::openFile(const QString& path) {
+  QString error;
+  if (doc_->open(path, &error)) {
+    lastError_.clear();
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    return true;
+  }
+  statusBar()->showMessage(tr("Could not open %1").arg(path));
+  if (isVisible() && QGuiApplication::platformName() != "offscreen")
+    QMessageBox::warning(this, tr("Could not open the project"), error);
+  lastError_ = error;
+  return false;
+}
+
+bool MainWindow::save() {
+  if (doc_->filePath().isEmpty()) return saveAs();
+  QString error;
+  if (doc_->save(doc_->filePath(), &error)) {
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->filePath()), 5000);
+    return true;
+  }
+  QMessageBox::warning(this, tr("Could not save the project"), error);
+  return false;
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project"), doc_->filePath(),
+                                              tr("Exo Studio projects (*.exoproj)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(".exoproj")) path += ".exoproj";
+  QString error;
+  if (doc_->save(path, &error)) return true;
+  QMessageBox::warning(this, tr("Could not save the project"), error);
+  return false;
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!doc_->isModified()) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them first?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (confirmDiscard()) event->accept();
+  else event->ignore();
+}
+
+void MainWindow::updateTitle() {
+  const QString name =
+      doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
+  setWindowTitle(tr("%1[*] — Exo Studio").arg(name));
+  setWindowModified(doc_->isModified());
+}
+
+void MainWindow::showResult() {
+  panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  updateTitle();
+  const LoadResult& r = doc_->loadResult();
+  if (!r.error.isEmpty()) {
+    panel_->setMessage(r.error, true);
+    statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
+    return;
+  }
+  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front()), false);
+  plot_->setCurve("load", tr("Arm load τ_load(θ)"), r.theta_deg, r.torque_Nm,
+                  QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
+  std::vector<double> half(r.torque_Nm.size());
+  for (std::size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * r.torque_Nm[i];
+  QPen half_pen(QColor(0x1f, 0x77, 0xb4), 1.5, Qt::DashLine);
+  plot_->setCurve("load_half", tr("50 % of the load"), r.theta_deg, half, half_pen);
+  plot_->setMarker("load_peak", tr("Peak load"), radToDeg(r.peak.angle_rad), r.peak.torque_Nm,
+                   QColor(0x1f, 0x77, 0xb4));
+  plot_->setMarker("target", tr("Device target (50 % at 90°)"), 90.0, r.target_torque_Nm,
+                   QColor(0xd6, 0x27, 0x28));
+  const auto& s = r.wearer.segments;
+  summary_->setText(
+      tr("<h3>Arm load</h3>"
+         "<table cellspacing='4'>"
+         "<tr><td>Peak load</td><td align='right'><b>%1 N·m</b></td></tr>"
+         "<tr><td>at θ</td><td align='right'>%2°</td></tr>"
+         "<tr><td>Device target</td><td align='right'><b>%3 N·m</b></td></tr>"
+         "<tr><td>Arm inertia</td><td align='right'>%4 kg·m²</td></tr>"
+         "</table><h3>Segments</h3><table cellspacing='4'>"
+         "<tr><th></th><th>mass</th><th>length</th></tr>"
+         "<tr><td>Upper arm</td><td>%5 kg</td><td>%6 m</td></tr>"
+         "<tr><td>Forearm</td><td>%7 kg</td><td>%8 m</td></tr>"
+         "<tr><td>Hand</td><td>%9 kg</td><td>%10 m</td></tr></table>"
+         "<p style='color:#555'>Target: 50 % of τ_load(90°),<br>straight arm, no tool (seed 002).</p>")
+          .arg(r.peak.torque_Nm, 0, 'f', 2)
+          .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)
+          .arg(r.target_torque_Nm, 0, 'f', 2)
+          .arg(r.inertia_kgm2, 0, 'f', 3)
+          .arg(s[0].mass_kg, 0, 'f', 2)
+          .arg(s[0].length_m, 0, 'f', 3)
+          .arg(s[1].mass_kg, 0, 'f', 2)
+          .arg(s[1].length_m, 0, 'f', 3)
+          .arg(s[2].mass_kg, 0, 'f', 2)
+          .arg(s[2].length_m, 0, 'f', 3));
+  statusBar()->showMessage(tr("Wearer %1 m, %2 kg").arg(r.wearer.spec.height_m, 0, 'f', 2).arg(r.wearer.spec.mass_kg, 0, 'f', 1));
+}
+
+}  // namespace exo::studio

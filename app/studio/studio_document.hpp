@@ -1,0 +1,73 @@
+#pragma once
+// The studio's document: the one owner of what the user is designing (a config::Project: the
+// wearer, the task's load case and, later, the mechanism) and of the results derived from it.
+// Panels change it through edit(), which goes through the undo stack; views listen to
+// changed(). Results are recomputed once per real change. Files are read whole or not at all
+// and written atomically.
+
+#include <QObject>
+#include <QString>
+#include <vector>
+
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/wearer.hpp"
+#include "exo/config/project_file.hpp"
+
+class QUndoStack;
+
+namespace exo::studio {
+
+/// Everything the views show about the wearer's load. When `error` is set the inputs were
+/// rejected and the other fields hold the last valid result.
+struct LoadResult {
+  Wearer wearer;
+  std::vector<double> theta_deg;  ///< 0-180 deg in 0.5 deg steps
+  std::vector<double> torque_Nm;  ///< tau_load at each angle
+  LoadPeak peak;
+  double target_torque_Nm = 0.0;  ///< 0.5 tau_load(90 deg), straight arm, no tool
+  double inertia_kgm2 = 0.0;
+  std::vector<std::string> warnings;
+  QString error;
+};
+
+class StudioDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit StudioDocument(QObject* parent = nullptr);
+
+  const config::Project& project() const { return project_; }
+  const WearerSpec& wearer() const { return project_.wearer; }
+  const LoadCase& loadCase() const { return project_.task; }
+  const LoadResult& loadResult() const { return result_; }
+  QUndoStack* undoStack() const { return undo_; }
+
+  /// A user's edit: becomes one undoable step (consecutive edits of the same field merge).
+  void edit(const config::Project& next, const QString& what);
+
+  /// Replaces the project without an undo step (used by undo/redo and by open()).
+  void setProject(const config::Project& project);
+
+  /// Opens a project file. On failure the document is unchanged and `error` says why.
+  bool open(const QString& path, QString* error);
+  /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
+  bool save(const QString& path, QString* error);
+  /// Back to the built-in default wearer, with a fresh undo history and no file.
+  void reset();
+
+  QString filePath() const { return file_path_; }
+  bool isModified() const;
+
+ signals:
+  void changed();
+  void fileChanged();
+
+ private:
+  void recompute();
+
+  config::Project project_;
+  LoadResult result_;
+  QUndoStack* undo_;
+  QString file_path_;
+};
+
+}  // namespace exo::studio

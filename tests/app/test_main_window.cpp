@@ -1,0 +1,164 @@
+// The studio window on its built-in default wearer, driven through its real widgets.
+
+#include <QLabel>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include "exo/common/atomic_file.hpp"
+
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/units.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/wearer_panel.hpp"
+#include "main_window.hpp"
+#include "qt_test_main.hpp"
+#include "studio_document.hpp"
+
+using namespace exo;
+
+namespace {
+double maxY(const QLineSeries* s) {
+  double m = -1e9;
+  for (const QPointF& p : s->points()) m = std::max(m, p.y());
+  return m;
+}
+}  // namespace
+
+class TestStudio : public QObject {
+  Q_OBJECT
+ private slots:
+  void startsOnTheDefaultWearerWithItsLoadCurve() {
+    studio::MainWindow w;
+    w.show();
+    const QLineSeries* load = w.plot()->curve("load");
+    QVERIFY(load);
+    QCOMPARE(load->count(), 361);  // 0-180 deg in 0.5 deg steps
+    // 1.75 m, 70 kg, Winter: tau_load(90) = 10.30 N m.
+    QVERIFY(qAbs(maxY(load) - 10.30) < 0.005);
+    QVERIFY(w.summary()->text().contains("10.30 N·m"));
+    QVERIFY(w.summary()->text().contains("5.15 N·m"));  // device target
+    QCOMPARE(w.plot()->marker("target")->at(0).x(), 90.0);
+  }
+
+  void editingTheWeightUpdatesPlotAndSummary() {
+    studio::MainWindow w;
+    w.show();
+    QSignalSpy spy(w.document(), &studio::StudioDocument::changed);
+    auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
+    auto* height = w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m");
+    height->setValue(1.75);
+    mass->setValue(85.0);
+    QCOMPARE(spy.count(), 1);
+    const double expected = calcLoadTorque(makeWearer({1.75, 85.0}), {}, kPi / 2);
+    QVERIFY(qAbs(maxY(w.plot()->curve("load")) - expected) < 1e-6);
+    // SPEC table III row 1: tau_d = 6.30 N m for 85 kg, 1.75 m (we give 6.25, within 2 %).
+    QVERIFY(w.summary()->text().contains("6.25 N·m"));
+  }
+
+  void bendingTheElbowMovesThePeakEarlier() {
+    studio::MainWindow w;
+    auto* elbow = w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion");
+    elbow->setValue(90.0);
+    const QScatterSeries* peak = w.plot()->marker("load_peak");
+    QVERIFY(peak->at(0).x() < 80.0);
+  }
+
+  void aRejectedInputIsShownAndThePlotKeepsTheLastValidCurve() {
+    studio::MainWindow w;
+    w.show();
+    auto* panel = w.wearerPanel();
+    panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
+    const double before = maxY(w.plot()->curve("load"));
+    // 0.45 m is past the elbow of a 1.20 m wearer (upper arm 0.22 m): rejected by the core.
+    panel->findChild<widgets::ParamEditor*>("device_distance_m")->setValue(0.45);
+    panel->findChild<widgets::ParamEditor*>("device_mass_kg")->setValue(0.5);
+    auto* message = panel->findChild<QLabel*>("message");
+    QVERIFY(message->isVisible());
+    QVERIFY(message->text().contains("device_distance_m"));
+    QCOMPARE(maxY(w.plot()->curve("load")), before);
+  }
+
+  void aWearerOutsideTheFitRangeGetsAWarningNotAnError() {
+    studio::MainWindow w;
+    w.show();
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.95);
+    auto* message = w.wearerPanel()->findChild<QLabel*>("message");
+    QVERIFY(message->isVisible());
+    QVERIFY(message->text().contains("fit range"));
+    QVERIFY(qAbs(maxY(w.plot()->curve("load")) -
+                 calcLoadTorque(makeWearer({1.95, 70.0}), {}, kPi / 2)) < 1e-6);
+  }
+
+  void undoAndRedoGoBackThroughEditsAndUpdateThePanel() {
+    studio::MainWindow w;
+    auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
+    mass->setValue(80.0);
+    mass->setValue(90.0);  // same field: merges into one undo step
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion")->setValue(45.0);
+    QUndoStack* undo = w.document()->undoStack();
+    QCOMPARE(undo->count(), 2);
+    QCOMPARE(undo->undoText(), QString("Change Elbow flexion"));
+    QVERIFY(w.isWindowModified());
+    undo->undo();
+    undo->undo();
+    QCOMPARE(mass->value(), 70.0);  // the panel shows the restored value
+    QVERIFY(qAbs(maxY(w.plot()->curve("load")) - 10.30) < 0.005);
+    QVERIFY(!w.isWindowModified());
+    undo->redo();
+    QCOMPARE(mass->value(), 90.0);
+  }
+
+  void saveAndOpenRoundTripTheProject() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("fitting.exoproj");
+    QString error;
+    {
+      studio::MainWindow w;
+      w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.82);
+      w.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->setValue(2.5);
+      QVERIFY(w.document()->save(path, &error));
+      QVERIFY(!w.isWindowModified());
+      QVERIFY(w.windowTitle().startsWith("fitting.exoproj"));
+    }
+    studio::MainWindow w2;
+    QVERIFY(w2.openFile(path));
+    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->value(), 1.82);
+    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->value(), 2.5);
+    QCOMPARE(w2.document()->undoStack()->count(), 0);
+  }
+
+  void aBadProjectFileIsRefusedAndLosesNothing() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.exoproj");
+    exo::writeFileAtomic(path.toStdString(), R"({"format": "exostudio-project", "version": 1,
+      "wearer": {"height_m": 17.5, "mass_kg": 70, "sex": "m", "table": "winter"}})");
+    studio::MainWindow w;
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(77.0);
+    QVERIFY(!w.openFile(path));
+    QVERIFY(w.lastError().contains("height_m"));
+    QVERIFY(w.lastError().contains("broken.exoproj"));
+    QCOMPARE(w.document()->wearer().mass_kg, 77.0);  // the edit in progress is kept
+    QCOMPARE(w.document()->undoStack()->count(), 1);
+  }
+
+  void aProjectWithAnInputErrorIsNotSaved() {
+    QTemporaryDir dir;
+    studio::MainWindow w;
+    auto* panel = w.wearerPanel();
+    panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
+    panel->findChild<widgets::ParamEditor*>("device_distance_m")->setValue(0.45);
+    panel->findChild<widgets::ParamEditor*>("device_mass_kg")->setValue(0.5);
+    QString error;
+    QVERIFY(!w.document()->save(dir.filePath("x.exoproj"), &error));
+    QVERIFY(error.contains("device_distance_m"));
+    QVERIFY(!QFile::exists(dir.filePath("x.exoproj")));
+    w.document()->undoStack()->setClean();  // let the window close without asking
+  }
+};
+
+EXO_QTEST_MAIN(TestStudio)
+#include "test_main_window.moc"
