@@ -8,6 +8,7 @@
 #include <QUndoStack>
 #include <QDockWidget>
 #include <QHBoxLayout>
+#include <QVBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -16,6 +17,7 @@
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "studio_document.hpp"
 
@@ -26,19 +28,25 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   doc_ = new StudioDocument(this);
   panel_ = new widgets::WearerPanel;
   panel_->setValues(doc_->wearer(), doc_->loadCase());
+  mech_panel_ = new widgets::MechanismPanel(doc_->presets());
   plot_ = new widgets::CurvePlot;
   summary_ = new QLabel;
   summary_->setObjectName("summary");
   summary_->setTextFormat(Qt::RichText);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  summary_->setMinimumWidth(230);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   auto* central = new QWidget;
-  auto* layout = new QHBoxLayout(central);
+  auto* layout = new QVBoxLayout(central);
   layout->addWidget(plot_, 1);
   layout->addWidget(summary_);
   setCentralWidget(central);
+
+  auto* mech_dock = new QDockWidget(tr("Torque generator"));
+  mech_dock->setObjectName("mechanism_dock");
+  mech_dock->setWidget(mech_panel_);
+  mech_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, mech_dock);
 
   auto* dock = new QDockWidget(tr("Wearer and task"));
   dock->setObjectName("wearer_dock");
@@ -48,11 +56,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   buildMenus();
   connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
+  connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
+    if (mech_panel_->presets().empty()) return;
+    doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
+  });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   showResult();
   updateTitle();
-  resize(1200, 720);
+  resize(1360, 800);
 }
 
 namespace {
@@ -162,6 +174,66 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   else event->ignore();
 }
 
+void MainWindow::showMechanism() {
+  const MechanismResult& m = doc_->mechanismResult();
+  if (const torque::Preset* preset = doc_->currentPreset())
+    mech_panel_->select(preset->name, doc_->mechanismValues());
+  mech_panel_->setMessage(m.error);
+  if (!m.error.isEmpty() || m.torque_Nm.empty()) {
+    plot_->removeCurve("assist");
+    plot_->removeCurve("pata");
+    return;
+  }
+  const QColor orange(0xff, 0x7f, 0x0e);
+  plot_->setCurve("assist", tr("Assist"), m.theta_deg, m.torque_Nm, QPen(orange, 2.5));
+  plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad),
+                   m.metrics.peak.torque_Nm, orange);
+}
+
+QString MainWindow::summaryHtml() const {
+  const LoadResult& r = doc_->loadResult();
+  const MechanismResult& m = doc_->mechanismResult();
+  const auto& s = r.wearer.segments;
+  auto row = [](const QString& name, const QString& value) {
+    return QString("<tr><td>%1</td><td align='right'><b>%2</b></td></tr>").arg(name, value);
+  };
+  QString load = "<table cellspacing='3'>" +
+                 row(tr("Peak load"), tr("%1 N·m at %2°").arg(r.peak.torque_Nm, 0, 'f', 2)
+                                          .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)) +
+                 row(tr("Device target (50 % at 90°)"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2)) +
+                 row(tr("Arm inertia"), tr("%1 kg·m²").arg(r.inertia_kgm2, 0, 'f', 3)) + "</table>";
+  QString segments = "<table cellspacing='3'><tr><th></th><th>mass</th><th>length</th></tr>";
+  const char* names[] = {"Upper arm", "Forearm", "Hand"};
+  for (int i = 0; i < 3; ++i)
+    segments += QString("<tr><td>%1</td><td>%2 kg</td><td>%3 m</td></tr>")
+                    .arg(tr(names[i]))
+                    .arg(s[static_cast<std::size_t>(i)].mass_kg, 0, 'f', 2)
+                    .arg(s[static_cast<std::size_t>(i)].length_m, 0, 'f', 3);
+  segments += "</table>";
+  QString assist;
+  if (!m.error.isEmpty()) {
+    assist = "<p style='color:#b00020'>" + m.error.toHtmlEscaped() + "</p>";
+  } else if (!m.torque_Nm.empty()) {
+    const auto& mt = m.metrics;
+    QString zeros;
+    for (const auto& z : mt.zones)
+      if (z.kind == "zero")
+        zeros += (zeros.isEmpty() ? "" : ", ") +
+                 tr("%1–%2°").arg(radToDeg(z.from_rad), 0, 'f', 0).arg(radToDeg(z.to_rad), 0, 'f', 0);
+    assist = "<table cellspacing='3'>" +
+             row(tr("Peak assist"), tr("%1 N·m").arg(mt.peak.torque_Nm, 0, 'f', 2)) +
+             row(tr("PATA"), tr("%1°").arg(radToDeg(mt.peak.angle_rad), 0, 'f', 1)) +
+             (mt.critical_rad ? row(tr("Critical angle θc"), tr("%1°").arg(radToDeg(*mt.critical_rad), 0, 'f', 1)) : QString()) +
+             (m.assist_at_pata ? row(tr("Assist at PATA"), tr("%1 % of the load").arg(100.0 * *m.assist_at_pata, 0, 'f', 0)) : QString()) +
+             row(tr("Zero torque"), zeros.isEmpty() ? tr("none") : zeros) +
+             row(tr("Max spring energy"), tr("%1 J").arg(mt.max_energy_J, 0, 'f', 2)) + "</table>";
+  }
+  return "<table width='100%'><tr>"
+         "<td valign='top' width='34%'><h3>Arm load</h3>" + load + "</td>"
+         "<td valign='top' width='33%'><h3>Segments</h3>" + segments + "</td>"
+         "<td valign='top' width='33%'><h3>Assist</h3>" + assist + "</td></tr></table>";
+}
+
 void MainWindow::updateTitle() {
   const QString name =
       doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
@@ -179,40 +251,18 @@ void MainWindow::showResult() {
     return;
   }
   panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front()), false);
-  plot_->setCurve("load", tr("Arm load τ_load(θ)"), r.theta_deg, r.torque_Nm,
+  plot_->setCurve("load", tr("Arm load"), r.theta_deg, r.torque_Nm,
                   QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
   std::vector<double> half(r.torque_Nm.size());
   for (std::size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * r.torque_Nm[i];
   QPen half_pen(QColor(0x1f, 0x77, 0xb4), 1.5, Qt::DashLine);
-  plot_->setCurve("load_half", tr("50 % of the load"), r.theta_deg, half, half_pen);
+  plot_->setCurve("load_half", tr("50 % of load"), r.theta_deg, half, half_pen);
   plot_->setMarker("load_peak", tr("Peak load"), radToDeg(r.peak.angle_rad), r.peak.torque_Nm,
                    QColor(0x1f, 0x77, 0xb4));
-  plot_->setMarker("target", tr("Device target (50 % at 90°)"), 90.0, r.target_torque_Nm,
+  plot_->setMarker("target", tr("Device target"), 90.0, r.target_torque_Nm,
                    QColor(0xd6, 0x27, 0x28));
-  const auto& s = r.wearer.segments;
-  summary_->setText(
-      tr("<h3>Arm load</h3>"
-         "<table cellspacing='4'>"
-         "<tr><td>Peak load</td><td align='right'><b>%1 N·m</b></td></tr>"
-         "<tr><td>at θ</td><td align='right'>%2°</td></tr>"
-         "<tr><td>Device target</td><td align='right'><b>%3 N·m</b></td></tr>"
-         "<tr><td>Arm inertia</td><td align='right'>%4 kg·m²</td></tr>"
-         "</table><h3>Segments</h3><table cellspacing='4'>"
-         "<tr><th></th><th>mass</th><th>length</th></tr>"
-         "<tr><td>Upper arm</td><td>%5 kg</td><td>%6 m</td></tr>"
-         "<tr><td>Forearm</td><td>%7 kg</td><td>%8 m</td></tr>"
-         "<tr><td>Hand</td><td>%9 kg</td><td>%10 m</td></tr></table>"
-         "<p style='color:#555'>Target: 50 % of τ_load(90°),<br>straight arm, no tool (seed 002).</p>")
-          .arg(r.peak.torque_Nm, 0, 'f', 2)
-          .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)
-          .arg(r.target_torque_Nm, 0, 'f', 2)
-          .arg(r.inertia_kgm2, 0, 'f', 3)
-          .arg(s[0].mass_kg, 0, 'f', 2)
-          .arg(s[0].length_m, 0, 'f', 3)
-          .arg(s[1].mass_kg, 0, 'f', 2)
-          .arg(s[1].length_m, 0, 'f', 3)
-          .arg(s[2].mass_kg, 0, 'f', 2)
-          .arg(s[2].length_m, 0, 'f', 3));
+  showMechanism();
+  summary_->setText(summaryHtml());
   statusBar()->showMessage(tr("Wearer %1 m, %2 kg").arg(r.wearer.spec.height_m, 0, 'f', 2).arg(r.wearer.spec.mass_kg, 0, 'f', 1));
 }
 

@@ -8,6 +8,7 @@ class QLabel;
 
 namespace exo::widgets {
 class CurvePlot;
+class MechanismPanel;
 class WearerPanel;
 }  // namespace exo::widgets
 
@@ -22,6 +23,7 @@ class MainWindow : public QMainWindow {
 
   StudioDocument* document() const { return doc_; }
   widgets::WearerPanel* wearerPanel() const { return panel_; }
+  widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
 
@@ -36,6 +38,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void showResult();
+  void showMechanism();
+  QString summaryHtml() const;
   void updateTitle();
   void onPanelChanged();
   bool saveAs();
@@ -45,6 +49,7 @@ class MainWindow : public QMainWindow {
   QString lastError_;
   StudioDocument* doc_;
   widgets::WearerPanel* panel_;
+  widgets::MechanismPanel* mech_panel_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;
 };

@@ -2,6 +2,7 @@
 
 #include <QUndoStack>
 
+#include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 
@@ -36,6 +37,15 @@ class EditCommand : public QUndoCommand {
 }  // namespace
 
 StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
+  const auto dirs = defaultAssetSearchPath();
+  for (const std::string& name : torque::listPresetNames(dirs)) {
+    try {
+      presets_.push_back(torque::findPreset(name, dirs));
+    } catch (const InputError&) {
+      // A broken preset file is left out of the list; `exostudio-cli curve --preset` names why.
+    }
+  }
+  project_ = defaultProject();
   recompute();
   connect(undo_, &QUndoStack::cleanChanged, this, &StudioDocument::fileChanged);
 }
@@ -85,7 +95,7 @@ bool StudioDocument::save(const QString& path, QString* error) {
 }
 
 void StudioDocument::reset() {
-  setProject(config::Project{});
+  setProject(defaultProject());
   undo_->clear();
   file_path_.clear();
   emit fileChanged();
@@ -93,7 +103,55 @@ void StudioDocument::reset() {
 
 bool StudioDocument::isModified() const { return !undo_->isClean(); }
 
+const torque::Preset* StudioDocument::currentPreset() const {
+  if (!project_.mechanism) return nullptr;
+  for (const auto& p : presets_)
+    if (p.name == project_.mechanism->preset) return &p;
+  return nullptr;
+}
+
+torque::ParamValues StudioDocument::mechanismValues() const {
+  const torque::Preset* preset = currentPreset();
+  if (!preset) return {};
+  const auto mech = torque::makeMechanism(preset->mechanism);
+  torque::ParamValues v = preset->params;
+  const auto& metas = mech->params();
+  for (std::size_t i = 0; i < metas.size(); ++i)
+    if (auto it = project_.mechanism->params.find(metas[i].key); it != project_.mechanism->params.end())
+      v[i] = it->second;
+  return v;
+}
+
+namespace {
+// `base` with its mechanism set to `preset` and `values` (SI, params() order), keyed by name.
+config::Project setMechanism(config::Project base, const torque::Preset& preset,
+                             const torque::ParamValues& values) {
+  config::ProjectMechanism m;
+  m.id = preset.mechanism;
+  m.preset = preset.name;
+  const auto mech = torque::makeMechanism(preset.mechanism);
+  const auto& metas = mech->params();
+  for (std::size_t i = 0; i < metas.size() && i < values.size(); ++i) m.params[metas[i].key] = values[i];
+  base.mechanism = std::move(m);
+  return base;
+}
+}  // namespace
+
+config::Project StudioDocument::withMechanism(const torque::Preset& preset,
+                                              const torque::ParamValues& values) const {
+  return setMechanism(project_, preset, values);
+}
+
+config::Project StudioDocument::defaultProject() const {
+  if (presets_.empty()) return {};
+  const torque::Preset* chosen = &presets_.front();
+  for (const auto& preset : presets_)
+    if (preset.name == "pulley_hit_pose") chosen = &preset;
+  return setMechanism(config::Project{}, *chosen, chosen->params);
+}
+
 void StudioDocument::recompute() {
+  recomputeMechanism();
   try {
     LoadResult r;
     r.wearer = makeWearer(project_.wearer);
@@ -108,6 +166,37 @@ void StudioDocument::recompute() {
     result_ = std::move(r);
   } catch (const InputError& e) {
     result_.error = QString::fromStdString(e.what());
+  }
+}
+
+void StudioDocument::recomputeMechanism() {
+  mech_result_ = MechanismResult{};
+  const torque::Preset* preset = currentPreset();
+  if (!preset) {
+    if (project_.mechanism)
+      mech_result_.error = tr("The project's preset '%1' is not installed")
+                               .arg(QString::fromStdString(project_.mechanism->preset));
+    return;
+  }
+  try {
+    const auto mech = torque::makeMechanism(preset->mechanism);
+    const torque::ParamValues values = mechanismValues();
+    const auto grid = makeAngleGrid(degToRad(0.5), kPi);
+    const torque::Curve curve = mech->calcCurve(values, grid);
+    if (!curve.valid()) {
+      mech_result_.error = QString::fromStdString(curve.invalid_reason);
+      return;
+    }
+    mech_result_.metrics = torque::calcMetrics(*mech, values);
+    mech_result_.torque_Nm = curve.torque_Nm;
+    for (double t : grid) mech_result_.theta_deg.push_back(radToDeg(t));
+    const Wearer w = makeWearer(project_.wearer);
+    const double pata = mech_result_.metrics.peak.angle_rad;
+    const double load = calcLoadTorque(w, project_.task, pata);
+    if (load > 0.01) mech_result_.assist_at_pata = mech_result_.metrics.peak.torque_Nm / load;
+  } catch (const InputError& e) {
+    mech_result_ = MechanismResult{};
+    mech_result_.error = QString::fromStdString(e.what());
   }
 }
 

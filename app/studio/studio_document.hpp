@@ -7,11 +7,14 @@
 
 #include <QObject>
 #include <QString>
+#include <optional>
 #include <vector>
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/config/project_file.hpp"
+#include "exo/torque/metrics.hpp"
+#include "exo/torque/preset.hpp"
 
 class QUndoStack;
 
@@ -30,6 +33,16 @@ struct LoadResult {
   QString error;
 };
 
+/// The chosen torque generator's curve and metrics against the wearer's load. When `error` is
+/// set the parameter set is invalid (the reason) and nothing else is filled.
+struct MechanismResult {
+  std::vector<double> theta_deg;
+  std::vector<double> torque_Nm;
+  torque::Metrics metrics;
+  std::optional<double> assist_at_pata;  ///< tau / tau_load at the PATA (fraction)
+  QString error;
+};
+
 class StudioDocument : public QObject {
   Q_OBJECT
  public:
@@ -39,6 +52,18 @@ class StudioDocument : public QObject {
   const WearerSpec& wearer() const { return project_.wearer; }
   const LoadCase& loadCase() const { return project_.task; }
   const LoadResult& loadResult() const { return result_; }
+  const MechanismResult& mechanismResult() const { return mech_result_; }
+  /// The presets found in the asset directories (may be empty on a broken install).
+  const std::vector<torque::Preset>& presets() const { return presets_; }
+  /// The preset the project's mechanism started from, or nullptr.
+  const torque::Preset* currentPreset() const;
+  /// The project's mechanism values in params() order (empty without a mechanism).
+  torque::ParamValues mechanismValues() const;
+  /// The project with the mechanism set to `preset` and `values` (SI, params() order).
+  config::Project withMechanism(const torque::Preset& preset, const torque::ParamValues& values) const;
+  /// The built-in default project: default wearer, default device (the HIT-POSE pulley preset
+  /// when present, else the first preset).
+  config::Project defaultProject() const;
   QUndoStack* undoStack() const { return undo_; }
 
   /// A user's edit: becomes one undoable step (consecutive edits of the same field merge).
@@ -63,9 +88,12 @@ class StudioDocument : public QObject {
 
  private:
   void recompute();
+  void recomputeMechanism();
 
+  std::vector<torque::Preset> presets_;
   config::Project project_;
   LoadResult result_;
+  MechanismResult mech_result_;
   QUndoStack* undo_;
   QString file_path_;
 };

@@ -12,6 +12,9 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/param_form.hpp"
+#include "exo/torque/metrics.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "main_window.hpp"
@@ -157,6 +160,83 @@ class TestStudio : public QObject {
     QVERIFY(error.contains("device_distance_m"));
     QVERIFY(!QFile::exists(dir.filePath("x.exoproj")));
     w.document()->undoStack()->setClean();  // let the window close without asking
+  }
+
+  void theDefaultDeviceIsPlottedAgainstTheLoad() {
+    studio::MainWindow w;
+    QVERIFY(!w.document()->presets().empty());
+    const torque::Preset* preset = w.document()->currentPreset();
+    QVERIFY(preset);
+    const auto mech = torque::makeMechanism(preset->mechanism);
+    const torque::Metrics m = torque::calcMetrics(*mech, preset->params);
+    const QLineSeries* assist = w.plot()->curve("assist");
+    QVERIFY(assist);
+    QCOMPARE(assist->count(), 361);
+    QVERIFY(qAbs(maxY(assist) - m.peak.torque_Nm) < 0.05);  // 0.5 deg grid vs refined peak
+    QVERIFY(w.summary()->text().contains(QString::number(m.peak.torque_Nm, 'f', 2) + " N·m"));
+  }
+
+  void editingAMechanismParameterMovesTheCurveAndCanBeUndone() {
+    studio::MainWindow w;
+    widgets::MechanismPanel* panel = w.mechanismPanel();
+    const torque::Mechanism& mech = panel->mechanism();
+    const std::string key = mech.params().front().key;  // the spring stiffness or its kin
+    auto* editor = panel->form()->editor(key);
+    QVERIFY(editor);
+    const double before = maxY(w.plot()->curve("assist"));
+    editor->setValueSi(editor->valueSi() * 1.2);
+    QVERIFY2(w.plot()->curve("assist"), qPrintable(w.document()->mechanismResult().error));
+    const double after = maxY(w.plot()->curve("assist"));
+    QVERIFY(qAbs(after - before) > 1e-3);
+    QVERIFY(w.document()->undoStack()->undoText().startsWith("Change "));
+    w.document()->undoStack()->undo();
+    QCOMPARE(maxY(w.plot()->curve("assist")), before);
+    QVERIFY(qAbs(editor->valueSi() - panel->preset().params.front()) < 1e-9);
+  }
+
+  void anInvalidGeometryIsReportedAndNeverPlotted() {
+    studio::MainWindow w;
+    widgets::MechanismPanel* panel = w.mechanismPanel();
+    // Search the metadata for a value inside a parameter's range that breaks the geometry.
+    const torque::Mechanism& mech = panel->mechanism();
+    bool found = false;
+    for (const ParamMeta& m : mech.params()) {
+      for (double v : {m.min_value, m.max_value}) {
+        torque::ParamValues p = panel->values();
+        p[mech.indexOf(m.key)] = v;
+        if (mech.checkParams(p).empty()) continue;
+        panel->form()->editor(m.key)->setValueSi(v);
+        found = true;
+        break;
+      }
+      if (found) break;
+    }
+    QVERIFY2(found, "no in-range value breaks the geometry");
+    QVERIFY(!w.plot()->curve("assist"));
+    auto* message = panel->findChild<QLabel*>("mechanism_message");
+    QVERIFY(message->isVisibleTo(panel));
+    QVERIFY(!message->text().isEmpty());
+    QVERIFY(w.summary()->text().contains(message->text().left(20).toHtmlEscaped()));
+  }
+
+  void theMechanismIsSavedWithTheProject() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("device.exoproj");
+    QString error;
+    double edited = 0.0;
+    std::string key;
+    {
+      studio::MainWindow w;
+      const auto& metas = w.mechanismPanel()->mechanism().params();
+      key = metas.back().key;
+      auto* editor = w.mechanismPanel()->form()->editor(key);
+      editor->setValue(editor->value() + editor->singleStep());
+      edited = editor->valueSi();
+      QVERIFY(w.document()->save(path, &error));
+    }
+    studio::MainWindow w2;
+    QVERIFY(w2.openFile(path));
+    QVERIFY(qAbs(w2.mechanismPanel()->form()->editor(key)->valueSi() - edited) < 1e-12);
   }
 };
 

@@ -1,0 +1,59 @@
+#pragma once
+// The mechanism panel: pick a preset (a torque generator with its published or fitted
+// parameters), then edit its parameters in a form generated from the mechanism's metadata.
+// An invalid parameter set is reported in the panel with its reason; it never reaches the plot.
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "exo/torque/mechanism.hpp"
+#include "exo/torque/preset.hpp"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QVBoxLayout;
+
+namespace exo::widgets {
+
+class ParamForm;
+
+class MechanismPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit MechanismPanel(std::vector<torque::Preset> presets, QWidget* parent = nullptr);
+
+  const std::vector<torque::Preset>& presets() const { return presets_; }
+  /// The chosen preset (its name, mechanism id and original values).
+  const torque::Preset& preset() const;
+  const torque::Mechanism& mechanism() const { return *mechanism_; }
+  /// The values being edited (SI, in the mechanism's params() order).
+  torque::ParamValues values() const;
+  ParamForm* form() const { return form_; }
+
+  /// Shows preset `name` with `values` (empty = the preset's own) without emitting changed().
+  /// Returns false when there is no such preset or the values do not fit its mechanism.
+  bool select(const std::string& name, const torque::ParamValues& values);
+  /// A line under the form: the invalid-geometry reason (red); empty hides it.
+  void setMessage(const QString& text);
+
+ signals:
+  /// The preset or any value changed (once per real change); `what` names it for undo.
+  void changed(const QString& what);
+
+ private:
+  void rebuildForm(const torque::ParamValues& values);
+
+  std::vector<torque::Preset> presets_;
+  std::size_t current_ = 0;
+  std::unique_ptr<torque::Mechanism> mechanism_;
+  QComboBox* preset_box_;
+  QLabel* description_;
+  QVBoxLayout* form_holder_;
+  ParamForm* form_ = nullptr;
+  QPushButton* reset_;
+  QLabel* message_;
+};
+
+}  // namespace exo::widgets
