@@ -45,6 +45,21 @@ class TestWidgets : public QObject {
     QCOMPARE(e.value(), 2.30);
   }
 
+  void editorKeepsFullPrecisionOfValuesSetInSi() {
+    ParamMeta m{"r", "Cam radius", "r", units::millimetre(), 0.01, 0.005, 0.04, 0.0005, 1, ""};
+    ParamEditor e(m);
+    QSignalSpy spy(&e, &ParamEditor::valueSiChanged);
+    e.setValueSi(0.010539);
+    QCOMPARE(e.value(), 10.5);           // shown rounded to 1 decimal
+    QCOMPARE(e.valueSi(), 0.010539);     // kept exactly
+    QCOMPARE(spy.count(), 1);
+    e.setValueSi(0.010541);              // same display, new value: still announced
+    QCOMPARE(spy.count(), 2);
+    e.setValue(12.0);                    // the user types 12 mm
+    QCOMPARE(e.valueSi(), 0.012);
+    QCOMPARE(spy.count(), 3);
+  }
+
   void panelEmitsOncePerChangeAndReadsBackSi() {
     WearerPanel p;
     QSignalSpy spy(&p, &WearerPanel::changed);

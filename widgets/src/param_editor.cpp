@@ -1,5 +1,6 @@
 #include "exo/widgets/param_editor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace exo::widgets {
@@ -15,20 +16,32 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
   setAccelerated(true);
   setToolTip(QString::fromStdString(meta_.description + " (" + meta_.symbol + ")"));
   setValue(meta_.unit.toDisplay(meta_.default_value));
-  last_si_ = valueSi();
+  exact_si_ = meta_.default_value;
+  last_si_ = exact_si_;
   connect(this, &QDoubleSpinBox::valueChanged, this, [this] {
-    const double si = valueSi();
+    if (!setting_) exact_si_ = meta_.unit.fromDisplay(value());  // typed, arrows, wheel
+    const double si = exact_si_;
     if (si == last_si_) return;
     last_si_ = si;
     emit valueSiChanged(si);
   });
 }
 
-double ParamEditor::valueSi() const { return meta_.unit.fromDisplay(value()); }
+double ParamEditor::valueSi() const { return exact_si_; }
 
 void ParamEditor::setValueSi(double value_si) {
-  setValue(meta_.unit.toDisplay(value_si));
-  last_si_ = valueSi();  // also when signals are blocked, so the next real edit is compared right
+  const double clamped = std::clamp(value_si, meta_.min_value, meta_.max_value);
+  setting_ = true;
+  exact_si_ = clamped;
+  const double shown_before = value();
+  setValue(meta_.unit.toDisplay(clamped));
+  setting_ = false;
+  // The spin box says nothing when the rounded display does not change; the value may have.
+  if (value() == shown_before && !signalsBlocked() && clamped != last_si_) {
+    last_si_ = clamped;
+    emit valueSiChanged(clamped);
+  }
+  last_si_ = exact_si_;  // also when signals are blocked, so the next real edit is compared right
 }
 
 }  // namespace exo::widgets

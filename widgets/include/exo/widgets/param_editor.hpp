@@ -15,7 +15,9 @@ class ParamEditor : public QDoubleSpinBox {
   explicit ParamEditor(ParamMeta meta, QWidget* parent = nullptr);
 
   const ParamMeta& meta() const { return meta_; }
-  /// The value in SI units.
+  /// The value in SI units, at full precision: a value set by setValueSi() is kept exactly
+  /// (the spin box shows it rounded to the metadata's decimals); a value typed by the user is
+  /// what the user typed.
   double valueSi() const;
   /// Sets the value from SI units (clamped to the range by the spin box). With signals blocked
   /// it is a silent update: the next change is measured from this value.
@@ -27,7 +29,10 @@ class ParamEditor : public QDoubleSpinBox {
 
  private:
   ParamMeta meta_;
-  double last_si_;
+  double exact_si_;      ///< the value, unrounded
+  double last_si_;       ///< the value last announced by valueSiChanged
+  bool setting_ = false; ///< inside setValueSi
+
 };
 
 }  // namespace exo::widgets
