@@ -65,6 +65,7 @@ Eigen::Vector3d calcWearerSleeve(double duser_m, ShoulderAngles w) {
 }
 
 ShoulderAngles solveWearerIk(const Eigen::Vector3d& p) {
+  // docs/decisions-rom.md D-ROM-3: the direction only; the sleeve slides along the arm.
   if (!(p.norm() > 0.0) || !p.allFinite())
     throw InputError("sleeve_position_m",
                      "sleeve position is not accepted: expected a finite point away from the "
@@ -80,6 +81,7 @@ Eigen::Vector3d calcHorizontalAxisUp(const RomDesign& d) {
 }
 
 Eigen::Vector3d calcHorizontalJointCentre(const RomDesign& d) {
+  // docs/decisions-rom.md D-ROM-5: above the shoulder, where the paper's Fig. 3 draws it.
   return getCse(d) + d.dv_m * calcHorizontalAxisUp(d);
 }
 

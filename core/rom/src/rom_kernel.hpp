@@ -55,6 +55,7 @@ class RomKernel {
       psi = -psi;
     }
     const double s = psi + phi_;
+    // docs/decisions-rom.md D-ROM-4: collide when no IK branch fits the stops.
     // The same sleeve direction is reached on two branches: (h, s) and (h -/+ pi, 2 phi - s).
     const double h2 = h > 0 ? h - kPi : h + kPi;
     const double s2 = 2 * phi_ - s;

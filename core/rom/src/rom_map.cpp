@@ -74,11 +74,12 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
       m.slip_m[c] = p.slip_m;
       if (p.cell == RomCell::Free) {
         ++free_count;
-        max_slip = std::max(max_slip, std::abs(p.slip_m));
+        max_slip = std::max(max_slip, std::abs(p.slip_m));  // D-ROM-10: reported, not a limit
         if (first_free == nss) first_free = top = is;
         else if (top + 1 == is) top = is;
       }
     }
+    // docs/decisions-rom.md D-ROM-8: top of the free run from the lowest free pose.
     m.envelope_valid[ih] = first_free < nss ? 1 : 0;
     m.envelope_s_rad[ih] = first_free < nss ? m.s_rad[top] : grid.s_min_rad;
   }
