@@ -156,6 +156,7 @@ void runRom(const RomFlags& f) {
     throw InputError(e.field(), std::string("--clearance: ") + e.what());
   }
   const RomGrid grid = makeRomGrid(degToRad(f.step_deg));
+  requireInRange("Zero-torque tolerance", "tol_Nm", f.zero_tol_Nm, 0.0, 1e3, "N m");
   std::vector<double> curve_theta, curve_tau;
   if (!f.torque_csv.empty()) readTorqueCsv(f.torque_csv, curve_theta, curve_tau);
   const std::vector<ZeroTorqueZone> zones =

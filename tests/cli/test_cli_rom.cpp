@@ -110,6 +110,7 @@ TEST(CliRom, BadInputExitsWithTwoAndNamesTheField) {
       {{"rom", "--step-deg", "0"}, "step_deg"},
       {{"rom", "--step-deg", "0.01"}, "step_deg"},
       {{"rom", "--zero-tol-Nm", "-1", "--torque-csv", dir + "/down.csv"}, "tol_Nm"},
+      {{"rom", "--zero-tol-Nm", "nan"}, "tol_Nm"},
       {{"rom", "--torque-csv", dir + "/missing.csv"}, "cannot be read"},
       {{"rom", "--torque-csv", dir + "/noheader.csv"}, "angle_deg and torque_Nm"},
       {{"rom", "--torque-csv", dir + "/nan.csv"}, "line 3"},
