@@ -1,6 +1,6 @@
 // exostudio-cli rom: the simulated range of motion of a shoulder design (SPEC section 5, seed
 // 001's kinematic models) beside the ROM measured in seeds 001 and 000, with the torque-side
-// limits (zero-torque zones of a given curve, the 170 deg safety limit). docs/cli-rom.md.
+// limits (zero-torque zones of a given curve, the 170 deg safety limit). docs/cli.md.
 
 #include <charconv>
 #include <cmath>
@@ -172,7 +172,7 @@ void runRom(const RomFlags& f) {
   const bool covers_sag = r.valid && r.sagittal_max.angle_rad >= m_sag.with_rad;
   const bool covers_hor = r.valid && r.horizontalRange() >= m_hor.with_rad;
 
-  // CSV: the envelope by default, the whole map with --csv-map (docs/decisions-rom.md D-ROM-9).
+  // CSV: the envelope by default, the whole map with --csv-map (docs/decisions.md D-ROM-9).
   if (f.csv_map) {
     CsvTable t{{"theta_h_deg", "theta_s_deg", "free", "cell_code", "exo_h_deg", "exo_s_deg",
                 "slip_mm"},

@@ -2,7 +2,7 @@
 // sleeve, the wearer's IK gives the wearer's angles, and "the angles of the user cannot be
 // greater than that of the exoskeleton". We run the same coupling the other way round, from a
 // wearer pose to the exoskeleton pose that carries the same sleeve point, so the ROM comes out
-// on a regular grid of wearer angles (docs/decisions-rom.md D-ROM-4). Both directions agree:
+// on a regular grid of wearer angles (docs/decisions.md D-ROM-4). Both directions agree:
 // tests/rom/test_coupling.cpp runs the paper's direction and comes back.
 
 #include "exo/rom/coupling.hpp"

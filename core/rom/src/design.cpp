@@ -9,10 +9,10 @@
 //   D_user, D_exo 80-300 mm: the sleeve sits on the upper arm (0.186 H: 0.30 m at 1.6 m stature,
 //     0.43 m at 2.3 m); 80 mm keeps it clear of the shoulder and twice the largest |d_b|.
 //   arm clearance 20-60 mm: upper-arm radius at the deltoid, about 45 mm for an adult upper-arm
-//     circumference of 0.28 m (docs/decisions-rom.md D-ROM-5).
+//     circumference of 0.28 m (docs/decisions.md D-ROM-5).
 //   joint limits: the sagittal joint's maximum is seed 001's 170 deg ("the maximum value of
 //     theta_s,exo, which is set to 170 deg due to the safety limit"); the others are not
-//     published: horizontal -90..90 deg, sagittal minimum -45 deg (docs/decisions-rom.md D-ROM-6).
+//     published: horizontal -90..90 deg, sagittal minimum -45 deg (docs/decisions.md D-ROM-6).
 
 #include "exo/rom/design.hpp"
 

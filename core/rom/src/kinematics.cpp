@@ -49,7 +49,7 @@ std::array<DhRow, 3> wearerDhRows(double duser_m, ShoulderAngles w) {
 }
 
 std::array<DhRow, 6> exoDhRows(const RomDesign& d, ShoulderAngles e, PitchSign sign) {
-  // docs/decisions-rom.md D-ROM-2: the sign of phi in alpha_1; D-ROM-1: joint 3 uses th_h,exo.
+  // docs/decisions.md D-ROM-2: the sign of phi in alpha_1; D-ROM-1: joint 3 uses th_h,exo.
   const double alpha1 = -kPi / 2 + pitchSignFactor(sign) * d.phi_rad;
   return {{{kPi / 2, 0.0, d.db_m, 0.0},
            {alpha1, 0.0, d.dv_m, 0.0},
@@ -65,7 +65,7 @@ Eigen::Vector3d calcWearerSleeve(double duser_m, ShoulderAngles w) {
 }
 
 ShoulderAngles solveWearerIk(const Eigen::Vector3d& p) {
-  // docs/decisions-rom.md D-ROM-3: the direction only; the sleeve slides along the arm.
+  // docs/decisions.md D-ROM-3: the direction only; the sleeve slides along the arm.
   if (!(p.norm() > 0.0) || !p.allFinite())
     throw InputError("sleeve_position_m",
                      "sleeve position is not accepted: expected a finite point away from the "
@@ -81,7 +81,7 @@ Eigen::Vector3d calcHorizontalAxisUp(const RomDesign& d) {
 }
 
 Eigen::Vector3d calcHorizontalJointCentre(const RomDesign& d) {
-  // docs/decisions-rom.md D-ROM-5: above the shoulder, where the paper's Fig. 3 draws it.
+  // docs/decisions.md D-ROM-5: above the shoulder, where the paper's Fig. 3 draws it.
   return getCse(d) + d.dv_m * calcHorizontalAxisUp(d);
 }
 

@@ -48,7 +48,7 @@ RangeEnd walk(const detail::RomKernel& k, Dir dir, double from, double to) {
 }  // namespace
 
 RomRanges calcRomRanges(const RomDesign& design, const ExoJointLimits& limits) {
-  // docs/decisions-rom.md D-ROM-7: sagittal plane and horizontal plane, from the arm forward.
+  // docs/decisions.md D-ROM-7: sagittal plane and horizontal plane, from the arm forward.
   checkRomDesign(design);
   checkExoJointLimits(limits);
   const detail::RomKernel k(design, limits);

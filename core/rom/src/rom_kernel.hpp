@@ -55,7 +55,7 @@ class RomKernel {
       psi = -psi;
     }
     const double s = psi + phi_;
-    // docs/decisions-rom.md D-ROM-4: collide when no IK branch fits the stops.
+    // docs/decisions.md D-ROM-4: collide when no IK branch fits the stops.
     // The same sleeve direction is reached on two branches: (h, s) and (h -/+ pi, 2 phi - s).
     const double h2 = h > 0 ? h - kPi : h + kPi;
     const double s2 = 2 * phi_ - s;
@@ -77,7 +77,7 @@ class RomKernel {
         return out;
       }
     }
-    // docs/decisions-rom.md D-ROM-5: the arm axis within the clearance cone of the joint.
+    // docs/decisions.md D-ROM-5: the arm axis within the clearance cone of the joint.
     if (ux * j_.x() + uy * j_.y() + uz * j_.z() > cos_clear_) out.cell = RomCell::ArmHitsJoint;
     return out;
   }

@@ -79,7 +79,7 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
         else if (top + 1 == is) top = is;
       }
     }
-    // docs/decisions-rom.md D-ROM-8: top of the free run from the lowest free pose.
+    // docs/decisions.md D-ROM-8: top of the free run from the lowest free pose.
     m.envelope_valid[ih] = first_free < nss ? 1 : 0;
     m.envelope_s_rad[ih] = first_free < nss ? m.s_rad[top] : grid.s_min_rad;
   }

@@ -14,7 +14,7 @@
 namespace exo::rom {
 
 double calcWearerElevationAtExo(const RomDesign& design, double exo_s_rad) {
-  // docs/decisions-rom.md D-ROM-12: the paper's direction, exoskeleton FK then wearer IK.
+  // docs/decisions.md D-ROM-12: the paper's direction, exoskeleton FK then wearer IK.
   return sagittalElevation(calcExoSleeve(design, {0.0, exo_s_rad}));
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // One wearer pose checked against the exoskeleton: which exoskeleton pose follows it, and
-// whether that pose is allowed (seed 001's collision rule, docs/decisions-rom.md D-ROM-4/5).
+// whether that pose is allowed (seed 001's collision rule, docs/decisions.md D-ROM-4/5).
 
 #include <cstdint>
 #include <string>

@@ -20,7 +20,7 @@ struct RomDesign {
   double duser_m = 0.160;           ///< D_user: CSU to the arm sleeve (m)
   double dexo_m = 0.160;            ///< D_exo: CSE to the arm sleeve (m)
   double arm_clearance_m = 0.045;   ///< least distance of the upper-arm axis from the horizontal
-                                    ///< joint's centre (m); docs/decisions-rom.md D-ROM-5
+                                    ///< joint's centre (m); docs/decisions.md D-ROM-5
   bool operator==(const RomDesign&) const = default;
 };
 

@@ -23,7 +23,7 @@ struct ShoulderAngles {
 /// SPEC table I: rows 1', 2' and the sleeve for sleeve distance D_user (m).
 std::array<DhRow, 3> wearerDhRows(double duser_m, ShoulderAngles wearer);
 
-/// Which sign the pitch phi takes in alpha_1 of table II (docs/decisions-rom.md D-ROM-2).
+/// Which sign the pitch phi takes in alpha_1 of table II (docs/decisions.md D-ROM-2).
 enum class PitchSign {
   Consistent,    ///< alpha_1 = -pi/2 - phi: joint 5's -phi offset cancels the axis tilt (default)
   PaperLiteral,  ///< alpha_1 = -pi/2 + phi as printed
