@@ -1,0 +1,1 @@
+exo_core_area(control LIBS exo::anthropometry exo::common Eigen3::Eigen)

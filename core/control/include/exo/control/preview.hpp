@@ -1,0 +1,106 @@
+#pragma once
+// Controller preview (SPEC 6): the mode machine and the motor position loop run together over
+// an arm-angle trajectory and a list of switch presses, on the drive model (drive.hpp) and a
+// mechanism (AssistModel). Produces the time series the studio plots and a summary set beside
+// seed 002's figures.
+//
+// Timing: the position loop runs at LoopParams::rate_Hz; the high level reads the shoulder
+// angle at ModeParams::arm_sample_Hz; a switch press reaches the controller
+// ModeParams::command_latency_s later (seed 002 measured 74 ms for that path). The drive is
+// integrated with 4 Runge-Kutta steps per control period. A transition runs from the switch
+// press (or the PATA capture) until the motor has been inside the settle band for
+// settle_hold_s after the move profile ended; its energy is the battery energy over that time.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exo/anthropometry/wearer.hpp"
+#include "exo/control/arm_script.hpp"
+#include "exo/control/assist_model.hpp"
+#include "exo/control/drive.hpp"
+#include "exo/control/mode_machine.hpp"
+#include "exo/control/position_loop.hpp"
+
+namespace exo::control {
+
+struct PreviewInputs {
+  Wearer wearer = makeWearer({});
+  DriveParams drive;
+  LoopParams loop = defaultLoopParams();
+  ModeParams modes;
+  const AssistModel* mechanism = nullptr;  ///< required
+  ArmTrajectory arm;
+  std::vector<SwitchEvent> switches;       ///< any order; sorted by time
+  int initial_mode = 0;                    ///< 0..3: the nut starts at rest there
+  double duration_s = 0.0;                 ///< 0 = the trajectory's duration
+  double output_Hz = 50.0;                 ///< time-series rate
+};
+
+/// One row per output sample (SI; angles in rad).
+struct PreviewSeries {
+  std::vector<double> time_s, arm_rad, switch_mode, mode, pata_rad, beta_rad, captured;
+  std::vector<double> motor_target_rad, motor_actual_rad, motor_target_counts, motor_actual_counts;
+  std::vector<double> nut_target_m, nut_travel_m, spring_force_N, assist_torque_Nm;
+  std::vector<double> current_A, voltage_V, electrical_W, battery_W, battery_J;
+};
+
+struct Transition {
+  std::string kind;         ///< "switch" or "pata_rod" (the move after a capture)
+  int from_mode = 0, to_mode = 0;
+  double start_s = 0.0;     ///< switch press (or capture) time
+  double command_s = 0.0;   ///< when the target reached the position loop
+  double from_m = 0.0, to_m = 0.0;  ///< nut target before and after (m)
+  double profile_s = 0.0;   ///< planned move duration (s)
+  bool reached = false;
+  std::string ended;        ///< "reached", "superseded" (a new target came first), "run ended", "loop failure"
+  double reached_s = 0.0;   ///< when it settled
+  double duration_s = 0.0;  ///< reached_s - start_s (0 unless reached)
+  double settled_travel_m = 0.0;  ///< nut travel when it settled
+  double energy_J = 0.0;    ///< battery energy over [start, reached]
+  double mean_power_W = 0.0;
+  double peak_current_A = 0.0;
+};
+
+struct LoopFailure {
+  bool failed = false;
+  double time_s = 0.0;
+  std::string reason;
+};
+
+struct PreviewResult {
+  PreviewSeries series;
+  std::vector<Transition> transitions;
+  double target_torque_Nm = 0.0;       ///< low level tau_d
+  std::optional<double> captured_pata_rad;
+  std::optional<double> capture_time_s;
+  LevelTable levels;                   ///< for the rod setting at the end of the run
+  StabilityReport stability;           ///< linearised sampled loop
+  LoopFailure loop_failure;            ///< from the simulation (divergence / no settling)
+  EnergyLedger energy;
+  double kinetic_J = 0.0;              ///< rotor kinetic energy at the end
+  double balance_residual_J = 0.0;     ///< battery - (losses + dKE + wire work)
+  double peak_current_A = 0.0;
+  double duration_s = 0.0;
+  double mean_battery_W = 0.0;         ///< per motor over the run
+  double battery_life_h = 0.0;         ///< pack / (motors x mean_battery_W), the run repeated
+  std::vector<std::string> log, warnings;
+};
+
+/// Runs the preview. InputError for bad inputs (naming the field).
+PreviewResult runPreview(const PreviewInputs& in);
+
+/// Figures beside seed 002 (SPEC 4.3).
+struct PaperComparison {
+  int level_steps = 0;                  ///< settled level-up transitions 1->2, 2->3
+  double mean_step_m = 0.0;             ///< settled nut travel change per level step (paper: 6 mm)
+  double max_step_error_m = 0.0;        ///< worst |step - level_step_m|
+  double mean_step_time_s = 0.0;        ///< press to settled (paper's 74 ms is the command latency only)
+  double mean_step_energy_J = 0.0;
+  double mean_step_power_W = 0.0;       ///< paper: 1.2 W during a level transition
+  double latency_s = 0.0;               ///< modelled command latency (paper: 73.72 +- 36.68 ms)
+  double paper_style_life_h = 0.0;      ///< pack / (motors x mean_step_power_W), as the paper does (34 h)
+};
+PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r);
+
+}  // namespace exo::control

@@ -1,0 +1,198 @@
+// Arm trajectories (CSV and built-in scripts) and switch events; see arm_script.hpp.
+#include "exo/control/arm_script.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "exo/common/atomic_file.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+
+namespace exo::control {
+
+double ArmTrajectory::at(double t) const {
+  if (time_s.empty()) return 0.0;
+  if (t <= time_s.front()) return theta_rad.front();
+  if (t >= time_s.back()) return theta_rad.back();
+  const auto it = std::upper_bound(time_s.begin(), time_s.end(), t);
+  const auto i = static_cast<std::size_t>(it - time_s.begin());
+  const double u = (t - time_s[i - 1]) / (time_s[i] - time_s[i - 1]);
+  return theta_rad[i - 1] + u * (theta_rad[i] - theta_rad[i - 1]);
+}
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\"");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\"");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+bool parseDouble(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
+[[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
+  throw InputError("trajectory", "trajectory " + name + (line ? " line " + std::to_string(line) : "") +
+                                     ": " + what);
+}
+
+}  // namespace
+
+ArmTrajectory parseTrajectoryCsv(const std::string& text, const std::string& name) {
+  ArmTrajectory traj;
+  traj.source = name;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t lineno = 0, ti = 0, ai = 0, ncols = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto cells = splitComma(t);
+    if (!header) {
+      bool has_t = false, has_a = false;
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        if (cells[c] == "time_s") { ti = c; has_t = true; }
+        if (cells[c] == "shoulder_deg") { ai = c; has_a = true; }
+      }
+      if (!has_t || !has_a)
+        fail(name, lineno, "the header needs columns time_s and shoulder_deg, found \"" + t + "\"");
+      ncols = cells.size();
+      header = true;
+      continue;
+    }
+    if (cells.size() != ncols)
+      fail(name, lineno, "expected " + std::to_string(ncols) + " cells, found " +
+                             std::to_string(cells.size()));
+    double tv = 0, av = 0;
+    if (!parseDouble(cells[ti], tv)) fail(name, lineno, "time_s \"" + cells[ti] + "\" is not a number");
+    if (!parseDouble(cells[ai], av))
+      fail(name, lineno, "shoulder_deg \"" + cells[ai] + "\" is not a number");
+    if (!std::isfinite(tv) || !std::isfinite(av)) fail(name, lineno, "value is not finite");
+    if (av < -90.0 || av > 200.0)
+      fail(name, lineno, "shoulder_deg = " + formatNumber(av) + " deg is outside -90 to 200 deg");
+    if (tv < 0.0) fail(name, lineno, "time_s = " + formatNumber(tv) + " s is negative");
+    if (!traj.time_s.empty() && tv <= traj.time_s.back())
+      fail(name, lineno, "time_s = " + formatNumber(tv) + " s does not increase");
+    traj.time_s.push_back(tv);
+    traj.theta_rad.push_back(degToRad(av));
+    if (traj.time_s.size() > 10'000'000) fail(name, lineno, "more than 10 million samples");
+  }
+  if (!header) fail(name, 0, "no header line (time_s, shoulder_deg)");
+  if (traj.time_s.size() < 2) fail(name, 0, "needs at least 2 samples");
+  return traj;
+}
+
+ArmTrajectory loadTrajectoryCsv(const std::string& path) {
+  std::string text;
+  try {
+    text = readFile(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError("trajectory", std::string("trajectory file: ") + e.what());
+  }
+  return parseTrajectoryCsv(text, path);
+}
+
+SwitchEvent parseSwitchEvent(const std::string& text) {
+  const auto eq = text.find('=');
+  double t = 0, m = 0;
+  if (eq == std::string::npos || !parseDouble(trim(text.substr(0, eq)), t) ||
+      !parseDouble(trim(text.substr(eq + 1)), m))
+    throw InputError("switch", "switch event \"" + text + "\" is not accepted: expected T=MODE, "
+                                   "e.g. 12.5=1 (time in s, mode -1, 0, 1, 2 or 3)");
+  requireInRange("Switch time", "switch", t, 0.0, 1e6, "s");
+  if (m != std::round(m) || m < -1 || m > 3)
+    throw InputError("switch", "Switch mode in \"" + text +
+                                   "\" is not accepted: expected -1, 0, 1, 2 or 3");
+  return {t, static_cast<int>(m)};
+}
+
+namespace {
+
+// Piecewise script built at 100 Hz from a function of time.
+template <class F>
+ArmTrajectory sampleArm(const std::string& name, double duration, F f) {
+  ArmTrajectory a;
+  a.source = name;
+  const int n = static_cast<int>(std::round(duration * 100.0));
+  for (int i = 0; i <= n; ++i) {
+    const double t = i / 100.0;
+    a.time_s.push_back(t);
+    a.theta_rad.push_back(degToRad(f(t)));
+  }
+  return a;
+}
+
+// Smooth step from a to b over [t0, t1] (cosine blend).
+double blend(double t, double t0, double t1, double a, double b) {
+  if (t <= t0) return a;
+  if (t >= t1) return b;
+  return a + (b - a) * 0.5 * (1.0 - std::cos(kPi * (t - t0) / (t1 - t0)));
+}
+
+}  // namespace
+
+std::vector<std::string> scriptNames() { return {"paper", "levels", "free"}; }
+
+Script makeScript(const std::string& name) {
+  Script s;
+  s.name = name;
+  if (name == "paper") {
+    s.description =
+        "seed 002's sequence: walk in free mode; -1 at 5 s, raise the arm to 110 deg and hold "
+        "(PATA capture), lower it; levels 1, 2, 3 with overhead work, back to 1; -1 (reset); 0";
+    s.duration_s = 360.0;
+    s.arm = sampleArm(name, s.duration_s, [](double t) {
+      const double walk = 15.0 + 8.0 * std::sin(2.0 * kPi * 0.9 * t);  // arm swing while walking
+      if (t < 6.0) return walk;
+      if (t < 7.5) return blend(t, 6.0, 7.5, walk, 110.0);
+      if (t < 12.0) return 110.0 + 1.5 * std::sin(2.0 * kPi * 1.3 * t);  // held, tremor
+      if (t < 13.5) return blend(t, 12.0, 13.5, 110.0, 20.0);
+      if (t < 90.0) return 20.0;
+      if (t < 92.0) return blend(t, 90.0, 92.0, 20.0, 110.0);
+      if (t < 150.0) return 110.0 + 10.0 * std::sin(2.0 * kPi * 0.25 * (t - 92.0));  // overhead work
+      if (t < 152.0) return blend(t, 150.0, 152.0, 110.0, 20.0);
+      return 20.0;
+    });
+    s.switches = {{5.0, -1}, {75.0, 1}, {100.0, 2}, {120.0, 3}, {150.0, 1}, {185.0, -1}, {250.0, 0}};
+  } else if (name == "levels") {
+    s.description = "starts at level 1 (rod at rest, PATA 150 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
+    s.duration_s = 35.0;
+    s.initial_mode = 1;
+    s.arm = sampleArm(name, s.duration_s, [](double) { return 90.0; });
+    s.switches = {{1.0, 2}, {18.0, 3}};
+  } else if (name == "free") {
+    s.description = "free mode throughout; the arm swings 0-150 deg (walking, reaching, drinking)";
+    s.duration_s = 20.0;
+    s.arm = sampleArm(name, s.duration_s,
+                      [](double t) { return 75.0 - 75.0 * std::cos(2.0 * kPi * 0.2 * t); });
+  } else {
+    std::string names;
+    for (const auto& n : scriptNames()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("script", "script \"" + name + "\" is not accepted: expected one of " + names);
+  }
+  return s;
+}
+
+}  // namespace exo::control
