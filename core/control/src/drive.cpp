@@ -110,6 +110,8 @@ bool setDriveParam(DriveParams& p, const std::string& key, double value_si) {
   return setField(fields(), p, key, value_si);
 }
 
+std::vector<double> driveParamValues(const DriveParams& p) { return valuesOf(fields(), p); }
+
 double calcNutPerMotorRad(const DriveParams& p) {
   return p.screw_pitch_m / (2.0 * kPi * p.gear_ratio);
 }

@@ -56,6 +56,8 @@ bool setModeParam(ModeParams& p, const std::string& key, double value_si) {
   return setField(fields(), p, key, value_si);
 }
 
+std::vector<double> modeParamValues(const ModeParams& p) { return valuesOf(fields(), p); }
+
 bool isValidMode(int mode) { return mode >= -1 && mode <= 3; }
 
 LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double target_torque_Nm,

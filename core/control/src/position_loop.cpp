@@ -86,6 +86,8 @@ bool setLoopParam(LoopParams& p, const std::string& key, double value_si) {
   return setField(fields(), p, key, value_si);
 }
 
+std::vector<double> loopParamValues(const LoopParams& p) { return valuesOf(fields(), p); }
+
 PositionController::PositionController(const LoopParams& p) : p_(p) {}
 
 double PositionController::update(double ref, double ref_vel, double ref_acc, double measured,

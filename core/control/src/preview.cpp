@@ -192,7 +192,9 @@ PreviewResult runPreview(const PreviewInputs& in) {
             tr.duration_s = tr.reached_s - tr.start_s;
             tr.settled_travel_m = s.theta_rad * kx;
             open = kNone;
+            const bool latched = mm.ratchetLatched();
             mm.nutArrived(t);
+            if (!latched && mm.ratchetLatched()) r.task_levels = mm.levels();
           }
         }
       } else {

@@ -59,6 +59,8 @@ bool setSimpleAssistParam(SimpleAssistParams& p, const std::string& key, double 
   return setField(fields(), p, key, value_si);
 }
 
+std::vector<double> simpleAssistParamValues(const SimpleAssistParams& p) { return valuesOf(fields(), p); }
+
 SimpleAssistModel::SimpleAssistModel(const SimpleAssistParams& p) : p_(p) {
   checkFields(fields(), p_);
 }

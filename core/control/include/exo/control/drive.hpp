@@ -60,6 +60,8 @@ const std::vector<ParamMeta>& driveParams();
 void checkDriveParams(const DriveParams& p);
 /// Sets one field after checking it; false when no field has `key`.
 bool setDriveParam(DriveParams& p, const std::string& key, double value_si);
+/// The values of every field, in driveParams() order.
+std::vector<double> driveParamValues(const DriveParams& p);
 
 /// Nut travel per motor radian k_x = p / (2 pi N) (m/rad).
 double calcNutPerMotorRad(const DriveParams& p);

@@ -46,6 +46,8 @@ struct ModeParams {
 const std::vector<ParamMeta>& modeParams();
 void checkModeParams(const ModeParams& p);
 bool setModeParam(ModeParams& p, const std::string& key, double value_si);
+/// The values of every field, in modeParams() order.
+std::vector<double> modeParamValues(const ModeParams& p);
 
 /// The nut travels of the modes for one rod setting.
 struct LevelTable {

@@ -24,6 +24,14 @@ std::vector<ParamMeta> metasOf(const std::vector<ParamField<T>>& fields) {
   return out;
 }
 
+/// The values of every field, in table order.
+template <class T>
+std::vector<double> valuesOf(const std::vector<ParamField<T>>& fields, const T& value) {
+  std::vector<double> out;
+  for (const auto& f : fields) out.push_back(value.*(f.member));
+  return out;
+}
+
 /// Checks every field of `value` against its metadata (InputError naming the first bad field).
 template <class T>
 void checkFields(const std::vector<ParamField<T>>& fields, const T& value) {

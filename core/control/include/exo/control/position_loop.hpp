@@ -55,6 +55,8 @@ LoopParams defaultLoopParams();
 const std::vector<ParamMeta>& loopParams();
 void checkLoopParams(const LoopParams& p);
 bool setLoopParam(LoopParams& p, const std::string& key, double value_si);
+/// The values of every field, in loopParams() order.
+std::vector<double> loopParamValues(const LoopParams& p);
 
 /// The controller's memory between periods.
 class PositionController {

@@ -75,6 +75,7 @@ struct PreviewResult {
   std::optional<double> captured_pata_rad;
   std::optional<double> capture_time_s;
   LevelTable levels;                   ///< for the rod setting at the end of the run
+  std::optional<LevelTable> task_levels;  ///< for the rod setting when the ratchet last latched
   StabilityReport stability;           ///< linearised sampled loop
   LoopFailure loop_failure;            ///< from the simulation (divergence / no settling)
   EnergyLedger energy;

@@ -45,6 +45,8 @@ const std::vector<ParamMeta>& simpleAssistParams();
 /// Sets field `key` of `p` after checking it against its metadata (InputError); false when no
 /// field has that key.
 bool setSimpleAssistParam(SimpleAssistParams& p, const std::string& key, double value_si);
+/// The values of every field, in simpleAssistParams() order.
+std::vector<double> simpleAssistParamValues(const SimpleAssistParams& p);
 
 class SimpleAssistModel final : public AssistModel {
  public:

@@ -1,0 +1,121 @@
+// exostudio-cli preview: summary in text and JSON, the time series as CSV, recorded
+// trajectories, parameter edits, and bad input (exit code 2, message on stderr).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_runner.hpp"
+#include "exo/common/atomic_file.hpp"
+
+TEST(CliPreview, LevelsScriptJsonGivesTransitionsBesideThePaper) {
+  const CliResult r = runCli({"preview", "--script", "levels", "--height", "1.75", "--weight", "70", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["command"], "preview");
+  EXPECT_DOUBLE_EQ(j["inputs"]["height_m"].get<double>(), 1.75);
+  EXPECT_EQ(j["inputs"]["source"], "script levels");
+  ASSERT_EQ(j["transitions"].size(), 2u);
+  for (const auto& t : j["transitions"]) {
+    EXPECT_TRUE(t["reached"].get<bool>());
+    EXPECT_NEAR(t["to_nut_mm"].get<double>() - t["from_nut_mm"].get<double>(), 6.0, 1e-9);
+    EXPECT_GT(t["energy_J"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(j["paper"]["level_steps"], 2);
+  EXPECT_NEAR(j["paper"]["level_step_mm"].get<double>(), 6.0, 1e-3);  // 1 um (see test_preview)
+  EXPECT_DOUBLE_EQ(j["paper"]["level_step_power_paper_W"].get<double>(), 1.2);
+  EXPECT_GT(j["paper"]["battery_life_paper_method_h"].get<double>(), 0.0);
+  EXPECT_TRUE(j["stability"]["stable"].get<bool>());
+  EXPECT_FALSE(j["loop_failure"]["failed"].get<bool>());
+  EXPECT_EQ(j["levels"]["table"].size(), 3u);
+  EXPECT_LT(std::abs(j["energy"]["balance_residual_J"].get<double>()), 1e-4);
+  EXPECT_GT(j["parameters"]["drive"].size(), 15u);
+}
+
+TEST(CliPreview, TextSummaryAndCsvSeries) {
+  const std::string dir = makeTempDir("preview_csv");
+  const std::string path = dir + "/series.csv";
+  const CliResult r = runCli({"preview", "--script", "free", "--output-hz", "10", "--csv", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Captured PATA: none"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Beside seed 002"), std::string::npos);
+  EXPECT_NE(r.out.find("paper: 1.2 W"), std::string::npos);
+  const std::string csv = exo::readFile(path);
+  EXPECT_EQ(csv.rfind("time_s,arm_deg,switch_mode,mode,pata_deg,beta_deg,pata_captured,motor_target_rad,", 0), 0u);
+  EXPECT_NE(csv.find("assist_torque_Nm"), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 201);  // 20 s at 10 Hz, both ends
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliPreview, RecordedTrajectoryWithSwitchesCapturesThePata) {
+  const std::string dir = makeTempDir("preview_traj");
+  const std::string path = dir + "/arm.csv";
+  std::string csv = "time_s,shoulder_deg\n";
+  for (int i = 0; i <= 600; ++i) {  // 6 s at 100 Hz: rise 0.2-1.0 s to 100 deg, hold
+    // Windows from 0.08 s (first sample after the 74 ms latency): [0.08, 1.08) holds the rise,
+    // [1.08, 2.08) the hold at 100 deg.
+    const double t = i / 100.0;
+    const double deg = t < 0.2 ? 20.0 : (t < 1.0 ? 20.0 + 100.0 * (t - 0.2) : 100.0);
+    csv += std::to_string(t) + "," + std::to_string(deg) + "\n";
+  }
+  exo::writeFileAtomic(path, csv);
+  const CliResult r = runCli({"preview", "--trajectory", path, "--switch", "0=-1", "--duration", "5", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_NEAR(j["captured_pata_deg"].get<double>(), 100.0, 0.1);
+  EXPECT_EQ(j["transitions"][0]["kind"], "pata_rod");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliPreview, ParametersAreListedAndEditable) {
+  const CliResult l = runCli({"preview", "--list-params", "--json"});
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  bool found = false;
+  const auto lj = l.json();
+  for (const auto& p : lj["parameters"]["drive"])
+    if (p["key"] == "gear_ratio") {
+      found = true;
+      EXPECT_DOUBLE_EQ(p["value_si"].get<double>(), 333.0);
+      EXPECT_NE(p["source"].get<std::string>().find("seed 002"), std::string::npos);
+    }
+  EXPECT_TRUE(found);
+  // Twice the speed halves the move.
+  const CliResult r = runCli({"preview", "--script", "levels", "--duration", "12", "--set",
+                              "max_velocity_rad_s=1675.5", "--set", "bus_voltage_V=48", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto t = r.json()["transitions"][0];
+  EXPECT_TRUE(t["reached"].get<bool>());
+  EXPECT_NEAR(t["duration_s"].get<double>(), 0.074 + 7.5, 0.1);
+  // Unstable gains are reported, not hidden.
+  const CliResult u = runCli({"preview", "--script", "levels", "--duration", "20", "--set",
+                              "kp_A_per_rad=-0.5", "--json"});
+  ASSERT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_FALSE(u.json()["stability"]["stable"].get<bool>());
+  EXPECT_TRUE(u.json()["loop_failure"]["failed"].get<bool>());
+}
+
+TEST(CliPreview, BadInputExitsWithTwo) {
+  const std::string missing = makeTempDir("preview_bad") + "/none.csv";
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"preview", "--script", "walk"},
+           {"preview", "--switch", "3"},
+           {"preview", "--switch", "3=5"},
+           {"preview", "--set", "gear_ratio=-1"},
+           {"preview", "--set", "nonsense=1"},
+           {"preview", "--set", "gear_ratio=abc"},
+           {"preview", "--height", "1.75"},
+           {"preview", "--height", "9", "--weight", "70"},
+           {"preview", "--trajectory", missing},
+           {"preview", "--trajectory", missing, "--script", "free"},
+           {"preview", "--initial-mode", "-1"},
+           {"preview", "--duration", "0"},
+           {"preview", "--output-hz", "0"}}) {
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args[1] << " " << r.out;
+    EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  const CliResult h = runCli({"preview", "--help"});
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("--trajectory"), std::string::npos);
+}
