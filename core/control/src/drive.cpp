@@ -12,6 +12,7 @@ namespace {
 
 DisplayUnit unit(const char* si, const char* sym, double scale) { return {si, sym, scale}; }
 
+// Constants and their sources: docs/decisions-control.md D-CONTROL-4.
 const std::vector<ParamField<DriveParams>>& fields() {
   using P = DriveParams;
   static const std::vector<ParamField<P>> f = {
@@ -58,7 +59,7 @@ const std::vector<ParamField<DriveParams>>& fields() {
       {{"driver_efficiency", "Driver efficiency", "eta_d", units::percent(), 0.92, 0.5, 1.0, 0.01, 0,
         "Battery to winding (assumption)"}, &P::driver_efficiency},
       {{"standby_power_W", "Standby power", "P_0", unit("W", "W", 1), 0.0, 0, 20, 0.1, 2,
-        "Driver draw at rest; 0 counts motor power only, as seed 002 does (D-CONTROL-9)"},
+        "Driver draw at rest; 0 counts motor power only, as seed 002 does (D-CONTROL-7)"},
        &P::standby_power_W},
       {{"battery_energy_J", "Battery energy", "E_bat", unit("J", "Wh", 1.0 / 3600.0), 81.6 * 3600.0,
         3600.0, 3600.0 * 1000.0, 360.0, 1, "Pack capacity (seed 002: 81.6 Wh)"}, &P::battery_energy_J},
@@ -84,13 +85,13 @@ Rates calcRates(const PlantContext& c, double theta, double omega, double i) {
   const double load = kx * force;
   const double eta = calcTransmissionEfficiency(p);
   const double tau_m = (p.motor_friction_Nm + p.motor_viscous_Nms * std::abs(omega)) * sg;
-  const double tau_t = (p.transmission_friction_Nm + (1.0 / eta - 1.0) * load) * sg;
+  const double tau_t = (p.transmission_friction_Nm + (1.0 / eta - 1.0) * load) * sg;  // D-CONTROL-6
   const double kt = p.torque_constant_Nm_per_A;
   Rates r{};
   r.omega_dot = (kt * i - load - tau_m - tau_t) / calcShaftInertia(p);
   r.p_cu = p.resistance_ohm * i * i;
   r.p_el = r.p_cu + kt * omega * i;
-  r.p_bat = std::max(r.p_el, 0.0) / p.driver_efficiency + p.standby_power_W;
+  r.p_bat = std::max(r.p_el, 0.0) / p.driver_efficiency + p.standby_power_W;  // D-CONTROL-7
   r.p_mf = tau_m * omega;
   r.p_tf = tau_t * omega;
   r.p_wire = load * omega;  // F_s dx_n/dt
@@ -127,6 +128,7 @@ double calcTransmissionEfficiency(const DriveParams& p) {
 std::pair<double, double> calcCurrentRange(const DriveParams& p, double omega_rad_s) {
   const double v = p.max_duty * p.bus_voltage_V;
   const double emf = p.torque_constant_Nm_per_A * omega_rad_s;
+  // Ideal current loop within the driver and voltage limits: D-CONTROL-5.
   const double lo = std::max(-p.max_current_A, (-v - emf) / p.resistance_ohm);
   const double hi = std::min(p.max_current_A, (v - emf) / p.resistance_ohm);
   return {std::min(lo, hi), hi};  // lo > hi only beyond the no-load speed: then both are hi

@@ -66,7 +66,7 @@ LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double targ
   t.beta_rad = beta_rad;
   t.pata_rad = m.calcPata(beta_rad);
   t.taut_m = findSlackLimit(m, beta_rad, p.nut_min_m, p.nut_max_m);
-  t.free_m = std::max(p.nut_min_m, t.taut_m - p.free_slack_m);
+  t.free_m = std::max(p.nut_min_m, t.taut_m - p.free_slack_m);  // D-CONTROL-14
   const double low = findTravelForPeakTorque(m, beta_rad, target_torque_Nm, t.taut_m, p.nut_max_m);
   for (int i = 0; i < 3; ++i) {
     double x = low + i * p.level_step_m;
@@ -109,6 +109,7 @@ double ModeMachine::targetForMode() const {
   return table_.travel_m[static_cast<std::size_t>(mode_ - 1)];
 }
 
+// Protocol of the switch, ratchet and reset: docs/decisions-control.md D-CONTROL-10.
 void ModeMachine::command(int mode, double t) {
   if (!isValidMode(mode))
     throw InputError("mode", "Switch mode (mode) = " + std::to_string(mode) +
@@ -143,6 +144,7 @@ void ModeMachine::command(int mode, double t) {
   setTarget(targetForMode());
 }
 
+// The published capture rule, streamed (D-CONTROL-11).
 void ModeMachine::armSample(double t, double theta) {
   if (phase_ != Phase::Capturing) return;
   // The joint encoder reads whole counts (seed 002: 1024 P/R).

@@ -125,6 +125,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
   for (long long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * T;
     while (next_event < events.size() && events[next_event].time_s <= t) {
+      // The paper's 74 ms is this latency, not the move (D-CONTROL-9).
       pending.emplace_back(events[next_event].time_s + in.modes.command_latency_s,
                            events[next_event].mode);
       switch_mode = events[next_event].mode;
@@ -182,7 +183,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
           in_band = true;
           in_band_since = t;
         }
-        if (t - in_band_since >= lp.settle_hold_s) {
+        if (t - in_band_since >= lp.settle_hold_s) {  // settle monitor, D-CONTROL-12
           last_good = t;
           if (open != kNone) {
             Transition& tr = r.transitions[open];
@@ -239,10 +240,12 @@ PreviewResult runPreview(const PreviewInputs& in) {
   // (Accumulated above until the period it settled in; the error is one period's draw.)
   r.energy = e;
   r.kinetic_J = 0.5 * calcShaftInertia(dp) * s.omega_rad_s * s.omega_rad_s;
+  // Balance through the wire work (D-CONTROL-2).
   r.balance_residual_J = e.battery_J - (e.copper_J + e.motor_friction_J + e.transmission_J +
                                         e.driver_J + (r.kinetic_J - ke0) + e.wire_work_J);
   r.duration_s = duration;
   r.mean_battery_W = e.battery_J / duration;
+  // Duty-cycle life; the paper's method is in comparePaper (D-CONTROL-13).
   r.battery_life_h = r.mean_battery_W > 0.0
                          ? dp.battery_energy_J / (dp.motors * r.mean_battery_W) / 3600.0
                          : 0.0;

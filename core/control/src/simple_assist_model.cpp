@@ -106,6 +106,7 @@ double SimpleAssistModel::calcSpringEnergy(const AssistState& s) const {
   return 0.5 * p_.stiffness_N_per_m * e * e;
 }
 
+// Cosine force arm around the PATA, r = 20 mm by default (D-CONTROL-3).
 double SimpleAssistModel::calcAssistTorque(const AssistState& s) const {
   const double shape = std::max(0.0, std::cos(s.theta_rad - calcPata(s.beta_rad)));
   return calcSpringForce(s) * p_.force_arm_m * shape;
