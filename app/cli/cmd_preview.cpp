@@ -109,7 +109,7 @@ Setup makeSetup(const PreviewFlags& f) {
   }
   if (f.initial_mode) s.in.initial_mode = *f.initial_mode;
   if (f.duration_s) {
-    requireInRange("Run duration", "duration_s", *f.duration_s, 0.01, 24.0 * 3600.0, "s");
+    requireInRange("Run duration", "duration_s", *f.duration_s, 0.01, 3600.0, "s");
     s.in.duration_s = *f.duration_s;
   }
   if (f.bandwidth_Hz) {
@@ -250,7 +250,7 @@ void runPreviewCommand(const PreviewFlags& f) {
   if (r.captured_pata_rad)
     std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad), *r.capture_time_s);
   else
-    std::printf("Captured PATA: none (no held window in mode -1)\n");
+    std::printf("Captured PATA: none (mode -1 not used, or no held window in it)\n");
   const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
   std::printf("Levels at beta %.1f deg (PATA %.1f deg): free %.2f mm", radToDeg(L.beta_rad), radToDeg(L.pata_rad),
               L.free_m * 1e3);

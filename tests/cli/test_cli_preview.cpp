@@ -109,6 +109,7 @@ TEST(CliPreview, BadInputExitsWithTwo) {
            {"preview", "--trajectory", missing, "--script", "free"},
            {"preview", "--initial-mode", "-1"},
            {"preview", "--duration", "0"},
+           {"preview", "--duration", "4000"},
            {"preview", "--output-hz", "0"}}) {
     const CliResult r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args[1] << " " << r.out;
