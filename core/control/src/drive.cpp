@@ -1,4 +1,4 @@
-// Drive model: see drive.hpp for the equations and docs/decisions-control.md D-CONTROL-4..7.
+// Drive model: see drive.hpp for the equations and docs/decisions.md D-CONTROL-4..7.
 #include "exo/control/drive.hpp"
 
 #include <algorithm>
@@ -12,7 +12,7 @@ namespace {
 
 DisplayUnit unit(const char* si, const char* sym, double scale) { return {si, sym, scale}; }
 
-// Constants and their sources: docs/decisions-control.md D-CONTROL-4.
+// Constants and their sources: docs/decisions.md D-CONTROL-4.
 const std::vector<ParamField<DriveParams>>& fields() {
   using P = DriveParams;
   static const std::vector<ParamField<P>> f = {

@@ -109,7 +109,7 @@ double ModeMachine::targetForMode() const {
   return table_.travel_m[static_cast<std::size_t>(mode_ - 1)];
 }
 
-// Protocol of the switch, ratchet and reset: docs/decisions-control.md D-CONTROL-10.
+// Protocol of the switch, ratchet and reset: docs/decisions.md D-CONTROL-10.
 void ModeMachine::command(int mode, double t) {
   if (!isValidMode(mode))
     throw InputError("mode", "Switch mode (mode) = " + std::to_string(mode) +

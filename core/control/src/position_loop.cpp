@@ -11,7 +11,7 @@
 
 namespace exo::control {
 
-// Triple-pole design and the eigenvalue check: docs/decisions-control.md D-CONTROL-12.
+// Triple-pole design and the eigenvalue check: docs/decisions.md D-CONTROL-12.
 LoopParams designGains(const DriveParams& d, double bandwidth_Hz) {
   requirePositive("Loop bandwidth", "bandwidth_Hz", bandwidth_Hz, "Hz");
   LoopParams p;

@@ -6,7 +6,7 @@
 // group pulls on the nut, what torque reaches the arm) is asked of an AssistModel. The preview's
 // default is SimpleAssistModel (simple_assist_model.hpp, SPEC 4.3 equations with a stated
 // force-arm shape); at merge the lead swaps in core/torque's motorised generator behind this
-// same interface (docs/decisions-control.md D-CONTROL-1).
+// same interface (docs/decisions.md D-CONTROL-1).
 //
 // Conventions: nut travel x_n (m) along the spindle, positive when the nut pulls the wire (more
 // spring extension; seed 002 eq. 2 makes the rod-push positions negative); beta (rad) the

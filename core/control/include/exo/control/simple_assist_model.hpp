@@ -2,7 +2,7 @@
 // Default mechanism for the controller preview: SPEC 4.3's equations of the motorised
 // generator, with a simple stated shape of the force arm. The lead replaces this file pair
 // (simple_assist_model.hpp/.cpp) with core/torque's motorised model at merge
-// (docs/decisions-control.md D-CONTROL-1); nothing else in core/control names this class
+// (docs/decisions.md D-CONTROL-1); nothing else in core/control names this class
 // except makeDefaultAssistModel().
 //
 //   d   = r_2 (tan 30 deg + tan beta)                 pulley travel on the rail (eq. 1)
