@@ -1,0 +1,154 @@
+// exostudio-cli population: who one configuration fits. The assist fraction at the task angle
+// over a grid of wearers (stature x mass x sex) and which fall inside a band of their load.
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+#include "exo/torque/population.hpp"
+#include "output.hpp"
+#include "preset_flags.hpp"
+
+namespace exo::cli {
+namespace {
+
+struct PopulationFlags {
+  PresetFlags preset;
+  double task_deg = 110.0;
+  std::string band = "30,70";
+  int heights = 11;
+  int masses = 16;
+  std::string sex = "both";
+  std::string table = "winter";
+  double elbow_deg = 0.0;
+  double tool_kg = 0.0;
+  OutputFlags out;
+};
+
+std::pair<double, double> parseBand(const std::string& s) {
+  const auto comma = s.find(',');
+  auto num = [&](const std::string& t) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != t.size() || !std::isfinite(v))
+      throw InputError("band", "--band '" + s + "' is not LO,HI in per cent, e.g. 30,70");
+    return v;
+  };
+  if (comma == std::string::npos)
+    throw InputError("band", "--band '" + s + "' is not LO,HI in per cent, e.g. 30,70");
+  const double lo = num(s.substr(0, comma)), hi = num(s.substr(comma + 1));
+  requireInRange("Band lower edge", "band_lo_percent", lo, 0.0, 1000.0, "%");
+  requireInRange("Band upper edge", "band_hi_percent", hi, lo, 1000.0, "%");
+  return {lo / 100.0, hi / 100.0};
+}
+
+void runPopulation(const PopulationFlags& f) {
+  const Configured c = configure(f.preset);
+  const auto [lo, hi] = parseBand(f.band);
+  requireInRange("Stature grid size", "heights", f.heights, 1, 1000, "");
+  requireInRange("Mass grid size", "masses", f.masses, 1, 1000, "");
+  torque::PopulationGrid grid;
+  grid.height_count = f.heights;
+  grid.mass_count = f.masses;
+  if (f.sex == "both") grid.sexes = {Sex::Male, Sex::Female};
+  else grid.sexes = {parseSex(f.sex)};
+  grid.table = parseSegmentTableId(f.table);
+  grid.load.elbow_flexion_rad = degToRad(f.elbow_deg);
+  grid.load.tool_mass_kg = f.tool_kg;
+  checkParam(loadCaseParams()[0], grid.load.elbow_flexion_rad);
+  checkParam(loadCaseParams()[1], grid.load.tool_mass_kg);
+  const torque::PopulationResult r =
+      torque::calcPopulation(*c.mech, c.params, degToRad(f.task_deg), grid, lo, hi);
+
+  std::vector<double> h, m, sex, load, frac, inside;
+  for (const auto& cell : r.cells) {
+    h.push_back(cell.height_m);
+    m.push_back(cell.mass_kg);
+    sex.push_back(cell.sex == Sex::Male ? 0.0 : 1.0);
+    load.push_back(cell.load_Nm);
+    frac.push_back(cell.fraction);
+    inside.push_back(cell.inside ? 1.0 : 0.0);
+  }
+  writeCsvIfAsked(f.out, {{"height_m", "mass_kg", "female", "load_Nm", "assist_fraction", "inside"},
+                          {h, m, sex, load, frac, inside}});
+  if (f.out.json) {
+    nlohmann::json j;
+    j["command"] = "population";
+    j["inputs"] = presetInputsJson(f.preset, c);
+    j["inputs"]["task_deg"] = f.task_deg;
+    j["inputs"]["band_percent"] = {lo * 100.0, hi * 100.0};
+    j["inputs"]["heights"] = f.heights;
+    j["inputs"]["masses"] = f.masses;
+    j["inputs"]["sex"] = f.sex;
+    j["inputs"]["table"] = f.table;
+    j["inputs"]["elbow_deg"] = f.elbow_deg;
+    j["inputs"]["tool_kg"] = f.tool_kg;
+    j["params"] = paramsJson(*c.mech, c.params);
+    j["assist_torque_Nm"] = r.assist_Nm;
+    j["cells_total"] = r.cells.size();
+    j["cells_inside"] = r.inside_count;
+    nlohmann::json cells = nlohmann::json::array();
+    for (const auto& cell : r.cells)
+      cells.push_back({{"height_m", cell.height_m}, {"mass_kg", cell.mass_kg},
+                       {"sex", toString(cell.sex)}, {"load_Nm", cell.load_Nm},
+                       {"assist_fraction", cell.fraction}, {"inside", cell.inside}});
+    j["cells"] = cells;
+    j["warnings"] = c.preset.warnings;
+    printJson(j);
+    return;
+  }
+  std::printf("Preset %s at the task angle %.1f deg: assist torque %.3f N m\n", c.preset.name.c_str(),
+              f.task_deg, r.assist_Nm);
+  std::printf("Band %.0f-%.0f %% of the wearer's load: %zu of %zu wearers inside\n", lo * 100.0,
+              hi * 100.0, r.inside_count, r.cells.size());
+  for (Sex s : grid.sexes) {
+    std::printf("\n%s: assist %% of load (* = inside the band); rows stature (m), columns mass (kg)\n",
+                s == Sex::Male ? "male" : "female");
+    std::printf("%6s", "");
+    for (int im = 0; im < grid.mass_count; ++im)
+      std::printf(" %6.1f", r.cells[static_cast<std::size_t>(im)].mass_kg);
+    std::printf("\n");
+    for (const auto& cell : r.cells) {
+      if (cell.sex != s) continue;
+      if (cell.mass_kg == r.cells.front().mass_kg) std::printf("%6.3f", cell.height_m);
+      std::printf(" %5.0f%c", 100.0 * cell.fraction, cell.inside ? '*' : ' ');
+      if (cell.mass_kg == r.cells[static_cast<std::size_t>(grid.mass_count - 1)].mass_kg) std::printf("\n");
+    }
+  }
+  for (const auto& w : c.preset.warnings) std::cout << "warning: " << w << '\n';
+}
+
+void registerPopulation(CLI::App& app) {
+  static PopulationFlags flags;
+  auto* cmd = app.add_subcommand(
+      "population", "Assist fraction at the task angle over a grid of wearers (stature 1.50-2.00 m "
+                    "x mass 45-120 kg, both sexes) and who falls inside a band of their load");
+  addPresetFlags(cmd, flags.preset);
+  cmd->add_option("--task-deg", flags.task_deg, "Task shoulder flexion angle (deg), 1-179")
+      ->capture_default_str();
+  cmd->add_option("--band", flags.band, "Band of the wearer's load, LO,HI in per cent")
+      ->capture_default_str();
+  cmd->add_option("--heights", flags.heights, "Number of statures from 1.50 to 2.00 m")
+      ->capture_default_str();
+  cmd->add_option("--masses", flags.masses, "Number of masses from 45 to 120 kg")
+      ->capture_default_str();
+  cmd->add_option("--sex", flags.sex, "both, m or f")->capture_default_str();
+  cmd->add_option("--table", flags.table, "Segment table: winter or deleva")->capture_default_str();
+  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0-150")->capture_default_str();
+  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass in the hand (kg), 0-25")->capture_default_str();
+  addOutputFlags(cmd, flags.out);
+  cmd->callback([] { runPopulation(flags); });
+}
+
+}  // namespace
+EXO_CLI_COMMAND(population, registerPopulation);
+}  // namespace exo::cli

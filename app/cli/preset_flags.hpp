@@ -1,0 +1,104 @@
+#pragma once
+// The mechanism flags shared by curve, fit and population (header-only: the CLI build compiles
+// cmd_*.cpp files plus the shared sources it lists):
+//   --preset NAME|FILE.json   a preset by name from the asset directories, or a file
+//   --set KEY=VALUE           override a parameter, VALUE in its DISPLAY unit (mm, deg, N/mm),
+//                             repeatable (docs/decisions-torque-a.md D-TORQUE-7)
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "exo/common/asset_dir.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/torque/mechanism.hpp"
+#include "exo/torque/preset.hpp"
+
+namespace exo::cli {
+
+struct PresetFlags {
+  std::string preset;
+  std::vector<std::string> sets;
+};
+
+/// A preset with --set applied and validated.
+struct Configured {
+  torque::Preset preset;
+  std::unique_ptr<torque::Mechanism> mech;
+  torque::ParamValues params;
+};
+
+inline void addPresetFlags(CLI::App* cmd, PresetFlags& flags) {
+  cmd->add_option("--preset", flags.preset,
+                  "Preset name from the asset directory (e.g. spring_cam) or a preset .json file")
+      ->required();
+  cmd->add_option("--set", flags.sets,
+                  "Override a parameter: KEY=VALUE with VALUE in the parameter's display unit "
+                  "(mm, deg, N/mm), e.g. --set l0=25 --set k=12; repeatable. The text output of "
+                  "'exostudio-cli curve' lists every key with its unit")
+      ->type_name("KEY=VALUE");
+}
+
+inline double parseDisplayNumber(const std::string& key, const std::string& text) {
+  double v = 0.0;
+  const char* b = text.data();
+  const char* e = text.data() + text.size();
+  if (!text.empty() && text.front() == '+') ++b;
+  const auto r = std::from_chars(b, e, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
+    throw InputError(key, "--set " + key + "=" + text + ": '" + text +
+                              "' is not a finite number");
+  return v;
+}
+
+inline Configured configure(const PresetFlags& flags) {
+  Configured c;
+  c.preset = torque::findPreset(flags.preset, defaultAssetSearchPath());
+  c.mech = torque::makeMechanism(c.preset.mechanism);
+  c.params = c.preset.params;
+  for (const auto& s : flags.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("set", "--set '" + s + "' is not KEY=VALUE");
+    const std::string key = s.substr(0, eq);
+    const std::size_t i = c.mech->indexOf(key);
+    const ParamMeta& meta = c.mech->params()[i];
+    const double display = parseDisplayNumber(key, s.substr(eq + 1));
+    c.params = torque::setParam(*c.mech, c.params, key, meta.unit.fromDisplay(display));
+  }
+  const std::string problem = c.mech->checkParams(c.params);
+  if (!problem.empty())
+    throw InputError("params", "the parameter set is outside the mechanism's geometry: " + problem);
+  return c;
+}
+
+/// The parameters as JSON: [{key, label, symbol, unit, value, value_si, si_unit}].
+inline nlohmann::json paramsJson(const torque::Mechanism& mech, const torque::ParamValues& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ParamMeta& m = mech.params()[i];
+    a.push_back({{"key", m.key},
+                 {"label", m.label},
+                 {"symbol", m.symbol},
+                 {"unit", m.unit.symbol},
+                 {"value", m.unit.toDisplay(p[i])},
+                 {"value_si", p[i]},
+                 {"si_unit", m.unit.si}});
+  }
+  return a;
+}
+
+/// The preset inputs as JSON: {preset, mechanism, sets}.
+inline nlohmann::json presetInputsJson(const PresetFlags& flags, const Configured& c) {
+  return {{"preset", flags.preset}, {"mechanism", c.mech->id()}, {"sets", flags.sets}};
+}
+
+/// Rounds an angle in degrees so that grid values print as 11, not 10.999999999.
+inline double cleanDeg(double rad) { return std::round(radToDeg(rad) * 1e9) / 1e9; }
+
+}  // namespace exo::cli
