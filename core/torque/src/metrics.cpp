@@ -87,13 +87,39 @@ std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_r
   return zones;
 }
 
+std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const Curve& curve,
+                            std::optional<double> critical_rad) {
+  std::vector<Zone> zones = findZones(curve, critical_rad);
+  const auto& th = curve.theta_rad;
+  auto assisting = [&](double t) {
+    const Curve c = mech.calcCurve(p, {t});
+    return c.valid() && c.torque_Nm[0] > kZeroTorqueTol_Nm;
+  };
+  for (std::size_t z = 0; z + 1 < zones.size(); ++z) {
+    const bool left_zero = zones[z].kind == "zero", right_zero = zones[z + 1].kind == "zero";
+    if (left_zero == right_zero) continue;  // a phase_I / phase_II split at theta_c
+    const double edge = zones[z].to_rad;
+    // The grid samples around the edge.
+    const auto it = std::upper_bound(th.begin(), th.end(), edge);
+    if (it == th.begin() || it == th.end()) continue;
+    double lo = *(it - 1), hi = *it;  // lo on the left zone's side
+    if (edge == lo && it - 1 != th.begin()) lo = *(it - 2);
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (assisting(mid) == !left_zero ? lo : hi) = mid;
+    }
+    zones[z].to_rad = zones[z + 1].from_rad = 0.5 * (lo + hi);
+  }
+  return zones;
+}
+
 Metrics calcMetrics(const Mechanism& mech, const ParamValues& p) {
   const Curve curve = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
   if (!curve.valid()) throw InputError("params", curve.invalid_reason);
   Metrics m;
   m.peak = *findPeak(mech, p);
   m.critical_rad = mech.calcCriticalAngle(p);
-  m.zones = findZones(curve, m.critical_rad);
+  m.zones = calcZones(mech, p, curve, m.critical_rad);
   m.max_energy_J = *std::max_element(curve.energy_J.begin(), curve.energy_J.end());
   return m;
 }

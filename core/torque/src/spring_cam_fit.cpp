@@ -35,7 +35,7 @@ bool features(const Mechanism& mech, const ParamValues& p, SpringCamFitResult& f
   f.torque_at_0_Nm = c.torque_Nm.front();
   f.peak_Nm = peak->torque_Nm;
   f.pata_deg = radToDeg(peak->angle_rad);
-  const auto zones = findZones(c, std::nullopt);
+  const auto zones = calcZones(mech, p, c, std::nullopt);
   f.zero_from_deg = 180.0;
   if (!zones.empty() && zones.back().kind == "zero") f.zero_from_deg = radToDeg(zones.back().from_rad);
   return true;

@@ -43,12 +43,17 @@ struct Zone {
 /// `critical_rad` splits assisting zones into phase I and II.
 std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_rad);
 
+/// findZones, then every edge between a zero and an assisting zone refined by bisection on the
+/// mechanism's torque between its two grid samples (30 halvings: 0.5 deg / 2^30).
+std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const Curve& curve,
+                            std::optional<double> critical_rad);
+
 /// Everything the curve command and the panels show. Throws InputError when `p` is invalid
 /// (the message is Curve::invalid_reason).
 struct Metrics {
   Peak peak;
   std::optional<double> critical_rad;  ///< theta_c where the mechanism has one
-  std::vector<Zone> zones;             ///< in angle order, covering [0, pi]
+  std::vector<Zone> zones;             ///< in angle order, covering [0, pi], edges refined
   double max_energy_J = 0.0;           ///< largest stored energy over [0, pi]
 };
 Metrics calcMetrics(const Mechanism& mech, const ParamValues& p);

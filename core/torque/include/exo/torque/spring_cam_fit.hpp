@@ -51,7 +51,8 @@ SpringCamFitResult fitSpringCamToPublished(const ParamValues& start,
 
 /// Global search: `samples` random geometries within `bounds` (std::mt19937 seeded with `seed`,
 /// uniform per parameter), the `starts` best valid ones refined by fitSpringCamToPublished; the
-/// best result. This is how the shipped preset was made (samples 4000, starts 8, seed 2023).
+/// best result. The shipped preset came from samples 6000, starts 24, seed 2023
+/// (docs/decisions-torque-a.md D-TORQUE-3).
 SpringCamFitResult searchSpringCamGeometry(const ParamValues& base, int samples, int starts,
                                            unsigned seed,
                                            const PublishedSpringCamCurve& target = {},
