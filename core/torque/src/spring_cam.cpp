@@ -214,48 +214,61 @@ Node evalNode(const CamFrame& f, double gamma, bool paper) {
 // Tabulates from gamma = 0 until the hinge angle reaches theta_min. Empty string = valid.
 std::string buildTable(const SetValues& s, double theta_min, bool paper, Table& t) {
   const CamFrame& f = s.frame;
-  const Node a0 = evalNode(f, 0.0, paper);
-  const Node b0 = evalNode(f, kPi, paper);
+  // Cable A at node i is the cable at argument j = i, cable B the cable at j = N - i (eq. A-5):
+  // the two ranges overlap, so each argument is evaluated once (j from -N to 2N).
+  constexpr int N = kNodesPerPi;
+  std::vector<Node> cache(3 * N + 1);
+  std::vector<char> have(3 * N + 1, 0);
+  auto cable = [&](int j) -> const Node& {
+    const auto k = static_cast<std::size_t>(j + N);
+    if (!have[k]) {
+      cache[k] = evalNode(f, j * t.dg, paper);
+      have[k] = 1;
+    }
+    return cache[k];
+  };
+  const Node a0 = cable(0);
+  const Node b0 = cable(N);
   t.x10 = a0.cable.travel_m;
+  for (auto* v : {&t.xa, &t.ma, &t.xb, &t.mb, &t.alpha}) v->reserve(2 * kNodesPerPi + 2);
   const double x20 = b0.cable.travel_m;
-  const double max_gamma = 2.0 * kPi;
   for (int i = 0;; ++i) {
     const double gamma = i * t.dg;
-    const Node a = i == 0 ? a0 : evalNode(f, gamma, paper);
-    const Node b = i == 0 ? b0 : evalNode(f, kPi - gamma, paper);
+    const Node& a = cable(i);
+    const Node& b = cable(N - i);
     const double alpha =
         i == 0 ? s.alpha0 : s.alpha0 - std::abs(b.cable.travel_m - x20) / s.r0;  // D-TORQUE-1
-    const std::string where = atAngle(alpha, gamma);
+    const auto where = [&] { return atAngle(alpha, gamma); };  // built only for a message
     if (a.cable.free_m < 0.0 || b.cable.free_m < 0.0)
       return std::string("negative square root in l_3 = sqrt(l_2^2 - (r + r_3)^2): the ") +
              (a.cable.free_m < 0.0 ? "spring-side" : "hinge-side") +
-             " roller overlaps the cam" + where;
+             " roller overlaps the cam" + where();
     if (a.cable.wrap_rad <= 0.0)
       return "cable A is not wrapped on the cam (wrap angle " +
              formatNumber(radToDeg(a.cable.wrap_rad), 4) +
-             " deg): the rollers are too far from the cam for its radius" + where;
+             " deg): the rollers are too far from the cam for its radius" + where();
     if (a.cable.wrap_rad >= 2.0 * kPi)
-      return "cable A would wrap more than one full turn on the cam" + where;
+      return "cable A would wrap more than one full turn on the cam" + where();
     if (b.cable.wrap_rad <= 0.0)
       return "cable B unwinds completely from the cam (its wrap angle reaches 0): the cam cannot "
-             "pay out enough cable to lower the arm; increase r or dr, or decrease r0" + where;
+             "pay out enough cable to lower the arm; increase r or dr, or decrease r0" + where();
     if (b.cable.wrap_rad >= 2.0 * kPi)
-      return "cable B would wrap more than one full turn on the cam" + where;
+      return "cable B would wrap more than one full turn on the cam" + where();
     if (b.slope <= 0.0)
       return "the moment arm of cable B about the cam axis vanishes (r_2 = " +
              formatNumber(b.cable.arm_m * 1e3, 4) + " mm): the hinge would stop driving the cam" +
-             where;
+             where();
     const bool loaded = a.cable.travel_m - t.x10 > s.l0;
     if (loaded && a.slope <= 0.0)
       return "cable A crosses the cam axis (r_1 = " + formatNumber(a.cable.arm_m * 1e3, 4) +
-             " mm): the spring would turn the cam past dead centre" + where;
+             " mm): the spring would turn the cam past dead centre" + where();
     t.xa.push_back(a.cable.travel_m);
     t.ma.push_back(a.slope);
     t.xb.push_back(b.cable.travel_m);
     t.mb.push_back(-b.slope);
     t.alpha.push_back(alpha);
     if (alpha <= theta_min) return {};
-    if (gamma >= max_gamma)
+    if (i >= 2 * N)
       return "the cam would have to turn more than a full revolution to lower the arm to theta = " +
              formatNumber(radToDeg(theta_min), 4) + " deg (it reaches " +
              formatNumber(radToDeg(alpha), 4) + " deg)";
@@ -318,6 +331,7 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
   curve.torque_Nm.resize(theta_rad.size());
   curve.energy_J.resize(theta_rad.size());
   const std::size_t last = t.alpha.size() - 1;
+  std::size_t hint = 0;
   for (std::size_t q = 0; q < theta_rad.size(); ++q) {
     const double theta = theta_rad[q];
     if (theta >= s.alpha0 || last == 0) {  // cam at rest, cable B slack: no torque, no energy
@@ -325,11 +339,22 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
       curve.energy_J[q] = 0.0;
       continue;
     }
-    // Interval i with alpha[i] >= theta >= alpha[i+1] (alpha strictly decreasing).
-    const auto it = std::lower_bound(t.alpha.begin(), t.alpha.end(), theta,
-                                     [](double a, double th) { return a > th; });
-    std::size_t i = it == t.alpha.begin() ? 0 : static_cast<std::size_t>(it - t.alpha.begin()) - 1;
-    i = std::min(i, last - 1);
+    // Interval i with alpha[i] >= theta >= alpha[i+1] (alpha strictly decreasing): the previous
+    // sample's interval or its neighbour when the grid is sorted, else a binary search.
+    std::size_t i = hint;
+    if (!(t.alpha[i] >= theta && theta >= t.alpha[i + 1])) {
+      if (i + 2 <= last && t.alpha[i + 1] >= theta && theta >= t.alpha[i + 2]) {
+        ++i;
+      } else if (i > 0 && t.alpha[i - 1] >= theta && theta >= t.alpha[i]) {
+        --i;
+      } else {
+        const auto it = std::lower_bound(t.alpha.begin(), t.alpha.end(), theta,
+                                         [](double a, double th) { return a > th; });
+        i = it == t.alpha.begin() ? 0 : static_cast<std::size_t>(it - t.alpha.begin()) - 1;
+        i = std::min(i, last - 1);
+      }
+    }
+    hint = i;
     const double dg = t.dg;
     const double xb0 = t.xb[i], xb1 = t.xb[i + 1];
     const double sb0 = t.mb[i] * dg, sb1 = t.mb[i + 1] * dg;
@@ -337,15 +362,25 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
     const double target = x20 - s.r0 * (s.alpha0 - theta);
     // Newton on the monotone cubic, started from the linear interpolate; bisection guard.
     double lo = 0.0, hi = 1.0;
-    double u = std::clamp((target - xb0) / (xb1 - xb0), 0.0, 1.0);
-    for (int iter = 0; iter < 30; ++iter) {
+    // Start from the Hermite interpolant of the inverse map u(x_2) (its end slopes are the
+    // reciprocals of x_2's), accurate to O(h^4): Newton then needs one or two steps.
+    const double dx = xb1 - xb0;
+    const double X = std::clamp((target - xb0) / dx, 0.0, 1.0);
+    double u = std::clamp(hermite(X, 0.0, dx / sb0, 1.0, dx / sb1), 0.0, 1.0);
+    for (int iter = 0; iter < 60; ++iter) {
       const double fval = hermite(u, xb0, sb0, xb1, sb1) - target;
       if (fval > 0.0) lo = u; else hi = u;  // x_2 decreases with u
       const double d = hermiteSlope(u, xb0, sb0, xb1, sb1);
-      double next = d < 0.0 ? u - fval / d : 0.5 * (lo + hi);
-      if (next <= lo || next >= hi) next = 0.5 * (lo + hi);
-      if (std::abs(next - u) < 1e-15) { u = next; break; }
-      u = next;
+      const double step = d < 0.0 ? -fval / d : INFINITY;
+      // Newton converges quadratically (error after a step ~ step^2 for this smooth cubic), so
+      // a step below 1e-6 leaves an error below ~1e-12 of a 0.75 deg node interval: far below
+      // any printed or fitted precision. Bisection when Newton leaves the bracket.
+      if (std::abs(step) < 1e-6) {
+        u = std::clamp(u + step, 0.0, 1.0);
+        break;
+      }
+      const double next = u + step;
+      u = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
     }
     double x1 = 0.0, r1 = 0.0, r2 = 0.0;
     if (!paper) {
