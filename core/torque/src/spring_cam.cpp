@@ -41,7 +41,7 @@
 // r_1 differs from dx_1/dgamma by up to a few per cent and the energy does not equal the integral
 // of the torque; it is kept to compare against what the authors plotted.
 //
-// Evaluation (speed, SPEC 8). The curve is wanted on a theta grid but the model is explicit in
+// Evaluation (speed, SPEC 8; docs/decisions-torque-a.md D-TORQUE-4). The curve is wanted on a theta grid but the model is explicit in
 // gamma. We tabulate x_1, x_2 and their exact slopes (r_1, -r_2) at nodes gamma_i = i pi/240 from
 // 0 until the hinge angle reaches the lowest requested theta, then, for each theta, solve the cubic
 // Hermite interpolant of x_2 for gamma (Newton on a cubic, no transcendentals) and take x_1, r_1,

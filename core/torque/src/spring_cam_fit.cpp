@@ -1,8 +1,8 @@
 // Fit of the spring-cam geometry to the published behaviour (see spring_cam_fit.hpp).
 // Four scaled residuals (torque at 0 deg, peak torque, PATA, start of the zero-torque zone)
-// against six geometric unknowns: the problem is under-determined, so the fit finds the
-// geometry nearest (in the Levenberg-Marquardt path) to the start point; the start point is
-// part of the preset's record (docs/decisions-torque-a.md D-TORQUE-3).
+// against seven unknowns (six geometric ones and alpha_0): under-determined, with many local
+// optima, so searchSpringCamGeometry runs the fit from the best of many seeded random starts
+// (docs/decisions-torque-a.md D-TORQUE-3).
 
 #include "exo/torque/spring_cam_fit.hpp"
 
