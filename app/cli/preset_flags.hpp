@@ -3,7 +3,7 @@
 // cmd_*.cpp files plus the shared sources it lists):
 //   --preset NAME|FILE.json   a preset by name from the asset directories, or a file
 //   --set KEY=VALUE           override a parameter, VALUE in its DISPLAY unit (mm, deg, N/mm),
-//                             repeatable (docs/decisions-torque-a.md D-TORQUE-7)
+//                             repeatable (docs/decisions.md D-TORQUE-7)
 
 #include <CLI/CLI.hpp>
 #include <charconv>

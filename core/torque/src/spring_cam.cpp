@@ -29,7 +29,7 @@
 // grows. Spring (eq. A-4): F_1 = k max(0, x_1 - x_10 - l_0). Cam balance (eq. 4): F_2 = F_1 r_1/r_2;
 // hinge torque (eq. A-6): tau = F_2 r_0. Stored energy E = k/2 max(0, x_1 - x_10 - l_0)^2.
 //
-// Hinge angle (SPEC 4.1 decision; docs/decisions-torque-a.md D-TORQUE-1): the paper writes
+// Hinge angle (SPEC 4.1 decision; docs/decisions.md D-TORQUE-1): the paper writes
 // alpha = alpha_0 - (x_2 - x_20)/r_0, which taken literally raises the arm as the spring is
 // compressed (x_2 falls). We use alpha = alpha_0 - |x_2 - x_20|/r_0: the hinge angle falls by
 // the cable-B travel. The shoulder flexion theta is the hinge angle. Then
@@ -41,7 +41,7 @@
 // r_1 differs from dx_1/dgamma by up to a few per cent and the energy does not equal the integral
 // of the torque; it is kept to compare against what the authors plotted.
 //
-// Evaluation (speed, SPEC 8; docs/decisions-torque-a.md D-TORQUE-4). The curve is wanted on a theta grid but the model is explicit in
+// Evaluation (speed, SPEC 8; docs/decisions.md D-TORQUE-4). The curve is wanted on a theta grid but the model is explicit in
 // gamma. We tabulate x_1, x_2 and their exact slopes (r_1, -r_2) at nodes gamma_i = i pi/240 from
 // 0 until the hinge angle reaches the lowest requested theta, then, for each theta, solve the cubic
 // Hermite interpolant of x_2 for gamma (Newton on a cubic, no transcendentals) and take x_1, r_1,

@@ -2,7 +2,7 @@
 // Four scaled residuals (torque at 0 deg, peak torque, PATA, start of the zero-torque zone)
 // against seven unknowns (six geometric ones and alpha_0): under-determined, with many local
 // optima, so searchSpringCamGeometry runs the fit from the best of many seeded random starts
-// (docs/decisions-torque-a.md D-TORQUE-3).
+// (docs/decisions.md D-TORQUE-3).
 
 #include "exo/torque/spring_cam_fit.hpp"
 

@@ -3,7 +3,7 @@
 //   1. the directory in the environment variable EXOSTUDIO_ASSETS,
 //   2. <directory of the running executable>/../share/exostudio (the installed .deb layout),
 //   3. the compile-time source-tree directory (EXOSTUDIO_ASSET_DIR, for the build tree).
-// Only existing directories are returned (docs/decisions-torque-a.md D-TORQUE-8).
+// Only existing directories are returned (docs/decisions.md D-TORQUE-8).
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Bench measurements: a measured torque curve (CSV "angle_deg,torque_Nm", header required, as
-// from a test bench) compared against a model and fitted (docs/decisions-torque-a.md D-TORQUE-10).
+// from a test bench) compared against a model and fitted (docs/decisions.md D-TORQUE-10).
 
 #include <optional>
 #include <string>

@@ -3,7 +3,7 @@
 // Levenberg-Marquardt in variables scaled to [0, 1] by the bounds, with a projected step and an
 // active set (a variable at a bound whose gradient pushes outward is frozen for that iteration).
 // The Jacobian is by central differences in the scaled variables (one-sided at a bound).
-// Own implementation rather than Eigen's unsupported LM: docs/decisions-torque-a.md D-TORQUE-9.
+// Own implementation rather than Eigen's unsupported LM: docs/decisions.md D-TORQUE-9.
 // A residual function may refuse a point (return false: outside the model's geometry); the
 // step is then rejected like an uphill step.
 

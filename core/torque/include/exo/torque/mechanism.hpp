@@ -53,7 +53,7 @@ class Mechanism {
   }
   /// True when energy_J is the integral of the torque (E(theta) = integral from theta to pi of
   /// tau), as for every physical model. False only for literal transcriptions kept for
-  /// comparison that break virtual work (spring_cam_paper, docs/decisions-torque-a.md D-TORQUE-2).
+  /// comparison that break virtual work (spring_cam_paper, docs/decisions.md D-TORQUE-2).
   virtual bool isEnergyConsistent() const { return true; }
 
   /// The defaults of params().

@@ -74,7 +74,7 @@ struct Sensitivity {
 
 /// Central differences with step 1e-4 of each parameter's metadata range (one-sided at a bound
 /// or next to an invalid set): the truncation error is O(step^2) ~ 1e-8 of the range squared,
-/// far below the 1e-9 N m resolution of the refined peak (docs/decisions-torque-a.md D-TORQUE-5).
+/// far below the 1e-9 N m resolution of the refined peak (docs/decisions.md D-TORQUE-5).
 /// Throws InputError when `p` is invalid.
 std::vector<Sensitivity> calcSensitivities(const Mechanism& mech, const ParamValues& p);
 

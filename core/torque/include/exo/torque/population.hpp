@@ -2,7 +2,7 @@
 // Population view: for one mechanism configuration, the assist fraction tau / tau_load at the
 // task angle over a grid of wearers (stature x mass x sex), and which of them fall inside a
 // band of their load. The assist torque does not depend on the wearer; the load does.
-// Grid defaults and the inclusive band: docs/decisions-torque-a.md D-TORQUE-10.
+// Grid defaults and the inclusive band: docs/decisions.md D-TORQUE-10.
 
 #include <vector>
 

@@ -6,7 +6,7 @@
 //    "params": {"k": 13500, "r0": 0.025, ...}}          (values SI, keys from ParamMeta)
 //
 // Every top-level key is required. A parameter missing from "params" takes its metadata default
-// and is listed in Preset::warnings (docs/decisions-torque-a.md D-TORQUE-6); an unknown parameter,
+// and is listed in Preset::warnings (docs/decisions.md D-TORQUE-6); an unknown parameter,
 // a value out of its range, a wrong mechanism id, a set outside the geometry or malformed JSON is
 // an InputError naming the file and the problem (with line and column for malformed JSON).
 

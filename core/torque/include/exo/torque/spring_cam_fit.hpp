@@ -35,7 +35,7 @@ struct SpringCamFitResult {
 
 /// Bounds of the geometry search (SI), "sensible" for a back-mounted generator: cam radius
 /// 10-40 mm, eccentricity 2-25 mm, roller radius 3-8 mm, roller offsets 10-80 mm, cavity 0-60 mm,
-/// and the hinge start angle alpha_0 130-200 deg (docs/decisions-torque-a.md D-TORQUE-3).
+/// and the hinge start angle alpha_0 130-200 deg (docs/decisions.md D-TORQUE-3).
 struct CamSearchBounds {
   std::vector<std::string> keys{"r", "dr", "r3", "h", "w", "l0", "alpha_0"};
   std::vector<double> lo{0.010, 0.002, 0.003, 0.010, 0.010, 0.0, 2.2689280275926285};
@@ -52,7 +52,7 @@ SpringCamFitResult fitSpringCamToPublished(const ParamValues& start,
 /// Global search: `samples` random geometries within `bounds` (std::mt19937 seeded with `seed`,
 /// uniform per parameter), the `starts` best valid ones refined by fitSpringCamToPublished; the
 /// best result. The shipped preset came from samples 6000, starts 24, seed 2023
-/// (docs/decisions-torque-a.md D-TORQUE-3).
+/// (docs/decisions.md D-TORQUE-3).
 SpringCamFitResult searchSpringCamGeometry(const ParamValues& base, int samples, int starts,
                                            unsigned seed,
                                            const PublishedSpringCamCurve& target = {},
