@@ -1,0 +1,6 @@
+# Device configuration files: format, canonical JSON, signing, schema, validation, reader, diff.
+# Qt-free; the device program (app/device-check) links only this library and its dependencies.
+exo_core_area(config LIBS exo::anthropometry exo::common
+              PRIVATE_LIBS nlohmann_json::nlohmann_json sodium)
+# The public headers use nlohmann::json in a few signatures.
+target_link_libraries(exo_config PUBLIC nlohmann_json::nlohmann_json)

@@ -1,0 +1,45 @@
+#pragma once
+// DeviceConfig <-> JSON body, and migration of older bodies to the current format version
+// (docs/decisions-config.md D-CONFIG-1):
+//   version 1: motor targets as motor-shaft turns ("motor_target_turns", a real); the encoder
+//              resolution was not stored (1024 counts per turn was implied).
+//   version 2: motor targets as encoder counts ("motor_target_counts", an integer) and
+//              mechanism.encoder_counts_per_turn stored.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "exo/config/device_config.hpp"
+
+namespace exo::config {
+
+/// The JSON body of `config` (current version layout).
+nlohmann::json toBody(const DeviceConfig& config);
+
+/// The config of a body that passed checkBodyStructure(). Throws InputError listing every
+/// structural problem otherwise.
+DeviceConfig fromBody(const nlohmann::json& body);
+
+/// `config` with every real rounded to what its canonical text reads back as, so that a config
+/// built in memory compares equal to the one read from its file.
+DeviceConfig canonicalized(const DeviceConfig& config);
+
+/// Encoder resolution implied by version-1 files.
+inline constexpr std::int64_t kVersion1CountsPerTurn = 1024;
+
+struct Migration {
+  nlohmann::json body;             ///< in the current layout
+  int from_version = kFormatVersion;
+  std::vector<std::string> steps;  ///< what was changed, one line per step
+};
+
+/// The body's format_version, or 0 when it has none that is an integer.
+int bodyVersion(const nlohmann::json& body);
+
+/// Migrates a body of version kOldestFormatVersion..kFormatVersion to the current layout. Fields
+/// a migration needs but that are missing or of the wrong type are left for the structural
+/// check to report. Throws InputError for another version.
+Migration migrateBody(nlohmann::json body);
+
+}  // namespace exo::config
