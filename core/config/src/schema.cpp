@@ -303,7 +303,14 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
                       ", got " + describeValue(v));
         return;
       }
-      const double x = v.get<double>();
+      double x = v.get<double>();
+      // Reals are stored with 9 significant digits (D-CONFIG-2): a bound like 170 deg in rad
+      // reads back up to 5e-10 relative away, so allow 1e-8 relative at the bounds.
+      const double tol = 1e-8 * std::max(std::fabs(node.param.min_value), std::fabs(node.param.max_value));
+      if (node.type == FieldType::Real && std::isfinite(x)) {
+        if (x < node.param.min_value && x >= node.param.min_value - tol) x = node.param.min_value;
+        if (x > node.param.max_value && x <= node.param.max_value + tol) x = node.param.max_value;
+      }
       try {
         requireInRange(node.param.label, path, node.param.unit.toDisplay(x),
                        node.param.unit.toDisplay(node.param.min_value),

@@ -71,7 +71,7 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     out.push_back("device.firmware_min_version " + c.device.firmware_min_version +
                   " is newer than device.firmware_max_version " + c.device.firmware_max_version);
   // The 170 deg safety limit (SPEC 4.2: theta_max = 170 deg).
-  if (lim.max_flexion_rad > degToRad(170.0) + 1e-9)
+  if (lim.max_flexion_rad > degToRad(170.0) * (1.0 + 1e-8))  // 9-digit storage
     out.push_back("limits.max_flexion_rad = " + deg(lim.max_flexion_rad) + " exceeds the 170 deg safety limit");
 
   double load90 = 0.0;

@@ -1,0 +1,297 @@
+// exostudio-cli export: the signed device configuration file (SPEC 7, docs/cli-config.md).
+// Semi-active: the level table for the wearer and the PATA / beta (level_table_spec43 until the
+// lead swaps in core/torque's motorised model). Passive: the settings sheet. An unsafe
+// configuration is refused with every reason (exit 2) and nothing is written.
+
+#include <charconv>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+
+#include "command.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+#include "exo/common/version.hpp"
+#include "exo/config/build_config.hpp"
+#include "exo/config/codec.hpp"
+#include "exo/config/config_file.hpp"
+#include "exo/config/key_files.hpp"
+#include "exo/config/level_table_spec43.hpp"
+#include "exo/config/schema.hpp"
+#include "exo/config/validate.hpp"
+#include "output.hpp"
+#include "wearer_flags.hpp"
+
+namespace exo::cli {
+namespace {
+
+using namespace exo::config;
+
+struct ExportFlags {
+  WearerFlags wearer;
+  std::string device = "semi-active";
+  std::optional<double> task_deg, beta_deg;
+  std::optional<std::string> serial, model, firmware_min, firmware_max;
+  std::vector<std::string> sets;
+  std::string key_dir;
+  std::string output;
+  OutputFlags out;
+};
+
+DeviceKind kindFromFlag(const std::string& s) {
+  if (s == "semi-active") return DeviceKind::SemiActive;
+  if (s == "pulley") return DeviceKind::PassivePulley;
+  if (s == "spring-cam") return DeviceKind::PassiveSpringCam;
+  throw InputError("device", "--device '" + s + "' is not known: expected semi-active, pulley or spring-cam");
+}
+
+double parseNumber(const std::string& key, const std::string& text) {
+  double v = 0.0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
+    throw InputError(key, "--set " + key + "=" + text + ": the value is not a finite number");
+  return v;
+}
+
+// Every input --set may change, bound to where it goes. Values are SI (the key's unit).
+using Setter = std::function<void(const std::string& value)>;
+
+struct Targets {
+  SemiActiveInputs semi;
+  Spec43Params model;
+  PassiveInputs passive;
+};
+
+std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
+  std::map<std::string, Setter> s;
+  auto real = [&s](const std::string& key, std::vector<double*> dests) {
+    s[key] = [key, dests](const std::string& v) {
+      const double x = parseNumber(key, v);
+      if (const FieldNode* f = findBodyField(key)) checkParam(f->param, x);
+      for (double* d : dests) *d = x;
+    };
+  };
+  HardLimits& lim = kind == DeviceKind::SemiActive ? t.semi.limits : t.passive.limits;
+  real("limits.max_assist_torque_Nm", {&lim.max_assist_torque_Nm});
+  real("limits.max_load_fraction", {&lim.max_load_fraction});
+  real("limits.max_flexion_rad", {&lim.max_flexion_rad});
+  if (kind == DeviceKind::SemiActive) {
+    real("limits.nut_travel_min_m", {&lim.nut_travel_min_m});
+    real("limits.nut_travel_max_m", {&lim.nut_travel_max_m});
+    real("limits.max_spring_extension_m", {&lim.max_spring_extension_m});
+    MechanismRecord& m = t.semi.mechanism;
+    real("mechanism.spring_stiffness_N_per_m", {&m.spring_stiffness_N_per_m, &t.model.spring_stiffness_N_per_m});
+    real("mechanism.wire_preload_m", {&m.wire_preload_m, &t.model.wire_preload_m});
+    real("mechanism.level_step_m", {&m.level_step_m, &t.model.level_step_m});
+    real("mechanism.screw_pitch_m", {&m.drive.screw_pitch_m, &t.model.drive.screw_pitch_m});
+    real("mechanism.gear_ratio", {&m.drive.gear_ratio, &t.model.drive.gear_ratio});
+    s["mechanism.encoder_counts_per_turn"] = [&t](const std::string& v) {
+      const double x = parseNumber("mechanism.encoder_counts_per_turn", v);
+      checkParam(findBodyField("mechanism.encoder_counts_per_turn")->param, x);
+      if (x != std::floor(x)) throw InputError("mechanism.encoder_counts_per_turn", "encoder counts must be a whole number");
+      t.semi.mechanism.drive.counts_per_turn = t.model.drive.counts_per_turn = static_cast<std::int64_t>(x);
+    };
+    ControllerGains& g = t.semi.controller;
+    real("controller.control_rate_Hz", {&g.control_rate_Hz});
+    real("controller.kp_A_per_rad", {&g.kp_A_per_rad});
+    real("controller.ki_A_per_rad_s", {&g.ki_A_per_rad_s});
+    real("controller.kd_A_s_per_rad", {&g.kd_A_s_per_rad});
+    real("controller.velocity_ff_A_s_per_rad", {&g.velocity_ff_A_s_per_rad});
+    real("controller.acceleration_ff_A_s2_per_rad", {&g.acceleration_ff_A_s2_per_rad});
+    real("controller.max_velocity_rad_per_s", {&g.max_velocity_rad_per_s});
+    real("controller.max_acceleration_rad_per_s2", {&g.max_acceleration_rad_per_s2});
+    real("controller.current_limit_A", {&g.current_limit_A});
+    // Parameters of the temporary SPEC 4.3 level-table model (not stored in the file).
+    real("model.force_arm_m", {&t.model.force_arm_m});
+    real("model.rail_distance_m", {&t.model.rail_distance_m});
+    real("model.pulley_radius_m", {&t.model.pulley_radius_m});
+    real("model.wire_slack_m", {&t.model.wire_slack_m});
+  } else {
+    PassiveSettings& p = t.passive.settings;
+    real("settings.spring_stiffness_N_per_m", {&p.spring_stiffness_N_per_m});
+    real("settings.pretension_m", {&p.pretension_m});
+    s["settings.spring_part"] = [&p](const std::string& v) { p.spring_part = v; };
+    if (kind == DeviceKind::PassivePulley) {
+      auto integer = [&s](const std::string& key, std::optional<std::int64_t>* dest) {
+        s[key] = [key, dest](const std::string& v) {
+          const double x = parseNumber(key, v);
+          checkParam(findBodyField(key)->param, x);
+          if (x != std::floor(x)) throw InputError(key, key + " must be a whole number, got " + v);
+          *dest = static_cast<std::int64_t>(x);
+        };
+      };
+      auto optreal = [&s](const std::string& key, std::optional<double>* dest) {
+        s[key] = [key, dest](const std::string& v) {
+          const double x = parseNumber(key, v);
+          checkParam(findBodyField(key)->param, x);
+          *dest = x;
+        };
+      };
+      integer("settings.pulley_hole", &p.pulley_hole);
+      optreal("settings.pulley_hole_angle_rad", &p.pulley_hole_angle_rad);
+      integer("settings.beta_slot", &p.beta_slot);
+      optreal("settings.beta_rad", &p.beta_rad);
+    } else {
+      s["settings.hinge_start_angle_rad"] = [&p](const std::string& v) {
+        const double x = parseNumber("settings.hinge_start_angle_rad", v);
+        checkParam(findBodyField("settings.hinge_start_angle_rad")->param, x);
+        p.hinge_start_angle_rad = x;
+      };
+    }
+  }
+  return s;
+}
+
+void applySets(const std::vector<std::string>& sets, std::map<std::string, Setter>& table) {
+  for (const std::string& item : sets) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    auto it = table.find(key);
+    if (eq == std::string::npos || it == table.end()) {
+      std::string known;
+      for (const auto& [k, _] : table) known += "\n  " + k;
+      throw InputError("set", "--set '" + item + "' is not KEY=VALUE with a key this device accepts:" + known);
+    }
+    it->second(item.substr(eq + 1));
+  }
+}
+
+void runExport(const ExportFlags& f) {
+  const DeviceKind kind = kindFromFlag(f.device);
+  const Wearer wearer = makeWearerFromFlags(f.wearer);
+  if (f.task_deg && f.beta_deg)
+    throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
+  Targets t;
+  if (kind != DeviceKind::SemiActive) t.passive = defaultPassiveInputs(kind);
+  DeviceIdentity& id = kind == DeviceKind::SemiActive ? t.semi.device : t.passive.device;
+  id.kind = kind;
+  if (f.serial) id.serial = *f.serial;
+  if (f.model) id.model = *f.model;
+  if (f.firmware_min) id.firmware_min_version = *f.firmware_min;
+  if (f.firmware_max) id.firmware_max_version = *f.firmware_max;
+  auto table = setters(t, kind);
+  applySets(f.sets, table);
+
+  DeviceConfig config;
+  std::optional<LevelTable> levels;
+  if (kind == DeviceKind::SemiActive) {
+    if (!f.task_deg && !f.beta_deg)
+      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, 90-150 deg) or --beta-deg (-30 to 30 deg)");
+    t.semi.wearer = wearer.spec;
+    double beta = 0.0;
+    if (f.task_deg) {
+      requireInRange("Task angle", "task_deg", *f.task_deg, 0.0, 180.0, "deg");
+      t.semi.task_angle_rad = degToRad(*f.task_deg);
+      beta = calcBetaForPataSpec43(t.model, degToRad(*f.task_deg));
+      if (beta < degToRad(-30.0) - 1e-12 || beta > degToRad(30.0) + 1e-12)
+        throw InputError("task_deg", "task angle (task_deg) = " + formatNumber(*f.task_deg) +
+                                         " deg is not accepted: the PATA can be set from 90 to 150 deg (beta -30 to 30 deg)");
+    } else {
+      beta = degToRad(*f.beta_deg);
+    }
+    levels = calcLevelTableSpec43(t.model, wearer, beta);
+    config = makeSemiActiveConfig(t.semi, *levels, kVersion);
+  } else {
+    if (f.task_deg) throw InputError("task_deg", "--task-deg applies to the semi-active device only");
+    if (f.beta_deg) {
+      if (kind != DeviceKind::PassivePulley) throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
+      requireInRange("Rail angle", "beta_deg", *f.beta_deg, -30.0, 30.0, "deg");
+      t.passive.settings.beta_rad = degToRad(*f.beta_deg);
+    }
+    t.passive.wearer = wearer.spec;
+    config = makePassiveConfig(t.passive, kVersion);
+  }
+
+  auto reasons = validateConfig(config);
+  if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
+  const KeyPaths keys = keyPathsIn(f.key_dir);
+  SecretKey secret;
+  try {
+    secret = loadSecretKey(keys.secret_path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError("key", std::string(e.what()) + " (create the studio's key pair with `exostudio-cli keygen`)");
+  }
+  exportConfigFile(f.output, config, secret);
+  const ReadResult check = readConfigFile(f.output, ReadOptions{});
+  if (check.status != ReadStatus::Unsigned && check.status != ReadStatus::Ok)
+    throw std::runtime_error("the written file does not read back: " + check.messages.front());
+
+  if (config.device.kind == DeviceKind::SemiActive) {
+    CsvTable csv{{"level", "peak_torque_Nm", "nut_travel_m", "spring_extension_m", "spindle_angle_rad", "motor_target_counts"}, {}};
+    csv.columns.assign(6, {});
+    std::vector<Level> rows{*config.free_mode};
+    rows.insert(rows.end(), config.levels.begin(), config.levels.end());
+    for (const Level& l : rows) {
+      csv.columns[0].push_back(l.level);
+      csv.columns[1].push_back(l.peak_torque_Nm);
+      csv.columns[2].push_back(l.nut_travel_m);
+      csv.columns[3].push_back(l.spring_extension_m);
+      csv.columns[4].push_back(l.spindle_angle_rad);
+      csv.columns[5].push_back(static_cast<double>(l.motor_target_counts));
+    }
+    writeCsvIfAsked(f.out, csv);
+  }
+  const std::string sha = check.sha256;
+  const std::string key_id = keyId(publicKeyOf(secret));
+  if (f.out.json) {
+    nlohmann::json j;
+    j["command"] = "export";
+    j["inputs"] = {{"wearer", wearerInputsJson(wearer.spec)},
+                   {"device", f.device},
+                   {"task_deg", f.task_deg ? nlohmann::json(*f.task_deg) : nlohmann::json(nullptr)},
+                   {"beta_deg", f.beta_deg ? nlohmann::json(*f.beta_deg) : nlohmann::json(nullptr)},
+                   {"set", f.sets},
+                   {"output", f.output},
+                   {"key_dir", keys.dir}};
+    j["output_path"] = f.output;
+    j["format_version"] = kFormatVersion;
+    j["sha256"] = sha;
+    j["key_id"] = key_id;
+    j["body"] = toBody(config);
+    if (levels) j["levels_model"] = levels->model;
+    printJson(j);
+    return;
+  }
+  std::cout << "Wrote " << f.output << " (format version " << kFormatVersion << ", sha256 " << sha
+            << ", signed with key " << key_id << ")\n";
+  if (config.device.kind == DeviceKind::SemiActive) {
+    std::printf("PATA %.1f deg, beta %.1f deg; arm load at 90 deg %.3f N m\n", radToDeg(config.pata->pata_rad),
+                radToDeg(config.pata->beta_rad), config.wearer.load_torque_90deg_Nm);
+    std::printf("%-6s %-7s %10s %9s %10s %14s\n", "level", "name", "torque_Nm", "nut_mm", "spring_mm", "motor_counts");
+    std::vector<Level> rows{*config.free_mode};
+    rows.insert(rows.end(), config.levels.begin(), config.levels.end());
+    for (const Level& l : rows)
+      std::printf("%-6d %-7s %10.3f %9.3f %10.3f %14lld\n", l.level, l.name.c_str(), l.peak_torque_Nm,
+                  l.nut_travel_m * 1e3, l.spring_extension_m * 1e3, static_cast<long long>(l.motor_target_counts));
+  } else {
+    std::cout << "Settings sheet for " << toString(config.device.kind) << " (" << config.device.model << ")\n";
+  }
+}
+
+void registerExport(CLI::App& app) {
+  static ExportFlags flags;
+  auto* cmd = app.add_subcommand("export", "Write the signed device configuration file (refuses unsafe settings)");
+  addWearerFlags(cmd, flags.wearer, true);
+  cmd->add_option("--device", flags.device, "semi-active (default), pulley or spring-cam")->capture_default_str();
+  auto* task = cmd->add_option("--task-deg", flags.task_deg, "Semi-active: task angle = PATA (deg), 90-150");
+  auto* beta = cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
+  task->excludes(beta);
+  cmd->add_option("--serial", flags.serial, "Device serial number");
+  cmd->add_option("--model", flags.model, "Device model name");
+  cmd->add_option("--firmware-min", flags.firmware_min, "Oldest firmware that may load the file (x.y.z)");
+  cmd->add_option("--firmware-max", flags.firmware_max, "Newest firmware that may load the file (x.y.z)");
+  cmd->add_option("--set", flags.sets, "KEY=VALUE in SI units, e.g. limits.max_assist_torque_Nm=12 (repeatable; "
+                                       "see docs/cli-config.md)");
+  cmd->add_option("--key-dir", flags.key_dir, "Directory of the studio's key pair (default ~/.config/exostudio)");
+  cmd->add_option("-o,--output", flags.output, "The configuration file to write")->required();
+  addOutputFlags(cmd, flags.out);
+  cmd->callback([] { runExport(flags); });
+}
+
+}  // namespace
+EXO_CLI_COMMAND(export, registerExport);
+}  // namespace exo::cli
