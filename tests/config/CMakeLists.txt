@@ -1,0 +1,18 @@
+# Tests of core/config. test_device_check runs the real exostudio-device-check when it is built.
+set(config_tests fixtures.cpp test_canonical.cpp test_crypto.cpp test_level_table.cpp test_schema.cpp
+    test_validate.cpp test_config_file.cpp test_diff.cpp test_atomic_export.cpp)
+if(TARGET exostudio-device-check)
+  list(APPEND config_tests test_device_check.cpp)
+endif()
+exo_add_gtest(test_config SOURCES ${config_tests} LIBS exo::config)
+if(TARGET exostudio-device-check)
+  target_compile_definitions(test_config PRIVATE EXOSTUDIO_DEVICE_CHECK="$<TARGET_FILE:exostudio-device-check>")
+  add_dependencies(test_config exostudio-device-check)
+endif()
+
+# The libFuzzer target of the reader (clang only; tools/fuzz-config.sh builds and runs it).
+# At merge this option belongs in cmake/ExoOptions.cmake and the folder in tests/CMakeLists.txt.
+option(EXOSTUDIO_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(EXOSTUDIO_FUZZ)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+// Shared inputs of the core/config tests: a sample configuration per device kind, one key pair
+// per test binary, temporary directories.
+
+#include <string>
+
+#include "exo/config/crypto.hpp"
+#include "exo/config/device_config.hpp"
+#include "exo/config/level_table_spec43.hpp"
+
+namespace exo::config::fixture {
+
+/// Semi-active, 1.75 m 85 kg male (SPEC table III row 1), PATA at `task_deg`.
+DeviceConfig sampleSemiActive(double task_deg = 120.0, double height_m = 1.75, double mass_kg = 85.0);
+DeviceConfig samplePulley();
+DeviceConfig sampleSpringCam();
+
+/// A key pair made once per process.
+const KeyPair& testKeys();
+/// A second, different key pair.
+const KeyPair& otherKeys();
+
+/// A fresh empty directory under the temp directory.
+std::string freshDir(const std::string& name);
+
+}  // namespace exo::config::fixture

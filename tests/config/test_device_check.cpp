@@ -1,0 +1,129 @@
+// exostudio-device-check, the device side: each kind of bad file gets its own message and exit
+// code (docs/cli-config.md). The files are made here from a good one.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "exo/common/atomic_file.hpp"
+#include "exo/config/canonical_json.hpp"
+#include "exo/config/codec.hpp"
+#include "exo/config/config_file.hpp"
+#include "exo/config/key_files.hpp"
+#include "fixtures.hpp"
+
+using namespace exo::config;
+using nlohmann::json;
+
+namespace {
+
+struct CheckRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CheckRun runCheck(const std::vector<std::string>& args, const std::string& dir) {
+  const std::string out = dir + "/stdout", err = dir + "/stderr";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<std::string> copy = args;
+    std::string prog = EXOSTUDIO_DEVICE_CHECK;
+    std::vector<char*> argv{prog.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(127);
+    ::execv(prog.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
+}
+
+class DeviceCheck : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fixture::freshDir("device_check");
+    pub_ = dir_ + "/device-signing.pub";
+    exo::writeFileAtomic(pub_, formatPublicKeyFile(fixture::testKeys().public_key));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  CheckRun check(const std::string& text, std::vector<std::string> extra = {}) {
+    const std::string f = dir_ + "/config.json";
+    exo::writeFileAtomic(f, text);
+    std::vector<std::string> args{f, "--pubkey", pub_};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runCheck(args, dir_);
+  }
+  std::string good() const { return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key); }
+  std::string dir_, pub_;
+};
+
+}  // namespace
+
+TEST_F(DeviceCheck, AGoodFileIsAcceptedAndItsLevelTablePrinted) {
+  const CheckRun r = check(good());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("OK: signature by key " + keyId(fixture::testKeys().public_key) + " verified"), std::string::npos);
+  EXPECT_NE(r.out.find("2      medium       7.694"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-2487178"), std::string::npos) << r.out;
+}
+
+TEST_F(DeviceCheck, EachBadFileHasItsOwnExitCodeAndMessage) {
+  const std::string g = good();
+  std::string tampered = g;
+  tampered.replace(tampered.find("\"peak_torque_Nm\": 9.13360316"), 28, "\"peak_torque_Nm\": 19.1336032");
+  json b3 = toBody(fixture::sampleSemiActive());
+  b3["format_version"] = 3;
+  DeviceConfig unsafe = fixture::sampleSemiActive();
+  unsafe.limits.max_assist_torque_Nm = 8.0;
+  json invalid = toBody(fixture::sampleSemiActive());
+  invalid["levels"][0].erase("name");
+  const auto& k = fixture::testKeys().secret_key;
+  const struct {
+    std::string name, text;
+    int code;
+    std::string message;
+  } cases[] = {
+      {"truncated", g.substr(0, g.size() / 3), 4, "truncated"},
+      {"malformed", "{not json", 5, "malformed"},
+      {"wrong version", encodeBodyFile(b3, &k), 6, "wrong version: format_version 3"},
+      {"tampered", tampered, 7, "checksum mismatch"},
+      {"unsigned", encodeConfigFile(fixture::sampleSemiActive(), nullptr), 8, "unsigned"},
+      {"wrongly signed", encodeConfigFile(fixture::sampleSemiActive(), &fixture::otherKeys().secret_key), 9,
+       "not with the installed key"},
+      {"invalid content", encodeBodyFile(invalid, &k), 10, "levels[0].name: missing"},
+      {"unsafe", encodeConfigFile(unsafe, &k), 11, "exceeds limits.max_assist_torque_Nm = 8 N m"},
+  };
+  std::set<int> codes;
+  for (const auto& c : cases) {
+    const CheckRun r = check(c.text);
+    EXPECT_EQ(r.code, c.code) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("REFUSED"), std::string::npos);
+    EXPECT_TRUE(r.out.empty()) << c.name;
+    codes.insert(r.code);
+  }
+  EXPECT_EQ(codes.size(), std::size(cases));
+}
+
+TEST_F(DeviceCheck, FirmwareUsageAndUnreadableFilesHaveTheirOwnCodes) {
+  EXPECT_EQ(check(good(), {"--firmware", "2.1.0"}).code, 12);
+  EXPECT_EQ(check(good(), {"--firmware", "1.2.0"}).code, 0);
+  EXPECT_EQ(runCheck({dir_ + "/missing.json", "--pubkey", pub_}, dir_).code, 3);
+  EXPECT_EQ(runCheck({dir_ + "/missing.json"}, dir_).code, 2);            // no --pubkey
+  EXPECT_EQ(runCheck({dir_ + "/x.json", "--pubkey", dir_ + "/none"}, dir_).code, 2);
+  EXPECT_EQ(runCheck({}, dir_).code, 2);
+}
