@@ -55,6 +55,15 @@ double parseNumber(const std::string& key, const std::string& text) {
   return v;
 }
 
+// Range check of a --set value, naming the full key ("controller.kp_A_per_rad").
+void checkSet(const std::string& key, double x) {
+  if (const FieldNode* f = findBodyField(key)) {
+    ParamMeta m = f->param;
+    m.key = key;
+    checkParam(m, x);
+  }
+}
+
 // Every input --set may change, bound to where it goes. Values are SI (the key's unit).
 using Setter = std::function<void(const std::string& value)>;
 
@@ -69,7 +78,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
   auto real = [&s](const std::string& key, std::vector<double*> dests) {
     s[key] = [key, dests](const std::string& v) {
       const double x = parseNumber(key, v);
-      if (const FieldNode* f = findBodyField(key)) checkParam(f->param, x);
+      checkSet(key, x);
       for (double* d : dests) *d = x;
     };
   };
@@ -89,7 +98,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
     real("mechanism.gear_ratio", {&m.drive.gear_ratio, &t.model.drive.gear_ratio});
     s["mechanism.encoder_counts_per_turn"] = [&t](const std::string& v) {
       const double x = parseNumber("mechanism.encoder_counts_per_turn", v);
-      checkParam(findBodyField("mechanism.encoder_counts_per_turn")->param, x);
+      checkSet("mechanism.encoder_counts_per_turn", x);
       if (x != std::floor(x)) throw InputError("mechanism.encoder_counts_per_turn", "encoder counts must be a whole number");
       t.semi.mechanism.drive.counts_per_turn = t.model.drive.counts_per_turn = static_cast<std::int64_t>(x);
     };
@@ -117,7 +126,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
       auto integer = [&s](const std::string& key, std::optional<std::int64_t>* dest) {
         s[key] = [key, dest](const std::string& v) {
           const double x = parseNumber(key, v);
-          checkParam(findBodyField(key)->param, x);
+          checkSet(key, x);
           if (x != std::floor(x)) throw InputError(key, key + " must be a whole number, got " + v);
           *dest = static_cast<std::int64_t>(x);
         };
@@ -125,7 +134,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
       auto optreal = [&s](const std::string& key, std::optional<double>* dest) {
         s[key] = [key, dest](const std::string& v) {
           const double x = parseNumber(key, v);
-          checkParam(findBodyField(key)->param, x);
+          checkSet(key, x);
           *dest = x;
         };
       };
@@ -136,7 +145,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
     } else {
       s["settings.hinge_start_angle_rad"] = [&p](const std::string& v) {
         const double x = parseNumber("settings.hinge_start_angle_rad", v);
-        checkParam(findBodyField("settings.hinge_start_angle_rad")->param, x);
+        checkSet("settings.hinge_start_angle_rad", x);
         p.hinge_start_angle_rad = x;
       };
     }

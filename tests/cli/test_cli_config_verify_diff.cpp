@@ -1,0 +1,94 @@
+// exostudio-cli verify and diff on files made by export.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "cli_runner.hpp"
+#include "exo/common/atomic_file.hpp"
+
+namespace {
+struct ConfigFiles {
+  std::string base, keys, a, b;
+};
+ConfigFiles makeFiles(const std::string& name) {
+  ConfigFiles s;
+  s.base = makeTempDir(name);
+  s.keys = s.base + "/keys";
+  EXPECT_EQ(runCli({"keygen", "--dir", s.keys}).exit_code, 0);
+  s.a = s.base + "/a.json";
+  s.b = s.base + "/b.json";
+  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--key-dir", s.keys, "-o", s.a}).exit_code, 0);
+  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "110", "--key-dir", s.keys, "-o", s.b,
+                    "--set", "controller.kp_A_per_rad=0.08"}).exit_code, 0);
+  return s;
+}
+}  // namespace
+
+TEST(CliVerify, AcceptsAGoodFileAndNamesTheCheckThatFails) {
+  const ConfigFiles s = makeFiles("verify");
+  const std::string pub = s.keys + "/device-signing.pub";
+  const CliResult ok = runCli({"verify", s.a, "--pubkey", pub, "--json"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.json()["valid"], true);
+  EXPECT_EQ(ok.json()["status"], "ok");
+  EXPECT_EQ(ok.json()["signature_verified"], true);
+
+  std::string text = exo::readFile(s.a);
+  text.replace(text.find("\"mass_kg\": 85"), 13, "\"mass_kg\": 95");
+  exo::writeFileAtomic(s.base + "/tampered.json", text);
+  const CliResult bad = runCli({"verify", s.base + "/tampered.json", "--pubkey", pub, "--json"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.json()["status"], "checksum_mismatch");
+  EXPECT_EQ(bad.json()["device_check_exit_code"], 7);
+  EXPECT_NE(bad.err.find("checksum mismatch"), std::string::npos);
+
+  const CliResult fw = runCli({"verify", s.a, "--pubkey", pub, "--firmware", "3.0.0"});
+  EXPECT_EQ(fw.exit_code, 1);
+  EXPECT_NE(fw.err.find("firmware_incompatible"), std::string::npos);
+
+  ::setenv("XDG_CONFIG_HOME", (s.base + "/empty").c_str(), 1);
+  const CliResult nokey = runCli({"verify", s.a});
+  ::unsetenv("XDG_CONFIG_HOME");
+  EXPECT_EQ(nokey.exit_code, 2);
+  EXPECT_NE(nokey.err.find("no --pubkey given"), std::string::npos);
+  std::filesystem::remove_all(s.base);
+}
+
+TEST(CliDiff, ListsChangedValuesWithUnitsAndSpotsASignatureOnlyChange) {
+  const ConfigFiles s = makeFiles("diff");
+  const CliResult d = runCli({"diff", s.a, s.b, "--json"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const auto j = d.json();
+  EXPECT_FALSE(j["same_meaning"].get<bool>());
+  bool saw_kp = false, saw_beta = false;
+  for (const auto& c : j["changes"]) {
+    if (c["path"] == "controller.kp_A_per_rad") {
+      saw_kp = true;
+      EXPECT_EQ(c["text"], "0.05 -> 0.08 A/rad (+0.03)");
+      EXPECT_EQ(c["unit"], "A/rad");
+    }
+    if (c["path"] == "pata.beta_rad") {
+      saw_beta = true;
+      EXPECT_EQ(c["text"], "0 -> 10 deg (+10)");
+    }
+  }
+  EXPECT_TRUE(saw_kp);
+  EXPECT_TRUE(saw_beta);
+  const CliResult text = runCli({"diff", s.a, s.b});
+  EXPECT_NE(text.out.find("controller.kp_A_per_rad: 0.05 -> 0.08 A/rad (+0.03)"), std::string::npos) << text.out;
+
+  // Same settings, new key pair: only the signature changes.
+  const std::string keys2 = s.base + "/keys2";
+  ASSERT_EQ(runCli({"keygen", "--dir", keys2}).exit_code, 0);
+  const std::string c = s.base + "/c.json";
+  ASSERT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--key-dir", keys2, "-o", c}).exit_code, 0);
+  const CliResult sig = runCli({"diff", s.a, c, "--json"});
+  ASSERT_EQ(sig.exit_code, 0) << sig.err;
+  EXPECT_TRUE(sig.json()["signature_only"].get<bool>());
+  EXPECT_EQ(sig.json()["changes"].size(), 0u);
+  EXPECT_NE(runCli({"diff", s.a, c}).out.find("only the signature changed"), std::string::npos);
+  EXPECT_EQ(runCli({"diff", s.a, s.base + "/missing.json"}).exit_code, 2);
+  std::filesystem::remove_all(s.base);
+}
