@@ -225,8 +225,12 @@ void runExport(const ExportFlags& f) {
     throw InputError("key", std::string(e.what()) + " (create the studio's key pair with `exostudio-cli keygen`)");
   }
   exportConfigFile(f.output, config, secret);
-  const ReadResult check = readConfigFile(f.output, ReadOptions{});
-  if (check.status != ReadStatus::Unsigned && check.status != ReadStatus::Ok)
+  // Read the file back as the device will (signature with our own public key).
+  const PublicKey own = publicKeyOf(secret);
+  ReadOptions back;
+  back.public_key = &own;
+  const ReadResult check = readConfigFile(f.output, back);
+  if (!check.ok())
     throw std::runtime_error("the written file does not read back: " + check.messages.front());
 
   if (config.device.kind == DeviceKind::SemiActive) {
@@ -245,7 +249,7 @@ void runExport(const ExportFlags& f) {
     writeCsvIfAsked(f.out, csv);
   }
   const std::string sha = check.sha256;
-  const std::string key_id = keyId(publicKeyOf(secret));
+  const std::string key_id = keyId(own);
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "export";

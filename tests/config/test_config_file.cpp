@@ -188,4 +188,5 @@ TEST(ConfigFile, MigrationRoundsFractionalTurnsToTheNearestCount) {
 TEST(ConfigFile, MissingFileIsUnreadable) {
   ReadOptions o;
   EXPECT_EQ(readConfigFile("/nonexistent/dir/file.json", o).status, ReadStatus::Unreadable);
+  EXPECT_EQ(readConfigFile(fixture::freshDir("a_directory"), o).status, ReadStatus::Unreadable);
 }

@@ -1,5 +1,6 @@
 #include "exo/config/config_file.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -188,10 +189,12 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
 }
 
 ReadResult readConfigFile(const std::string& path, const ReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+  if (!in.is_open() || !in) {
     ReadResult r;
-    return fail(r, ReadStatus::Unreadable, "unreadable: cannot open '" + path + "'");
+    return fail(r, ReadStatus::Unreadable, "unreadable: cannot open '" + path + "' as a regular file");
   }
   std::ostringstream ss;
   ss << in.rdbuf();

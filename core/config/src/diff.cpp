@@ -96,7 +96,10 @@ ConfigDiff diffConfigs(const ReadResult& a, const ReadResult& b) {
       const json& o = ia->second.value;
       const json& n = ib->second.value;
       std::string text = show(o, f) + " -> " + show(n, f) + suffix;
-      if (o.is_number() && n.is_number()) {
+      if (o.is_number_integer() && n.is_number_integer()) {
+        const long long delta = n.get<long long>() - o.get<long long>();
+        text += " (" + std::string(delta >= 0 ? "+" : "") + std::to_string(delta) + ")";
+      } else if (o.is_number() && n.is_number()) {
         double delta = n.get<double>() - o.get<double>();
         if (f != nullptr && f->type == FieldType::Real) delta = f->param.unit.toDisplay(delta);
         text += " (" + std::string(delta >= 0 ? "+" : "") + formatNumber(delta, 6) + ")";
