@@ -4,8 +4,9 @@
 //  2. the bytes as a file without a key, so mutations reach migration, structure and limits;
 //  3. the bytes as a JSON body, signed here and read back, so that arbitrary bodies reach the
 //     full pipeline with a valid signature, then diffed against themselves.
-// Invariants checked: a status other than Ok carries a message; Ok implies a config; a body
-// that reads back Ok re-encodes to the very same file (canonical form is a fixed point).
+// Invariants checked: a status other than Ok carries a message; Ok implies a config; a decoded
+// config re-encodes to the very body it came from; the studio's own encoding of any object body
+// is canonical and its signature verifies; a file diffed with itself has no changes.
 
 #include <cstddef>
 #include <cstdint>
@@ -47,11 +48,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ReadOptions no_key;
   const ReadResult r = readConfigText(text, no_key);
   checkResult(r);
-  if (r.ok()) {
-    // A file the reader accepts re-encodes to exactly its own text, when the body was already
-    // current (no migration) and unsigned files stay unsigned.
-    if (r.migration_steps.empty() && !r.signed_file)
-      require(encodeConfigFile(*r.config, nullptr) == text);
+  if (r.config && r.migration_steps.empty()) {
+    // The codec is lossless for every body the reader accepts: writing the decoded config gives
+    // back the very body that was read (so re-exporting never changes a device's settings).
+    require(canonicalCompact(toBody(*r.config)) == canonicalCompact(r.body));
   }
 
   nlohmann::json body;
