@@ -16,3 +16,17 @@ option(EXOSTUDIO_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" O
 if(EXOSTUDIO_FUZZ)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
 endif()
+
+# Independent check of the committed schema with Python's jsonschema, when it is installed.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE no_jsonschema
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_jsonschema EQUAL 0)
+    file(GLOB signed_samples ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/*_signed.json)
+    add_test(NAME ConfigSchema.ValidatesWithPythonJsonschema
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+                     ${PROJECT_SOURCE_DIR}/assets/schema/device-config.schema.json ${signed_samples})
+    set_tests_properties(ConfigSchema.ValidatesWithPythonJsonschema PROPERTIES LABELS core)
+  endif()
+endif()
