@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "command.hpp"
 #include "exo/common/check.hpp"
@@ -20,8 +21,6 @@ struct VerifyFlags {
   std::optional<std::string> firmware;
   OutputFlags out;
 };
-
-[[noreturn]] void refuse() { std::exit(1); }
 
 void runVerify(const VerifyFlags& f) {
   using namespace exo::config;
@@ -58,10 +57,10 @@ void runVerify(const VerifyFlags& f) {
     for (const auto& s : r.migration_steps) std::cout << "  migrated: " << s << '\n';
   }
   if (!r.ok()) {
-    std::cerr << "error: " << f.file << " is refused (" << toString(r.status) << ")\n";
-    for (const auto& m : r.messages) std::cerr << "  " << m << '\n';
-    std::cout.flush();
-    refuse();
+    // A refused file is a failure of the check, not bad input: exit 1 through main().
+    std::string msg = f.file + " is refused (" + toString(r.status) + ")";
+    for (const auto& m : r.messages) msg += "\n  " + m;
+    throw std::runtime_error(msg);
   }
 }
 
