@@ -1,5 +1,5 @@
 // exostudio-cli diff A B: what changes, by meaning, if B replaces A on the device
-// (docs/decisions-config.md D-CONFIG-8). Exit 0 when both files could be compared.
+// (docs/decisions.md D-CONFIG-8). Exit 0 when both files could be compared.
 
 #include <iostream>
 

@@ -1,4 +1,4 @@
-// exostudio-cli export: the signed device configuration file (SPEC 7, docs/cli-config.md).
+// exostudio-cli export: the signed device configuration file (SPEC 7, docs/cli.md).
 // Semi-active: the level table for the wearer and the PATA / beta (level_table_spec43 until the
 // lead swaps in core/torque's motorised model). Passive: the settings sheet. An unsafe
 // configuration is refused with every reason (exit 2) and nothing is written.
@@ -298,7 +298,7 @@ void registerExport(CLI::App& app) {
   cmd->add_option("--firmware-min", flags.firmware_min, "Oldest firmware that may load the file (x.y.z)");
   cmd->add_option("--firmware-max", flags.firmware_max, "Newest firmware that may load the file (x.y.z)");
   cmd->add_option("--set", flags.sets, "KEY=VALUE in SI units, e.g. limits.max_assist_torque_Nm=12 (repeatable; "
-                                       "see docs/cli-config.md)");
+                                       "see docs/cli.md)");
   cmd->add_option("--key-dir", flags.key_dir, "Directory of the studio's key pair (default ~/.config/exostudio)");
   cmd->add_option("-o,--output", flags.output, "The configuration file to write")->required();
   addOutputFlags(cmd, flags.out);

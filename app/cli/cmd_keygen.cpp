@@ -1,5 +1,5 @@
 // exostudio-cli keygen: the studio's Ed25519 key pair for signing device files
-// (docs/decisions-config.md D-CONFIG-3). The public key goes on the device.
+// (docs/decisions.md D-CONFIG-3). The public key goes on the device.
 
 #include <iostream>
 

@@ -2,7 +2,7 @@
 // What the device does with a configuration file before it uses it: verify checksum and
 // signature against the installed public key, migrate, check structure and limits, check the
 // firmware range, and print the level table. Each kind of refusal has its own message and exit
-// code (docs/cli-config.md):
+// code (docs/cli.md):
 //   0 ok, 2 usage, 3 unreadable, 4 truncated, 5 malformed, 6 wrong version, 7 checksum
 //   mismatch, 8 unsigned, 9 bad signature, 10 invalid content, 11 unsafe, 12 firmware.
 

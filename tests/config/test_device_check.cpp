@@ -1,5 +1,5 @@
 // exostudio-device-check, the device side: each kind of bad file gets its own message and exit
-// code (docs/cli-config.md). The files are made here from a good one.
+// code (docs/cli.md). The files are made here from a good one.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -38,7 +38,7 @@ DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const LevelTable& 
   return canonicalized(c);
 }
 
-// docs/decisions-config.md D-CONFIG-7 (hole and slot numbering are assumptions).
+// docs/decisions.md D-CONFIG-7 (hole and slot numbering are assumptions).
 PassiveInputs defaultPassiveInputs(DeviceKind kind) {
   PassiveInputs in;
   in.device.kind = kind;

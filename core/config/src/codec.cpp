@@ -230,7 +230,7 @@ Migration migrateBody(json body) {
                          " to " + std::to_string(kFormatVersion));
   }
   if (m.from_version == 1) {
-    // docs/decisions-config.md D-CONFIG-1: motor turns -> encoder counts.
+    // docs/decisions.md D-CONFIG-1: motor turns -> encoder counts.
     const auto counts_per_turn = static_cast<double>(kVersion1CountsPerTurn);
     auto convert = [&](json& entry, const std::string& where) {
       if (!entry.is_object() || !entry.contains("motor_target_turns")) return;

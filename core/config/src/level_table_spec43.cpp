@@ -1,5 +1,5 @@
 // TEMPORARY: the lead replaces this file by core/torque's motorised model at merge
-// (docs/decisions-config.md D-CONFIG-9). Until then `exostudio-cli export` computes the level
+// (docs/decisions.md D-CONFIG-9). Until then `exostudio-cli export` computes the level
 // table with the closed-form relations of SPEC 4.3:
 //
 // The moving pulley sits d = r_2 (tan 30 deg + tan beta) along the rail; the wire between

@@ -1,5 +1,5 @@
 #pragma once
-// Canonical JSON (docs/decisions-config.md D-CONFIG-2). One byte sequence per value, so that files
+// Canonical JSON (docs/decisions.md D-CONFIG-2). One byte sequence per value, so that files
 // diff cleanly and a checksum over the body is reproducible on any machine:
 //  - object keys sorted by their UTF-8 bytes (nlohmann's std::map order);
 //  - numbers: integers as integers; reals with 9 significant digits ("%.9g"), "-0" written as

@@ -1,6 +1,6 @@
 #pragma once
 // DeviceConfig <-> JSON body, and migration of older bodies to the current format version
-// (docs/decisions-config.md D-CONFIG-1):
+// (docs/decisions.md D-CONFIG-1):
 //   version 1: motor targets as motor-shaft turns ("motor_target_turns", a real); the encoder
 //              resolution was not stored (1024 counts per turn was implied).
 //   version 2: motor targets as encoder counts ("motor_target_counts", an integer) and

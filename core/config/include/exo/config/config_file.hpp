@@ -1,5 +1,5 @@
 #pragma once
-// Writing and reading signed device files (SPEC 7; docs/decisions-config.md D-CONFIG-2, -3, -6).
+// Writing and reading signed device files (SPEC 7; docs/decisions.md D-CONFIG-2, -3, -6).
 //
 // A file is the canonical text (canonical_json.hpp) of
 //   {"body": {...}, "format": "exostudio-device-config", "sha256": "<hex>",

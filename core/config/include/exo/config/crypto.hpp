@@ -1,7 +1,7 @@
 #pragma once
 // SHA-256 checksums and Ed25519 signatures of device files (libsodium, linked privately).
 // The studio signs with its secret key; the device holds only the public key
-// (docs/decisions-config.md D-CONFIG-3). Hex is lower case.
+// (docs/decisions.md D-CONFIG-3). Hex is lower case.
 
 #include <array>
 #include <cstdint>

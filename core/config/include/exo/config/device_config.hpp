@@ -1,7 +1,7 @@
 #pragma once
 // The content of a device configuration file (SPEC 7), as typed values in SI units. The file
 // layout (keys, units, ranges) is described once in schema.hpp; codec.hpp converts between
-// this struct and the JSON body. Format version 2 (docs/decisions-config.md D-CONFIG-1).
+// this struct and the JSON body. Format version 2 (docs/decisions.md D-CONFIG-1).
 
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// A diff of two configuration files by meaning (docs/decisions-config.md D-CONFIG-8): both are
+// A diff of two configuration files by meaning (docs/decisions.md D-CONFIG-8): both are
 // read and migrated to the current version, then compared field by field with their units;
 // levels are matched by their level number. What an engineer checks before overwriting the file
 // on the device.

@@ -1,5 +1,5 @@
 #pragma once
-// The layout of a device file, described once (docs/decisions-config.md D-CONFIG-4): every key,
+// The layout of a device file, described once (docs/decisions.md D-CONFIG-4): every key,
 // its type, SI unit and accepted range (ParamMeta), and which device kinds use it. From this one
 // tree come the structural check of the reader, the published JSON Schema
 // (assets/schema/device-config.schema.json, pinned by a test), the units of `diff` and the keys

@@ -1,5 +1,5 @@
 #pragma once
-// Physical and safety validation of a configuration (SPEC 7; docs/decisions-config.md
+// Physical and safety validation of a configuration (SPEC 7; docs/decisions.md
 // D-CONFIG-5). Run by the export before anything is written and by the reader on the device.
 // Every violated rule is reported, not just the first.
 
