@@ -1,0 +1,263 @@
+// Rope path of the pulley/wire torque generator (HIT-POSE, seed 001; SPEC 4.2).
+//
+// The paper's drawings of the rope path (its Fig. 6-7) are not in the text, so the geometry is
+// built here from what the text states, and then checked against every fact it states
+// (tests/torque/test_pulley*.cpp). docs/img/pulley_90deg.svg is this geometry drawn by the
+// code itself (exostudio-cli mechanism-svg).
+//
+// Circles (torso frame: O = sagittal F/E joint, x forward, y up):
+//   * the F/E joint bar, radius r3, centred on O, fixed to the shell;
+//   * pulley 2, radius R, fixed to the arm link at distance r1 from O. Its centre is at polar
+//     angle psi2 = theta - alpha + 3 deg: the arm link points at theta - 90 deg, and the hole
+//     pattern's zero line is 93 deg ahead of it, alpha being measured back from that line
+//     (D-TORQUE-B-1). A larger alpha moves pulley 2 back, so the arm must rise further before
+//     the rope reaches its best lever: PATA rises one degree per degree of alpha (eq. 4);
+//   * pulley 3, radius R, on a vertical guide rail behind O at x = -r2, its centre at rail
+//     coordinate y = r2 tan(beta): seen from O it sits at polar angle pi - beta, so raising beta
+//     brings it one degree closer to the arm and the PATA falls one degree per degree (k = 1 in
+//     eq. 4, D-TORQUE-B-2);
+//   * pulley 4, where L_A'B' ends (B'): on the rail 20 mm below pulley 3, riding with it
+//     (HIT-POSE), or fixed where pulley 3 starts at beta = -30 deg (HIT-SASE, seed 002).
+//
+// The rope, followed from A' to B', with its winding sense on each circle:
+//   A' is a point on the rim of pulley 2, 60 deg clockwise from the outward radius. The rope
+//   wraps pulley 2 clockwise and leaves it on the side facing O (D-TORQUE-B-3), then either
+//   (phase I) crosses to the top of the bar, wraps it counter-clockwise and runs to pulley 3, or
+//   (phase II) runs straight to pulley 3; it passes over the top of pulley 3 (counter-clockwise)
+//   and runs down the rail to pulley 4.
+//
+// Every straight piece is a common tangent of two circles. With signed radii s (positive when
+// the rope turns counter-clockwise round the circle, i.e. the centre lies on its left), the
+// tangent from circle (c1, s1) to circle (c2, s2) has unit normal n with n . (c2 - c1) = s1 - s2,
+// touches them at c1 + s1 n and c2 + s2 n, and runs along w = n turned +90 deg. With
+// D = |c2 - c1| and u its direction: n = (s1 - s2)/D u + sqrt(1 - ((s1 - s2)/D)^2) right(u).
+// No inverse trigonometry is needed for the tangents; the square root is negative exactly when
+// the circles overlap so much that no such tangent exists (an invalid set, never a NaN).
+//
+// Phase I or II: the taut rope lies on the bar exactly when the bar path would wrap the bar by a
+// positive angle; when the straight line from pulley 2 to pulley 3 clears the bar, the same
+// construction gives a negative wrap. At the critical angle theta_c the wrap is zero and both
+// paths coincide, so length and moment arm are continuous there.
+//
+// Length and moment arm. L_A'B' = R wrap2 + |first tangent| (+ r3 wrap_bar + |bar tangent|)
+// + R wrap3 + |pulley 3 -> pulley 4|. The tension F_s acts on the arm along the rope leaving
+// pulley 2 (direction w from the tangent point p), so the assist torque is F_s L_exo with
+// L_exo = p x w (z component), the signed perpendicular distance from O to that line (seed 001
+// eq. 1). In phase I that line is tangent to the bar, so L_exo = r3 exactly. Because everything
+// the rope touches on the arm turns with the arm and everything else is fixed, virtual work
+// gives dL_A'B'/dtheta = -L_exo exactly: the spring energy 1/2 K dL^2 and the torque
+// K dL L_exo are consistent by construction (checked with finite differences in the tests).
+
+#include "exo/torque/pulley_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+
+namespace exo::torque {
+namespace {
+
+Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
+Vec2 left(Vec2 a) { return {-a.y, a.x}; }
+Vec2 right(Vec2 a) { return {a.y, -a.x}; }
+
+constexpr double kTwoPi = 2.0 * kPi;
+/// Zero line of pulley 2's hole pattern relative to the arm's normal (D-TORQUE-B-1).
+constexpr double kMountZero = degToRad(3.0);
+/// A' sits this far clockwise from pulley 2's outward radius (D-TORQUE-B-3).
+constexpr double kAnchorOffset = degToRad(-60.0);
+/// Largest wrap on pulley 2 before the rope would have unwound past A' (rad).
+constexpr double kMaxWrap2 = degToRad(330.0);
+/// Geometric slack for touching circles (m): 1 micrometre, far below any tolerance of the parts.
+constexpr double kEps = 1e-9;
+
+struct Tangent {
+  Vec2 p1, p2;  ///< touching points on circle 1 and 2
+  Vec2 w;       ///< unit direction from p1 to p2
+  double length = 0.0;
+  bool ok = false;
+};
+
+/// Common tangent leaving circle (c1, s1) and reaching circle (c2, s2); signed radii as in the
+/// file comment. ok = false when the circles overlap too much for it to exist.
+Tangent calcTangent(Vec2 c1, double s1, Vec2 c2, double s2) {
+  Tangent t;
+  const Vec2 d = c2 - c1;
+  const double dist = norm(d);
+  const double c = s1 - s2;
+  if (dist <= kEps || dist < std::abs(c) - kEps) return t;
+  const Vec2 u = (1.0 / dist) * d;
+  const double q = std::clamp(c / dist, -1.0, 1.0);
+  const double h = std::sqrt(std::max(0.0, 1.0 - q * q));
+  const Vec2 n = q * u + h * right(u);
+  t.p1 = c1 + s1 * n;
+  t.p2 = c2 + s2 * n;
+  t.w = left(n);
+  t.length = dist * h;
+  t.ok = true;
+  return t;
+}
+
+/// Angle from a to b about centre c, counter-clockwise, in [0, 2 pi).
+double ccwAngle(Vec2 c, Vec2 a, Vec2 b) {
+  const Vec2 ra = a - c;
+  const Vec2 rb = b - c;
+  double ang = std::atan2(cross(ra, rb), dot(ra, rb));
+  if (ang < 0.0) ang += kTwoPi;
+  return ang;
+}
+
+/// Signed angle from a to b about c, counter-clockwise positive, in (-pi, pi].
+double signedAngle(Vec2 c, Vec2 a, Vec2 b) {
+  const Vec2 ra = a - c;
+  const Vec2 rb = b - c;
+  return std::atan2(cross(ra, rb), dot(ra, rb));
+}
+
+/// True when the segment [a, b] passes strictly inside the circle (c, radius).
+bool segmentCrossesCircle(Vec2 a, Vec2 b, Vec2 c, double radius) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  double s = len2 > 0.0 ? dot(c - a, ab) / len2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  const Vec2 foot = a + s * ab;
+  return norm(c - foot) < radius - 1e-7;  // 0.1 um: touching is not crossing
+}
+
+/// Marks `st` invalid with `reason` and returns it.
+RopeState fail(RopeState st, const char* reason) {
+  st.invalid_reason = reason;
+  return st;
+}
+
+std::string mm(double m) { return formatNumber(m * 1000.0, 4) + " mm"; }
+
+}  // namespace
+
+double calcPulley2Angle(const PulleyGeometry& g, double theta_rad) {
+  return theta_rad - g.alpha + kMountZero;  // docs/decisions-torque-b.md D-TORQUE-B-1
+}
+
+std::string checkPulleyLayout(const PulleyGeometry& g) {
+  if (g.r1 <= g.radius + g.r3)
+    return "pulley 2 (radius " + mm(g.radius) + ") at r1 = " + mm(g.r1) +
+           " overlaps the joint bar (radius r3 = " + mm(g.r3) + "): r1 must exceed " +
+           mm(g.radius + g.r3);
+  if (g.r2 <= g.radius + g.r3)
+    return "the guide rail at r2 = " + mm(g.r2) + " puts pulley 3 on the joint bar: r2 must exceed " +
+           mm(g.radius + g.r3);
+  if (g.r2 - g.radius <= g.r1 + g.radius)
+    return "pulley 2's circle (r1 + R = " + mm(g.r1 + g.radius) + ") reaches the guide rail's pulleys (r2 - R = " +
+           mm(g.r2 - g.radius) + "): r2 must exceed r1 + 2 R";
+  return {};
+}
+
+RopeSolver::RopeSolver(const PulleyGeometry& g) : g_(g) {
+  const double R = g.radius;
+  pulley3_ = {-g.r2, g.r2 * std::tan(g.beta)};
+  if (g.exit == RopeExit::GuidePulley) {
+    pulley4_ = pulley3_ - Vec2{0.0, kGuideSpacing};
+    leave3_fixed_ = pulley3_ - Vec2{R, 0.0};
+    enter4_ = pulley4_ - Vec2{R, 0.0};
+    exit_length_ = kGuideSpacing;
+    exit_ok_ = true;
+  } else {
+    // Fixed where pulley 3 starts (beta = -30 deg), touching it there: d_c = d + 2R (seed 002).
+    pulley4_ = {-g.r2, -g.r2 * std::tan(degToRad(30.0)) - 2.0 * R};
+    const Tangent t34 = calcTangent(pulley3_, R, pulley4_, -R);
+    exit_ok_ = t34.ok;
+    leave3_fixed_ = t34.p1;
+    enter4_ = t34.p2;
+    exit_length_ = t34.length;  // = sqrt(d_c^2 - (R2 + R3)^2) = l_p
+  }
+  const Vec2 origin{0.0, 0.0};
+  const Tangent fb = calcTangent(origin, g.r3, pulley3_, R);
+  from_bar_ok_ = fb.ok;
+  from_bar_p1_ = fb.p1;
+  from_bar_p2_ = fb.p2;
+  from_bar_length_ = fb.length;
+  // Pulley 2 -> bar is rigid in pulley 2's frame (the bar is centred on O): solve it once with
+  // pulley 2 on the x axis and turn it with the arm.
+  const Tangent tb = calcTangent(Vec2{g.r1, 0.0}, -R, origin, g.r3);
+  to_bar_ok_ = tb.ok;
+  bar_local_p1_ = tb.p1;
+  bar_local_p2_ = tb.p2;
+  bar_local_w_ = tb.w;
+  to_bar_length_ = tb.length;
+  anchor_c_ = std::cos(kAnchorOffset);
+  anchor_s_ = std::sin(kAnchorOffset);
+}
+
+RopeState RopeSolver::at(double theta_rad) const {
+  const PulleyGeometry& g = g_;
+  RopeState st;
+  const double R = g.radius;
+  const double psi2 = calcPulley2Angle(g, theta_rad);
+  const double c = std::cos(psi2);
+  const double s = std::sin(psi2);
+  const auto turn = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
+  const Vec2 out2{c, s};
+  st.pulley2 = g.r1 * out2;
+  st.pulley3 = pulley3_;
+  st.pulley4 = pulley4_;
+  st.anchor = st.pulley2 + R * Vec2{c * anchor_c_ - s * anchor_s_, s * anchor_c_ + c * anchor_s_};
+  if (!to_bar_ok_ || !from_bar_ok_) return fail(st, "pulley 2 or 3 overlaps the joint bar");
+  if (!exit_ok_) return fail(st, "pulleys 3 and 4 overlap");
+
+  const Vec2 origin{0.0, 0.0};
+  // Signed radii: pulley 2 clockwise (-R), bar and pulley 3 counter-clockwise (+).
+  const Vec2 bar_in = turn(bar_local_p2_);
+  const double bar_wrap = signedAngle(origin, bar_in, from_bar_p1_);
+  Vec2 last;  // start of the segment that reaches pulley 3
+  if (bar_wrap > 0.0) {  // phase I: the rope lies on the bar
+    st.on_bar = true;
+    st.leave2 = turn(bar_local_p1_);
+    st.bar_in = bar_in;
+    st.bar_out = from_bar_p1_;
+    st.wrap_bar_rad = bar_wrap;
+    st.enter3 = from_bar_p2_;
+    st.moment_arm_m = cross(st.leave2, turn(bar_local_w_));  // = r3: tangent to the bar
+    st.length_m = to_bar_length_ + g.r3 * bar_wrap + from_bar_length_;
+    last = st.bar_out;
+  } else {  // phase II: straight from pulley 2 to pulley 3
+    const Tangent direct = calcTangent(st.pulley2, -R, pulley3_, R);
+    if (!direct.ok) return fail(st, "pulley 2 would run into pulley 3 (no rope path between them)");
+    st.leave2 = direct.p1;
+    st.bar_in = st.bar_out = direct.p1;
+    st.enter3 = direct.p2;
+    st.moment_arm_m = cross(direct.p1, direct.w);
+    st.length_m = direct.length;
+    last = direct.p1;
+    if (segmentCrossesCircle(direct.p1, direct.p2, origin, g.r3))
+      return fail(st, "the rope would cross the joint bar on the extension side");
+  }
+  if (segmentCrossesCircle(last, st.enter3, pulley4_, R))
+    return fail(st, "the rope to pulley 3 would cross pulley 4");
+
+  // Wrap on pulley 2, clockwise from A' to where the rope leaves.
+  st.wrap2_rad = ccwAngle(st.pulley2, st.leave2, st.anchor);
+  if (st.wrap2_rad > kMaxWrap2) return fail(st, "the rope would unwind past its anchor A' on pulley 2");
+  st.length_m += R * st.wrap2_rad;
+
+  st.leave3 = leave3_fixed_;
+  st.enter4 = enter4_;
+  st.exit_length_m = exit_length_;
+  st.wrap3_rad = ccwAngle(pulley3_, st.enter3, st.leave3);
+  st.length_m += R * st.wrap3_rad + exit_length_;
+  if (segmentCrossesCircle(st.leave3, st.enter4, st.pulley2, R))
+    return fail(st, "the rope from pulley 3 to pulley 4 would cross pulley 2");
+  return st;
+}
+
+RopeState calcRopeState(const PulleyGeometry& g, double theta_rad) {
+  return RopeSolver(g).at(theta_rad);
+}
+
+}  // namespace exo::torque
