@@ -1,0 +1,80 @@
+// exostudio-cli solve-beta: the pulley angle beta that puts the PATA at a task angle (seed 001
+// Fig. 8; the semi-active device does the same in mode -1, seed 002).
+
+#include <iostream>
+
+#include "command.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/units.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/torque/pulley_beta.hpp"
+#include "exo/torque/pulley_preset.hpp"
+#include "output.hpp"
+
+namespace exo::cli {
+namespace {
+
+struct SolveBetaFlags {
+  double task_deg = 0.0;
+  std::string preset = "pulley_hit_pose";
+  OutputFlags out;
+};
+
+void runSolveBeta(const SolveBetaFlags& f) {
+  requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
+  // TEMPORARY preset reader (pulley_preset.hpp): replaced by the shared reader at merge.
+  const torque::RopePreset preset = torque::readRopePreset(EXOSTUDIO_ASSET_DIR, f.preset);
+  const torque::BetaSolution s =
+      torque::solveBetaForPata(*preset.mechanism, preset.params, degToRad(f.task_deg));
+  const bool motorised = preset.mechanism->id() == "motorised";
+  double d = 0.0, x_n = 0.0;
+  long long counts = 0;
+  if (motorised) {
+    using namespace torque::motorised_param;
+    d = torque::calcPulleyTravel(preset.params[kR2], s.beta_rad);
+    x_n = -d / std::tan(preset.params[kDelta]);
+    counts = static_cast<long long>(torque::calcEncoderCounts(x_n));
+  }
+  if (f.out.json) {
+    nlohmann::json j;
+    j["command"] = "solve-beta";
+    j["inputs"] = {{"task_deg", f.task_deg}, {"preset", f.preset}};
+    j["mechanism"] = preset.mechanism->id();
+    j["beta_deg"] = radToDeg(s.beta_rad);
+    j["pata_deg"] = radToDeg(s.pata_rad);
+    j["reachable_deg"] = {radToDeg(s.reach_lo_rad), radToDeg(s.reach_hi_rad)};
+    j["rail_position_m"] = preset.params[preset.mechanism->indexOf("r2")] * std::tan(s.beta_rad);
+    if (motorised) {
+      j["pulley_travel_m"] = d;
+      j["pata_nut_travel_m"] = x_n;
+      j["pata_encoder_counts"] = counts;
+    }
+    printJson(j);
+    return;
+  }
+  std::cout << preset.title << "\n"
+            << "Task angle " << formatNumber(f.task_deg) << " deg: beta = "
+            << formatFixed(radToDeg(s.beta_rad), 2) << " deg (PATA "
+            << formatFixed(radToDeg(s.pata_rad), 2) << " deg; reachable "
+            << formatFixed(radToDeg(s.reach_lo_rad), 1) << "-"
+            << formatFixed(radToDeg(s.reach_hi_rad), 1) << " deg)\n";
+  if (motorised)
+    std::cout << "Pulley travel d = " << formatFixed(d * 1000.0, 2) << " mm, nut travel x_n = "
+              << formatFixed(x_n * 1000.0, 2) << " mm (" << counts << " encoder counts)\n";
+}
+
+void registerSolveBeta(CLI::App& app) {
+  static SolveBetaFlags flags;
+  auto* cmd = app.add_subcommand("solve-beta", "Pulley angle beta for a target PATA (task angle)");
+  cmd->add_option("--task-deg", flags.task_deg, "Task angle = target PATA (deg)")->required();
+  cmd->add_option("--preset", flags.preset,
+                  std::string("Preset name: ") + torque::ropePresetNames())
+      ->capture_default_str();
+  cmd->add_flag("--json", flags.out.json, "Print one JSON object");
+  cmd->callback([] { runSolveBeta(flags); });
+}
+
+}  // namespace
+EXO_CLI_COMMAND(solve_beta, registerSolveBeta);
+}  // namespace exo::cli
