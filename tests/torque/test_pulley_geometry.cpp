@@ -53,6 +53,30 @@ TEST(PulleyGeometry, TangentPointsLieOnTheirCirclesAndTheRopeIsTangentThere) {
   }
 }
 
+TEST(PulleyGeometry, WrapAnglesMatchTheTouchingPoints) {
+  // The solver gets wraps from direction angles; check them against atan2 of the points.
+  const auto ccw = [](Vec2 c, Vec2 a, Vec2 b) {
+    double ang = std::atan2(a.y - c.y, a.x - c.x);
+    double bng = std::atan2(b.y - c.y, b.x - c.x);
+    double d = bng - ang;
+    while (d < 0.0) d += 2.0 * kPi;
+    return d;
+  };
+  for (double beta : {-30.0, 0.0, 30.0}) {
+    PulleyGeometry g = defaults();
+    g.beta = degToRad(beta);
+    for (int d = 0; d <= 180; d += 3) {
+      const RopeState st = calcRopeState(g, degToRad(d));
+      ASSERT_TRUE(st.valid());
+      EXPECT_NEAR(st.wrap2_rad, ccw(st.pulley2, st.leave2, st.anchor), 1e-9) << d;  // clockwise A' -> leave2
+      EXPECT_NEAR(st.wrap3_rad, ccw(st.pulley3, st.enter3, st.leave3), 1e-9) << d;
+      if (st.on_bar) {
+        EXPECT_NEAR(st.wrap_bar_rad, ccw(Vec2{}, st.bar_in, st.bar_out), 1e-9) << d;
+      }
+    }
+  }
+}
+
 TEST(PulleyGeometry, PhaseOneMomentArmIsTheBarRadius) {
   // Seed 001: in phase I the rope lies on the joint bar and L_exo = r3.
   const PulleyGeometry g = defaults();

@@ -109,30 +109,6 @@ struct Setting {
   std::string invalid_reason;
 };
 
-/// Golden-section search for the maximum of f on [lo, hi] to 1e-9 rad.
-template <class F>
-double goldenMax(F f, double lo, double hi) {
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  while (hi - lo > 1e-9) {
-    if (f1 < f2) {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + phi * (hi - lo);
-      f2 = f(x2);
-    } else {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - phi * (hi - lo);
-      f1 = f(x1);
-    }
-  }
-  return 0.5 * (lo + hi);
-}
-
 Setting calcSetting(const ParamValues& p) {
   using namespace motorised_param;
   Setting s;
@@ -142,40 +118,57 @@ Setting calcSetting(const ParamValues& p) {
     return s;
   }
   const RopeSolver solver(s.geometry);
-  // D-TORQUE-B-5: r is the force arm at the PATA of the low level itself. The PATA depends on
-  // the extension eq. 9 sets, so iterate theta_ref -> argmax tau -> theta_ref to a fixed point,
-  // starting where L_exo is largest. At the fixed point tau(theta_ref) = tau_low is the peak.
-  s.arm = calcForceArm(s.geometry);
-  if (s.arm.arm_m <= 0.0) {
+  // D-TORQUE-B-5: r is the force arm at the PATA of the low level itself. With the extension
+  // fixed to e* = tau / (K L_exo(theta*)) at theta*, tau(theta) = K (L(theta) - L(theta*) + e*)
+  // L_exo(theta) is stationary at theta* when e* L_exo'(theta*) = L_exo(theta*)^2 (dL/dtheta =
+  // -L_exo), i.e. g(theta) = L_exo' - K L_exo^3 / tau = 0. g < 0 at the force arm's maximum and
+  // > 0 where L_exo rises steeply after the rope leaves the bar: the root between is the PATA.
+  const double K = p[kK];
+  const double tau_low = p[kTauLow];
+  const auto arm = [&solver](double t) {
+    const RopeState st = solver.at(t);
+    return st.valid() ? st.moment_arm_m : -1.0;
+  };
+  const auto g = [&](double t) {
+    const double h = 1e-7;  // central difference of a C1 function: error ~h^2, far below 1e-9
+    const double d = (arm(t + h) - arm(t - h)) / (2.0 * h);
+    const double m = arm(t);
+    return d - K * m * m * m / tau_low;
+  };
+  const double step = degToRad(2.0);
+  const int n = static_cast<int>(kPulleyThetaMax / step);
+  int k_max = 0;
+  double m_max = -1.0;
+  std::vector<char> on_bar(static_cast<std::size_t>(n + 1), 0);
+  for (int k = 0; k <= n; ++k) {
+    const RopeState st = solver.at(k * step);
+    if (!st.valid()) {
+      s.invalid_reason = "at theta = " + formatNumber(2.0 * k, 5) + " deg: " + st.invalid_reason;
+      return s;
+    }
+    on_bar[static_cast<std::size_t>(k)] = st.on_bar ? 1 : 0;
+    if (st.moment_arm_m > m_max) m_max = st.moment_arm_m, k_max = k;
+  }
+  if (m_max <= 0.0) {
     s.invalid_reason = "no positive force arm on [0, 170 deg]";
     return s;
   }
-  const double K = p[kK];
-  double theta_ref = s.arm.angle_rad;
-  for (int iter = 0; iter < 60; ++iter) {
-    const RopeState ref = solver.at(theta_ref);
-    if (!ref.valid() || ref.moment_arm_m <= 0.0) {
-      s.invalid_reason = "no positive force arm at theta = " +
-                         formatNumber(radToDeg(theta_ref), 5) + " deg";
-      return s;
+  int k_lo = -1;
+  for (int k = k_max - 1; k >= 1 && !on_bar[static_cast<std::size_t>(k - 1)]; --k)
+    if (g(k * step) > 0.0) {
+      k_lo = k;
+      break;
     }
-    const double ext_ref = p[kTauLow] / (K * ref.moment_arm_m);
-    const auto tau = [&](double t) {
-      const RopeState st = solver.at(t);
-      if (!st.valid()) return -1e300;
-      return K * std::max(0.0, st.length_m - ref.length_m + ext_ref) * st.moment_arm_m;
-    };
-    double best = theta_ref, best_tau = tau(theta_ref);
-    const double step = degToRad(1.0);
-    const double lo_scan = iter == 0 ? 0.0 : std::max(0.0, theta_ref - degToRad(3.0));
-    const double hi_scan = iter == 0 ? kPulleyThetaMax : std::min(kPulleyThetaMax, theta_ref + degToRad(3.0));
-    for (double t = lo_scan; t <= hi_scan + 1e-12; t += step)
-      if (const double v = tau(t); v > best_tau) best = t, best_tau = v;
-    const double next = goldenMax(tau, std::max(0.0, best - step), std::min(kPulleyThetaMax, best + step));
-    const bool done = std::abs(next - theta_ref) < 1e-9;
-    theta_ref = next;
-    if (done) break;
+  if (k_lo < 0) {
+    s.invalid_reason = "the low level has no torque peak after the rope leaves the bar";
+    return s;
   }
+  double lo = k_lo * step, hi = k_max * step;
+  while (hi - lo > 1e-10) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) > 0.0 ? lo : hi) = mid;
+  }
+  const double theta_ref = 0.5 * (lo + hi);
   const RopeState ref = solver.at(theta_ref);
   s.arm = {theta_ref, ref.moment_arm_m};
   s.length_ref_m = ref.length_m;

@@ -88,8 +88,26 @@ Curve calcRopeCurve(const PulleyGeometry& g, const RopeSpring& s,
   c.torque_Nm.resize(theta_rad.size());
   c.energy_J.resize(theta_rad.size());
   const RopeSolver solver(g);
-  for (std::size_t i = 0; i < theta_rad.size(); ++i) {
-    const RopeState st = solver.at(theta_rad[i]);
+  // On a uniform grid cos and sin of pulley 2's angle are stepped by rotation, re-anchored on a
+  // true sincos every 64 samples (drift below 64 x 2 eps = 3e-14).
+  const std::size_t n = theta_rad.size();
+  bool uniform = n >= 3;
+  const double step = n >= 2 ? theta_rad[1] - theta_rad[0] : 0.0;
+  for (std::size_t i = 2; uniform && i < n; ++i)
+    uniform = std::abs((theta_rad[i] - theta_rad[i - 1]) - step) <= 1e-12;
+  const double cs = std::cos(step), sn = std::sin(step);
+  double c_psi = 1.0, s_psi = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!uniform || i % 64 == 0) {
+      const double psi = calcPulley2Angle(g, theta_rad[i]);
+      c_psi = std::cos(psi);
+      s_psi = std::sin(psi);
+    } else {
+      const double c_next = c_psi * cs - s_psi * sn;
+      s_psi = s_psi * cs + c_psi * sn;
+      c_psi = c_next;
+    }
+    const RopeState st = solver.at(theta_rad[i], c_psi, s_psi);
     if (!st.valid()) {
       c.invalid_reason = "at theta = " + degText(theta_rad[i]) + ": " + st.invalid_reason;
       break;

@@ -105,22 +105,6 @@ Tangent calcTangent(Vec2 c1, double s1, Vec2 c2, double s2) {
   return t;
 }
 
-/// Angle from a to b about centre c, counter-clockwise, in [0, 2 pi).
-double ccwAngle(Vec2 c, Vec2 a, Vec2 b) {
-  const Vec2 ra = a - c;
-  const Vec2 rb = b - c;
-  double ang = std::atan2(cross(ra, rb), dot(ra, rb));
-  if (ang < 0.0) ang += kTwoPi;
-  return ang;
-}
-
-/// Signed angle from a to b about c, counter-clockwise positive, in (-pi, pi].
-double signedAngle(Vec2 c, Vec2 a, Vec2 b) {
-  const Vec2 ra = a - c;
-  const Vec2 rb = b - c;
-  return std::atan2(cross(ra, rb), dot(ra, rb));
-}
-
 /// True when the segment [a, b] passes strictly inside the circle (c, radius).
 bool segmentCrossesCircle(Vec2 a, Vec2 b, Vec2 c, double radius) {
   const Vec2 ab = b - a;
@@ -128,8 +112,24 @@ bool segmentCrossesCircle(Vec2 a, Vec2 b, Vec2 c, double radius) {
   double s = len2 > 0.0 ? dot(c - a, ab) / len2 : 0.0;
   s = std::clamp(s, 0.0, 1.0);
   const Vec2 foot = a + s * ab;
-  return norm(c - foot) < radius - 1e-7;  // 0.1 um: touching is not crossing
+  const Vec2 off = c - foot;
+  const double r = radius - 1e-7;  // 0.1 um: touching is not crossing
+  return dot(off, off) < r * r;
 }
+
+/// x wrapped into [0, 2 pi).
+constexpr double kInvTwoPi = 1.0 / kTwoPi;
+double wrapTwoPi(double x) { return x - kTwoPi * std::floor(x * kInvTwoPi); }
+/// x wrapped into (-pi, pi].
+double wrapPi(double x) { return x - kTwoPi * std::ceil((x - kPi) * kInvTwoPi); }
+
+/// Like segmentCrossesCircle, with a cheap early out: when the segment's line (through a,
+/// unit direction w) keeps `radius` from c, the segment cannot cross.
+bool segmentCrossesCircleFast(Vec2 a, Vec2 b, Vec2 w, Vec2 c, double radius) {
+  if (std::abs(cross(c - a, w)) >= radius) return false;
+  return segmentCrossesCircle(a, b, c, radius);
+}
+double dirAngle(Vec2 w) { return std::atan2(w.y, w.x); }
 
 /// Marks `st` invalid with `reason` and returns it.
 RopeState fail(RopeState st, const char* reason) {
@@ -191,41 +191,60 @@ RopeSolver::RopeSolver(const PulleyGeometry& g) : g_(g) {
   bar_local_p2_ = tb.p2;
   bar_local_w_ = tb.w;
   to_bar_length_ = tb.length;
+  bar_local_dir_ = dirAngle(tb.w);
+  from_bar_dir_ = dirAngle(fb.w);
+  leave3_angle_ = dirAngle(leave3_fixed_ - pulley3_);
+  {
+    const Vec2 e = enter4_ - leave3_fixed_;
+    const double el = norm(e);
+    exit_dir_ = el > 0.0 ? (1.0 / el) * e : Vec2{0.0, -1.0};
+  }
+  from_bar_hits_pulley4_ = fb.ok && segmentCrossesCircle(fb.p1, fb.p2, pulley4_, R);
   anchor_c_ = std::cos(kAnchorOffset);
   anchor_s_ = std::sin(kAnchorOffset);
 }
 
 RopeState RopeSolver::at(double theta_rad) const {
+  const double psi2 = calcPulley2Angle(g_, theta_rad);
+  return at(theta_rad, std::cos(psi2), std::sin(psi2));
+}
+
+RopeState RopeSolver::at(double theta_rad, double c, double s) const {
+  // Wrap angles come from the directions of the straight pieces, not from atan2 of points: on a
+  // circle wound counter-clockwise the touching point sits at (direction - 90 deg), on one wound
+  // clockwise at (direction + 90 deg), so each wrap is a difference of direction angles. Phase I
+  // needs no inverse trigonometry at all (its directions turn rigidly with the arm); phase II one
+  // atan2. This keeps a 1801-sample curve well under 100 us (bench/bench_pulley.cpp).
   const PulleyGeometry& g = g_;
   RopeState st;
   const double R = g.radius;
   const double psi2 = calcPulley2Angle(g, theta_rad);
-  const double c = std::cos(psi2);
-  const double s = std::sin(psi2);
   const auto turn = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
-  const Vec2 out2{c, s};
-  st.pulley2 = g.r1 * out2;
+  st.pulley2 = g.r1 * Vec2{c, s};
   st.pulley3 = pulley3_;
   st.pulley4 = pulley4_;
   st.anchor = st.pulley2 + R * Vec2{c * anchor_c_ - s * anchor_s_, s * anchor_c_ + c * anchor_s_};
   if (!to_bar_ok_ || !from_bar_ok_) return fail(st, "pulley 2 or 3 overlaps the joint bar");
   if (!exit_ok_) return fail(st, "pulleys 3 and 4 overlap");
 
-  const Vec2 origin{0.0, 0.0};
   // Signed radii: pulley 2 clockwise (-R), bar and pulley 3 counter-clockwise (+).
-  const Vec2 bar_in = turn(bar_local_p2_);
-  const double bar_wrap = signedAngle(origin, bar_in, from_bar_p1_);
-  Vec2 last;  // start of the segment that reaches pulley 3
+  const double dir_to_bar = psi2 + bar_local_dir_;
+  const double bar_wrap = wrapPi(from_bar_dir_ - dir_to_bar);
+  double dir_leave2 = 0.0;  // direction of the rope leaving pulley 2
+  double dir_enter3 = 0.0;  // direction of the rope reaching pulley 3
   if (bar_wrap > 0.0) {  // phase I: the rope lies on the bar
     st.on_bar = true;
+    const Vec2 w = turn(bar_local_w_);
     st.leave2 = turn(bar_local_p1_);
-    st.bar_in = bar_in;
+    st.bar_in = turn(bar_local_p2_);
     st.bar_out = from_bar_p1_;
     st.wrap_bar_rad = bar_wrap;
     st.enter3 = from_bar_p2_;
-    st.moment_arm_m = cross(st.leave2, turn(bar_local_w_));  // = r3: tangent to the bar
+    st.moment_arm_m = cross(st.leave2, w);  // = r3: tangent to the bar
     st.length_m = to_bar_length_ + g.r3 * bar_wrap + from_bar_length_;
-    last = st.bar_out;
+    dir_leave2 = dir_to_bar;
+    dir_enter3 = from_bar_dir_;
+    if (from_bar_hits_pulley4_) return fail(st, "the rope to pulley 3 would cross pulley 4");
   } else {  // phase II: straight from pulley 2 to pulley 3
     const Tangent direct = calcTangent(st.pulley2, -R, pulley3_, R);
     if (!direct.ok) return fail(st, "pulley 2 would run into pulley 3 (no rope path between them)");
@@ -234,24 +253,26 @@ RopeState RopeSolver::at(double theta_rad) const {
     st.enter3 = direct.p2;
     st.moment_arm_m = cross(direct.p1, direct.w);
     st.length_m = direct.length;
-    last = direct.p1;
-    if (segmentCrossesCircle(direct.p1, direct.p2, origin, g.r3))
+    dir_leave2 = dir_enter3 = dirAngle(direct.w);
+    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, Vec2{0.0, 0.0}, g.r3))
       return fail(st, "the rope would cross the joint bar on the extension side");
+    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, pulley4_, R))
+      return fail(st, "the rope to pulley 3 would cross pulley 4");
   }
-  if (segmentCrossesCircle(last, st.enter3, pulley4_, R))
-    return fail(st, "the rope to pulley 3 would cross pulley 4");
 
-  // Wrap on pulley 2, clockwise from A' to where the rope leaves.
-  st.wrap2_rad = ccwAngle(st.pulley2, st.leave2, st.anchor);
+  // Wrap on pulley 2, clockwise from A' (at psi2 + anchor offset) to the leaving point (at the
+  // leaving direction + 90 deg).
+  st.wrap2_rad = wrapTwoPi(psi2 + kAnchorOffset - dir_leave2 - 0.5 * kPi);
   if (st.wrap2_rad > kMaxWrap2) return fail(st, "the rope would unwind past its anchor A' on pulley 2");
   st.length_m += R * st.wrap2_rad;
 
   st.leave3 = leave3_fixed_;
   st.enter4 = enter4_;
   st.exit_length_m = exit_length_;
-  st.wrap3_rad = ccwAngle(pulley3_, st.enter3, st.leave3);
+  // Wrap on pulley 3, counter-clockwise from the arriving point (direction - 90 deg) to leave3.
+  st.wrap3_rad = wrapTwoPi(leave3_angle_ - (dir_enter3 - 0.5 * kPi));
   st.length_m += R * st.wrap3_rad + exit_length_;
-  if (segmentCrossesCircle(st.leave3, st.enter4, st.pulley2, R))
+  if (segmentCrossesCircleFast(st.leave3, st.enter4, exit_dir_, st.pulley2, R))
     return fail(st, "the rope from pulley 3 to pulley 4 would cross pulley 2");
   return st;
 }

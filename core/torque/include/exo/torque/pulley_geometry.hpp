@@ -78,6 +78,9 @@ class RopeSolver {
   explicit RopeSolver(const PulleyGeometry& g);
   /// The rope path at shoulder flexion `theta_rad` (see calcRopeState).
   RopeState at(double theta_rad) const;
+  /// The same with cos and sin of calcPulley2Angle(theta_rad) given by a caller that steps them
+  /// along a uniform grid (calcRopeCurve), saving the one sincos per sample.
+  RopeState at(double theta_rad, double cos_psi2, double sin_psi2) const;
 
  private:
   PulleyGeometry g_;
@@ -91,6 +94,11 @@ class RopeSolver {
   Vec2 leave3_fixed_, enter4_;
   double exit_length_ = 0.0;
   bool exit_ok_ = false;
+  double bar_local_dir_ = 0.0;   ///< direction angle of the pulley 2 -> bar tangent, pulley-2 frame
+  double from_bar_dir_ = 0.0;    ///< direction angle of the bar -> pulley 3 tangent
+  double leave3_angle_ = 0.0;    ///< polar angle of leave3 about pulley 3
+  bool from_bar_hits_pulley4_ = false;
+  Vec2 exit_dir_;                ///< unit direction of the pulley 3 -> pulley 4 segment
   double anchor_c_ = 1.0, anchor_s_ = 0.0;  ///< rotation from pulley 2's radius to A'
 };
 
