@@ -90,17 +90,22 @@ struct Tangent {
 Tangent calcTangent(Vec2 c1, double s1, Vec2 c2, double s2) {
   Tangent t;
   const Vec2 d = c2 - c1;
-  const double dist = norm(d);
+  const double d2 = dot(d, d);
   const double c = s1 - s2;
-  if (dist <= kEps || dist < std::abs(c) - kEps) return t;
-  const Vec2 u = (1.0 / dist) * d;
-  const double q = std::clamp(c / dist, -1.0, 1.0);
-  const double h = std::sqrt(std::max(0.0, 1.0 - q * q));
+  const double t2 = d2 - c * c;  // squared tangent length
+  if (d2 <= kEps * kEps || t2 < -kEps * kEps) return t;
+  // The two square roots are independent (they overlap in the pipeline); one division.
+  const double dist = std::sqrt(d2);
+  const double len = std::sqrt(std::max(0.0, t2));
+  const double inv = 1.0 / dist;
+  const Vec2 u = inv * d;
+  const double q = c * inv;   // cos of the angle between u and n
+  const double h = len * inv; // its sine
   const Vec2 n = q * u + h * right(u);
   t.p1 = c1 + s1 * n;
   t.p2 = c2 + s2 * n;
   t.w = left(n);
-  t.length = dist * h;
+  t.length = len;
   t.ok = true;
   return t;
 }
@@ -118,10 +123,19 @@ bool segmentCrossesCircle(Vec2 a, Vec2 b, Vec2 c, double radius) {
 }
 
 /// x wrapped into [0, 2 pi).
-constexpr double kInvTwoPi = 1.0 / kTwoPi;
-double wrapTwoPi(double x) { return x - kTwoPi * std::floor(x * kInvTwoPi); }
+/// (The arguments are sums of a few angles, so a few turns at most: loops beat floor(), which is a
+/// library call on baseline x86-64.)
+double wrapTwoPi(double x) {
+  while (x < 0.0) x += kTwoPi;
+  while (x >= kTwoPi) x -= kTwoPi;
+  return x;
+}
 /// x wrapped into (-pi, pi].
-double wrapPi(double x) { return x - kTwoPi * std::ceil((x - kPi) * kInvTwoPi); }
+double wrapPi(double x) {
+  while (x <= -kPi) x += kTwoPi;
+  while (x > kPi) x -= kTwoPi;
+  return x;
+}
 
 /// Like segmentCrossesCircle, with a cheap early out: when the segment's line (through a,
 /// unit direction w) keeps `radius` from c, the segment cannot cross.
