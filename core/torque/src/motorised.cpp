@@ -68,6 +68,7 @@ std::vector<ParamMeta> makeMotorisedParams() {
        "Angle of the moving pulley seen from O, set by the motor for the task's PATA"},
       {"r_pulley", "Pulley radius", "R", units::millimetre(), 0.007, 0.004, 0.010, 0.0005, 1,
        "Radius R_2 = R_3 of the pulleys (7 mm, seed 002)"},
+      // delta and travel_max are not in the papers: docs/decisions-torque-b.md D-TORQUE-B-9.
       {"delta", "Parallelogram base angle", "delta", units::degree(), degToRad(45.0),
        degToRad(20.0), degToRad(70.0), degToRad(1.0), 0,
        "Base angle of the adjustment parallelogram: nut travel x_n = -d / tan(delta)"},

@@ -71,7 +71,7 @@ Vec2 right(Vec2 a) { return {a.y, -a.x}; }
 constexpr double kTwoPi = 2.0 * kPi;
 /// Zero line of pulley 2's hole pattern relative to the arm's normal (D-TORQUE-B-1).
 constexpr double kMountZero = degToRad(3.0);
-/// A' sits this far clockwise from pulley 2's outward radius (D-TORQUE-B-3).
+/// A' sits this far clockwise from pulley 2's outward radius (docs/decisions-torque-b.md D-TORQUE-B-3).
 constexpr double kAnchorOffset = degToRad(-60.0);
 /// Largest wrap on pulley 2 before the rope would have unwound past A' (rad).
 constexpr double kMaxWrap2 = degToRad(330.0);
@@ -175,7 +175,7 @@ std::string checkPulleyLayout(const PulleyGeometry& g) {
 
 RopeSolver::RopeSolver(const PulleyGeometry& g) : g_(g) {
   const double R = g.radius;
-  pulley3_ = {-g.r2, g.r2 * std::tan(g.beta)};
+  pulley3_ = {-g.r2, g.r2 * std::tan(g.beta)};  // docs/decisions-torque-b.md D-TORQUE-B-2
   if (g.exit == RopeExit::GuidePulley) {
     pulley4_ = pulley3_ - Vec2{0.0, kGuideSpacing};
     leave3_fixed_ = pulley3_ - Vec2{R, 0.0};
