@@ -1,6 +1,7 @@
 // exostudio-cli solve-beta: the pulley angle beta that puts the PATA at a task angle (seed 001
 // Fig. 8; the semi-active device does the same in mode -1, seed 002).
 
+#include <cmath>
 #include <iostream>
 
 #include "command.hpp"

@@ -153,3 +153,16 @@ TEST(Motorised, MetadataIsComplete) {
   EXPECT_NEAR(m.defaults()[mp::kTauLow],
               calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})), 1e-12);
 }
+
+TEST(Motorised, ForceArmMaximumLiesBeyondTheLowLevelPata) {
+  // calcForceArm finds the largest L_exo on [0, 170 deg]; the low level's PATA lies before it,
+  // where the spring is longer (D-TORQUE-B-5).
+  const ParamValues p = MotorisedMechanism().defaults();
+  const PulleyGeometry g = motorisedGeometryOf(p);
+  const ForceArm fa = calcForceArm(g);
+  for (int d = 0; d <= 170; ++d) EXPECT_LE(calcRopeState(g, degToRad(d)).moment_arm_m, fa.arm_m + 1e-15);
+  const Wearer w = makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009});
+  const LevelTable t = calcLevelTable(w, 0.0, p);
+  EXPECT_LT(t.levels[1].pata_rad, fa.angle_rad - degToRad(5.0));
+  EXPECT_LT(t.force_arm_m, fa.arm_m);
+}

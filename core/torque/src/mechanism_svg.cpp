@@ -17,7 +17,7 @@ namespace {
 constexpr double kScale = 8.0;   // px per mm
 constexpr double kXMin = -68.0;  // mm, drawing window
 constexpr double kXMax = 46.0;
-constexpr double kYMin = -58.0;
+constexpr double kYMin = -66.0;
 constexpr double kYMax = 44.0;
 constexpr double kCaption = 96.0;  // px below the drawing
 
@@ -144,7 +144,7 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
   beta_mark += text(add(polar(0.020, 0.5 * (kPi + a3u)), {0.0, 0.003}), "\u03b2 = " + deg(g.beta),
                     "class=\"lbl\" text-anchor=\"middle\"");
   // r2: dimension line from O to the rail, below the drawing.
-  const double ydim = -0.050;
+  const double ydim = -0.057;
   svg << line({0.0, ydim}, {-g.r2, ydim}, "dim") << line({0.0, ydim - 0.002}, {0.0, ydim + 0.002}, "dim")
       << line({-g.r2, ydim - 0.002}, {-g.r2, ydim + 0.002}, "dim") << line(o, {0.0, ydim}, "ref");
   svg << text({-0.5 * g.r2, ydim - 0.0045}, "r2 = " + mmText(g.r2), "class=\"lbl\" text-anchor=\"middle\"");
@@ -174,7 +174,11 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
   if (st.on_bar) svg << dot(st.bar_in) << dot(st.bar_out);
   svg << text(add(st.anchor, polar(0.003, std::atan2(st.anchor.y - st.pulley2.y, st.anchor.x - st.pulley2.x))),
               "A\u2032", "text-anchor=\"middle\"");
-  svg << text(add(st.enter4, {-0.003, 0.0}), "B\u2032", "text-anchor=\"end\"");
+  {
+    // B' label outside pulley 4, along its radius through B'.
+    const double a4 = std::atan2(st.enter4.y - st.pulley4.y, st.enter4.x - st.pulley4.x);
+    svg << text(add(st.pulley4, polar(R + 0.0035, a4)), "B\u2032", "text-anchor=\"middle\"");
+  }
 
   // L_exo: perpendicular from O to the rope leaving pulley 2.
   const Vec2 from = st.leave2;
