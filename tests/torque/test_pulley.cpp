@@ -135,6 +135,23 @@ TEST(Pulley, PhaseOneTorqueIsLowAndPhaseTwoRisesToThePeak) {
   }
 }
 
+TEST(Pulley, SteppedCurveEqualsPointByPointEvaluation) {
+  // calcRopeCurve steps sin/cos and the rope direction along uniform grids; every sample must
+  // equal an independent evaluation at that angle alone (to 1e-12 of the peak: rounding drift).
+  const PulleyMechanism m;
+  for (double beta : {-30.0, 0.0, 30.0}) {
+    const ParamValues p = withParam(m.defaults(), pp::kBeta, degToRad(beta));
+    const Curve c = m.calcCurve(p, grid1801());
+    ASSERT_TRUE(c.valid());
+    const double peak = findCurvePeak(c).torque_Nm;
+    for (std::size_t i = 0; i < c.theta_rad.size(); i += 7) {
+      const Curve one = m.calcCurve(p, {c.theta_rad[i]});
+      EXPECT_NEAR(c.torque_Nm[i], one.torque_Nm[0], 1e-12 * peak) << i;
+      EXPECT_NEAR(c.energy_J[i], one.energy_J[0], 1e-12 * std::max(1.0, one.energy_J[0])) << i;
+    }
+  }
+}
+
 TEST(Pulley, ExtensionAtTheSafetyLimitIsThePretension) {
   // dL(170 deg) = L_i (seed 001 eq. 3): tau(170) = K L_i L_exo(170).
   const PulleyMechanism m;
