@@ -29,6 +29,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_ = new widgets::WearerPanel;
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
+  mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90° (seed 002)"));
   plot_ = new widgets::CurvePlot;
   summary_ = new QLabel;
   summary_->setObjectName("summary");

@@ -119,6 +119,14 @@ torque::ParamValues StudioDocument::mechanismValues() const {
   for (std::size_t i = 0; i < metas.size(); ++i)
     if (auto it = project_.mechanism->params.find(metas[i].key); it != project_.mechanism->params.end())
       v[i] = it->second;
+  // The semi-active device sets its low level from the wearer: 0.5 tau_load(90 deg) (seed 002).
+  if (preset->mechanism == "motorised") {
+    try {
+      v[mech->indexOf("tau_low")] = calcTargetTorque(makeWearer(project_.wearer));
+    } catch (const InputError&) {
+      // An invalid wearer is reported by the load result; keep the stored value meanwhile.
+    }
+  }
   return v;
 }
 

@@ -1,6 +1,8 @@
 // The studio window on its built-in default wearer, driven through its real widgets.
 
+#include <QComboBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QSignalSpy>
@@ -237,6 +239,37 @@ class TestStudio : public QObject {
     studio::MainWindow w2;
     QVERIFY(w2.openFile(path));
     QVERIFY(qAbs(w2.mechanismPanel()->form()->editor(key)->valueSi() - edited) < 1e-12);
+  }
+
+  void solvingBetaForATaskPutsThePeakThere() {
+    studio::MainWindow w;
+    widgets::MechanismPanel* panel = w.mechanismPanel();
+    QVERIFY(panel->preset().mechanism == "pulley");  // the default device
+    panel->taskEditor()->setValue(110.0);
+    panel->solveBetaButton()->click();
+    const double pata = radToDeg(w.document()->mechanismResult().metrics.peak.angle_rad);
+    QVERIFY2(qAbs(pata - 110.0) < 0.1, qPrintable(QString::number(pata)));
+    QVERIFY(w.document()->undoStack()->undoText().contains("110"));
+    panel->taskEditor()->setValue(175.0);  // clamped to 170: beyond what beta reaches
+    panel->solveBetaButton()->click();
+    auto* message = panel->findChild<QLabel*>("mechanism_message");
+    QVERIFY2(message->text().contains("91.6"), qPrintable(message->text()));  // names the reachable range
+  }
+
+  void theMotorisedLowLevelFollowsTheWearer() {
+    studio::MainWindow w;
+    widgets::MechanismPanel* panel = w.mechanismPanel();
+    auto* box = panel->findChild<QComboBox*>("preset");
+    const int index = box->findData(QString("motorised_hit_sase"));
+    QVERIFY(index >= 0);
+    box->setCurrentIndex(index);
+    auto* tau = panel->form()->editor("tau_low");
+    QVERIFY(tau->isReadOnly());
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(85.0);
+    const double expected = calcTargetTorque(makeWearer({1.75, 85.0}));  // table III: 6.30
+    QVERIFY(qAbs(tau->valueSi() - expected) < 1e-9);
+    // Level 1 peaks at tau_d (seed 002 table III), within the 0.5 deg plot grid.
+    QVERIFY(qAbs(w.document()->mechanismResult().metrics.peak.torque_Nm - expected) < 0.01 * expected);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "exo/widgets/mechanism_panel.hpp"
 
 #include <QComboBox>
+#include <QHBoxLayout>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -8,6 +9,9 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "exo/common/units.hpp"
+#include "exo/torque/pulley_beta.hpp"
+#include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
 
 namespace exo::widgets {
@@ -30,6 +34,20 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   message_->setStyleSheet("color: #b00020;");
   message_->hide();
 
+  // Inverse design for the rope generators: beta that puts the PATA at the task angle.
+  task_ = new ParamEditor({"task_angle", "Task angle", "theta_task", units::degree(),
+                           degToRad(120.0), degToRad(60.0), degToRad(170.0), degToRad(1.0), 0,
+                           "Shoulder flexion of the overhead task: the angle the peak should sit at"});
+  solve_beta_ = new QPushButton(tr("Set β for this task"));
+  solve_beta_->setObjectName("solve_beta");
+  solve_beta_->setToolTip(tr("Solve for the pulley angle β whose peak assistive torque angle is the task angle"));
+  task_row_ = new QWidget;
+  auto* task_layout = new QHBoxLayout(task_row_);
+  task_layout->setContentsMargins(0, 0, 0, 0);
+  task_layout->addWidget(new QLabel(tr("Task angle")));
+  task_layout->addWidget(task_, 1);
+  task_layout->addWidget(solve_beta_);
+
   auto* box = new QGroupBox(tr("Torque generator"));
   auto* layout = new QVBoxLayout(box);
   auto* top = new QFormLayout;
@@ -38,6 +56,7 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   layout->addWidget(description_);
   form_holder_ = new QVBoxLayout;
   layout->addLayout(form_holder_);
+  layout->addWidget(task_row_);
   layout->addWidget(reset_);
   layout->addWidget(message_);
   auto* outer = new QVBoxLayout(this);
@@ -54,6 +73,18 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
     mechanism_ = torque::makeMechanism(preset().mechanism);
     rebuildForm(preset().params);
     emit changed(tr("Choose preset %1").arg(QString::fromStdString(preset().name)));
+  });
+  connect(solve_beta_, &QPushButton::clicked, this, [this] {
+    try {
+      const torque::BetaSolution sol = torque::solveBetaForPata(*mechanism_, values(), task_->valueSi());
+      ParamEditor* beta = form_->editor("beta");
+      const QSignalBlocker block(form_);
+      beta->setValueSi(sol.beta_rad);
+      setMessage({});
+      emit changed(tr("Set β for a %1° task").arg(radToDeg(task_->valueSi()), 0, 'f', 0));
+    } catch (const std::exception& e) {
+      setMessage(QString::fromStdString(e.what()));
+    }
   });
   connect(reset_, &QPushButton::clicked, this, [this] {
     if (values() == preset().params) return;
@@ -88,6 +119,12 @@ bool MechanismPanel::select(const std::string& name, const torque::ParamValues& 
   return false;
 }
 
+void MechanismPanel::setDerived(const std::vector<std::string>& keys, const QString& why) {
+  derived_ = keys;
+  derived_why_ = why;
+  if (form_) rebuildForm(values());
+}
+
 void MechanismPanel::setMessage(const QString& text) {
   message_->setText(text);
   message_->setVisible(!text.isEmpty());
@@ -99,6 +136,13 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
   form_->setObjectName("mechanism_form");
   form_->setValues(values);
   form_holder_->addWidget(form_);
+  for (const std::string& key : derived_)
+    if (ParamEditor* e = form_->editor(key)) {
+      e->setReadOnly(true);
+      e->setButtonSymbols(QAbstractSpinBox::NoButtons);
+      e->setToolTip(derived_why_);
+    }
+  task_row_->setVisible(form_->editor("beta") != nullptr);
   description_->setText(QString::fromStdString(preset().title));
   description_->setToolTip(QString::fromStdString(preset().description + "\n\nSource: " + preset().source));
   connect(form_, &ParamForm::changed, this, [this](int index) {

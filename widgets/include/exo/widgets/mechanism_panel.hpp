@@ -17,6 +17,7 @@ class QVBoxLayout;
 
 namespace exo::widgets {
 
+class ParamEditor;
 class ParamForm;
 
 class MechanismPanel : public QWidget {
@@ -37,6 +38,12 @@ class MechanismPanel : public QWidget {
   bool select(const std::string& name, const torque::ParamValues& values);
   /// A line under the form: the invalid-geometry reason (red); empty hides it.
   void setMessage(const QString& text);
+  /// Parameters whose value the studio derives (e.g. the motorised device's low-level torque
+  /// from the wearer): their editors are read-only, with `why` as tooltip.
+  void setDerived(const std::vector<std::string>& keys, const QString& why);
+  /// The task-angle editor of the beta solver (deg shown, rad stored).
+  ParamEditor* taskEditor() const { return task_; }
+  QPushButton* solveBetaButton() const { return solve_beta_; }
 
  signals:
   /// The preset or any value changed (once per real change); `what` names it for undo.
@@ -54,6 +61,11 @@ class MechanismPanel : public QWidget {
   ParamForm* form_ = nullptr;
   QPushButton* reset_;
   QLabel* message_;
+  QWidget* task_row_;
+  ParamEditor* task_;
+  QPushButton* solve_beta_;
+  std::vector<std::string> derived_;
+  QString derived_why_;
 };
 
 }  // namespace exo::widgets
