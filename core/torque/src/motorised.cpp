@@ -81,18 +81,10 @@ std::vector<ParamMeta> makeMotorisedParams() {
   };
 }
 
+
+// The shared range checks plus the one rule metadata cannot state: the level is a whole number.
 std::string rangeProblem(const Mechanism& m, const ParamValues& p) {
-  const auto& metas = m.params();
-  if (p.size() != metas.size())
-    return m.id() + " takes " + std::to_string(metas.size()) + " parameter values, got " +
-           std::to_string(p.size());
-  for (std::size_t i = 0; i < metas.size(); ++i) {
-    try {
-      checkParam(metas[i], p[i]);
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-  }
+  if (std::string why = findRangeProblem(m, p); !why.empty()) return why;
   const double level = p[motorised_param::kLevel];
   if (level != std::round(level))
     return "Assistance level (level) = " + formatNumber(level) +

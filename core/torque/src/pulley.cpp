@@ -189,20 +189,6 @@ const std::vector<ParamMeta>& PulleyMechanism::params() const {
 
 namespace {
 
-std::string rangeProblem(const Mechanism& m, const ParamValues& p) {
-  const auto& metas = m.params();
-  if (p.size() != metas.size())
-    return m.id() + " takes " + std::to_string(metas.size()) + " parameter values, got " +
-           std::to_string(p.size());
-  for (std::size_t i = 0; i < metas.size(); ++i) {
-    try {
-      checkParam(metas[i], p[i]);
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-  }
-  return {};
-}
 
 RopeSpring pulleySpring(const PulleyGeometry& g, const ParamValues& p, std::string& why) {
   using namespace pulley_param;
@@ -221,7 +207,7 @@ RopeSpring pulleySpring(const PulleyGeometry& g, const ParamValues& p, std::stri
 Curve PulleyMechanism::calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const {
   Curve bad;
   bad.theta_rad = theta_rad;
-  if (std::string why = rangeProblem(*this, p); !why.empty()) {
+  if (std::string why = findRangeProblem(*this, p); !why.empty()) {
     bad.invalid_reason = why;
     return bad;
   }
@@ -244,7 +230,7 @@ std::string PulleyMechanism::checkParams(const ParamValues& p) const {
 }
 
 std::optional<double> PulleyMechanism::calcCriticalAngle(const ParamValues& p) const {
-  if (!rangeProblem(*this, p).empty()) return std::nullopt;
+  if (!findRangeProblem(*this, p).empty()) return std::nullopt;
   return calcBarLeaveAngle(pulleyGeometryOf(p));
 }
 
