@@ -12,8 +12,7 @@
 #include "exo/torque/mechanism_svg.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
-#include "exo/common/asset_dir.hpp"
-#include "exo/torque/preset.hpp"
+#include "preset_flags.hpp"
 #include "output.hpp"
 
 namespace exo::cli {
@@ -28,11 +27,9 @@ struct SvgFlags {
 
 void runSvg(const SvgFlags& f) {
   requireInRange("Arm angle", "angle_deg", f.angle_deg, 0.0, 180.0, "deg");
-  const torque::Preset preset = torque::findPreset(f.preset, defaultAssetSearchPath());
-  if (preset.mechanism != "pulley" && preset.mechanism != "motorised")
-    throw InputError("preset", "preset " + preset.name + " is a " + preset.mechanism +
-                                   " mechanism: this command needs a rope generator (pulley or motorised)");
-  const auto mech = torque::makeMechanism(preset.mechanism);
+  const Configured rope = loadRopePreset(f.preset);
+  const torque::Preset& preset = rope.preset;
+  const auto& mech = rope.mech;
   const torque::PulleyGeometry g = mech->id() == "motorised"
                                        ? torque::motorisedGeometryOf(preset.params)
                                        : torque::pulleyGeometryOf(preset.params);

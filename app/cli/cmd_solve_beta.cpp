@@ -10,8 +10,7 @@
 #include "exo/common/units.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
-#include "exo/common/asset_dir.hpp"
-#include "exo/torque/preset.hpp"
+#include "preset_flags.hpp"
 #include "output.hpp"
 
 namespace exo::cli {
@@ -25,11 +24,9 @@ struct SolveBetaFlags {
 
 void runSolveBeta(const SolveBetaFlags& f) {
   requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
-  const torque::Preset preset = torque::findPreset(f.preset, defaultAssetSearchPath());
-  if (preset.mechanism != "pulley" && preset.mechanism != "motorised")
-    throw InputError("preset", "preset " + preset.name + " is a " + preset.mechanism +
-                                   " mechanism: this command needs a rope generator (pulley or motorised)");
-  const auto mech = torque::makeMechanism(preset.mechanism);
+  const Configured rope = loadRopePreset(f.preset);
+  const torque::Preset& preset = rope.preset;
+  const auto& mech = rope.mech;
   const torque::BetaSolution s =
       torque::solveBetaForPata(*mech, preset.params, degToRad(f.task_deg));
   const bool motorised = mech->id() == "motorised";

@@ -78,6 +78,19 @@ inline Configured configure(const PresetFlags& flags) {
 }
 
 /// The parameters as JSON: [{key, label, symbol, unit, value, value_si, si_unit}].
+/// A rope-generator preset (pulley or motorised) with its mechanism, for the commands that only
+/// make sense for those (solve-beta, mechanism-svg). InputError for any other preset.
+inline Configured loadRopePreset(const std::string& name) {
+  Configured c;
+  c.preset = torque::findPreset(name, defaultAssetSearchPath());
+  if (c.preset.mechanism != "pulley" && c.preset.mechanism != "motorised")
+    throw InputError("preset", "preset " + c.preset.name + " is a " + c.preset.mechanism +
+                                   " mechanism: this command needs a rope generator (pulley or motorised)");
+  c.mech = torque::makeMechanism(c.preset.mechanism);
+  c.params = c.preset.params;
+  return c;
+}
+
 inline nlohmann::json paramsJson(const torque::Mechanism& mech, const torque::ParamValues& p) {
   nlohmann::json a = nlohmann::json::array();
   for (std::size_t i = 0; i < p.size(); ++i) {
