@@ -1,0 +1,67 @@
+// ArUco detection through OpenCV's contrib module: the predefined dictionaries, the detector
+// settings and the conversion of OpenCV's corner lists into MarkerQuad values.
+//
+// Corner refinement is sub-pixel (cornerSubPix on the grey image): without it a corner sits on
+// the pixel grid and a 40 px marker's direction would wobble by about 1 deg. The image is
+// converted to grey once; detection itself is OpenCV's adaptive-threshold contour search.
+
+#include <opencv2/imgproc.hpp>
+
+#include "cv_imaging.hpp"
+#include "exo/imaging/marker_setup.hpp"
+
+namespace exo::imaging {
+
+static_assert(cv::aruco::DICT_4X4_50 == 0 && cv::aruco::DICT_ARUCO_ORIGINAL == 16 &&
+                  cv::aruco::DICT_APRILTAG_36h11 == 20,
+              "listMarkerDictionaries() mirrors OpenCV's PREDEFINED_DICTIONARY_NAME order");
+
+cv::Ptr<cv::aruco::Dictionary> getCvDictionary(const std::string& name) {
+  const DictionaryInfo& info = findMarkerDictionary(name);
+  return cv::aruco::getPredefinedDictionary(info.cv_id);
+}
+
+cv::Ptr<cv::aruco::DetectorParameters> makeDetectorParameters() {
+  auto p = cv::aruco::DetectorParameters::create();
+  p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  p->cornerRefinementWinSize = 4;        // px; fits markers of 6 px per cell and up
+  p->cornerRefinementMinAccuracy = 0.01;  // px
+  p->cornerRefinementMaxIterations = 50;
+  return p;
+}
+
+std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::string& dictionary) {
+  cv::Mat grey;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  else
+    grey = image;
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  cv::aruco::detectMarkers(grey, getCvDictionary(dictionary), corners, ids,
+                           makeDetectorParameters());
+  std::vector<MarkerQuad> quads;
+  for (std::size_t i = 0; i < ids.size() && i < corners.size(); ++i) {
+    if (corners[i].size() != 4) continue;
+    MarkerQuad q;
+    q.id = ids[i];
+    for (std::size_t k = 0; k < 4; ++k) q.corners[k] = {corners[i][k].x, corners[i][k].y};
+    quads.push_back(q);
+  }
+  return quads;
+}
+
+FrameMeasurement measureImage(const cv::Mat& image, const MarkerSetup& setup, bool rectify) {
+  return measureFromQuads(detectMarkerQuads(image, setup.dictionary), setup, rectify);
+}
+
+cv::Mat getMarkerCells(const std::string& dictionary, int id) {
+  const auto dict = getCvDictionary(dictionary);
+  cv::Mat cells;
+  cv::aruco::drawMarker(dict, id, dict->markerSize + 2, cells, 1);  // one pixel per cell
+  return cells;
+}
+
+}  // namespace exo::imaging
