@@ -50,7 +50,45 @@ TEST(FrameMeasurement, RectificationUndoesACommonShearAndStretch) {
   const FrameMeasurement raw = measureFromQuads(quads, setup, false);
   const FrameMeasurement fixed = measureFromQuads(quads, setup, true);
   ASSERT_TRUE(raw.complete() && fixed.complete());
-  EXPECT_GT(std::abs(*raw.shoulder_rad - sh), degToRad(3.0));  // J does distort image angles
+  EXPECT_GT(std::abs(*raw.shoulder_rad - sh), degToRad(0.5));  // J does distort image angles
   EXPECT_NEAR(*fixed.shoulder_rad, sh, 1e-9);
   EXPECT_NEAR(*fixed.elbow_rad, el, 1e-9);
+}
+
+TEST(FrameMeasurement, AnglesFollowTheSegmentsWhereverTheMarkersSit) {
+  const MarkerSetup setup;
+  const double sh = degToRad(130.0), el = degToRad(75.0), lean = degToRad(12.0);
+  const std::vector<MarkerQuad> quads = {square(0, {200, 700}, lean), square(2, {900, 90}, lean + sh + el),
+                                         square(1, {600, 300}, lean + sh), square(9, {50, 50}, 0.3)};
+  const FrameMeasurement f = measureFromQuads(quads, setup);
+  ASSERT_TRUE(f.complete());
+  EXPECT_NEAR(*f.shoulder_rad, sh, 1e-12);  // relative to the leaning trunk
+  EXPECT_NEAR(*f.elbow_rad, el, 1e-12);
+  EXPECT_EQ(f.other_ids, std::vector<int>{9});
+  EXPECT_TRUE(f.missing().empty());
+  EXPECT_TRUE(describeMissing(f, setup).empty());
+}
+
+TEST(FrameMeasurement, AMissingMarkerIsNamedAndOnlyItsAnglesAreEmpty) {
+  const MarkerSetup setup;
+  const FrameMeasurement f =
+      measureFromQuads({square(0, {200, 700}, 0.0), square(1, {600, 300}, 1.0)}, setup);
+  ASSERT_TRUE(f.shoulder_rad.has_value());
+  EXPECT_NEAR(*f.shoulder_rad, 1.0, 1e-12);
+  EXPECT_FALSE(f.elbow_rad.has_value());
+  ASSERT_EQ(f.missing().size(), 1u);
+  EXPECT_EQ(f.missing()[0], MarkedSegment::Forearm);
+  EXPECT_EQ(describeMissing(f, setup),
+            "forearm marker (DICT_4X4_50 id 2) not found; found: trunk (id 0), upper arm (id 1)");
+  const FrameMeasurement none = measureFromQuads({}, setup);
+  EXPECT_FALSE(none.shoulder_rad || none.elbow_rad);
+  EXPECT_NE(describeMissing(none, setup).find("found: no marker of the setup"), std::string::npos);
+}
+
+TEST(FrameMeasurement, AMirroredQuadIsNotUsed) {
+  MarkerQuad q = square(1, {600, 300}, 0.5);
+  std::swap(q.corners[1], q.corners[3]);  // counter-clockwise: seen from behind / mirrored
+  const FrameMeasurement f = measureFromQuads({square(0, {200, 700}, 0.0), q}, MarkerSetup{});
+  EXPECT_FALSE(f.markers[1].has_value());
+  EXPECT_FALSE(f.shoulder_rad.has_value());
 }

@@ -30,11 +30,15 @@ constexpr double kLabelSpace = 0.012;  // under each marker
 constexpr double kGap = 0.008;
 constexpr double kPngDpi = 300.0;
 
+// White margin kept around the black square (cut line): at least one cell, the detector's
+// quiet zone, and room for the arrow.
+double cutMargin(double marker_m, int cells) { return std::max(marker_m / cells, kArrowSpace); }
+
 std::string roleText(int id, const MarkerSetup& setup) {
   static const char* toward[] = {"toward the hips", "toward the elbow", "toward the wrist"};
   for (int i = 0; i < kMarkedSegmentCount; ++i)
     if (setup.ids[static_cast<std::size_t>(i)] == id)
-      return toLabel(static_cast<MarkedSegment>(i)) + ", arrow " + toward[i];
+      return std::string("arrow ") + toward[i];
   return "arrow toward the distal end";
 }
 
@@ -71,17 +75,18 @@ void drawSheet(SheetCanvas& c, const MarkerSheetSpec& spec, const MarkerSheetLay
         col = end;
       }
     }
-    const double x0 = m.x_m - cell, y0 = m.y_m - cell, x1 = m.x_m + s + cell, y1 = m.y_m + s + cell;
+    const double mc = cutMargin(s, n);
+    const double x0 = m.x_m - mc, y0 = m.y_m - mc, x1 = m.x_m + s + mc, y1 = m.y_m + s + mc;
     c.line(x0, y0, x1, y0, 0.0002, 0.6, true);
     c.line(x1, y0, x1, y1, 0.0002, 0.6, true);
     c.line(x1, y1, x0, y1, 0.0002, 0.6, true);
     c.line(x0, y1, x0, y0, 0.0002, 0.6, true);
-    const double ax = m.x_m - kArrowSpace + 0.002;  // arrow along the printed y axis
+    const double ax = m.x_m - 0.5 * mc;  // arrow along the printed y axis, inside the margin
     c.line(ax, m.y_m + 0.1 * s, ax, m.y_m + 0.9 * s - 0.004, 0.0006, 0.0, false);
     c.triangle(ax - 0.0018, m.y_m + 0.9 * s - 0.004, ax + 0.0018, m.y_m + 0.9 * s - 0.004, ax,
                m.y_m + 0.9 * s, 0.0);
-    c.text(m.x_m, m.y_m + s + cell + 0.004, m.label, 8, true);
-    c.text(m.x_m, m.y_m + s + cell + 0.008, roleText(m.id, spec.setup), 7, false);
+    c.text(m.x_m, m.y_m + s + mc + 0.004, m.label, 8, true);
+    c.text(m.x_m, m.y_m + s + mc + 0.008, roleText(m.id, spec.setup), 7, false);
   }
   const double by = layout.page_height_m - kMargin - 0.006;  // 100 mm scale bar
   c.line(kMargin, by, kMargin + 0.100, by, 0.0004, 0.0, false);
@@ -176,8 +181,9 @@ MarkerSheetLayout calcMarkerSheetLayout(const MarkerSheetSpec& spec) {
   }
   MarkerSheetLayout L;
   L.marker_m = spec.marker_m;
-  const double cell_w = kArrowSpace + spec.marker_m + kGap;
-  const double cell_h = spec.marker_m + kLabelSpace + kGap;
+  const double mc = cutMargin(spec.marker_m, dict.bits + 2);
+  const double cell_w = spec.marker_m + 2 * mc + kGap;
+  const double cell_h = spec.marker_m + 2 * mc + kLabelSpace + kGap;
   const double usable_w = L.page_width_m - 2 * kMargin, usable_h = L.page_height_m - 2 * kMargin - kHeader - kFooter;
   const int cols = static_cast<int>(std::floor((usable_w + kGap) / cell_w));
   const int rows = static_cast<int>(std::floor((usable_h + kGap) / cell_h));
@@ -191,8 +197,8 @@ MarkerSheetLayout calcMarkerSheetLayout(const MarkerSheetSpec& spec) {
     const auto row = static_cast<double>(static_cast<int>(i) / cols);
     MarkerPlacement p;
     p.id = spec.ids[i];
-    p.x_m = kMargin + col * cell_w + kArrowSpace;
-    p.y_m = kMargin + kHeader + row * cell_h;
+    p.x_m = kMargin + col * cell_w + mc;
+    p.y_m = kMargin + kHeader + row * cell_h + mc;
     p.label = "id " + std::to_string(p.id);
     for (int k = 0; k < kMarkedSegmentCount; ++k)
       if (spec.setup.ids[static_cast<std::size_t>(k)] == p.id)
