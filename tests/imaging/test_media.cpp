@@ -74,7 +74,10 @@ TEST(Media, VideoOfAKnownMotionGivesItsMaximumAndTaskAngle) {
     worst = std::max({worst, std::abs(*v.shoulder_rad[i] - motion[i].shoulder_rad),
                       std::abs(*v.elbow_rad[i] - motion[i].elbow_rad)});
   }
-  std::printf("[accuracy] video MJPG 800x600: worst frame error %.2f deg\n", radToDeg(worst));
+  std::printf("[accuracy] video MJPG 800x600: worst frame error %.2f deg, ROM %.2f deg (true %.0f), "
+              "task %.2f deg (true %.0f)\n",
+              radToDeg(worst), radToDeg(v.shoulder_max.angle_rad), max_deg,
+              v.held ? radToDeg(v.held->mean_rad) : -1.0, task_deg);
   EXPECT_LT(radToDeg(worst), 1.5);  // MJPG-compressed 5 px cells: clean-ish, 1.5 deg
   EXPECT_NEAR(radToDeg(v.shoulder_max.angle_rad), max_deg, 1.0);
   EXPECT_NEAR(v.shoulder_max.time_s, 1.5, 0.1);  // the peak is at 1.5 s

@@ -1,9 +1,11 @@
 // ArUco detection through OpenCV's contrib module: the predefined dictionaries, the detector
 // settings and the conversion of OpenCV's corner lists into MarkerQuad values.
 //
-// Corner refinement is sub-pixel (cornerSubPix on the grey image): without it a corner sits on
-// the pixel grid and a 40 px marker's direction would wobble by about 1 deg. The image is
-// converted to grey once; detection itself is OpenCV's adaptive-threshold contour search.
+// Corners are refined by fitting a line to each edge's contour points and intersecting the
+// lines (CORNER_REFINE_CONTOUR): the direction we need is that of the edges, and a line fit
+// uses every point along them. Measured on the tests' 42 px markers (D-IMAGING-6): worst
+// angle error without refinement 2.0 deg, cornerSubPix 0.8 deg, contour fit 0.2 deg (clean).
+// The image is converted to grey once; detection is OpenCV's adaptive-threshold search.
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,14 +25,12 @@ cv::Ptr<cv::aruco::Dictionary> getCvDictionary(const std::string& name) {
 
 cv::Ptr<cv::aruco::DetectorParameters> makeDetectorParameters() {
   auto p = cv::aruco::DetectorParameters::create();
-  p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
-  p->cornerRefinementWinSize = 4;        // px; fits markers of 6 px per cell and up
-  p->cornerRefinementMinAccuracy = 0.01;  // px
-  p->cornerRefinementMaxIterations = 50;
+  p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR;  // D-IMAGING-6
   return p;
 }
 
-std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::string& dictionary) {
+std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::string& dictionary,
+                                          cv::Ptr<cv::aruco::DetectorParameters> params) {
   cv::Mat grey;
   if (image.channels() == 3)
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
@@ -41,7 +41,7 @@ std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::strin
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(grey, getCvDictionary(dictionary), corners, ids,
-                           makeDetectorParameters());
+                           params ? params : makeDetectorParameters());
   std::vector<MarkerQuad> quads;
   for (std::size_t i = 0; i < ids.size() && i < corners.size(); ++i) {
     if (corners[i].size() != 4) continue;

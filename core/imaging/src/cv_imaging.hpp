@@ -18,8 +18,9 @@ cv::Ptr<cv::aruco::Dictionary> getCvDictionary(const std::string& name);
 /// The detector settings used everywhere (sub-pixel corner refinement).
 cv::Ptr<cv::aruco::DetectorParameters> makeDetectorParameters();
 
-/// Every marker of `dictionary` in a BGR or grey image.
-std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::string& dictionary);
+/// Every marker of `dictionary` in a BGR or grey image (default: makeDetectorParameters()).
+std::vector<MarkerQuad> detectMarkerQuads(const cv::Mat& image, const std::string& dictionary,
+                                          cv::Ptr<cv::aruco::DetectorParameters> params = {});
 
 /// detectMarkerQuads + measureFromQuads.
 FrameMeasurement measureImage(const cv::Mat& image, const MarkerSetup& setup, bool rectify);
