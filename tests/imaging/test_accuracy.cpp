@@ -190,3 +190,54 @@ TEST(Accuracy, MarkerAxisConventionWithoutTheRenderer) {
     EXPECT_NEAR(axis.y, std::cos(degToRad(deg)), 0.005) << deg;
   }
 }
+
+namespace {
+// Exact marker corners of the rendered pose (no detection noise), optionally flattened across
+// the arm markers (a marker wrapped on a round arm looks narrower) and seen through a tilt.
+double worstExact(double yaw_deg, double arm_squeeze, bool rectify) {
+  const SyntheticScene s = testScene(Facing::Right);
+  const cv::Matx33d H = test::cameraTilt({s.width_px, s.height_px}, degToRad(yaw_deg), degToRad(yaw_deg / 3.0),
+                                         1.2 * s.width_px);
+  double worst = 0.0;
+  for (double sh = 0.0; sh <= 180.0; sh += 22.5)
+    for (double el = 0.0; el <= 120.0; el += 40.0) {
+      const JointAngles a{degToRad(sh), degToRad(el)};
+      const auto c = calcSyntheticMarkerCorners(s, a);
+      std::vector<MarkerQuad> quads;
+      for (std::size_t k = 0; k < 3; ++k) {
+        Vec2 ctr{0, 0};
+        for (const auto& p : c[k]) ctr = {ctr.x + p.x / 4, ctr.y + p.y / 4};
+        const double n = std::hypot(c[k][1].x - c[k][0].x, c[k][1].y - c[k][0].y);
+        const Vec2 ex{(c[k][1].x - c[k][0].x) / n, (c[k][1].y - c[k][0].y) / n};  // across the segment
+        MarkerQuad q;
+        q.id = static_cast<int>(k);
+        for (std::size_t j = 0; j < 4; ++j) {
+          Vec2 p = c[k][j];
+          if (k > 0) {
+            const double t = (p.x - ctr.x) * ex.x + (p.y - ctr.y) * ex.y;
+            p = {p.x - (1.0 - arm_squeeze) * t * ex.x, p.y - (1.0 - arm_squeeze) * t * ex.y};
+          }
+          const cv::Vec3d h = H * cv::Vec3d(p.x, p.y, 1.0);
+          q.corners[j] = {h[0] / h[2], h[1] / h[2]};
+        }
+        quads.push_back(q);
+      }
+      const FrameMeasurement f = measureFromQuads(quads, s.setup, rectify);
+      worst = std::max({worst, std::abs(radToDeg(*f.shoulder_rad) - sh), std::abs(radToDeg(*f.elbow_rad) - el)});
+    }
+  return worst;
+}
+}  // namespace
+
+TEST(Accuracy, RectificationRemovesTiltButReadsRoundArmsAsTilt) {
+  // D-IMAGING-3: why --rectify exists and why it is off by default.
+  const double tilt_raw = worstExact(15.0, 1.0, false), tilt_fixed = worstExact(15.0, 1.0, true);
+  const double round_raw = worstExact(0.0, 0.96, false), round_fixed = worstExact(0.0, 0.96, true);
+  std::printf("[accuracy] exact corners, tilt 15/5 deg: %.3f deg raw, %.3f deg rectified\n", tilt_raw, tilt_fixed);
+  std::printf("[accuracy] exact corners, arm markers 4 %% narrower, square-on: %.3f deg raw, %.3f deg rectified\n",
+              round_raw, round_fixed);
+  EXPECT_GT(tilt_raw, 1.0);     // the tilt alone costs 1.5 deg
+  EXPECT_LT(tilt_fixed, 0.05);  // and the rectification takes it away
+  EXPECT_LT(round_raw, 1e-6);   // flattening across a segment leaves its axis alone
+  EXPECT_GT(round_fixed, 0.5);  // but the rectification mistakes it for tilt (1.2 deg)
+}

@@ -35,6 +35,22 @@ Vec2 calcMarkerAxis(const MarkerQuad& quad, const Mat2& rectify = {});
 /// M M^T / |det M| over the markers (M: a marker's edge vectors). Identity for no usable marker.
 Mat2 calcRectification(const std::vector<MarkerQuad>& quads);
 
+/// A projective map of the image plane that sends the line 1 + l . (p - centre) / scale = 0
+/// (the plane's vanishing line) to infinity: p -> centre + (p - centre) / (1 + l . (p - centre) / scale).
+struct VanishingLineMap {
+  Vec2 centre{0.0, 0.0};  ///< px
+  double scale = 1000.0;  ///< px
+  Vec2 l{0.0, 0.0};       ///< dimensionless; 0 = identity
+  Vec2 apply(Vec2 p) const;
+};
+
+/// The vanishing line that makes the markers' shapes agree: after the map every marker should
+/// be a parallelogram and all should share one affine distortion (markers on parallel planes,
+/// D-IMAGING-3). Levenberg-Marquardt over l from 0, lightly regularised toward 0 so that a
+/// direction the markers cannot see (all of them on one line) stays uncorrected. Identity for
+/// fewer than two usable markers.
+VanishingLineMap calcVanishingLineMap(const std::vector<MarkerQuad>& quads);
+
 /// Side length of a marker (pixels): mean of its four edges.
 double calcMarkerSide(const MarkerQuad& quad);
 
@@ -49,7 +65,8 @@ struct FrameMeasurement {
 };
 
 /// Picks each segment's marker among `detected` (the largest when an id appears twice) and
-/// measures what it can. `rectify` = false uses the image directions as they are.
+/// measures what it can. `rectify` = true first removes the camera tilt (calcVanishingLineMap,
+/// then calcRectification); false uses the image directions as they are.
 FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected,
                                   const MarkerSetup& setup, bool rectify = true);
 
