@@ -52,13 +52,7 @@ void runPoints(const MeasureFlags& f, const MarkerSetup& setup) {
   if (f.joint != "shoulder" && f.joint != "elbow")
     throw InputError("joint", "Joint (joint) = \"" + f.joint +
                                   "\" is not accepted: expected \"shoulder\" or \"elbow\"");
-  if (probeMedia(f.file) != MediaKind::Photo)
-    throw InputError("file", "--points needs a photo; \"" + f.file + "\" is a video");
-  const PhotoMeasurement size = [&] {  // only the picture's size is used here
-    MeasureOptions o;
-    o.setup = setup;
-    return measurePhoto(f.file, o);
-  }();
+  const PhotoSize size = readPhotoSize(f.file);
   std::array<Vec2, 3> p;
   for (std::size_t i = 0; i < 3; ++i) {
     requireInRange("Point " + std::to_string(i + 1) + " x", "points", f.points[2 * i], 0.0,

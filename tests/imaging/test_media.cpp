@@ -152,3 +152,14 @@ TEST(Media, MissingMarkersAreNamed) {
   EXPECT_NE(e.find("trunk marker (DICT_4X4_50 id 0) missing in 3 of 3 frames"), std::string::npos) << e;
   std::filesystem::remove_all(dir);
 }
+
+TEST(Media, PhotoSizeIsForPhotosOnly) {
+  const std::string dir = tempDir("size");
+  writeSyntheticPhoto(dir + "/p.jpg", smallScene(), {0.5, 0.5});
+  const PhotoSize s = readPhotoSize(dir + "/p.jpg");
+  EXPECT_EQ(s.width_px, 800);
+  EXPECT_EQ(s.height_px, 600);
+  writeSyntheticVideo(dir + "/v.avi", smallScene(), {{0.5, 0.5}}, 10.0);
+  EXPECT_NE(errorOf([&] { readPhotoSize(dir + "/v.avi"); }).find("is a video"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}

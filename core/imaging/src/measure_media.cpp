@@ -74,6 +74,18 @@ MediaKind probeMedia(const std::string& path) {
   notMedia(path);
 }
 
+PhotoSize readPhotoSize(const std::string& path) {
+  quietOpenCv();
+  requireFile(path);
+  const cv::Mat img = readImage(path);
+  if (img.empty()) {
+    if (probeMedia(path) == MediaKind::Video)
+      throw InputError("file", "File (file) \"" + path + "\" is a video; a photo is needed here");
+    notMedia(path);
+  }
+  return {img.cols, img.rows};
+}
+
 PhotoMeasurement measurePhoto(const std::string& path, const MeasureOptions& options) {
   quietOpenCv();
   checkMarkerSetup(options.setup);

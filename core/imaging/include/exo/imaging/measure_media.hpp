@@ -27,6 +27,15 @@ enum class MediaKind { Photo, Video };
 /// the file is missing, empty or neither.
 MediaKind probeMedia(const std::string& path);
 
+struct PhotoSize {
+  int width_px = 0;
+  int height_px = 0;
+};
+
+/// The size of a photo (for the manual fallback's point check). InputError (field "file")
+/// when `path` is not a readable still image.
+PhotoSize readPhotoSize(const std::string& path);
+
 struct PhotoMeasurement {
   int width_px = 0;
   int height_px = 0;
