@@ -251,7 +251,7 @@ void registerMeasure(CLI::App& app) {
   addMarkerFlags(cmd, flags.markers, true);
   cmd->add_flag("--rectify", flags.rectify,
                 "Undo a tilted camera from the markers' square shape; for markers on flat plates, not on "
-                "round arms (docs/decisions-imaging.md D-IMAGING-3)");
+                "round arms (docs/decisions.md D-IMAGING-3)");
   cmd->add_option("--fps", flags.fps, "Frame rate of the video (1/s); default: the file's own");
   cmd->add_option("--points", flags.points,
                   "Manual fallback: x1,y1,x2,y2,x3,y3 (px) picked on the photo; the angle at point 2")

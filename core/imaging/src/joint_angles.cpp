@@ -5,7 +5,7 @@
 // joint angle. atan2(cross, dot) gives it in the image's own sense (positive from +x toward
 // +y, i.e. clockwise on screen); a wearer facing +x raises the arm from +y toward +x, which
 // is the negative image sense, so forward = -image sense for Facing::Right and +image sense
-// for Facing::Left. docs/decisions-imaging.md D-IMAGING-2.
+// for Facing::Left. docs/decisions.md D-IMAGING-2.
 
 #include "exo/imaging/joint_angles.hpp"
 

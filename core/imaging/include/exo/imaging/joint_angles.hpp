@@ -2,7 +2,7 @@
 // Joint angles from segment directions in a side view (sagittal plane), and the manual
 // three-point fallback. Image coordinates: pixels, x to the right, y down (OpenCV's).
 //
-// Conventions (SPEC 2, docs/decisions-imaging.md D-IMAGING-2):
+// Conventions (SPEC 2, docs/decisions.md D-IMAGING-2):
 //  - Each segment has a distal axis: trunk from shoulder toward hip, upper arm from shoulder
 //    to elbow, forearm from elbow to wrist. Standing upright with the arm hanging, all three
 //    point down and both angles are 0.

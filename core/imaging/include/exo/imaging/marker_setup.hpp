@@ -1,6 +1,6 @@
 #pragma once
 // Which ArUco markers the measurement looks for: the dictionary, the id on each body segment,
-// and which way the wearer faces in the side view. See docs/decisions-imaging.md D-IMAGING-1
+// and which way the wearer faces in the side view. See docs/decisions.md D-IMAGING-1
 // for how a marker is stuck on its segment.
 
 #include <array>
