@@ -13,8 +13,18 @@ export DEBIAN_FRONTEND=noninteractive
 dpkg -i "$deb" >/dev/null || { apt-get install -y -f -qq >/dev/null; dpkg -i "$deb" >/dev/null; }
 (unset DISPLAY WAYLAND_DISPLAY; /usr/bin/exostudio --version)
 (unset DISPLAY WAYLAND_DISPLAY; /usr/bin/exostudio-cli load --height 1.75 --weight 85 --json) \
-  | grep -q '"target_torque_Nm"'
+  | grep '"target_torque_Nm"' >/dev/null
+# The installed programs must find their presets in /usr/share/exostudio, not in this tree:
+# hide the source assets while they run.
+mv "$here/assets" "$here/assets.hidden"
+trap 'mv "$here/assets.hidden" "$here/assets"' EXIT
+(unset DISPLAY WAYLAND_DISPLAY EXOSTUDIO_ASSETS; cd /; /usr/bin/exostudio-cli curve --preset pulley_hit_pose --json) \
+  | grep '"pulley_hit_pose"' >/dev/null
+(cd /; /usr/bin/exostudio-cli solve-beta --task-deg 120 --json) | grep '"beta_deg"' >/dev/null
+test -f /usr/share/exostudio/presets/motorised_hit_sase.json
+test -f /usr/share/exostudio/schema/device-config.schema.json
+test -x /usr/bin/exostudio-device-check
 test -f /usr/share/applications/exostudio.desktop
 test -f /usr/share/mime/packages/exostudio.xml
 test -f /usr/share/icons/hicolor/scalable/apps/exostudio.svg
-echo "package-check: installed exostudio and exostudio-cli run without a display"
+echo "package-check: installed exostudio, exostudio-cli and exostudio-device-check run without a display and find their presets in /usr/share/exostudio"
