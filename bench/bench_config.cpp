@@ -7,7 +7,8 @@
 #include "exo/config/build_config.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/level_table_spec43.hpp"
+#include "exo/config/motorised_levels.hpp"
+#include "exo/torque/motorised.hpp"
 
 namespace {
 
@@ -17,8 +18,9 @@ DeviceConfig sample() {
   SemiActiveInputs in;
   in.wearer.height_m = 1.75;
   in.wearer.mass_kg = 85.0;
-  const Spec43Params p;
-  return makeSemiActiveConfig(in, calcLevelTableSpec43(p, exo::makeWearer(in.wearer), 0.0), "0.1.0");
+  const exo::torque::ParamValues p = exo::torque::MotorisedMechanism().defaults();  // = the preset
+  in.mechanism = mechanismRecordOf(p);
+  return makeSemiActiveConfig(in, calcMotorisedLevelTable(exo::makeWearer(in.wearer), 0.0, p), "0.1.0");
 }
 
 void BM_ConfigReadAndVerify(benchmark::State& state) {
@@ -44,15 +46,16 @@ void BM_ConfigEncodeAndSign(benchmark::State& state) {
 }
 BENCHMARK(BM_ConfigEncodeAndSign);
 
-void BM_ConfigLevelTableSpec43(benchmark::State& state) {
+// The level table from core/torque's motorised model (4 curves of 1801 points + the PATA).
+void BM_ConfigMotorisedLevelTable(benchmark::State& state) {
   exo::WearerSpec s;
   const exo::Wearer w = exo::makeWearer(s);
-  const Spec43Params p;
+  const exo::torque::ParamValues p = exo::torque::MotorisedMechanism().defaults();
   for (auto _ : state) {
-    LevelTable t = calcLevelTableSpec43(p, w, 0.1);
+    LevelTable t = calcMotorisedLevelTable(w, 0.1, p);
     benchmark::DoNotOptimize(t);
   }
 }
-BENCHMARK(BM_ConfigLevelTableSpec43);
+BENCHMARK(BM_ConfigMotorisedLevelTable);
 
 }  // namespace

@@ -1,8 +1,10 @@
 // exostudio-cli export: the signed device configuration file (SPEC 7, docs/cli.md).
-// Semi-active: the level table for the wearer and the PATA / beta (level_table_spec43 until the
-// lead swaps in core/torque's motorised model). Passive: the settings sheet. An unsafe
-// configuration is refused with every reason (exit 2) and nothing is written.
+// Semi-active: the level table of core/torque's motorised model (preset motorised_hit_sase) for
+// the wearer and the PATA / beta. Passive: the settings sheet from the mechanism's preset
+// (pulley_hit_pose, spring_cam). An unsafe configuration is refused with every reason (exit 2)
+// and nothing is written.
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <functional>
@@ -10,6 +12,7 @@
 #include <map>
 
 #include "command.hpp"
+#include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
@@ -18,9 +21,11 @@
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
 #include "exo/config/key_files.hpp"
-#include "exo/config/level_table_spec43.hpp"
+#include "exo/config/motorised_levels.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/torque/preset.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
 
@@ -32,6 +37,7 @@ using namespace exo::config;
 struct ExportFlags {
   WearerFlags wearer;
   std::string device = "semi-active";
+  std::optional<std::string> preset;
   std::optional<double> task_deg, beta_deg;
   std::optional<std::string> serial, model, firmware_min, firmware_max;
   std::vector<std::string> sets;
@@ -69,7 +75,7 @@ using Setter = std::function<void(const std::string& value)>;
 
 struct Targets {
   SemiActiveInputs semi;
-  Spec43Params model;
+  torque::ParamValues model;  ///< semi-active: the motorised set (SI) from the preset
   PassiveInputs passive;
 };
 
@@ -90,18 +96,24 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
     real("limits.nut_travel_min_m", {&lim.nut_travel_min_m});
     real("limits.nut_travel_max_m", {&lim.nut_travel_max_m});
     real("limits.max_spring_extension_m", {&lim.max_spring_extension_m});
-    MechanismRecord& m = t.semi.mechanism;
-    real("mechanism.spring_stiffness_N_per_m", {&m.spring_stiffness_N_per_m, &t.model.spring_stiffness_N_per_m});
-    real("mechanism.wire_preload_m", {&m.wire_preload_m, &t.model.wire_preload_m});
-    real("mechanism.level_step_m", {&m.level_step_m, &t.model.level_step_m});
-    real("mechanism.screw_pitch_m", {&m.drive.screw_pitch_m, &t.model.drive.screw_pitch_m});
-    real("mechanism.gear_ratio", {&m.drive.gear_ratio, &t.model.drive.gear_ratio});
-    s["mechanism.encoder_counts_per_turn"] = [&t](const std::string& v) {
-      const double x = parseNumber("mechanism.encoder_counts_per_turn", v);
-      checkSet("mechanism.encoder_counts_per_turn", x);
-      if (x != std::floor(x)) throw InputError("mechanism.encoder_counts_per_turn", "encoder counts must be a whole number");
-      t.semi.mechanism.drive.counts_per_turn = t.model.drive.counts_per_turn = static_cast<std::int64_t>(x);
-    };
+    // The mechanism constants of the file come from the model (D-CONFIG-9): --set changes the
+    // model's parameters, `model.<key>` with the motorised metadata's keys, in SI.
+    static const torque::MotorisedMechanism mech;
+    const auto& metas = mech.params();
+    for (std::size_t i = 0; i < metas.size(); ++i) {
+      if (i == torque::motorised_param::kBeta || i == torque::motorised_param::kTauLow ||
+          i == torque::motorised_param::kLevel)
+        continue;  // set by --task-deg / --beta-deg, the wearer and the level table
+      const ParamMeta meta = metas[i];
+      const std::string key = "model." + meta.key;
+      s[key] = [&t, key, meta, i](const std::string& v) {
+        const double x = parseNumber(key, v);
+        ParamMeta m = meta;
+        m.key = key;
+        checkParam(m, x);
+        t.model[i] = x;
+      };
+    }
     ControllerGains& g = t.semi.controller;
     real("controller.control_rate_Hz", {&g.control_rate_Hz});
     real("controller.kp_A_per_rad", {&g.kp_A_per_rad});
@@ -112,11 +124,6 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
     real("controller.max_velocity_rad_per_s", {&g.max_velocity_rad_per_s});
     real("controller.max_acceleration_rad_per_s2", {&g.max_acceleration_rad_per_s2});
     real("controller.current_limit_A", {&g.current_limit_A});
-    // Parameters of the temporary SPEC 4.3 level-table model (not stored in the file).
-    real("model.force_arm_m", {&t.model.force_arm_m});
-    real("model.rail_distance_m", {&t.model.rail_distance_m});
-    real("model.pulley_radius_m", {&t.model.pulley_radius_m});
-    real("model.wire_slack_m", {&t.model.wire_slack_m});
   } else {
     PassiveSettings& p = t.passive.settings;
     real("settings.spring_stiffness_N_per_m", {&p.spring_stiffness_N_per_m});
@@ -173,7 +180,19 @@ void runExport(const ExportFlags& f) {
   if (f.task_deg && f.beta_deg)
     throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
   Targets t;
-  if (kind != DeviceKind::SemiActive) t.passive = defaultPassiveInputs(kind);
+  const std::string preset_name = f.preset ? *f.preset
+                                  : kind == DeviceKind::SemiActive ? std::string(kSemiActivePreset)
+                                                                   : passivePresetName(kind);
+  const torque::Preset preset = torque::findPreset(preset_name, defaultAssetSearchPath());
+  if (kind == DeviceKind::SemiActive) {
+    if (preset.mechanism != "motorised")
+      throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
+                                     "' does not fit the semi-active device (expected 'motorised')");
+    t.model = preset.params;
+    t.semi.limits = semiActiveLimitsOf(t.model);
+  } else {
+    t.passive = passiveInputsFromPreset(kind, preset);
+  }
   DeviceIdentity& id = kind == DeviceKind::SemiActive ? t.semi.device : t.passive.device;
   id.kind = kind;
   if (f.serial) id.serial = *f.serial;
@@ -189,18 +208,22 @@ void runExport(const ExportFlags& f) {
     if (!f.task_deg && !f.beta_deg)
       throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, 90-150 deg) or --beta-deg (-30 to 30 deg)");
     t.semi.wearer = wearer.spec;
+    t.semi.mechanism = mechanismRecordOf(t.model);
+    // The spring's safe extension follows model.travel_max unless the limit itself was set.
+    const bool limit_set = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
+      return x.rfind("limits.max_spring_extension_m=", 0) == 0;
+    });
+    if (!limit_set) t.semi.limits.max_spring_extension_m = semiActiveLimitsOf(t.model).max_spring_extension_m;
     double beta = 0.0;
     if (f.task_deg) {
       requireInRange("Task angle", "task_deg", *f.task_deg, 0.0, 180.0, "deg");
       t.semi.task_angle_rad = degToRad(*f.task_deg);
-      beta = calcBetaForPataSpec43(t.model, degToRad(*f.task_deg));
-      if (beta < degToRad(-30.0) - 1e-12 || beta > degToRad(30.0) + 1e-12)
-        throw InputError("task_deg", "task angle (task_deg) = " + formatNumber(*f.task_deg) +
-                                         " deg is not accepted: the PATA can be set from 90 to 150 deg (beta -30 to 30 deg)");
+      beta = calcBetaForTask(wearer, degToRad(*f.task_deg), t.model).beta_rad;  // the model's PATA
     } else {
+      requireInRange("Rail angle", "beta_deg", *f.beta_deg, -30.0, 30.0, "deg");
       beta = degToRad(*f.beta_deg);
     }
-    levels = calcLevelTableSpec43(t.model, wearer, beta);
+    levels = calcMotorisedLevelTable(wearer, beta, t.model);
     config = makeSemiActiveConfig(t.semi, *levels, kVersion);
   } else {
     if (f.task_deg) throw InputError("task_deg", "--task-deg applies to the semi-active device only");
@@ -208,6 +231,7 @@ void runExport(const ExportFlags& f) {
       if (kind != DeviceKind::PassivePulley) throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
       requireInRange("Rail angle", "beta_deg", *f.beta_deg, -30.0, 30.0, "deg");
       t.passive.settings.beta_rad = degToRad(*f.beta_deg);
+      t.passive.settings.beta_slot = betaSlotForBeta(degToRad(*f.beta_deg));  // D-CONFIG-7
     }
     t.passive.wearer = wearer.spec;
     config = makePassiveConfig(t.passive, kVersion);
@@ -255,6 +279,7 @@ void runExport(const ExportFlags& f) {
     j["command"] = "export";
     j["inputs"] = {{"wearer", wearerInputsJson(wearer.spec)},
                    {"device", f.device},
+                   {"preset", preset_name},
                    {"task_deg", f.task_deg ? nlohmann::json(*f.task_deg) : nlohmann::json(nullptr)},
                    {"beta_deg", f.beta_deg ? nlohmann::json(*f.beta_deg) : nlohmann::json(nullptr)},
                    {"set", f.sets},
@@ -290,6 +315,8 @@ void registerExport(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Write the signed device configuration file (refuses unsafe settings)");
   addWearerFlags(cmd, flags.wearer, true);
   cmd->add_option("--device", flags.device, "semi-active (default), pulley or spring-cam")->capture_default_str();
+  cmd->add_option("--preset", flags.preset, "Mechanism preset (name or .json path); default motorised_hit_sase, "
+                                            "pulley_hit_pose or spring_cam for the device");
   auto* task = cmd->add_option("--task-deg", flags.task_deg, "Semi-active: task angle = PATA (deg), 90-150");
   auto* beta = cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
   task->excludes(beta);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -17,7 +18,7 @@ std::string keyDir(const std::string& base) {
 }
 }  // namespace
 
-TEST(CliExport, WritesASignedFileWhoseLevelsFollowSpec43) {
+TEST(CliExport, WritesASignedFileWhoseLevelsAreTheMotorisedModels) {
   const std::string base = makeTempDir("export_ok");
   const std::string keys = keyDir(base);
   const std::string out = base + "/device.json";
@@ -27,12 +28,38 @@ TEST(CliExport, WritesASignedFileWhoseLevelsFollowSpec43) {
   const auto j = r.json();
   EXPECT_EQ(j["command"], "export");
   EXPECT_EQ(j["inputs"]["task_deg"], 120.0);
+  EXPECT_EQ(j["inputs"]["preset"], "motorised_hit_sase");
   EXPECT_EQ(j["format_version"], 2);
-  const auto& levels = j["body"]["levels"];
+  EXPECT_EQ(j["levels_model"], "motorised");
+  const auto& body = j["body"];
+  EXPECT_EQ(body["levels_model"], "motorised");
+  // The model's PATA: beta solved on the motorised mechanism, within 0.01 deg of the task
+  // (1e-4 deg bisection; the file stores 9 digits).
+  EXPECT_NEAR(body["pata"]["pata_rad"].get<double>() * 180.0 / 3.141592653589793, 120.0, 0.01);
+  const auto& levels = body["levels"];
   ASSERT_EQ(levels.size(), 3u);
-  EXPECT_NEAR(levels[0]["peak_torque_Nm"].get<double>(), 6.30, 0.02 * 6.30);  // SPEC table III row 1
-  EXPECT_EQ(levels[1]["motor_target_counts"].get<long long>() - levels[0]["motor_target_counts"].get<long long>(),
-            6LL * 333 * 1024);
+  // Level 1 = tau_d = 0.5 tau_load(90 deg) of the wearer within 0.1 % (D-TORQUE-B-5), and SPEC
+  // table III row 1 (6.30 N m) within 2 %.
+  const double tau_d = 0.5 * body["wearer"]["load_torque_90deg_Nm"].get<double>();
+  EXPECT_NEAR(levels[0]["peak_torque_Nm"].get<double>(), tau_d, 1e-3 * tau_d);
+  EXPECT_NEAR(levels[0]["peak_torque_Nm"].get<double>(), 6.30, 0.02 * 6.30);
+  // Drive numbers of the torque model: 4096 quadrature counts per motor turn (D-CONFIG-12).
+  EXPECT_EQ(body["mechanism"]["encoder_counts_per_turn"], 4096);
+  EXPECT_EQ(body["mechanism"]["gear_ratio"], 333);
+  EXPECT_EQ(body["mechanism"]["screw_pitch_m"], 0.001);
+  EXPECT_EQ(body["mechanism"]["spring_stiffness_N_per_m"], 12000);
+  for (std::size_t k = 0; k < 3; ++k) {
+    // counts = nut travel / pitch x 333 x 4096; the nut travel is stored with 9 digits
+    // (0.01 count), so +-1.
+    const double nut = levels[k]["nut_travel_m"].get<double>();
+    EXPECT_LE(std::llabs(levels[k]["motor_target_counts"].get<long long>() - std::llround(nut / 0.001 * 333 * 4096)), 1);
+    if (k > 0) {
+      EXPECT_NEAR(nut - levels[k - 1]["nut_travel_m"].get<double>(), 0.006, 1e-8);
+      EXPECT_LE(std::llabs(levels[k]["motor_target_counts"].get<long long>() -
+                           levels[k - 1]["motor_target_counts"].get<long long>() - 6LL * 333 * 4096),
+                1);
+    }
+  }
   EXPECT_EQ(j["body"]["device"]["serial"], "SASE-7");
   EXPECT_EQ(j["sha256"].get<std::string>().size(), 64u);
   const std::string csv = exo::readFile(base + "/levels.csv");
@@ -51,11 +78,14 @@ TEST(CliExport, AnUnsafeConfigurationIsRefusedWithEveryReasonAndNothingIsWritten
                               "-o", out, "--set", "limits.max_assist_torque_Nm=7", "--set",
                               "limits.max_spring_extension_m=0.03"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("(4 reasons)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("levels[1].peak_torque_Nm = 7.6936 N m exceeds limits.max_assist_torque_Nm = 7 N m"), std::string::npos);
-  EXPECT_NE(r.err.find("levels[2].peak_torque_Nm = 9.1336 N m exceeds"), std::string::npos);
-  EXPECT_NE(r.err.find("levels[1].spring_extension_m = 32.057 mm exceeds limits.max_spring_extension_m = 30 mm"), std::string::npos);
-  EXPECT_NE(r.err.find("levels[2].spring_extension_m = 38.057 mm exceeds"), std::string::npos);
+  // Motorised model at beta 0 for 1.75 m, 85 kg: medium 7.16, high 8.07 N m; the spring
+  // stretches 41.5 / 47.5 / 53.5 mm.
+  EXPECT_NE(r.err.find("(5 reasons)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("levels[1].peak_torque_Nm = 7.1612 N m exceeds limits.max_assist_torque_Nm = 7 N m"), std::string::npos);
+  EXPECT_NE(r.err.find("levels[2].peak_torque_Nm = 8.0749 N m exceeds"), std::string::npos);
+  EXPECT_NE(r.err.find("levels[0].spring_extension_m = 41.511 mm exceeds limits.max_spring_extension_m = 30 mm"), std::string::npos);
+  EXPECT_NE(r.err.find("levels[1].spring_extension_m = 47.511 mm exceeds"), std::string::npos);
+  EXPECT_NE(r.err.find("levels[2].spring_extension_m = 53.511 mm exceeds"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_TRUE(r.out.empty());
   std::filesystem::remove_all(base);
@@ -65,7 +95,7 @@ TEST(CliExport, PassiveDevicesExportTheirSettingsSheet) {
   const std::string base = makeTempDir("export_passive");
   const std::string keys = keyDir(base);
   const CliResult p = runCli({"export", "--device", "pulley", "--height", "1.7", "--weight", "70", "--beta-deg", "10",
-                              "--set", "settings.beta_slot=8", "--set", "settings.pretension_m=0.025", "--key-dir",
+                              "--set", "settings.pretension_m=0.025", "--key-dir",
                               keys, "-o", base + "/pulley.json", "--json"});
   ASSERT_EQ(p.exit_code, 0) << p.err;
   const auto pj = p.json();
@@ -92,7 +122,11 @@ TEST(CliExport, BadInputExitsWithTwoAndNamesTheProblem) {
     std::vector<std::string> args;
     std::string message;
   } cases[] = {
-      {{"--task-deg", "170"}, "the PATA can be set from 90 to 150 deg"},
+      {{"--task-deg", "170"}, "task angle 170 deg cannot be reached: beta from -30 to +30 deg puts the PATA between"},
+      {{"--task-deg", "120", "--preset", "spring_cam"}, "does not fit the semi-active device (expected 'motorised')"},
+      {{"--task-deg", "120", "--preset", "nope"}, "nope"},
+      {{"--task-deg", "120", "--set", "mechanism.gear_ratio=100"}, "not KEY=VALUE with a key this device accepts"},
+      {{"--task-deg", "120", "--set", "model.k=100"}, "(model.k) = 0.1 N/mm is not accepted"},
       {{"--beta-deg", "40"}, "Rail angle (beta_deg) = 40 deg is not accepted"},
       {{}, "needs --task-deg"},
       {{"--task-deg", "120", "--beta-deg", "0"}, "excludes"},

@@ -71,7 +71,11 @@ TEST(CliDiff, ListsChangedValuesWithUnitsAndSpotsASignatureOnlyChange) {
     }
     if (c["path"] == "pata.beta_rad") {
       saw_beta = true;
-      EXPECT_EQ(c["text"], "0 -> 10 deg (+10)");
+      // beta solved on the motorised model: 2.85 deg for 120 deg, 12.69 deg for 110 deg.
+      const std::string t = c["text"].get<std::string>();
+      EXPECT_EQ(t.rfind("2.85", 0), 0u) << t;
+      EXPECT_NE(t.find(" -> 12.69"), std::string::npos) << t;
+      EXPECT_NE(t.find(" deg (+9.84"), std::string::npos) << t;
     }
   }
   EXPECT_TRUE(saw_kp);

@@ -4,9 +4,30 @@
 
 #include <filesystem>
 
+#include "exo/common/asset_dir.hpp"
 #include "exo/config/build_config.hpp"
+#include "exo/config/motorised_levels.hpp"
 
 namespace exo::config::fixture {
+
+namespace {
+torque::Preset preset(const std::string& name) {
+  return torque::findPreset(name, assetSearchPath(EXOSTUDIO_ASSET_DIR));
+}
+}  // namespace
+
+const torque::Preset& motorisedPreset() {
+  static const torque::Preset p = preset(kSemiActivePreset);
+  return p;
+}
+const torque::Preset& pulleyPreset() {
+  static const torque::Preset p = preset("pulley_hit_pose");
+  return p;
+}
+const torque::Preset& springCamPreset() {
+  static const torque::Preset p = preset("spring_cam");
+  return p;
+}
 
 DeviceConfig sampleSemiActive(double task_deg, double height_m, double mass_kg) {
   SemiActiveInputs in;
@@ -14,19 +35,22 @@ DeviceConfig sampleSemiActive(double task_deg, double height_m, double mass_kg) 
   in.wearer.mass_kg = mass_kg;
   in.task_angle_rad = degToRad(task_deg);
   in.device.serial = "SASE-0042";
-  const Spec43Params p;
-  const LevelTable t = calcLevelTableSpec43(p, makeWearer(in.wearer), calcBetaForPataSpec43(p, degToRad(task_deg)));
+  const torque::ParamValues& p = motorisedPreset().params;
+  in.mechanism = mechanismRecordOf(p);
+  in.limits = semiActiveLimitsOf(p);
+  const Wearer w = makeWearer(in.wearer);
+  const LevelTable t = calcMotorisedLevelTable(w, calcBetaForTask(w, degToRad(task_deg), p).beta_rad, p);
   return makeSemiActiveConfig(in, t, "0.1.0");
 }
 
 DeviceConfig samplePulley() {
-  PassiveInputs in = defaultPassiveInputs(DeviceKind::PassivePulley);
+  PassiveInputs in = passiveInputsFromPreset(DeviceKind::PassivePulley, pulleyPreset());
   in.device.serial = "POSE-0007";
   return makePassiveConfig(in, "0.1.0");
 }
 
 DeviceConfig sampleSpringCam() {
-  PassiveInputs in = defaultPassiveInputs(DeviceKind::PassiveSpringCam);
+  PassiveInputs in = passiveInputsFromPreset(DeviceKind::PassiveSpringCam, springCamPreset());
   in.device.serial = "DING-0001";
   return makePassiveConfig(in, "0.1.0");
 }

@@ -6,11 +6,16 @@
 
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
-#include "exo/config/level_table_spec43.hpp"
+#include "exo/torque/preset.hpp"
 
 namespace exo::config::fixture {
 
-/// Semi-active, 1.75 m 85 kg male (SPEC table III row 1), PATA at `task_deg`.
+/// The shipped presets (assets/presets) through the shared reader.
+const torque::Preset& motorisedPreset();  ///< motorised_hit_sase
+const torque::Preset& pulleyPreset();     ///< pulley_hit_pose
+const torque::Preset& springCamPreset();  ///< spring_cam
+
+/// Semi-active, 1.75 m 85 kg male (SPEC table III row 1), the model's PATA at `task_deg`.
 DeviceConfig sampleSemiActive(double task_deg = 120.0, double height_m = 1.75, double mass_kg = 85.0);
 DeviceConfig samplePulley();
 DeviceConfig sampleSpringCam();

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
@@ -30,7 +32,7 @@ json versionOneBody(const DeviceConfig& c) {
   b["format_version"] = 1;
   b["mechanism"].erase("encoder_counts_per_turn");
   auto toTurns = [](json& e) {
-    e["motor_target_turns"] = static_cast<double>(e["motor_target_counts"].get<std::int64_t>()) / 1024.0;
+    e["motor_target_turns"] = static_cast<double>(e["motor_target_counts"].get<std::int64_t>()) / 4096.0;
     e.erase("motor_target_counts");
   };
   for (auto& l : b["levels"]) toTurns(l);
@@ -64,9 +66,9 @@ TEST(ConfigFile, ChecksumAndSignatureAreOverTheCompactCanonicalBody) {
 
 TEST(ConfigFile, TamperedValueIsAChecksumMismatch) {
   std::string text = goodFile();
-  const auto at = text.find("\"peak_torque_Nm\": 9.13360316");
+  const auto at = text.find("\"peak_torque_Nm\": 8.07490679");  // the high level
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 28, "\"peak_torque_Nm\": 19.1336032");  // still canonical, one digit more
+  text.replace(at, 28, "\"peak_torque_Nm\": 18.0749068");  // still canonical, one digit more
   const ReadResult r = readWithKey(text);
   EXPECT_EQ(r.status, ReadStatus::ChecksumMismatch);
   EXPECT_NE(firstMessage(r).find("checksum mismatch"), std::string::npos);
@@ -129,7 +131,8 @@ TEST(ConfigFile, MalformedFilesAreRefusedAsMalformed) {
   }
   // A digit more than the canonical precision: same checksum after rounding, but refused.
   std::string longer = good;
-  const auto at = longer.find("\"peak_torque_Nm\": 9.13360316");
+  const auto at = longer.find("\"peak_torque_Nm\": 8.07490679");
+  ASSERT_NE(at, std::string::npos);
   longer.insert(at + 28, "0001");
   EXPECT_EQ(readWithKey(longer).status, ReadStatus::Malformed);
   EXPECT_NE(firstMessage(readWithKey(longer)).find("not in canonical form"), std::string::npos);
@@ -150,7 +153,8 @@ TEST(ConfigFile, SignedButUnsafeContentIsRefusedWithEveryReason) {
   c.limits.max_spring_extension_m = 0.030;
   const ReadResult r = readWithKey(encodeConfigFile(c, &fixture::testKeys().secret_key));
   EXPECT_EQ(r.status, ReadStatus::Unsafe);
-  EXPECT_EQ(r.messages.size(), 4u) << ::testing::PrintToString(r.messages);  // 2 torques, 2 extensions
+  // 2 torques (medium 7.16, high 8.07 N m), 3 extensions (41.5, 47.5, 53.5 mm)
+  EXPECT_EQ(r.messages.size(), 5u) << ::testing::PrintToString(r.messages);
 }
 
 TEST(ConfigFile, FirmwareOutsideTheFilesRangeIsRefused) {
@@ -179,10 +183,18 @@ TEST(ConfigFile, VersionOneFilesAreMigratedToCounts) {
 
 TEST(ConfigFile, MigrationRoundsFractionalTurnsToTheNearestCount) {
   json b = versionOneBody(fixture::sampleSemiActive());
-  b["free_mode"]["motor_target_turns"] = -13769.7588;  // x 1024 = -14100232.99
+  // Version 1 meant HIT-SASE's drive: 4096 quadrature counts per motor turn (D-CONFIG-12).
+  b["free_mode"]["motor_target_turns"] = -13769.7588;   // x 4096 = -56400932.04
+  b["levels"][0]["motor_target_turns"] = 1000.000122;    // x 4096 = 4096000.4997
+  b["levels"][1]["motor_target_turns"] = 1000.0001226;   // x 4096 = 4096000.5022
   const Migration m = migrateBody(b);
-  EXPECT_EQ(m.body["free_mode"]["motor_target_counts"], -14100233);
+  EXPECT_EQ(m.body["free_mode"]["motor_target_counts"], -56400932);
+  EXPECT_EQ(m.body["levels"][0]["motor_target_counts"], 4096000);
+  EXPECT_EQ(m.body["levels"][1]["motor_target_counts"], 4096001);
+  EXPECT_EQ(m.body["mechanism"]["encoder_counts_per_turn"], 4096);
   EXPECT_EQ(m.body["format_version"], 2);
+  EXPECT_NE(std::find(m.steps.begin(), m.steps.end(), "mechanism.encoder_counts_per_turn = 4096 (implied by version 1)"),
+            m.steps.end());
 }
 
 TEST(ConfigFile, MissingFileIsUnreadable) {

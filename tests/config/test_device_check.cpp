@@ -77,14 +77,15 @@ TEST_F(DeviceCheck, AGoodFileIsAcceptedAndItsLevelTablePrinted) {
   const CheckRun r = check(good());
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("OK: signature by key " + keyId(fixture::testKeys().public_key) + " verified"), std::string::npos);
-  EXPECT_NE(r.out.find("2      medium       7.694"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("-2487178"), std::string::npos) << r.out;
+  // The motorised model's table for the sample (1.75 m, 85 kg, PATA 120 deg).
+  EXPECT_NE(r.out.find("2      medium       7.161"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("8206135"), std::string::npos) << r.out;
 }
 
 TEST_F(DeviceCheck, EachBadFileHasItsOwnExitCodeAndMessage) {
   const std::string g = good();
   std::string tampered = g;
-  tampered.replace(tampered.find("\"peak_torque_Nm\": 9.13360316"), 28, "\"peak_torque_Nm\": 19.1336032");
+  tampered.replace(tampered.find("\"peak_torque_Nm\": 8.07490679"), 28, "\"peak_torque_Nm\": 18.0749068");
   json b3 = toBody(fixture::sampleSemiActive());
   b3["format_version"] = 3;
   DeviceConfig unsafe = fixture::sampleSemiActive();

@@ -32,12 +32,19 @@ TEST(Diff, ChangedValuesAreShownWithUnitsOldAndNew) {
   const FieldChange* beta = find(d, "pata.beta_rad");
   ASSERT_NE(beta, nullptr);
   EXPECT_EQ(beta->unit, "rad");
-  EXPECT_EQ(beta->text, "0 -> 10 deg (+10)");
+  // beta solved on the motorised model: 2.85 deg for 120 deg, 12.69 deg for 110 deg.
+  EXPECT_EQ(beta->text.rfind("2.85", 0), 0u) << beta->text;
+  EXPECT_NE(beta->text.find(" -> 12.69"), std::string::npos) << beta->text;
+  EXPECT_NE(beta->text.find(" deg (+9.84"), std::string::npos) << beta->text;
   const FieldChange* nut = find(d, "levels[level=2].nut_travel_m");
   ASSERT_NE(nut, nullptr);
   EXPECT_NE(nut->text.find(" mm (-"), std::string::npos) << nut->text;  // more wire path at larger beta
   EXPECT_NE(find(d, "levels[level=2].motor_target_counts"), nullptr);
-  EXPECT_EQ(find(d, "levels[level=2].peak_torque_Nm"), nullptr);  // same wearer, same torques
+  // Same wearer: the low level stays tau_d (within 0.1 %, the model's peak grid); the medium
+  // level's torque moves with the force arm at the new beta.
+  if (const FieldChange* low = find(d, "levels[level=1].peak_torque_Nm")) {
+    EXPECT_NEAR(low->new_value.get<double>(), low->old_value.get<double>(), 1e-3 * low->old_value.get<double>());
+  }
   EXPECT_EQ(find(d, "wearer.height_m"), nullptr);
 }
 
@@ -73,7 +80,7 @@ TEST(Diff, VersionOneAndVersionTwoOfTheSameSettingsMeanTheSame) {
   v1["format_version"] = 1;
   v1["mechanism"].erase("encoder_counts_per_turn");
   for (json* e : {&v1["levels"][0], &v1["levels"][1], &v1["levels"][2], &v1["free_mode"]}) {
-    (*e)["motor_target_turns"] = static_cast<double>((*e)["motor_target_counts"].get<std::int64_t>()) / 1024.0;
+    (*e)["motor_target_turns"] = static_cast<double>((*e)["motor_target_counts"].get<std::int64_t>()) / 4096.0;
     e->erase("motor_target_counts");
   }
   const auto& k = fixture::testKeys().secret_key;

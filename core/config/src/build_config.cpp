@@ -1,9 +1,13 @@
 #include "exo/config/build_config.hpp"
 
+#include <cmath>
+
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/codec.hpp"
+#include "exo/torque/mechanism.hpp"
 
 namespace exo::config {
 
@@ -38,27 +42,66 @@ DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const LevelTable& 
   return canonicalized(c);
 }
 
+std::string passivePresetName(DeviceKind kind) {
+  if (kind == DeviceKind::PassivePulley) return "pulley_hit_pose";
+  if (kind == DeviceKind::PassiveSpringCam) return "spring_cam";
+  throw InputError("device.kind", "the semi-active device has no settings sheet");
+}
+
+namespace {
+// Number of the grid point `x` sits on (first = `first` at `x0`, spacing `step`), or InputError.
+std::int64_t gridNumber(const std::string& field, const std::string& what, double x, double x0, double step,
+                        std::int64_t first, std::int64_t last) {
+  const double k = (x - x0) / step;
+  const auto n = static_cast<std::int64_t>(std::llround(std::isfinite(k) ? k : -1e9));
+  if (!std::isfinite(x) || n < 0 || n > last - first || std::fabs(x - (x0 + static_cast<double>(n) * step)) > 1e-6)
+    throw InputError(field, field + " = " + formatNumber(radToDeg(x), 6) + " deg is not on a " + what + ": " +
+                                what + "s are " + formatNumber(radToDeg(step)) + " deg apart from " +
+                                formatNumber(radToDeg(x0)) + " to " +
+                                formatNumber(radToDeg(x0 + static_cast<double>(last - first) * step)) + " deg");
+  return first + n;
+}
+
+double presetValue(const torque::Preset& preset, const std::string& key) {
+  return torque::getParam(*torque::makeMechanism(preset.mechanism), preset.params, key);
+}
+}  // namespace
+
 // docs/decisions.md D-CONFIG-7 (hole and slot numbering are assumptions).
-PassiveInputs defaultPassiveInputs(DeviceKind kind) {
+std::int64_t pulleyHoleForAlpha(double alpha_rad) {
+  return gridNumber("settings.pulley_hole_angle_rad", "pulley hole", alpha_rad, degToRad(20.0), degToRad(10.0), 1, 5);
+}
+
+std::int64_t betaSlotForBeta(double beta_rad) {
+  return gridNumber("settings.beta_rad", "rail slot", beta_rad, degToRad(-30.0), degToRad(5.0), 0, 12);
+}
+
+PassiveInputs passiveInputsFromPreset(DeviceKind kind, const torque::Preset& preset) {
+  const std::string expected = kind == DeviceKind::PassivePulley      ? "pulley"
+                               : kind == DeviceKind::PassiveSpringCam ? "spring_cam"
+                                                                      : "";
+  if (expected.empty()) throw InputError("device.kind", "the semi-active device has no settings sheet");
+  if (preset.mechanism != expected)
+    throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism + "' does not fit the " +
+                                   toString(kind) + " device (expected '" + expected + "')");
   PassiveInputs in;
   in.device.kind = kind;
+  PassiveSettings& s = in.settings;
+  const double k = presetValue(preset, "k");
+  s.spring_stiffness_N_per_m = k;
   if (kind == DeviceKind::PassivePulley) {
     in.device.model = "HIT-POSE";
-    in.settings.spring_part = "3x-4N-per-mm";
-    in.settings.spring_stiffness_N_per_m = 12000.0;  // K = 3 k_s = 12 N/mm (seed 001)
-    in.settings.pretension_m = 0.030;                // L_i = 30 mm
-    in.settings.pulley_hole = 3;                     // ASSUMPTION: hole 3 is alpha = 40 deg
-    in.settings.pulley_hole_angle_rad = degToRad(40.0);
-    in.settings.beta_slot = 6;                       // ASSUMPTION: slots every 5 deg from -30
-    in.settings.beta_rad = 0.0;
-  } else if (kind == DeviceKind::PassiveSpringCam) {
-    in.device.model = "Ding-2023-Bowden";
-    in.settings.spring_part = "compression-13.5N-per-mm";
-    in.settings.spring_stiffness_N_per_m = 13500.0;  // k = 13.5 N/mm (seed 000)
-    in.settings.pretension_m = 0.0;
-    in.settings.hinge_start_angle_rad = degToRad(145.0);  // zero torque from about 145 deg
+    s.spring_part = "3x-" + formatNumber(k / 3000.0, 6) + "N-per-mm";  // K = 3 k_s (seed 001)
+    s.pretension_m = presetValue(preset, "li");
+    s.pulley_hole_angle_rad = presetValue(preset, "alpha");
+    s.pulley_hole = pulleyHoleForAlpha(*s.pulley_hole_angle_rad);
+    s.beta_rad = presetValue(preset, "beta");
+    s.beta_slot = betaSlotForBeta(*s.beta_rad);
   } else {
-    throw InputError("device.kind", "the semi-active device has no settings sheet");
+    in.device.model = "Ding-2023-Bowden";
+    s.spring_part = "compression-" + formatNumber(k / 1000.0, 6) + "N-per-mm";
+    s.pretension_m = 0.0;  // the spring is relaxed at alpha_0 (spring_cam.cpp); l0 is free cable travel
+    s.hinge_start_angle_rad = presetValue(preset, "alpha_0");
   }
   return in;
 }

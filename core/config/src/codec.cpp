@@ -230,7 +230,7 @@ Migration migrateBody(json body) {
                          " to " + std::to_string(kFormatVersion));
   }
   if (m.from_version == 1) {
-    // docs/decisions.md D-CONFIG-1: motor turns -> encoder counts.
+    // docs/decisions.md D-CONFIG-1, D-CONFIG-12: motor turns -> encoder counts (x 4096).
     const auto counts_per_turn = static_cast<double>(kVersion1CountsPerTurn);
     auto convert = [&](json& entry, const std::string& where) {
       if (!entry.is_object() || !entry.contains("motor_target_turns")) return;
@@ -250,7 +250,8 @@ Migration migrateBody(json body) {
     if (body.contains("mechanism") && body["mechanism"].is_object() &&
         !body["mechanism"].contains("encoder_counts_per_turn")) {
       body["mechanism"]["encoder_counts_per_turn"] = kVersion1CountsPerTurn;
-      m.steps.push_back("mechanism.encoder_counts_per_turn = 1024 (implied by version 1)");
+      m.steps.push_back("mechanism.encoder_counts_per_turn = " + std::to_string(kVersion1CountsPerTurn) +
+                        " (implied by version 1)");
     }
     body["format_version"] = 2;
     m.steps.push_back("format_version 1 -> 2");

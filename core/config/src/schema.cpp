@@ -145,15 +145,15 @@ FieldNode makeBody() {
       real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
       real("beta_rad", "Rail angle beta", deg, degToRad(-30.0), degToRad(30.0), "rail angle (rad)"),
   }, kSemiActive));
-  body.push_back(object("mechanism", "constants the device uses to move between levels", {
-      settable(real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0,
-                    100000.0, "stiffness of the parallel spring group (N/m)")),
-      settable(real("wire_preload_m", "Wire preload l_0", mm, 0.0, 0.05, "extension keeping the wire taut (m)")),
-      settable(real("level_step_m", "Level step", mm, 0.001, 0.02, "nut travel between levels (m)")),
-      settable(real("screw_pitch_m", "Screw pitch", mm, 1e-4, 0.01, "ball-screw lead (m per spindle turn)")),
-      settable(real("gear_ratio", "Gear ratio", units::dimensionless(), 1.0, 2000.0, "motor turns per spindle turn")),
-      settable(integer("encoder_counts_per_turn", "Encoder resolution", 1, 65536,
-                       "encoder counts per motor turn", kAllKinds, "count")),
+  body.push_back(object("mechanism", "constants the device uses to move between levels (from the torque model)", {
+      real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0, 100000.0,
+           "stiffness of the parallel spring group (N/m)"),
+      real("wire_preload_m", "Wire preload l_0", mm, 0.0, 0.05, "extension keeping the wire taut (m)"),
+      real("level_step_m", "Level step", mm, 0.001, 0.02, "nut travel between levels (m)"),
+      real("screw_pitch_m", "Screw pitch", mm, 1e-4, 0.01, "ball-screw lead (m per spindle turn)"),
+      real("gear_ratio", "Gear ratio", units::dimensionless(), 1.0, 2000.0, "motor turns per spindle turn"),
+      integer("encoder_counts_per_turn", "Encoder resolution", 1, 65536,
+              "encoder counts per motor turn (quadrature)", kAllKinds, "count"),
   }, kSemiActive));
   body.push_back(text("levels_model", StringRule::Identifier, "torque model that computed the levels",
                       {}, kSemiActive));

@@ -25,8 +25,9 @@ DeviceConfig fromBody(const nlohmann::json& body);
 /// built in memory compares equal to the one read from its file.
 DeviceConfig canonicalized(const DeviceConfig& config);
 
-/// Encoder resolution implied by version-1 files.
-inline constexpr std::int64_t kVersion1CountsPerTurn = 1024;
+/// Encoder resolution implied by version-1 files: they were written for HIT-SASE's drive, whose
+/// EPOS4 counts 4096 quadrature counts per motor turn (docs/decisions.md D-CONFIG-12).
+inline constexpr std::int64_t kVersion1CountsPerTurn = kCountsPerMotorTurn;
 
 struct Migration {
   nlohmann::json body;             ///< in the current layout

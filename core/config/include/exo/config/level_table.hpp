@@ -1,8 +1,7 @@
 #pragma once
-// The level table of the semi-active device (SPEC 4.3, 7): the one boundary between the torque
-// model and the configuration file. Whatever model computes it (today the closed form of
-// level_table_spec43.hpp, at merge core/torque's motorised generator), the export takes a
-// LevelTable and writes it unchanged.
+// The level table of the semi-active device (SPEC 4.3, 7) as the configuration file stores it:
+// the one boundary between the torque model and the file. core/torque's motorised generator
+// computes it (motorised_levels.hpp); the export takes a LevelTable and writes it unchanged.
 //
 // The drive (SPEC 4.3): motor -> gearhead (ratio N) -> ball screw (pitch p) -> nut. A spindle
 // angle theta_s (rad) moves the nut x_n = p theta_s / (2 pi); the motor shaft turns N times the
@@ -12,13 +11,21 @@
 #include <string>
 #include <vector>
 
+#include "exo/torque/motorised.hpp"
+
 namespace exo::config {
 
-/// Gearhead, screw and encoder (seed 002: GP 22 S 333:1, 1 mm pitch, 1024 counts per turn).
+/// Encoder counts per motor turn: the 1024-line Encoder 16 EASY read in quadrature by the EPOS4,
+/// the torque model's value (docs/decisions.md D-CONFIG-12, D-TORQUE-B-7).
+inline constexpr std::int64_t kCountsPerMotorTurn =
+    std::int64_t{torque::kEncoderLinesPerTurn} * torque::kQuadrature;
+
+/// Gearhead, screw and encoder; the defaults are core/torque's drive train of seed 002
+/// (GP 22 S 333:1, 1 mm pitch, 4096 quadrature counts per motor turn).
 struct Drive {
-  double screw_pitch_m = 0.001;      ///< ball-screw lead p (m per spindle turn)
-  double gear_ratio = 333.0;         ///< motor turns per spindle turn
-  std::int64_t counts_per_turn = 1024;  ///< encoder counts per motor turn
+  double screw_pitch_m = torque::kSpindlePitch_m;      ///< ball-screw lead p (m per spindle turn)
+  double gear_ratio = torque::kGearRatio;              ///< motor turns per spindle turn
+  std::int64_t counts_per_turn = kCountsPerMotorTurn;  ///< encoder counts per motor turn
   bool operator==(const Drive&) const = default;
 };
 
@@ -36,7 +43,7 @@ struct Level {
 
 /// The table for one wearer and one beta. levels[0] is free mode, then levels 1..3.
 struct LevelTable {
-  std::string model;            ///< which torque model made it, e.g. "spec43_closed_form"
+  std::string model;            ///< which torque model made it (a mechanism id: "motorised")
   double beta_rad = 0.0;        ///< rail angle the table was computed for (rad)
   double pata_rad = 0.0;        ///< peak assistive torque angle at that beta (rad)
   std::vector<Level> levels;
