@@ -62,7 +62,9 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
   if (!j.contains("params")) fail(origin, "params", "missing key \"params\"");
   const auto& params = j["params"];
   if (!params.is_object()) fail(origin, "params", "\"params\" must be an object of key: SI value");
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    // A named copy, not a structured binding: clang 14 (the fuzz build) cannot capture those.
+    const std::string key = item.key();
     static const char* known[] = {"format", "version", "name", "mechanism", "title",
                                   "description", "source", "params"};
     if (std::find_if(std::begin(known), std::end(known),
