@@ -12,7 +12,9 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview.hpp"
-#include "exo/control/simple_assist_model.hpp"
+#include "exo/common/asset_dir.hpp"
+#include "exo/control/motorised_assist_model.hpp"
+#include "exo/torque/preset.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
 
@@ -25,6 +27,7 @@ struct PreviewFlags {
   WearerFlags wearer;
   std::string trajectory;
   std::string script;
+  std::string preset = kDefaultMotorisedPreset;
   std::vector<std::string> switches;
   std::vector<std::string> sets;
   std::optional<int> initial_mode;
@@ -37,7 +40,9 @@ struct PreviewFlags {
 
 struct Setup {
   PreviewInputs in;
-  SimpleAssistParams assist;
+  torque::MotorisedMechanism mech;
+  torque::ParamValues mech_params;  // the preset's, edited by --set; tau_low from the wearer
+  std::string preset_origin;
   std::string source;  // "script paper" or the file
   std::string description;
 };
@@ -60,8 +65,16 @@ void applySet(Setup& s, const std::string& kv) {
   const std::string key = kv.substr(0, eq);
   const double v = parseNumber(key, kv.substr(eq + 1));
   if (setDriveParam(s.in.drive, key, v) || setLoopParam(s.in.loop, key, v) ||
-      setModeParam(s.in.modes, key, v) || setSimpleAssistParam(s.assist, key, v))
+      setModeParam(s.in.modes, key, v))
     return;
+  if (findParam(s.mech.params(), key)) {
+    // The torque model's own parameters; beta, level and tau_low are the controller's outputs.
+    if (key == "beta" || key == "level" || key == "tau_low")
+      throw InputError("set", "--set " + key + " is not accepted: the controller sets it (beta by the "
+                              "PATA capture, level by the switch, tau_low from the wearer)");
+    s.mech_params = torque::setParam(s.mech, s.mech_params, key, v);
+    return;
+  }
   throw InputError("set", "--set " + key + " is not accepted: no such parameter; see --list-params");
 }
 
@@ -81,13 +94,24 @@ nlohmann::json paramsJson(const Setup& s) {
   block("drive", driveParams(), driveParamValues(s.in.drive));
   block("loop", loopParams(), loopParamValues(s.in.loop));
   block("modes", modeParams(), modeParamValues(s.in.modes));
-  block("mechanism", simpleAssistParams(), simpleAssistParamValues(s.assist));
+  block("mechanism", s.mech.params(), s.mech_params);
+  j["transmission"] = {{"screw_pitch_m", torque::kSpindlePitch_m}, {"gear_ratio", torque::kGearRatio},
+                       {"encoder_counts_per_turn", torque::kEncoderLinesPerTurn * torque::kQuadrature},
+                       {"level_step_m", torque::kLevelStep_m},
+                       {"source", "core/torque motorised.hpp (seed 002: 1 mm pitch, 333:1, 1024 CPT x4)"}};
   return j;
 }
 
 Setup makeSetup(const PreviewFlags& f) {
   Setup s;
   s.in.wearer = f.wearer.given() ? makeWearerFromFlags(f.wearer) : makeWearer({1.75, 70.0});
+  const torque::Preset preset = torque::findPreset(f.preset, defaultAssetSearchPath());
+  if (preset.mechanism != "motorised")
+    throw InputError("preset", "preset '" + f.preset + "' is a " + preset.mechanism +
+                                   " mechanism; the controller preview needs a motorised one");
+  s.mech_params = preset.params;
+  s.mech_params[torque::motorised_param::kTauLow] = calcTargetTorque(s.in.wearer);
+  s.preset_origin = preset.origin;
   if (!f.trajectory.empty() && !f.script.empty())
     throw InputError("trajectory", "give either --trajectory FILE or --script NAME, not both");
   if (!f.trajectory.empty()) {
@@ -161,7 +185,7 @@ CsvTable seriesTable(const PreviewSeries& s) {
 void runPreviewCommand(const PreviewFlags& f) {
   requireInRange("Output rate", "output_hz", f.output_Hz, 0.1, 2500.0, "Hz");
   Setup s = makeSetup(f);
-  const SimpleAssistModel mechanism(s.assist);  // D-CONTROL-1: swapped for core/torque at merge
+  const MotorisedAssistModel mechanism(s.mech_params, s.in.wearer);  // D-CONTROL-1
   s.in.mechanism = &mechanism;
   if (f.list_params) {
     const nlohmann::json p = paramsJson(s);
@@ -194,20 +218,24 @@ void runPreviewCommand(const PreviewFlags& f) {
     for (const auto& e : s.in.switches) sw.push_back({{"time_s", e.time_s}, {"mode", e.mode}});
     j["inputs"]["switches"] = sw;
     j["inputs"]["set"] = f.sets;
-    j["mechanism"] = {{"id", mechanism.id()}, {"title", mechanism.title()}};
+    j["inputs"]["preset"] = f.preset;
+    j["mechanism"] = {{"id", mechanism.id()}, {"title", mechanism.title()}, {"preset", s.preset_origin}};
     j["parameters"] = paramsJson(s);
     j["target_torque_Nm"] = r.target_torque_Nm;
     j["captured_pata_deg"] = r.captured_pata_rad ? nlohmann::json(radToDeg(*r.captured_pata_rad)) : nlohmann::json(nullptr);
     j["capture_time_s"] = r.capture_time_s ? nlohmann::json(*r.capture_time_s) : nlohmann::json(nullptr);
     const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
-    const double cpr = calcCountsPerMotorRad(d), kx = calcNutPerMotorRad(d);
+    // Encoder targets by core/torque's calcEncoderCounts: the device's level table.
     nlohmann::json lv = nlohmann::json::array();
     for (std::size_t i = 0; i < 3; ++i)
-      lv.push_back({{"level", i + 1}, {"nut_travel_mm", L.travel_m[i] * 1e3}, {"torque_at_pata_Nm", L.torque_Nm[i]},
-                    {"motor_target_counts", std::round(L.travel_m[i] / kx * cpr)}});
+      lv.push_back({{"level", i + 1}, {"nut_travel_mm", L.travel_m[i] * 1e3}, {"peak_torque_Nm", L.torque_Nm[i]},
+                    {"motor_target_counts", torque::calcEncoderCounts(L.travel_m[i])}});
+    const double rod = mechanism.calcRodNutTravel(L.beta_rad);
     j["levels"] = {{"when", r.task_levels ? "ratchet latched" : "end of run"}, {"beta_deg", radToDeg(L.beta_rad)}, {"pata_deg", radToDeg(L.pata_rad)},
-                   {"taut_nut_mm", L.taut_m * 1e3}, {"free_nut_mm", L.free_m * 1e3},
-                   {"free_motor_target_counts", std::round(L.free_m / kx * cpr)}, {"table", lv}};
+                   {"slack_limit_nut_mm", L.taut_m * 1e3}, {"free_nut_mm", L.free_m * 1e3},
+                   {"free_motor_target_counts", torque::calcEncoderCounts(L.free_m)},
+                   {"rod_push_nut_mm", rod * 1e3}, {"rod_push_motor_target_counts", torque::calcEncoderCounts(rod)},
+                   {"table", lv}};
     nlohmann::json tr = nlohmann::json::array();
     for (const auto& t : r.transitions) tr.push_back(transitionJson(t));
     j["transitions"] = tr;
@@ -242,18 +270,17 @@ void runPreviewCommand(const PreviewFlags& f) {
   }
   const WearerSpec& w = s.in.wearer.spec;
   std::printf("Controller preview: %s, %.1f s (%s)\n", s.source.c_str(), r.duration_s, s.description.c_str());
-  std::printf("Wearer %s m, %s kg: low level tau_d = %.2f N m (%.0f %% of tau_load(90 deg))\n",
-              formatNumber(w.height_m).c_str(), formatNumber(w.mass_kg).c_str(), r.target_torque_Nm,
-              100.0 * s.in.modes.target_fraction);
-  std::printf("Mechanism: %s\n", mechanism.title().c_str());
+  std::printf("Wearer %s m, %s kg: low level tau_d = %.2f N m (50 %% of tau_load(90 deg))\n",
+              formatNumber(w.height_m).c_str(), formatNumber(w.mass_kg).c_str(), r.target_torque_Nm);
+  std::printf("Mechanism: %s (%s)\n", mechanism.title().c_str(), s.preset_origin.c_str());
   std::printf("Position loop %.0f Hz: %s\n", s.in.loop.rate_Hz, r.stability.summary.c_str());
   if (r.captured_pata_rad)
     std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad), *r.capture_time_s);
   else
     std::printf("Captured PATA: none (mode -1 not used, or no held window in it)\n");
   const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
-  std::printf("Levels at beta %.1f deg (PATA %.1f deg): free %.2f mm", radToDeg(L.beta_rad), radToDeg(L.pata_rad),
-              L.free_m * 1e3);
+  std::printf("Levels at beta %.1f deg (PATA %.1f deg): rod push %.2f mm, free %.2f mm", radToDeg(L.beta_rad),
+              radToDeg(L.pata_rad), mechanism.calcRodNutTravel(L.beta_rad) * 1e3, L.free_m * 1e3);
   for (std::size_t i = 0; i < 3; ++i) std::printf(", %zu: %.2f mm %.2f N m", i + 1, L.travel_m[i] * 1e3, L.torque_Nm[i]);
   std::printf("\n\nTransitions\n%8s %-9s %7s %10s %9s %9s %8s %8s  %s\n", "press_s", "kind", "modes", "travel_mm",
               "time_s", "energy_J", "power_W", "peak_A", "result");
@@ -295,6 +322,8 @@ void registerPreview(CLI::App& app) {
   cmd->add_option("--trajectory", flags.trajectory, "Arm angle CSV with columns time_s, shoulder_deg")
       ->type_name("FILE.csv");
   cmd->add_option("--script", flags.script, "Built-in scenario: paper (default), levels, free")->type_name("NAME");
+  cmd->add_option("--preset", flags.preset, "Motorised mechanism preset (name or .json path)")
+      ->capture_default_str();
   cmd->add_option("--switch", flags.switches, "Switch press T=MODE (s, -1..3); repeatable; replaces the script's")
       ->type_name("T=MODE");
   cmd->add_option("--initial-mode", flags.initial_mode, "Mode the nut starts in at rest (0..3)");

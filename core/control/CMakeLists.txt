@@ -1,1 +1,1 @@
-exo_core_area(control LIBS exo::anthropometry exo::common Eigen3::Eigen)
+exo_core_area(control LIBS exo::torque exo::anthropometry exo::common Eigen3::Eigen)

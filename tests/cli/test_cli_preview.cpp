@@ -29,6 +29,11 @@ TEST(CliPreview, LevelsScriptJsonGivesTransitionsBesideThePaper) {
   EXPECT_FALSE(j["loop_failure"]["failed"].get<bool>());
   EXPECT_EQ(j["levels"]["table"].size(), 3u);
   EXPECT_LT(std::abs(j["energy"]["balance_residual_J"].get<double>()), 1e-4);
+  // Level travels and encoder targets are core/torque's level table (1024 lines x 4 counts).
+  const auto& lv = j["levels"]["table"];
+  EXPECT_NEAR(lv[1]["nut_travel_mm"].get<double>() - lv[0]["nut_travel_mm"].get<double>(), 6.0, 1e-9);
+  EXPECT_EQ(lv[1]["motor_target_counts"].get<long long>() - lv[0]["motor_target_counts"].get<long long>(), 8183808);
+  EXPECT_EQ(j["mechanism"]["id"], "motorised");
   EXPECT_GT(j["parameters"]["drive"].size(), 15u);
 }
 
@@ -72,26 +77,47 @@ TEST(CliPreview, ParametersAreListedAndEditable) {
   ASSERT_EQ(l.exit_code, 0) << l.err;
   bool found = false;
   const auto lj = l.json();
-  for (const auto& p : lj["parameters"]["drive"])
-    if (p["key"] == "gear_ratio") {
+  for (const auto& p : lj["parameters"]["drive"]) {
+    EXPECT_NE(p["key"], "gear_ratio");  // the transmission is core/torque's (D-CONTROL-4)
+    if (p["key"] == "max_current_A") {
       found = true;
-      EXPECT_DOUBLE_EQ(p["value_si"].get<double>(), 333.0);
+      EXPECT_DOUBLE_EQ(p["value_si"].get<double>(), 1.5);
       EXPECT_NE(p["source"].get<std::string>().find("seed 002"), std::string::npos);
     }
+  }
   EXPECT_TRUE(found);
+  EXPECT_DOUBLE_EQ(lj["parameters"]["transmission"]["gear_ratio"].get<double>(), 333.0);
+  EXPECT_EQ(lj["parameters"]["transmission"]["encoder_counts_per_turn"].get<int>(), 4096);
+  // The mechanism block is the motorised preset's parameter set, tau_low the wearer's.
+  bool k_found = false;
+  for (const auto& p : lj["parameters"]["mechanism"])
+    if (p["key"] == "k") {
+      k_found = true;
+      EXPECT_DOUBLE_EQ(p["value_si"].get<double>(), 12000.0);
+    }
+  EXPECT_TRUE(k_found);
   // Twice the speed halves the move.
   const CliResult r = runCli({"preview", "--script", "levels", "--duration", "12", "--set",
                               "max_velocity_rad_s=1675.5", "--set", "bus_voltage_V=48", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto t = r.json()["transitions"][0];
   EXPECT_TRUE(t["reached"].get<bool>());
-  EXPECT_NEAR(t["duration_s"].get<double>(), 0.074 + 7.5, 0.1);
+  // Latency + 6 mm at 16 000 rpm (7.5 s) + v/a for the ramps (0.084 s) + settling against the
+  // spring (~50 ms measured): tolerance 0.1 s.
+  EXPECT_NEAR(t["duration_s"].get<double>(), 0.074 + 7.5 + 0.084, 0.1);
   // Unstable gains are reported, not hidden.
   const CliResult u = runCli({"preview", "--script", "levels", "--duration", "20", "--set",
                               "kp_A_per_rad=-0.5", "--json"});
   ASSERT_EQ(u.exit_code, 0) << u.err;
   EXPECT_FALSE(u.json()["stability"]["stable"].get<bool>());
   EXPECT_TRUE(u.json()["loop_failure"]["failed"].get<bool>());
+  // A stiffer spring group (a torque-model parameter) moves the level-1 nut down.
+  const CliResult a = runCli({"preview", "--script", "free", "--duration", "1", "--json"});
+  const CliResult b = runCli({"preview", "--script", "free", "--duration", "1", "--set", "k=24000", "--json"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_LT(b.json()["levels"]["table"][0]["nut_travel_mm"].get<double>(),
+            a.json()["levels"]["table"][0]["nut_travel_mm"].get<double>());
 }
 
 TEST(CliPreview, BadInputExitsWithTwo) {
@@ -100,9 +126,14 @@ TEST(CliPreview, BadInputExitsWithTwo) {
            {"preview", "--script", "walk"},
            {"preview", "--switch", "3"},
            {"preview", "--switch", "3=5"},
-           {"preview", "--set", "gear_ratio=-1"},
+           {"preview", "--set", "resistance_ohm=-1"},
            {"preview", "--set", "nonsense=1"},
-           {"preview", "--set", "gear_ratio=abc"},
+           {"preview", "--set", "gear_ratio=333"},
+           {"preview", "--set", "resistance_ohm=abc"},
+           {"preview", "--set", "k=-5"},
+           {"preview", "--set", "beta=0.1"},
+           {"preview", "--preset", "pulley_hit_pose"},
+           {"preview", "--preset", "nope"},
            {"preview", "--height", "1.75"},
            {"preview", "--height", "9", "--weight", "70"},
            {"preview", "--trajectory", missing},

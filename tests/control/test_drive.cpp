@@ -6,6 +6,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/drive.hpp"
+#include "exo/torque/motorised.hpp"
 #include "test_models.hpp"
 
 using namespace exo;
@@ -15,10 +16,15 @@ using fakes::ConstantForce;
 
 TEST(Drive, SixMillimetresAreSixSpindleTurnsAnd1998MotorTurns) {
   const DriveParams p;
-  const double kx = calcNutPerMotorRad(p);
+  const double kx = calcNutPerMotorRad();
   EXPECT_NEAR(6e-3 / kx / (2 * kPi), 6.0 * 333.0, 1e-9);
-  // Encoder 1024 CPT read in quadrature: 4096 counts per motor turn, 8 183 808 for 6 mm.
-  EXPECT_NEAR(6e-3 / kx * calcCountsPerMotorRad(p), 8183808.0, 1e-6);
+  // Encoder 1024 CPT read in quadrature: 4096 counts per motor turn, 8 183 808 for 6 mm, the
+  // same as core/torque's level table counts (one transmission for both).
+  EXPECT_NEAR(6e-3 / kx * calcCountsPerMotorRad(), 8183808.0, 1e-6);
+  EXPECT_NEAR(calcCountsPerMotorRad() * 2 * kPi, 4096.0, 1e-9);
+  EXPECT_EQ(torque::calcEncoderCounts(6e-3), 8183808);
+  for (double x : {-0.0301, -0.0123, 0.0042})
+    EXPECT_NEAR(x / kx * calcCountsPerMotorRad(), static_cast<double>(torque::calcEncoderCounts(x)), 0.5);
   EXPECT_NEAR(calcTransmissionEfficiency(p), 0.65 * 0.9 * 0.81, 1e-12);
 }
 
@@ -66,7 +72,7 @@ TEST(Drive, LedgerBalancesAndLoadedLossesFollowTheEfficiency) {
   const double mech = e.copper_J + e.motor_friction_J + e.transmission_J + ke + e.wire_work_J;
   EXPECT_NEAR(e.electrical_J, mech, 1e-9 * e.electrical_J);  // RK4 on a smooth ODE: round-off level
   EXPECT_NEAR(e.battery_J, e.electrical_J + e.driver_J, 1e-12);
-  EXPECT_NEAR(e.wire_work_J, 300.0 * s.theta_rad * calcNutPerMotorRad(p), 1e-9);
+  EXPECT_NEAR(e.wire_work_J, 300.0 * s.theta_rad * calcNutPerMotorRad(), 1e-9);
   const double eta = calcTransmissionEfficiency(p);
   // Unloaded transmission drag c_t * theta (the motor ran one way) is the rest of the loss.
   const double loaded = e.transmission_J - p.transmission_friction_Nm * s.theta_rad;
@@ -77,8 +83,11 @@ TEST(Drive, LedgerBalancesAndLoadedLossesFollowTheEfficiency) {
 TEST(Drive, ParametersAreCheckedAndEditable) {
   DriveParams p;
   EXPECT_NO_THROW(checkDriveParams(p));
-  EXPECT_TRUE(setDriveParam(p, "gear_ratio", 250.0));
-  EXPECT_EQ(p.gear_ratio, 250.0);
+  EXPECT_TRUE(setDriveParam(p, "bus_voltage_V", 36.0));
+  EXPECT_EQ(p.bus_voltage_V, 36.0);
+  // The transmission is core/torque's, not a second editable copy (D-CONTROL-4).
+  EXPECT_FALSE(setDriveParam(p, "gear_ratio", 250.0));
+  EXPECT_FALSE(setDriveParam(p, "encoder_cpt", 512.0));
   EXPECT_THROW(setDriveParam(p, "resistance_ohm", -1.0), InputError);
   EXPECT_FALSE(setDriveParam(p, "nope", 1.0));
   for (const auto& m : driveParams()) {

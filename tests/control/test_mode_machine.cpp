@@ -6,14 +6,14 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/mode_machine.hpp"
-#include "exo/control/simple_assist_model.hpp"
+#include "exo/torque/pulley.hpp"
+#include "test_models.hpp"
 
 using namespace exo;
 using namespace exo::control;
 
 namespace {
-const SimpleAssistModel kModel;
-constexpr double kTau = 5.15;  // N m, about tau_d of a 1.75 m, 70 kg wearer
+const MotorisedAssistModel& kModel = fakes::motorised();
 
 // Feeds the arm at 100 Hz over [t0, t1) with angle f(t) (deg).
 template <class F>
@@ -24,32 +24,46 @@ void feedArm(ModeMachine& m, double t0, double t1, F f) {
 }  // namespace
 
 TEST(ModeMachine, StartsInFreeModeWithASlackWire) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   EXPECT_EQ(m.mode(), 0);
   EXPECT_FALSE(m.ratchetLatched());
   EXPECT_NEAR(radToDeg(m.beta()), -30.0, 1e-12);
+  // The slack limit is core/torque's level-0 nut position; free mode parks 1 mm below it.
+  EXPECT_EQ(m.levels().taut_m, kModel.levelTable(m.beta()).levels[0].nut_travel_m);
   EXPECT_NEAR(m.nutTarget(), m.levels().taut_m - 1e-3, 1e-12);
-  for (double deg = 0; deg <= 180; deg += 5)
+  for (double deg = 0; deg <= 180; deg += 0.25) {
+    EXPECT_EQ(kModel.calcSpringForce({m.nutTarget(), m.beta(), degToRad(deg)}), 0.0);
     EXPECT_EQ(kModel.calcAssistTorque({m.nutTarget(), m.beta(), degToRad(deg)}), 0.0);
+  }
 }
 
-TEST(ModeMachine, LevelsAreTauDThenSixMillimetreSteps) {
-  ModeMachine m(kModel, {}, kTau);
+TEST(ModeMachine, LevelsAreTheTorqueModelsLevelTable) {
+  ModeMachine m(kModel, {});
+  const torque::LevelTable t = kModel.levelTable(m.beta());
   m.command(1, 0.0);
   const double x1 = m.nutTarget();
-  EXPECT_NEAR(kModel.calcAssistTorque({x1, m.beta(), m.pata()}), kTau, 1e-6);
+  EXPECT_EQ(x1, t.levels[1].nut_travel_m);  // the same numbers, not a re-derivation
+  // Level 1 peaks at tau_d: eq. 9 fixes the force at theta_r, so the curve's maximum exceeds
+  // tau_d by a fraction of a per cent (D-TORQUE-B-5): bound 1 %.
+  const double tau_d = kModel.targetTorque();
+  EXPECT_GE(m.levels().torque_Nm[0], tau_d - 1e-9);
+  EXPECT_LT(m.levels().torque_Nm[0], 1.01 * tau_d);
+  // The adapter's torque at the PATA equals the table's parabola-refined peak: the parabola's
+  // error over +-0.1 deg is below 1e-4 N m for curvatures of a few N m per rad^2.
+  EXPECT_NEAR(kModel.calcAssistTorque({x1, m.beta(), m.pata()}), m.levels().torque_Nm[0], 1e-4);
   m.command(2, 1.0);
   EXPECT_NEAR(m.nutTarget() - x1, 6e-3, 1e-12);
   m.command(3, 2.0);
   EXPECT_NEAR(m.nutTarget() - x1, 12e-3, 1e-12);
-  // Each 6 mm adds K * 6 mm * r = 12000 * 0.006 * 0.02 = 1.44 N m at the PATA.
-  EXPECT_NEAR(m.levels().torque_Nm[2] - m.levels().torque_Nm[1], 1.44, 1e-9);
+  EXPECT_GT(m.levels().torque_Nm[1], m.levels().torque_Nm[0]);
+  EXPECT_GT(m.levels().torque_Nm[2], m.levels().torque_Nm[1]);
   m.command(0, 3.0);
-  EXPECT_EQ(kModel.calcSpringForce({m.nutTarget(), m.beta(), 0.0}), 0.0);
+  for (double deg = 0; deg <= 180; deg += 1)
+    EXPECT_EQ(kModel.calcSpringForce({m.nutTarget(), m.beta(), degToRad(deg)}), 0.0);
 }
 
 TEST(ModeMachine, CaptureIgnoresWindowsWithTenDegreesOrMoreAndTakesTheFirstValidOne) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   m.command(-1, 0.0);
   // Windows from the first sample (t = 0): [0,1) spread exactly 10 deg, [1,2) 12 deg: both
   // ignored; [2,3) 9.8 deg around 115 deg: captured; [3,4) a steadier hold at 100 deg is not
@@ -71,11 +85,13 @@ TEST(ModeMachine, CaptureIgnoresWindowsWithTenDegreesOrMoreAndTakesTheFirstValid
   m.nutArrived(60.0);
   EXPECT_TRUE(m.ratchetLatched());
   EXPECT_NEAR(m.beta(), beta, 1e-12);
-  EXPECT_NEAR(radToDeg(m.pata()), radToDeg(m.capture()->mean_rad), 1e-9);
+  // core/torque's solveBetaForPata meets the PATA within 0.01 deg.
+  EXPECT_NEAR(radToDeg(m.pata()), radToDeg(m.capture()->mean_rad), 0.01);
+  EXPECT_EQ(m.pata(), kModel.levelTable(beta).levels[1].pata_rad);
 }
 
 TEST(ModeMachine, CaptureWindowsStartAtTheFirstSampleInModeMinusOne) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   feedArm(m, 0.0, 5.0, [](double) { return 30.0; });  // held, but not in mode -1: ignored
   EXPECT_FALSE(m.capture());
   m.command(-1, 5.3);
@@ -86,7 +102,7 @@ TEST(ModeMachine, CaptureWindowsStartAtTheFirstSampleInModeMinusOne) {
 }
 
 TEST(ModeMachine, RatchetIsResetByMinusOneAfterATask) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   m.command(-1, 0.0);
   feedArm(m, 0.0, 1.01, [](double) { return 100.0; });
   m.nutArrived(30.0);
@@ -110,7 +126,7 @@ TEST(ModeMachine, RatchetIsResetByMinusOneAfterATask) {
 }
 
 TEST(ModeMachine, OutOfRangePataIsClampedWithAWarning) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   m.command(-1, 0.0);
   feedArm(m, 0.0, 1.01, [](double) { return 20.0; });  // arm hanging: PATA 20 deg is not settable
   ASSERT_TRUE(m.capture());
@@ -121,7 +137,7 @@ TEST(ModeMachine, OutOfRangePataIsClampedWithAWarning) {
 }
 
 TEST(ModeMachine, ACommandDuringTheRodPushLeavesTheRod) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   m.command(-1, 0.0);
   feedArm(m, 0.0, 1.01, [](double) { return 100.0; });
   m.command(1, 5.0);
@@ -132,12 +148,15 @@ TEST(ModeMachine, ACommandDuringTheRodPushLeavesTheRod) {
 }
 
 TEST(ModeMachine, BadModesAndTorquesAreRejected) {
-  ModeMachine m(kModel, {}, kTau);
+  ModeMachine m(kModel, {});
   EXPECT_THROW(m.command(4, 0.0), InputError);
   EXPECT_THROW(m.command(-2, 0.0), InputError);
-  EXPECT_THROW(ModeMachine(kModel, {}, 0.0), InputError);
-  EXPECT_THROW(ModeMachine(kModel, {}, 200.0), InputError);  // beyond the stroke
+  ModeParams none;
+  none.nut_min_m = 0.0;
+  none.nut_max_m = 0.0;
+  EXPECT_THROW(ModeMachine(kModel, none), InputError);  // level 1 beyond the stroke
   ModeParams p;
-  EXPECT_TRUE(setModeParam(p, "level_step_m", 3e-3));
+  EXPECT_TRUE(setModeParam(p, "free_slack_m", 2e-3));
+  EXPECT_FALSE(setModeParam(p, "level_step_m", 3e-3));  // the torque model's 6 mm
   EXPECT_THROW(setModeParam(p, "window_s", 0.0), InputError);
 }

@@ -8,7 +8,6 @@
 #include "exo/common/units.hpp"
 #include "exo/control/position_loop.hpp"
 #include "exo/control/preview.hpp"
-#include "exo/control/simple_assist_model.hpp"
 #include "test_models.hpp"
 
 using namespace exo;
@@ -32,7 +31,7 @@ StepResult runStep(const LoopParams& lp, double step_rad, double force_N, double
   PositionController ctrl(lp);
   DriveState s;
   EnergyLedger e;
-  const double T = 1.0 / lp.rate_Hz, cpr = calcCountsPerMotorRad(dp);
+  const double T = 1.0 / lp.rate_Hz, cpr = calcCountsPerMotorRad();
   const double band = std::max(0.02 * std::abs(step_rad), 5.0 / cpr);
   StepResult r;
   double last_out = 0.0;
@@ -96,7 +95,7 @@ TEST(PositionLoop, SmallStepSettlesWithBoundedOvershoot) {
   EXPECT_LT(r.overshoot_rad, 0.25) << r.overshoot_rad;
   EXPECT_GT(r.settle_s, 0.0);
   EXPECT_LT(r.settle_s, 0.1) << r.settle_s;
-  EXPECT_LT(std::abs(r.final_error_rad), 5.0 / calcCountsPerMotorRad(DriveParams{}));
+  EXPECT_LT(std::abs(r.final_error_rad), 5.0 / calcCountsPerMotorRad());
 }
 
 TEST(PositionLoop, LargeStepSaturatesAndStillSettles) {
@@ -131,17 +130,17 @@ TEST(PositionLoop, InstabilityIsFoundByEigenvaluesAndBySimulationAlike) {
   }
   const double boundary = lo;
   EXPECT_GT(boundary, 2.0);  // the default gains have a gain margin above 2 (measured 7.3)
-  const auto model = makeDefaultAssistModel();
   for (double f : {0.7, 1.4}) {
     PreviewInputs in;
-    in.mechanism = model.get();
+    in.wearer = fakes::testWearer();
+    in.mechanism = &fakes::motorised();
     in.loop = scaled(f * boundary);
     in.arm = makeScript("levels").arm;
     in.initial_mode = 1;
     in.switches = {{0.1, 2}};
-    // A 1.2 mm level step (3 s move) keeps the run short; the monitor needs a move to end.
-    in.modes.level_step_m = 1.2e-3;
-    in.duration_s = 6.0;
+    // The 6 mm level step is a 15.03 s move; the monitor judges the loop after it ends and
+    // gives up 1 s later, so 17.5 s covers both verdicts.
+    in.duration_s = 17.5;
     const PreviewResult r = runPreview(in);
     const bool eig_stable = r.stability.stable;
     EXPECT_EQ(eig_stable, f < 1.0) << r.stability.summary;
@@ -157,17 +156,16 @@ TEST(PositionLoop, InstabilityIsFoundByEigenvaluesAndBySimulationAlike) {
 TEST(PositionLoop, ClearlyWrongGainsAreFlaggedBothWays) {
   // Negative proportional gain (positive feedback) and a derivative gain that overdrives the
   // sampled loop.
-  const auto model = makeDefaultAssistModel();
   for (int which = 0; which < 2; ++which) {
     PreviewInputs in;
-    in.mechanism = model.get();
+    in.wearer = fakes::testWearer();
+    in.mechanism = &fakes::motorised();
     if (which == 0) in.loop.kp_A_per_rad = -0.5;
     else in.loop.kd_A_s_per_rad *= 40.0;
     in.arm = makeScript("levels").arm;
     in.initial_mode = 1;
     in.switches = {{0.1, 2}};
-    in.modes.level_step_m = 1.2e-3;
-    in.duration_s = 6.0;
+    in.duration_s = 17.5;  // as above
     const PreviewResult r = runPreview(in);
     EXPECT_FALSE(r.stability.stable) << which;
     EXPECT_TRUE(r.loop_failure.failed) << which;

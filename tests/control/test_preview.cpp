@@ -8,19 +8,21 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview.hpp"
-#include "exo/control/simple_assist_model.hpp"
+#include "exo/control/trapezoid.hpp"
+#include "exo/torque/pulley.hpp"
+#include "test_models.hpp"
 #include "exo/control/trapezoid.hpp"
 
 using namespace exo;
 using namespace exo::control;
 
 namespace {
-const SimpleAssistModel kModel;
+const MotorisedAssistModel& kModel = fakes::motorised();
 
 PreviewInputs fromScript(const std::string& name) {
   const Script sc = makeScript(name);
   PreviewInputs in;
-  in.wearer = makeWearer({1.75, 70.0});
+  in.wearer = fakes::testWearer();
   in.mechanism = &kModel;
   in.arm = sc.arm;
   in.switches = sc.switches;
@@ -30,13 +32,14 @@ PreviewInputs fromScript(const std::string& name) {
 }
 
 // Capture scenario: free mode, -1 at 0.5 s, the arm rises from 20 to 120 deg at 0.8-1.8 s and
-// holds with a 1 deg tremor, then drops; level 1 at 50 s; -1 (reset) at 65 s; 125 s in all. (The rise must
-// start inside the first window: a still arm at rest would itself be captured, as the rule says.)
+// holds with a 1 deg tremor, then drops; level 1 at 50 s (an 18 mm move from the rod-push
+// position, 45 s at 0.4 mm/s); -1 (reset) at 100 s; 240 s in all. (The rise must start inside
+// the first window: a still arm at rest would itself be captured, as the rule says.)
 PreviewInputs captureScenario() {
   PreviewInputs in;
-  in.wearer = makeWearer({1.75, 70.0});
+  in.wearer = fakes::testWearer();
   in.mechanism = &kModel;
-  for (int i = 0; i <= 12500; ++i) {
+  for (int i = 0; i <= 24000; ++i) {
     const double t = i / 100.0;
     double deg = 20.0;
     if (t >= 0.8 && t < 1.8) deg = 20.0 + 100.0 * (t - 0.8);
@@ -44,8 +47,8 @@ PreviewInputs captureScenario() {
     in.arm.time_s.push_back(t);
     in.arm.theta_rad.push_back(degToRad(deg));
   }
-  in.switches = {{0.5, -1}, {50.0, 1}, {65.0, -1}};
-  in.duration_s = 125.0;  // the reset move (22 mm at 0.4 mm/s) ends near 121 s
+  in.switches = {{0.5, -1}, {50.0, 1}, {100.0, -1}};
+  in.duration_s = 240.0;  // the reset move (50 mm to the slack limit at 0.4 mm/s) ends near 226 s
   return in;
 }
 
@@ -68,19 +71,27 @@ TEST(Preview, LevelChangeReachesSixMillimetresInTheClosedFormTime) {
   const PaperComparison c = comparePaper(in, r);
   ASSERT_EQ(c.level_steps, 2);
   // Paper: 5.968 +- 0.262 mm for a 6 mm command. The model has no backlash or compliance, so
-  // it must land within the settle band (10 counts = 2.4 nm at the nut) plus one count:
+  // it must land within the settle band (10 counts = 7.3 nm at the nut) plus one count:
   // tolerance 1 um, far below the paper's spread.
   EXPECT_NEAR(c.mean_step_m, 6e-3, 1e-6);
   EXPECT_LT(c.max_step_error_m, 1e-6);
   const MotionLimits lim{in.loop.max_velocity_rad_s, in.loop.max_acceleration_rad_s2};
-  const double move = calcMoveTime(6e-3 / calcNutPerMotorRad(in.drive), lim);  // 15.03 s
+  const double move = calcMoveTime(6e-3 / calcNutPerMotorRad(), lim);  // 15.03 s
   for (const auto& tr : r.transitions) {
     EXPECT_TRUE(tr.reached) << tr.ended;
     // Press to settled = command latency + planned move + settling; the loop tracks the
-    // profile so closely that settling adds less than 20 ms.
-    EXPECT_NEAR(tr.duration_s, in.modes.command_latency_s + move, 0.02) << tr.duration_s;
+    // profile closely: settling into the 10-count band against the spring's 400-500 N adds
+    // 59 and 68 ms (measured); bound 0.1 s.
+    EXPECT_NEAR(tr.duration_s, in.modes.command_latency_s + move, 0.1) << tr.duration_s;
     EXPECT_LT(tr.peak_current_A, in.drive.max_current_A);
   }
+  // Before the first press the nut rests at level 1 (beta -30 deg, arm 90 deg): the assist
+  // torque is core/torque's level-1 curve there (tolerance as in the capture test below).
+  const torque::Curve c1 = torque::MotorisedMechanism().calcCurve(kModel.paramsAt(r.levels.beta_rad, 1), {degToRad(90.0)});
+  ASSERT_TRUE(c1.valid());
+  EXPECT_GT(c1.torque_Nm[0], 0.0);
+  for (std::size_t i = 0; r.series.time_s[i] < 1.0; ++i)
+    EXPECT_NEAR(r.series.assist_torque_Nm[i], c1.torque_Nm[0], 1e-5) << r.series.time_s[i];
   EXPECT_FALSE(r.loop_failure.failed) << r.loop_failure.reason;
   expectBalanced(r);
 }
@@ -90,12 +101,13 @@ TEST(Preview, TransitionEnergyCoversTheSpringEnergyThroughTheDriveEfficiency) {
   const PreviewResult r = runPreview(in);
   const DriveParams& d = in.drive;
   for (const auto& tr : r.transitions) {
-    const double e0 = kModel.calcSpringEnergy({tr.from_m, r.levels.beta_rad, 0.0});
-    const double e1 = kModel.calcSpringEnergy({tr.settled_travel_m, r.levels.beta_rad, 0.0});
+    const double arm = degToRad(90.0);  // the "levels" script holds the arm at 90 deg
+    const double e0 = kModel.calcSpringEnergy({tr.from_m, r.levels.beta_rad, arm});
+    const double e1 = kModel.calcSpringEnergy({tr.settled_travel_m, r.levels.beta_rad, arm});
     // Lower bound: the spring's gain through the transmission and driver efficiencies.
     EXPECT_GT(tr.energy_J, (e1 - e0) / (calcTransmissionEfficiency(d) * d.driver_efficiency));
-    // Paper: 1.2 W during a level transition. The model draws the same order (0.77 W measured;
-    // motor friction at 8000 rpm is the largest share): bound 0.4-2.4 W, i.e. within 2x.
+    // Paper: 1.2 W during a level transition. The model draws the same order (1.00 and 1.08 W
+    // measured; motor friction at 8000 rpm is the largest share): bound 0.4-2.4 W, i.e. within 2x.
     EXPECT_GT(tr.mean_power_W, 0.4);
     EXPECT_LT(tr.mean_power_W, 2.4);
   }
@@ -104,15 +116,17 @@ TEST(Preview, TransitionEnergyCoversTheSpringEnergyThroughTheDriveEfficiency) {
 }
 
 TEST(Preview, WireWorkEqualsTheSpringEnergyGain) {
-  // With the rod fixed, the default spring force depends on the nut only, so the work the nut
-  // does on the wire must equal the spring's energy gain (RK4 quadrature: 1e-6 relative).
+  // With the rod fixed and the arm held (90 deg), the spring force depends on the nut only, so
+  // the work the nut does on the wire must equal the spring's energy gain (RK4 quadrature:
+  // 1e-6 relative).
   const PreviewInputs in = fromScript("levels");
   const PreviewResult r = runPreview(in);
-  const double kx = calcNutPerMotorRad(in.drive);
+  const double kx = calcNutPerMotorRad();
   const double x0 = r.series.nut_travel_m.front();
   const double x1 = r.series.motor_actual_rad.back() * kx;
-  const double de = kModel.calcSpringEnergy({x1, r.levels.beta_rad, 0}) -
-                    kModel.calcSpringEnergy({x0, r.levels.beta_rad, 0});
+  const double arm = degToRad(90.0);
+  const double de = kModel.calcSpringEnergy({x1, r.levels.beta_rad, arm}) -
+                    kModel.calcSpringEnergy({x0, r.levels.beta_rad, arm});
   EXPECT_NEAR(r.energy.wire_work_J, de, 1e-6 * de);
 }
 
@@ -129,8 +143,10 @@ TEST(Preview, FreeModeGivesZeroAssistAtEveryArmAngle) {
   EXPECT_GT(radToDeg(hi), 149.0);
   EXPECT_TRUE(r.transitions.empty());
   // Nothing moves: the loop only holds within an encoder count (the integrator answers the
-  // one-count quantisation), so the draw is tiny: bound 1 mJ over 20 s (measured 23 uJ).
-  EXPECT_LT(r.energy.battery_J, 1e-3);
+  // one-count quantisation), so the draw is tiny: bound 20 mJ over 20 s, i.e. 1 mW against the
+  // ~1 W of a level move (measured 5.7 mJ; how much depends on where the target falls between
+  // two counts).
+  EXPECT_LT(r.energy.battery_J, 20e-3);
 }
 
 TEST(Preview, CaptureRatchetLevelAndResetRunEndToEnd) {
@@ -145,19 +161,34 @@ TEST(Preview, CaptureRatchetLevelAndResetRunEndToEnd) {
   EXPECT_EQ(r.transitions[0].kind, "pata_rod");
   EXPECT_TRUE(r.transitions[0].reached);
   EXPECT_NEAR(r.transitions[0].to_m, kModel.calcRodNutTravel(kModel.calcBetaForPata(*r.captured_pata_rad)), 1e-12);
-  // At level 1 with the arm at 20 deg the torque is tau_d cos(20 - PATA); at the end the
-  // reset has released the ratchet: PATA back at 150 deg.
+  // At level 1 (from its settling until the reset at 100 s) the simulated assist torque is core/torque's level-1 curve of the
+  // latched beta at the same arm angle. The nut sits within the settle band of the level's
+  // travel (10 counts = 7.3 nm), which moves the torque by at most K 7.3 nm L_exo < 3e-6 N m;
+  // tolerance 1e-5 N m.
+  ASSERT_TRUE(r.task_levels);
+  const double beta = r.task_levels->beta_rad;
+  const torque::MotorisedMechanism mech;
+  const torque::ParamValues p1 = kModel.paramsAt(beta, 1);
+  double settled = 0.0;
+  for (const auto& tr : r.transitions)
+    if (tr.to_mode == 1 && tr.reached) settled = tr.reached_s;
+  ASSERT_GT(settled, 50.0);
+  ASSERT_LT(settled, 99.0);
   bool saw_level = false;
-  const double tau_d = calcTargetTorque(in.wearer);
+  double peak_seen = 0.0;
   for (std::size_t i = 0; i < r.series.time_s.size(); ++i) {
-    if (r.series.time_s[i] > 64.0 && r.series.time_s[i] < 65.0) {
+    if (r.series.time_s[i] > settled + in.loop.settle_hold_s && r.series.time_s[i] < 100.0) {
       saw_level = true;
-      const double want = tau_d * std::max(0.0, std::cos(r.series.arm_rad[i] - r.series.pata_rad[i]));
-      EXPECT_NEAR(r.series.assist_torque_Nm[i], want, 1e-3 * tau_d);
+      EXPECT_NEAR(r.series.nut_travel_m[i], kModel.levelTable(beta).levels[1].nut_travel_m, 2e-8);
+      const torque::Curve c = mech.calcCurve(p1, {r.series.arm_rad[i]});
+      ASSERT_TRUE(c.valid()) << c.invalid_reason;
+      EXPECT_NEAR(r.series.assist_torque_Nm[i], c.torque_Nm[0], 1e-5) << r.series.time_s[i];
+      peak_seen = std::max(peak_seen, r.series.assist_torque_Nm[i]);
     }
   }
+  EXPECT_GT(peak_seen, 0.0);
   EXPECT_TRUE(saw_level);
-  EXPECT_NEAR(radToDeg(r.series.pata_rad.back()), 150.0, 1e-9);
+  EXPECT_EQ(r.series.pata_rad.back(), kModel.calcPata(kModel.betaRange().first));
   EXPECT_FALSE(r.loop_failure.failed) << r.loop_failure.reason;
   expectBalanced(r);
 }
@@ -174,7 +205,7 @@ TEST(Preview, SeriesAreFiniteAndConsistent) {
     ASSERT_EQ(col->size(), n);
     for (double v : *col) ASSERT_TRUE(std::isfinite(v));
   }
-  const double cpr = calcCountsPerMotorRad(in.drive);
+  const double cpr = calcCountsPerMotorRad();
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_LE(std::abs(s.motor_actual_counts[i] - s.motor_actual_rad[i] * cpr), 1.0);
     EXPECT_LE(std::abs(s.voltage_V[i]), in.drive.max_duty * in.drive.bus_voltage_V + 0.1);
@@ -216,8 +247,11 @@ TEST(Preview, BadInputsAreRejectedWithTheirField) {
   d.output_Hz = 1e6;
   EXPECT_EQ(fieldOf(d), "output_Hz");
   PreviewInputs e = in;
-  e.drive.gear_ratio = -3;
-  EXPECT_EQ(fieldOf(e), "gear_ratio");
+  e.drive.resistance_ohm = -3;
+  EXPECT_EQ(fieldOf(e), "resistance_ohm");
+  PreviewInputs g = in;
+  g.wearer = makeWearer({1.60, 55.0});  // the mechanism's levels are for another wearer
+  EXPECT_EQ(fieldOf(g), "mechanism");
   PreviewInputs f = in;
   f.arm.time_s.resize(1);
   EXPECT_EQ(fieldOf(f), "trajectory");

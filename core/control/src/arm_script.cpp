@@ -175,7 +175,9 @@ Script makeScript(const std::string& name) {
       if (t < 152.0) return blend(t, 150.0, 152.0, 110.0, 20.0);
       return 20.0;
     });
-    s.switches = {{5.0, -1}, {75.0, 1}, {100.0, 2}, {120.0, 3}, {150.0, 1}, {185.0, -1}, {250.0, 0}};
+    // Times leave every move room to finish at 0.4 mm/s (the rod push ends near 37 s, level 1
+    // near 85 s, the reset near 302 s).
+    s.switches = {{5.0, -1}, {40.0, 1}, {100.0, 2}, {120.0, 3}, {150.0, 1}, {185.0, -1}, {310.0, 0}};
   } else if (name == "levels") {
     s.description = "starts at level 1 (rod at rest, PATA 150 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
     s.duration_s = 35.0;

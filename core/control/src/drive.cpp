@@ -6,6 +6,7 @@
 
 #include "exo/common/units.hpp"
 #include "exo/control/param_fields.hpp"
+#include "exo/torque/motorised.hpp"
 
 namespace exo::control {
 namespace {
@@ -41,12 +42,8 @@ const std::vector<ParamField<DriveParams>>& fields() {
       {{"friction_smoothing_rad_s", "Friction sign smoothing", "omega_e", unit("rad/s", "rad/s", 1),
         0.5, 0.01, 50, 0.01, 2, "Speed below which friction fades linearly, tanh(w/omega_e) (assumption)"},
        &P::friction_smoothing_rad_s},
-      {{"gear_ratio", "Gear ratio", "N", units::dimensionless(), 333, 1, 5000, 1, 0,
-        "GP 22 S reduction (seed 002: 333:1)"}, &P::gear_ratio},
       {{"gear_efficiency", "Gearhead efficiency", "eta_g", units::percent(), 0.65, 0.2, 1.0, 0.01, 0,
         "GP 22, 4 stages at 90 % each (datasheet, from memory)"}, &P::gear_efficiency},
-      {{"screw_pitch_m", "Screw pitch", "p", units::millimetre(), 1e-3, 0.1e-3, 10e-3, 0.1e-3, 2,
-        "Ball screw lead (seed 002: 1 mm)"}, &P::screw_pitch_m},
       {{"screw_efficiency", "Ball-screw efficiency", "eta_s", units::percent(), 0.9, 0.2, 1.0, 0.01,
         0, "Typical ball screw (assumption)"}, &P::screw_efficiency},
       {{"wire_efficiency", "Nut-to-spring efficiency", "eta_w", units::percent(), 0.81, 0.2, 1.0,
@@ -54,8 +51,6 @@ const std::vector<ParamField<DriveParams>>& fields() {
       {{"transmission_friction_Nm", "Unloaded transmission friction", "c_t",
         unit("N m", "mN m", 1e3), 0.05e-3, 0, 5e-3, 1e-5, 3,
         "Gear and nut drag at the motor without load (assumption)"}, &P::transmission_friction_Nm},
-      {{"encoder_cpt", "Encoder counts per turn", "cpt", units::dimensionless(), 1024, 16, 65536, 1,
-        0, "Encoder 16 EASY (seed 002: 1024 CPT), read in quadrature"}, &P::encoder_cpt},
       {{"driver_efficiency", "Driver efficiency", "eta_d", units::percent(), 0.92, 0.5, 1.0, 0.01, 0,
         "Battery to winding (assumption)"}, &P::driver_efficiency},
       {{"standby_power_W", "Standby power", "P_0", unit("W", "W", 1), 0.0, 0, 20, 0.1, 2,
@@ -79,7 +74,7 @@ struct Rates {
 
 Rates calcRates(const PlantContext& c, double theta, double omega, double i) {
   const DriveParams& p = *c.drive;
-  const double kx = calcNutPerMotorRad(p);
+  const double kx = calcNutPerMotorRad();
   const double force = c.mechanism->calcSpringForce({kx * theta, c.beta_rad, c.theta_arm_rad});
   const double sg = smoothSign(omega, p.friction_smoothing_rad_s);
   const double load = kx * force;
@@ -113,11 +108,12 @@ bool setDriveParam(DriveParams& p, const std::string& key, double value_si) {
 
 std::vector<double> driveParamValues(const DriveParams& p) { return valuesOf(fields(), p); }
 
-double calcNutPerMotorRad(const DriveParams& p) {
-  return p.screw_pitch_m / (2.0 * kPi * p.gear_ratio);
-}
+// One source of truth for the transmission: core/torque's constants (D-CONTROL-4).
+double calcNutPerMotorRad() { return torque::kSpindlePitch_m / (2.0 * kPi * torque::kGearRatio); }
 
-double calcCountsPerMotorRad(const DriveParams& p) { return 4.0 * p.encoder_cpt / (2.0 * kPi); }
+double calcCountsPerMotorRad() {
+  return static_cast<double>(torque::kEncoderLinesPerTurn * torque::kQuadrature) / (2.0 * kPi);
+}
 
 double calcShaftInertia(const DriveParams& p) { return p.rotor_inertia_kgm2 + p.gear_inertia_kgm2; }
 

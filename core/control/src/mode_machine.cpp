@@ -1,6 +1,7 @@
 // Mode machine, PATA capture and ratchet (seed 002 section II-C); see mode_machine.hpp.
 #include "exo/control/mode_machine.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "exo/common/check.hpp"
@@ -20,12 +21,9 @@ const std::vector<ParamField<ModeParams>>& fields() {
       {{"max_spread_rad", "Capture spread limit", "max-min", units::degree(), degToRad(10.0),
         degToRad(0.5), degToRad(45.0), degToRad(0.5), 1,
         "A window is held when max - min is below this (seed 002: 10 deg)"}, &P::max_spread_rad},
-      {{"level_step_m", "Level step", "dx", units::millimetre(), 6e-3, 0.5e-3, 20e-3, 0.5e-3, 1,
-        "Nut travel between adjacent levels (seed 002: 6 mm)"}, &P::level_step_m},
       {{"free_slack_m", "Free-mode slack", "s_f", units::millimetre(), 1e-3, 0.0, 10e-3, 0.1e-3, 1,
-        "Free mode parks the nut this far below the taut point (assumption)"}, &P::free_slack_m},
-      {{"target_fraction", "Low-level fraction", "k", units::percent(), 0.5, 0.1, 1.0, 0.05, 0,
-        "Low level = k tau_load(90 deg) (seed 002 eq. 7: k = 0.5)"}, &P::target_fraction},
+        "Free mode parks the nut this far below the torque model's slack limit (assumption)"},
+       &P::free_slack_m},
       {{"nut_min_m", "Stroke lower end", "x_min", units::millimetre(), -80e-3, -200e-3, 0.0, 1e-3, 0,
         "Lowest nut travel (assumption)"}, &P::nut_min_m},
       {{"nut_max_m", "Stroke upper end", "x_max", units::millimetre(), 50e-3, 0.0, 200e-3, 1e-3, 0,
@@ -60,33 +58,41 @@ std::vector<double> modeParamValues(const ModeParams& p) { return valuesOf(field
 
 bool isValidMode(int mode) { return mode >= -1 && mode <= 3; }
 
-LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double target_torque_Nm,
-                          double beta_rad, std::vector<std::string>* warnings) {
+LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
+                          std::vector<std::string>* warnings) {
+  // Level and free travels from the mechanism (core/torque's calcLevelTable), D-CONTROL-14.
+  const ModeTravels mt = m.calcModeTravels(beta_rad);
   LevelTable t;
   t.beta_rad = beta_rad;
-  t.pata_rad = m.calcPata(beta_rad);
-  t.taut_m = findSlackLimit(m, beta_rad, p.nut_min_m, p.nut_max_m);
-  t.free_m = std::max(p.nut_min_m, t.taut_m - p.free_slack_m);  // D-CONTROL-14
-  const double low = findTravelForPeakTorque(m, beta_rad, target_torque_Nm, t.taut_m, p.nut_max_m);
-  for (int i = 0; i < 3; ++i) {
-    double x = low + i * p.level_step_m;
+  t.pata_rad = mt.pata_rad;
+  t.taut_m = mt.slack_limit_m;
+  t.free_m = std::max(p.nut_min_m, t.taut_m - p.free_slack_m);
+  if (mt.level_m[0] < p.nut_min_m || mt.level_m[0] > p.nut_max_m)
+    throw InputError("target_torque_Nm",
+                     "Level torque (target_torque_Nm) = " + formatNumber(m.targetTorque()) +
+                         " N m is not accepted: level 1 needs nut travel " +
+                         formatNumber(mt.level_m[0] * 1e3, 4) + " mm, outside the stroke " +
+                         formatNumber(p.nut_min_m * 1e3) + " to " + formatNumber(p.nut_max_m * 1e3) +
+                         " mm");
+  for (std::size_t i = 0; i < 3; ++i) {
+    double x = mt.level_m[i];
+    t.torque_Nm[i] = mt.peak_torque_Nm[i];
     if (x > p.nut_max_m) {
       if (warnings)
         warnings->push_back("level " + std::to_string(i + 1) + " needs nut travel " +
                             formatNumber(x * 1e3, 4) + " mm beyond the stroke end " +
                             formatNumber(p.nut_max_m * 1e3, 4) + " mm: clamped");
       x = p.nut_max_m;
+      t.torque_Nm[i] = m.calcAssistTorque({x, beta_rad, t.pata_rad});
     }
-    t.travel_m[static_cast<std::size_t>(i)] = x;
-    t.torque_Nm[static_cast<std::size_t>(i)] = m.calcAssistTorque({x, beta_rad, t.pata_rad});
+    t.travel_m[i] = x;
   }
   return t;
 }
 
-ModeMachine::ModeMachine(const AssistModel& m, const ModeParams& p, double target_torque_Nm)
-    : model_(m), p_(p), target_torque_(target_torque_Nm), tracker_(p.window_s, p.max_spread_rad) {
+ModeMachine::ModeMachine(const AssistModel& m, const ModeParams& p)
+    : model_(m), p_(p), tracker_(p.window_s, p.max_spread_rad) {
   checkModeParams(p_);
-  requirePositive("Level torque", "target_torque_Nm", target_torque_Nm, "N m");
   beta_ = model_.betaRange().first;
   rebuildTable();
   target_m_ = table_.free_m;
@@ -96,7 +102,7 @@ void ModeMachine::note(double t, const std::string& what) {
   log_.push_back(formatFixed(t, 3) + " s: " + what);
 }
 
-void ModeMachine::rebuildTable() { table_ = calcLevelTable(model_, p_, target_torque_, beta_, &warnings_); }
+void ModeMachine::rebuildTable() { table_ = calcLevelTable(model_, p_, beta_, &warnings_); }
 
 void ModeMachine::setTarget(double x) {
   if (x == target_m_) return;
@@ -156,10 +162,11 @@ void ModeMachine::armSample(double t, double theta) {
   const double want = w->mean_rad;
   pending_beta_ = model_.calcBetaForPata(want);
   const double got = model_.calcPata(pending_beta_);
+  // solveBetaForPata meets the PATA within 0.01 deg; a larger gap is the rail's end.
   note(t, "PATA captured: " + formatNumber(radToDeg(want), 5) + " deg (window from " +
               formatFixed(w->start_s, 3) + " s, spread " + formatNumber(radToDeg(w->spread_rad), 3) +
               " deg); beta " + formatNumber(radToDeg(pending_beta_), 4) + " deg");
-  if (std::abs(got - want) > 1e-9)
+  if (std::abs(got - want) > degToRad(0.02))
     warnings_.push_back(formatFixed(t, 3) + " s: captured PATA " + formatNumber(radToDeg(want), 4) +
                         " deg is outside the settable range; beta clamped to " +
                         formatNumber(radToDeg(pending_beta_), 4) + " deg (PATA " +

@@ -16,6 +16,7 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/trapezoid.hpp"
+#include "exo/torque/motorised.hpp"
 
 namespace exo::control {
 namespace {
@@ -74,14 +75,20 @@ PreviewResult runPreview(const PreviewInputs& in) {
 
   const DriveParams& dp = in.drive;
   const LoopParams& lp = in.loop;
-  const double T = 1.0 / lp.rate_Hz, kx = calcNutPerMotorRad(dp), cpr = calcCountsPerMotorRad(dp);
+  const double T = 1.0 / lp.rate_Hz, kx = calcNutPerMotorRad(), cpr = calcCountsPerMotorRad();
   const double band_rad = lp.settle_band_counts / cpr;
   const MotionLimits limits{lp.max_velocity_rad_s, lp.max_acceleration_rad_s2};
 
   PreviewResult r;
-  r.target_torque_Nm = calcTargetTorque(in.wearer, in.modes.target_fraction);
+  r.target_torque_Nm = in.mechanism->targetTorque();
+  // The mechanism's levels are built for one wearer (seed 002 eq. 7): it must be this one.
+  const double tau_wearer = calcTargetTorque(in.wearer);
+  if (std::abs(r.target_torque_Nm - tau_wearer) > 1e-9 * tau_wearer)
+    throw InputError("mechanism", "the mechanism's levels are built for tau_d = " +
+                                      formatNumber(r.target_torque_Nm) + " N m, but this wearer's is " +
+                                      formatNumber(tau_wearer) + " N m");
   r.stability = calcLoopStability(dp, lp);
-  ModeMachine mm(*in.mechanism, in.modes, r.target_torque_Nm);
+  ModeMachine mm(*in.mechanism, in.modes);
   if (in.initial_mode > 0) mm.command(in.initial_mode, 0.0);
   DriveState s;
   s.theta_rad = mm.nutTarget() / kx;  // at rest on the initial mode's travel
@@ -276,7 +283,7 @@ PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r) {
       sum_step += step;
       sum_t += tr.duration_s;
       sum_e += tr.energy_J;
-      c.max_step_error_m = std::max(c.max_step_error_m, std::abs(step - in.modes.level_step_m));
+      c.max_step_error_m = std::max(c.max_step_error_m, std::abs(step - torque::kLevelStep_m));
     }
     if (tr.reached) last_settled = tr.settled_travel_m;
   }

@@ -1,7 +1,10 @@
 #pragma once
 // The drive that moves the nut: battery, motor driver, Maxon EC-max 16 (8 W), GP 22 S gearhead
-// (333:1) and ball screw (1 mm pitch), 1024-count encoder (seed 002). Every constant is a field
-// of DriveParams with metadata (driveParams()), its source stated in the description:
+// (333:1) and ball screw (1 mm pitch), 1024-count encoder (seed 002). The transmission that
+// ties the motor to the nut (pitch, gear ratio, encoder counts) is core/torque's
+// (exo/torque/motorised.hpp), the one source of truth the level table is built on. Every other
+// constant is a field of DriveParams with metadata (driveParams()), its source stated in the
+// description:
 // "seed 002" (the paper), "datasheet, from memory" (maxon catalogue figures recalled, not
 // re-checked: confirm before relying on them) or "assumption".
 //
@@ -41,13 +44,10 @@ struct DriveParams {
   double motor_friction_Nm = 0.24e-3;    ///< c_m, half the no-load torque (from memory + assumption)
   double motor_viscous_Nms = 2.1e-7;     ///< b_m, the other half at no-load speed (same)
   double friction_smoothing_rad_s = 0.5; ///< omega_e of the smoothed sign (assumption)
-  double gear_ratio = 333.0;             ///< N (seed 002)
   double gear_efficiency = 0.65;         ///< 4 stages at 0.9 each (datasheet, from memory)
-  double screw_pitch_m = 1e-3;           ///< p (seed 002)
   double screw_efficiency = 0.9;         ///< ball screw (assumption)
   double wire_efficiency = 0.81;         ///< nut to spring group (seed 002: 81 +- 4 %)
   double transmission_friction_Nm = 0.05e-3;  ///< c_t, unloaded gear and nut friction at the motor (assumption)
-  double encoder_cpt = 1024.0;           ///< counts per turn (seed 002), read in quadrature (x4)
   double driver_efficiency = 0.92;       ///< battery to winding (assumption)
   double standby_power_W = 0.0;          ///< driver logic draw; 0 = motor power only, as seed 002 counts
   double battery_energy_J = 81.6 * 3600.0;  ///< pack energy (seed 002: 81.6 Wh)
@@ -63,10 +63,10 @@ bool setDriveParam(DriveParams& p, const std::string& key, double value_si);
 /// The values of every field, in driveParams() order.
 std::vector<double> driveParamValues(const DriveParams& p);
 
-/// Nut travel per motor radian k_x = p / (2 pi N) (m/rad).
-double calcNutPerMotorRad(const DriveParams& p);
-/// Encoder counts per motor radian (4 cpt / 2 pi, quadrature).
-double calcCountsPerMotorRad(const DriveParams& p);
+/// Nut travel per motor radian k_x = p / (2 pi N) (m/rad), with core/torque's pitch and ratio.
+double calcNutPerMotorRad();
+/// Encoder counts per motor radian: core/torque's 1024 lines x 4 (quadrature) / 2 pi.
+double calcCountsPerMotorRad();
 /// Total inertia at the motor shaft (kg m^2).
 double calcShaftInertia(const DriveParams& p);
 /// eta_gear eta_screw eta_wire.

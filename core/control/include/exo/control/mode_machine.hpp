@@ -4,10 +4,11 @@
 // the nut travel the position loop must reach; it knows the mechanism only through AssistModel.
 //
 // Modes: -1 set PATA, 0 free, 1 low, 2 medium, 3 high.
-//  * 0 (free): the nut goes to `free_slack_m` below the travel where the wire becomes taut, so
-//    the spring group carries no force and the arm moves freely.
-//  * 1 (low): the travel that gives tau_d = target_fraction tau_load(90 deg) of this wearer at
-//    the PATA; 2 and 3 add `level_step_m` (6 mm = 6 spindle turns) each (seed 002).
+//  * 0 (free): the nut goes to `free_slack_m` below the mechanism's slack limit (the travel
+//    below which the wire is slack at every arm angle), so the spring group carries no force
+//    and the arm moves freely.
+//  * 1, 2, 3: the mechanism's level travels (core/torque's calcLevelTable: level 1 gives
+//    tau_d = 0.5 tau_load(90 deg) of this wearer, 2 and 3 add 6 mm = 6 spindle turns each).
 //  * -1 entered while the ratchet holds a rod setting (after a task) is the RESET: the nut
 //    slackens the wire, then the user pulls the pawl's rope and the rod returns to beta = -30 deg
 //    (modelled as done the moment the nut is slack, D-CONTROL-10).
@@ -33,9 +34,7 @@ namespace exo::control {
 struct ModeParams {
   double window_s = 1.0;                    ///< capture window (seed 002: 1 s)
   double max_spread_rad = 0.17453292519943295;  ///< capture spread limit (seed 002: 10 deg)
-  double level_step_m = 6e-3;               ///< nut travel between levels (seed 002: 6 mm)
-  double free_slack_m = 1e-3;               ///< free mode: nut this far below taut (assumption)
-  double target_fraction = 0.5;             ///< low level = fraction of tau_load(90 deg) (seed 002)
+  double free_slack_m = 1e-3;               ///< free mode: nut this far below the slack limit (assumption)
   double nut_min_m = -80e-3;                ///< spindle stroke, lower end (assumption)
   double nut_max_m = 50e-3;                 ///< spindle stroke, upper end (assumption)
   double command_latency_s = 0.074;         ///< switch to motor command (seed 002 measured 74 ms)
@@ -53,17 +52,17 @@ std::vector<double> modeParamValues(const ModeParams& p);
 struct LevelTable {
   double beta_rad = 0.0;
   double pata_rad = 0.0;
-  double taut_m = 0.0;                 ///< wire becomes taut above this travel
+  double taut_m = 0.0;                 ///< slack limit: above this the wire is taut at some angle
   double free_m = 0.0;                 ///< free-mode travel
   std::array<double, 3> travel_m{};    ///< levels 1, 2, 3
-  std::array<double, 3> torque_Nm{};   ///< assist torque at the PATA at each level
+  std::array<double, 3> torque_Nm{};   ///< peak torque of each level
 };
 
-/// The table for rod setting beta and low-level torque `target_torque_Nm`. InputError when the
-/// low level cannot be reached within the stroke; levels 2 and 3 beyond the stroke are clamped
-/// to it and noted in `warnings` (when given).
-LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double target_torque_Nm,
-                          double beta_rad, std::vector<std::string>* warnings = nullptr);
+/// The table for rod setting beta from the mechanism's mode travels. InputError when the low
+/// level lies outside the stroke; levels 2 and 3 beyond the stroke are clamped to it and noted
+/// in `warnings` (when given).
+LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
+                          std::vector<std::string>* warnings = nullptr);
 
 /// True for -1, 0, 1, 2, 3.
 bool isValidMode(int mode);
@@ -71,7 +70,7 @@ bool isValidMode(int mode);
 class ModeMachine {
  public:
   /// Starts in free mode with the rod at its rest (lowest beta), ratchet free.
-  ModeMachine(const AssistModel& m, const ModeParams& p, double target_torque_Nm);
+  ModeMachine(const AssistModel& m, const ModeParams& p);
 
   /// A switch command reaching the controller at time t (s). InputError for a mode outside
   /// -1..3.
@@ -86,7 +85,7 @@ class ModeMachine {
   /// Increments whenever nutTarget() changes (the loop re-plans its move).
   int targetVersion() const { return version_; }
   double beta() const { return beta_; }
-  double pata() const { return model_.calcPata(beta_); }
+  double pata() const { return table_.pata_rad; }
   bool ratchetLatched() const { return latched_; }
   /// The PATA captured in the current or last capture, if any (rad), and its window.
   const std::optional<HeldWindow>& capture() const { return capture_; }
@@ -105,7 +104,6 @@ class ModeMachine {
 
   const AssistModel& model_;
   ModeParams p_;
-  double target_torque_;
   int mode_ = 0;
   Phase phase_ = Phase::Idle;
   double beta_ = 0.0, pending_beta_ = 0.0;

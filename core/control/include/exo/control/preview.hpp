@@ -25,11 +25,11 @@
 namespace exo::control {
 
 struct PreviewInputs {
-  Wearer wearer = makeWearer({});
+  Wearer wearer = makeWearer({});         ///< must be the wearer the mechanism was built for
   DriveParams drive;
   LoopParams loop = defaultLoopParams();
   ModeParams modes;
-  const AssistModel* mechanism = nullptr;  ///< required
+  const AssistModel* mechanism = nullptr;  ///< required (e.g. makeDefaultAssistModel(wearer, dirs))
   ArmTrajectory arm;
   std::vector<SwitchEvent> switches;       ///< any order; sorted by time
   int initial_mode = 0;                    ///< 0..3: the nut starts at rest there
@@ -95,7 +95,7 @@ PreviewResult runPreview(const PreviewInputs& in);
 struct PaperComparison {
   int level_steps = 0;                  ///< settled level-up transitions 1->2, 2->3
   double mean_step_m = 0.0;             ///< settled nut travel change per level step (paper: 6 mm)
-  double max_step_error_m = 0.0;        ///< worst |step - level_step_m|
+  double max_step_error_m = 0.0;        ///< worst |step - 6 mm| (torque::kLevelStep_m)
   double mean_step_time_s = 0.0;        ///< press to settled (paper's 74 ms is the command latency only)
   double mean_step_energy_J = 0.0;
   double mean_step_power_W = 0.0;       ///< paper: 1.2 W during a level transition
