@@ -31,9 +31,9 @@ static void BM_PreviewLevels35s(benchmark::State& state) {
 }
 BENCHMARK(BM_PreviewLevels35s)->Unit(benchmark::kMillisecond);
 
-// The "paper" script (360 s: capture, rod push, levels, reset) with its arm motion, so the
+// The "paper" script (420 s: capture, rod push, levels, reset) with its arm motion, so the
 // rope state changes every control period.
-static void BM_PreviewPaper360s(benchmark::State& state) {
+static void BM_PreviewPaperScript(benchmark::State& state) {
   const auto model = exo::control::makeDefaultAssistModel(benchWearer(), exo::assetSearchPath(EXOSTUDIO_ASSET_DIR));
   const exo::control::Script sc = exo::control::makeScript("paper");
   exo::control::PreviewInputs in;
@@ -47,7 +47,7 @@ static void BM_PreviewPaper360s(benchmark::State& state) {
   state.counters["sim_s_per_s"] =
       benchmark::Counter(sc.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PreviewPaper360s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PreviewPaperScript)->Unit(benchmark::kMillisecond);
 
 // One spring-force evaluation at a new arm angle (the rope state is recomputed).
 static void BM_MotorisedSpringForce(benchmark::State& state) {

@@ -162,7 +162,7 @@ Script makeScript(const std::string& name) {
     s.description =
         "seed 002's sequence: walk in free mode; -1 at 5 s, raise the arm to 110 deg and hold "
         "(PATA capture), lower it; levels 1, 2, 3 with overhead work, back to 1; -1 (reset); 0";
-    s.duration_s = 360.0;
+    s.duration_s = 420.0;  // mode 0 at 310 s re-takes the slack of the released rod (~100 s)
     s.arm = sampleArm(name, s.duration_s, [](double t) {
       const double walk = 15.0 + 8.0 * std::sin(2.0 * kPi * 0.9 * t);  // arm swing while walking
       if (t < 6.0) return walk;
@@ -176,10 +176,10 @@ Script makeScript(const std::string& name) {
       return 20.0;
     });
     // Times leave every move room to finish at 0.4 mm/s (the rod push ends near 37 s, level 1
-    // near 85 s, the reset near 302 s).
+    // near 85 s, the reset near 302 s, free mode near 410 s).
     s.switches = {{5.0, -1}, {40.0, 1}, {100.0, 2}, {120.0, 3}, {150.0, 1}, {185.0, -1}, {310.0, 0}};
   } else if (name == "levels") {
-    s.description = "starts at level 1 (rod at rest, PATA 150 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
+    s.description = "starts at level 1 (rod at rest, PATA 149.5 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
     s.duration_s = 35.0;
     s.initial_mode = 1;
     s.arm = sampleArm(name, s.duration_s, [](double) { return 90.0; });

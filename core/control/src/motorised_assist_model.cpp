@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"

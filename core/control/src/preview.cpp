@@ -61,7 +61,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
   if (in.arm.time_s.size() < 2 || in.arm.time_s.size() != in.arm.theta_rad.size())
     throw InputError("trajectory", "the arm trajectory needs at least 2 samples of time and angle");
   const double duration = in.duration_s > 0.0 ? in.duration_s : in.arm.duration();
-  requireInRange("Run duration", "duration_s", duration, 0.01, 3600.0, "s");  // ~4 s CPU per simulated hour
+  requireInRange("Run duration", "duration_s", duration, 0.01, 3600.0, "s");  // ~7 s CPU per simulated hour
   requireInRange("Output rate", "output_Hz", in.output_Hz, 0.1, in.loop.rate_Hz, "Hz");
   std::vector<SwitchEvent> events = in.switches;
   for (const auto& e : events) {
