@@ -53,7 +53,7 @@ case "${1:-}" in
       exec build/app/studio/exostudio
     fi
     echo "bootstrap: no display; running the studio under Xvfb and saving build/studio.png"
-    xvfb-run -a -s "-screen 0 1400x900x24" build/app/studio/exostudio --screenshot build/studio.png
+    xvfb-run -a -s "-screen 0 1600x1000x24" build/app/studio/exostudio --screenshot build/studio.png
     echo "bootstrap: screenshot in $here/build/studio.png"
     ;;
   test)

@@ -2,6 +2,7 @@
 // needed; --screenshot FILE renders the window once to a PNG and exits (README, checks).
 
 #include <QApplication>
+#include <QTabWidget>
 #include <QTimer>
 #include <cstdio>
 #include <cstring>
@@ -13,10 +14,11 @@
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "Usage: exostudio [--version] [--help] [--view torque|rom] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
+      "  --view NAME         start on the torque view (default) or the range-of-motion view\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
@@ -26,6 +28,7 @@ void printHelp() {
 int main(int argc, char** argv) {
   std::string screenshot;
   std::string project;
+  std::string view = "torque";
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -37,6 +40,12 @@ int main(int argc, char** argv) {
     }
     if (std::strcmp(argv[i], "--screenshot") == 0 && i + 1 < argc) {
       screenshot = argv[++i];
+    } else if (std::strcmp(argv[i], "--view") == 0 && i + 1 < argc) {
+      view = argv[++i];
+      if (view != "torque" && view != "rom") {
+        std::fprintf(stderr, "error: --view '%s': expected torque or rom\n", view.c_str());
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
       ++i;  // Qt's own option, handled by QApplication
     } else if (argv[i][0] == '-') {
@@ -51,6 +60,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(exo::kVersion);
   QApplication::setOrganizationName("ExoStudio");
   exo::studio::MainWindow window;
+  window.views()->setCurrentIndex(view == "rom" ? 1 : 0);
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project)))
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());

@@ -13,11 +13,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTabWidget>
 
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "studio_document.hpp"
 
@@ -37,11 +39,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
-  auto* central = new QWidget;
-  auto* layout = new QVBoxLayout(central);
+  auto* torque_page = new QWidget;
+  auto* layout = new QVBoxLayout(torque_page);
   layout->addWidget(plot_, 1);
   layout->addWidget(summary_);
-  setCentralWidget(central);
+  rom_panel_ = new widgets::RomPanel;
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName("views");
+  tabs_->addTab(torque_page, tr("Torque against the arm load"));
+  tabs_->addTab(rom_panel_, tr("Range of motion"));
+  setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
   mech_dock->setObjectName("mechanism_dock");

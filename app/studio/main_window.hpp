@@ -5,10 +5,12 @@
 #include <QMainWindow>
 
 class QLabel;
+class QTabWidget;
 
 namespace exo::widgets {
 class CurvePlot;
 class MechanismPanel;
+class RomPanel;
 class WearerPanel;
 }  // namespace exo::widgets
 
@@ -24,6 +26,8 @@ class MainWindow : public QMainWindow {
   StudioDocument* document() const { return doc_; }
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
+  widgets::RomPanel* romPanel() const { return rom_panel_; }
+  QTabWidget* views() const { return tabs_; }
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
 
@@ -50,6 +54,8 @@ class MainWindow : public QMainWindow {
   StudioDocument* doc_;
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
+  widgets::RomPanel* rom_panel_;
+  QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;
 };

@@ -15,6 +15,9 @@
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/rom_panel.hpp"
+#include "exo/rom/ranges.hpp"
+#include <QTabWidget>
 #include "exo/widgets/param_form.hpp"
 #include "exo/torque/metrics.hpp"
 #include "exo/widgets/param_editor.hpp"
@@ -270,6 +273,23 @@ class TestStudio : public QObject {
     QVERIFY(qAbs(tau->valueSi() - expected) < 1e-9);
     // Level 1 peaks at tau_d (seed 002 table III), within the 0.5 deg plot grid.
     QVERIFY(qAbs(w.document()->mechanismResult().metrics.peak.torque_Nm - expected) < 0.01 * expected);
+  }
+
+  void theRangeOfMotionViewShowsTheChosenDesignBesideTheMeasuredRom() {
+    studio::MainWindow w;
+    w.views()->setCurrentIndex(1);
+    widgets::RomPanel* rom = w.romPanel();
+    const QLineSeries* envelope = rom->plot()->curve("envelope");
+    QVERIFY(envelope);
+    QVERIFY(envelope->count() > 100);
+    // Chosen design (phi 15 deg, d_v 80 mm, d_b 10 mm): 168.91 deg sagittal (core/rom test).
+    const double sagittal = radToDeg(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad);
+    QVERIFY(rom->summary()->text().contains(QString::number(sagittal, 'f', 1) + "°"));
+    QVERIFY(rom->summary()->text().contains("164.5"));  // measured with HIT-POSE
+    const QString before = rom->summary()->text();
+    rom->form()->editor("phi_rad")->setValue(0.0);      // a smaller pitch shrinks the ROM
+    QVERIFY(rom->summary()->text() != before);
+    QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <= degToRad(sagittal) + 1e-9);
   }
 };
 

@@ -81,6 +81,14 @@ void CurvePlot::removeCurve(const QString& id) {
   rescaleY();
 }
 
+void CurvePlot::setAxes(const QString& title, const QString& x_title, double x_min, double x_max,
+                        const QString& y_title) {
+  chart()->setTitle(title);
+  axis_x_->setTitleText(x_title);
+  axis_x_->setRange(x_min, x_max);
+  axis_y_->setTitleText(y_title);
+}
+
 QLineSeries* CurvePlot::curve(const QString& id) const { return curves_.value(id, nullptr); }
 QScatterSeries* CurvePlot::marker(const QString& id) const { return markers_.value(id, nullptr); }
 

@@ -26,6 +26,10 @@ class CurvePlot : public QChartView {
   void setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
                  const QColor& color);
   void removeCurve(const QString& id);
+  /// Retitles the plot and its axes and sets the x range (the torque plot's defaults are
+  /// "Shoulder flexion θ (deg)", 0-180, "Torque (N·m)"). The y range follows the curves.
+  void setAxes(const QString& title, const QString& x_title, double x_min, double x_max,
+               const QString& y_title);
 
   /// The series behind a curve or marker, or nullptr (for tests and exports).
   QLineSeries* curve(const QString& id) const;
