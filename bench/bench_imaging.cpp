@@ -27,6 +27,7 @@ static void BM_MeasurePhoto(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = w * 3 / 4;
   const std::string path = photo(w, h, 800.0 * w / 1280.0);
   for (auto _ : state) benchmark::DoNotOptimize(exo::imaging::measurePhoto(path, {}));
+  std::filesystem::remove(path);
 }
 BENCHMARK(BM_MeasurePhoto)->Arg(640)->Arg(1280)->Arg(1920)->Unit(benchmark::kMillisecond);
 

@@ -1,4 +1,5 @@
 # Tests mirror core/ and widgets/. Each folder is added when present.
+add_subdirectory(support)
 exo_add_present_subdirs(common anthropometry torque rom control config geometry imaging)
 if(EXOSTUDIO_BUILD_APPS)
   exo_add_present_subdirs(cli)

@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target of the device-file reader with clang 14 (ASan + UBSan + fuzzer
 # coverage on every library) and runs it for a bounded time on the seed corpus.
-#   tools/fuzz-config.sh [SECONDS] [BUILD_DIR]      (defaults: 60, $TMPDIR/exostudio-fuzz-build)
+#   tools/fuzz-config.sh [SECONDS] [BUILD_DIR]      (defaults: 60, build-fuzz/ in this tree)
 # Exit 0 when no crash was found; libFuzzer's exit code (crash, leak, timeout) otherwise, with the
 # reproducer left in the build directory. Prints the executions and the crash count at the end.
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${2:-${TMPDIR:-/tmp}/exostudio-fuzz-build}"
+# The default build directory lives in this tree: a directory outside it (say /tmp) outlives the
+# clone and holds a CMake cache of another source tree, which CMake refuses.
+build="${2:-${root}/build-fuzz}"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1"
+mkdir -p "${build}"
 cmake -S "${root}" -B "${build}" -G Ninja \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DEXOSTUDIO_FUZZ=ON -DEXOSTUDIO_BUILD_GUI=OFF -DEXOSTUDIO_BUILD_APPS=OFF -DEXOSTUDIO_BUILD_TESTS=ON \
-  -DEXOSTUDIO_WERROR=OFF > "${build}.configure.log"
-cmake --build "${build}" --target fuzz_config_reader -j2 > "${build}.build.log"
+  -DEXOSTUDIO_WERROR=OFF > "${build}/configure.log"
+cmake --build "${build}" --target fuzz_config_reader -j2 > "${build}/build.log"
 work="${build}/fuzz-corpus"   # grows across runs; the committed seeds stay untouched
 mkdir -p "${work}" "${build}/fuzz-artifacts"
 log="${build}/fuzz.log"

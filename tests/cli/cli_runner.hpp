@@ -15,5 +15,5 @@ struct CliResult {
 /// Runs EXOSTUDIO_CLI with `args` (no shell: arguments are passed as they are).
 CliResult runCli(const std::vector<std::string>& args);
 
-/// A fresh empty directory under the system temp directory for one test.
+/// A fresh empty directory for one test, removed when the test process exits.
 std::string makeTempDir(const std::string& name);

@@ -3,16 +3,12 @@
 #include <filesystem>
 
 #include "exo/common/atomic_file.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("exo_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path freshDir(const std::string& name) { return exo::testing::scratchDir(name); }
 }  // namespace
 
 TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFiles) {

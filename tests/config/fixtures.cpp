@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "exo/common/asset_dir.hpp"
+#include "exo/testing/scratch_dir.hpp"
 #include "exo/config/build_config.hpp"
 #include "exo/config/motorised_levels.hpp"
 
@@ -65,12 +66,6 @@ const KeyPair& otherKeys() {
   return k;
 }
 
-std::string freshDir(const std::string& name) {
-  namespace fs = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / ("exo_config_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string freshDir(const std::string& name) { return exo::testing::scratchDir("config_" + name); }
 
 }  // namespace exo::config::fixture

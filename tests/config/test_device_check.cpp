@@ -2,19 +2,16 @@
 // code (docs/cli.md). The files are made here from a good one.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
 #include "exo/config/key_files.hpp"
+#include "exo/testing/run_program.hpp"
 #include "fixtures.hpp"
 
 using namespace exo::config;
@@ -22,34 +19,16 @@ using nlohmann::json;
 
 namespace {
 
+
+/// The exit code is `code`: the device side's contract is its exit codes (docs/cli.md).
 struct CheckRun {
   int code = -1;
   std::string out, err;
 };
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CheckRun runCheck(const std::vector<std::string>& args, const std::string& dir) {
-  const std::string out = dir + "/stdout", err = dir + "/stderr";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<std::string> copy = args;
-    std::string prog = EXOSTUDIO_DEVICE_CHECK;
-    std::vector<char*> argv{prog.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(127);
-    ::execv(prog.c_str(), argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
+CheckRun runCheck(const std::vector<std::string>& args) {
+  const exo::testing::ProgramRun r = exo::testing::runProgram(EXOSTUDIO_DEVICE_CHECK, args);
+  return {r.exit_code, r.out, r.err};
 }
 
 class DeviceCheck : public ::testing::Test {
@@ -65,7 +44,7 @@ class DeviceCheck : public ::testing::Test {
     exo::writeFileAtomic(f, text);
     std::vector<std::string> args{f, "--pubkey", pub_};
     args.insert(args.end(), extra.begin(), extra.end());
-    return runCheck(args, dir_);
+    return runCheck(args);
   }
   std::string good() const { return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key); }
   std::string dir_, pub_;
@@ -123,8 +102,8 @@ TEST_F(DeviceCheck, EachBadFileHasItsOwnExitCodeAndMessage) {
 TEST_F(DeviceCheck, FirmwareUsageAndUnreadableFilesHaveTheirOwnCodes) {
   EXPECT_EQ(check(good(), {"--firmware", "2.1.0"}).code, 12);
   EXPECT_EQ(check(good(), {"--firmware", "1.2.0"}).code, 0);
-  EXPECT_EQ(runCheck({dir_ + "/missing.json", "--pubkey", pub_}, dir_).code, 3);
-  EXPECT_EQ(runCheck({dir_ + "/missing.json"}, dir_).code, 2);            // no --pubkey
-  EXPECT_EQ(runCheck({dir_ + "/x.json", "--pubkey", dir_ + "/none"}, dir_).code, 2);
-  EXPECT_EQ(runCheck({}, dir_).code, 2);
+  EXPECT_EQ(runCheck({dir_ + "/missing.json", "--pubkey", pub_}).code, 3);
+  EXPECT_EQ(runCheck({dir_ + "/missing.json"}).code, 2);            // no --pubkey
+  EXPECT_EQ(runCheck({dir_ + "/x.json", "--pubkey", dir_ + "/none"}).code, 2);
+  EXPECT_EQ(runCheck({}).code, 2);
 }

@@ -6,6 +6,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/project_file.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
 using namespace exo::config;
@@ -44,8 +45,7 @@ TEST(ProjectFile, RoundTripsExactly) {
 
 TEST(ProjectFile, SavesAtomicallyAndReadsBack) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("exo_project_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = exo::testing::scratchDir("project");
   const std::string path = (dir / "wearer.exoproj").string();
   writeProject(path, sample());
   EXPECT_EQ(readProject(path), sample());

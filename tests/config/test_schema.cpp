@@ -13,6 +13,7 @@
 #include "exo/config/codec.hpp"
 #include "exo/config/schema.hpp"
 #include "fixtures.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 using namespace exo::config;
 using nlohmann::json;
@@ -43,7 +44,7 @@ TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
     committed.clear();  // reported below with the command that creates it
   }
   if (committed != generated) {
-    const std::string out = std::filesystem::temp_directory_path() / "device-config.schema.json";
+    const std::string out = exo::testing::scratchDir("schema") + "/device-config.schema.json";
     exo::writeFileAtomic(out, generated);
     FAIL() << "the schema is out of date: regenerate it with\n  cp " << out << " " << committed_path;
   }

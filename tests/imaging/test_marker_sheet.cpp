@@ -13,6 +13,7 @@
 #include "exo/common/check.hpp"
 #include "exo/imaging/frame_measurement.hpp"
 #include "exo/imaging/marker_sheet.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
 using namespace exo::imaging;
@@ -59,8 +60,7 @@ TEST(MarkerSheet, PdfMarkerCellsAddUpToTheStatedSize) {
 }
 
 TEST(MarkerSheet, PngMarkersAreDetectedAtTheStatedSize) {
-  const auto dir = std::filesystem::temp_directory_path() / "exo_imaging_sheet";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = exo::testing::scratchDir("imaging_sheet");
   const std::string path = (dir / "sheet.png").string();
   MarkerSheetSpec spec;
   spec.ids = {0, 1, 2, 7};

@@ -15,17 +15,13 @@
 #include "exo/common/units.hpp"
 #include "exo/imaging/measure_media.hpp"
 #include "exo/imaging/synthetic_view.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
 using namespace exo::imaging;
 
 namespace {
-std::string tempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("exo_imaging_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+std::string tempDir(const std::string& name) { return exo::testing::scratchDir("imaging_" + name); }
 SyntheticScene smallScene() {
   SyntheticScene s;  // 800 x 600 px, 8 cm markers at 500 px/m: 40 px markers, 6.7 px per cell
   s.width_px = 800;

@@ -9,6 +9,7 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/torque/preset.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
 using namespace exo::torque;
@@ -104,7 +105,7 @@ TEST(Preset, UnknownNameListsTheAvailablePresets) {
 
 TEST(AssetDir, EnvironmentComesFirst) {
   namespace fs = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / "exo_asset_env_test";
+  const fs::path d = exo::testing::scratchDir("asset_env");
   fs::create_directories(d / "presets");
   std::ofstream(d / "presets" / "t.json") << replaced(kGood, R"("name": "t")", R"("name": "t")");
   ::setenv("EXOSTUDIO_ASSETS", d.c_str(), 1);
