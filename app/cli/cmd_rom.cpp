@@ -140,11 +140,10 @@ std::string describe(RomCell c) {
 }
 
 void runRom(const RomFlags& f) {
-  RomDesign d;
-  double* dfields[] = {&d.phi_rad, &d.dv_m, &d.db_m, &d.duser_m, &d.dexo_m, &d.arm_clearance_m};
+  std::vector<double> dv = toValues(RomDesign{});
   const auto& dm = romDesignParams();
-  for (std::size_t i = 0; i < dm.size(); ++i)
-    setParam(dm[i], kDesignFlags[i].flag, f.design_display[i], *dfields[i]);
+  for (std::size_t i = 0; i < dm.size(); ++i) setParam(dm[i], kDesignFlags[i].flag, f.design_display[i], dv[i]);
+  const RomDesign d = romDesignFromValues(dv);
   ExoJointLimits l;
   double* lfields[] = {&l.h_min_rad, &l.h_max_rad, &l.s_min_rad, &l.s_max_rad};
   const auto& lm = exoJointLimitParams();

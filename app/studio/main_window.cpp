@@ -68,6 +68,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (mech_panel_->presets().empty()) return;
     doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
   });
+  connect(rom_panel_, &widgets::RomPanel::edited, this, [this](int index) {
+    config::Project next = doc_->project();
+    next.rom_design = rom_panel_->design();
+    doc_->edit(next, tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
+  });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   showResult();
@@ -251,6 +256,7 @@ void MainWindow::updateTitle() {
 
 void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
   updateTitle();
   const LoadResult& r = doc_->loadResult();
   if (!r.error.isEmpty()) {

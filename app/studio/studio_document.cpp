@@ -4,6 +4,7 @@
 
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
+#include "exo/rom/design.hpp"
 #include "exo/common/units.hpp"
 
 namespace exo::studio {
@@ -80,6 +81,12 @@ bool StudioDocument::open(const QString& path, QString* error) {
 bool StudioDocument::save(const QString& path, QString* error) {
   if (!result_.error.isEmpty()) {  // never write a project that could not be opened again
     if (error) *error = tr("The project has an input error and was not saved: %1").arg(result_.error);
+    return false;
+  }
+  try {
+    rom::checkRomDesign(project_.rom_design);  // the reader refuses what this refuses
+  } catch (const InputError& e) {
+    if (error) *error = tr("The range-of-motion design has an input error and was not saved: %1").arg(e.what());
     return false;
   }
   try {

@@ -10,6 +10,8 @@
 #include <QUndoStack>
 
 #include "exo/common/atomic_file.hpp"
+#include "exo/common/check.hpp"
+#include "exo/rom/design.hpp"
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
@@ -290,6 +292,56 @@ class TestStudio : public QObject {
     rom->form()->editor("phi_rad")->setValue(0.0);      // a smaller pitch shrinks the ROM
     QVERIFY(rom->summary()->text() != before);
     QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <= degToRad(sagittal) + 1e-9);
+  }
+
+  void theRomDesignIsPartOfTheProjectWithUndoAndFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("rom.exoproj");
+    QString error;
+    {
+      studio::MainWindow w;
+      widgets::RomPanel* rom = w.romPanel();
+      rom->form()->editor("dv_m")->setValue(100.0);  // mm
+      QCOMPARE(w.document()->project().rom_design.dv_m, 0.100);
+      QVERIFY(w.document()->isModified());
+      QCOMPARE(w.document()->undoStack()->undoText(), QString("Change Vertical distance"));
+      const QString edited = rom->summary()->text();
+      w.document()->undoStack()->undo();  // the panel follows the document
+      QCOMPARE(rom->design().dv_m, rom::RomDesign{}.dv_m);
+      QVERIFY(rom->summary()->text() != edited);
+      w.document()->undoStack()->redo();
+      QCOMPARE(rom->design().dv_m, 0.100);
+      QCOMPARE(rom->summary()->text(), edited);
+      QVERIFY2(w.document()->save(path, &error), qPrintable(error));
+    }
+    studio::MainWindow w2;
+    QVERIFY(w2.openFile(path));
+    QCOMPARE(w2.romPanel()->design().dv_m, 0.100);
+    QCOMPARE(w2.romPanel()->form()->editor("dv_m")->value(), 100.0);
+  }
+
+  void aRomDesignThatCannotBeOpenedAgainIsNotSaved() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bad.exoproj");
+    studio::MainWindow w;
+    widgets::RomPanel* rom = w.romPanel();
+    // Lowest pitch and d_v, widest clearance: the clearance reaches the horizontal joint.
+    rom->form()->editor("dv_m")->setValueSi(0.050);
+    rom->form()->editor("phi_rad")->setValueSi(0.0);
+    rom->form()->editor("db_m")->setValueSi(0.0);
+    rom->form()->editor("arm_clearance_m")->setValueSi(0.060);
+    bool invalid = false;
+    try {
+      rom::checkRomDesign(w.document()->project().rom_design);
+    } catch (const InputError&) {
+      invalid = true;
+    }
+    QVERIFY(invalid);  // 60 mm clearance against a joint 50 mm from the shoulder centre
+    QVERIFY(rom->summary()->text().contains("arm_clearance_m"));
+    QString error;
+    QVERIFY(!w.document()->save(path, &error));
+    QVERIFY2(error.contains("range-of-motion design"), qPrintable(error));
+    QVERIFY(!QFile::exists(path));
   }
 };
 

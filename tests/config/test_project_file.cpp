@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
@@ -20,6 +21,9 @@ Project sample() {
   p.task.tool_distance_m = 0.62;
   p.task.device_masses.push_back({"cuff", 0.08, 0.13});
   p.mechanism = ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.2}, {"alpha", 0.7}}};
+  p.rom_design.phi_rad = degToRad(7.5);
+  p.rom_design.dv_m = 0.095;
+  p.rom_design.db_m = -0.004;
   return p;
 }
 
@@ -75,6 +79,35 @@ TEST(ProjectFile, BadFilesNameTheKeyAndTheProblem) {
   s = good;
   s.replace(s.find("\"beta\": 0.2"), 11, "\"beta\": \"x\"");
   expectError(s, "'mechanism.params.beta' must be a number");
+}
+
+TEST(ProjectFile, KeepsTheRomDesignAndReadsFilesFromBeforeIt) {
+  const Project p = sample();
+  const Project back = parseProject(formatProject(p));
+  EXPECT_EQ(back.rom_design, p.rom_design);
+  EXPECT_NE(back.rom_design, rom::RomDesign{});  // the sample is not the default design
+  // A file written before the ROM design was saved has no "rom_design": the default design.
+  nlohmann::json j = nlohmann::json::parse(formatProject(p));
+  ASSERT_TRUE(j.contains("rom_design"));
+  j.erase("rom_design");
+  EXPECT_EQ(parseProject(j.dump()).rom_design, rom::RomDesign{});
+  // Every key of the metadata is written, in SI.
+  j = nlohmann::json::parse(formatProject(p));
+  for (const ParamMeta& m : rom::romDesignParams()) EXPECT_TRUE(j["rom_design"].contains(m.key)) << m.key;
+  EXPECT_DOUBLE_EQ(j["rom_design"]["dv_m"].get<double>(), 0.095);
+}
+
+TEST(ProjectFile, ABadRomDesignNamesTheKeyAndTheRange) {
+  nlohmann::json j = nlohmann::json::parse(formatProject(sample()));
+  j["rom_design"]["dv_m"] = 0.5;  // accepted: 50 to 120 mm
+  std::string msg = expectError(j.dump(), "dv_m");
+  EXPECT_NE(msg.find("50 to 120 mm"), std::string::npos) << msg;
+  j = nlohmann::json::parse(formatProject(sample()));
+  j["rom_design"].erase("db_m");
+  expectError(j.dump(), "'rom_design.db_m' is missing");
+  j = nlohmann::json::parse(formatProject(sample()));
+  j["rom_design"]["phi_rad"] = "steep";
+  expectError(j.dump(), "'rom_design.phi_rad' must be a number");
 }
 
 TEST(ProjectFile, MissingFileNamesThePath) {

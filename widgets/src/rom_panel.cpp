@@ -36,20 +36,20 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
-  connect(form_, &ParamForm::changed, this, &RomPanel::recompute);
+  connect(form_, &ParamForm::changed, this, [this](int index) {
+    recompute();
+    emit edited(index);
+  });
+  recompute();
+}
+
+void RomPanel::setDesign(const rom::RomDesign& design) {
+  form_->setValues(rom::toValues(design));
   recompute();
 }
 
 rom::RomDesign RomPanel::design() const {
-  const std::vector<double> v = form_->values();  // romDesignParams() order
-  rom::RomDesign d;
-  d.phi_rad = v[0];
-  d.dv_m = v[1];
-  d.db_m = v[2];
-  d.duser_m = v[3];
-  d.dexo_m = v[4];
-  d.arm_clearance_m = v[5];
-  return d;
+  return rom::romDesignFromValues(form_->values());  // romDesignParams() order
 }
 
 void RomPanel::recompute() {

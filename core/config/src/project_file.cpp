@@ -73,6 +73,10 @@ std::string formatProject(const Project& p) {
     for (const auto& [k, v] : p.mechanism->params) params[k] = v;
     j["mechanism"] = {{"id", p.mechanism->id}, {"preset", p.mechanism->preset}, {"params", params}};
   }
+  json rom = json::object();
+  const std::vector<double> rom_values = rom::toValues(p.rom_design);
+  for (std::size_t i = 0; i < rom_values.size(); ++i) rom[rom::romDesignParams()[i].key] = rom_values[i];
+  j["rom_design"] = rom;
   return j.dump(2) + "\n";
 }
 
@@ -129,6 +133,15 @@ Project parseProject(const std::string& body, const std::string& source) {
       m.params[k] = v.get<double>();
     }
     p.mechanism = std::move(m);
+  }
+
+  if (auto it = j.find("rom_design"); it != j.end()) {
+    std::vector<double> values;
+    for (const ParamMeta& m : rom::romDesignParams()) values.push_back(number(*it, m.key, "rom_design", source));
+    checked(source, [&] {
+      p.rom_design = rom::romDesignFromValues(values);
+      rom::checkRomDesign(p.rom_design);
+    });
   }
   return p;
 }

@@ -17,12 +17,20 @@
 #include "exo/rom/design.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <string>
 
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/rom/kinematics.hpp"
 
 namespace exo::rom {
+namespace {
+/// RomDesign's fields in romDesignParams() order: the one place that pairs them.
+constexpr double RomDesign::*kDesignFields[] = {&RomDesign::phi_rad, &RomDesign::dv_m,
+                                                &RomDesign::db_m,    &RomDesign::duser_m,
+                                                &RomDesign::dexo_m,  &RomDesign::arm_clearance_m};
+}  // namespace
 
 const std::vector<ParamMeta>& romDesignParams() {
   static const std::vector<ParamMeta> metas = {
@@ -43,14 +51,25 @@ const std::vector<ParamMeta>& romDesignParams() {
   return metas;
 }
 
+std::vector<double> toValues(const RomDesign& design) {
+  std::vector<double> v;
+  for (const auto field : kDesignFields) v.push_back(design.*field);
+  return v;
+}
+
+RomDesign romDesignFromValues(const std::vector<double>& values) {
+  constexpr std::size_t n = std::size(kDesignFields);
+  if (values.size() != n)
+    throw InputError("rom_design", "a ROM design needs " + std::to_string(n) + " values, not " +
+                                       std::to_string(values.size()));
+  RomDesign d;
+  for (std::size_t i = 0; i < n; ++i) d.*kDesignFields[i] = values[i];
+  return d;
+}
+
 void checkRomDesign(const RomDesign& d) {
   const auto& m = romDesignParams();
-  checkParam(m[0], d.phi_rad);
-  checkParam(m[1], d.dv_m);
-  checkParam(m[2], d.db_m);
-  checkParam(m[3], d.duser_m);
-  checkParam(m[4], d.dexo_m);
-  checkParam(m[5], d.arm_clearance_m);
+  for (std::size_t i = 0; i < m.size(); ++i) checkParam(m[i], d.*kDesignFields[i]);
   const double reach = calcHorizontalJointCentre(d).norm();
   if (!(d.arm_clearance_m < reach))
     throw InputError("arm_clearance_m",

@@ -25,6 +25,12 @@ class RomPanel : public QWidget {
   CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
   rom::RomDesign design() const;
+  /// Shows `design` (SI) without emitting edited().
+  void setDesign(const rom::RomDesign& design);
+
+ signals:
+  /// The user changed design field `index` (romDesignParams() order); the view has recomputed.
+  void edited(int index);
 
  private:
   void recompute();

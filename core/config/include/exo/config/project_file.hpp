@@ -6,9 +6,13 @@
 //    "wearer": {"height_m": 1.75, "mass_kg": 70, "sex": "m", "table": "winter"},
 //    "task": {"elbow_flexion_rad": 0, "tool_mass_kg": 0, "tool_distance_m": null,
 //             "device_masses": [{"name": "cuff", "mass_kg": 0.08, "distance_m": 0.13}]},
-//    "mechanism": {"id": "pulley", "preset": "pulley_hit_pose", "params": {"beta": 0.1}}}
+//    "mechanism": {"id": "pulley", "preset": "pulley_hit_pose", "params": {"beta": 0.1}},
+//    "rom_design": {"phi_rad": 0.2618, "dv_m": 0.08, "db_m": 0.01, "duser_m": 0.16,
+//                   "dexo_m": 0.16, "arm_clearance_m": 0.045}}
 //
 // "mechanism" is optional; its params are checked by the torque layer that applies them.
+// "rom_design" (the shoulder structure of the range-of-motion view, keys from
+// rom::romDesignParams()) is optional on reading: files from before it get the default design.
 // Reading never crashes and never half-applies: it returns a whole project or an error that
 // names the file, the key and the problem. Saving is atomic.
 
@@ -19,6 +23,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/rom/design.hpp"
 
 namespace exo::config {
 
@@ -36,6 +41,7 @@ struct Project {
   WearerSpec wearer;
   LoadCase task;
   std::optional<ProjectMechanism> mechanism;
+  rom::RomDesign rom_design;  ///< the shoulder structure checked in the range-of-motion view
   bool operator==(const Project&) const = default;
 };
 

@@ -28,6 +28,13 @@ struct RomDesign {
 /// "arm_clearance_m" (ranges justified in design.cpp).
 const std::vector<ParamMeta>& romDesignParams();
 
+/// The fields of `design` in romDesignParams() order (SI).
+std::vector<double> toValues(const RomDesign& design);
+
+/// A design from values in romDesignParams() order (SI). Throws InputError when the count is
+/// wrong; the values themselves are checked by checkRomDesign.
+RomDesign romDesignFromValues(const std::vector<double>& values);
+
 /// Throws InputError naming the field unless every value is finite and within its range and
 /// the arm clearance is smaller than the CSU's distance from the horizontal joint (otherwise the
 /// arm would collide in every pose).
