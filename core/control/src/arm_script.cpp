@@ -2,9 +2,8 @@
 #include "exo/control/arm_script.hpp"
 
 #include <algorithm>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,12 +42,13 @@ std::vector<std::string> splitComma(const std::string& line) {
   return out;
 }
 
+// from_chars, not strtod: strtod follows LC_NUMERIC, which Qt sets from the environment
+// (docs/decisions.md D7).
 bool parseDouble(const std::string& s, double& v) {
   if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno != ERANGE;
+  const char* first = s.data() + (s.size() > 1 && s[0] == '+' ? 1 : 0);  // strtod took a '+'
+  const auto r = std::from_chars(first, s.data() + s.size(), v);
+  return r.ec == std::errc{} && r.ptr == s.data() + s.size();
 }
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
