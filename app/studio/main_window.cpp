@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -195,8 +197,14 @@ void MainWindow::showMechanism() {
   if (!m.error.isEmpty() || m.torque_Nm.empty()) {
     plot_->removeCurve("assist");
     plot_->removeCurve("pata");
+    rom_panel_->setTorqueCurve({}, {}, {});
     return;
   }
+  std::vector<double> theta_rad(m.theta_deg.size());
+  std::transform(m.theta_deg.begin(), m.theta_deg.end(), theta_rad.begin(), [](double d) { return degToRad(d); });
+  const torque::Preset* preset = doc_->currentPreset();
+  rom_panel_->setTorqueCurve(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
+                             std::move(theta_rad), m.torque_Nm);
   const QColor orange(0xff, 0x7f, 0x0e);
   plot_->setCurve("assist", tr("Assist"), m.theta_deg, m.torque_Nm, QPen(orange, 2.5));
   plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad),

@@ -19,6 +19,7 @@
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/rom/ranges.hpp"
+#include "exo/rom/torque_limits.hpp"
 #include <QTabWidget>
 #include "exo/widgets/param_form.hpp"
 #include "exo/torque/metrics.hpp"
@@ -292,6 +293,34 @@ class TestStudio : public QObject {
     rom->form()->editor("phi_rad")->setValue(0.0);      // a smaller pitch shrinks the ROM
     QVERIFY(rom->summary()->text() != before);
     QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <= degToRad(sagittal) + 1e-9);
+  }
+
+  void theRomViewShowsWhereTheChosenGeneratorGivesNoTorque() {
+    studio::MainWindow w;
+    widgets::RomPanel* rom = w.romPanel();
+    // The default pulley assists everywhere; the safety line sits at the wearer's elevation for
+    // the exoskeleton's 170 deg.
+    QVERIFY2(rom->summary()->text().contains("No torque from pulley_hit_pose"), qPrintable(rom->summary()->text()));
+    QVERIFY(rom->summary()->text().contains("nowhere"));
+    const rom::SafetyCheck safety = rom::calcSafetyCheck(rom->design(), rom::calcRomRanges(rom->design(), {}));
+    const QLineSeries* line = rom->plot()->curve("safety");
+    QVERIFY(line);
+    QVERIFY(qAbs(line->at(0).y() - radToDeg(safety.wearer_limit_rad)) < 1e-9);
+    QVERIFY(rom->summary()->text().contains(QString::number(radToDeg(safety.wearer_limit_rad), 'f', 1) + "°</b>"));
+    // The spring-cam preset gives no torque from about 141.5 deg of the joint on.
+    auto* box = w.mechanismPanel()->findChild<QComboBox*>("preset");
+    box->setCurrentIndex(box->findData(QString("spring_cam")));
+    const auto& m = w.document()->mechanismResult();
+    QVERIFY2(m.error.isEmpty(), qPrintable(m.error));
+    std::vector<double> theta(m.theta_deg.size());
+    for (std::size_t i = 0; i < theta.size(); ++i) theta[i] = degToRad(m.theta_deg[i]);
+    const auto zones = rom::findZeroTorqueZones(rom->design(), theta, m.torque_Nm, torque::kZeroTorqueTol_Nm);
+    QVERIFY(!zones.empty());
+    const QString expected = QString("%1–%2°").arg(radToDeg(zones.back().wearer_from_rad), 0, 'f', 1)
+                                 .arg(radToDeg(zones.back().wearer_to_rad), 0, 'f', 1);
+    QVERIFY2(rom->summary()->text().contains("No torque from spring_cam"), qPrintable(rom->summary()->text()));
+    QVERIFY2(rom->summary()->text().contains(expected), qPrintable(expected + " in " + rom->summary()->text()));
+    QVERIFY(zones.back().exo_from_rad > degToRad(130.0));  // the published curve: zero from about 145 deg
   }
 
   void theRomDesignIsPartOfTheProjectWithUndoAndFile() {

@@ -8,6 +8,8 @@
 #include "exo/common/check.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/reference.hpp"
+#include "exo/rom/torque_limits.hpp"
+#include "exo/torque/metrics.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_form.hpp"
 
@@ -33,6 +35,7 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   dl->addWidget(form_);
   dl->addWidget(summary_);
   dl->addStretch(1);
+  design_box->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Preferred);  // the plot takes the rest
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
@@ -41,6 +44,35 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
     emit edited(index);
   });
   recompute();
+}
+
+void RomPanel::setTorqueCurve(const QString& name, std::vector<double> theta_rad,
+                              std::vector<double> torque_Nm) {
+  if (name == torque_name_ && theta_rad == torque_theta_rad_ && torque_Nm == torque_Nm_) return;
+  torque_name_ = name;
+  torque_theta_rad_ = std::move(theta_rad);
+  torque_Nm_ = std::move(torque_Nm);
+  recompute();
+}
+
+QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::RomRanges& ranges) {
+  const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+  auto deg = [](double rad) { return QString::number(radToDeg(rad), 'f', 1); };
+  QString rows = tr("<tr><td>Safety limit (exoskeleton at %1°)</td><td align='right'><b>%2°</b></td></tr>")
+                     .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
+  if (safety.limits_rom)
+    rows += tr("<tr><td colspan='2'>The safety limit, not the structure, ends the sagittal range.</td></tr>");
+  if (torque_Nm_.empty()) {
+    rows += tr("<tr><td colspan='2'>No valid torque generator: no zero-torque zones to show.</td></tr>");
+  } else {
+    const auto zones = rom::findZeroTorqueZones(d, torque_theta_rad_, torque_Nm_, torque::kZeroTorqueTol_Nm);
+    QString text;
+    for (const auto& z : zones)
+      text += (text.isEmpty() ? "" : ", ") + tr("%1–%2°").arg(deg(z.wearer_from_rad), deg(z.wearer_to_rad));
+    rows += tr("<tr><td>No torque from %1</td><td align='right'><b>%2</b></td></tr>")
+                .arg(torque_name_.toHtmlEscaped(), text.isEmpty() ? tr("nowhere") : text);
+  }
+  return tr("<h3>Torque-side limits (wearer's elevation)</h3><table cellspacing='3'>%1</table>").arg(rows);
 }
 
 void RomPanel::setDesign(const rom::RomDesign& design) {
@@ -64,13 +96,14 @@ void RomPanel::recompute() {
         x.push_back(radToDeg(map_.h_rad[i]));
         y.push_back(radToDeg(map_.envelope_s_rad[i]));
       }
-    plot_->setCurve("envelope", tr("Simulated envelope"), x, y, QPen(QColor(0x2c, 0xa0, 0x2c), 2.5));
+    plot_->setCurve("envelope", tr("Simulated"), x, y, QPen(QColor(0x2c, 0xa0, 0x2c), 2.5));
     const auto& measured = rom::measuredRomHitPose().rows;
     const double sagittal_with = radToDeg(measured.at(0).with_rad);
-    plot_->setCurve("measured", tr("Measured (%1°)").arg(sagittal_with, 0, 'f', 1),
+    plot_->setCurve("measured", tr("Measured"),
                     {-90.0, 90.0}, {sagittal_with, sagittal_with}, QPen(Qt::darkGray, 1.5, Qt::DashLine));
-    plot_->setCurve("safety", tr("170° safety limit"), {-90.0, 90.0}, {170.0, 170.0},
-                    QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
+    const double limit_deg = radToDeg(rom::calcSafetyCheck(d, ranges).wearer_limit_rad);
+    plot_->setCurve("safety", tr("Safety limit"),
+                    {-90.0, 90.0}, {limit_deg, limit_deg}, QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
     QString rows;
     for (const auto& r : measured)
       rows += tr("<tr><td>%1</td><td align='right'>%2°</td></tr>")
@@ -81,11 +114,11 @@ void RomPanel::recompute() {
            "<tr><td>Sagittal flexion</td><td align='right'><b>%1°</b></td></tr>"
            "<tr><td>Horizontal span</td><td align='right'><b>%2°</b></td></tr>"
            "<tr><td>Free poses</td><td align='right'>%3 %</td></tr></table>"
-           "<h3>Measured with HIT-POSE (seed 001)</h3><table cellspacing='3'>%4</table>")
+           "<h3>Measured with HIT-POSE (seed 001)</h3><table cellspacing='3'>%4</table>%5")
             .arg(radToDeg(ranges.sagittal_max.angle_rad), 0, 'f', 1)
             .arg(radToDeg(ranges.horizontalRange()), 0, 'f', 1)
             .arg(100.0 * map_.free_fraction, 0, 'f', 1)
-            .arg(rows));
+            .arg(rows, torqueLimitsHtml(d, ranges)));
   } catch (const InputError& e) {
     plot_->removeCurve("envelope");
     summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");

@@ -2,12 +2,17 @@
 // The range-of-motion view: the exoskeleton's shoulder design (pitch phi, offsets d_v and d_b,
 // sleeve distances, arm clearance; editors from core/rom's metadata), the simulated envelope
 // max theta_s,user(theta_h,user) and the simulated ranges beside the ranges measured in seeds
-// 001 and 000 (SPEC 5). Recomputed on every change (a 181 x 181 map takes about 2 ms).
+// 001 and 000 (SPEC 5), and the torque-side limits on the same result: where the chosen torque
+// generator gives no torque and the 170 deg safety limit, both as the wearer's elevation.
+// Recomputed on every change (a 181 x 181 map takes about 2 ms).
 
 #include <QWidget>
 
 #include "exo/rom/design.hpp"
+#include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
+
+#include <vector>
 
 class QLabel;
 
@@ -27,6 +32,9 @@ class RomPanel : public QWidget {
   rom::RomDesign design() const;
   /// Shows `design` (SI) without emitting edited().
   void setDesign(const rom::RomDesign& design);
+  /// The chosen torque generator's curve over the exoskeleton's sagittal angle (rad, N m), for
+  /// its zero-torque zones; empty vectors when there is no valid mechanism.
+  void setTorqueCurve(const QString& name, std::vector<double> theta_rad, std::vector<double> torque_Nm);
 
  signals:
   /// The user changed design field `index` (romDesignParams() order); the view has recomputed.
@@ -34,11 +42,14 @@ class RomPanel : public QWidget {
 
  private:
   void recompute();
+  QString torqueLimitsHtml(const rom::RomDesign& d, const rom::RomRanges& ranges);
 
   ParamForm* form_;
   CurvePlot* plot_;
   QLabel* summary_;
   rom::RomMap map_;  ///< reused storage (calcRomMapInto)
+  QString torque_name_;
+  std::vector<double> torque_theta_rad_, torque_Nm_;
 };
 
 }  // namespace exo::widgets
