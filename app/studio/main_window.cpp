@@ -21,6 +21,7 @@
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "studio_document.hpp"
@@ -50,6 +51,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(rom_panel_, tr("Range of motion"));
+  population_panel_ = new widgets::PopulationPanel;
+  tabs_->addTab(population_panel_, tr("Who it fits"));
   setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
@@ -198,11 +201,13 @@ void MainWindow::showMechanism() {
     plot_->removeCurve("assist");
     plot_->removeCurve("pata");
     rom_panel_->setTorqueCurve({}, {}, {});
+    population_panel_->setDevice({}, {}, {});
     return;
   }
   std::vector<double> theta_rad(m.theta_deg.size());
   std::transform(m.theta_deg.begin(), m.theta_deg.end(), theta_rad.begin(), [](double d) { return degToRad(d); });
   const torque::Preset* preset = doc_->currentPreset();
+  if (preset) population_panel_->setDevice(QString::fromStdString(preset->name), preset->mechanism, doc_->mechanismValues());
   rom_panel_->setTorqueCurve(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
                              std::move(theta_rad), m.torque_Nm);
   const QColor orange(0xff, 0x7f, 0x0e);
@@ -265,6 +270,7 @@ void MainWindow::updateTitle() {
 void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
   if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
+  population_panel_->setWearer(doc_->wearer(), doc_->loadCase());
   updateTitle();
   const LoadResult& r = doc_->loadResult();
   if (!r.error.isEmpty()) {

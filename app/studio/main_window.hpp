@@ -10,6 +10,7 @@ class QTabWidget;
 namespace exo::widgets {
 class CurvePlot;
 class MechanismPanel;
+class PopulationPanel;
 class RomPanel;
 class WearerPanel;
 }  // namespace exo::widgets
@@ -27,6 +28,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
+  widgets::PopulationPanel* populationPanel() const { return population_panel_; }
   QTabWidget* views() const { return tabs_; }
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
@@ -55,6 +57,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
   widgets::RomPanel* rom_panel_;
+  widgets::PopulationPanel* population_panel_;
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

@@ -43,3 +43,26 @@ TEST(Population, BadInputsAreInputErrors) {
   g.height_min_m = 1.0;  // below the wearer model's 1.20 m
   EXPECT_THROW(calcPopulation(*m, m->defaults(), 1.0, g), InputError);
 }
+
+TEST(Population, MetadataRangesAreWhatTheCalculationAccepts) {
+  const auto m = makeMechanism("spring_cam");
+  const ParamValues p = m->defaults();
+  PopulationGrid g;
+  g.height_count = g.mass_count = 1;
+  const auto& metas = populationParams();
+  ASSERT_EQ(metas.size(), 3u);
+  const ParamMeta& task = *findParam(metas, "task_rad");
+  const ParamMeta& lo = *findParam(metas, "band_lo");
+  const ParamMeta& hi = *findParam(metas, "band_hi");
+  // 1e-9 inside or outside an edge: far below an editor's step, far above rounding of deg/rad.
+  EXPECT_NO_THROW(calcPopulation(*m, p, task.min_value + 1e-12, g));
+  EXPECT_NO_THROW(calcPopulation(*m, p, task.max_value - 1e-12, g));
+  EXPECT_THROW(calcPopulation(*m, p, task.min_value - 1e-9, g), InputError);
+  EXPECT_THROW(calcPopulation(*m, p, task.max_value + 1e-9, g), InputError);
+  EXPECT_NO_THROW(calcPopulation(*m, p, task.default_value, g, lo.min_value, hi.max_value));
+  EXPECT_THROW(calcPopulation(*m, p, task.default_value, g, lo.min_value - 1e-9, 0.5), InputError);
+  EXPECT_THROW(calcPopulation(*m, p, task.default_value, g, 0.5, hi.max_value + 1e-9), InputError);
+  EXPECT_NO_THROW(calcPopulation(*m, p, task.default_value, g, lo.default_value, hi.default_value));
+  EXPECT_DOUBLE_EQ(lo.default_value, 0.3);  // the CLI's default band, 30-70 %
+  EXPECT_DOUBLE_EQ(hi.default_value, 0.7);
+}

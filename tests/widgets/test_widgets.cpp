@@ -2,6 +2,7 @@
 // panel and the curve plot.
 
 #include <QCheckBox>
+#include <QLabel>
 #include <QComboBox>
 #include <QLineSeries>
 #include <QSignalSpy>
@@ -11,6 +12,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "qt_test_main.hpp"
 
@@ -128,6 +130,46 @@ class TestWidgets : public QObject {
     QCOMPARE(plot.curve("load")->count(), 2);
     plot.removeCurve("load");
     QVERIFY(!plot.curve("load"));
+  }
+  void populationPanelShowsWhoTheSettingFits() {
+    PopulationPanel panel;
+    panel.resize(1000, 600);
+    const auto mech = torque::makeMechanism("pulley");
+    const torque::ParamValues values = mech->defaults();
+    const WearerSpec wearer{1.75, 70.0, Sex::Male, SegmentTableId::Winter2009};
+    panel.setWearer(wearer, {});
+    panel.setDevice("pulley_hit_pose", "pulley", values);
+    const torque::PopulationResult* r = panel.result();
+    QVERIFY(r);
+    // The same numbers as the core for the same inputs (task 110 deg, band 30-70 %).
+    const torque::PopulationResult expected =
+        torque::calcPopulation(*mech, values, degToRad(110.0), torque::PopulationGrid{}, 0.3, 0.7);
+    QCOMPARE(r->cells.size(), expected.cells.size());
+    QCOMPARE(r->inside_count, expected.inside_count);
+    QVERIFY2(panel.summary()->text().contains(QString("%1 of %2 wearers").arg(expected.inside_count).arg(expected.cells.size())),
+             qPrintable(panel.summary()->text()));
+    // What the map shows: each cell's fill is its class (inside green, below blue, above orange).
+    const QImage shot = panel.map()->grab().toImage();
+    int checked = 0;
+    for (std::size_t i = 0; i < r->cells.size(); i += 7) {
+      const QRect cell = panel.map()->cellRect(i);
+      QVERIFY(panel.map()->rect().contains(cell));
+      const QColor seen = shot.pixelColor(cell.left() + 1, cell.top() + 1);  // corner: clear of the text
+      QCOMPARE(seen, PopulationMap::cellColor(r->cells[i], r->band_lo, r->band_hi));
+      ++checked;
+    }
+    QVERIFY(checked > 40);
+    // A narrower band fits fewer wearers; an inverted band is refused with the range named.
+    panel.form()->editor("band_hi")->setValue(40.0);  // per cent
+    QVERIFY(panel.result());
+    QVERIFY(panel.result()->inside_count < expected.inside_count);
+    panel.form()->editor("band_lo")->setValue(60.0);
+    QVERIFY(!panel.result());
+    QVERIFY2(panel.summary()->text().contains("band_hi_percent"), qPrintable(panel.summary()->text()));
+    // No generator: nothing is drawn and the panel says so.
+    panel.setDevice({}, {}, {});
+    QVERIFY(!panel.result());
+    QVERIFY(panel.summary()->text().contains("No torque generator"));
   }
 };
 

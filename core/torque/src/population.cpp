@@ -5,6 +5,18 @@
 
 namespace exo::torque {
 
+const std::vector<ParamMeta>& populationParams() {
+  static const std::vector<ParamMeta> metas = {
+      {"task_rad", "Task angle", "theta_task", units::degree(), degToRad(110.0), degToRad(1.0),
+       degToRad(179.0), degToRad(1.0), 0, "Shoulder flexion held during the task"},
+      {"band_lo", "Band from", "f_lo", units::percent(), 0.30, 0.0, 10.0, 0.05, 0,
+       "Least assist, as a fraction of each wearer's load at the task angle, that fits"},
+      {"band_hi", "Band to", "f_hi", units::percent(), 0.70, 0.0, 10.0, 0.05, 0,
+       "Most assist, as a fraction of each wearer's load at the task angle, that fits"},
+  };
+  return metas;
+}
+
 PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
                                 const PopulationGrid& grid, double band_lo, double band_hi) {
   requireInRange("Task angle", "task_deg", radToDeg(task_rad), 1.0, 179.0, "deg");

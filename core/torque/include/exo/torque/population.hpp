@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/param.hpp"
 #include "exo/torque/mechanism.hpp"
 
 namespace exo::torque {
@@ -37,6 +38,11 @@ struct PopulationResult {
   std::vector<PopulationCell> cells;     ///< sex-major, then height, then mass
   std::size_t inside_count = 0;
 };
+
+/// Metadata of the view's own inputs, keys "task_rad" (task angle, 1-179 deg), "band_lo" and
+/// "band_hi" (fractions of the load, shown in %, 0-1000 %): the ranges calcPopulation accepts
+/// (pinned by a test), for the studio's editors.
+const std::vector<ParamMeta>& populationParams();
 
 /// InputError for an invalid parameter set, a task angle outside (0, 180) deg, a band outside
 /// [0, 10] or with lo > hi, or a grid outside the wearer model's input ranges.

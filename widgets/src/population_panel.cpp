@@ -1,0 +1,213 @@
+#include "exo/widgets/population_panel.hpp"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/widgets/param_form.hpp"
+
+namespace exo::widgets {
+
+namespace {
+constexpr int kLeft = 56, kTop = 28, kBottom = 40, kGap = 36, kRight = 8;  // px around blocks
+
+QString sexName(Sex s) { return s == Sex::Male ? QObject::tr("Men") : QObject::tr("Women"); }
+}  // namespace
+
+PopulationMap::PopulationMap(QWidget* parent) : QWidget(parent) {
+  setObjectName("population_map");
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+void PopulationMap::setResult(const torque::PopulationResult* result, const torque::PopulationGrid& grid,
+                              std::optional<WearerSpec> wearer) {
+  result_ = result;
+  grid_ = grid;
+  wearer_ = wearer;
+  update();
+}
+
+QRect PopulationMap::blockRect(std::size_t sex_index) const {
+  const int n = std::max<int>(1, static_cast<int>(grid_.sexes.size()));
+  const int w = (width() - kLeft - kRight - (n - 1) * kGap) / n;
+  const int h = height() - kTop - kBottom;
+  return {kLeft + static_cast<int>(sex_index) * (w + kGap), kTop, std::max(w, 1), std::max(h, 1)};
+}
+
+QRect PopulationMap::cellRect(std::size_t index) const {
+  const std::size_t per_sex = static_cast<std::size_t>(grid_.height_count * grid_.mass_count);
+  const std::size_t sex = index / per_sex, in_sex = index % per_sex;
+  const int ih = static_cast<int>(in_sex) / grid_.mass_count, im = static_cast<int>(in_sex) % grid_.mass_count;
+  const QRect b = blockRect(sex);
+  const double cw = double(b.width()) / grid_.mass_count, ch = double(b.height()) / grid_.height_count;
+  const int row = grid_.height_count - 1 - ih;  // tallest on top
+  return QRect(QPoint(b.left() + int(std::lround(im * cw)), b.top() + int(std::lround(row * ch))),
+               QPoint(b.left() + int(std::lround((im + 1) * cw)) - 1, b.top() + int(std::lround((row + 1) * ch)) - 1));
+}
+
+QColor PopulationMap::cellColor(const torque::PopulationCell& c, double band_lo, double band_hi) {
+  if (c.inside) return QColor(0x2c, 0xa0, 0x2c);
+  // Outside the band: lighter the closer it is, so a near miss is visible at a glance.
+  const bool below = c.fraction < band_lo;
+  const double edge = below ? band_lo : band_hi;
+  const double miss = std::min(1.0, std::abs(c.fraction - edge) / std::max(edge, 0.05));
+  const QColor far = below ? QColor(0x1f, 0x5f, 0xb4) : QColor(0xd9, 0x5f, 0x0e);
+  const QColor near = below ? QColor(0xb8, 0xd3, 0xf0) : QColor(0xfd, 0xd0, 0xa2);
+  auto mix = [miss](int a, int b) { return int(std::lround(a + (b - a) * miss)); };
+  return QColor(mix(near.red(), far.red()), mix(near.green(), far.green()), mix(near.blue(), far.blue()));
+}
+
+void PopulationMap::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().base());
+  if (!result_ || result_->cells.empty()) return;
+  const QFontMetrics fm(font());
+  for (std::size_t i = 0; i < result_->cells.size(); ++i) {
+    const torque::PopulationCell& c = result_->cells[i];
+    const QRect r = cellRect(i);
+    const QColor fill = cellColor(c, result_->band_lo, result_->band_hi);
+    p.fillRect(r, fill);
+    const QString pct = QString::number(100.0 * c.fraction, 'f', 0);
+    if (fm.horizontalAdvance(pct) + 4 <= r.width() && fm.height() <= r.height()) {
+      p.setPen(fill.lightness() < 110 ? Qt::white : Qt::black);
+      p.drawText(r, Qt::AlignCenter, pct);
+    }
+  }
+  p.setPen(palette().text().color());
+  for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
+    const QRect b = blockRect(s);
+    p.drawRect(b.adjusted(0, 0, -1, -1));
+    p.drawText(QRect(b.left(), 0, b.width(), kTop - 4), Qt::AlignHCenter | Qt::AlignBottom,
+               sexName(grid_.sexes[s]));
+    // Stature labels on the left of every block, mass labels below.
+    for (int ih = 0; ih < grid_.height_count; ih += (grid_.height_count > 12 ? 2 : 1)) {
+      const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(ih * grid_.mass_count));
+      const double h = result_->cells[std::size_t(ih * grid_.mass_count)].height_m;
+      p.drawText(QRect(b.left() - kLeft + 2, cr.top(), kLeft - 6, cr.height()), Qt::AlignRight | Qt::AlignVCenter,
+                 QString::number(h, 'f', 2));
+    }
+    const int every = std::max(1, int(std::ceil(fm.horizontalAdvance("120") * 1.6 / (double(b.width()) / grid_.mass_count))));
+    for (int im = 0; im < grid_.mass_count; im += every) {
+      const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(im));
+      p.drawText(QRect(cr.center().x() - 20, b.bottom() + 2, 40, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                 QString::number(result_->cells[std::size_t(im)].mass_kg, 'f', 0));
+    }
+    p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2), Qt::AlignHCenter,
+               tr("body mass (kg)"));
+    // The project's wearer, where the grid covers them.
+    if (wearer_ && wearer_->sex == grid_.sexes[s] && grid_.height_count > 1 && grid_.mass_count > 1) {
+      const double fx = (wearer_->mass_kg - grid_.mass_min_kg) / (grid_.mass_max_kg - grid_.mass_min_kg);
+      const double fy = (wearer_->height_m - grid_.height_min_m) / (grid_.height_max_m - grid_.height_min_m);
+      if (fx >= 0.0 && fx <= 1.0 && fy >= 0.0 && fy <= 1.0) {
+        // Cell centres span [half a cell, size - half a cell].
+        const double cw = double(b.width()) / grid_.mass_count, ch = double(b.height()) / grid_.height_count;
+        const QPointF at(b.left() + cw * (0.5 + fx * (grid_.mass_count - 1)),
+                         b.bottom() - ch * (0.5 + fy * (grid_.height_count - 1)));
+        p.setRenderHint(QPainter::Antialiasing);
+        p.setPen(QPen(Qt::black, 2.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(at, std::min(cw, ch) * 0.45, std::min(cw, ch) * 0.45);
+        p.setRenderHint(QPainter::Antialiasing, false);
+        p.setPen(palette().text().color());
+      }
+    }
+  }
+  p.save();
+  p.translate(12, kTop + blockRect(0).height() / 2);
+  p.rotate(-90);
+  p.drawText(QRect(-80, -8, 160, 16), Qt::AlignCenter, tr("stature (m)"));
+  p.restore();
+}
+
+PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
+  form_ = new ParamForm(torque::populationParams());
+  form_->setObjectName("population_form");
+  map_ = new PopulationMap;
+  summary_ = new QLabel;
+  summary_->setObjectName("population_summary");
+  summary_->setTextFormat(Qt::RichText);
+  summary_->setWordWrap(true);
+  summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  auto* legend = new QLabel(tr("<p>Each cell: assist at the task angle as a per cent of that wearer's "
+                               "arm load. <span style='color:#2ca02c'>■</span> inside the band, "
+                               "<span style='color:#1f5fb4'>■</span> below it, "
+                               "<span style='color:#d95f0e'>■</span> above it; lighter = closer. "
+                               "The circle is the project's wearer.</p>"));
+  legend->setWordWrap(true);
+
+  auto* box = new QGroupBox(tr("Who this setting fits"));
+  auto* bl = new QVBoxLayout(box);
+  bl->addWidget(form_);
+  bl->addWidget(summary_);
+  bl->addWidget(legend);
+  bl->addStretch(1);
+  box->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Preferred);
+  box->setMaximumWidth(340);
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(box);
+  layout->addWidget(map_, 1);
+  connect(form_, &ParamForm::changed, this, [this](int) { recompute(); });
+  recompute();
+}
+
+void PopulationPanel::setDevice(const QString& name, const std::string& mechanism_id, torque::ParamValues values) {
+  if (mechanism_id != mechanism_id_) {
+    mechanism_id_ = mechanism_id;
+    mechanism_ = mechanism_id.empty() ? nullptr : torque::makeMechanism(mechanism_id);
+  } else if (name == device_name_ && values == values_) {
+    return;
+  }
+  device_name_ = name;
+  values_ = std::move(values);
+  recompute();
+}
+
+void PopulationPanel::setWearer(const WearerSpec& wearer, const LoadCase& load) {
+  if (wearer == wearer_ && load == load_) return;
+  wearer_ = wearer;
+  load_ = load;
+  recompute();
+}
+
+void PopulationPanel::recompute() {
+  result_.reset();
+  grid_ = torque::PopulationGrid{};
+  grid_.table = wearer_.table;  // the project's segment table for everyone
+  grid_.load = load_;
+  if (!mechanism_) {
+    summary_->setText(tr("<p>No torque generator is chosen.</p>"));
+    map_->setResult(nullptr, grid_, std::nullopt);
+    return;
+  }
+  const std::vector<double> v = form_->values();  // populationParams() order
+  try {
+    result_ = torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]);
+  } catch (const InputError& e) {
+    summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
+    map_->setResult(nullptr, grid_, std::nullopt);
+    return;
+  }
+  const torque::PopulationResult& r = *result_;
+  const std::size_t n = r.cells.size();
+  summary_->setText(
+      tr("<table cellspacing='3'>"
+         "<tr><td>Device</td><td align='right'><b>%1</b></td></tr>"
+         "<tr><td>Assist at %2°</td><td align='right'><b>%3 N·m</b></td></tr>"
+         "<tr><td>Inside %4–%5 %</td><td align='right'><b>%6 of %7 wearers (%8 %)</b></td></tr></table>")
+          .arg(device_name_.toHtmlEscaped())
+          .arg(radToDeg(r.task_rad), 0, 'f', 0)
+          .arg(r.assist_Nm, 0, 'f', 2)
+          .arg(100.0 * r.band_lo, 0, 'f', 0)
+          .arg(100.0 * r.band_hi, 0, 'f', 0)
+          .arg(r.inside_count)
+          .arg(n)
+          .arg(n ? 100.0 * double(r.inside_count) / double(n) : 0.0, 0, 'f', 0));
+  map_->setResult(&*result_, grid_, wearer_);
+}
+
+}  // namespace exo::widgets
