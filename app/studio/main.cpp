@@ -9,16 +9,19 @@
 #include <string>
 
 #include "exo/common/version.hpp"
+#include "exo/widgets/measure_panel.hpp"
 #include "main_window.hpp"
 
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view torque|rom] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "Usage: exostudio [--version] [--help] [--view torque|rom|measure] [--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
-      "  --view NAME         start on the torque view (default) or the range-of-motion view\n"
+      "  --view NAME         start on the torque view (default), the range-of-motion view or the\n"
+      "                      measurement view\n"
+      "  --measure FILE      open a photo or video in the measurement view (implies --view measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
@@ -29,6 +32,7 @@ int main(int argc, char** argv) {
   std::string screenshot;
   std::string project;
   std::string view = "torque";
+  std::string measure;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -42,10 +46,13 @@ int main(int argc, char** argv) {
       screenshot = argv[++i];
     } else if (std::strcmp(argv[i], "--view") == 0 && i + 1 < argc) {
       view = argv[++i];
-      if (view != "torque" && view != "rom") {
-        std::fprintf(stderr, "error: --view '%s': expected torque or rom\n", view.c_str());
+      if (view != "torque" && view != "rom" && view != "measure") {
+        std::fprintf(stderr, "error: --view '%s': expected torque, rom or measure\n", view.c_str());
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--measure") == 0 && i + 1 < argc) {
+      measure = argv[++i];
+      view = "measure";
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
       ++i;  // Qt's own option, handled by QApplication
     } else if (argv[i][0] == '-') {
@@ -60,10 +67,15 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(exo::kVersion);
   QApplication::setOrganizationName("ExoStudio");
   exo::studio::MainWindow window;
-  window.views()->setCurrentIndex(view == "rom" ? 1 : 0);
+  if (view == "measure")
+    window.views()->setCurrentWidget(window.measurePanel());
+  else
+    window.views()->setCurrentIndex(view == "rom" ? 1 : 0);
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project)))
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
+  if (!measure.empty() && !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
+    std::fprintf(stderr, "error: %s\n", window.measurePanel()->message().toStdString().c_str());
   if (!screenshot.empty()) {
     QTimer::singleShot(500, &window, [&] {
       const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");

@@ -18,7 +18,9 @@
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/param_form.hpp"
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "studio_document.hpp"
@@ -48,6 +50,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(rom_panel_, tr("Range of motion"));
+  measure_panel_ = new widgets::MeasurePanel;  // measured ROM beside this design's simulated one
+  measure_panel_->setDesign(rom_panel_->design());
+  connect(rom_panel_->form(), &widgets::ParamForm::changed, measure_panel_,
+          [this] { measure_panel_->setDesign(rom_panel_->design()); });
+  tabs_->addTab(measure_panel_, tr("Measure"));
   setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));

@@ -9,6 +9,7 @@ class QTabWidget;
 
 namespace exo::widgets {
 class CurvePlot;
+class MeasurePanel;
 class MechanismPanel;
 class RomPanel;
 class WearerPanel;
@@ -27,6 +28,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
+  widgets::MeasurePanel* measurePanel() const { return measure_panel_; }
   QTabWidget* views() const { return tabs_; }
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
@@ -55,6 +57,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
   widgets::RomPanel* rom_panel_;
+  widgets::MeasurePanel* measure_panel_;
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

@@ -19,6 +19,7 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/imaging/marker_params.hpp"
 #include "pdf_canvas.hpp"
 
 namespace exo::imaging {
@@ -170,7 +171,9 @@ std::string encodePngWithDpi(const cv::Mat& img) {
 
 MarkerSheetLayout calcMarkerSheetLayout(const MarkerSheetSpec& spec) {
   const DictionaryInfo& dict = findMarkerDictionary(spec.dictionary);
-  requireInRange("Marker size", "size_mm", spec.marker_m * 1000.0, 10.0, 180.0, "mm");
+  const ParamMeta& size = markerSizeParam();  // one source of truth for the range
+  requireInRange("Marker size", "size_mm", spec.marker_m * 1000.0, size.unit.toDisplay(size.min_value),
+                 size.unit.toDisplay(size.max_value), "mm");
   if (spec.ids.empty()) throw InputError("ids", "Marker ids (ids) are empty: give at least one id");
   for (std::size_t i = 0; i < spec.ids.size(); ++i) {
     requireInRange("Marker id", "ids", spec.ids[i], 0, dict.size - 1, "");
