@@ -256,7 +256,7 @@ class TestMeasureView : public QObject {
     // and y, i.e. e = 0.5 sqrt(2) / s image px per point. Each ray's direction then errs by at
     // most (e_end + e_vertex) / length, so the angle by 2e / L1 + 2e / L2 (rad); plus 0.05 deg
     // for the label's rounding.
-    const double e = 0.5 * std::sqrt(2.0) / s;
+    const double e = 0.5 * std::sqrt(2.0) / s;  // D-STUDIO-MEASURE-4
     auto tolerance = [&](QPointF p, QPointF v, QPointF q) {
       const QPointF d1 = p - v, d2 = q - v;
       return radToDeg(2.0 * e / std::hypot(d1.x(), d1.y()) + 2.0 * e / std::hypot(d2.x(), d2.y())) + 0.05;
@@ -282,6 +282,7 @@ class TestMeasureView : public QObject {
     }
     const QString text = panel.pickLabel()->text();
     const double tol = tolerance(hip, sh, elbow);
+    qInfo("[pick] scale %.3f screen px per image px, tolerance %.2f deg", s, tol);
     QVERIFY(tol < 1.0);  // about 0.9 deg at this scale
     QVERIFY2(std::abs(degreesAfter(text, "Angle at the shoulder") - shoulder_deg) < tol, qPrintable(text));
     QVERIFY2(std::abs(degreesAfter(text, "Shoulder flexion") - shoulder_deg) < tol, qPrintable(text));

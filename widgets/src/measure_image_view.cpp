@@ -79,6 +79,7 @@ QPointF MeasureImageView::imageToWidget(QPointF p) const {
   return toPaint(p) - QPointF(0.5, 0.5);
 }
 
+// D-STUDIO-MEASURE-4: pixel centres, as the core's image coordinates.
 QPointF MeasureImageView::widgetToImage(QPointF w) const {
   const double s = scale();
   const QPointF d = w + QPointF(0.5, 0.5) - imageRect().topLeft();

@@ -53,6 +53,7 @@ QPointF centreOf(const MarkerQuad& q) {
 
 // Rotation in the image (y down) that a positive flexion is, for this facing: forward turns
 // the hanging direction (0, 1) toward +x when facing right, i.e. by -angle in image terms.
+// D-STUDIO-MEASURE-3.
 double imageSense(Facing f) { return f == Facing::Right ? -1.0 : 1.0; }
 
 QLabel* resultLabel(const char* name) {
@@ -69,7 +70,7 @@ QLabel* resultLabel(const char* name) {
 MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   setup_form_ = new MarkerSetupForm;
   setup_form_->setObjectName("measure_setup");
-  rectify_ = new QCheckBox(tr("Undo camera tilt (markers on flat plates)"));
+  rectify_ = new QCheckBox(tr("Undo camera tilt (markers on flat plates)"));  // off: D-STUDIO-MEASURE-2
   rectify_->setObjectName("measure_rectify");
   rectify_->setToolTip(tr("Removes a tilted camera from the markers' square shape. Leave off for "
                           "markers stuck on round arms (D-IMAGING-3)."));
@@ -166,6 +167,7 @@ MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   connect(setup_form_, &MarkerSetupForm::changed, this, &MeasurePanel::remeasure);
   connect(rectify_, &QCheckBox::toggled, this, &MeasurePanel::remeasure);
   connect(pick_, &QPushButton::toggled, this, [this](bool on) {
+    pick_->setText(on ? tr("Picking… (press to stop)") : tr("Pick three points"));
     image_->setPicking(on);
     image_->clearPicked();
     showPicked();
@@ -185,6 +187,7 @@ void MeasurePanel::setDesign(const rom::RomDesign& design) {
 bool MeasurePanel::openMedia(const QString& path) {
   path_ = path;
   remeasure();
+  if (path_.isEmpty()) showError(tr("No file given: choose a photo or video"));
   return !has_error_;
 }
 
@@ -228,9 +231,9 @@ void MeasurePanel::showWarning(const QString& text) {
 }
 
 void MeasurePanel::remeasure() {
-  clearResults();
+  clearResults();  // docs/decisions-studio-measure.md D-STUDIO-MEASURE-1
   if (path_.isEmpty()) return;
-  const bool gui = QGuiApplication::platformName() != "offscreen";
+  const bool gui = QGuiApplication::platformName() != "offscreen";  // synchronous: D-STUDIO-MEASURE-7
   if (gui) QGuiApplication::setOverrideCursor(Qt::WaitCursor);
   try {
     MeasureOptions opt;
@@ -307,6 +310,7 @@ void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup
                 tr("This image format cannot be displayed here; the angles above are measured."));
 }
 
+// D-STUDIO-MEASURE-6: the design's simulated sagittal ROM and HIT-POSE's measured one.
 QString MeasurePanel::romComparison(double measured_rad) const {
   QString s = "<br>";
   try {

@@ -6,8 +6,9 @@
 
 namespace exo::imaging {
 
-/// Key "marker_m": edge of a marker's black square as printed (m, shown in mm), 10-180 mm
-/// (180 mm is the largest that still fits an A4 page with its margins and label).
+/// Key "marker_m": edge of a marker's black square as printed (m, shown in mm), 10-180 mm.
+/// Whether a size fits the A4 page also depends on the dictionary's cut margin (one cell):
+/// one 4x4 marker fits up to 135 mm; beyond that the layout's error says how many fit.
 const ParamMeta& markerSizeParam();
 
 }  // namespace exo::imaging
