@@ -197,6 +197,7 @@ class TestMeasureView : public QObject {
     QVERIFY(panel.imageView()->markers().empty());
     QVERIFY(panel.imageView()->angles().empty());
     QVERIFY(panel.pickButton()->isEnabled());
+    QVERIFY(panel.pickLabel()->text().contains("click three points"));
 
     // An unreadable file: the core's message naming the file; nothing shown at all.
     const QString junk = dir.filePath("junk.png");

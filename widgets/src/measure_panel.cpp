@@ -260,6 +260,7 @@ void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup
   image_->setImage(picture);
   stack_->setCurrentWidget(picture.isNull() ? static_cast<QWidget*>(placeholder_) : image_);
   pick_->setEnabled(!picture.isNull());
+  showPicked();
   file_label_->setText(tr("%1 — photo, %2 × %3 px").arg(path_).arg(m.width_px).arg(m.height_px));
 
   std::vector<MeasureImageView::Marker> markers;
@@ -381,6 +382,8 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
     upper->append({QPointF(t0, y1), QPointF(t1, y1)});
     lower->append({QPointF(t0, y0), QPointF(t1, y0)});
     task_window_ = new QAreaSeries(upper, lower);
+    upper->setParent(task_window_);  // QAreaSeries does not own its edge series
+    lower->setParent(task_window_);
     task_window_->setObjectName("task_window");
     task_window_->setName(tr("Held 1 s"));
     QColor fill = kTaskColor;
