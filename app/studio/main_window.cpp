@@ -20,6 +20,7 @@
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
@@ -51,8 +52,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(rom_panel_, tr("Range of motion"));
+  measure_panel_ = new widgets::MeasurePanel;  // measured ROM beside this design's simulated one
+  measure_panel_->setDesign(rom_panel_->design());  // and again in showResult()
+  tabs_->addTab(measure_panel_, tr("Measure"));
   population_panel_ = new widgets::PopulationPanel;
   tabs_->addTab(population_panel_, tr("Who it fits"));
+  // Tab i is view viewNames()[i].
+  for (int i = 0; i < tabs_->count(); ++i) tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
@@ -83,6 +89,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   showResult();
   updateTitle();
   resize(1360, 800);
+}
+
+QStringList MainWindow::viewNames() { return {"torque", "rom", "measure", "fits"}; }
+
+bool MainWindow::selectView(const QString& name) {
+  for (int i = 0; i < tabs_->count(); ++i)
+    if (tabs_->widget(i)->property("view").toString() == name) {
+      tabs_->setCurrentIndex(i);
+      return true;
+    }
+  return false;
 }
 
 namespace {
@@ -270,6 +287,7 @@ void MainWindow::updateTitle() {
 void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
   if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
+  measure_panel_->setDesign(doc_->project().rom_design);
   population_panel_->setWearer(doc_->wearer(), doc_->loadCase());
   updateTitle();
   const LoadResult& r = doc_->loadResult();

@@ -3,12 +3,14 @@
 // a summary of the numbers that matter beside it.
 
 #include <QMainWindow>
+#include <QStringList>
 
 class QLabel;
 class QTabWidget;
 
 namespace exo::widgets {
 class CurvePlot;
+class MeasurePanel;
 class MechanismPanel;
 class PopulationPanel;
 class RomPanel;
@@ -28,8 +30,13 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
+  widgets::MeasurePanel* measurePanel() const { return measure_panel_; }
   widgets::PopulationPanel* populationPanel() const { return population_panel_; }
   QTabWidget* views() const { return tabs_; }
+  /// The names of the views, for `exostudio --view NAME` (no QApplication needed).
+  static QStringList viewNames();
+  /// Shows view `name` (one of viewNames()); false for an unknown name.
+  bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
 
@@ -57,6 +64,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
   widgets::RomPanel* rom_panel_;
+  widgets::MeasurePanel* measure_panel_;
   widgets::PopulationPanel* population_panel_;
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
