@@ -20,6 +20,7 @@
 #include "exo/config/build_config.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
+#include "exo/config/device_export.hpp"
 #include "exo/config/key_files.hpp"
 #include "exo/config/motorised_levels.hpp"
 #include "exo/config/schema.hpp"
@@ -73,11 +74,7 @@ void checkSet(const std::string& key, double x) {
 // Every input --set may change, bound to where it goes. Values are SI (the key's unit).
 using Setter = std::function<void(const std::string& value)>;
 
-struct Targets {
-  SemiActiveInputs semi;
-  torque::ParamValues model;  ///< semi-active: the motorised set (SI) from the preset
-  PassiveInputs passive;
-};
+using Targets = ExportInputs;  // semi (identity, gains, limits), model (motorised set), passive
 
 std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
   std::map<std::string, Setter> s;
@@ -179,22 +176,10 @@ void runExport(const ExportFlags& f) {
   const Wearer wearer = makeWearerFromFlags(f.wearer);
   if (f.task_deg && f.beta_deg)
     throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
-  Targets t;
-  const std::string preset_name = f.preset ? *f.preset
-                                  : kind == DeviceKind::SemiActive ? std::string(kSemiActivePreset)
-                                                                   : passivePresetName(kind);
+  const std::string preset_name = f.preset ? *f.preset : defaultPresetName(kind);
   const torque::Preset preset = torque::findPreset(preset_name, defaultAssetSearchPath());
-  if (kind == DeviceKind::SemiActive) {
-    if (preset.mechanism != "motorised")
-      throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
-                                     "' does not fit the semi-active device (expected 'motorised')");
-    t.model = preset.params;
-    t.semi.limits = semiActiveLimitsOf(t.model);
-  } else {
-    t.passive = passiveInputsFromPreset(kind, preset);
-  }
-  DeviceIdentity& id = kind == DeviceKind::SemiActive ? t.semi.device : t.passive.device;
-  id.kind = kind;
+  Targets t = exportInputsFromPreset(kind, preset);
+  DeviceIdentity& id = t.identity();
   if (f.serial) id.serial = *f.serial;
   if (f.model) id.model = *f.model;
   if (f.firmware_min) id.firmware_min_version = *f.firmware_min;
@@ -202,41 +187,15 @@ void runExport(const ExportFlags& f) {
   auto table = setters(t, kind);
   applySets(f.sets, table);
 
-  DeviceConfig config;
-  std::optional<LevelTable> levels;
-  if (kind == DeviceKind::SemiActive) {
-    if (!f.task_deg && !f.beta_deg)
-      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, 90-150 deg) or --beta-deg (-30 to 30 deg)");
-    t.semi.wearer = wearer.spec;
-    t.semi.mechanism = mechanismRecordOf(t.model);
-    // The spring's safe extension follows model.travel_max unless the limit itself was set.
-    const bool limit_set = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
-      return x.rfind("limits.max_spring_extension_m=", 0) == 0;
-    });
-    if (!limit_set) t.semi.limits.max_spring_extension_m = semiActiveLimitsOf(t.model).max_spring_extension_m;
-    double beta = 0.0;
-    if (f.task_deg) {
-      requireInRange("Task angle", "task_deg", *f.task_deg, 0.0, 180.0, "deg");
-      t.semi.task_angle_rad = degToRad(*f.task_deg);
-      beta = calcBetaForTask(wearer, degToRad(*f.task_deg), t.model).beta_rad;  // the model's PATA
-    } else {
-      requireInRange("Rail angle", "beta_deg", *f.beta_deg, -30.0, 30.0, "deg");
-      beta = degToRad(*f.beta_deg);
-    }
-    levels = calcMotorisedLevelTable(wearer, beta, t.model);
-    config = makeSemiActiveConfig(t.semi, *levels, kVersion);
-  } else {
-    if (f.task_deg) throw InputError("task_deg", "--task-deg applies to the semi-active device only");
-    if (f.beta_deg) {
-      if (kind != DeviceKind::PassivePulley) throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
-      requireInRange("Rail angle", "beta_deg", *f.beta_deg, -30.0, 30.0, "deg");
-      t.passive.settings.beta_rad = degToRad(*f.beta_deg);
-      t.passive.settings.beta_slot = betaSlotForBeta(degToRad(*f.beta_deg));  // D-CONFIG-7
-    }
-    t.passive.wearer = wearer.spec;
-    config = makePassiveConfig(t.passive, kVersion);
-  }
-
+  RailSetting rail;
+  if (f.task_deg) rail.task_rad = degToRad(*f.task_deg);
+  if (f.beta_deg) rail.beta_rad = degToRad(*f.beta_deg);
+  const bool limit_set = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
+    return x.rfind("limits.max_spring_extension_m=", 0) == 0;
+  });
+  const BuiltConfig built = buildDeviceConfig(t, wearer, rail, limit_set, kVersion);
+  const DeviceConfig& config = built.config;
+  const std::optional<LevelTable>& levels = built.levels;
   auto reasons = validateConfig(config);
   if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
   const KeyPaths keys = keyPathsIn(f.key_dir);
@@ -248,14 +207,8 @@ void runExport(const ExportFlags& f) {
   } catch (const std::exception& e) {
     throw InputError("key", std::string(e.what()) + " (create the studio's key pair with `exostudio-cli keygen`)");
   }
-  exportConfigFile(f.output, config, secret);
-  // Read the file back as the device will (signature with our own public key).
+  const ReadResult check = exportAndVerify(f.output, config, secret);
   const PublicKey own = publicKeyOf(secret);
-  ReadOptions back;
-  back.public_key = &own;
-  const ReadResult check = readConfigFile(f.output, back);
-  if (!check.ok())
-    throw std::runtime_error("the written file does not read back: " + check.messages.front());
 
   if (config.device.kind == DeviceKind::SemiActive) {
     CsvTable csv{{"level", "peak_torque_Nm", "nut_travel_m", "spring_extension_m", "spindle_angle_rad", "motor_target_counts"}, {}};

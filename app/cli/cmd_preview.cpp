@@ -12,6 +12,7 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview.hpp"
+#include "exo/control/preview_setup.hpp"
 #include "exo/common/asset_dir.hpp"
 #include "exo/control/motorised_assist_model.hpp"
 #include "exo/torque/preset.hpp"
@@ -119,11 +120,8 @@ Setup makeSetup(const PreviewFlags& f) {
     s.source = f.trajectory;
     s.description = "recorded trajectory";
   } else {
-    const Script sc = makeScript(f.script.empty() ? "paper" : f.script);
-    s.in.arm = sc.arm;
-    s.in.switches = sc.switches;
-    s.in.initial_mode = sc.initial_mode;
-    s.in.duration_s = sc.duration_s;
+    const Script sc = makeScript(f.script.empty() ? kDefaultScript : f.script);
+    applyScript(sc, s.in);
     s.source = "script " + sc.name;
     s.description = sc.description;
   }

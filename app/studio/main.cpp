@@ -6,19 +6,22 @@
 #include <QTimer>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 
 #include "exo/common/version.hpp"
+#include "exo/widgets/controller_panel.hpp"
 #include "main_window.hpp"
 
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view torque|rom] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "Usage: exostudio [--version] [--help] [--view torque|rom|controller] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
-      "  --view NAME         start on the torque view (default) or the range-of-motion view\n"
+      "  --view NAME         start on the torque view (default), the range-of-motion view or the\n"
+      "                      controller view (semi-active device)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
@@ -42,8 +45,8 @@ int main(int argc, char** argv) {
       screenshot = argv[++i];
     } else if (std::strcmp(argv[i], "--view") == 0 && i + 1 < argc) {
       view = argv[++i];
-      if (view != "torque" && view != "rom") {
-        std::fprintf(stderr, "error: --view '%s': expected torque or rom\n", view.c_str());
+      if (view != "torque" && view != "rom" && view != "controller") {
+        std::fprintf(stderr, "error: --view '%s': expected torque, rom or controller\n", view.c_str());
         return 2;
       }
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
@@ -60,16 +63,22 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(exo::kVersion);
   QApplication::setOrganizationName("ExoStudio");
   exo::studio::MainWindow window;
-  window.views()->setCurrentIndex(view == "rom" ? 1 : 0);
+  window.views()->setCurrentIndex(view == "rom" ? 1 : view == "controller" ? 2 : 0);
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project)))
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
   if (!screenshot.empty()) {
-    QTimer::singleShot(500, &window, [&] {
+    // Waits for the controller view's run (a worker thread) so its plots are in the picture.
+    std::function<void()> shoot = [&] {
+      if (window.controllerPanel()->busy()) {
+        QTimer::singleShot(100, &window, shoot);
+        return;
+      }
       const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
       if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
       QApplication::exit(ok ? 0 : 1);
-    });
+    };
+    QTimer::singleShot(500, &window, shoot);
   }
   return app.exec();
 }

@@ -17,6 +17,8 @@
 
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "device_export.hpp"
+#include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
@@ -48,6 +50,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(rom_panel_, tr("Range of motion"));
+  controller_panel_ = new widgets::ControllerPanel;
+  tabs_->addTab(controller_panel_, tr("Controller (semi-active)"));
   setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
@@ -62,6 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
+  exporter_ = new DeviceExporter(this, doc_, controller_panel_, statusBar());
   buildMenus();
   connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
   connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
@@ -70,6 +75,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
+  auto controllerInputs = [this] {
+    const torque::Preset* p = doc_->currentPreset();
+    controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(), doc_->mechanismValues());
+  };
+  connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
+  controllerInputs();
   showResult();
   updateTitle();
   resize(1360, 800);
@@ -112,6 +123,8 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("&Export device configuration…"), this, [this] { exporter_->exportInteractively(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

@@ -8,6 +8,7 @@ class QLabel;
 class QTabWidget;
 
 namespace exo::widgets {
+class ControllerPanel;
 class CurvePlot;
 class MechanismPanel;
 class RomPanel;
@@ -16,6 +17,7 @@ class WearerPanel;
 
 namespace exo::studio {
 
+class DeviceExporter;
 class StudioDocument;
 
 class MainWindow : public QMainWindow {
@@ -27,6 +29,8 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
+  widgets::ControllerPanel* controllerPanel() const { return controller_panel_; }
+  DeviceExporter* deviceExporter() const { return exporter_; }
   QTabWidget* views() const { return tabs_; }
   widgets::CurvePlot* plot() const { return plot_; }
   QLabel* summary() const { return summary_; }
@@ -55,6 +59,8 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
   widgets::RomPanel* rom_panel_;
+  widgets::ControllerPanel* controller_panel_;
+  DeviceExporter* exporter_;
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

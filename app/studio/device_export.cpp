@@ -1,0 +1,162 @@
+// File > Export device configuration (device_export.hpp). The building, validation, signing,
+// atomic write and read-back are core/config's (exo/config/device_export.hpp), shared with
+// `exostudio-cli export`; this file maps the project onto it and shows the outcome.
+
+#include "device_export.hpp"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <exception>
+
+#include "exo/common/check.hpp"
+#include "exo/common/version.hpp"
+#include "exo/config/device_export.hpp"
+#include "exo/config/schema.hpp"
+#include "exo/config/validate.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/widgets/controller_panel.hpp"
+#include "studio_document.hpp"
+
+namespace exo::studio {
+
+namespace {
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+void checkGain(const std::string& key, double value) {
+  if (const config::FieldNode* f = config::findBodyField("controller." + key)) {
+    ParamMeta m = f->param;
+    m.key = "controller." + key;
+    checkParam(m, value);
+  }
+}
+}  // namespace
+
+QString DeviceExportResult::message() const {
+  if (!written) {
+    QString m = QObject::tr("The device configuration was not written:");
+    for (const QString& r : reasons) m += "\n  • " + r;
+    return m;
+  }
+  QString m = QObject::tr("Wrote %1 (%2, sha256 %3), signed with key %4.")
+                  .arg(path, device_kind, sha256, key_id);
+  m += key_created ? QObject::tr(" A new key pair was created; install the public key %1 on the device.")
+                         .arg(public_key_path)
+                   : QObject::tr(" Public key for the device: %1").arg(public_key_path);
+  return m;
+}
+
+// D-STUDIO-CONTROL-2: the semi-active file carries the gains the controller view previews.
+config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const control::DriveParams& drive) {
+  config::ControllerGains g;
+  g.control_rate_Hz = loop.rate_Hz;
+  g.kp_A_per_rad = loop.kp_A_per_rad;
+  g.ki_A_per_rad_s = loop.ki_A_per_rad_s;
+  g.kd_A_s_per_rad = loop.kd_A_s_per_rad;
+  g.velocity_ff_A_s_per_rad = loop.kv_A_s_per_rad;
+  g.acceleration_ff_A_s2_per_rad = loop.ka_A_s2_per_rad;
+  g.max_velocity_rad_per_s = loop.max_velocity_rad_s;
+  g.max_acceleration_rad_per_s2 = loop.max_acceleration_rad_s2;
+  g.current_limit_A = drive.max_current_A;
+  checkGain("control_rate_Hz", g.control_rate_Hz);
+  checkGain("kp_A_per_rad", g.kp_A_per_rad);
+  checkGain("ki_A_per_rad_s", g.ki_A_per_rad_s);
+  checkGain("kd_A_s_per_rad", g.kd_A_s_per_rad);
+  checkGain("velocity_ff_A_s_per_rad", g.velocity_ff_A_s_per_rad);
+  checkGain("acceleration_ff_A_s2_per_rad", g.acceleration_ff_A_s2_per_rad);
+  checkGain("max_velocity_rad_per_s", g.max_velocity_rad_per_s);
+  checkGain("max_acceleration_rad_per_s2", g.max_acceleration_rad_per_s2);
+  checkGain("current_limit_A", g.current_limit_A);
+  return g;
+}
+
+QString studioKeyDir() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("keys");
+}
+
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,
+                                      const control::DriveParams& drive, const QString& path,
+                                      const QString& key_dir) {
+  DeviceExportResult out;
+  out.path = path;
+  try {
+    const config::Project& project = doc.project();
+    const torque::Preset* preset = doc.currentPreset();
+    if (!project.mechanism || !preset)
+      throw InputError("mechanism", "the project has no installed torque generator; choose a preset in the "
+                                    "Torque generator panel");
+    const auto kind = config::deviceKindForMechanism(preset->mechanism);
+    if (!kind)
+      throw InputError("mechanism", "the " + preset->mechanism + " generator has no device file; choose "
+                                    "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
+    torque::Preset edited = *preset;
+    edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
+    edited.origin = "project mechanism (" + preset->name + ")";
+    config::ExportInputs in = config::exportInputsFromPreset(*kind, edited);
+    config::RailSetting rail;
+    if (*kind == config::DeviceKind::SemiActive) {
+      // D-STUDIO-CONTROL-2: the loop the view previews, refused when it is unstable.
+      const control::StabilityReport st = control::calcLoopStability(drive, loop);
+      if (!st.stable)
+        throw InputError("controller", "the controller gains make the position loop unstable: " + st.summary);
+      in.semi.controller = controllerGainsOf(loop, drive);
+      rail.beta_rad = edited.params[torque::motorised_param::kBeta];  // D-STUDIO-CONTROL-4
+    }
+    const Wearer wearer = makeWearer(project.wearer);
+    const config::BuiltConfig built = config::buildDeviceConfig(in, wearer, rail, false, kVersion);
+    out.device_kind = q(config::toString(built.config.device.kind));
+    const std::vector<std::string> reasons = config::validateConfig(built.config);
+    if (!reasons.empty()) {
+      for (const auto& r : reasons) out.reasons << q(r);
+      return out;
+    }
+    const config::StudioKey key = config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
+    const config::ReadResult back = config::exportAndVerify(path.toStdString(), built.config, key.secret);
+    out.written = true;
+    out.sha256 = q(back.sha256);
+    out.key_id = q(back.key_id);
+    out.public_key_path = q(key.paths.public_path);
+    out.key_created = key.created;
+  } catch (const config::UnsafeConfigError& e) {
+    for (const auto& r : e.reasons()) out.reasons << q(r);
+  } catch (const std::exception& e) {
+    out.reasons << q(e.what());
+  }
+  return out;
+}
+
+DeviceExporter::DeviceExporter(QWidget* window, StudioDocument* doc, widgets::ControllerPanel* controller,
+                               QStatusBar* status)
+    : QObject(window), window_(window), doc_(doc), controller_(controller), status_(status) {}
+
+void DeviceExporter::exportInteractively() {
+  QString path = QFileDialog::getSaveFileName(window_, tr("Export device configuration"), QString(),
+                                              tr("Device configuration (*.exodev.json *.json)"));
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".json")) path += ".exodev.json";
+  exportTo(path);
+}
+
+DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& key_dir) {
+  const DeviceExportResult r = exportDeviceConfig(*doc_, controller_->loop(), controller_->drive(), path,
+                                                  key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  status_->showMessage(r.written ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
+                                 : tr("Device configuration refused: %n reason(s)", "", static_cast<int>(r.reasons.size())));
+  if (dialog_) dialog_->deleteLater();
+  dialog_ = new QMessageBox(r.written ? QMessageBox::Information : QMessageBox::Warning,
+                            r.written ? tr("Device configuration written") : tr("Unsafe device configuration refused"),
+                            r.written ? tr("The device configuration was written and verified.")
+                                      : tr("The configuration was refused; nothing was written."),
+                            QMessageBox::Ok, window_);
+  dialog_->setObjectName("device_export_dialog");
+  dialog_->setInformativeText(r.message());
+  dialog_->setWindowModality(Qt::NonModal);
+  dialog_->setAttribute(Qt::WA_DeleteOnClose, false);
+  dialog_->show();  // non-modal: never blocks (tests read the text)
+  return r;
+}
+
+}  // namespace exo::studio

@@ -1,0 +1,81 @@
+#pragma once
+// File > Export device configuration: the project's device file (SPEC 7), built by core/config's
+// export path (device_export.hpp, the one the CLI uses), signed with the studio's own Ed25519
+// key pair and written atomically.
+//   * motorised mechanism -> the semi-active file: the level table of core/torque's motorised
+//     model for the wearer at the project's rail angle beta, with the controller view's gains;
+//   * pulley / spring_cam -> the passive settings sheet from the project's mechanism values.
+// An unsafe or impossible configuration is refused with every reason and nothing is written.
+// The key pair lives in QStandardPaths::AppDataLocation/keys and is created on the first export.
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+#include "exo/config/device_config.hpp"
+#include "exo/control/drive.hpp"
+#include "exo/control/position_loop.hpp"
+
+class QMessageBox;
+class QStatusBar;
+class QWidget;
+
+namespace exo::widgets {
+class ControllerPanel;
+}
+
+namespace exo::studio {
+
+class StudioDocument;
+
+struct DeviceExportResult {
+  bool written = false;
+  QString path;
+  QString device_kind;       ///< "semi_active", "passive_pulley", "passive_spring_cam" (when built)
+  QString sha256;            ///< of the canonical body, as read back
+  QString key_id;
+  QString public_key_path;   ///< the file to install on the device
+  bool key_created = false;  ///< this export created the studio's key pair
+  QStringList reasons;       ///< why nothing was written: every validation reason, or the input error
+  /// One paragraph for the status bar or a dialog.
+  QString message() const;
+};
+
+/// The motor loop settings the semi-active file carries, from the controller view's settings.
+/// Each value is checked against the file format's range (InputError naming the key).
+config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const control::DriveParams& drive);
+
+/// The studio's key directory: <AppDataLocation>/keys.
+QString studioKeyDir();
+
+/// Builds, validates, signs and writes the device file of `doc`'s project to `path` with the key
+/// pair in `key_dir` (created when missing). `loop`/`drive`: the controller view's settings
+/// (semi-active only); an unstable loop is refused. Never throws.
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,
+                                      const control::DriveParams& drive, const QString& path,
+                                      const QString& key_dir);
+
+/// The menu action's side: asks for the file, exports, shows the outcome in the status bar and
+/// in a non-modal message box (so nothing blocks; tests read lastDialog()).
+class DeviceExporter : public QObject {
+  Q_OBJECT
+ public:
+  DeviceExporter(QWidget* window, StudioDocument* doc, widgets::ControllerPanel* controller,
+                 QStatusBar* status);
+  /// File dialog, then exportTo().
+  void exportInteractively();
+  /// Exports to `path` with the studio's key directory (or `key_dir` when given).
+  DeviceExportResult exportTo(const QString& path, const QString& key_dir = QString());
+  /// The message box of the last export (nullptr before any).
+  QMessageBox* lastDialog() const { return dialog_; }
+
+ private:
+  QWidget* window_;
+  StudioDocument* doc_;
+  widgets::ControllerPanel* controller_;
+  QStatusBar* status_;
+  QMessageBox* dialog_ = nullptr;
+};
+
+}  // namespace exo::studio

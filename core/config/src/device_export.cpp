@@ -1,0 +1,117 @@
+// The export path shared by the CLI and the studio (device_export.hpp). Moved out of
+// app/cli/cmd_export.cpp unchanged in behaviour so the studio builds exactly the file the CLI
+// builds (docs/decisions-studio-control.md D-STUDIO-CONTROL-3).
+
+#include "exo/config/device_export.hpp"
+
+#include <filesystem>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/config/motorised_levels.hpp"
+#include "exo/config/validate.hpp"
+
+namespace exo::config {
+
+std::string defaultPresetName(DeviceKind kind) {
+  return kind == DeviceKind::SemiActive ? std::string(kSemiActivePreset) : passivePresetName(kind);
+}
+
+std::optional<DeviceKind> deviceKindForMechanism(const std::string& mechanism_id) {
+  if (mechanism_id == "motorised") return DeviceKind::SemiActive;
+  if (mechanism_id == "pulley") return DeviceKind::PassivePulley;
+  if (mechanism_id == "spring_cam") return DeviceKind::PassiveSpringCam;
+  return std::nullopt;
+}
+
+ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& preset) {
+  ExportInputs in;
+  in.kind = kind;
+  if (kind == DeviceKind::SemiActive) {
+    if (preset.mechanism != "motorised")
+      throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
+                                     "' does not fit the semi-active device (expected 'motorised')");
+    in.model = preset.params;
+    in.semi.limits = semiActiveLimitsOf(in.model);
+  } else {
+    in.passive = passiveInputsFromPreset(kind, preset);
+  }
+  in.identity().kind = kind;
+  return in;
+}
+
+BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailSetting& rail,
+                              bool spring_limit_given, const std::string& studio_version) {
+  if (rail.task_rad && rail.beta_rad)
+    throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
+  BuiltConfig out;
+  if (in.kind == DeviceKind::SemiActive) {
+    if (!rail.task_rad && !rail.beta_rad)
+      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, 90-150 deg) or "
+                                   "--beta-deg (-30 to 30 deg)");
+    in.semi.wearer = wearer.spec;
+    in.semi.mechanism = mechanismRecordOf(in.model);
+    // The spring's safe extension follows model.travel_max unless the limit itself was set.
+    if (!spring_limit_given)
+      in.semi.limits.max_spring_extension_m = semiActiveLimitsOf(in.model).max_spring_extension_m;
+    double beta = 0.0;
+    if (rail.task_rad) {
+      requireInRange("Task angle", "task_deg", radToDeg(*rail.task_rad), 0.0, 180.0, "deg");
+      in.semi.task_angle_rad = *rail.task_rad;
+      beta = calcBetaForTask(wearer, *rail.task_rad, in.model).beta_rad;  // the model's PATA
+    } else {
+      requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
+      beta = *rail.beta_rad;
+    }
+    out.levels = calcMotorisedLevelTable(wearer, beta, in.model);
+    out.config = makeSemiActiveConfig(in.semi, *out.levels, studio_version);
+    return out;
+  }
+  if (rail.task_rad) throw InputError("task_deg", "--task-deg applies to the semi-active device only");
+  if (rail.beta_rad) {
+    if (in.kind != DeviceKind::PassivePulley)
+      throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
+    requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
+    in.passive.settings.beta_rad = *rail.beta_rad;
+    in.passive.settings.beta_slot = betaSlotForBeta(*rail.beta_rad);  // D-CONFIG-7
+  }
+  in.passive.wearer = wearer.spec;
+  out.config = makePassiveConfig(in.passive, studio_version);
+  return out;
+}
+
+ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, const SecretKey& secret) {
+  exportConfigFile(path, config, secret);  // validates first: UnsafeConfigError, nothing written
+  // Read the file back as the device will (signature with our own public key).
+  const PublicKey own = publicKeyOf(secret);
+  ReadOptions back;
+  back.public_key = &own;
+  ReadResult check = readConfigFile(path, back);
+  if (!check.ok())
+    throw std::runtime_error("the written file does not read back: " +
+                             (check.messages.empty() ? toString(check.status) : check.messages.front()));
+  return check;
+}
+
+StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool have_secret = fs::exists(paths.secret_path, ec);
+  const bool have_public = fs::exists(paths.public_path, ec);
+  StudioKey k;
+  k.paths = paths;
+  if (!have_secret && !have_public) {
+    const KeyPair pair = generateKeyPair();
+    writeKeyPair(paths, pair, false);  // secret key created 0600 before any byte is written
+    k.created = true;
+  } else if (have_secret != have_public) {
+    throw InputError("key", "the key pair in " + paths.dir + " is incomplete (" +
+                                (have_secret ? paths.public_path : paths.secret_path) +
+                                " is missing); restore it or remove the other file to create a new pair");
+  }
+  k.secret = loadSecretKey(paths.secret_path);
+  k.public_key = publicKeyOf(k.secret);
+  return k;
+}
+
+}  // namespace exo::config

@@ -1,0 +1,122 @@
+#pragma once
+// The controller view of the semi-active (motorised, HIT-SASE) device: core/control's preview
+// (mode machine, PATA capture, motor position loop, drive model; SPEC 4.3, 6) run on the
+// project's wearer and motorised mechanism over the built-in default scenario
+// (control::kDefaultScript), with live plots of arm angle and captured PATA, nut target and
+// travel, assist torque, motor current and battery power, and a summary beside seed 002's
+// figures. The gains, drive constants and mode-switch settings are editors generated from
+// core/control's metadata; they are the view's own state (not in the project file).
+//
+// A run of the 420 s default scenario takes about a second, so it runs on a worker thread; the
+// result of an outdated input set is dropped and the latest inputs run next. An unstable gain
+// set (the linearised sampled loop, calcLoopStability) is not simulated: the view shows the
+// core's reason and no series.
+
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "exo/anthropometry/wearer.hpp"
+#include "exo/control/drive.hpp"
+#include "exo/control/mode_machine.hpp"
+#include "exo/control/position_loop.hpp"
+#include "exo/control/preview.hpp"
+#include "exo/torque/mechanism.hpp"
+
+class QLabel;
+class QThread;
+
+namespace exo::widgets {
+
+class CurvePlot;
+class ParamForm;
+
+/// What one preview run produced. `error` set: nothing to plot (the reason).
+struct ControllerOutcome {
+  std::optional<control::PreviewResult> result;
+  control::PaperComparison paper;
+  control::StabilityReport stability;
+  std::string error;
+};
+
+/// Everything a run depends on (SI).
+struct ControllerInputs {
+  Wearer wearer = makeWearer({});
+  torque::ParamValues mechanism;  ///< a MotorisedMechanism set (tau_low is replaced from the wearer)
+  control::DriveParams drive;
+  control::LoopParams loop = control::defaultLoopParams();
+  control::ModeParams modes;
+  double output_Hz = 20.0;        ///< time-series rate of the plots
+  bool operator==(const ControllerInputs& o) const;
+};
+
+/// One preview run of the default scenario (pure; used by the worker thread).
+ControllerOutcome calcControllerOutcome(const ControllerInputs& in);
+
+class ControllerPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ControllerPanel(QWidget* parent = nullptr);
+  ~ControllerPanel() override;
+
+  /// The project's wearer and mechanism: `mechanism_id` a torque::makeMechanism id (empty =
+  /// none) with its values (SI, params() order). Recomputes when anything changed. A mechanism
+  /// other than "motorised" shows how to select the motorised generator instead.
+  void setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
+                 const torque::ParamValues& values);
+
+  /// The controller settings as edited (SI).
+  control::DriveParams drive() const;
+  control::LoopParams loop() const;
+  control::ModeParams modes() const;
+  /// True when the project's mechanism is the motorised generator.
+  bool applies() const { return applies_; }
+  /// True while a run is in progress or queued.
+  bool busy() const { return running_ != nullptr; }
+  /// The outcome shown now (nullptr before the first run or when the preview does not apply).
+  const ControllerOutcome* outcome() const { return shown_ ? &*shown_ : nullptr; }
+
+  ParamForm* loopForm() const { return loop_form_; }
+  ParamForm* driveForm() const { return drive_form_; }
+  ParamForm* modeForm() const { return mode_form_; }
+  CurvePlot* armPlot() const { return arm_plot_; }
+  CurvePlot* nutPlot() const { return nut_plot_; }
+  CurvePlot* torquePlot() const { return torque_plot_; }
+  CurvePlot* powerPlot() const { return power_plot_; }
+  QLabel* message() const { return message_; }
+  QLabel* summary() const { return summary_; }
+
+ signals:
+  /// A run's outcome (or the not-applicable message) is on screen.
+  void shown();
+
+ private:
+  void schedule();
+  void startRun();
+  void onRunFinished();
+  void present(const ControllerOutcome& o);
+  void clearPlots();
+  QString summaryHtml(const ControllerOutcome& o) const;
+
+  ParamForm* loop_form_;
+  ParamForm* drive_form_;
+  ParamForm* mode_form_;
+  CurvePlot* arm_plot_;
+  CurvePlot* nut_plot_;
+  CurvePlot* torque_plot_;
+  CurvePlot* power_plot_;
+  QWidget* plots_;
+  QLabel* message_;
+  QLabel* summary_;
+
+  bool applies_ = false;
+  std::optional<ControllerInputs> wanted_;   ///< latest inputs (when the preview applies)
+  std::optional<ControllerInputs> shown_for_;
+  std::optional<ControllerOutcome> shown_;
+  QThread* running_ = nullptr;
+  std::shared_ptr<ControllerOutcome> run_out_;
+  ControllerInputs run_in_;
+};
+
+}  // namespace exo::widgets

@@ -1,0 +1,390 @@
+// The controller view (controller_panel.hpp). Nothing of the physics is here: the run is
+// core/control's runPreview on MotorisedAssistModel (core/torque's motorised generator) over
+// core/control's default script; this file only collects the inputs, runs them off the GUI
+// thread and draws what came back.
+
+#include "exo/widgets/controller_panel.hpp"
+
+#include <QChart>
+#include <QGridLayout>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QScrollArea>
+#include <QTabWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <exception>
+#include <type_traits>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/control/motorised_assist_model.hpp"
+#include "exo/control/preview_setup.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/param_form.hpp"
+
+namespace exo::widgets {
+
+using namespace exo::control;
+
+namespace {
+
+// Seed 002's figures the summary compares with (SPEC 4.3).
+constexpr double kPaperResponse_s = 0.07372;   // mode-switch response, 73.72 +- 36.68 ms
+constexpr double kPaperResponseSd_s = 0.03668;
+constexpr double kPaperStepPower_W = 1.2;      // per level transition
+constexpr double kPaperBatteryLife_h = 34.0;   // 81.6 Wh, two motors
+constexpr double kPaperStep_m = 5.968e-3;      // measured nut step for a 6 mm command
+constexpr double kPaperStepSd_m = 0.262e-3;
+
+const QColor kBlue(0x1f, 0x77, 0xb4), kOrange(0xff, 0x7f, 0x0e), kGreen(0x2c, 0xa0, 0x2c),
+    kRed(0xd6, 0x27, 0x28), kPurple(0x94, 0x67, 0xbd), kGrey(0x7f, 0x7f, 0x7f);
+
+std::vector<double> scaled(const std::vector<double>& v, double k) {
+  std::vector<double> o(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) o[i] = k * v[i];
+  return o;
+}
+
+template <class T>
+T fromForm(const ParamForm* form, bool (*set)(T&, const std::string&, double)) {
+  T p{};
+  if constexpr (std::is_same_v<T, LoopParams>) p = defaultLoopParams();
+  const std::vector<double> v = form->values();
+  for (std::size_t i = 0; i < v.size(); ++i) set(p, form->metas()[i].key, v[i]);
+  return p;
+}
+
+ParamForm* makeForm(const std::vector<ParamMeta>& metas, const std::vector<double>& values,
+                    const char* name) {
+  auto* f = new ParamForm(metas);
+  f->setObjectName(name);
+  f->setValues(values);
+  return f;
+}
+
+QWidget* scrolled(QWidget* w) {
+  auto* area = new QScrollArea;
+  area->setWidget(w);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
+}
+
+CurvePlot* makePlot(const char* name, const QString& title, const QString& y_title) {
+  auto* p = new CurvePlot;
+  p->setObjectName(name);
+  p->setMinimumSize(300, 220);
+  p->setAxes(title, QObject::tr("Time (s)"), 0.0, 1.0, y_title);
+  return p;
+}
+
+}  // namespace
+
+bool ControllerInputs::operator==(const ControllerInputs& o) const {
+  return wearer.spec == o.wearer.spec && mechanism == o.mechanism &&
+         driveParamValues(drive) == driveParamValues(o.drive) &&
+         loopParamValues(loop) == loopParamValues(o.loop) &&
+         modeParamValues(modes) == modeParamValues(o.modes) && output_Hz == o.output_Hz;
+}
+
+ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
+  ControllerOutcome o;
+  try {
+    checkDriveParams(in.drive);
+    checkLoopParams(in.loop);
+    checkModeParams(in.modes);
+    // An unstable sampled loop is reported, not simulated (its series would be meaningless).
+    o.stability = calcLoopStability(in.drive, in.loop);
+    if (!o.stability.stable) {
+      o.error = "The position loop is unstable with these gains: " + o.stability.summary;
+      return o;
+    }
+    const MotorisedAssistModel mechanism(in.mechanism, in.wearer);  // tau_low from the wearer
+    PreviewInputs p;
+    p.wearer = in.wearer;
+    p.drive = in.drive;
+    p.loop = in.loop;
+    p.modes = in.modes;
+    p.mechanism = &mechanism;
+    p.output_Hz = in.output_Hz;
+    applyScript(makeScript(kDefaultScript), p);
+    o.result = runPreview(p);
+    o.paper = comparePaper(p, *o.result);
+    if (o.result->loop_failure.failed) {
+      o.error = "The simulated position loop failed: " + o.result->loop_failure.reason;
+      o.result.reset();
+    }
+  } catch (const InputError& e) {
+    o.error = e.what();
+  } catch (const std::exception& e) {
+    o.error = std::string("The preview could not run: ") + e.what();
+  }
+  return o;
+}
+
+ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
+  loop_form_ = makeForm(loopParams(), loopParamValues(defaultLoopParams()), "controller_loop_form");
+  drive_form_ = makeForm(driveParams(), driveParamValues(DriveParams{}), "controller_drive_form");
+  mode_form_ = makeForm(modeParams(), modeParamValues(ModeParams{}), "controller_mode_form");
+  auto* settings = new QTabWidget;
+  settings->setObjectName("controller_settings");
+  settings->addTab(scrolled(loop_form_), tr("Position loop"));
+  settings->addTab(scrolled(drive_form_), tr("Motor and drive"));
+  settings->addTab(scrolled(mode_form_), tr("Mode switch"));
+
+  message_ = new QLabel;
+  message_->setObjectName("controller_message");
+  message_->setWordWrap(true);
+  message_->setTextFormat(Qt::RichText);
+  summary_ = new QLabel;
+  summary_->setObjectName("controller_summary");
+  summary_->setTextFormat(Qt::RichText);
+  summary_->setWordWrap(true);
+  summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  arm_plot_ = makePlot("controller_arm_plot", tr("Arm angle and captured PATA"), tr("Angle (deg)"));
+  nut_plot_ = makePlot("controller_nut_plot", tr("Nut travel: motor target and actual"), tr("Nut travel (mm)"));
+  torque_plot_ = makePlot("controller_torque_plot", tr("Assist torque at the shoulder"), tr("Torque (N·m)"));
+  power_plot_ = makePlot("controller_power_plot", tr("Motor current and battery power"), tr("Current (A) / power (W)"));
+  plots_ = new QWidget;
+  auto* grid = new QGridLayout(plots_);
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->addWidget(arm_plot_, 0, 0);
+  grid->addWidget(nut_plot_, 0, 1);
+  grid->addWidget(torque_plot_, 1, 0);
+  grid->addWidget(power_plot_, 1, 1);
+
+  auto* settings_box = new QGroupBox(tr("Controller of the motorised device (SPEC 6)"));
+  auto* sl = new QVBoxLayout(settings_box);
+  sl->addWidget(settings, 1);
+  auto* left = new QVBoxLayout;
+  left->addWidget(settings_box, 2);
+  left->addWidget(scrolled(summary_), 3);
+  auto* right = new QVBoxLayout;
+  right->addWidget(message_);
+  right->addWidget(plots_, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left, 0);
+  layout->addLayout(right, 1);
+  settings_box->setMinimumWidth(400);
+  settings_box->setMaximumWidth(460);
+
+  for (ParamForm* f : {loop_form_, drive_form_, mode_form_})
+    connect(f, &ParamForm::changed, this, &ControllerPanel::schedule);
+  setInputs(WearerSpec{}, "", {});
+}
+
+ControllerPanel::~ControllerPanel() {
+  if (running_) {
+    running_->wait();
+    delete running_;
+  }
+}
+
+DriveParams ControllerPanel::drive() const { return fromForm<DriveParams>(drive_form_, &setDriveParam); }
+LoopParams ControllerPanel::loop() const { return fromForm<LoopParams>(loop_form_, &setLoopParam); }
+ModeParams ControllerPanel::modes() const { return fromForm<ModeParams>(mode_form_, &setModeParam); }
+
+void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
+                                const torque::ParamValues& values) {
+  applies_ = mechanism_id == "motorised";
+  if (!applies_) {
+    wanted_.reset();
+    shown_.reset();
+    shown_for_.reset();
+    clearPlots();
+    plots_->hide();
+    const QString current = mechanism_id.empty() ? tr("no torque generator")
+                                                  : tr("the %1 generator").arg(QString::fromStdString(mechanism_id));
+    message_->setText(
+        tr("<h3>The controller preview applies to the motorised generator</h3>"
+           "<p>The project uses %1. The controller (mode switch, PATA capture, motor position loop) "
+           "belongs to the semi-active HIT-SASE device of seed 002.</p>"
+           "<p>To preview it, choose the preset <b>motorised_hit_sase</b> in the "
+           "<i>Torque generator</i> panel on the right.</p>")
+            .arg(current));
+    summary_->clear();
+    emit shown();
+    return;
+  }
+  plots_->show();
+  ControllerInputs in;
+  try {
+    in.wearer = makeWearer(wearer);
+  } catch (const InputError& e) {
+    // The wearer panel reports the rejected input; keep what is shown.
+    message_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
+    return;
+  }
+  in.mechanism = values;
+  wanted_ = in;
+  schedule();
+}
+
+void ControllerPanel::schedule() {
+  if (!wanted_) return;
+  wanted_->drive = drive();
+  wanted_->loop = loop();
+  wanted_->modes = modes();
+  if (shown_for_ && *shown_for_ == *wanted_ && !running_) return;  // nothing changed
+  if (running_) return;  // onRunFinished starts the latest inputs
+  startRun();
+}
+
+void ControllerPanel::startRun() {
+  run_in_ = *wanted_;
+  run_out_ = std::make_shared<ControllerOutcome>();
+  message_->setText(tr("<p>Running the controller preview (%1 s of seed 002's sequence)…</p>")
+                        .arg(makeScript(kDefaultScript).duration_s, 0, 'f', 0));
+  const ControllerInputs in = run_in_;
+  const std::shared_ptr<ControllerOutcome> out = run_out_;
+  running_ = QThread::create([in, out] { *out = calcControllerOutcome(in); });
+  connect(running_, &QThread::finished, this, &ControllerPanel::onRunFinished);
+  running_->start();
+}
+
+void ControllerPanel::onRunFinished() {
+  running_->deleteLater();
+  running_ = nullptr;
+  if (!wanted_) return;  // the preview stopped applying meanwhile
+  if (!(run_in_ == *wanted_)) {
+    startRun();  // the inputs changed during the run: this result is outdated
+    return;
+  }
+  shown_for_ = run_in_;
+  shown_ = *run_out_;
+  present(*shown_);
+  emit shown();
+}
+
+void ControllerPanel::clearPlots() {
+  arm_plot_->removeCurve("arm");
+  arm_plot_->removeCurve("pata");
+  nut_plot_->removeCurve("target");
+  nut_plot_->removeCurve("actual");
+  for (int i = 1; i <= 3; ++i) nut_plot_->removeCurve(QString("level%1").arg(i));
+  torque_plot_->removeCurve("assist");
+  torque_plot_->removeCurve("tau_d");
+  power_plot_->removeCurve("current");
+  power_plot_->removeCurve("power");
+}
+
+void ControllerPanel::present(const ControllerOutcome& o) {
+  if (!o.error.empty() || !o.result) {
+    clearPlots();
+    message_->setText("<p style='color:#b00020'><b>" +
+                      QString::fromStdString(o.error).toHtmlEscaped() + "</b></p><p>" +
+                      tr("Nothing is plotted for this setting. Change the gains on the left "
+                         "(the defaults are placed poles: a triple pole at 30 Hz).") + "</p>");
+    summary_->setText(summaryHtml(o));
+    return;
+  }
+  const PreviewResult& r = *o.result;
+  const PreviewSeries& s = r.series;
+  const double t_end = s.time_s.empty() ? 1.0 : s.time_s.back();
+  for (CurvePlot* p : {arm_plot_, nut_plot_, torque_plot_, power_plot_})
+    p->axisX()->setRange(0.0, t_end);
+  arm_plot_->setCurve("arm", tr("Arm angle"), s.time_s, scaled(s.arm_rad, 180.0 / kPi), QPen(kBlue, 1.5));
+  if (r.captured_pata_rad && r.capture_time_s)
+    arm_plot_->setCurve("pata", tr("Captured PATA %1°").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1),
+                        {*r.capture_time_s, t_end}, {radToDeg(*r.captured_pata_rad), radToDeg(*r.captured_pata_rad)},
+                        QPen(kRed, 2.0, Qt::DashLine));
+  else
+    arm_plot_->removeCurve("pata");
+  nut_plot_->setCurve("target", tr("Motor target"), s.time_s, scaled(s.nut_target_m, 1e3), QPen(kGrey, 2.0, Qt::DashLine));
+  nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3), QPen(kOrange, 1.5));
+  const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
+  for (std::size_t i = 0; i < 3; ++i)
+    nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels 1, 2, 3") : QString(),
+                        {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3}, QPen(kGreen, 1.0, Qt::DotLine));
+  torque_plot_->setCurve("assist", tr("Assist torque"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
+  torque_plot_->setCurve("tau_d", tr("Level 1 target τd %1 N·m").arg(r.target_torque_Nm, 0, 'f', 2),
+                         {0.0, t_end}, {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
+  power_plot_->setCurve("current", tr("Motor current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));
+  power_plot_->setCurve("power", tr("Battery power (W)"), s.time_s, s.battery_W, QPen(kOrange, 1.5));
+  // Only the first level line carries a legend entry.
+  for (int i = 2; i <= 3; ++i)
+    if (auto* c = nut_plot_->curve(QString("level%1").arg(i)))
+      for (QLegendMarker* m : nut_plot_->chart()->legend()->markers(c)) m->setVisible(false);
+  QString msg = tr("<p><b>%1</b> — seed 002's sequence: free mode; −1 with the arm raised and held (PATA "
+                   "capture); levels 1 → 2 → 3 → 1; −1 (reset); 0 (free).</p>")
+                    .arg(tr("Controller preview"));
+  for (const auto& w : r.warnings)
+    msg += "<p style='color:#9a6700'>" + QString::fromStdString(w).toHtmlEscaped() + "</p>";
+  message_->setText(msg);
+  summary_->setText(summaryHtml(o));
+}
+
+QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
+  auto row = [](const QString& name, const QString& value, const QString& paper = QString()) {
+    return QString("<tr><td>%1</td><td align='right'><b>%2</b></td><td>%3</td></tr>").arg(name, value, paper);
+  };
+  const QString head = "<table cellspacing='3'><tr><th></th><th align='right'>" + tr("model") +
+                       "</th><th align='left'>" + tr("seed 002") + "</th></tr>";
+  QString stab = tr("spectral radius %1 (%2)")
+                     .arg(o.stability.spectral_radius, 0, 'f', 4)
+                     .arg(o.stability.stable ? tr("stable") : tr("unstable"));
+  if (!o.result)
+    return "<h3>" + tr("Position loop") + "</h3><p>" + stab.toHtmlEscaped() + "</p><p>" +
+           QString::fromStdString(o.stability.summary).toHtmlEscaped() + "</p>";
+  const PreviewResult& r = *o.result;
+  const PaperComparison& c = o.paper;
+  const DriveParams d = drive();
+  QString t = "<h3>" + tr("Beside seed 002") + "</h3>" + head;
+  if (r.captured_pata_rad && r.capture_time_s)
+    t += row(tr("Captured PATA"), tr("%1° at %2 s").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1)
+                                          .arg(*r.capture_time_s, 0, 'f', 2));
+  else
+    t += row(tr("Captured PATA"), tr("none"));
+  t += row(tr("Level 1 target τd"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2), tr("50 % of τload(90°)"));
+  if (c.level_steps > 0) {
+    t += row(tr("Nut travel per level (%1 steps)").arg(c.level_steps), tr("%1 mm").arg(c.mean_step_m * 1e3, 0, 'f', 3),
+             tr("+6 mm command; measured %1 ± %2 mm").arg(kPaperStep_m * 1e3, 0, 'f', 3).arg(kPaperStepSd_m * 1e3, 0, 'f', 3));
+    t += row(tr("Worst step error"), tr("%1 mm").arg(c.max_step_error_m * 1e3, 0, 'f', 3));
+    t += row(tr("Level change, press to settled"), tr("%1 s").arg(c.mean_step_time_s, 0, 'f', 2),
+             tr("not reported"));
+    t += row(tr("Switch to motor command"), tr("%1 ms").arg(c.latency_s * 1e3, 0, 'f', 0),
+             tr("%1 ± %2 ms response").arg(kPaperResponse_s * 1e3, 0, 'f', 0).arg(kPaperResponseSd_s * 1e3, 0, 'f', 0));
+    t += row(tr("Energy per level change"), tr("%1 J").arg(c.mean_step_energy_J, 0, 'f', 2));
+    t += row(tr("Mean power in a level change"), tr("%1 W").arg(c.mean_step_power_W, 0, 'f', 2),
+             tr("%1 W").arg(kPaperStepPower_W, 0, 'f', 1));
+    t += row(tr("Battery life, paper's method"), tr("%1 h").arg(c.paper_style_life_h, 0, 'f', 1),
+             tr("about %1 h").arg(kPaperBatteryLife_h, 0, 'f', 0));
+  } else {
+    t += row(tr("Level changes"), tr("none settled"), tr("1.2 W per transition"));
+  }
+  t += row(tr("Battery life, this sequence repeated"), tr("%1 h").arg(r.battery_life_h, 0, 'f', 1),
+           tr("%1 Wh pack, %2 motors").arg(d.battery_energy_J / 3600.0, 0, 'f', 1).arg(d.motors, 0, 'f', 0));
+  t += row(tr("Mean battery power per motor"), tr("%1 W").arg(r.mean_battery_W, 0, 'f', 3));
+  t += row(tr("Peak motor current"), tr("%1 A").arg(r.peak_current_A, 0, 'f', 3));
+  t += row(tr("Energy balance residual"), tr("%1 J").arg(r.balance_residual_J, 0, 'g', 2));
+  t += row(tr("Position loop"), stab);
+  t += "</table>";
+  // The transitions, one row each.
+  t += "<h3>" + tr("Transitions") + "</h3><table cellspacing='3'><tr><th>" + tr("press (s)") + "</th><th>" +
+       tr("modes") + "</th><th>" + tr("travel (mm)") + "</th><th>" + tr("time (s)") + "</th><th>" +
+       tr("energy (J)") + "</th><th>" + tr("result") + "</th></tr>";
+  for (const Transition& x : r.transitions)
+    t += QString("<tr><td align='right'>%1</td><td>%2 → %3%4</td><td align='right'>%5</td><td align='right'>%6</td>"
+                 "<td align='right'>%7</td><td>%8</td></tr>")
+             .arg(x.start_s, 0, 'f', 1)
+             .arg(x.from_mode)
+             .arg(x.to_mode)
+             .arg(x.kind == "pata_rod" ? tr(" (rod)") : QString())
+             .arg((x.to_m - x.from_m) * 1e3, 0, 'f', 2)
+             .arg(x.reached ? QString::number(x.duration_s, 'f', 2) : QString("–"))
+             .arg(x.energy_J, 0, 'f', 2)
+             .arg(QString::fromStdString(x.ended).toHtmlEscaped());
+  t += "</table>";
+  return t;
+}
+
+}  // namespace exo::widgets
