@@ -67,18 +67,16 @@ int main(int argc, char** argv) {
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project)))
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
-  if (!screenshot.empty()) {
-    // Waits for the controller view's run (a worker thread) so its plots are in the picture.
-    std::function<void()> shoot = [&] {
-      if (window.controllerPanel()->busy()) {
-        QTimer::singleShot(100, &window, shoot);
-        return;
-      }
-      const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
-      if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
-      QApplication::exit(ok ? 0 : 1);
-    };
-    QTimer::singleShot(500, &window, shoot);
-  }
+  // Waits for the controller view's run (a worker thread) so its plots are in the picture.
+  std::function<void()> shoot = [&] {
+    if (window.controllerPanel()->busy()) {
+      QTimer::singleShot(100, &window, shoot);
+      return;
+    }
+    const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
+    if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
+    QApplication::exit(ok ? 0 : 1);
+  };
+  if (!screenshot.empty()) QTimer::singleShot(500, &window, shoot);
   return app.exec();
 }

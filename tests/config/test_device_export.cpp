@@ -55,22 +55,22 @@ TEST(DeviceExport, TheSemiActiveFileIsTheModelsLevelTableAtTheTaskAngle) {
 TEST(DeviceExport, TheRailSettingIsRequiredOnceForTheSemiActiveDevice) {
   const Wearer w = makeWearer({1.75, 70.0});
   const ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
-  EXPECT_THROW((void)buildDeviceConfig(in, w, {}, false, "x"), InputError);
+  EXPECT_THROW((void)buildDeviceConfig(in, w, {}, false, "0.1.0"), InputError);
   RailSetting both;
   both.task_rad = 2.0;
   both.beta_rad = 0.0;
-  EXPECT_THROW((void)buildDeviceConfig(in, w, both, false, "x"), InputError);
+  EXPECT_THROW((void)buildDeviceConfig(in, w, both, false, "0.1.0"), InputError);
   RailSetting off;
   off.beta_rad = degToRad(31.0);
   try {
-    (void)buildDeviceConfig(in, w, off, false, "x");
+    (void)buildDeviceConfig(in, w, off, false, "0.1.0");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("beta_deg"), std::string::npos) << e.what();
   }
   RailSetting beta;
   beta.beta_rad = degToRad(10.0);
-  const BuiltConfig b = buildDeviceConfig(in, w, beta, false, "x");
+  const BuiltConfig b = buildDeviceConfig(in, w, beta, false, "0.1.0");
   EXPECT_NEAR(b.config.pata->beta_rad, degToRad(10.0), 1e-9);
   EXPECT_FALSE(b.config.pata->task_angle_rad);
 }
@@ -80,10 +80,10 @@ TEST(DeviceExport, PassiveSheetsTakeOnlyTheirOwnSettings) {
   const ExportInputs cam = exportInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::springCamPreset());
   RailSetting beta;
   beta.beta_rad = 0.0;
-  EXPECT_THROW((void)buildDeviceConfig(cam, w, beta, false, "x"), InputError);
+  EXPECT_THROW((void)buildDeviceConfig(cam, w, beta, false, "0.1.0"), InputError);
   const ExportInputs pulley = exportInputsFromPreset(DeviceKind::PassivePulley, fixture::pulleyPreset());
   beta.beta_rad = degToRad(10.0);
-  const BuiltConfig b = buildDeviceConfig(pulley, w, beta, false, "x");
+  const BuiltConfig b = buildDeviceConfig(pulley, w, beta, false, "0.1.0");
   EXPECT_EQ(*b.config.settings->beta_slot, 8);  // slots every 5 deg from slot 0 = -30 deg
   EXPECT_FALSE(b.levels);
 }

@@ -6,6 +6,7 @@
 #include "exo/widgets/controller_panel.hpp"
 
 #include <QChart>
+#include <QFont>
 #include <QGridLayout>
 #include <QLegend>
 #include <QLegendMarker>
@@ -18,6 +19,8 @@
 #include <QTabWidget>
 #include <QThread>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <type_traits>
 
@@ -82,7 +85,21 @@ CurvePlot* makePlot(const char* name, const QString& title, const QString& y_tit
   p->setObjectName(name);
   p->setMinimumSize(300, 220);
   p->setAxes(title, QObject::tr("Time (s)"), 0.0, 1.0, y_title);
+  QFont small = p->chart()->legend()->font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  p->chart()->legend()->setFont(small);
+  p->axisX()->setTickType(QValueAxis::TicksDynamic);
+  p->axisX()->setTickAnchor(0.0);
   return p;
+}
+
+// A time-axis tick interval of 1, 2 or 5 x 10^n giving at most about 5 labels over `range`.
+double niceInterval(double range) {
+  const double raw = std::max(range, 1e-6) / 5.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double k : {1.0, 2.0, 5.0})
+    if (k * mag >= raw) return k * mag;
+  return 10.0 * mag;
 }
 
 }  // namespace
@@ -163,11 +180,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(power_plot_, 1, 1);
 
   auto* settings_box = new QGroupBox(tr("Controller of the motorised device (SPEC 6)"));
+  settings_box_ = settings_box;
   auto* sl = new QVBoxLayout(settings_box);
   sl->addWidget(settings, 1);
+  summary_area_ = scrolled(summary_);
   auto* left = new QVBoxLayout;
   left->addWidget(settings_box, 2);
-  left->addWidget(scrolled(summary_), 3);
+  left->addWidget(summary_area_, 3);
+  message_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   auto* right = new QVBoxLayout;
   right->addWidget(message_);
   right->addWidget(plots_, 1);
@@ -202,6 +222,8 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
     shown_for_.reset();
     clearPlots();
     plots_->hide();
+    summary_area_->hide();
+    settings_box_->setEnabled(false);
     const QString current = mechanism_id.empty() ? tr("no torque generator")
                                                   : tr("the %1 generator").arg(QString::fromStdString(mechanism_id));
     message_->setText(
@@ -216,6 +238,8 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
     return;
   }
   plots_->show();
+  summary_area_->show();
+  settings_box_->setEnabled(true);
   ControllerInputs in;
   try {
     in.wearer = makeWearer(wearer);
@@ -290,26 +314,28 @@ void ControllerPanel::present(const ControllerOutcome& o) {
   const PreviewResult& r = *o.result;
   const PreviewSeries& s = r.series;
   const double t_end = s.time_s.empty() ? 1.0 : s.time_s.back();
-  for (CurvePlot* p : {arm_plot_, nut_plot_, torque_plot_, power_plot_})
+  for (CurvePlot* p : {arm_plot_, nut_plot_, torque_plot_, power_plot_}) {
     p->axisX()->setRange(0.0, t_end);
-  arm_plot_->setCurve("arm", tr("Arm angle"), s.time_s, scaled(s.arm_rad, 180.0 / kPi), QPen(kBlue, 1.5));
+    p->axisX()->setTickInterval(niceInterval(t_end));
+  }
+  arm_plot_->setCurve("arm", tr("Arm"), s.time_s, scaled(s.arm_rad, 180.0 / kPi), QPen(kBlue, 1.5));
   if (r.captured_pata_rad && r.capture_time_s)
-    arm_plot_->setCurve("pata", tr("Captured PATA %1°").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1),
+    arm_plot_->setCurve("pata", tr("PATA %1°").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1),
                         {*r.capture_time_s, t_end}, {radToDeg(*r.captured_pata_rad), radToDeg(*r.captured_pata_rad)},
                         QPen(kRed, 2.0, Qt::DashLine));
   else
     arm_plot_->removeCurve("pata");
-  nut_plot_->setCurve("target", tr("Motor target"), s.time_s, scaled(s.nut_target_m, 1e3), QPen(kGrey, 2.0, Qt::DashLine));
+  nut_plot_->setCurve("target", tr("Target"), s.time_s, scaled(s.nut_target_m, 1e3), QPen(kGrey, 2.0, Qt::DashLine));
   nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3), QPen(kOrange, 1.5));
   const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
   for (std::size_t i = 0; i < 3; ++i)
-    nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels 1, 2, 3") : QString(),
+    nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels") : QString(),
                         {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3}, QPen(kGreen, 1.0, Qt::DotLine));
-  torque_plot_->setCurve("assist", tr("Assist torque"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
-  torque_plot_->setCurve("tau_d", tr("Level 1 target τd %1 N·m").arg(r.target_torque_Nm, 0, 'f', 2),
+  torque_plot_->setCurve("assist", tr("Assist"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
+  torque_plot_->setCurve("tau_d", tr("τd %1").arg(r.target_torque_Nm, 0, 'f', 2),
                          {0.0, t_end}, {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
-  power_plot_->setCurve("current", tr("Motor current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));
-  power_plot_->setCurve("power", tr("Battery power (W)"), s.time_s, s.battery_W, QPen(kOrange, 1.5));
+  power_plot_->setCurve("current", tr("Current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));
+  power_plot_->setCurve("power", tr("Battery (W)"), s.time_s, s.battery_W, QPen(kOrange, 1.5));
   // Only the first level line carries a legend entry.
   for (int i = 2; i <= 3; ++i)
     if (auto* c = nut_plot_->curve(QString("level%1").arg(i)))

@@ -107,6 +107,8 @@ class ControllerPanel : public QWidget {
   CurvePlot* torque_plot_;
   CurvePlot* power_plot_;
   QWidget* plots_;
+  QWidget* settings_box_;
+  QWidget* summary_area_;
   QLabel* message_;
   QLabel* summary_;
 
