@@ -21,6 +21,7 @@
 #include <filesystem>
 
 #include "device_export.hpp"
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/build_config.hpp"
@@ -207,6 +208,38 @@ class TestControllerView : public QObject {
     kp->setValue(control::defaultLoopParams().kp_A_per_rad);
     QVERIFY(waitForRun(c));
     QVERIFY(c->nutPlot()->curve("actual"));
+  }
+
+  void itRecomputesWhenTheWearerOrTheMechanismChanges() {
+    studio::MainWindow w;
+    choosePreset(w, "motorised_hit_sase");
+    auto* c = w.controllerPanel();
+    QVERIFY(waitForRun(c));
+    const double tau70 = c->outcome()->result->target_torque_Nm;
+    QVERIFY(std::abs(tau70 - calcTargetTorque(makeWearer({1.75, 70.0}))) < 1e-12);
+    // A heavier wearer: the low level follows 0.5 tau_load(90 deg) of the new wearer.
+    config::Project p = w.document()->project();
+    p.wearer.mass_kg = 85.0;
+    w.document()->edit(p, "mass");
+    QVERIFY(c->busy());
+    QVERIFY(waitForRun(c));
+    const double tau85 = calcTargetTorque(makeWearer({1.75, 85.0}));
+    QVERIFY(std::abs(c->outcome()->result->target_torque_Nm - tau85) < 1e-12);
+    QVERIFY(std::abs(c->torquePlot()->curve("tau_d")->at(0).y() - tau85) < 1e-12);
+    // A mechanism edit reaches the run too: a stiffer spring group needs other nut travels.
+    const std::vector<double> before = c->outcome()->result->series.nut_travel_m;
+    const torque::Preset* preset = w.document()->currentPreset();
+    torque::ParamValues v = w.document()->mechanismValues();
+    v[torque::motorised_param::kK] *= 1.2;
+    w.document()->edit(w.document()->withMechanism(*preset, v), "K");
+    QVERIFY(c->busy());
+    QVERIFY(waitForRun(c));
+    QVERIFY(c->outcome()->result->series.nut_travel_m != before);
+    // An unrelated edit (the tool of the load case) does not rerun the preview.
+    p = w.document()->project();
+    p.task.tool_mass_kg = 0.5;
+    w.document()->edit(p, "tool");
+    QVERIFY(!c->busy());
   }
 
   void exportWritesAFileTheReaderAndTheDeviceVerify() {

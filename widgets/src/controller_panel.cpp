@@ -358,6 +358,7 @@ QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
   QString stab = tr("spectral radius %1 (%2)")
                      .arg(o.stability.spectral_radius, 0, 'f', 4)
                      .arg(o.stability.stable ? tr("stable") : tr("unstable"));
+  if (!o.result && o.stability.summary.empty()) return QString();  // refused before the loop check
   if (!o.result)
     return "<h3>" + tr("Position loop") + "</h3><p>" + stab.toHtmlEscaped() + "</p><p>" +
            QString::fromStdString(o.stability.summary).toHtmlEscaped() + "</p>";
