@@ -120,7 +120,7 @@ ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
     // An unstable sampled loop is reported, not simulated (its series would be meaningless).
     o.stability = calcLoopStability(in.drive, in.loop);
     if (!o.stability.stable) {
-      o.error = "The position loop is unstable with these gains: " + o.stability.summary;
+      o.error = "These gains make the position loop unstable, so nothing is simulated. " + o.stability.summary;
       return o;
     }
     const MotorisedAssistModel mechanism(in.mechanism, in.wearer);  // tau_low from the wearer
@@ -306,8 +306,8 @@ void ControllerPanel::present(const ControllerOutcome& o) {
     clearPlots();
     message_->setText("<p style='color:#b00020'><b>" +
                       QString::fromStdString(o.error).toHtmlEscaped() + "</b></p><p>" +
-                      tr("Nothing is plotted for this setting. Change the gains on the left "
-                         "(the defaults are placed poles: a triple pole at 30 Hz).") + "</p>");
+                      tr("Change the settings on the left (the default gains place a triple pole "
+                         "at 30 Hz).") + "</p>");
     summary_->setText(summaryHtml(o));
     return;
   }
