@@ -117,7 +117,7 @@ ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
     checkDriveParams(in.drive);
     checkLoopParams(in.loop);
     checkModeParams(in.modes);
-    // An unstable sampled loop is reported, not simulated (its series would be meaningless).
+    // An unstable sampled loop is reported, not simulated (D-STUDIO-CONTROL-1).
     o.stability = calcLoopStability(in.drive, in.loop);
     if (!o.stability.stable) {
       o.error = "These gains make the position loop unstable, so nothing is simulated. " + o.stability.summary;

@@ -47,7 +47,7 @@ struct ControllerInputs {
   control::DriveParams drive;
   control::LoopParams loop = control::defaultLoopParams();
   control::ModeParams modes;
-  double output_Hz = 20.0;        ///< time-series rate of the plots
+  double output_Hz = 20.0;        ///< time-series rate of the plots (D-STUDIO-CONTROL-1)
   bool operator==(const ControllerInputs& o) const;
 };
 
