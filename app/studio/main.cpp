@@ -6,21 +6,23 @@
 #include <QTimer>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 
 #include "exo/common/version.hpp"
+#include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "main_window.hpp"
 
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view torque|rom|measure|fits] [--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "Usage: exostudio [--version] [--help] [--view torque|rom|measure|fits|controller] [--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
       "  --view NAME         start on the torque view (default), the range-of-motion view, the\n"
-      "                      measurement view or the population view (fits)\n"
+      "                      measurement view, the population view (fits) or the controller view\n"
       "  --measure FILE      open a photo or video in the measurement view (implies --view measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
@@ -74,12 +76,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
   if (!measure.empty() && !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
     std::fprintf(stderr, "error: %s\n", window.measurePanel()->message().toStdString().c_str());
-  if (!screenshot.empty()) {
-    QTimer::singleShot(500, &window, [&] {
-      const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
-      if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
-      QApplication::exit(ok ? 0 : 1);
-    });
-  }
+  // Waits for the controller view's run (a worker thread) so its plots are in the picture.
+  std::function<void()> shoot = [&] {
+    if (window.controllerPanel()->busy()) {
+      QTimer::singleShot(100, &window, shoot);
+      return;
+    }
+    const bool ok = window.grab().save(QString::fromStdString(screenshot), "PNG");
+    if (!ok) std::fprintf(stderr, "error: cannot write screenshot '%s'\n", screenshot.c_str());
+    QApplication::exit(ok ? 0 : 1);
+  };
+  if (!screenshot.empty()) QTimer::singleShot(500, &window, shoot);
   return app.exec();
 }

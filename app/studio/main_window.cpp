@@ -19,6 +19,8 @@
 
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "device_export.hpp"
+#include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
@@ -57,6 +59,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(measure_panel_, tr("Measure"));
   population_panel_ = new widgets::PopulationPanel;
   tabs_->addTab(population_panel_, tr("Who it fits"));
+  controller_panel_ = new widgets::ControllerPanel;
+  tabs_->addTab(controller_panel_, tr("Controller (semi-active)"));
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i) tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
@@ -73,6 +77,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
+  exporter_ = new DeviceExporter(this, doc_, controller_panel_, statusBar());
   buildMenus();
   connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
   connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
@@ -86,12 +91,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
+  auto controllerInputs = [this] {
+    const torque::Preset* p = doc_->currentPreset();
+    controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(), doc_->mechanismValues());
+  };
+  connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
+  controllerInputs();
   showResult();
   updateTitle();
   resize(1360, 800);
 }
 
-QStringList MainWindow::viewNames() { return {"torque", "rom", "measure", "fits"}; }
+QStringList MainWindow::viewNames() { return {"torque", "rom", "measure", "fits", "controller"}; }
 
 bool MainWindow::selectView(const QString& name) {
   for (int i = 0; i < tabs_->count(); ++i)
@@ -139,6 +150,8 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("&Export device configuration…"), this, [this] { exporter_->exportInteractively(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

@@ -9,6 +9,7 @@ class QLabel;
 class QTabWidget;
 
 namespace exo::widgets {
+class ControllerPanel;
 class CurvePlot;
 class MeasurePanel;
 class MechanismPanel;
@@ -19,6 +20,7 @@ class WearerPanel;
 
 namespace exo::studio {
 
+class DeviceExporter;
 class StudioDocument;
 
 class MainWindow : public QMainWindow {
@@ -32,6 +34,8 @@ class MainWindow : public QMainWindow {
   widgets::RomPanel* romPanel() const { return rom_panel_; }
   widgets::MeasurePanel* measurePanel() const { return measure_panel_; }
   widgets::PopulationPanel* populationPanel() const { return population_panel_; }
+  widgets::ControllerPanel* controllerPanel() const { return controller_panel_; }
+  DeviceExporter* deviceExporter() const { return exporter_; }
   QTabWidget* views() const { return tabs_; }
   /// The names of the views, for `exostudio --view NAME` (no QApplication needed).
   static QStringList viewNames();
@@ -66,6 +70,8 @@ class MainWindow : public QMainWindow {
   widgets::RomPanel* rom_panel_;
   widgets::MeasurePanel* measure_panel_;
   widgets::PopulationPanel* population_panel_;
+  widgets::ControllerPanel* controller_panel_;
+  DeviceExporter* exporter_;
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;
