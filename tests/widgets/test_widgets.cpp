@@ -146,7 +146,7 @@ class TestWidgets : public QObject {
         torque::calcPopulation(*mech, values, degToRad(110.0), torque::PopulationGrid{}, 0.3, 0.7);
     QCOMPARE(r->cells.size(), expected.cells.size());
     QCOMPARE(r->inside_count, expected.inside_count);
-    QVERIFY2(panel.summary()->text().contains(QString("%1 of %2 wearers").arg(expected.inside_count).arg(expected.cells.size())),
+    QVERIFY2(panel.summary()->text().contains(QString("%1 of %2 (").arg(expected.inside_count).arg(expected.cells.size())),
              qPrintable(panel.summary()->text()));
     // What the map shows: each cell's fill is its class (inside green, below blue, above orange).
     const QImage shot = panel.map()->grab().toImage();

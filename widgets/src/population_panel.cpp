@@ -3,7 +3,9 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QHelpEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -14,7 +16,9 @@
 namespace exo::widgets {
 
 namespace {
-constexpr int kLeft = 56, kTop = 28, kBottom = 40, kGap = 36, kRight = 8;  // px around blocks
+// Pixels around the blocks (stacked: men above women): stature labels on the left, each
+// block's title above it, mass labels below the last one.
+constexpr int kLeft = 60, kTitle = 22, kBottom = 40, kGap = 8, kRight = 8;
 
 QString sexName(Sex s) { return s == Sex::Male ? QObject::tr("Men") : QObject::tr("Women"); }
 }  // namespace
@@ -34,9 +38,29 @@ void PopulationMap::setResult(const torque::PopulationResult* result, const torq
 
 QRect PopulationMap::blockRect(std::size_t sex_index) const {
   const int n = std::max<int>(1, static_cast<int>(grid_.sexes.size()));
-  const int w = (width() - kLeft - kRight - (n - 1) * kGap) / n;
-  const int h = height() - kTop - kBottom;
-  return {kLeft + static_cast<int>(sex_index) * (w + kGap), kTop, std::max(w, 1), std::max(h, 1)};
+  const int w = width() - kLeft - kRight;
+  const int h = (height() - kBottom - n * kTitle - (n - 1) * kGap) / n;
+  const int top = kTitle + static_cast<int>(sex_index) * (h + kGap + kTitle);
+  return {kLeft, top, std::max(w, 1), std::max(h, 1)};
+}
+
+bool PopulationMap::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip && result_) {
+    const QPoint at = static_cast<QHelpEvent*>(e)->pos();
+    for (std::size_t i = 0; i < result_->cells.size(); ++i)
+      if (cellRect(i).contains(at)) {
+        const torque::PopulationCell& c = result_->cells[i];
+        QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(),
+                           tr("%1, %2 m, %3 kg: load %4 N·m, assist %5 % of it")
+                               .arg(sexName(c.sex)).arg(c.height_m, 0, 'f', 2).arg(c.mass_kg, 0, 'f', 0)
+                               .arg(c.load_Nm, 0, 'f', 2).arg(100.0 * c.fraction, 0, 'f', 0),
+                           this, cellRect(i));
+        return true;
+      }
+    QToolTip::hideText();
+    return true;
+  }
+  return QWidget::event(e);
 }
 
 QRect PopulationMap::cellRect(std::size_t index) const {
@@ -82,7 +106,7 @@ void PopulationMap::paintEvent(QPaintEvent*) {
   for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
     const QRect b = blockRect(s);
     p.drawRect(b.adjusted(0, 0, -1, -1));
-    p.drawText(QRect(b.left(), 0, b.width(), kTop - 4), Qt::AlignHCenter | Qt::AlignBottom,
+    p.drawText(QRect(b.left(), b.top() - kTitle, b.width(), kTitle - 3), Qt::AlignHCenter | Qt::AlignBottom,
                sexName(grid_.sexes[s]));
     // Stature labels on the left of every block, mass labels below.
     for (int ih = 0; ih < grid_.height_count; ih += (grid_.height_count > 12 ? 2 : 1)) {
@@ -92,13 +116,14 @@ void PopulationMap::paintEvent(QPaintEvent*) {
                  QString::number(h, 'f', 2));
     }
     const int every = std::max(1, int(std::ceil(fm.horizontalAdvance("120") * 1.6 / (double(b.width()) / grid_.mass_count))));
-    for (int im = 0; im < grid_.mass_count; im += every) {
+    for (int im = 0; s + 1 == grid_.sexes.size() && im < grid_.mass_count; im += every) {
       const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(im));
       p.drawText(QRect(cr.center().x() - 20, b.bottom() + 2, 40, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
                  QString::number(result_->cells[std::size_t(im)].mass_kg, 'f', 0));
     }
-    p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2), Qt::AlignHCenter,
-               tr("body mass (kg)"));
+    if (s + 1 == grid_.sexes.size())
+      p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2), Qt::AlignHCenter,
+                 tr("body mass (kg)"));
     // The project's wearer, where the grid covers them.
     if (wearer_ && wearer_->sex == grid_.sexes[s] && grid_.height_count > 1 && grid_.mass_count > 1) {
       const double fx = (wearer_->mass_kg - grid_.mass_min_kg) / (grid_.mass_max_kg - grid_.mass_min_kg);
@@ -118,7 +143,7 @@ void PopulationMap::paintEvent(QPaintEvent*) {
     }
   }
   p.save();
-  p.translate(12, kTop + blockRect(0).height() / 2);
+  p.translate(10, height() / 2);
   p.rotate(-90);
   p.drawText(QRect(-80, -8, 160, 16), Qt::AlignCenter, tr("stature (m)"));
   p.restore();
@@ -198,7 +223,7 @@ void PopulationPanel::recompute() {
       tr("<table cellspacing='3'>"
          "<tr><td>Device</td><td align='right'><b>%1</b></td></tr>"
          "<tr><td>Assist at %2°</td><td align='right'><b>%3 N·m</b></td></tr>"
-         "<tr><td>Inside %4–%5 %</td><td align='right'><b>%6 of %7 wearers (%8 %)</b></td></tr></table>")
+         "<tr><td>In the %4–%5 % band</td><td align='right'><b>%6 of %7 (%8 %)</b></td></tr></table>")
           .arg(device_name_.toHtmlEscaped())
           .arg(radToDeg(r.task_rad), 0, 'f', 0)
           .arg(r.assist_Nm, 0, 'f', 2)
@@ -206,7 +231,11 @@ void PopulationPanel::recompute() {
           .arg(100.0 * r.band_hi, 0, 'f', 0)
           .arg(r.inside_count)
           .arg(n)
-          .arg(n ? 100.0 * double(r.inside_count) / double(n) : 0.0, 0, 'f', 0));
+          .arg(n ? 100.0 * double(r.inside_count) / double(n) : 0.0, 0, 'f', 0) +
+      (grid_.table == SegmentTableId::Winter2009
+           ? tr("<p>Winter's table is the same for men and women, so both grids agree; de Leva's "
+                "tables differ by sex.</p>")
+           : QString()));
   map_->setResult(&*result_, grid_, wearer_);
 }
 

@@ -33,10 +33,11 @@ class PopulationMap : public QWidget {
   QRect cellRect(std::size_t index) const;
   /// The fill of a cell: green inside the band, blue below it, orange above it.
   static QColor cellColor(const torque::PopulationCell& cell, double band_lo, double band_hi);
-  QSize minimumSizeHint() const override { return {520, 300}; }
+  QSize minimumSizeHint() const override { return {420, 420}; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  bool event(QEvent* event) override;  ///< a tooltip per cell: wearer, load and fraction
 
  private:
   QRect blockRect(std::size_t sex_index) const;
