@@ -74,7 +74,13 @@ config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const
 }
 
 QString studioKeyDir() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("keys");
+  // The same directory as `exostudio-cli keygen` and `export`: one key pair per user, whichever
+  // tool signs, so one public key on the device verifies both.
+  try {
+    return QString::fromStdString(config::keyPathsIn("").dir);
+  } catch (const std::exception&) {  // neither XDG_CONFIG_HOME nor HOME: Qt's own location
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation)).filePath("keys");
+  }
 }
 
 DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,

@@ -6,7 +6,8 @@
 //     model for the wearer at the project's rail angle beta, with the controller view's gains;
 //   * pulley / spring_cam -> the passive settings sheet from the project's mechanism values.
 // An unsafe or impossible configuration is refused with every reason and nothing is written.
-// The key pair lives in QStandardPaths::AppDataLocation/keys and is created on the first export.
+// The key pair is the CLI's (exostudio-cli keygen): $XDG_CONFIG_HOME/exostudio or
+// ~/.config/exostudio, created on the first export when missing.
 
 #include <QObject>
 #include <QString>
@@ -46,7 +47,7 @@ struct DeviceExportResult {
 /// Each value is checked against the file format's range (InputError naming the key).
 config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const control::DriveParams& drive);
 
-/// The studio's key directory: <AppDataLocation>/keys.
+/// The studio's key directory, the CLI's default: config::keyPathsIn("").dir.
 QString studioKeyDir();
 
 /// Builds, validates, signs and writes the device file of `doc`'s project to `path` with the key

@@ -310,7 +310,7 @@ class TestControllerView : public QObject {
 #endif
   }
 
-  void theDefaultKeyPairLivesInTheAppDataDirectory() {
+  void theDefaultKeyPairIsTheCommandLinesKeyPair() {
     studio::MainWindow w;  // the pulley: its settings sheet
     QTemporaryDir dir;
     const QString path = dir.filePath("sheet.json");
@@ -319,6 +319,8 @@ class TestControllerView : public QObject {
     QCOMPARE(res.device_kind, QString("passive_pulley"));
     QVERIFY(res.public_key_path.startsWith(home_.path()));
     QVERIFY(res.public_key_path.startsWith(studio::studioKeyDir()));
+    // exostudio-cli keygen/export use the same files (core's default key directory).
+    QCOMPARE(res.public_key_path.toStdString(), config::keyPathsIn("").public_path);
     const config::PublicKey pub = config::loadPublicKey(res.public_key_path.toStdString());
     config::ReadOptions opt;
     opt.public_key = &pub;

@@ -231,7 +231,7 @@ void MeasurePanel::showWarning(const QString& text) {
 }
 
 void MeasurePanel::remeasure() {
-  clearResults();  // docs/decisions-studio-measure.md D-STUDIO-MEASURE-1
+  clearResults();  // docs/decisions.md D-STUDIO-MEASURE-1
   if (path_.isEmpty()) return;
   const bool gui = QGuiApplication::platformName() != "offscreen";  // synchronous: D-STUDIO-MEASURE-7
   if (gui) QGuiApplication::setOverrideCursor(Qt::WaitCursor);

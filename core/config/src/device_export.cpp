@@ -1,6 +1,6 @@
 // The export path shared by the CLI and the studio (device_export.hpp). Moved out of
 // app/cli/cmd_export.cpp unchanged in behaviour so the studio builds exactly the file the CLI
-// builds (docs/decisions-studio-control.md D-STUDIO-CONTROL-3).
+// builds (docs/decisions.md D-STUDIO-CONTROL-3).
 
 #include "exo/config/device_export.hpp"
 

@@ -2,7 +2,7 @@
 
 namespace exo::imaging {
 
-// docs/decisions-studio-measure.md D-STUDIO-MEASURE-5: the sheet's range, also the studio's editor.
+// docs/decisions.md D-STUDIO-MEASURE-5: the sheet's range, also the studio's editor.
 const ParamMeta& markerSizeParam() {
   static const ParamMeta meta{"marker_m", "Marker size", "s", units::millimetre(), 0.050, 0.010,
                               0.180, 0.001, 0,
