@@ -41,16 +41,7 @@ double degreesAfter(const QString& text, const QString& prefix) {
   return m.hasMatch() ? m.captured(1).toDouble() : std::nan("");
 }
 
-// 800 x 600 px, 8 cm markers at 500 px/m: 40 px markers (as the core's own media tests).
-SyntheticScene smallScene() {
-  SyntheticScene s;
-  s.width_px = 800;
-  s.height_px = 600;
-  s.px_per_m = 500.0;
-  s.marker_m = 0.08;
-  s.shoulder_px = {400.0, 270.0};
-  return s;
-}
+SyntheticScene smallScene() { return makeSmallScene(); }  // 40 px markers
 
 QString writePhoto(const QTemporaryDir& dir, const QString& name, const SyntheticScene& scene,
                    double shoulder_deg, double elbow_deg) {

@@ -22,15 +22,7 @@ using namespace exo::imaging;
 
 namespace {
 std::string tempDir(const std::string& name) { return exo::testing::scratchDir("imaging_" + name); }
-SyntheticScene smallScene() {
-  SyntheticScene s;  // 800 x 600 px, 8 cm markers at 500 px/m: 40 px markers, 6.7 px per cell
-  s.width_px = 800;
-  s.height_px = 600;
-  s.px_per_m = 500.0;
-  s.marker_m = 0.08;
-  s.shoulder_px = {400.0, 270.0};
-  return s;
-}
+SyntheticScene smallScene() { return makeSmallScene(); }
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();

@@ -23,6 +23,16 @@
 #include "exo/common/units.hpp"
 
 namespace exo::imaging {
+
+SyntheticScene makeSmallScene() {
+  SyntheticScene s;
+  s.width_px = 800;
+  s.height_px = 600;
+  s.px_per_m = 500.0;
+  s.marker_m = 0.08;
+  s.shoulder_px = {400.0, 270.0};
+  return s;
+}
 namespace {
 
 constexpr int kSuper = 4;        // supersampling factor of the marker patches

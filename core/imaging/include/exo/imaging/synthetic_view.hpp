@@ -27,6 +27,10 @@ struct SyntheticScene {
   MarkerSetup setup;               ///< dictionary, ids and facing
 };
 
+/// A small scene for quick runs (tests, videos): 800 x 600 px, 8 cm markers at 500 px/m, so
+/// 40 px markers (6.7 px per cell of a 4x4 marker), the shoulder at (400, 270) px.
+SyntheticScene makeSmallScene();
+
 /// Where each marker's corners land (px, ArUco order), in MarkedSegment order: the truth.
 std::array<std::array<Vec2, 4>, kMarkedSegmentCount> calcSyntheticMarkerCorners(
     const SyntheticScene& scene, const JointAngles& angles);
