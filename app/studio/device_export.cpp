@@ -12,9 +12,11 @@
 #include <QStatusBar>
 #include <exception>
 
+#include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/device_export.hpp"
+#include "exo/config/diff.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/torque/motorised.hpp"
@@ -46,6 +48,12 @@ QString DeviceExportResult::message() const {
   m += key_created ? QObject::tr(" A new key pair was created; install the public key %1 on the device.")
                          .arg(public_key_path)
                    : QObject::tr(" Public key for the device: %1").arg(public_key_path);
+  if (previous_path.isEmpty()) return m;
+  m += "\n" + QObject::tr("The file it replaced is kept as %1.").arg(previous_path);
+  if (replaced_unreadable) return m + " " + QObject::tr("It was not a readable device configuration.");
+  if (changes.isEmpty()) return m + " " + QObject::tr("Nothing changed by meaning.");
+  m += " " + QObject::tr("Changes by meaning:");
+  for (const QString& c : changes) m += "\n  • " + c;
   return m;
 }
 
@@ -120,7 +128,18 @@ DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::
       return out;
     }
     const config::StudioKey key = config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
+    // An existing file is kept (atomically) and diffed by meaning against the new one.
+    std::optional<config::ReadResult> old;
+    if (QFileInfo::exists(path)) {
+      out.previous_path = path + ".previous";
+      writeFileAtomic(out.previous_path.toStdString(), readFile(path.toStdString()));
+      old = config::readForDiff(path.toStdString());
+      if (old->body.is_null()) old.reset();
+      out.replaced_unreadable = !old;
+    }
     const config::ReadResult back = config::exportAndVerify(path.toStdString(), built.config, key.secret);
+    if (old)
+      for (const config::FieldChange& c : config::diffConfigs(*old, back).changes) out.changes << q(c.path + ": " + c.text);
     out.written = true;
     out.sha256 = q(back.sha256);
     out.key_id = q(back.key_id);

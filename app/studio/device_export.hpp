@@ -39,6 +39,12 @@ struct DeviceExportResult {
   QString public_key_path;   ///< the file to install on the device
   bool key_created = false;  ///< this export created the studio's key pair
   QStringList reasons;       ///< why nothing was written: every validation reason, or the input error
+  /// When the export replaced a file: where its bytes were kept (path + ".previous"), and what
+  /// changed by meaning (config::diffConfigs from the old file to the new one; empty when the
+  /// old file was no readable configuration, see replaced_unreadable).
+  QString previous_path;
+  QStringList changes;
+  bool replaced_unreadable = false;
   /// One paragraph for the status bar or a dialog.
   QString message() const;
 };
@@ -51,7 +57,9 @@ config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const
 QString studioKeyDir();
 
 /// Builds, validates, signs and writes the device file of `doc`'s project to `path` with the key
-/// pair in `key_dir` (created when missing). `loop`/`drive`: the controller view's settings
+/// pair in `key_dir` (created when missing). A file already at `path` is kept as
+/// `path.previous` and the result lists the changes by meaning (what an engineer checks before
+/// the file goes on the device). `loop`/`drive`: the controller view's settings
 /// (semi-active only); an unstable loop is refused. Never throws.
 DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,
                                       const control::DriveParams& drive, const QString& path,

@@ -22,6 +22,7 @@
 
 #include "device_export.hpp"
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/atomic_file.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/build_config.hpp"
@@ -33,6 +34,7 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "main_window.hpp"
@@ -328,6 +330,38 @@ class TestControllerView : public QObject {
     QVERIFY(back.ok());
     QVERIFY(back.config->settings);
     QCOMPARE(*back.config->settings->beta_slot, config::betaSlotForBeta(*back.config->settings->beta_rad));
+  }
+
+  void overwritingAFileKeepsItAndListsTheChangesByMeaning() {
+    studio::MainWindow w;  // the pulley: its settings sheet, quick to export
+    QTemporaryDir dir;
+    const QString path = dir.filePath("sheet.json"), keys = dir.filePath("keys");
+    const auto first = w.deviceExporter()->exportTo(path, keys);
+    QVERIFY2(first.written, qPrintable(first.message()));
+    QVERIFY(first.previous_path.isEmpty());
+    const std::string first_bytes = readFile(path.toStdString());
+    // The same project again: the old file is kept, nothing changed by meaning.
+    const auto same = w.deviceExporter()->exportTo(path, keys);
+    QVERIFY(same.written);
+    QCOMPARE(same.previous_path, path + ".previous");
+    QCOMPARE(readFile(same.previous_path.toStdString()), first_bytes);
+    QVERIFY(same.changes.isEmpty());
+    QVERIFY(same.message().contains("Nothing changed by meaning"));
+    // Another pretension: the diff names the field, old and new value.
+    auto* li = w.mechanismPanel()->form()->editor("li");
+    li->setValue(li->value() + 5.0);  // mm
+    const auto changed = w.deviceExporter()->exportTo(path, keys);
+    QVERIFY2(changed.written, qPrintable(changed.message()));
+    QCOMPARE(readFile(changed.previous_path.toStdString()), first_bytes);
+    QVERIFY2(!changed.changes.isEmpty(), qPrintable(changed.message()));
+    QVERIFY2(changed.changes.join("\n").contains("pretension"), qPrintable(changed.changes.join("\n")));
+    QVERIFY(w.deviceExporter()->lastDialog()->informativeText().contains(changed.changes.front()));
+    // A file that was no configuration: kept all the same, and said so.
+    writeFileAtomic(path.toStdString(), "not a device file");
+    const auto over_junk = w.deviceExporter()->exportTo(path, keys);
+    QVERIFY(over_junk.written);
+    QVERIFY(over_junk.replaced_unreadable);
+    QCOMPARE(readFile(over_junk.previous_path.toStdString()), std::string("not a device file"));
   }
 
   void anUnsafeProjectIsRefusedWithEveryReasonAndNoFile() {
