@@ -17,6 +17,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "device_export.hpp"
@@ -232,7 +233,13 @@ void MainWindow::showMechanism() {
     plot_->removeCurve("pata");
     rom_panel_->setTorqueCurve({}, {}, {});
     population_panel_->setDevice({}, {}, {});
+    mech_panel_->setSensitivities({});
     return;
+  }
+  try {
+    mech_panel_->setSensitivities(torque::calcSensitivities(mech_panel_->mechanism(), doc_->mechanismValues()));
+  } catch (const InputError&) {
+    mech_panel_->setSensitivities({});  // the curve is valid, so this is not expected; show nothing
   }
   std::vector<double> theta_rad(m.theta_deg.size());
   std::transform(m.theta_deg.begin(), m.theta_deg.end(), theta_rad.begin(), [](double d) { return degToRad(d); });

@@ -295,6 +295,43 @@ class TestStudio : public QObject {
     QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <= degToRad(sagittal) + 1e-9);
   }
 
+  void theGeneratorPanelShowsWhatOneStepOfEachEditorDoes() {
+    studio::MainWindow w;
+    widgets::MechanismPanel* panel = w.mechanismPanel();
+    const QString table = panel->sensitivityTable()->text();
+    QVERIFY(panel->sensitivityTable()->isVisibleTo(panel));
+    // alpha moves the PATA one degree per degree (eq. 4), beta the other way: the table shows
+    // the core's derivatives times one editor step.
+    const auto s = torque::calcSensitivities(panel->mechanism(), w.document()->mechanismValues());
+    for (const auto& e : s) {
+      const ParamMeta* m = findParam(panel->mechanism().params(), e.key);
+      QVERIFY(m);
+      QVERIFY(e.dpata_rad.has_value());
+      const double per_step = radToDeg(*e.dpata_rad * m->step);
+      const QString shown = QString::number(std::abs(per_step), 'f', 1);
+      QVERIFY2(table.contains(QString::fromStdString(m->symbol)) && table.contains(shown),
+               qPrintable(QString::fromStdString(m->key) + " " + shown + " in " + table));
+      if (m->key == "alpha") QVERIFY(qAbs(per_step - 1.0) < 0.05);
+      if (m->key == "beta") QVERIFY(qAbs(per_step + 0.5) < 0.05);
+    }
+    // An invalid set (an in-range value that breaks the geometry) has none: the table goes away.
+    bool broken = false;
+    for (const ParamMeta& m : panel->mechanism().params()) {
+      for (double v : {m.min_value, m.max_value}) {
+        torque::ParamValues p = panel->values();
+        p[panel->mechanism().indexOf(m.key)] = v;
+        if (panel->mechanism().checkParams(p).empty()) continue;
+        panel->form()->editor(m.key)->setValueSi(v);
+        broken = true;
+        break;
+      }
+      if (broken) break;
+    }
+    QVERIFY(broken);
+    QVERIFY(!w.document()->mechanismResult().error.isEmpty());
+    QVERIFY(!panel->sensitivityTable()->isVisibleTo(panel));
+  }
+
   void theRomViewShowsWhereTheChosenGeneratorGivesNoTorque() {
     studio::MainWindow w;
     widgets::RomPanel* rom = w.romPanel();

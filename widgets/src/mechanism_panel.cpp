@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "exo/common/units.hpp"
 #include "exo/torque/pulley_beta.hpp"
@@ -59,8 +60,16 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   layout->addWidget(task_row_);
   layout->addWidget(reset_);
   layout->addWidget(message_);
+  sensitivity_ = new QLabel;
+  sensitivity_->setObjectName("sensitivities");
+  sensitivity_->setTextFormat(Qt::RichText);
+  sensitivity_box_ = new QGroupBox(tr("What one step of each editor does"));
+  auto* sl = new QVBoxLayout(sensitivity_box_);
+  sl->addWidget(sensitivity_);
+  sensitivity_box_->hide();
   auto* outer = new QVBoxLayout(this);
   outer->addWidget(box);
+  outer->addWidget(sensitivity_box_);
   outer->addStretch(1);
 
   if (!presets_.empty()) {
@@ -123,6 +132,35 @@ void MechanismPanel::setDerived(const std::vector<std::string>& keys, const QStr
   derived_ = keys;
   derived_why_ = why;
   if (form_) rebuildForm(values());
+}
+
+void MechanismPanel::setSensitivities(const std::vector<torque::Sensitivity>& sensitivities) {
+  if (sensitivities.empty() || !mechanism_) {
+    sensitivity_box_->hide();
+    sensitivity_->clear();
+    return;
+  }
+  // The change per step, signed; a dash when no valid neighbour set gave a derivative.
+  auto signed_text = [](bool known, double v, int decimals) {
+    if (!known) return QString("—");
+    const double shown = std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;  // no "-0.00"
+    return (shown > 0.0 ? "+" : shown < 0.0 ? "−" : "") + QString::number(std::abs(shown), 'f', decimals);
+  };
+  QString rows = tr("<tr><th align='left'>+1 step</th><th align='right'>peak (N·m)</th>"
+                    "<th align='right'>PATA (°)</th></tr>");
+  for (const torque::Sensitivity& s : sensitivities) {
+    const ParamMeta* m = findParam(mechanism_->params(), s.key);
+    if (!m) continue;
+    const double step = m->step;  // SI: one click of the editor
+    rows += QString("<tr><td>%1 %2 %3</td><td align='right'>%4</td><td align='right'>%5</td></tr>")
+                .arg(QString::fromStdString(m->symbol).toHtmlEscaped())
+                .arg(QString::number(m->unit.toDisplay(step), 'g', 3))
+                .arg(QString::fromStdString(m->unit.symbol).toHtmlEscaped())
+                .arg(signed_text(s.dpeak_Nm.has_value(), s.dpeak_Nm.value_or(0.0) * step, 2),
+                     signed_text(s.dpata_rad.has_value(), radToDeg(s.dpata_rad.value_or(0.0) * step), 1));
+  }
+  sensitivity_->setText("<table cellspacing='4'>" + rows + "</table>");
+  sensitivity_box_->show();
 }
 
 void MechanismPanel::setMessage(const QString& text) {

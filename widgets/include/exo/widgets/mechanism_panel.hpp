@@ -7,10 +7,12 @@
 #include <memory>
 #include <vector>
 
+#include "exo/torque/metrics.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
 
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QVBoxLayout;
@@ -41,6 +43,10 @@ class MechanismPanel : public QWidget {
   /// Parameters whose value the studio derives (e.g. the motorised device's low-level torque
   /// from the wearer): their editors are read-only, with `why` as tooltip.
   void setDerived(const std::vector<std::string>& keys, const QString& why);
+  /// What one step of each editor does to the peak torque and the PATA (from
+  /// torque::calcSensitivities for the current values, SI per SI unit); empty hides the table.
+  void setSensitivities(const std::vector<torque::Sensitivity>& sensitivities);
+  QLabel* sensitivityTable() const { return sensitivity_; }
   /// The task-angle editor of the beta solver (deg shown, rad stored).
   ParamEditor* taskEditor() const { return task_; }
   QPushButton* solveBetaButton() const { return solve_beta_; }
@@ -61,6 +67,8 @@ class MechanismPanel : public QWidget {
   ParamForm* form_ = nullptr;
   QPushButton* reset_;
   QLabel* message_;
+  QGroupBox* sensitivity_box_;
+  QLabel* sensitivity_;
   QWidget* task_row_;
   ParamEditor* task_;
   QPushButton* solve_beta_;
