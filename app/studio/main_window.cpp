@@ -97,6 +97,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(), doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
+  connect(controller_panel_, &widgets::ControllerPanel::edited, this, [this](const QString& label) {
+    config::Project next = doc_->project();
+    next.controller = control::toMap(controller_panel_->settings());
+    doc_->edit(next, tr("Change %1").arg(label));
+  });
   controllerInputs();
   showResult();
   updateTitle();
@@ -308,6 +313,11 @@ void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
   if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
   measure_panel_->setDesign(doc_->project().rom_design);
+  try {  // checked when the project was read; the panel follows undo, redo and open
+    const control::ControllerSettings want = control::controllerSettingsFrom(doc_->project().controller);
+    if (control::toMap(controller_panel_->settings()) != control::toMap(want)) controller_panel_->setSettings(want);
+  } catch (const InputError&) {
+  }
   population_panel_->setWearer(doc_->wearer(), doc_->loadCase());
   updateTitle();
   const LoadResult& r = doc_->loadResult();

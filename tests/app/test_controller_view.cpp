@@ -7,6 +7,7 @@
 // HOME and XDG_DATA_HOME point at a temporary directory (and test-mode standard paths are on,
 // qt_test_main.hpp), so the studio's key pair is never created in the real home.
 
+#include <QUndoStack>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -330,6 +331,32 @@ class TestControllerView : public QObject {
     QVERIFY(back.ok());
     QVERIFY(back.config->settings);
     QCOMPARE(*back.config->settings->beta_slot, config::betaSlotForBeta(*back.config->settings->beta_rad));
+  }
+
+  void theSettingsArePartOfTheProjectWithUndoAndFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("gains.exoproj");
+    double edited = 0.0;
+    {
+      studio::MainWindow w;  // the settings are kept whichever generator is chosen
+      auto* kp = w.controllerPanel()->loopForm()->editor("kp_A_per_rad");
+      QVERIFY(kp);
+      const double before = kp->valueSi();
+      kp->setValueSi(before * 1.25);
+      edited = kp->valueSi();
+      QCOMPARE(w.document()->project().controller.at("kp_A_per_rad"), edited);
+      QVERIFY(w.document()->undoStack()->undoText().contains("Proportional gain"));
+      w.document()->undoStack()->undo();  // the form follows the document
+      QCOMPARE(kp->valueSi(), before);
+      QCOMPARE(w.controllerPanel()->loop().kp_A_per_rad, before);
+      w.document()->undoStack()->redo();
+      QCOMPARE(w.controllerPanel()->loop().kp_A_per_rad, edited);
+      QString error;
+      QVERIFY2(w.document()->save(path, &error), qPrintable(error));
+    }
+    studio::MainWindow w2;
+    QVERIFY(w2.openFile(path));
+    QCOMPARE(w2.controllerPanel()->loop().kp_A_per_rad, edited);
   }
 
   void overwritingAFileKeepsItAndListsTheChangesByMeaning() {

@@ -7,6 +7,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/project_file.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
@@ -108,6 +109,25 @@ TEST(ProjectFile, ABadRomDesignNamesTheKeyAndTheRange) {
   j = nlohmann::json::parse(formatProject(sample()));
   j["rom_design"]["phi_rad"] = "steep";
   expectError(j.dump(), "'rom_design.phi_rad' must be a number");
+}
+
+TEST(ProjectFile, KeepsTheControllerSettingsTheUserChanged) {
+  Project p = sample();
+  EXPECT_EQ(parseProject(formatProject(p)).controller, p.controller);  // none: defaults
+  EXPECT_FALSE(nlohmann::json::parse(formatProject(p)).contains("controller"));
+  p.controller = {{"kp_A_per_rad", 0.75}, {"max_current_A", 2.0}};
+  const Project back = parseProject(formatProject(p));
+  EXPECT_EQ(back.controller, p.controller);
+  EXPECT_DOUBLE_EQ(control::controllerSettingsFrom(back.controller).loop.kp_A_per_rad, 0.75);
+  // An unknown key or an out-of-range value names the key.
+  nlohmann::json j = nlohmann::json::parse(formatProject(p));
+  j["controller"]["kp_typo"] = 1.0;
+  expectError(j.dump(), "kp_typo");
+  j = nlohmann::json::parse(formatProject(p));
+  j["controller"]["max_current_A"] = -3.0;
+  expectError(j.dump(), "max_current_A");
+  j["controller"] = "fast";
+  expectError(j.dump(), "'controller' must be an object");
 }
 
 TEST(ProjectFile, MissingFileNamesThePath) {

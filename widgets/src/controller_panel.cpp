@@ -198,7 +198,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   settings_box->setMaximumWidth(460);
 
   for (ParamForm* f : {loop_form_, drive_form_, mode_form_})
-    connect(f, &ParamForm::changed, this, &ControllerPanel::schedule);
+    connect(f, &ParamForm::changed, this, [this, f](int index) {
+      schedule();
+      emit edited(QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label));
+    });
   setInputs(WearerSpec{}, "", {});
 }
 
@@ -212,6 +215,15 @@ ControllerPanel::~ControllerPanel() {
 DriveParams ControllerPanel::drive() const { return fromForm<DriveParams>(drive_form_, &setDriveParam); }
 LoopParams ControllerPanel::loop() const { return fromForm<LoopParams>(loop_form_, &setLoopParam); }
 ModeParams ControllerPanel::modes() const { return fromForm<ModeParams>(mode_form_, &setModeParam); }
+
+ControllerSettings ControllerPanel::settings() const { return {loop(), drive(), modes()}; }
+
+void ControllerPanel::setSettings(const ControllerSettings& s) {
+  loop_form_->setValues(loopParamValues(s.loop));  // silent: no changed()
+  drive_form_->setValues(driveParamValues(s.drive));
+  mode_form_->setValues(modeParamValues(s.modes));
+  schedule();
+}
 
 void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
                                 const torque::ParamValues& values) {

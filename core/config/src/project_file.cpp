@@ -5,6 +5,7 @@
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/control/controller_settings.hpp"
 
 namespace exo::config {
 
@@ -77,6 +78,11 @@ std::string formatProject(const Project& p) {
   const std::vector<double> rom_values = rom::toValues(p.rom_design);
   for (std::size_t i = 0; i < rom_values.size(); ++i) rom[rom::romDesignParams()[i].key] = rom_values[i];
   j["rom_design"] = rom;
+  if (!p.controller.empty()) {
+    json controller = json::object();
+    for (const auto& [k, v] : p.controller) controller[k] = v;
+    j["controller"] = controller;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -142,6 +148,14 @@ Project parseProject(const std::string& body, const std::string& source) {
       p.rom_design = rom::romDesignFromValues(values);
       rom::checkRomDesign(p.rom_design);
     });
+  }
+  if (auto it = j.find("controller"); it != j.end() && !it->is_null()) {
+    if (!it->is_object()) fail(source, "controller", "must be an object");
+    for (const auto& [k, v] : it->items()) {
+      if (!v.is_number()) fail(source, "controller." + k, "must be a number");
+      p.controller[k] = v.get<double>();
+    }
+    checked(source, [&] { control::controllerSettingsFrom(p.controller); });  // keys and ranges
   }
   return p;
 }

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/control/drive.hpp"
 #include "exo/control/mode_machine.hpp"
 #include "exo/control/position_loop.hpp"
@@ -70,6 +71,10 @@ class ControllerPanel : public QWidget {
   control::DriveParams drive() const;
   control::LoopParams loop() const;
   control::ModeParams modes() const;
+  /// All three as one value (what the project file keeps).
+  control::ControllerSettings settings() const;
+  /// Shows `settings` without emitting edited() and reruns the preview when it applies.
+  void setSettings(const control::ControllerSettings& settings);
   /// True when the project's mechanism is the motorised generator.
   bool applies() const { return applies_; }
   /// True while a run is in progress or queued.
@@ -90,6 +95,8 @@ class ControllerPanel : public QWidget {
  signals:
   /// A run's outcome (or the not-applicable message) is on screen.
   void shown();
+  /// The user changed a setting; `label` names it (for the undo history).
+  void edited(const QString& label);
 
  private:
   void schedule();

@@ -13,6 +13,8 @@
 // "mechanism" is optional; its params are checked by the torque layer that applies them.
 // "rom_design" (the shoulder structure of the range-of-motion view, keys from
 // rom::romDesignParams()) is optional on reading: files from before it get the default design.
+// "controller" (optional, {key: SI value}) holds the controller preview's settings the user
+// changed, keys from control::controllerSettingsFrom's tables; absent keys take the defaults.
 // Reading never crashes and never half-applies: it returns a whole project or an error that
 // names the file, the key and the problem. Saving is atomic.
 
@@ -42,6 +44,7 @@ struct Project {
   LoadCase task;
   std::optional<ProjectMechanism> mechanism;
   rom::RomDesign rom_design;  ///< the shoulder structure checked in the range-of-motion view
+  std::map<std::string, double> controller;  ///< controller preview settings (SI), by key
   bool operator==(const Project&) const = default;
 };
 
