@@ -55,8 +55,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(rom_panel_, tr("Range of motion"));
-  measure_panel_ = new widgets::MeasurePanel;  // measured ROM beside this design's simulated one
-  measure_panel_->setDesign(rom_panel_->design());  // and again in showResult()
+  measure_panel_ = new widgets::MeasurePanel;  // its ROM design follows the project: showResult()
   tabs_->addTab(measure_panel_, tr("Measure"));
   population_panel_ = new widgets::PopulationPanel;
   tabs_->addTab(population_panel_, tr("Who it fits"));
@@ -239,17 +238,25 @@ void MainWindow::showMechanism() {
     rom_panel_->setTorqueCurve({}, {}, {});
     population_panel_->setDevice({}, {}, {});
     mech_panel_->setSensitivities({});
+    sensitivities_for_.clear();
     return;
   }
-  try {
-    mech_panel_->setSensitivities(torque::calcSensitivities(mech_panel_->mechanism(), doc_->mechanismValues()));
-  } catch (const InputError&) {
-    mech_panel_->setSensitivities({});  // the curve is valid, so this is not expected; show nothing
+  // Sensitivities cost two curves per parameter: only when the mechanism itself changed (a
+  // wearer edit changes the motorised tau_low, and so the values, but not e.g. the pulley's).
+  const torque::ParamValues values = doc_->mechanismValues();
+  if (mech_panel_->mechanism().id() != sensitivities_for_id_ || values != sensitivities_for_) {
+    sensitivities_for_id_ = mech_panel_->mechanism().id();
+    sensitivities_for_ = values;
+    try {
+      mech_panel_->setSensitivities(torque::calcSensitivities(mech_panel_->mechanism(), values));
+    } catch (const InputError&) {
+      mech_panel_->setSensitivities({});  // the curve is valid, so this is not expected; show nothing
+    }
   }
   std::vector<double> theta_rad(m.theta_deg.size());
   std::transform(m.theta_deg.begin(), m.theta_deg.end(), theta_rad.begin(), [](double d) { return degToRad(d); });
   const torque::Preset* preset = doc_->currentPreset();
-  if (preset) population_panel_->setDevice(QString::fromStdString(preset->name), preset->mechanism, doc_->mechanismValues());
+  if (preset) population_panel_->setDevice(QString::fromStdString(preset->name), preset->mechanism, values);
   rom_panel_->setTorqueCurve(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
                              std::move(theta_rad), m.torque_Nm);
   const QColor orange(0xff, 0x7f, 0x0e);

@@ -4,6 +4,8 @@
 
 #include <QMainWindow>
 #include <QStringList>
+#include <string>
+#include <vector>
 
 class QLabel;
 class QTabWidget;
@@ -64,6 +66,8 @@ class MainWindow : public QMainWindow {
   bool confirmDiscard();
 
   QString lastError_;
+  std::string sensitivities_for_id_;        ///< mechanism id and values of the shown sensitivities
+  std::vector<double> sensitivities_for_;
   StudioDocument* doc_;
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;

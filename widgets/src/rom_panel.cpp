@@ -55,8 +55,7 @@ void RomPanel::setTorqueCurve(const QString& name, std::vector<double> theta_rad
   recompute();
 }
 
-QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::RomRanges& ranges) {
-  const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety) {
   auto deg = [](double rad) { return QString::number(radToDeg(rad), 'f', 1); };
   QString rows = tr("<tr><td>Safety limit (exoskeleton at %1°)</td><td align='right'><b>%2°</b></td></tr>")
                      .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
@@ -101,7 +100,8 @@ void RomPanel::recompute() {
     const double sagittal_with = radToDeg(measured.at(0).with_rad);
     plot_->setCurve("measured", tr("Measured"),
                     {-90.0, 90.0}, {sagittal_with, sagittal_with}, QPen(Qt::darkGray, 1.5, Qt::DashLine));
-    const double limit_deg = radToDeg(rom::calcSafetyCheck(d, ranges).wearer_limit_rad);
+    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+    const double limit_deg = radToDeg(safety.wearer_limit_rad);
     plot_->setCurve("safety", tr("Safety limit"),
                     {-90.0, 90.0}, {limit_deg, limit_deg}, QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
     QString rows;
@@ -118,7 +118,7 @@ void RomPanel::recompute() {
             .arg(radToDeg(ranges.sagittal_max.angle_rad), 0, 'f', 1)
             .arg(radToDeg(ranges.horizontalRange()), 0, 'f', 1)
             .arg(100.0 * map_.free_fraction, 0, 'f', 1)
-            .arg(rows, torqueLimitsHtml(d, ranges)));
+            .arg(rows, torqueLimitsHtml(d, safety)));
   } catch (const InputError& e) {
     plot_->removeCurve("envelope");
     summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");

@@ -11,6 +11,7 @@
 #include "exo/rom/design.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
+#include "exo/rom/torque_limits.hpp"
 
 #include <vector>
 
@@ -42,7 +43,7 @@ class RomPanel : public QWidget {
 
  private:
   void recompute();
-  QString torqueLimitsHtml(const rom::RomDesign& d, const rom::RomRanges& ranges);
+  QString torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety);
 
   ParamForm* form_;
   CurvePlot* plot_;
