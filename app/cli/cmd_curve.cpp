@@ -27,8 +27,6 @@ struct CurveFlags {
 };
 
 void runCurve(const CurveFlags& f) {
-  const Configured c = configure(f.preset);
-  requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
   std::optional<Wearer> wearer;
   LoadCase load;
   load.elbow_flexion_rad = degToRad(f.elbow_deg);
@@ -37,6 +35,8 @@ void runCurve(const CurveFlags& f) {
     wearer = makeWearerFromFlags(f.wearer);
     checkLoadCase(*wearer, load);
   }
+  const Configured c = configure(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
+  requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const torque::Curve curve = c.mech->calcCurve(c.params, grid);
   if (!curve.valid()) throw InputError("params", curve.invalid_reason);

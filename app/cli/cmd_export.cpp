@@ -25,6 +25,7 @@
 #include "exo/config/motorised_levels.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
 #include "output.hpp"
@@ -111,16 +112,19 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
         t.model[i] = x;
       };
     }
-    ControllerGains& g = t.semi.controller;
-    real("controller.control_rate_Hz", {&g.control_rate_Hz});
-    real("controller.kp_A_per_rad", {&g.kp_A_per_rad});
-    real("controller.ki_A_per_rad_s", {&g.ki_A_per_rad_s});
-    real("controller.kd_A_s_per_rad", {&g.kd_A_s_per_rad});
-    real("controller.velocity_ff_A_s_per_rad", {&g.velocity_ff_A_s_per_rad});
-    real("controller.acceleration_ff_A_s2_per_rad", {&g.acceleration_ff_A_s2_per_rad});
-    real("controller.max_velocity_rad_per_s", {&g.max_velocity_rad_per_s});
-    real("controller.max_acceleration_rad_per_s2", {&g.max_acceleration_rad_per_s2});
-    real("controller.current_limit_A", {&g.current_limit_A});
+    // The controller section is the preview's loop (controllerGainsOf): a gain set here changes
+    // that loop's setting, so the stability check sees it too.
+    for (const ControllerGainKey& g : controllerGainKeys()) {
+      const std::string key = std::string("controller.") + g.file_key;
+      const std::string settings_key = g.settings_key;
+      s[key] = [&t, key, settings_key](const std::string& v) {
+        const double x = parseNumber(key, v);
+        checkSet(key, x);
+        std::map<std::string, double> values = control::toMap(t.controller);
+        values[settings_key] = x;
+        t.controller = control::controllerSettingsFrom(values);
+      };
+    }
   } else {
     PassiveSettings& p = t.passive.settings;
     real("settings.spring_stiffness_N_per_m", {&p.spring_stiffness_N_per_m});
@@ -174,8 +178,6 @@ void applySets(const std::vector<std::string>& sets, std::map<std::string, Sette
 void runExport(const ExportFlags& f) {
   const DeviceKind kind = kindFromFlag(f.device);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
-  if (f.task_deg && f.beta_deg)
-    throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
   const std::string preset_name = f.preset ? *f.preset : defaultPresetName(kind);
   const torque::Preset preset = torque::findPreset(preset_name, defaultAssetSearchPath());
   Targets t = exportInputsFromPreset(kind, preset);
@@ -207,7 +209,8 @@ void runExport(const ExportFlags& f) {
   } catch (const std::exception& e) {
     throw InputError("key", std::string(e.what()) + " (create the studio's key pair with `exostudio-cli keygen`)");
   }
-  const ReadResult check = exportAndVerify(f.output, config, secret);
+  const ExportOutcome outcome = exportReplacing(f.output, config, secret);  // keeps F.previous
+  const ReadResult& check = outcome.back;
   const PublicKey own = publicKeyOf(secret);
 
   if (config.device.kind == DeviceKind::SemiActive) {
@@ -244,6 +247,11 @@ void runExport(const ExportFlags& f) {
     j["key_id"] = key_id;
     j["body"] = toBody(config);
     if (levels) j["levels_model"] = levels->model;
+    j["previous_path"] = outcome.previous_path ? nlohmann::json(*outcome.previous_path) : nlohmann::json(nullptr);
+    j["replaced_unreadable"] = outcome.replaced_unreadable;
+    nlohmann::json changes = nlohmann::json::array();
+    for (const FieldChange& c : outcome.changes) changes.push_back({{"path", c.path}, {"text", c.text}});
+    j["changes"] = changes;
     printJson(j);
     return;
   }
@@ -261,6 +269,13 @@ void runExport(const ExportFlags& f) {
   } else {
     std::cout << "Settings sheet for " << toString(config.device.kind) << " (" << config.device.model << ")\n";
   }
+  if (outcome.previous_path) {
+    std::cout << "The file it replaced is kept as " << *outcome.previous_path << ".";
+    if (outcome.replaced_unreadable) std::cout << " It was not a readable device configuration.\n";
+    else if (outcome.changes.empty()) std::cout << " Nothing changed by meaning.\n";
+    else std::cout << " Changes by meaning:\n";
+    for (const FieldChange& c : outcome.changes) std::cout << "  " << c.path << ": " << c.text << "\n";
+  }
 }
 
 void registerExport(CLI::App& app) {
@@ -270,9 +285,10 @@ void registerExport(CLI::App& app) {
   cmd->add_option("--device", flags.device, "semi-active (default), pulley or spring-cam")->capture_default_str();
   cmd->add_option("--preset", flags.preset, "Mechanism preset (name or .json path); default motorised_hit_sase, "
                                             "pulley_hit_pose or spring_cam for the device");
-  auto* task = cmd->add_option("--task-deg", flags.task_deg, "Semi-active: task angle = PATA (deg), 90-150");
-  auto* beta = cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
-  task->excludes(beta);
+  cmd->add_option("--task-deg", flags.task_deg,
+                  "Semi-active: task angle (deg), 90-150; sets beta so the PATA is there unless "
+                  "--beta-deg is given too, then it is recorded as the task");
+  cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
   cmd->add_option("--serial", flags.serial, "Device serial number");
   cmd->add_option("--model", flags.model, "Device model name");
   cmd->add_option("--firmware-min", flags.firmware_min, "Oldest firmware that may load the file (x.y.z)");

@@ -12,6 +12,7 @@
 #include "exo/torque/population.hpp"
 #include "output.hpp"
 #include "preset_flags.hpp"
+#include "wearer_flags.hpp"
 
 namespace exo::cli {
 namespace {
@@ -26,6 +27,7 @@ struct PopulationFlags {
   std::string table = "winter";
   double elbow_deg = 0.0;
   double tool_kg = 0.0;
+  std::optional<double> fitted_height_m, fitted_mass_kg;
   OutputFlags out;
 };
 
@@ -52,7 +54,18 @@ std::pair<double, double> parseBand(const std::string& s) {
 }
 
 void runPopulation(const PopulationFlags& f) {
-  const Configured c = configure(f.preset);
+  // The wearer the setting was fitted for (the motorised low level follows them, as in the
+  // studio); the grid's table, and its sex when the grid has one.
+  std::optional<Wearer> fitted;
+  if (f.fitted_height_m || f.fitted_mass_kg) {
+    WearerFlags w;
+    w.height_m = f.fitted_height_m;
+    w.mass_kg = f.fitted_mass_kg;
+    w.sex = f.sex == "f" ? "f" : "m";
+    w.table = f.table;
+    fitted = makeWearerFromFlags(w);
+  }
+  const Configured c = configure(f.preset, fitted ? &*fitted : nullptr);
   const auto [lo, hi] = parseBand(f.band);
   requireInRange("Stature grid size", "heights", f.heights, 1, 1000, "");
   requireInRange("Mass grid size", "masses", f.masses, 1, 1000, "");
@@ -92,6 +105,7 @@ void runPopulation(const PopulationFlags& f) {
     j["inputs"]["table"] = f.table;
     j["inputs"]["elbow_deg"] = f.elbow_deg;
     j["inputs"]["tool_kg"] = f.tool_kg;
+    j["inputs"]["fitted_wearer"] = fitted ? wearerInputsJson(fitted->spec) : nlohmann::json(nullptr);
     j["params"] = paramsJson(*c.mech, c.params);
     j["assist_torque_Nm"] = r.assist_Nm;
     j["cells_total"] = r.cells.size();
@@ -145,6 +159,9 @@ void registerPopulation(CLI::App& app) {
   cmd->add_option("--table", flags.table, "Segment table: winter or deleva")->capture_default_str();
   cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0-150")->capture_default_str();
   cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass in the hand (kg), 0-25")->capture_default_str();
+  cmd->add_option("--height", flags.fitted_height_m,
+                  "Stature (m) of the wearer the setting is fitted for (the motorised low level follows them)");
+  cmd->add_option("--weight", flags.fitted_mass_kg, "Body mass (kg) of the wearer the setting is fitted for");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runPopulation(flags); });
 }

@@ -15,6 +15,7 @@
 #include "exo/control/preview_setup.hpp"
 #include "exo/common/asset_dir.hpp"
 #include "exo/control/motorised_assist_model.hpp"
+#include "exo/torque/for_wearer.hpp"
 #include "exo/torque/preset.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
@@ -111,7 +112,7 @@ Setup makeSetup(const PreviewFlags& f) {
     throw InputError("preset", "preset '" + f.preset + "' is a " + preset.mechanism +
                                    " mechanism; the controller preview needs a motorised one");
   s.mech_params = preset.params;
-  s.mech_params[torque::motorised_param::kTauLow] = calcTargetTorque(s.in.wearer);
+  s.mech_params = torque::motorisedSetForWearer(s.in.wearer, s.mech_params);
   s.preset_origin = preset.origin;
   if (!f.trajectory.empty() && !f.script.empty())
     throw InputError("trajectory", "give either --trajectory FILE or --script NAME, not both");

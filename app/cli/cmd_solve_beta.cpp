@@ -12,6 +12,7 @@
 #include "exo/torque/pulley_beta.hpp"
 #include "preset_flags.hpp"
 #include "output.hpp"
+#include "wearer_flags.hpp"
 
 namespace exo::cli {
 namespace {
@@ -19,34 +20,38 @@ namespace {
 struct SolveBetaFlags {
   double task_deg = 0.0;
   std::string preset = "pulley_hit_pose";
+  WearerFlags wearer;
   OutputFlags out;
 };
 
 void runSolveBeta(const SolveBetaFlags& f) {
   requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
-  const Configured rope = loadRopePreset(f.preset);
+  std::optional<Wearer> wearer;
+  if (f.wearer.given()) wearer = makeWearerFromFlags(f.wearer);
+  const Configured rope = loadRopePreset(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
   const torque::Preset& preset = rope.preset;
   const auto& mech = rope.mech;
   const torque::BetaSolution s =
-      torque::solveBetaForPata(*mech, preset.params, degToRad(f.task_deg));
+      torque::solveBetaForPata(*mech, rope.params, degToRad(f.task_deg));
   const bool motorised = mech->id() == "motorised";
   double d = 0.0, x_n = 0.0;
   long long counts = 0;
   if (motorised) {
     using namespace torque::motorised_param;
-    d = torque::calcPulleyTravel(preset.params[kR2], s.beta_rad);
-    x_n = -d / std::tan(preset.params[kDelta]);
+    d = torque::calcPulleyTravel(rope.params[kR2], s.beta_rad);
+    x_n = -d / std::tan(rope.params[kDelta]);
     counts = static_cast<long long>(torque::calcEncoderCounts(x_n));
   }
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "solve-beta";
-    j["inputs"] = {{"task_deg", f.task_deg}, {"preset", f.preset}};
+    j["inputs"] = {{"task_deg", f.task_deg}, {"preset", f.preset},
+                   {"wearer", wearer ? wearerInputsJson(wearer->spec) : nlohmann::json(nullptr)}};
     j["mechanism"] = mech->id();
     j["beta_deg"] = radToDeg(s.beta_rad);
     j["pata_deg"] = radToDeg(s.pata_rad);
     j["reachable_deg"] = {radToDeg(s.reach_lo_rad), radToDeg(s.reach_hi_rad)};
-    j["rail_position_m"] = preset.params[mech->indexOf("r2")] * std::tan(s.beta_rad);
+    j["rail_position_m"] = rope.params[mech->indexOf("r2")] * std::tan(s.beta_rad);
     if (motorised) {
       j["pulley_travel_m"] = d;
       j["pata_nut_travel_m"] = x_n;
@@ -73,6 +78,7 @@ void registerSolveBeta(CLI::App& app) {
   cmd->add_option("--preset", flags.preset,
                   "Rope-generator preset name or .json file (pulley_hit_pose, motorised_hit_sase)")
       ->capture_default_str();
+  addWearerFlags(cmd, flags.wearer, false);
   cmd->add_flag("--json", flags.out.json, "Print one JSON object");
   cmd->callback([] { runSolveBeta(flags); });
 }

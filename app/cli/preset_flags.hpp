@@ -16,6 +16,7 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
 
@@ -56,7 +57,21 @@ inline double parseDisplayNumber(const std::string& key, const std::string& text
   return v;
 }
 
-inline Configured configure(const PresetFlags& flags) {
+/// With a wearer, the parameters the mechanism takes from the wearer (torque::setForWearer: the
+/// motorised tau_low) follow it, as in the studio; --set of such a key is then refused.
+inline void applyWearer(Configured& c, const std::vector<std::string>& sets, const Wearer* wearer) {
+  if (!wearer) return;
+  for (const std::string& key : torque::wearerDerivedKeys(c.mech->id()))
+    for (const auto& s : sets)
+      if (s.rfind(key + "=", 0) == 0)
+        throw InputError("set", "--set " + key + " is not accepted with a wearer: it follows the wearer "
+                                "(50 % of the arm load at 90 deg, seed 002); leave out --height and "
+                                "--weight to set it by hand");
+  c.params = torque::setForWearer(c.mech->id(), *wearer, c.params);
+}
+
+/// The preset with --set applied, then the wearer's part (applyWearer) when `wearer` is given.
+inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nullptr) {
   Configured c;
   c.preset = torque::findPreset(flags.preset, defaultAssetSearchPath());
   c.mech = torque::makeMechanism(c.preset.mechanism);
@@ -71,16 +86,17 @@ inline Configured configure(const PresetFlags& flags) {
     const double display = parseDisplayNumber(key, s.substr(eq + 1));
     c.params = torque::setParam(*c.mech, c.params, key, meta.unit.fromDisplay(display));
   }
+  applyWearer(c, flags.sets, wearer);
   const std::string problem = c.mech->checkParams(c.params);
   if (!problem.empty())
     throw InputError("params", "the parameter set is outside the mechanism's geometry: " + problem);
   return c;
 }
 
-/// The parameters as JSON: [{key, label, symbol, unit, value, value_si, si_unit}].
 /// A rope-generator preset (pulley or motorised) with its mechanism, for the commands that only
-/// make sense for those (solve-beta, mechanism-svg). InputError for any other preset.
-inline Configured loadRopePreset(const std::string& name) {
+/// make sense for those (solve-beta, mechanism-svg), for `wearer` when given (applyWearer).
+/// InputError for any other preset.
+inline Configured loadRopePreset(const std::string& name, const Wearer* wearer = nullptr) {
   Configured c;
   c.preset = torque::findPreset(name, defaultAssetSearchPath());
   if (c.preset.mechanism != "pulley" && c.preset.mechanism != "motorised")
@@ -88,9 +104,11 @@ inline Configured loadRopePreset(const std::string& name) {
                                    " mechanism: this command needs a rope generator (pulley or motorised)");
   c.mech = torque::makeMechanism(c.preset.mechanism);
   c.params = c.preset.params;
+  applyWearer(c, {}, wearer);
   return c;
 }
 
+/// The parameters as JSON: [{key, label, symbol, unit, value, value_si, si_unit}].
 inline nlohmann::json paramsJson(const torque::Mechanism& mech, const torque::ParamValues& p) {
   nlohmann::json a = nlohmann::json::array();
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -20,21 +20,13 @@
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/torque/motorised.hpp"
-#include "exo/widgets/controller_panel.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
 
 namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
-
-void checkGain(const std::string& key, double value) {
-  if (const config::FieldNode* f = config::findBodyField("controller." + key)) {
-    ParamMeta m = f->param;
-    m.key = "controller." + key;
-    checkParam(m, value);
-  }
-}
 }  // namespace
 
 QString DeviceExportResult::message() const {
@@ -57,30 +49,6 @@ QString DeviceExportResult::message() const {
   return m;
 }
 
-// D-STUDIO-CONTROL-2: the semi-active file carries the gains the controller view previews.
-config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const control::DriveParams& drive) {
-  config::ControllerGains g;
-  g.control_rate_Hz = loop.rate_Hz;
-  g.kp_A_per_rad = loop.kp_A_per_rad;
-  g.ki_A_per_rad_s = loop.ki_A_per_rad_s;
-  g.kd_A_s_per_rad = loop.kd_A_s_per_rad;
-  g.velocity_ff_A_s_per_rad = loop.kv_A_s_per_rad;
-  g.acceleration_ff_A_s2_per_rad = loop.ka_A_s2_per_rad;
-  g.max_velocity_rad_per_s = loop.max_velocity_rad_s;
-  g.max_acceleration_rad_per_s2 = loop.max_acceleration_rad_s2;
-  g.current_limit_A = drive.max_current_A;
-  checkGain("control_rate_Hz", g.control_rate_Hz);
-  checkGain("kp_A_per_rad", g.kp_A_per_rad);
-  checkGain("ki_A_per_rad_s", g.ki_A_per_rad_s);
-  checkGain("kd_A_s_per_rad", g.kd_A_s_per_rad);
-  checkGain("velocity_ff_A_s_per_rad", g.velocity_ff_A_s_per_rad);
-  checkGain("acceleration_ff_A_s2_per_rad", g.acceleration_ff_A_s2_per_rad);
-  checkGain("max_velocity_rad_per_s", g.max_velocity_rad_per_s);
-  checkGain("max_acceleration_rad_per_s2", g.max_acceleration_rad_per_s2);
-  checkGain("current_limit_A", g.current_limit_A);
-  return g;
-}
-
 QString studioKeyDir() {
   // The same directory as `exostudio-cli keygen` and `export`: one key pair per user, whichever
   // tool signs, so one public key on the device verifies both.
@@ -91,58 +59,50 @@ QString studioKeyDir() {
   }
 }
 
-DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,
-                                      const control::DriveParams& drive, const QString& path,
-                                      const QString& key_dir) {
+ProjectExport exportInputsOf(const StudioDocument& doc) {
+  const config::Project& project = doc.project();
+  const torque::Preset* preset = doc.currentPreset();
+  if (!project.mechanism || !preset)
+    throw InputError("mechanism", "the project has no installed torque generator; choose a preset in the "
+                                  "Torque generator panel");
+  const auto kind = config::deviceKindForMechanism(preset->mechanism);
+  if (!kind)
+    throw InputError("mechanism", "the " + preset->mechanism + " generator has no device file; choose "
+                                  "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
+  torque::Preset edited = *preset;
+  edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
+  edited.origin = "project mechanism (" + preset->name + ")";
+  ProjectExport out{config::exportInputsFromPreset(*kind, edited), {}, makeWearer(project.wearer)};
+  if (*kind == config::DeviceKind::SemiActive) {
+    // The project's controller settings (D-STUDIO-CONTROL-2), its beta (D-STUDIO-CONTROL-4) and
+    // its task angle, recorded as the task the rod was set for.
+    out.inputs.controller = control::controllerSettingsFrom(project.controller);
+    out.rail.beta_rad = edited.params[torque::motorised_param::kBeta];
+    out.rail.task_rad = project.task.task_angle_rad;
+  }
+  return out;
+}
+
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path, const QString& key_dir) {
   DeviceExportResult out;
   out.path = path;
   try {
-    const config::Project& project = doc.project();
-    const torque::Preset* preset = doc.currentPreset();
-    if (!project.mechanism || !preset)
-      throw InputError("mechanism", "the project has no installed torque generator; choose a preset in the "
-                                    "Torque generator panel");
-    const auto kind = config::deviceKindForMechanism(preset->mechanism);
-    if (!kind)
-      throw InputError("mechanism", "the " + preset->mechanism + " generator has no device file; choose "
-                                    "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
-    torque::Preset edited = *preset;
-    edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
-    edited.origin = "project mechanism (" + preset->name + ")";
-    config::ExportInputs in = config::exportInputsFromPreset(*kind, edited);
-    config::RailSetting rail;
-    if (*kind == config::DeviceKind::SemiActive) {
-      // D-STUDIO-CONTROL-2: the loop the view previews, refused when it is unstable.
-      const control::StabilityReport st = control::calcLoopStability(drive, loop);
-      if (!st.stable)
-        throw InputError("controller", "the controller gains make the position loop unstable: " + st.summary);
-      in.semi.controller = controllerGainsOf(loop, drive);
-      rail.beta_rad = edited.params[torque::motorised_param::kBeta];  // D-STUDIO-CONTROL-4
-    }
-    const Wearer wearer = makeWearer(project.wearer);
-    const config::BuiltConfig built = config::buildDeviceConfig(in, wearer, rail, false, kVersion);
+    const ProjectExport e = exportInputsOf(doc);
+    const config::BuiltConfig built = config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     out.device_kind = q(config::toString(built.config.device.kind));
     const std::vector<std::string> reasons = config::validateConfig(built.config);
-    if (!reasons.empty()) {
+    if (!reasons.empty()) {  // before a key is made or a file touched
       for (const auto& r : reasons) out.reasons << q(r);
       return out;
     }
     const config::StudioKey key = config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
-    // An existing file is kept (atomically) and diffed by meaning against the new one.
-    std::optional<config::ReadResult> old;
-    if (QFileInfo::exists(path)) {
-      out.previous_path = path + ".previous";
-      writeFileAtomic(out.previous_path.toStdString(), readFile(path.toStdString()));
-      old = config::readForDiff(path.toStdString());
-      if (old->body.is_null()) old.reset();
-      out.replaced_unreadable = !old;
-    }
-    const config::ReadResult back = config::exportAndVerify(path.toStdString(), built.config, key.secret);
-    if (old)
-      for (const config::FieldChange& c : config::diffConfigs(*old, back).changes) out.changes << q(c.path + ": " + c.text);
+    const config::ExportOutcome done = config::exportReplacing(path.toStdString(), built.config, key.secret);
+    if (done.previous_path) out.previous_path = q(*done.previous_path);
+    out.replaced_unreadable = done.replaced_unreadable;
+    for (const config::FieldChange& c : done.changes) out.changes << q(c.path + ": " + c.text);
     out.written = true;
-    out.sha256 = q(back.sha256);
-    out.key_id = q(back.key_id);
+    out.sha256 = q(done.back.sha256);
+    out.key_id = q(done.back.key_id);
     out.public_key_path = q(key.paths.public_path);
     out.key_created = key.created;
   } catch (const config::UnsafeConfigError& e) {
@@ -153,9 +113,8 @@ DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::
   return out;
 }
 
-DeviceExporter::DeviceExporter(QWidget* window, StudioDocument* doc, widgets::ControllerPanel* controller,
-                               QStatusBar* status)
-    : QObject(window), window_(window), doc_(doc), controller_(controller), status_(status) {}
+DeviceExporter::DeviceExporter(QWidget* window, StudioDocument* doc, QStatusBar* status)
+    : QObject(window), window_(window), doc_(doc), status_(status) {}
 
 void DeviceExporter::exportInteractively() {
   QString path = QFileDialog::getSaveFileName(window_, tr("Export device configuration"), QString(),
@@ -166,8 +125,7 @@ void DeviceExporter::exportInteractively() {
 }
 
 DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& key_dir) {
-  const DeviceExportResult r = exportDeviceConfig(*doc_, controller_->loop(), controller_->drive(), path,
-                                                  key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  const DeviceExportResult r = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
   status_->showMessage(r.written ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
                                  : tr("Device configuration refused: %n reason(s)", "", static_cast<int>(r.reasons.size())));
   if (dialog_) dialog_->deleteLater();

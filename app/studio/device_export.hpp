@@ -3,7 +3,8 @@
 // export path (device_export.hpp, the one the CLI uses), signed with the studio's own Ed25519
 // key pair and written atomically.
 //   * motorised mechanism -> the semi-active file: the level table of core/torque's motorised
-//     model for the wearer at the project's rail angle beta, with the controller view's gains;
+//     model for the wearer at the project's rail angle beta, the project's task angle recorded,
+//     the gains of the project's controller settings (refused when the loop is unstable);
 //   * pulley / spring_cam -> the passive settings sheet from the project's mechanism values.
 // An unsafe or impossible configuration is refused with every reason and nothing is written.
 // The key pair is the CLI's (exostudio-cli keygen): $XDG_CONFIG_HOME/exostudio or
@@ -15,16 +16,11 @@
 #include <optional>
 
 #include "exo/config/device_config.hpp"
-#include "exo/control/drive.hpp"
-#include "exo/control/position_loop.hpp"
+#include "exo/config/device_export.hpp"
 
 class QMessageBox;
 class QStatusBar;
 class QWidget;
-
-namespace exo::widgets {
-class ControllerPanel;
-}
 
 namespace exo::studio {
 
@@ -49,29 +45,31 @@ struct DeviceExportResult {
   QString message() const;
 };
 
-/// The motor loop settings the semi-active file carries, from the controller view's settings.
-/// Each value is checked against the file format's range (InputError naming the key).
-config::ControllerGains controllerGainsOf(const control::LoopParams& loop, const control::DriveParams& drive);
-
 /// The studio's key directory, the CLI's default: config::keyPathsIn("").dir.
 QString studioKeyDir();
 
+/// What core/config's export path builds from the project (the inputs `exostudio-cli export`
+/// builds from its flags): the device kind's inputs, the rail setting and the wearer.
+/// InputError when the project has no exportable mechanism.
+struct ProjectExport {
+  config::ExportInputs inputs;
+  config::RailSetting rail;
+  Wearer wearer;
+};
+ProjectExport exportInputsOf(const StudioDocument& doc);
+
 /// Builds, validates, signs and writes the device file of `doc`'s project to `path` with the key
-/// pair in `key_dir` (created when missing). A file already at `path` is kept as
-/// `path.previous` and the result lists the changes by meaning (what an engineer checks before
-/// the file goes on the device). `loop`/`drive`: the controller view's settings
-/// (semi-active only); an unstable loop is refused. Never throws.
-DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const control::LoopParams& loop,
-                                      const control::DriveParams& drive, const QString& path,
-                                      const QString& key_dir);
+/// pair in `key_dir` (created when missing), through core/config's exportReplacing: a file
+/// already at `path` is kept as `path.previous` and the result lists the changes by meaning.
+/// Never throws.
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path, const QString& key_dir);
 
 /// The menu action's side: asks for the file, exports, shows the outcome in the status bar and
 /// in a non-modal message box (so nothing blocks; tests read lastDialog()).
 class DeviceExporter : public QObject {
   Q_OBJECT
  public:
-  DeviceExporter(QWidget* window, StudioDocument* doc, widgets::ControllerPanel* controller,
-                 QStatusBar* status);
+  DeviceExporter(QWidget* window, StudioDocument* doc, QStatusBar* status);
   /// File dialog, then exportTo().
   void exportInteractively();
   /// Exports to `path` with the studio's key directory (or `key_dir` when given).
@@ -82,7 +80,6 @@ class DeviceExporter : public QObject {
  private:
   QWidget* window_;
   StudioDocument* doc_;
-  widgets::ControllerPanel* controller_;
   QStatusBar* status_;
   QMessageBox* dialog_ = nullptr;
 };

@@ -32,6 +32,15 @@
 
 namespace exo::studio {
 
+namespace {
+// Results are SI; the plots are in degrees.
+std::vector<double> toDegrees(const std::vector<double>& rad) {
+  std::vector<double> deg(rad.size());
+  std::transform(rad.begin(), rad.end(), deg.begin(), [](double r) { return radToDeg(r); });
+  return deg;
+}
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Exo Studio"));
   doc_ = new StudioDocument(this);
@@ -39,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
   mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90° (seed 002)"));
+  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
   summary_ = new QLabel;
   summary_->setObjectName("summary");
@@ -77,9 +87,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
-  exporter_ = new DeviceExporter(this, doc_, controller_panel_, statusBar());
+  exporter_ = new DeviceExporter(this, doc_, statusBar());
   buildMenus();
-  connect(panel_, &widgets::WearerPanel::changed, this, &MainWindow::onPanelChanged);
+  connect(panel_, &widgets::WearerPanel::edited, this, [this](const QString& label) {
+    config::Project next = doc_->project();
+    next.wearer = panel_->wearerSpec();
+    next.task = panel_->loadCase();  // the shown fields over the project's task: nothing else lost
+    doc_->edit(next, label);
+  });
   connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
     if (mech_panel_->presets().empty()) return;
     doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
@@ -116,30 +131,6 @@ bool MainWindow::selectView(const QString& name) {
       return true;
     }
   return false;
-}
-
-namespace {
-// The name of the first field that differs, for the undo history ("Change Body mass").
-QString changedField(const config::Project& a, const config::Project& b) {
-  const auto& wp = wearerParams();
-  const auto& lp = loadCaseParams();
-  auto name = [](const ParamMeta& m) { return QString::fromStdString(m.label); };
-  if (a.wearer.height_m != b.wearer.height_m) return name(wp[0]);
-  if (a.wearer.mass_kg != b.wearer.mass_kg) return name(wp[1]);
-  if (a.wearer.sex != b.wearer.sex) return QObject::tr("Sex");
-  if (a.wearer.table != b.wearer.table) return QObject::tr("Segment table");
-  if (a.task.elbow_flexion_rad != b.task.elbow_flexion_rad) return name(lp[0]);
-  if (a.task.tool_mass_kg != b.task.tool_mass_kg) return name(lp[1]);
-  if (a.task.tool_distance_m != b.task.tool_distance_m) return name(lp[2]);
-  return QObject::tr("Device part");
-}
-}  // namespace
-
-void MainWindow::onPanelChanged() {
-  config::Project next = doc_->project();
-  next.wearer = panel_->wearerSpec();
-  next.task = panel_->loadCase();
-  doc_->edit(next, tr("Change %1").arg(changedField(doc_->project(), next)));
 }
 
 void MainWindow::buildMenus() {
@@ -235,32 +226,20 @@ void MainWindow::showMechanism() {
   if (!m.error.isEmpty() || m.torque_Nm.empty()) {
     plot_->removeCurve("assist");
     plot_->removeCurve("pata");
-    rom_panel_->setTorqueCurve({}, {}, {});
-    population_panel_->setDevice({}, {}, {});
+    rom_panel_->setTorqueZones({}, {}, false);
+    population_panel_->setInputs(doc_->wearer(), doc_->loadCase(), {}, {}, {});
     mech_panel_->setSensitivities({});
-    sensitivities_for_.clear();
     return;
   }
-  // Sensitivities cost two curves per parameter: only when the mechanism itself changed (a
-  // wearer edit changes the motorised tau_low, and so the values, but not e.g. the pulley's).
-  const torque::ParamValues values = doc_->mechanismValues();
-  if (mech_panel_->mechanism().id() != sensitivities_for_id_ || values != sensitivities_for_) {
-    sensitivities_for_id_ = mech_panel_->mechanism().id();
-    sensitivities_for_ = values;
-    try {
-      mech_panel_->setSensitivities(torque::calcSensitivities(mech_panel_->mechanism(), values));
-    } catch (const InputError&) {
-      mech_panel_->setSensitivities({});  // the curve is valid, so this is not expected; show nothing
-    }
-  }
-  std::vector<double> theta_rad(m.theta_deg.size());
-  std::transform(m.theta_deg.begin(), m.theta_deg.end(), theta_rad.begin(), [](double d) { return degToRad(d); });
+  mech_panel_->setSensitivities(m.sensitivities);  // computed by the document when the values changed
   const torque::Preset* preset = doc_->currentPreset();
-  if (preset) population_panel_->setDevice(QString::fromStdString(preset->name), preset->mechanism, values);
-  rom_panel_->setTorqueCurve(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
-                             std::move(theta_rad), m.torque_Nm);
+  population_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
+                               preset ? QString::fromStdString(preset->name) : QString(),
+                               preset ? preset->mechanism : std::string(), doc_->mechanismValues());
+  rom_panel_->setTorqueZones(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
+                             m.metrics.zones, true);
   const QColor orange(0xff, 0x7f, 0x0e);
-  plot_->setCurve("assist", tr("Assist"), m.theta_deg, m.torque_Nm, QPen(orange, 2.5));
+  plot_->setCurve("assist", tr("Assist"), toDegrees(m.theta_rad), m.torque_Nm, QPen(orange, 2.5));
   plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad),
                    m.metrics.peak.torque_Nm, orange);
 }
@@ -290,17 +269,20 @@ QString MainWindow::summaryHtml() const {
     assist = "<p style='color:#b00020'>" + m.error.toHtmlEscaped() + "</p>";
   } else if (!m.torque_Nm.empty()) {
     const auto& mt = m.metrics;
-    QString zeros;
-    for (const auto& z : mt.zones)
-      if (z.kind == "zero")
-        zeros += (zeros.isEmpty() ? "" : ", ") +
-                 tr("%1–%2°").arg(radToDeg(z.from_rad), 0, 'f', 0).arg(radToDeg(z.to_rad), 0, 'f', 0);
+    QString zeros, negative;
+    for (const auto& z : mt.zones) {
+      if (!torque::isNoAssistZone(z)) continue;
+      QString& text = z.kind == "negative" ? negative : zeros;
+      text += (text.isEmpty() ? "" : ", ") +
+              tr("%1–%2°").arg(radToDeg(z.from_rad), 0, 'f', 0).arg(radToDeg(z.to_rad), 0, 'f', 0);
+    }
     assist = "<table cellspacing='3'>" +
              row(tr("Peak assist"), tr("%1 N·m").arg(mt.peak.torque_Nm, 0, 'f', 2)) +
              row(tr("PATA"), tr("%1°").arg(radToDeg(mt.peak.angle_rad), 0, 'f', 1)) +
              (mt.critical_rad ? row(tr("Critical angle θc"), tr("%1°").arg(radToDeg(*mt.critical_rad), 0, 'f', 1)) : QString()) +
              (m.assist_at_pata ? row(tr("Assist at PATA"), tr("%1 % of the load").arg(100.0 * *m.assist_at_pata, 0, 'f', 0)) : QString()) +
              row(tr("Zero torque"), zeros.isEmpty() ? tr("none") : zeros) +
+             (negative.isEmpty() ? QString() : row(tr("Pulls the arm down"), negative)) +
              row(tr("Max spring energy"), tr("%1 J").arg(mt.max_energy_J, 0, 'f', 2)) + "</table>";
   }
   return "<table width='100%'><tr>"
@@ -318,6 +300,7 @@ void MainWindow::updateTitle() {
 
 void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
   measure_panel_->setDesign(doc_->project().rom_design);
   try {  // checked when the project was read; the panel follows undo, redo and open
@@ -325,7 +308,6 @@ void MainWindow::showResult() {
     if (control::toMap(controller_panel_->settings()) != control::toMap(want)) controller_panel_->setSettings(want);
   } catch (const InputError&) {
   }
-  population_panel_->setWearer(doc_->wearer(), doc_->loadCase());
   updateTitle();
   const LoadResult& r = doc_->loadResult();
   if (!r.error.isEmpty()) {
@@ -333,13 +315,13 @@ void MainWindow::showResult() {
     statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
     return;
   }
-  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front()), false);
-  plot_->setCurve("load", tr("Arm load"), r.theta_deg, r.torque_Nm,
-                  QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
+  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text), false);
+  const std::vector<double> theta_deg = toDegrees(r.theta_rad);
+  plot_->setCurve("load", tr("Arm load"), theta_deg, r.torque_Nm, QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
   std::vector<double> half(r.torque_Nm.size());
   for (std::size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * r.torque_Nm[i];
   QPen half_pen(QColor(0x1f, 0x77, 0xb4), 1.5, Qt::DashLine);
-  plot_->setCurve("load_half", tr("50 % of load"), r.theta_deg, half, half_pen);
+  plot_->setCurve("load_half", tr("50 % of load"), theta_deg, half, half_pen);
   plot_->setMarker("load_peak", tr("Peak load"), radToDeg(r.peak.angle_rad), r.peak.torque_Nm,
                    QColor(0x1f, 0x77, 0xb4));
   plot_->setMarker("target", tr("Device target"), 90.0, r.target_torque_Nm,

@@ -1,6 +1,8 @@
 #pragma once
-// The studio's main window: the wearer panel on the left, the live torque plot in the middle,
-// a summary of the numbers that matter beside it.
+// The studio's main window: the wearer and task dock on the left, the torque generator dock on
+// the right, five views of the same project in the middle (torque against the arm load, range
+// of motion, measure, who it fits, controller). It builds the window and the menus and wires
+// panels to the document: panels emit edits, the document computes, the window shows.
 
 #include <QMainWindow>
 #include <QStringList>
@@ -34,6 +36,7 @@ class MainWindow : public QMainWindow {
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
+  QLabel* summaryLabel() const { return summary_; }
   widgets::MeasurePanel* measurePanel() const { return measure_panel_; }
   widgets::PopulationPanel* populationPanel() const { return population_panel_; }
   widgets::ControllerPanel* controllerPanel() const { return controller_panel_; }
@@ -60,14 +63,11 @@ class MainWindow : public QMainWindow {
   void showMechanism();
   QString summaryHtml() const;
   void updateTitle();
-  void onPanelChanged();
   bool saveAs();
   bool save();
   bool confirmDiscard();
 
   QString lastError_;
-  std::string sensitivities_for_id_;        ///< mechanism id and values of the shown sensitivities
-  std::vector<double> sensitivities_for_;
   StudioDocument* doc_;
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;

@@ -6,6 +6,7 @@
 #include "exo/common/check.hpp"
 #include "exo/rom/design.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/for_wearer.hpp"
 
 namespace exo::studio {
 
@@ -47,7 +48,8 @@ StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUn
     }
   }
   project_ = defaultProject();
-  recompute();
+  recomputeLoad();
+  recomputeMechanism();
   connect(undo_, &QUndoStack::cleanChanged, this, &StudioDocument::fileChanged);
 }
 
@@ -58,9 +60,25 @@ void StudioDocument::edit(const config::Project& next, const QString& what) {
 
 void StudioDocument::setProject(const config::Project& project) {
   if (project == project_) return;
+  const PartVersions before = versions_;
+  if (project.wearer != project_.wearer) ++versions_.wearer;
+  if (project.task != project_.task) ++versions_.task;
+  if (project.mechanism != project_.mechanism) ++versions_.mechanism;
+  if (project.rom_design != project_.rom_design) ++versions_.rom_design;
+  if (project.controller != project_.controller) ++versions_.controller;
   project_ = project;
-  recompute();
+  recompute(before);
   emit changed();
+}
+
+void StudioDocument::recompute(const PartVersions& before) {
+  const bool wearer = versions_.wearer != before.wearer, task = versions_.task != before.task,
+             mechanism = versions_.mechanism != before.mechanism;
+  // The load depends on the wearer and the task; its warnings on the device in use too.
+  if (wearer || task || mechanism) recomputeLoad();
+  // The curve depends on the mechanism and (motorised tau_low) the wearer; the assist fraction
+  // at the PATA on the task too. The ROM design and the controller change neither.
+  if (wearer || task || mechanism) recomputeMechanism();
 }
 
 bool StudioDocument::open(const QString& path, QString* error) {
@@ -126,13 +144,10 @@ torque::ParamValues StudioDocument::mechanismValues() const {
   for (std::size_t i = 0; i < metas.size(); ++i)
     if (auto it = project_.mechanism->params.find(metas[i].key); it != project_.mechanism->params.end())
       v[i] = it->second;
-  // The semi-active device sets its low level from the wearer: 0.5 tau_load(90 deg) (seed 002).
-  if (preset->mechanism == "motorised") {
-    try {
-      v[mech->indexOf("tau_low")] = calcTargetTorque(makeWearer(project_.wearer));
-    } catch (const InputError&) {
-      // An invalid wearer is reported by the load result; keep the stored value meanwhile.
-    }
+  try {
+    v = torque::setForWearer(preset->mechanism, makeWearer(project_.wearer), v);  // the one tau_low rule
+  } catch (const InputError&) {
+    // An invalid wearer is reported by the load result; keep the stored value meanwhile.
   }
   return v;
 }
@@ -165,19 +180,18 @@ config::Project StudioDocument::defaultProject() const {
   return setMechanism(config::Project{}, *chosen, chosen->params);
 }
 
-void StudioDocument::recompute() {
-  recomputeMechanism();
+void StudioDocument::recomputeLoad() {
+  ++counts_.load;
   try {
     LoadResult r;
     r.wearer = makeWearer(project_.wearer);
     const auto grid = makeAngleGrid(degToRad(0.5), kPi);
     r.torque_Nm = calcLoadCurve(r.wearer, project_.task, grid);
-    r.theta_deg.reserve(grid.size());
-    for (double t : grid) r.theta_deg.push_back(radToDeg(t));
+    r.theta_rad = grid;
     r.peak = calcLoadPeak(calcLoadMoments(r.wearer, project_.task));
     r.target_torque_Nm = calcTargetTorque(r.wearer);
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);
-    r.warnings = checkFit(project_.wearer, fitRangeBowdenCable());
+    r.warnings = torque::findWearerWarnings(project_.wearer, project_.mechanism ? project_.mechanism->id : "");
     result_ = std::move(r);
   } catch (const InputError& e) {
     result_.error = QString::fromStdString(e.what());
@@ -185,6 +199,8 @@ void StudioDocument::recompute() {
 }
 
 void StudioDocument::recomputeMechanism() {
+  ++counts_.mechanism;
+  std::vector<torque::Sensitivity> sensitivities = std::move(mech_result_.sensitivities);
   mech_result_ = MechanismResult{};
   const torque::Preset* preset = currentPreset();
   if (!preset) {
@@ -204,7 +220,16 @@ void StudioDocument::recomputeMechanism() {
     }
     mech_result_.metrics = torque::calcMetrics(*mech, values);
     mech_result_.torque_Nm = curve.torque_Nm;
-    for (double t : grid) mech_result_.theta_deg.push_back(radToDeg(t));
+    mech_result_.theta_rad = grid;
+    // Two curves per parameter: only when the values themselves changed (a wearer edit changes
+    // the motorised tau_low, and so the values, but not e.g. the pulley's).
+    if (values != sensitivities_for_ || mech->id() != sensitivities_id_ || sensitivities.empty()) {
+      ++counts_.sensitivities;
+      sensitivities = torque::calcSensitivities(*mech, values);
+      sensitivities_for_ = values;
+      sensitivities_id_ = mech->id();
+    }
+    mech_result_.sensitivities = std::move(sensitivities);
     const Wearer w = makeWearer(project_.wearer);
     const double pata = mech_result_.metrics.peak.angle_rad;
     const double load = calcLoadTorque(w, project_.task, pata);
@@ -212,6 +237,7 @@ void StudioDocument::recomputeMechanism() {
   } catch (const InputError& e) {
     mech_result_ = MechanismResult{};
     mech_result_.error = QString::fromStdString(e.what());
+    sensitivities_for_.clear();
   }
 }
 

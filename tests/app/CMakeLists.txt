@@ -6,3 +6,7 @@ if(TARGET exostudio-device-check)
                              EXOSTUDIO_DEVICE_CHECK="$<TARGET_FILE:exostudio-device-check>")
   add_dependencies(test_controller_view exostudio-device-check)
 endif()
+# The studio and the CLI side by side: same inputs, same answers (issue "one rule in one place").
+exo_add_qtest(test_one_rule SOURCES test_one_rule.cpp LIBS exo_studio exo::test_support)
+target_compile_definitions(test_one_rule PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
+add_dependencies(test_one_rule exostudio-cli)

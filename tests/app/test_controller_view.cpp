@@ -402,14 +402,8 @@ class TestControllerView : public QObject {
     p.wearer.height_m = 1.2;
     w.document()->edit(p, "heavy wearer");
     // What core/config refuses for this project, computed the same way as the export.
-    const torque::Preset* preset = w.document()->currentPreset();
-    torque::Preset edited = *preset;
-    edited.params = w.document()->mechanismValues();
-    config::ExportInputs in = config::exportInputsFromPreset(config::DeviceKind::SemiActive, edited);
-    in.semi.controller = studio::controllerGainsOf(w.controllerPanel()->loop(), w.controllerPanel()->drive());
-    config::RailSetting rail;
-    rail.beta_rad = edited.params[torque::motorised_param::kBeta];
-    const auto built = config::buildDeviceConfig(in, makeWearer(p.wearer), rail, false, kVersion);
+    const studio::ProjectExport e = studio::exportInputsOf(*w.document());
+    const auto built = config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     const std::vector<std::string> reasons = config::validateConfig(built.config);
     QVERIFY(!reasons.empty());
     QVERIFY(reasons.front().find("max_load_fraction") != std::string::npos);

@@ -96,10 +96,18 @@ class TestStudio : public QObject {
   void aWearerOutsideTheFitRangeGetsAWarningNotAnError() {
     studio::MainWindow w;
     w.show();
+    // The default pulley device states no stature range: no warning about another device.
     w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.95);
     auto* message = w.wearerPanel()->findChild<QLabel*>("message");
+    QVERIFY2(!message->isVisible(), qPrintable(message->text()));
+    QVERIFY(w.document()->loadResult().warnings.empty());
+    // The spring-cam is seed 000's device, made for 1.65-1.85 m.
+    auto* box = w.mechanismPanel()->findChild<QComboBox*>("preset");
+    box->setCurrentIndex(box->findData(QString("spring_cam")));
     QVERIFY(message->isVisible());
     QVERIFY(message->text().contains("fit range"));
+    QVERIFY(message->text().contains("Bowden"));
+    QCOMPARE(QString::fromStdString(w.document()->loadResult().warnings.front().code), QString("outside_fit_range"));
     QVERIFY(qAbs(maxY(w.plot()->curve("load")) -
                  calcLoadTorque(makeWearer({1.95, 70.0}), {}, kPi / 2)) < 1e-6);
   }
@@ -251,12 +259,14 @@ class TestStudio : public QObject {
     studio::MainWindow w;
     widgets::MechanismPanel* panel = w.mechanismPanel();
     QVERIFY(panel->preset().mechanism == "pulley");  // the default device
-    panel->taskEditor()->setValue(110.0);
+    auto* task = w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle");  // the Task group
+    task->setValue(110.0);
+    QVERIFY(panel->solveBetaButton()->text().contains("110"));
     panel->solveBetaButton()->click();
     const double pata = radToDeg(w.document()->mechanismResult().metrics.peak.angle_rad);
     QVERIFY2(qAbs(pata - 110.0) < 0.1, qPrintable(QString::number(pata)));
     QVERIFY(w.document()->undoStack()->undoText().contains("110"));
-    panel->taskEditor()->setValue(175.0);  // clamped to 170: beyond what beta reaches
+    task->setValue(175.0);  // clamped to 170: beyond what beta reaches
     panel->solveBetaButton()->click();
     auto* message = panel->findChild<QLabel*>("mechanism_message");
     QVERIFY2(message->text().contains("91.6"), qPrintable(message->text()));  // names the reachable range
@@ -349,15 +359,16 @@ class TestStudio : public QObject {
     box->setCurrentIndex(box->findData(QString("spring_cam")));
     const auto& m = w.document()->mechanismResult();
     QVERIFY2(m.error.isEmpty(), qPrintable(m.error));
-    std::vector<double> theta(m.theta_deg.size());
-    for (std::size_t i = 0; i < theta.size(); ++i) theta[i] = degToRad(m.theta_deg[i]);
-    const auto zones = rom::findZeroTorqueZones(rom->design(), theta, m.torque_Nm, torque::kZeroTorqueTol_Nm);
-    QVERIFY(!zones.empty());
-    const QString expected = QString("%1–%2°").arg(radToDeg(zones.back().wearer_from_rad), 0, 'f', 1)
-                                 .arg(radToDeg(zones.back().wearer_to_rad), 0, 'f', 1);
+    // The ROM view shows core/torque's zero zone (the summary's) at the wearer's elevation.
+    QVERIFY(!m.metrics.zones.empty());
+    const torque::Zone& last = m.metrics.zones.back();
+    QCOMPARE(QString::fromStdString(last.kind), QString("zero"));
+    const rom::ZeroTorqueZone at_wearer = rom::calcZoneAtWearer(rom->design(), last.from_rad, last.to_rad);
+    const QString expected = QString("%1–%2°").arg(radToDeg(at_wearer.wearer_from_rad), 0, 'f', 1)
+                                 .arg(radToDeg(at_wearer.wearer_to_rad), 0, 'f', 1);
     QVERIFY2(rom->summary()->text().contains("No torque from spring_cam"), qPrintable(rom->summary()->text()));
     QVERIFY2(rom->summary()->text().contains(expected), qPrintable(expected + " in " + rom->summary()->text()));
-    QVERIFY(zones.back().exo_from_rad > degToRad(130.0));  // the published curve: zero from about 145 deg
+    QVERIFY(last.from_rad > degToRad(130.0));  // the published curve: zero from about 145 deg
   }
 
   void theRomDesignIsPartOfTheProjectWithUndoAndFile() {

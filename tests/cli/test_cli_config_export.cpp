@@ -129,7 +129,7 @@ TEST(CliExport, BadInputExitsWithTwoAndNamesTheProblem) {
       {{"--task-deg", "120", "--set", "model.k=100"}, "(model.k) = 0.1 N/mm is not accepted"},
       {{"--beta-deg", "40"}, "Rail angle (beta_deg) = 40 deg is not accepted"},
       {{}, "needs --task-deg"},
-      {{"--task-deg", "120", "--beta-deg", "0"}, "excludes"},
+      {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=50"}, "make the position loop unstable"},
       {{"--task-deg", "120", "--set", "levels.peak_torque_Nm=3"}, "not KEY=VALUE with a key this device accepts"},
       {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=abc"}, "is not a finite number"},
       {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=500"}, "Proportional gain (controller.kp_A_per_rad) = 500"},

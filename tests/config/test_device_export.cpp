@@ -43,9 +43,15 @@ TEST(DeviceExport, TheSemiActiveFileIsTheModelsLevelTableAtTheTaskAngle) {
   RailSetting rail;
   rail.task_rad = degToRad(120.0);
   const BuiltConfig b = buildDeviceConfig(in, w, rail, false, "0.1.0");
-  // Same inputs as the fixture (which builds it by hand from the same functions), except serial.
+  // Same inputs as the fixture (which builds it by hand from the same functions), except serial
+  // and the controller: the export's is the preview's default loop (controllerGainsOf).
   DeviceConfig expected = fixture::sampleSemiActive(120.0, 1.75, 85.0);
   expected.device.serial = b.config.device.serial;
+  ASSERT_TRUE(b.config.controller);
+  const ControllerGains g = controllerGainsOf(control::ControllerSettings{});
+  for (const ControllerGainKey& k : controllerGainKeys())  // reals stored with 9 significant digits
+    EXPECT_NEAR((*b.config.controller).*k.member, g.*k.member, 1e-8 * std::abs(g.*k.member)) << k.file_key;
+  expected.controller = b.config.controller;
   EXPECT_EQ(b.config, expected);
   ASSERT_TRUE(b.levels);
   EXPECT_EQ(b.levels->model, "motorised");
@@ -56,10 +62,14 @@ TEST(DeviceExport, TheRailSettingIsRequiredOnceForTheSemiActiveDevice) {
   const Wearer w = makeWearer({1.75, 70.0});
   const ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
   EXPECT_THROW((void)buildDeviceConfig(in, w, {}, false, "0.1.0"), InputError);
+  // Both: beta sets the rod, the task angle is recorded (the studio's case).
   RailSetting both;
   both.task_rad = 2.0;
-  both.beta_rad = 0.0;
-  EXPECT_THROW((void)buildDeviceConfig(in, w, both, false, "0.1.0"), InputError);
+  both.beta_rad = 0.05;
+  const BuiltConfig with_both = buildDeviceConfig(in, w, both, false, "0.1.0");
+  EXPECT_NEAR(with_both.config.pata->beta_rad, 0.05, 1e-9);
+  ASSERT_TRUE(with_both.config.pata->task_angle_rad);
+  EXPECT_NEAR(*with_both.config.pata->task_angle_rad, 2.0, 1e-9);
   RailSetting off;
   off.beta_rad = degToRad(31.0);
   try {

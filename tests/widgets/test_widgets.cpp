@@ -64,7 +64,7 @@ class TestWidgets : public QObject {
 
   void panelEmitsOncePerChangeAndReadsBackSi() {
     WearerPanel p;
-    QSignalSpy spy(&p, &WearerPanel::changed);
+    QSignalSpy spy(&p, &WearerPanel::edited);
     auto* mass = p.findChild<ParamEditor*>("mass_kg");
     QVERIFY(mass);
     mass->setValue(85.0);
@@ -92,7 +92,7 @@ class TestWidgets : public QObject {
 
   void setValuesIsSilentAndShowsTheValues() {
     WearerPanel p;
-    QSignalSpy spy(&p, &WearerPanel::changed);
+    QSignalSpy spy(&p, &WearerPanel::edited);
     LoadCase l;
     l.tool_mass_kg = 2.0;
     l.tool_distance_m = 0.6;
@@ -100,6 +100,31 @@ class TestWidgets : public QObject {
     QCOMPARE(spy.count(), 0);
     QVERIFY(p.wearerSpec() == (WearerSpec{1.65, 60.0, Sex::Female, SegmentTableId::DeLeva1996}));
     QVERIFY(p.loadCase() == l);
+  }
+
+  void panelEditsOnlyTheFieldsItShowsAndNamesTheUndoStep() {
+    // A project's task with two named device parts: the panel shows the first; an edit of
+    // another field keeps both as they are, an edit of the part's mass changes only that.
+    WearerPanel p;
+    LoadCase l;
+    l.device_masses = {{"cuff", 0.08, 0.13}, {"arm link", 0.12, 0.2}};
+    p.setValues({}, l);
+    QSignalSpy spy(&p, &WearerPanel::edited);
+    p.findChild<ParamEditor*>("height_m")->setValue(1.62);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.at(0).at(0).toString(), QString("Change Stature"));
+    QVERIFY(p.loadCase() == l);
+    p.findChild<ParamEditor*>("device_mass_kg")->setValue(0.1);
+    QCOMPARE(spy.count(), 2);
+    QCOMPARE(spy.at(1).at(0).toString(), QString("Change Device part mass"));
+    LoadCase expected = l;
+    expected.device_masses[0].mass_kg = 0.1;
+    QVERIFY(p.loadCase() == expected);
+    QVERIFY(p.findChild<QLabel*>("device_parts")->text().contains("arm link"));
+    // The task angle is part of the task.
+    p.findChild<ParamEditor*>("task_angle")->setValue(110.0);
+    QCOMPARE(spy.count(), 3);
+    QVERIFY(qAbs(p.loadCase().task_angle_rad - degToRad(110.0)) < 1e-12);
   }
 
   void formIsGeneratedFromMetadataAndSilentUpdatesDoNotHideLaterEdits() {

@@ -35,19 +35,18 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   message_->setStyleSheet("color: #b00020;");
   message_->hide();
 
-  // Inverse design for the rope generators: beta that puts the PATA at the task angle.
-  task_ = new ParamEditor({"task_angle", "Task angle", "theta_task", units::degree(),
-                           degToRad(120.0), degToRad(60.0), degToRad(170.0), degToRad(1.0), 0,
-                           "Shoulder flexion of the overhead task: the angle the peak should sit at"});
-  solve_beta_ = new QPushButton(tr("Set β for this task"));
+  // Inverse design for the rope generators: beta that puts the PATA at the task's angle (the
+  // task angle is the project's, edited in the Task group of the wearer panel).
+  solve_beta_ = new QPushButton;
   solve_beta_->setObjectName("solve_beta");
-  solve_beta_->setToolTip(tr("Solve for the pulley angle β whose peak assistive torque angle is the task angle"));
+  solve_beta_->setToolTip(tr("Solve for the pulley angle β whose peak assistive torque angle is the "
+                             "task angle (set in the Task group)"));
   task_row_ = new QWidget;
   auto* task_layout = new QHBoxLayout(task_row_);
   task_layout->setContentsMargins(0, 0, 0, 0);
-  task_layout->addWidget(new QLabel(tr("Task angle")));
-  task_layout->addWidget(task_, 1);
   task_layout->addWidget(solve_beta_);
+  task_layout->addStretch(1);
+  setTaskAngle(task_angle_rad_);
 
   auto* box = new QGroupBox(tr("Torque generator"));
   auto* layout = new QVBoxLayout(box);
@@ -85,12 +84,12 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   });
   connect(solve_beta_, &QPushButton::clicked, this, [this] {
     try {
-      const torque::BetaSolution sol = torque::solveBetaForPata(*mechanism_, values(), task_->valueSi());
+      const torque::BetaSolution sol = torque::solveBetaForPata(*mechanism_, values(), task_angle_rad_);
       ParamEditor* beta = form_->editor("beta");
       const QSignalBlocker block(form_);
       beta->setValueSi(sol.beta_rad);
       setMessage({});
-      emit changed(tr("Set β for a %1° task").arg(radToDeg(task_->valueSi()), 0, 'f', 0));
+      emit changed(tr("Set β for a %1° task").arg(radToDeg(task_angle_rad_), 0, 'f', 0));
     } catch (const std::exception& e) {
       setMessage(QString::fromStdString(e.what()));
     }
@@ -126,6 +125,11 @@ bool MechanismPanel::select(const std::string& name, const torque::ParamValues& 
     return true;
   }
   return false;
+}
+
+void MechanismPanel::setTaskAngle(double task_rad) {
+  task_angle_rad_ = task_rad;
+  solve_beta_->setText(tr("Set β for the %1° task").arg(radToDeg(task_rad), 0, 'f', 0));
 }
 
 void MechanismPanel::setDerived(const std::vector<std::string>& keys, const QString& why) {

@@ -192,6 +192,22 @@ void PopulationPanel::setDevice(const QString& name, const std::string& mechanis
   recompute();
 }
 
+void PopulationPanel::setInputs(const WearerSpec& wearer, const LoadCase& load, const QString& name,
+                                const std::string& mechanism_id, torque::ParamValues values) {
+  if (wearer == wearer_ && load == load_ && name == device_name_ && mechanism_id == mechanism_id_ &&
+      values == values_)
+    return;
+  if (mechanism_id != mechanism_id_) {
+    mechanism_id_ = mechanism_id;
+    mechanism_ = mechanism_id.empty() ? nullptr : torque::makeMechanism(mechanism_id);
+  }
+  wearer_ = wearer;
+  load_ = load;
+  device_name_ = name;
+  values_ = std::move(values);
+  recompute();  // once per change of any input
+}
+
 void PopulationPanel::setWearer(const WearerSpec& wearer, const LoadCase& load) {
   if (wearer == wearer_ && load == load_) return;
   wearer_ = wearer;

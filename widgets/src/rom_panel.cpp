@@ -46,13 +46,11 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   recompute();
 }
 
-void RomPanel::setTorqueCurve(const QString& name, std::vector<double> theta_rad,
-                              std::vector<double> torque_Nm) {
-  if (name == torque_name_ && theta_rad == torque_theta_rad_ && torque_Nm == torque_Nm_) return;
+void RomPanel::setTorqueZones(const QString& name, std::vector<torque::Zone> zones, bool valid) {
   torque_name_ = name;
-  torque_theta_rad_ = std::move(theta_rad);
-  torque_Nm_ = std::move(torque_Nm);
-  recompute();
+  torque_zones_ = std::move(zones);
+  torque_valid_ = valid;
+  updateSummary();
 }
 
 QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety) {
@@ -61,15 +59,20 @@ QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyChe
                      .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
   if (safety.limits_rom)
     rows += tr("<tr><td colspan='2'>The safety limit, not the structure, ends the sagittal range.</td></tr>");
-  if (torque_Nm_.empty()) {
+  if (!torque_valid_) {
     rows += tr("<tr><td colspan='2'>No valid torque generator: no zero-torque zones to show.</td></tr>");
   } else {
-    const auto zones = rom::findZeroTorqueZones(d, torque_theta_rad_, torque_Nm_, torque::kZeroTorqueTol_Nm);
-    QString text;
-    for (const auto& z : zones)
+    QString zero, negative;
+    for (const torque::Zone& tz : torque_zones_) {
+      if (!torque::isNoAssistZone(tz)) continue;
+      const rom::ZeroTorqueZone z = rom::calcZoneAtWearer(d, tz.from_rad, tz.to_rad);
+      QString& text = tz.kind == "negative" ? negative : zero;
       text += (text.isEmpty() ? "" : ", ") + tr("%1–%2°").arg(deg(z.wearer_from_rad), deg(z.wearer_to_rad));
+    }
     rows += tr("<tr><td>No torque from %1</td><td align='right'><b>%2</b></td></tr>")
-                .arg(torque_name_.toHtmlEscaped(), text.isEmpty() ? tr("nowhere") : text);
+                .arg(torque_name_.toHtmlEscaped(), zero.isEmpty() ? tr("nowhere") : zero);
+    if (!negative.isEmpty())
+      rows += tr("<tr><td>Pulls the arm down</td><td align='right'><b>%1</b></td></tr>").arg(negative);
   }
   return tr("<h3>Torque-side limits (wearer's elevation)</h3><table cellspacing='3'>%1</table>").arg(rows);
 }
@@ -85,10 +88,12 @@ rom::RomDesign RomPanel::design() const {
 
 void RomPanel::recompute() {
   const rom::ExoJointLimits limits;
+  ranges_.reset();
+  design_error_.clear();
   try {
     const rom::RomDesign d = design();
     rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)), map_);
-    const rom::RomRanges ranges = rom::calcRomRanges(d, limits);
+    ranges_ = rom::calcRomRanges(d, limits);
     std::vector<double> x, y;
     for (std::size_t i = 0; i < map_.h_rad.size(); ++i)
       if (map_.envelope_valid[i]) {
@@ -100,10 +105,28 @@ void RomPanel::recompute() {
     const double sagittal_with = radToDeg(measured.at(0).with_rad);
     plot_->setCurve("measured", tr("Measured"),
                     {-90.0, 90.0}, {sagittal_with, sagittal_with}, QPen(Qt::darkGray, 1.5, Qt::DashLine));
-    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, *ranges_);
     const double limit_deg = radToDeg(safety.wearer_limit_rad);
     plot_->setCurve("safety", tr("Safety limit"),
                     {-90.0, 90.0}, {limit_deg, limit_deg}, QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
+  } catch (const InputError& e) {
+    ranges_.reset();
+    design_error_ = QString::fromStdString(e.what());
+    plot_->removeCurve("envelope");
+  }
+  updateSummary();
+}
+
+void RomPanel::updateSummary() {
+  if (!ranges_) {
+    summary_->setText("<p style='color:#b00020'>" + design_error_.toHtmlEscaped() + "</p>");
+    return;
+  }
+  try {
+    const rom::RomDesign d = design();
+    const rom::RomRanges& ranges = *ranges_;
+    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+    const auto& measured = rom::measuredRomHitPose().rows;
     QString rows;
     for (const auto& r : measured)
       rows += tr("<tr><td>%1</td><td align='right'>%2°</td></tr>")
@@ -120,7 +143,6 @@ void RomPanel::recompute() {
             .arg(100.0 * map_.free_fraction, 0, 'f', 1)
             .arg(rows, torqueLimitsHtml(d, safety)));
   } catch (const InputError& e) {
-    plot_->removeCurve("envelope");
     summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
   }
 }

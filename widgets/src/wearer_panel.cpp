@@ -8,6 +8,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "exo/common/format.hpp"
 #include "exo/widgets/param_editor.hpp"
 
 namespace exo::widgets {
@@ -17,29 +18,33 @@ QString labelFor(const ParamMeta& m) { return QString::fromStdString(m.label); }
 }  // namespace
 
 WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
+  using namespace load_case_param;
   const auto& wp = wearerParams();
   const auto& lp = loadCaseParams();
   height_ = new ParamEditor(wp[0]);
   mass_ = new ParamEditor(wp[1]);
   sex_ = new QComboBox;
   sex_->setObjectName("sex");
-  sex_->addItem(tr("Male"), QStringLiteral("m"));
-  sex_->addItem(tr("Female"), QStringLiteral("f"));
+  for (const auto& [value, key, label] : sexChoices()) sex_->addItem(tr(label), QString::fromUtf8(key));
   table_ = new QComboBox;
   table_->setObjectName("table");
-  table_->addItem(tr("Winter (2009)"), QStringLiteral("winter"));
-  table_->addItem(tr("de Leva (1996)"), QStringLiteral("deleva"));
+  for (const auto& [value, key, label] : segmentTableChoices()) table_->addItem(tr(label), QString::fromUtf8(key));
   table_->setToolTip(tr("Segment table for masses, lengths and centres of mass"));
 
-  elbow_ = new ParamEditor(lp[0]);
-  tool_mass_ = new ParamEditor(lp[1]);
+  elbow_ = new ParamEditor(lp[kElbow]);
+  tool_mass_ = new ParamEditor(lp[kToolMass]);
   tool_at_hand_ = new QCheckBox(tr("at the hand's centre of mass"));
   tool_at_hand_->setObjectName("tool_at_hand");
   tool_at_hand_->setChecked(true);
-  tool_distance_ = new ParamEditor(lp[2]);
+  tool_distance_ = new ParamEditor(lp[kToolDistance]);
   tool_distance_->setEnabled(false);
-  device_mass_ = new ParamEditor(lp[3]);
-  device_distance_ = new ParamEditor(lp[4]);
+  task_angle_ = new ParamEditor(lp[kTaskAngle]);
+  device_mass_ = new ParamEditor(lp[kDeviceMass]);
+  device_distance_ = new ParamEditor(lp[kDeviceDistance]);
+  device_parts_ = new QLabel;
+  device_parts_->setObjectName("device_parts");
+  device_parts_->setWordWrap(true);
+  device_parts_->setStyleSheet("color: #555;");
 
   auto* wearer_box = new QGroupBox(tr("Wearer"));
   auto* wf = new QFormLayout(wearer_box);
@@ -50,15 +55,17 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
 
   auto* task_box = new QGroupBox(tr("Task"));
   auto* tf = new QFormLayout(task_box);
-  tf->addRow(labelFor(lp[0]), elbow_);
-  tf->addRow(labelFor(lp[1]), tool_mass_);
+  tf->addRow(labelFor(lp[kTaskAngle]), task_angle_);
+  tf->addRow(labelFor(lp[kElbow]), elbow_);
+  tf->addRow(labelFor(lp[kToolMass]), tool_mass_);
   tf->addRow(tr("Tool position"), tool_at_hand_);
-  tf->addRow(labelFor(lp[2]), tool_distance_);
+  tf->addRow(labelFor(lp[kToolDistance]), tool_distance_);
 
   auto* device_box = new QGroupBox(tr("Arm-borne device part"));
   auto* df = new QFormLayout(device_box);
-  df->addRow(labelFor(lp[3]), device_mass_);
-  df->addRow(labelFor(lp[4]), device_distance_);
+  df->addRow(labelFor(lp[kDeviceMass]), device_mass_);
+  df->addRow(labelFor(lp[kDeviceDistance]), device_distance_);
+  df->addRow(device_parts_);
 
   message_ = new QLabel;
   message_->setObjectName("message");
@@ -74,13 +81,17 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
 
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
-  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, device_mass_, device_distance_})
-    connect(e, &ParamEditor::valueSiChanged, this, &WearerPanel::emitIfChanged);
-  connect(sex_, &QComboBox::currentIndexChanged, this, &WearerPanel::emitIfChanged);
-  connect(table_, &QComboBox::currentIndexChanged, this, &WearerPanel::emitIfChanged);
+  showDeviceParts();
+  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_, device_mass_,
+                         device_distance_}) {
+    const QString label = labelFor(e->meta());
+    connect(e, &ParamEditor::valueSiChanged, this, [this, label] { emitIfChanged(label); });
+  }
+  connect(sex_, &QComboBox::currentIndexChanged, this, [this] { emitIfChanged(tr("Sex")); });
+  connect(table_, &QComboBox::currentIndexChanged, this, [this] { emitIfChanged(tr("Segment table")); });
   connect(tool_at_hand_, &QCheckBox::toggled, this, [this](bool at_hand) {
     tool_distance_->setEnabled(!at_hand);
-    emitIfChanged();
+    emitIfChanged(tr("Tool position"));
   });
 }
 
@@ -94,34 +105,45 @@ WearerSpec WearerPanel::wearerSpec() const {
 }
 
 LoadCase WearerPanel::loadCase() const {
-  LoadCase l;
+  LoadCase l = base_load_;
   l.elbow_flexion_rad = elbow_->valueSi();
   l.tool_mass_kg = tool_mass_->valueSi();
+  l.tool_distance_m.reset();
   if (!tool_at_hand_->isChecked()) l.tool_distance_m = tool_distance_->valueSi();
-  if (device_mass_->valueSi() > 0.0)
+  l.task_angle_rad = task_angle_->valueSi();
+  // The first part is the one shown; its name and every other part stay as they were.
+  if (!l.device_masses.empty()) {
+    l.device_masses.front().mass_kg = device_mass_->valueSi();
+    l.device_masses.front().distance_m = device_distance_->valueSi();
+  } else if (device_mass_->valueSi() > 0.0) {
     l.device_masses.push_back({"device part", device_mass_->valueSi(), device_distance_->valueSi()});
+  }
   return l;
 }
 
 void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
-  const QSignalBlocker blockers[] = {QSignalBlocker(height_),      QSignalBlocker(mass_),
-                                     QSignalBlocker(sex_),         QSignalBlocker(table_),
-                                     QSignalBlocker(elbow_),       QSignalBlocker(tool_mass_),
+  const QSignalBlocker blockers[] = {QSignalBlocker(height_),       QSignalBlocker(mass_),
+                                     QSignalBlocker(sex_),          QSignalBlocker(table_),
+                                     QSignalBlocker(elbow_),        QSignalBlocker(tool_mass_),
                                      QSignalBlocker(tool_at_hand_), QSignalBlocker(tool_distance_),
-                                     QSignalBlocker(device_mass_), QSignalBlocker(device_distance_)};
+                                     QSignalBlocker(task_angle_),   QSignalBlocker(device_mass_),
+                                     QSignalBlocker(device_distance_)};
   height_->setValueSi(wearer.height_m);
   mass_->setValueSi(wearer.mass_kg);
-  sex_->setCurrentIndex(wearer.sex == Sex::Male ? 0 : 1);
-  table_->setCurrentIndex(wearer.table == SegmentTableId::Winter2009 ? 0 : 1);
+  sex_->setCurrentIndex(sex_->findData(QString::fromStdString(toString(wearer.sex))));
+  table_->setCurrentIndex(table_->findData(QString::fromStdString(toString(wearer.table))));
   elbow_->setValueSi(load.elbow_flexion_rad);
   tool_mass_->setValueSi(load.tool_mass_kg);
   tool_at_hand_->setChecked(!load.tool_distance_m.has_value());
   tool_distance_->setEnabled(load.tool_distance_m.has_value());
   if (load.tool_distance_m) tool_distance_->setValueSi(*load.tool_distance_m);
+  task_angle_->setValueSi(load.task_angle_rad);
   device_mass_->setValueSi(load.device_masses.empty() ? 0.0 : load.device_masses.front().mass_kg);
   if (!load.device_masses.empty()) device_distance_->setValueSi(load.device_masses.front().distance_m);
+  base_load_ = load;
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
+  showDeviceParts();
 }
 
 void WearerPanel::setMessage(const QString& text, bool is_error) {
@@ -130,13 +152,29 @@ void WearerPanel::setMessage(const QString& text, bool is_error) {
   message_->setVisible(!text.isEmpty());
 }
 
-void WearerPanel::emitIfChanged() {
+void WearerPanel::showDeviceParts() {
+  // Which part the editors show, and the others the project carries (kept as they are).
+  const auto& parts = base_load_.device_masses;
+  QString text;
+  if (parts.size() > 1 || (parts.size() == 1 && parts.front().name != "device part")) {
+    text = tr("Editing “%1”.").arg(QString::fromStdString(parts.front().name));
+    for (std::size_t i = 1; i < parts.size(); ++i)
+      text += " " + tr("Also carried: %1, %2 kg at %3 m.")
+                        .arg(QString::fromStdString(parts[i].name),
+                             QString::fromStdString(formatNumber(parts[i].mass_kg)),
+                             QString::fromStdString(formatNumber(parts[i].distance_m)));
+  }
+  device_parts_->setText(text);
+  device_parts_->setVisible(!text.isEmpty());
+}
+
+void WearerPanel::emitIfChanged(const QString& field_label) {
   const WearerSpec w = wearerSpec();
   const LoadCase l = loadCase();
   if (w == last_wearer_ && l == last_load_) return;
   last_wearer_ = w;
   last_load_ = l;
-  emit changed();
+  emit edited(tr("Change %1").arg(field_label));
 }
 
 }  // namespace exo::widgets

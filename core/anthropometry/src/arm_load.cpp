@@ -19,19 +19,24 @@ const std::vector<ParamMeta>& loadCaseParams() {
        "Mass of a device part carried by the upper arm (cuff, arm link)"},
       {"device_distance_m", "Device part distance", "d_d", units::metre(), 0.15, 0.0, 0.5,
        0.005, 3, "COM distance of the device part from the shoulder along the upper arm"},
+      {"task_angle", "Task angle", "theta_task", units::degree(), degToRad(120.0), degToRad(60.0),
+       degToRad(170.0), degToRad(1.0), 0,
+       "Shoulder flexion of the overhead task: the angle the peak should sit at"},
   };
   return params;
 }
 
 void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
+  using namespace load_case_param;
   const auto& p = loadCaseParams();
-  checkParam(p[0], load.elbow_flexion_rad);
-  checkParam(p[1], load.tool_mass_kg);
-  if (load.tool_distance_m) checkParam(p[2], *load.tool_distance_m);
+  checkParam(p[kElbow], load.elbow_flexion_rad);
+  checkParam(p[kToolMass], load.tool_mass_kg);
+  if (load.tool_distance_m) checkParam(p[kToolDistance], *load.tool_distance_m);
+  checkParam(p[kTaskAngle], load.task_angle_rad);
   const double upper_len = wearer.get(Segment::UpperArm).length_m;
   for (const auto& d : load.device_masses) {
-    checkParam(p[3], d.mass_kg);
-    checkParam(p[4], d.distance_m);
+    checkParam(p[kDeviceMass], d.mass_kg);
+    checkParam(p[kDeviceDistance], d.distance_m);
     requireInRange("Device part distance on the upper arm of this wearer", "device_distance_m",
                    d.distance_m, 0.0, upper_len, "m");
   }

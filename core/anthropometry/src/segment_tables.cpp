@@ -18,6 +18,8 @@
 
 #include "exo/anthropometry/segment_tables.hpp"
 
+#include <cctype>
+
 #include "exo/common/check.hpp"
 
 namespace exo {
@@ -67,24 +69,50 @@ const SegmentTable& getSegmentTable(SegmentTableId id, Sex sex) {
   return sex == Sex::Male ? kDeLevaMale : kDeLevaFemale;
 }
 
-std::string toString(SegmentTableId id) {
-  return id == SegmentTableId::Winter2009 ? "winter" : "deleva";
+const std::vector<EnumChoice<Sex>>& sexChoices() {
+  static const std::vector<EnumChoice<Sex>> c{{Sex::Male, "m", "Male"}, {Sex::Female, "f", "Female"}};
+  return c;
 }
+
+const std::vector<EnumChoice<SegmentTableId>>& segmentTableChoices() {
+  static const std::vector<EnumChoice<SegmentTableId>> c{
+      {SegmentTableId::Winter2009, "winter", "Winter (2009)"},
+      {SegmentTableId::DeLeva1996, "deleva", "de Leva (1996)"}};
+  return c;
+}
+
+namespace {
+template <class E>
+std::string keyOf(const std::vector<EnumChoice<E>>& choices, E value) {
+  for (const auto& c : choices)
+    if (c.value == value) return c.key;
+  return "?";
+}
+
+// The value of `name` (a key, or a label in lower case: "male"), else InputError naming the keys.
+template <class E>
+E parseChoice(const std::vector<EnumChoice<E>>& choices, const std::string& name, const char* field,
+              const char* what) {
+  std::string keys;
+  for (const auto& c : choices) {
+    std::string lower = c.label;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (name == c.key || name == lower) return c.value;
+    keys += std::string(keys.empty() ? "" : " or ") + "'" + c.key + "'";
+  }
+  throw InputError(field, std::string(what) + " (" + field + ") = '" + name + "' is not accepted: expected " + keys);
+}
+}  // namespace
+
+std::string toString(SegmentTableId id) { return keyOf(segmentTableChoices(), id); }
 
 SegmentTableId parseSegmentTableId(const std::string& name) {
-  if (name == "winter") return SegmentTableId::Winter2009;
-  if (name == "deleva") return SegmentTableId::DeLeva1996;
-  throw InputError("table", "segment table (table) = '" + name +
-                                "' is not accepted: expected 'winter' or 'deleva'");
+  return parseChoice(segmentTableChoices(), name, "table", "segment table");
 }
 
-std::string toString(Sex sex) { return sex == Sex::Male ? "m" : "f"; }
+std::string toString(Sex sex) { return keyOf(sexChoices(), sex); }
 
-Sex parseSex(const std::string& name) {
-  if (name == "m" || name == "male") return Sex::Male;
-  if (name == "f" || name == "female") return Sex::Female;
-  throw InputError("sex", "sex (sex) = '" + name + "' is not accepted: expected 'm' or 'f'");
-}
+Sex parseSex(const std::string& name) { return parseChoice(sexChoices(), name, "sex", "sex"); }
 
 std::string toString(Segment segment) {
   switch (segment) {

@@ -6,12 +6,47 @@
 
 #include <filesystem>
 
+#include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/motorised_levels.hpp"
+#include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/control/position_loop.hpp"
 
 namespace exo::config {
+
+const std::vector<ControllerGainKey>& controllerGainKeys() {
+  using G = ControllerGains;
+  static const std::vector<ControllerGainKey> keys = {
+      {"control_rate_Hz", "rate_Hz", &G::control_rate_Hz},
+      {"kp_A_per_rad", "kp_A_per_rad", &G::kp_A_per_rad},
+      {"ki_A_per_rad_s", "ki_A_per_rad_s", &G::ki_A_per_rad_s},
+      {"kd_A_s_per_rad", "kd_A_s_per_rad", &G::kd_A_s_per_rad},
+      {"velocity_ff_A_s_per_rad", "kv_A_s_per_rad", &G::velocity_ff_A_s_per_rad},
+      {"acceleration_ff_A_s2_per_rad", "ka_A_s2_per_rad", &G::acceleration_ff_A_s2_per_rad},
+      {"max_velocity_rad_per_s", "max_velocity_rad_s", &G::max_velocity_rad_per_s},
+      {"max_acceleration_rad_per_s2", "max_acceleration_rad_s2", &G::max_acceleration_rad_per_s2},
+      {"current_limit_A", "max_current_A", &G::current_limit_A},
+  };
+  return keys;
+}
+
+// D-STUDIO-CONTROL-2: the semi-active file carries the gains the controller preview runs.
+ControllerGains controllerGainsOf(const control::ControllerSettings& settings) {
+  const std::map<std::string, double> values = control::toMap(settings);
+  ControllerGains g;
+  for (const ControllerGainKey& k : controllerGainKeys()) {
+    const double v = values.at(k.settings_key);
+    if (const FieldNode* f = findBodyField(std::string("controller.") + k.file_key)) {
+      ParamMeta m = f->param;
+      m.key = std::string("controller.") + k.file_key;
+      checkParam(m, v);
+    }
+    g.*k.member = v;
+  }
+  return g;
+}
 
 std::string defaultPresetName(DeviceKind kind) {
   return kind == DeviceKind::SemiActive ? std::string(kSemiActivePreset) : passivePresetName(kind);
@@ -42,8 +77,6 @@ ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& prese
 
 BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailSetting& rail,
                               bool spring_limit_given, const std::string& studio_version) {
-  if (rail.task_rad && rail.beta_rad)
-    throw InputError("task_deg", "give either --task-deg or --beta-deg, not both");
   BuiltConfig out;
   if (in.kind == DeviceKind::SemiActive) {
     if (!rail.task_rad && !rail.beta_rad)
@@ -51,6 +84,11 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
                                    "--beta-deg (-30 to 30 deg)");
     in.semi.wearer = wearer.spec;
     in.semi.mechanism = mechanismRecordOf(in.model);
+    // An unstable sampled loop is refused, as the preview refuses to run it (D-STUDIO-CONTROL-1).
+    const control::StabilityReport st = control::calcLoopStability(in.controller.drive, in.controller.loop);
+    if (!st.stable)
+      throw InputError("controller", "the controller gains make the position loop unstable: " + st.summary);
+    in.semi.controller = controllerGainsOf(in.controller);
     // The spring's safe extension follows model.travel_max unless the limit itself was set.
     if (!spring_limit_given)
       in.semi.limits.max_spring_extension_m = semiActiveLimitsOf(in.model).max_spring_extension_m;
@@ -58,6 +96,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
     if (rail.task_rad) {
       requireInRange("Task angle", "task_deg", radToDeg(*rail.task_rad), 0.0, 180.0, "deg");
       in.semi.task_angle_rad = *rail.task_rad;
+    }
+    if (rail.task_rad && !rail.beta_rad) {
       beta = calcBetaForTask(wearer, *rail.task_rad, in.model).beta_rad;  // the model's PATA
     } else {
       requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
@@ -91,6 +131,24 @@ ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, 
     throw std::runtime_error("the written file does not read back: " +
                              (check.messages.empty() ? toString(check.status) : check.messages.front()));
   return check;
+}
+
+ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config, const SecretKey& secret) {
+  std::vector<std::string> reasons = validateConfig(config);
+  if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));  // before anything is touched
+  ExportOutcome out;
+  std::optional<ReadResult> old;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    out.previous_path = path + ".previous";
+    writeFileAtomic(*out.previous_path, readFile(path));
+    old = readForDiff(path);
+    if (old->body.is_null()) old.reset();
+    out.replaced_unreadable = !old;
+  }
+  out.back = exportAndVerify(path, config, secret);
+  if (old) out.changes = diffConfigs(*old, out.back).changes;
+  return out;
 }
 
 StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {

@@ -11,6 +11,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
+#include "exo/torque/for_wearer.hpp"
 #include "exo/torque/motorised.hpp"
 
 namespace exo::config {
@@ -30,7 +31,7 @@ torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad, const
   requireInRange("Moving pulley angle", "beta_deg", radToDeg(beta_rad), -30.0, 30.0, "deg");
   torque::ParamValues p = base;
   p[mp::kBeta] = beta_rad;
-  p[mp::kTauLow] = calcTargetTorque(wearer);
+  p = torque::motorisedSetForWearer(wearer, p);
   p[mp::kLevel] = 1.0;
   return p;
 }

@@ -67,7 +67,8 @@ std::string formatProject(const Project& p) {
        {{"elbow_flexion_rad", p.task.elbow_flexion_rad},
         {"tool_mass_kg", p.task.tool_mass_kg},
         {"tool_distance_m", p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
-        {"device_masses", devices}}},
+        {"device_masses", devices},
+        {"task_angle_rad", p.task.task_angle_rad}}},
   };
   if (p.mechanism) {
     json params = json::object();
@@ -126,6 +127,8 @@ Project parseProject(const std::string& body, const std::string& source) {
                                     number(devices[i], "mass_kg", path, source),
                                     number(devices[i], "distance_m", path, source)});
   }
+  // Optional on reading: projects from before it get the default task angle (120 deg).
+  if (t.contains("task_angle_rad")) p.task.task_angle_rad = number(t, "task_angle_rad", "task", source);
   checked(source, [&] { checkLoadCase(makeWearer(p.wearer), p.task); });
 
   if (auto it = j.find("mechanism"); it != j.end() && !it->is_null()) {

@@ -27,6 +27,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/for_wearer.hpp"
 #include "exo/torque/preset.hpp"
 #include "exo/torque/pulley.hpp"
 #include "exo/torque/pulley_beta.hpp"
@@ -59,11 +60,7 @@ thread_local RopeMemo t_memo;
 }  // namespace
 
 MotorisedAssistModel::MotorisedAssistModel(const torque::ParamValues& base, const Wearer& wearer)
-    : p_(base), wearer_(wearer) {
-  if (p_.size() != mp::kCount)
-    throw InputError("params", "the motorised model takes " + std::to_string(mp::kCount) +
-                                   " parameter values, got " + std::to_string(p_.size()));
-  p_[mp::kTauLow] = calcTargetTorque(wearer_);
+    : p_(torque::motorisedSetForWearer(wearer, base)), wearer_(wearer) {
   p_[mp::kLevel] = 1.0;
   if (const std::string why = torque::findRangeProblem(mech_, p_); !why.empty())
     throw InputError("params", "motorised set is invalid: " + why);

@@ -18,6 +18,11 @@ double calcWearerElevationAtExo(const RomDesign& design, double exo_s_rad) {
   return sagittalElevation(calcExoSleeve(design, {0.0, exo_s_rad}));
 }
 
+ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad) {
+  return {exo_from_rad, exo_to_rad, calcWearerElevationAtExo(design, exo_from_rad),
+          calcWearerElevationAtExo(design, exo_to_rad)};
+}
+
 std::vector<ZeroTorqueZone> findZeroTorqueZones(const RomDesign& design,
                                                 std::span<const double> theta_rad,
                                                 std::span<const double> torque_Nm, double tol_Nm) {

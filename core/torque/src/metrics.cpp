@@ -49,18 +49,29 @@ std::optional<Peak> findPeak(const Mechanism& mech, const ParamValues& p) {
               fine.theta_rad[j] + shift * h};
 }
 
+ZoneClass classifyTorque(double torque_Nm) {
+  if (torque_Nm > kZeroTorqueTol_Nm) return ZoneClass::Assist;
+  if (torque_Nm < -kZeroTorqueTol_Nm) return ZoneClass::Negative;
+  return ZoneClass::Zero;
+}
+
+bool isNoAssistZone(const Zone& z) { return z.kind == "zero" || z.kind == "negative"; }
+
 std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_rad) {
   std::vector<Zone> zones;
   const auto& th = curve.theta_rad;
   const auto& tau = curve.torque_Nm;
   if (tau.empty()) return zones;
-  auto isZero = [&](std::size_t i) { return tau[i] <= kZeroTorqueTol_Nm; };
-  // Edge between sample a (assisting) and b (zero): where the line through a and its assisting
-  // neighbour away from b reaches zero, clamped into [a, b].
+  auto cls = [&](std::size_t i) { return classifyTorque(tau[i]); };
+  // Edge between sample a (non-zero) and b (zero): where the line through a and its neighbour
+  // of the same class away from b reaches zero, clamped into [a, b]. Between an assisting and a
+  // negative sample: where the line through the two crosses zero.
   auto edge = [&](std::size_t a, std::size_t b) {
+    if (cls(b) != ZoneClass::Zero)  // sign change
+      return th[a] + tau[a] * (th[b] - th[a]) / (tau[a] - tau[b]);
     const std::size_t c = b > a ? (a > 0 ? a - 1 : a) : (a + 1 < tau.size() ? a + 1 : a);
     double x = th[b];
-    if (c != a && !isZero(c) && tau[c] != tau[a]) {
+    if (c != a && cls(c) == cls(a) && tau[c] != tau[a]) {
       x = th[a] + tau[a] * (th[a] - th[c]) / (tau[c] - tau[a]);
     }
     return std::clamp(x, std::min(th[a], th[b]), std::max(th[a], th[b]));
@@ -68,11 +79,15 @@ std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_r
   std::size_t start = 0;
   double from = th.front();
   for (std::size_t i = 1; i <= tau.size(); ++i) {
-    if (i < tau.size() && isZero(i) == isZero(start)) continue;
-    const bool zero = isZero(start);
-    const double to = i < tau.size() ? (zero ? edge(i, i - 1) : edge(i - 1, i)) : th.back();
-    if (zero) {
+    if (i < tau.size() && cls(i) == cls(start)) continue;
+    const ZoneClass k = cls(start);
+    const double to = i == tau.size() ? th.back()
+                      : k == ZoneClass::Zero ? edge(i, i - 1)
+                                             : edge(i - 1, i);
+    if (k == ZoneClass::Zero) {
       zones.push_back({from, to, "zero"});
+    } else if (k == ZoneClass::Negative) {
+      zones.push_back({from, to, "negative"});
     } else if (critical_rad && *critical_rad > from && *critical_rad < to) {
       zones.push_back({from, *critical_rad, "phase_I"});
       zones.push_back({*critical_rad, to, "phase_II"});
@@ -91,13 +106,16 @@ std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const C
                             std::optional<double> critical_rad) {
   std::vector<Zone> zones = findZones(curve, critical_rad);
   const auto& th = curve.theta_rad;
-  auto assisting = [&](double t) {
+  auto classAt = [&](double t) {
     const Curve c = mech.calcCurve(p, {t});
-    return c.valid() && c.torque_Nm[0] > kZeroTorqueTol_Nm;
+    return c.valid() ? classifyTorque(c.torque_Nm[0]) : ZoneClass::Zero;
+  };
+  auto classOf = [](const Zone& z) {
+    return z.kind == "zero" ? ZoneClass::Zero : z.kind == "negative" ? ZoneClass::Negative : ZoneClass::Assist;
   };
   for (std::size_t z = 0; z + 1 < zones.size(); ++z) {
-    const bool left_zero = zones[z].kind == "zero", right_zero = zones[z + 1].kind == "zero";
-    if (left_zero == right_zero) continue;  // a phase_I / phase_II split at theta_c
+    const ZoneClass left = classOf(zones[z]), right = classOf(zones[z + 1]);
+    if (left == right) continue;  // a phase_I / phase_II split at theta_c
     const double edge = zones[z].to_rad;
     // The grid samples around the edge.
     const auto it = std::upper_bound(th.begin(), th.end(), edge);
@@ -106,7 +124,7 @@ std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const C
     if (edge == lo && it - 1 != th.begin()) lo = *(it - 2);
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (assisting(mid) == !left_zero ? lo : hi) = mid;
+      (classAt(mid) == left ? lo : hi) = mid;
     }
     zones[z].to_rad = zones[z + 1].from_rad = 0.5 * (lo + hi);
   }

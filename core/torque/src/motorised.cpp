@@ -36,6 +36,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/torque/for_wearer.hpp"
 #include "exo/torque/pulley.hpp"
 
 namespace exo::torque {
@@ -312,7 +313,7 @@ LevelTable calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValu
   t.beta_rad = beta_rad;
   t.target_torque_Nm = calcTargetTorque(wearer);
   p[kBeta] = beta_rad;
-  p[kTauLow] = t.target_torque_Nm;
+  p = motorisedSetForWearer(wearer, p);  // the one tau_low rule (for_wearer.hpp)
   p[kLevel] = 1.0;
   if (std::string why = mech.checkParams(p); !why.empty())
     throw InputError("params", "motorised set is invalid: " + why);

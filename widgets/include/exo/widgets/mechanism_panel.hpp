@@ -47,8 +47,8 @@ class MechanismPanel : public QWidget {
   /// torque::calcSensitivities for the current values, SI per SI unit); empty hides the table.
   void setSensitivities(const std::vector<torque::Sensitivity>& sensitivities);
   QLabel* sensitivityTable() const { return sensitivity_; }
-  /// The task-angle editor of the beta solver (deg shown, rad stored).
-  ParamEditor* taskEditor() const { return task_; }
+  /// The task angle the beta solver aims the PATA at (rad; the project's task).
+  void setTaskAngle(double task_rad);
   QPushButton* solveBetaButton() const { return solve_beta_; }
 
  signals:
@@ -70,7 +70,7 @@ class MechanismPanel : public QWidget {
   QGroupBox* sensitivity_box_;
   QLabel* sensitivity_;
   QWidget* task_row_;
-  ParamEditor* task_;
+  double task_angle_rad_ = LoadCase{}.task_angle_rad;
   QPushButton* solve_beta_;
   std::vector<std::string> derived_;
   QString derived_why_;

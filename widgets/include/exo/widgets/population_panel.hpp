@@ -62,6 +62,9 @@ class PopulationPanel : public QWidget {
   void setDevice(const QString& name, const std::string& mechanism_id, torque::ParamValues values);
   /// The project's wearer (circled) and the task's posture and tool, the same for every wearer.
   void setWearer(const WearerSpec& wearer, const LoadCase& load);
+  /// setWearer and setDevice at once: one recompute when any of them changed, none otherwise.
+  void setInputs(const WearerSpec& wearer, const LoadCase& load, const QString& name,
+                 const std::string& mechanism_id, torque::ParamValues values);
 
  private:
   void recompute();

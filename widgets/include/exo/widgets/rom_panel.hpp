@@ -7,6 +7,10 @@
 // Recomputed on every change (a 181 x 181 map takes about 2 ms).
 
 #include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "exo/torque/metrics.hpp"
 
 #include "exo/rom/design.hpp"
 #include "exo/rom/ranges.hpp"
@@ -33,24 +37,29 @@ class RomPanel : public QWidget {
   rom::RomDesign design() const;
   /// Shows `design` (SI) without emitting edited().
   void setDesign(const rom::RomDesign& design);
-  /// The chosen torque generator's curve over the exoskeleton's sagittal angle (rad, N m), for
-  /// its zero-torque zones; empty vectors when there is no valid mechanism.
-  void setTorqueCurve(const QString& name, std::vector<double> theta_rad, std::vector<double> torque_Nm);
+  /// The chosen torque generator's zones over the exoskeleton's sagittal angle (core/torque's
+  /// classification; the no-assist ones are shown); `valid` false when there is no valid
+  /// mechanism. Only the summary changes: the ROM map depends on the design alone.
+  void setTorqueZones(const QString& name, std::vector<torque::Zone> zones, bool valid);
 
  signals:
   /// The user changed design field `index` (romDesignParams() order); the view has recomputed.
   void edited(int index);
 
  private:
-  void recompute();
+  void recompute();      // the map, ranges and safety check of the design, then the summary
+  void updateSummary();  // the summary only
   QString torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety);
 
   ParamForm* form_;
   CurvePlot* plot_;
   QLabel* summary_;
   rom::RomMap map_;  ///< reused storage (calcRomMapInto)
+  std::optional<rom::RomRanges> ranges_;  ///< of the shown design (empty: input error)
+  QString design_error_;
   QString torque_name_;
-  std::vector<double> torque_theta_rad_, torque_Nm_;
+  std::vector<torque::Zone> torque_zones_;
+  bool torque_valid_ = false;
 };
 
 }  // namespace exo::widgets

@@ -1,7 +1,11 @@
 #pragma once
-// The wearer panel: stature, body mass, sex and segment table of the wearer, and the task's
-// posture and payload (elbow flexion, tool, an arm-borne device part). Numeric editors are
-// generated from core metadata (wearerParams(), loadCaseParams()).
+// The wearer panel: stature, body mass, sex and segment table of the wearer, and the task
+// (elbow flexion, tool, the angle the task is held at, the arm-borne device parts). Numeric
+// editors are generated from core metadata (wearerParams(), loadCaseParams()).
+//
+// The panel edits the load case it was given, field by field: a change of one field replaces
+// only that field, so what the panel does not show (the names of the device parts, every part
+// after the first) is kept as it was (the project may come from a file with several).
 
 #include <QWidget>
 
@@ -22,18 +26,20 @@ class WearerPanel : public QWidget {
   explicit WearerPanel(QWidget* parent = nullptr);
 
   WearerSpec wearerSpec() const;
+  /// The load case last given to setValues() with the panel's fields applied.
   LoadCase loadCase() const;
-  /// Shows these values without emitting changed().
+  /// Shows these values without emitting edited().
   void setValues(const WearerSpec& wearer, const LoadCase& load);
   /// A line under the form: a fit warning (amber) or an input error (red); empty hides it.
   void setMessage(const QString& text, bool is_error);
 
  signals:
-  /// Emitted once per real change of any field.
-  void changed();
+  /// Emitted once per real change of any field, with the undo step's label ("Change Stature").
+  void edited(const QString& undo_label);
 
  private:
-  void emitIfChanged();
+  void emitIfChanged(const QString& field_label);
+  void showDeviceParts();
 
   ParamEditor* height_;
   ParamEditor* mass_;
@@ -43,10 +49,13 @@ class WearerPanel : public QWidget {
   ParamEditor* tool_mass_;
   QCheckBox* tool_at_hand_;
   ParamEditor* tool_distance_;
+  ParamEditor* task_angle_;
   ParamEditor* device_mass_;
   ParamEditor* device_distance_;
+  QLabel* device_parts_;
   QLabel* message_;
   WearerSpec last_wearer_;
+  LoadCase base_load_;  ///< what setValues() gave: the fields the panel does not show
   LoadCase last_load_;
 };
 

@@ -41,13 +41,20 @@ struct LoadCase {
   double tool_mass_kg = 0.0;              ///< 0 = no tool
   std::optional<double> tool_distance_m;  ///< along the arm chain; empty = at the hand COM
   std::vector<ArmBorneMass> device_masses;
+  /// Shoulder flexion at which the task is held (rad): where the fitter wants the peak (the
+  /// PATA) and what the device file records. Not part of the load torque itself.
+  double task_angle_rad = 2.0943951023931953;  // 120 deg
   bool operator==(const LoadCase&) const = default;
 };
 
-/// Metadata: "elbow_flexion" (0-150 deg), "tool_mass_kg" (0-25 kg), "tool_distance_m"
-/// (0.05-1.5 m), "device_mass_kg" (0-5 kg), "device_distance_m" (0-0.5 m, and at most the
-/// wearer's upper-arm length).
+/// Metadata, in this order (load_case_param::k...): "elbow_flexion" (0-150 deg),
+/// "tool_mass_kg" (0-25 kg), "tool_distance_m" (0.05-1.5 m), "device_mass_kg" (0-5 kg),
+/// "device_distance_m" (0-0.5 m, and at most the wearer's upper-arm length), "task_angle"
+/// (60-170 deg; 170 deg is seed 001's safety limit).
 const std::vector<ParamMeta>& loadCaseParams();
+namespace load_case_param {
+enum : std::size_t { kElbow = 0, kToolMass, kToolDistance, kDeviceMass, kDeviceDistance, kTaskAngle };
+}
 
 /// Checks every field of `load` against its metadata and against the wearer (a device mass must
 /// sit on the upper arm). Throws InputError.

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace exo {
 
@@ -33,6 +34,19 @@ struct SegmentTable {
 
 /// The table for `id` and `sex`.
 const SegmentTable& getSegmentTable(SegmentTableId id, Sex sex);
+
+/// One value of an enumeration with its file/flag key and its label for people. One table per
+/// enumeration: toString, the parsers, the studio's choices and the CLI's help read it.
+template <class E>
+struct EnumChoice {
+  E value;
+  const char* key;
+  const char* label;
+};
+/// {Male, "m", "Male"}, {Female, "f", "Female"}.
+const std::vector<EnumChoice<Sex>>& sexChoices();
+/// {Winter2009, "winter", "Winter (2009)"}, {DeLeva1996, "deleva", "de Leva (1996)"}.
+const std::vector<EnumChoice<SegmentTableId>>& segmentTableChoices();
 
 /// "winter" / "deleva"; parseSegmentTableId throws InputError for other names.
 std::string toString(SegmentTableId id);

@@ -8,6 +8,8 @@
 //                           settings sheet (not yet validated)
 //   exportAndVerify         validate (every reason), sign, write atomically, read back as the
 //                           device does
+//   exportReplacing         exportAndVerify, keeping a file already there as NAME.previous and
+//                           listing what changed by meaning
 //   loadOrCreateKeyPair     the studio's Ed25519 pair, created on first use (secret key 0600)
 //
 // Everything is SI; the messages of bad input name the field, the value and the range.
@@ -17,6 +19,8 @@
 
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/config/build_config.hpp"
+#include "exo/config/diff.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/config/config_file.hpp"
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
@@ -31,10 +35,26 @@ struct ExportInputs {
   DeviceKind kind = DeviceKind::SemiActive;
   SemiActiveInputs semi;       ///< semi-active: identity, gains, limits from the model
   torque::ParamValues model;   ///< semi-active: the motorised set (SI, params() order)
+  /// Semi-active: the controller the file's controller section carries (the preview's settings;
+  /// the studio's project keeps them). An unstable loop is refused (D-STUDIO-CONTROL-1/2).
+  control::ControllerSettings controller;
   PassiveInputs passive;       ///< passive: identity, settings sheet, limits
   DeviceIdentity& identity() { return kind == DeviceKind::SemiActive ? semi.device : passive.device; }
   HardLimits& limits() { return kind == DeviceKind::SemiActive ? semi.limits : passive.limits; }
 };
+
+/// One controller gain of the device file: its key under "controller." and the preview setting
+/// (control::toMap key) it is taken from. One table for the export, the CLI's --set and tests.
+struct ControllerGainKey {
+  const char* file_key;      ///< e.g. "kp_A_per_rad"
+  const char* settings_key;  ///< e.g. "kp_A_per_rad" (loop) or "max_current_A" (drive)
+  double ControllerGains::*member;
+};
+const std::vector<ControllerGainKey>& controllerGainKeys();
+
+/// The motor loop settings the semi-active file carries, from the controller settings. Each
+/// value is checked against the file format's range (InputError naming "controller.<key>").
+ControllerGains controllerGainsOf(const control::ControllerSettings& settings);
 
 /// The default preset of a kind: kSemiActivePreset, "pulley_hit_pose" or "spring_cam".
 std::string defaultPresetName(DeviceKind kind);
@@ -48,7 +68,9 @@ std::optional<DeviceKind> deviceKindForMechanism(const std::string& mechanism_id
 /// passiveInputsFromPreset. InputError (field "preset") when the preset does not fit the kind.
 ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& preset);
 
-/// Where the semi-active rod is set: the task angle the PATA must match, or beta directly (rad).
+/// Where the semi-active rod is set: the task angle the PATA must match, or beta directly (rad),
+/// or both: beta sets the rod and the task angle is recorded (pata.task_angle_rad) as the task
+/// the fitter set it for (the studio's case: its beta is the one on the plot).
 /// The passive pulley device takes beta (its slot) too.
 struct RailSetting {
   std::optional<double> task_rad;  ///< 0-180 deg, within the model's reachable PATA range
@@ -61,9 +83,10 @@ struct BuiltConfig {
 };
 
 /// The configuration of `in` for `wearer`. Semi-active: needs the task angle or beta
-/// (InputError "task_deg" otherwise; both is refused too); the mechanism record comes from the
-/// model and the spring's safe extension follows the model's travel_max unless
-/// `spring_limit_given`. Passive: the pulley device takes beta (slot), the spring-cam device no
+/// (InputError "task_deg" otherwise); the mechanism record comes from the model, the spring's
+/// safe extension follows the model's travel_max unless `spring_limit_given`, the controller
+/// section is controllerGainsOf(in.controller) and an unstable loop is refused (InputError
+/// "controller"). Passive: the pulley device takes beta (slot), the spring-cam device no
 /// rail setting. Not validated (exportAndVerify does); InputError for bad input.
 BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailSetting& rail,
                               bool spring_limit_given, const std::string& studio_version);
@@ -73,6 +96,20 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
 /// the secret's own public key, checksum, validation). Returns the read-back result (ok; sha256,
 /// key_id). std::runtime_error when it cannot be written or does not read back.
 ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, const SecretKey& secret);
+
+/// What exportReplacing did.
+struct ExportOutcome {
+  ReadResult back;                           ///< the written file as the device reads it
+  std::optional<std::string> previous_path;  ///< path + ".previous" when a file was replaced
+  bool replaced_unreadable = false;          ///< the replaced file was no readable configuration
+  std::vector<FieldChange> changes;          ///< old -> new by meaning (diffConfigs)
+};
+
+/// exportAndVerify; a file already at `path` is first copied atomically to `path.previous`
+/// (only after validation passed, so a refused export touches nothing) and the outcome lists
+/// what changed by meaning: what an engineer checks before the file goes on the device
+/// (D-STUDIO-CONTROL-5; both front ends).
+ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config, const SecretKey& secret);
 
 /// The studio's key pair in `paths`.
 struct StudioKey {

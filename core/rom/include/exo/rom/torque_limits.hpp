@@ -25,6 +25,11 @@ struct ZeroTorqueZone {
   double wearer_to_rad = 0.0;
 };
 
+/// The interval [exo_from, exo_to] of theta_s,exo (rad) seen from the wearer. The studio maps
+/// the torque model's no-assist zones (torque::isNoAssistZone: zero and negative) with it, so
+/// the ROM view shows the one zone classification of core/torque.
+ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad);
+
 /// Zero-torque zones of the curve (theta_rad strictly increasing, same length as torque_Nm,
 /// every value finite; InputError "theta_rad"/"torque_Nm" otherwise). tol_Nm >= 0.
 std::vector<ZeroTorqueZone> findZeroTorqueZones(const RomDesign& design,

@@ -28,22 +28,32 @@ struct Peak {
 };
 std::optional<Peak> findPeak(const Mechanism& mech, const ParamValues& p);
 
-/// A closed angle interval [from, to] (rad) with a kind: "zero" (tau <= kZeroTorqueTol_Nm),
-/// "phase_I" / "phase_II" (assisting below / above the critical angle), or "assist" (assisting,
-/// mechanism without a critical angle).
+/// The one classification of a torque value that every zone (the summary, the plot, the CLI,
+/// the ROM view's torque-side limits) is made of: assisting (tau > tol), zero (|tau| <= tol) or
+/// negative (tau < -tol: the device pulls the arm down).
+enum class ZoneClass { Assist, Zero, Negative };
+ZoneClass classifyTorque(double torque_Nm);
+
+/// A closed angle interval [from, to] (rad) with a kind: "zero" (|tau| <= kZeroTorqueTol_Nm),
+/// "negative" (tau < -kZeroTorqueTol_Nm), "phase_I" / "phase_II" (assisting below / above the
+/// critical angle), or "assist" (assisting, mechanism without a critical angle).
 struct Zone {
   double from_rad = 0.0;
   double to_rad = 0.0;
   std::string kind;
 };
 
+/// True for the zones where the device gives no assistance: "zero" and "negative".
+bool isNoAssistZone(const Zone& z);
+
 /// Zones of a valid curve on its own grid (which must be increasing). Zone edges between a
 /// torque sample and a zero sample are placed where the line through the last two non-zero
-/// samples reaches zero (clamped between the two samples), so a linear onset is found exactly.
+/// samples reaches zero (clamped between the two samples), so a linear onset is found exactly;
+/// between an assisting and a negative sample, where the line through them crosses zero.
 /// `critical_rad` splits assisting zones into phase I and II.
 std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_rad);
 
-/// findZones, then every edge between a zero and an assisting zone refined by bisection on the
+/// findZones, then every edge between zones of different classes refined by bisection on the
 /// mechanism's torque between its two grid samples (30 halvings: 0.5 deg / 2^30).
 std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const Curve& curve,
                             std::optional<double> critical_rad);

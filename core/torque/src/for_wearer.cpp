@@ -1,0 +1,42 @@
+// The parameters a mechanism takes from the wearer (for_wearer.hpp).
+
+#include "exo/torque/for_wearer.hpp"
+
+#include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/check.hpp"
+#include "exo/torque/motorised.hpp"
+
+namespace exo::torque {
+
+ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values) {
+  using namespace motorised_param;
+  if (values.size() != kCount)
+    throw InputError("params", "the motorised model takes " + std::to_string(kCount) +
+                                   " parameter values, got " + std::to_string(values.size()));
+  values[kTauLow] = calcTargetTorque(wearer);  // seed 002 eq. 7: 50 % of tau_load(90 deg)
+  return values;
+}
+
+ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values) {
+  if (mechanism_id == "motorised") return motorisedSetForWearer(wearer, std::move(values));
+  return values;
+}
+
+std::vector<std::string> wearerDerivedKeys(const std::string& mechanism_id) {
+  if (mechanism_id == "motorised") return {"tau_low"};
+  return {};
+}
+
+std::optional<FitRange> fitRangeFor(const std::string& mechanism_id) {
+  if (mechanism_id == "spring_cam") return fitRangeBowdenCable();
+  return std::nullopt;
+}
+
+std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec, const std::string& mechanism_id) {
+  std::vector<WearerWarning> out;
+  if (const auto range = fitRangeFor(mechanism_id))
+    for (std::string& text : checkFit(spec, *range)) out.push_back({"outside_fit_range", std::move(text)});
+  return out;
+}
+
+}  // namespace exo::torque
