@@ -12,6 +12,7 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview.hpp"
+#include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
 #include "exo/common/asset_dir.hpp"
 #include "exo/control/motorised_assist_model.hpp"
@@ -201,8 +202,12 @@ void runPreviewCommand(const PreviewFlags& f) {
     }
     return;
   }
-  const PreviewResult r = runPreview(s.in);
-  const PaperComparison c = comparePaper(s.in, r);
+  // The studio's policy (preview_policy.hpp): checked tables, an unstable loop refused.
+  const PreviewOutcome outcome = runCheckedPreview(s.in);
+  if (!outcome.result) throw InputError("controller", outcome.error);
+  const PreviewResult& r = *outcome.result;
+  const PaperComparison& c = outcome.paper;
+  const Seed002Figures& fig = seed002Figures();
   writeCsvIfAsked(f.out, seriesTable(r.series));
   const DriveParams& d = s.in.drive;
   if (f.out.json) {
@@ -253,15 +258,15 @@ void runPreviewCommand(const PreviewFlags& f) {
     j["battery_life_h"] = r.battery_life_h;
     j["paper"] = {{"level_steps", c.level_steps},
                   {"level_step_mm", c.level_steps ? nlohmann::json(c.mean_step_m * 1e3) : nlohmann::json(nullptr)},
-                  {"level_step_paper_mm", 5.968},
+                  {"level_step_paper_mm", fig.step_m * 1e3},
                   {"level_step_time_s", c.level_steps ? nlohmann::json(c.mean_step_time_s) : nlohmann::json(nullptr)},
                   {"level_step_energy_J", c.level_steps ? nlohmann::json(c.mean_step_energy_J) : nlohmann::json(nullptr)},
                   {"level_step_power_W", c.level_steps ? nlohmann::json(c.mean_step_power_W) : nlohmann::json(nullptr)},
-                  {"level_step_power_paper_W", 1.2},
+                  {"level_step_power_paper_W", fig.step_power_W},
                   {"command_latency_s", c.latency_s},
-                  {"response_paper_s", 0.07372}, {"response_paper_sd_s", 0.03668},
+                  {"response_paper_s", fig.response_s}, {"response_paper_sd_s", fig.response_sd_s},
                   {"battery_life_paper_method_h", c.level_steps ? nlohmann::json(c.paper_style_life_h) : nlohmann::json(nullptr)},
-                  {"battery_life_paper_h", 34.0}};
+                  {"battery_life_paper_h", fig.battery_life_h}};
     j["log"] = r.log;
     j["warnings"] = r.warnings;
     printJson(j);
@@ -291,18 +296,19 @@ void runPreviewCommand(const PreviewFlags& f) {
   }
   std::printf("\nBeside seed 002\n");
   if (c.level_steps > 0) {
-    std::printf("  level step travel      %8.4f mm   paper 5.968 +- 0.262 mm for a 6 mm command\n", c.mean_step_m * 1e3);
+    std::printf("  level step travel      %8.4f mm   paper %.3f +- %.3f mm for a 6 mm command\n", c.mean_step_m * 1e3,
+                fig.step_m * 1e3, fig.step_sd_m * 1e3);
     std::printf("  level step, press to settled %6.2f s  paper: not reported (its 74 ms is the command latency)\n",
                 c.mean_step_time_s);
-    std::printf("  energy per level step  %8.2f J    mean power %.2f W   paper: 1.2 W\n", c.mean_step_energy_J,
-                c.mean_step_power_W);
-    std::printf("  battery life, paper's method (pack / (%g x step power)) %.1f h   paper ~34 h\n", d.motors,
-                c.paper_style_life_h);
+    std::printf("  energy per level step  %8.2f J    mean power %.2f W   paper: %.1f W\n", c.mean_step_energy_J,
+                c.mean_step_power_W, fig.step_power_W);
+    std::printf("  battery life, paper's method (pack / (%g x step power)) %.1f h   paper ~%.0f h\n", d.motors,
+                c.paper_style_life_h, fig.battery_life_h);
   } else {
     std::printf("  no settled level step (1>2 or 2>3) in this run (paper: 1.2 W per level transition)\n");
   }
-  std::printf("  command latency        %8.0f ms   paper 73.72 +- 36.68 ms (parameter, taken from the paper)\n",
-              c.latency_s * 1e3);
+  std::printf("  command latency        %8.0f ms   paper %.2f +- %.2f ms (parameter, taken from the paper)\n",
+              c.latency_s * 1e3, fig.response_s * 1e3, fig.response_sd_s * 1e3);
   std::printf("  battery life over this run repeated %.1f h (%.3f W per motor, %g motors, %.1f Wh)\n",
               r.battery_life_h, r.mean_battery_W, d.motors, d.battery_energy_J / 3600.0);
   std::printf("\nPeak current %.3f A; battery energy %.2f J = copper %.2f + motor friction %.2f + transmission %.2f "

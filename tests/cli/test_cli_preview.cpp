@@ -105,12 +105,13 @@ TEST(CliPreview, ParametersAreListedAndEditable) {
   // Latency + 6 mm at 16 000 rpm (7.5 s) + v/a for the ramps (0.084 s) + settling against the
   // spring (~50 ms measured): tolerance 0.1 s.
   EXPECT_NEAR(t["duration_s"].get<double>(), 0.074 + 7.5 + 0.084, 0.1);
-  // Unstable gains are reported, not hidden.
+  // Unstable gains are refused with the stability report, as in the studio (one policy,
+  // control::runCheckedPreview): nothing is simulated.
   const CliResult u = runCli({"preview", "--script", "levels", "--duration", "20", "--set",
                               "kp_A_per_rad=-0.5", "--json"});
-  ASSERT_EQ(u.exit_code, 0) << u.err;
-  EXPECT_FALSE(u.json()["stability"]["stable"].get<bool>());
-  EXPECT_TRUE(u.json()["loop_failure"]["failed"].get<bool>());
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("unstable"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("|z|"), std::string::npos) << u.err;
   // A stiffer spring group (a torque-model parameter) moves the level-1 nut down.
   const CliResult a = runCli({"preview", "--script", "free", "--duration", "1", "--json"});
   const CliResult b = runCli({"preview", "--script", "free", "--duration", "1", "--set", "k=24000", "--json"});

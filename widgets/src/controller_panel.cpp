@@ -27,6 +27,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/motorised_assist_model.hpp"
+#include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -37,14 +38,6 @@ namespace exo::widgets {
 using namespace exo::control;
 
 namespace {
-
-// Seed 002's figures the summary compares with (SPEC 4.3).
-constexpr double kPaperResponse_s = 0.07372;   // mode-switch response, 73.72 +- 36.68 ms
-constexpr double kPaperResponseSd_s = 0.03668;
-constexpr double kPaperStepPower_W = 1.2;      // per level transition
-constexpr double kPaperBatteryLife_h = 34.0;   // 81.6 Wh, two motors
-constexpr double kPaperStep_m = 5.968e-3;      // measured nut step for a 6 mm command
-constexpr double kPaperStepSd_m = 0.262e-3;
 
 const QColor kBlue(0x1f, 0x77, 0xb4), kOrange(0xff, 0x7f, 0x0e), kGreen(0x2c, 0xa0, 0x2c),
     kRed(0xd6, 0x27, 0x28), kPurple(0x94, 0x67, 0xbd), kGrey(0x7f, 0x7f, 0x7f);
@@ -112,17 +105,9 @@ bool ControllerInputs::operator==(const ControllerInputs& o) const {
 }
 
 ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
-  ControllerOutcome o;
+  // The policy (checks, the unstable-loop refusal, the paper comparison) is core/control's,
+  // the CLI's too; this view only hides a run whose simulated loop failed.
   try {
-    checkDriveParams(in.drive);
-    checkLoopParams(in.loop);
-    checkModeParams(in.modes);
-    // An unstable sampled loop is reported, not simulated (D-STUDIO-CONTROL-1).
-    o.stability = calcLoopStability(in.drive, in.loop);
-    if (!o.stability.stable) {
-      o.error = "These gains make the position loop unstable, so nothing is simulated. " + o.stability.summary;
-      return o;
-    }
     const MotorisedAssistModel mechanism(in.mechanism, in.wearer);  // tau_low from the wearer
     PreviewInputs p;
     p.wearer = in.wearer;
@@ -132,18 +117,14 @@ ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
     p.mechanism = &mechanism;
     p.output_Hz = in.output_Hz;
     applyScript(makeScript(kDefaultScript), p);
-    o.result = runPreview(p);
-    o.paper = comparePaper(p, *o.result);
-    if (o.result->loop_failure.failed) {
-      o.error = "The simulated position loop failed: " + o.result->loop_failure.reason;
-      o.result.reset();
-    }
-  } catch (const InputError& e) {
-    o.error = e.what();
+    ControllerOutcome o = runCheckedPreview(p);
+    if (!o.error.empty()) o.result.reset();
+    return o;
   } catch (const std::exception& e) {
-    o.error = std::string("The preview could not run: ") + e.what();
+    ControllerOutcome o;
+    o.error = e.what();
+    return o;
   }
-  return o;
 }
 
 ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
@@ -362,6 +343,7 @@ void ControllerPanel::present(const ControllerOutcome& o) {
 }
 
 QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
+  const control::Seed002Figures& fig = control::seed002Figures();
   auto row = [](const QString& name, const QString& value, const QString& paper = QString()) {
     return QString("<tr><td>%1</td><td align='right'><b>%2</b></td><td>%3</td></tr>").arg(name, value, paper);
   };
@@ -386,17 +368,17 @@ QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
   t += row(tr("Level 1 target τd"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2), tr("50 % of τload(90°)"));
   if (c.level_steps > 0) {
     t += row(tr("Nut travel per level (%1 steps)").arg(c.level_steps), tr("%1 mm").arg(c.mean_step_m * 1e3, 0, 'f', 3),
-             tr("+6 mm command; measured %1 ± %2 mm").arg(kPaperStep_m * 1e3, 0, 'f', 3).arg(kPaperStepSd_m * 1e3, 0, 'f', 3));
+             tr("+6 mm command; measured %1 ± %2 mm").arg(fig.step_m * 1e3, 0, 'f', 3).arg(fig.step_sd_m * 1e3, 0, 'f', 3));
     t += row(tr("Worst step error"), tr("%1 mm").arg(c.max_step_error_m * 1e3, 0, 'f', 3));
     t += row(tr("Level change, press to settled"), tr("%1 s").arg(c.mean_step_time_s, 0, 'f', 2),
              tr("not reported"));
     t += row(tr("Switch to motor command"), tr("%1 ms").arg(c.latency_s * 1e3, 0, 'f', 0),
-             tr("%1 ± %2 ms response").arg(kPaperResponse_s * 1e3, 0, 'f', 0).arg(kPaperResponseSd_s * 1e3, 0, 'f', 0));
+             tr("%1 ± %2 ms response").arg(fig.response_s * 1e3, 0, 'f', 0).arg(fig.response_sd_s * 1e3, 0, 'f', 0));
     t += row(tr("Energy per level change"), tr("%1 J").arg(c.mean_step_energy_J, 0, 'f', 2));
     t += row(tr("Mean power in a level change"), tr("%1 W").arg(c.mean_step_power_W, 0, 'f', 2),
-             tr("%1 W").arg(kPaperStepPower_W, 0, 'f', 1));
+             tr("%1 W").arg(fig.step_power_W, 0, 'f', 1));
     t += row(tr("Battery life, paper's method"), tr("%1 h").arg(c.paper_style_life_h, 0, 'f', 1),
-             tr("about %1 h").arg(kPaperBatteryLife_h, 0, 'f', 0));
+             tr("about %1 h").arg(fig.battery_life_h, 0, 'f', 0));
   } else {
     t += row(tr("Level changes"), tr("none settled"), tr("1.2 W per transition"));
   }

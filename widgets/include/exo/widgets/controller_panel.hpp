@@ -23,6 +23,7 @@
 #include "exo/control/mode_machine.hpp"
 #include "exo/control/position_loop.hpp"
 #include "exo/control/preview.hpp"
+#include "exo/control/preview_policy.hpp"
 #include "exo/torque/mechanism.hpp"
 
 class QLabel;
@@ -34,12 +35,7 @@ class CurvePlot;
 class ParamForm;
 
 /// What one preview run produced. `error` set: nothing to plot (the reason).
-struct ControllerOutcome {
-  std::optional<control::PreviewResult> result;
-  control::PaperComparison paper;
-  control::StabilityReport stability;
-  std::string error;
-};
+using ControllerOutcome = control::PreviewOutcome;
 
 /// Everything a run depends on (SI).
 struct ControllerInputs {

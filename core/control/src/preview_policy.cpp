@@ -1,0 +1,41 @@
+// The controller preview's policy, shared by the studio and the CLI (preview_policy.hpp).
+
+#include "exo/control/preview_policy.hpp"
+
+#include <exception>
+
+#include "exo/common/check.hpp"
+
+namespace exo::control {
+
+const Seed002Figures& seed002Figures() {
+  static const Seed002Figures f;
+  return f;
+}
+
+PreviewOutcome runCheckedPreview(const PreviewInputs& in) {
+  PreviewOutcome o;
+  try {
+    checkDriveParams(in.drive);
+    checkLoopParams(in.loop);
+    checkModeParams(in.modes);
+    o.stability = calcLoopStability(in.drive, in.loop);
+    if (!o.stability.stable) {
+      o.error = "These gains make the position loop unstable, so nothing is simulated. " + o.stability.summary;
+      return o;
+    }
+    o.result = runPreview(in);
+    o.paper = comparePaper(in, *o.result);
+    if (o.result->loop_failure.failed)
+      o.error = "The simulated position loop failed: " + o.result->loop_failure.reason;
+  } catch (const InputError& e) {
+    o.result.reset();
+    o.error = e.what();
+  } catch (const std::exception& e) {
+    o.result.reset();
+    o.error = std::string("The preview could not run: ") + e.what();
+  }
+  return o;
+}
+
+}  // namespace exo::control
