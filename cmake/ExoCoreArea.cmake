@@ -12,6 +12,17 @@ function(exo_core_area name)
   set_property(GLOBAL APPEND PROPERTY EXO_CORE_LIBS exo::${name})
 endfunction()
 
+# exo_add_areas(a b c): add_subdirectory for each, in order; a missing area is an error (a
+# misspelt or deleted area must not silently drop its library and its tests).
+macro(exo_add_areas)
+  foreach(dir ${ARGN})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      message(FATAL_ERROR "core area '${dir}' has no ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    endif()
+    add_subdirectory(${dir})
+  endforeach()
+endmacro()
+
 # exo_add_present_subdirs(a b c): add_subdirectory for each that has a CMakeLists.txt, in order.
 macro(exo_add_present_subdirs)
   foreach(dir ${ARGN})

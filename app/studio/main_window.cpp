@@ -222,11 +222,11 @@ void MainWindow::showMechanism() {
   const MechanismResult& m = doc_->mechanismResult();
   if (const torque::Preset* preset = doc_->currentPreset())
     mech_panel_->select(preset->name, doc_->mechanismValues());
-  mech_panel_->setMessage(m.error);
-  if (!m.error.isEmpty() || m.torque_Nm.empty()) {
+  mech_panel_->setMessage(QString::fromStdString(m.error));
+  if (!m.error.empty() || m.torque_Nm.empty()) {
     plot_->removeCurve("assist");
     plot_->removeCurve("pata");
-    rom_panel_->setTorqueZones({}, {}, false);
+    rom_panel_->setTorqueLimits({}, {}, false);
     population_panel_->setInputs(doc_->wearer(), doc_->loadCase(), {}, {}, {});
     mech_panel_->setSensitivities({});
     return;
@@ -236,8 +236,8 @@ void MainWindow::showMechanism() {
   population_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
                                preset ? QString::fromStdString(preset->name) : QString(),
                                preset ? preset->mechanism : std::string(), doc_->mechanismValues());
-  rom_panel_->setTorqueZones(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
-                             m.metrics.zones, true);
+  rom_panel_->setTorqueLimits(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
+                              doc_->torqueLimits(), true);
   const QColor orange(0xff, 0x7f, 0x0e);
   plot_->setCurve("assist", tr("Assist"), toDegrees(m.theta_rad), m.torque_Nm, QPen(orange, 2.5));
   plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad),
@@ -265,8 +265,8 @@ QString MainWindow::summaryHtml() const {
                     .arg(s[static_cast<std::size_t>(i)].length_m, 0, 'f', 3);
   segments += "</table>";
   QString assist;
-  if (!m.error.isEmpty()) {
-    assist = "<p style='color:#b00020'>" + m.error.toHtmlEscaped() + "</p>";
+  if (!m.error.empty()) {
+    assist = "<p style='color:#b00020'>" + QString::fromStdString(m.error).toHtmlEscaped() + "</p>";
   } else if (!m.torque_Nm.empty()) {
     const auto& mt = m.metrics;
     QString zeros, negative;
@@ -302,6 +302,11 @@ void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
+  if (doc_->versions().rom_design != shown_rom_version_) {  // the map is redrawn only when it changed
+    shown_rom_version_ = doc_->versions().rom_design;
+    const RomResult& rom = doc_->romResult();
+    rom_panel_->setRomResult(rom.map, rom.ranges, rom.safety, rom.error);
+  }
   measure_panel_->setDesign(doc_->project().rom_design);
   try {  // checked when the project was read; the panel follows undo, redo and open
     const control::ControllerSettings want = control::controllerSettingsFrom(doc_->project().controller);
@@ -310,8 +315,8 @@ void MainWindow::showResult() {
   }
   updateTitle();
   const LoadResult& r = doc_->loadResult();
-  if (!r.error.isEmpty()) {
-    panel_->setMessage(r.error, true);
+  if (!r.error.empty()) {
+    panel_->setMessage(QString::fromStdString(r.error), true);
     statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
     return;
   }

@@ -6,6 +6,7 @@
 
 #include <QMainWindow>
 #include <QStringList>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,7 @@ class MainWindow : public QMainWindow {
   widgets::PopulationPanel* population_panel_;
   widgets::ControllerPanel* controller_panel_;
   DeviceExporter* exporter_;
+  std::uint64_t shown_rom_version_ = 0;  ///< the document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

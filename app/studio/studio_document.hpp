@@ -8,51 +8,22 @@
 
 #include <QObject>
 #include <QString>
-#include <cstdint>
 #include <optional>
 #include <vector>
 
-#include "exo/anthropometry/arm_load.hpp"
-#include "exo/anthropometry/wearer.hpp"
 #include "exo/config/project_file.hpp"
-#include "exo/torque/for_wearer.hpp"
-#include "exo/torque/metrics.hpp"
+#include "exo/project/results.hpp"
 #include "exo/torque/preset.hpp"
 
 class QUndoStack;
 
 namespace exo::studio {
 
-/// Everything the views show about the wearer's load. When `error` is set the inputs were
-/// rejected and the other fields hold the last valid result.
-struct LoadResult {
-  Wearer wearer;
-  std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
-  std::vector<double> torque_Nm;  ///< tau_load at each angle
-  LoadPeak peak;
-  double target_torque_Nm = 0.0;  ///< 0.5 tau_load(90 deg), straight arm, no tool
-  double inertia_kgm2 = 0.0;
-  /// About this wearer for the device in use (torque::findWearerWarnings).
-  std::vector<torque::WearerWarning> warnings;
-  QString error;
-};
-
-/// The chosen torque generator's curve and metrics against the wearer's load. When `error` is
-/// set the parameter set is invalid (the reason) and nothing else is filled.
-struct MechanismResult {
-  std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
-  std::vector<double> torque_Nm;
-  torque::Metrics metrics;
-  std::optional<double> assist_at_pata;  ///< tau / tau_load at the PATA (fraction)
-  /// What one step of each parameter does (recomputed only when the values change).
-  std::vector<torque::Sensitivity> sensitivities;
-  QString error;
-};
-
-/// A version number per input part of the project: a part's number grows when it changes.
-struct PartVersions {
-  std::uint64_t wearer = 0, task = 0, mechanism = 0, rom_design = 0, controller = 0;
-};
+// The results are core/project's (Qt-free, SI, recomputed part by part).
+using LoadResult = project::LoadResult;
+using MechanismResult = project::MechanismResult;
+using RomResult = project::RomResult;
+using PartVersions = project::PartVersions;
 
 class StudioDocument : public QObject {
   Q_OBJECT
@@ -62,14 +33,13 @@ class StudioDocument : public QObject {
   const config::Project& project() const { return project_; }
   const WearerSpec& wearer() const { return project_.wearer; }
   const LoadCase& loadCase() const { return project_.task; }
-  const LoadResult& loadResult() const { return result_; }
-  const MechanismResult& mechanismResult() const { return mech_result_; }
-  const PartVersions& versions() const { return versions_; }
+  const LoadResult& loadResult() const { return results_.load(); }
+  const MechanismResult& mechanismResult() const { return results_.mechanism(); }
+  const RomResult& romResult() const { return results_.rom(); }
+  const std::vector<rom::ZeroTorqueZone>& torqueLimits() const { return results_.torqueLimits(); }
+  const PartVersions& versions() const { return results_.versions(); }
   /// How many times each result was computed (for tests and the benchmark).
-  struct RecomputeCounts {
-    int load = 0, mechanism = 0, sensitivities = 0;
-  };
-  const RecomputeCounts& recomputeCounts() const { return counts_; }
+  const project::RecomputeCounts& recomputeCounts() const { return results_.counts(); }
   /// The presets found in the asset directories (may be empty on a broken install).
   const std::vector<torque::Preset>& presets() const { return presets_; }
   /// The preset the project's mechanism started from, or nullptr.
@@ -104,18 +74,10 @@ class StudioDocument : public QObject {
   void fileChanged();
 
  private:
-  void recompute(const PartVersions& before);
-  void recomputeLoad();
-  void recomputeMechanism();
 
   std::vector<torque::Preset> presets_;
   config::Project project_;
-  LoadResult result_;
-  MechanismResult mech_result_;
-  PartVersions versions_;
-  RecomputeCounts counts_;
-  torque::ParamValues sensitivities_for_;  ///< the values the sensitivities are of
-  std::string sensitivities_id_;
+  project::Results results_{&presets_};
   QUndoStack* undo_;
   QString file_path_;
 };

@@ -201,7 +201,7 @@ class TestStudio : public QObject {
     QVERIFY(editor);
     const double before = maxY(w.plot()->curve("assist"));
     editor->setValueSi(editor->valueSi() * 1.2);
-    QVERIFY2(w.plot()->curve("assist"), qPrintable(w.document()->mechanismResult().error));
+    QVERIFY2(w.plot()->curve("assist"), w.document()->mechanismResult().error.c_str());
     const double after = maxY(w.plot()->curve("assist"));
     QVERIFY(qAbs(after - before) > 1e-3);
     QVERIFY(w.document()->undoStack()->undoText().startsWith("Change "));
@@ -338,7 +338,7 @@ class TestStudio : public QObject {
       if (broken) break;
     }
     QVERIFY(broken);
-    QVERIFY(!w.document()->mechanismResult().error.isEmpty());
+    QVERIFY(!w.document()->mechanismResult().error.empty());
     QVERIFY(!panel->sensitivityTable()->isVisibleTo(panel));
   }
 
@@ -358,7 +358,7 @@ class TestStudio : public QObject {
     auto* box = w.mechanismPanel()->findChild<QComboBox*>("preset");
     box->setCurrentIndex(box->findData(QString("spring_cam")));
     const auto& m = w.document()->mechanismResult();
-    QVERIFY2(m.error.isEmpty(), qPrintable(m.error));
+    QVERIFY2(m.error.empty(), m.error.c_str());
     // The ROM view shows core/torque's zero zone (the summary's) at the wearer's elevation.
     QVERIFY(!m.metrics.zones.empty());
     const torque::Zone& last = m.metrics.zones.back();

@@ -62,7 +62,7 @@ class TestOneRule : public QObject {
     setField(w, "height_m", 1.90);
     setField(w, "mass_kg", 100.0);
     const studio::MechanismResult& m = w.document()->mechanismResult();
-    QVERIFY2(m.error.isEmpty(), qPrintable(m.error));
+    QVERIFY2(m.error.empty(), m.error.c_str());
     const nlohmann::json j = cliJson({"curve", "--preset", "motorised_hit_sase", "--height", "1.90", "--weight",
                                       "100", "--step-deg", "0.5", "--json"});
     QVERIFY(!j.is_null());

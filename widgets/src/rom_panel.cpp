@@ -39,21 +39,47 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
-  connect(form_, &ParamForm::changed, this, [this](int index) {
-    recompute();
-    emit edited(index);
-  });
-  recompute();
+  connect(form_, &ParamForm::changed, this, [this](int index) { emit edited(index); });
+  updateSummary();
 }
 
-void RomPanel::setTorqueZones(const QString& name, std::vector<torque::Zone> zones, bool valid) {
+void RomPanel::setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones, bool valid) {
   torque_name_ = name;
   torque_zones_ = std::move(zones);
   torque_valid_ = valid;
   updateSummary();
 }
 
-QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety) {
+void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges, const rom::SafetyCheck& safety,
+                            const std::string& error) {
+  have_result_ = true;
+  rom_error_ = QString::fromStdString(error);
+  ranges_ = ranges;
+  safety_ = safety;
+  free_fraction_ = map.free_fraction;
+  if (!error.empty()) {
+    plot_->removeCurve("envelope");
+    plot_->removeCurve("safety");
+    updateSummary();
+    return;
+  }
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < map.h_rad.size(); ++i)
+    if (map.envelope_valid[i]) {
+      x.push_back(radToDeg(map.h_rad[i]));
+      y.push_back(radToDeg(map.envelope_s_rad[i]));
+    }
+  plot_->setCurve("envelope", tr("Simulated"), x, y, QPen(QColor(0x2c, 0xa0, 0x2c), 2.5));
+  const double sagittal_with = radToDeg(rom::measuredRomHitPose().rows.at(0).with_rad);
+  plot_->setCurve("measured", tr("Measured"), {-90.0, 90.0}, {sagittal_with, sagittal_with},
+                  QPen(Qt::darkGray, 1.5, Qt::DashLine));
+  const double limit_deg = radToDeg(safety.wearer_limit_rad);
+  plot_->setCurve("safety", tr("Safety limit"), {-90.0, 90.0}, {limit_deg, limit_deg},
+                  QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
+  updateSummary();
+}
+
+QString RomPanel::torqueLimitsHtml(const rom::SafetyCheck& safety) const {
   auto deg = [](double rad) { return QString::number(radToDeg(rad), 'f', 1); };
   QString rows = tr("<tr><td>Safety limit (exoskeleton at %1°)</td><td align='right'><b>%2°</b></td></tr>")
                      .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
@@ -63,10 +89,8 @@ QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyChe
     rows += tr("<tr><td colspan='2'>No valid torque generator: no zero-torque zones to show.</td></tr>");
   } else {
     QString zero, negative;
-    for (const torque::Zone& tz : torque_zones_) {
-      if (!torque::isNoAssistZone(tz)) continue;
-      const rom::ZeroTorqueZone z = rom::calcZoneAtWearer(d, tz.from_rad, tz.to_rad);
-      QString& text = tz.kind == "negative" ? negative : zero;
+    for (const rom::ZeroTorqueZone& z : torque_zones_) {
+      QString& text = z.kind == "negative" ? negative : zero;
       text += (text.isEmpty() ? "" : ", ") + tr("%1–%2°").arg(deg(z.wearer_from_rad), deg(z.wearer_to_rad));
     }
     rows += tr("<tr><td>No torque from %1</td><td align='right'><b>%2</b></td></tr>")
@@ -77,55 +101,24 @@ QString RomPanel::torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyChe
   return tr("<h3>Torque-side limits (wearer's elevation)</h3><table cellspacing='3'>%1</table>").arg(rows);
 }
 
-void RomPanel::setDesign(const rom::RomDesign& design) {
-  form_->setValues(rom::toValues(design));
-  recompute();
-}
+void RomPanel::setDesign(const rom::RomDesign& design) { form_->setValues(rom::toValues(design)); }
 
 rom::RomDesign RomPanel::design() const {
   return rom::romDesignFromValues(form_->values());  // romDesignParams() order
 }
 
-void RomPanel::recompute() {
-  const rom::ExoJointLimits limits;
-  ranges_.reset();
-  design_error_.clear();
-  try {
-    const rom::RomDesign d = design();
-    rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)), map_);
-    ranges_ = rom::calcRomRanges(d, limits);
-    std::vector<double> x, y;
-    for (std::size_t i = 0; i < map_.h_rad.size(); ++i)
-      if (map_.envelope_valid[i]) {
-        x.push_back(radToDeg(map_.h_rad[i]));
-        y.push_back(radToDeg(map_.envelope_s_rad[i]));
-      }
-    plot_->setCurve("envelope", tr("Simulated"), x, y, QPen(QColor(0x2c, 0xa0, 0x2c), 2.5));
-    const auto& measured = rom::measuredRomHitPose().rows;
-    const double sagittal_with = radToDeg(measured.at(0).with_rad);
-    plot_->setCurve("measured", tr("Measured"),
-                    {-90.0, 90.0}, {sagittal_with, sagittal_with}, QPen(Qt::darkGray, 1.5, Qt::DashLine));
-    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, *ranges_);
-    const double limit_deg = radToDeg(safety.wearer_limit_rad);
-    plot_->setCurve("safety", tr("Safety limit"),
-                    {-90.0, 90.0}, {limit_deg, limit_deg}, QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
-  } catch (const InputError& e) {
-    ranges_.reset();
-    design_error_ = QString::fromStdString(e.what());
-    plot_->removeCurve("envelope");
-  }
-  updateSummary();
-}
-
 void RomPanel::updateSummary() {
-  if (!ranges_) {
-    summary_->setText("<p style='color:#b00020'>" + design_error_.toHtmlEscaped() + "</p>");
+  if (!have_result_) {
+    summary_->clear();
     return;
   }
-  try {
-    const rom::RomDesign d = design();
-    const rom::RomRanges& ranges = *ranges_;
-    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+  if (!rom_error_.isEmpty()) {
+    summary_->setText("<p style='color:#b00020'>" + rom_error_.toHtmlEscaped() + "</p>");
+    return;
+  }
+  {
+    const rom::RomRanges& ranges = ranges_;
+    const rom::SafetyCheck& safety = safety_;
     const auto& measured = rom::measuredRomHitPose().rows;
     QString rows;
     for (const auto& r : measured)
@@ -140,10 +133,8 @@ void RomPanel::updateSummary() {
            "<h3>Measured with HIT-POSE (seed 001)</h3><table cellspacing='3'>%4</table>%5")
             .arg(radToDeg(ranges.sagittal_max.angle_rad), 0, 'f', 1)
             .arg(radToDeg(ranges.horizontalRange()), 0, 'f', 1)
-            .arg(100.0 * map_.free_fraction, 0, 'f', 1)
-            .arg(rows, torqueLimitsHtml(d, safety)));
-  } catch (const InputError& e) {
-    summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
+            .arg(100.0 * free_fraction_, 0, 'f', 1)
+            .arg(rows, torqueLimitsHtml(safety)));
   }
 }
 

@@ -18,9 +18,10 @@ double calcWearerElevationAtExo(const RomDesign& design, double exo_s_rad) {
   return sagittalElevation(calcExoSleeve(design, {0.0, exo_s_rad}));
 }
 
-ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad) {
+ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad,
+                                const std::string& kind) {
   return {exo_from_rad, exo_to_rad, calcWearerElevationAtExo(design, exo_from_rad),
-          calcWearerElevationAtExo(design, exo_to_rad)};
+          calcWearerElevationAtExo(design, exo_to_rad), kind};
 }
 
 std::vector<ZeroTorqueZone> findZeroTorqueZones(const RomDesign& design,

@@ -10,7 +10,9 @@
 #include <optional>
 #include <vector>
 
-#include "exo/torque/metrics.hpp"
+#include "exo/rom/ranges.hpp"
+#include "exo/rom/rom_map.hpp"
+#include "exo/rom/torque_limits.hpp"
 
 #include "exo/rom/design.hpp"
 #include "exo/rom/ranges.hpp"
@@ -37,28 +39,33 @@ class RomPanel : public QWidget {
   rom::RomDesign design() const;
   /// Shows `design` (SI) without emitting edited().
   void setDesign(const rom::RomDesign& design);
-  /// The chosen torque generator's zones over the exoskeleton's sagittal angle (core/torque's
-  /// classification; the no-assist ones are shown); `valid` false when there is no valid
-  /// mechanism. Only the summary changes: the ROM map depends on the design alone.
-  void setTorqueZones(const QString& name, std::vector<torque::Zone> zones, bool valid);
+  /// Draws a ROM result (the studio's document computes it only when the design changed);
+  /// `error` non-empty: the design is invalid and the others are not drawn.
+  void setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges, const rom::SafetyCheck& safety,
+                    const std::string& error);
+  /// The chosen torque generator's no-assist zones at the wearer's elevation; `valid` false
+  /// when there is no valid mechanism. Only the summary changes.
+  void setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones, bool valid);
 
  signals:
-  /// The user changed design field `index` (romDesignParams() order); the view has recomputed.
+  /// The user changed design field `index` (romDesignParams() order).
   void edited(int index);
 
  private:
-  void recompute();      // the map, ranges and safety check of the design, then the summary
-  void updateSummary();  // the summary only
-  QString torqueLimitsHtml(const rom::RomDesign& d, const rom::SafetyCheck& safety);
+  void updateSummary();
+  QString torqueLimitsHtml(const rom::SafetyCheck& safety) const;
 
   ParamForm* form_;
   CurvePlot* plot_;
   QLabel* summary_;
-  rom::RomMap map_;  ///< reused storage (calcRomMapInto)
-  std::optional<rom::RomRanges> ranges_;  ///< of the shown design (empty: input error)
-  QString design_error_;
+  // What the summary shows of the last ROM result (the map itself is only drawn).
+  bool have_result_ = false;
+  QString rom_error_;
+  rom::RomRanges ranges_;
+  rom::SafetyCheck safety_;
+  double free_fraction_ = 0.0;
   QString torque_name_;
-  std::vector<torque::Zone> torque_zones_;
+  std::vector<rom::ZeroTorqueZone> torque_zones_;
   bool torque_valid_ = false;
 };
 

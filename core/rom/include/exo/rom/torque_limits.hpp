@@ -6,6 +6,7 @@
 // torque in N m.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "exo/rom/design.hpp"
@@ -23,12 +24,14 @@ struct ZeroTorqueZone {
   double exo_to_rad = 0.0;       ///< last sample's theta_s,exo (rad)
   double wearer_from_rad = 0.0;  ///< the wearer's elevation there (rad)
   double wearer_to_rad = 0.0;
+  std::string kind = "zero";     ///< "zero", or "negative" (the generator pulls the arm down)
 };
 
 /// The interval [exo_from, exo_to] of theta_s,exo (rad) seen from the wearer. The studio maps
 /// the torque model's no-assist zones (torque::isNoAssistZone: zero and negative) with it, so
 /// the ROM view shows the one zone classification of core/torque.
-ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad);
+ZeroTorqueZone calcZoneAtWearer(const RomDesign& design, double exo_from_rad, double exo_to_rad,
+                                const std::string& kind = "zero");
 
 /// Zero-torque zones of the curve (theta_rad strictly increasing, same length as torque_Nm,
 /// every value finite; InputError "theta_rad"/"torque_Nm" otherwise). tol_Nm >= 0.
