@@ -5,12 +5,12 @@
 //   * torque::calcPata (pulley_beta.hpp): the parabola through the best three samples of a
 //     0.1 deg curve (findCurvePeak); the beta solver and the exported level table use it.
 // Both fit a parabola to a smooth peak; the error of a 3-point parabola is O(h^2 tau''' /
-// tau''), so on the 0.1 deg grid it is a few 1e-3 deg, well inside the 0.1 deg the studio shows.
+// tau''). Measured (2026-12-15): at most 5e-6 deg for the rope generators over the rail and
+// the levels, 9e-5 deg for the spring-cam (a sharper peak), far inside the 0.1 deg shown.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/units.hpp"
@@ -23,8 +23,9 @@ using namespace exo;
 using namespace exo::torque;
 
 namespace {
-// Stated tolerance: 0.01 deg (a tenth of the 0.1 deg the views print).
-constexpr double kAgreeDeg = 0.01;
+// Stated tolerance: 1e-3 deg, a hundredth of the 0.1 deg the views print and 10x the worst
+// difference measured.
+constexpr double kAgreeDeg = 1e-3;
 
 double worstDifferenceDeg(const std::string& preset_name, const std::string& key,
                           const std::vector<double>& values) {
@@ -37,7 +38,6 @@ double worstDifferenceDeg(const std::string& preset_name, const std::string& key
     EXPECT_TRUE(peak);
     worst = std::max(worst, std::abs(radToDeg(peak->angle_rad - calcPata(*mech, p))));
   }
-  std::printf("%s %s: worst %.6f deg\n", preset_name.c_str(), key.c_str(), worst);
   return worst;
 }
 }  // namespace
