@@ -15,6 +15,7 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/build_config.hpp"
@@ -56,11 +57,8 @@ DeviceKind kindFromFlag(const std::string& s) {
 }
 
 double parseNumber(const std::string& key, const std::string& text) {
-  double v = 0.0;
-  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
-    throw InputError(key, "--set " + key + "=" + text + ": the value is not a finite number");
-  return v;
+  if (const auto v = exo::parseNumber(text)) return *v;
+  throw InputError(key, "--set " + key + "=" + quoteExcerpt(text) + ": the value is not a finite number");
 }
 
 // Range check of a --set value, naming the full key ("controller.kp_A_per_rad").

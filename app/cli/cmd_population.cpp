@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/population.hpp"
 #include "output.hpp"
@@ -34,16 +35,8 @@ struct PopulationFlags {
 std::pair<double, double> parseBand(const std::string& s) {
   const auto comma = s.find(',');
   auto num = [&](const std::string& t) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(t, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != t.size() || !std::isfinite(v))
-      throw InputError("band", "--band '" + s + "' is not LO,HI in per cent, e.g. 30,70");
-    return v;
+    if (const auto v = parseNumber(t)) return *v;
+    throw InputError("band", "--band " + quoteExcerpt(s) + " is not LO,HI in per cent, e.g. 30,70");
   };
   if (comma == std::string::npos)
     throw InputError("band", "--band '" + s + "' is not LO,HI in per cent, e.g. 30,70");

@@ -10,6 +10,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview.hpp"
 #include "exo/control/preview_policy.hpp"
@@ -51,13 +52,9 @@ struct Setup {
 };
 
 double parseNumber(const std::string& key, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError(key, "--set " + key + "=" + text + " is not accepted: the value must be a finite number (SI units)");
+  if (const auto v = exo::parseNumber(text)) return *v;
+  throw InputError(key, "--set " + key + "=" + quoteExcerpt(text) +
+                            " is not accepted: the value must be a finite number (SI units)");
 }
 
 void applySet(Setup& s, const std::string& kv) {

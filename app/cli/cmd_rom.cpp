@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/torque/bench_data.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/rom/ranges.hpp"
@@ -70,61 +71,17 @@ void setParam(const ParamMeta& m, const char* flag, double display, double& fiel
   }
 }
 
-double parseNumber(const std::string& cell, const std::string& path, std::size_t line) {
-  double v = 0.0;
-  const char* b = cell.data();
-  const char* e = cell.data() + cell.size();
-  while (b < e && (*b == ' ' || *b == '\t')) ++b;
-  while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) --e;
-  const auto res = std::from_chars(b, e, v);
-  if (res.ec != std::errc() || res.ptr != e || !std::isfinite(v))
-    throw InputError("torque_csv", "torque curve " + path + " line " + std::to_string(line) +
-                                       ": '" + cell + "' is not a finite number");
-  return v;
-}
-
-// Reads columns angle_deg and torque_Nm (any order, other columns ignored).
+// Columns angle_deg and torque_Nm (any order, other columns ignored): the bench-curve format,
+// read by core's one CSV reader (torque::readMeasuredCurve).
 void readTorqueCsv(const std::string& path, std::vector<double>& theta_rad,
                    std::vector<double>& torque_Nm) {
-  std::string text;
   try {
-    text = readFile(path);
-  } catch (const std::exception& e) {
-    throw InputError("torque_csv", "torque curve " + path + " cannot be read: " + e.what());
+    torque::MeasuredCurve m = torque::readMeasuredCurve(path);
+    theta_rad = std::move(m.theta_rad);
+    torque_Nm = std::move(m.torque_Nm);
+  } catch (const InputError& e) {
+    throw InputError("torque_csv", std::string("torque curve ") + e.what());
   }
-  std::istringstream in(text);
-  std::string line;
-  std::size_t n = 0;
-  int angle_col = -1, torque_col = -1, columns = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (columns == 0) {
-      columns = static_cast<int>(cells.size());
-      for (int i = 0; i < columns; ++i) {
-        if (cells[static_cast<std::size_t>(i)] == "angle_deg") angle_col = i;
-        if (cells[static_cast<std::size_t>(i)] == "torque_Nm") torque_col = i;
-      }
-      if (angle_col < 0 || torque_col < 0)
-        throw InputError("torque_csv", "torque curve " + path +
-                                           ": expected a header with columns angle_deg and "
-                                           "torque_Nm");
-      continue;
-    }
-    if (static_cast<int>(cells.size()) != columns)
-      throw InputError("torque_csv", "torque curve " + path + " line " + std::to_string(n) +
-                                         ": expected " + std::to_string(columns) + " cells, got " +
-                                         std::to_string(cells.size()));
-    theta_rad.push_back(degToRad(parseNumber(cells[static_cast<std::size_t>(angle_col)], path, n)));
-    torque_Nm.push_back(parseNumber(cells[static_cast<std::size_t>(torque_col)], path, n));
-  }
-  if (theta_rad.empty())
-    throw InputError("torque_csv", "torque curve " + path + ": no data rows");
 }
 
 double roundDeg(double rad) { return std::round(radToDeg(rad) * 1e6) / 1e6; }

@@ -16,6 +16,7 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
@@ -46,15 +47,9 @@ inline void addPresetFlags(CLI::App* cmd, PresetFlags& flags) {
 }
 
 inline double parseDisplayNumber(const std::string& key, const std::string& text) {
-  double v = 0.0;
-  const char* b = text.data();
-  const char* e = text.data() + text.size();
-  if (!text.empty() && text.front() == '+') ++b;
-  const auto r = std::from_chars(b, e, v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
-    throw InputError(key, "--set " + key + "=" + text + ": '" + text +
-                              "' is not a finite number");
-  return v;
+  if (const auto v = exo::parseNumber(text)) return *v;
+  throw InputError(key, "--set " + key + "=" + text.substr(0, 40) + ": " + quoteExcerpt(text) +
+                            " is not a finite number");
 }
 
 /// With a wearer, the parameters the mechanism takes from the wearer (torque::setForWearer: the

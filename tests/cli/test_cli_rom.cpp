@@ -111,12 +111,12 @@ TEST(CliRom, BadInputExitsWithTwoAndNamesTheField) {
       {{"rom", "--step-deg", "0.01"}, "step_deg"},
       {{"rom", "--zero-tol-Nm", "-1", "--torque-csv", dir + "/down.csv"}, "tol_Nm"},
       {{"rom", "--zero-tol-Nm", "nan"}, "tol_Nm"},
-      {{"rom", "--torque-csv", dir + "/missing.csv"}, "cannot be read"},
-      {{"rom", "--torque-csv", dir + "/noheader.csv"}, "angle_deg and torque_Nm"},
+      {{"rom", "--torque-csv", dir + "/missing.csv"}, "cannot read"},
+      {{"rom", "--torque-csv", dir + "/noheader.csv"}, "missing column 'angle_deg'"},
       {{"rom", "--torque-csv", dir + "/nan.csv"}, "line 3"},
       {{"rom", "--torque-csv", dir + "/ragged.csv"}, "line 3"},
       {{"rom", "--torque-csv", dir + "/down.csv"}, "strictly increasing"},
-      {{"rom", "--torque-csv", dir + "/empty.csv"}, "no data rows"},
+      {{"rom", "--torque-csv", dir + "/empty.csv"}, "the file is empty"},
       {{"rom", "--phi", "abc"}, "--phi"},
   };
   for (const auto& [args, needle] : cases) {

@@ -34,14 +34,14 @@ TEST(ArmScript, ParsesTheMeasureColumnsInAnyOrderWithExtraColumnsAndComments) {
 }
 
 TEST(ArmScript, BadCsvNamesTheLineAndTheProblem) {
-  EXPECT_NE(errorOf("time,angle\n0,1\n").find("line 1: the header needs columns"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,abc\n").find("line 3: shoulder_deg \"abc\""), std::string::npos);
+  EXPECT_NE(errorOf("time,angle\n0,1\n").find("line 1: missing column 'time_s'"), std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,abc\n").find("line 3: 'abc' in column 'shoulder_deg' is not a finite number"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,nan\n").find("line 3"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0,2\n").find("does not increase"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n1,250\n").find("outside -90 to 200"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n").find("at least 2"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1,2\n").find("expected 2 cells"), std::string::npos);
-  EXPECT_NE(errorOf("").find("no header"), std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1,2\n").find("3 fields, expected 2"), std::string::npos);
+  EXPECT_NE(errorOf("").find("expected a header line"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n-1,1\n0,1\n").find("negative"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1e999\n1,1\n").find("line 2"), std::string::npos);
   EXPECT_THROW(loadTrajectoryCsv("/nonexistent/dir/t.csv"), InputError);

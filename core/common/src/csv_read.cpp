@@ -1,5 +1,7 @@
 #include "exo/common/csv_read.hpp"
 
+#include "exo/common/parse_number.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -14,12 +16,19 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+// A field without its surrounding spaces and one pair of double quotes ("12" is 12).
+std::string_view unquote(std::string_view s) {
+  s = trim(s);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
+  return s;
+}
+
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t start = 0;
   for (std::size_t i = 0; i <= line.size(); ++i) {
     if (i == line.size() || line[i] == ',') {
-      out.push_back(trim(line.substr(start, i - start)));
+      out.push_back(unquote(line.substr(start, i - start)));
       start = i + 1;
     }
   }
@@ -27,16 +36,12 @@ std::vector<std::string_view> split(std::string_view line) {
 }
 
 bool parseNumber(std::string_view s, double& v) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+  const auto parsed = exo::parseNumber(s);  // the project's one number parser
+  if (parsed) v = *parsed;
+  return parsed.has_value();
 }
 
-std::string shown(std::string_view s) {
-  std::string t(s.substr(0, 40));
-  return "'" + t + (s.size() > 40 ? "...'" : "'");
-}
+std::string shown(std::string_view s) { return quoteExcerpt(s); }
 }  // namespace
 
 CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& required) {

@@ -2,14 +2,14 @@
 #include "exo/control/arm_script.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/common/csv_read.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
 
 namespace exo::control {
@@ -26,31 +26,6 @@ double ArmTrajectory::at(double t) const {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\"");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\"");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> splitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-// from_chars, not strtod: strtod follows LC_NUMERIC, which Qt sets from the environment
-// (docs/decisions.md D7).
-bool parseDouble(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  const char* first = s.data() + (s.size() > 1 && s[0] == '+' ? 1 : 0);  // strtod took a '+'
-  const auto r = std::from_chars(first, s.data() + s.size(), v);
-  return r.ec == std::errc{} && r.ptr == s.data() + s.size();
-}
-
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
   throw InputError("trajectory", "trajectory " + name + (line ? " line " + std::to_string(line) : "") +
                                      ": " + what);
@@ -59,37 +34,19 @@ bool parseDouble(const std::string& s, double& v) {
 }  // namespace
 
 ArmTrajectory parseTrajectoryCsv(const std::string& text, const std::string& name) {
+  // core/common's CSV reader (the project's one): header, '#' comments, quotes, line numbers.
+  const CsvReadResult csv = parseCsv(text, {"time_s", "shoulder_deg"});
+  if (!csv.ok()) {
+    std::string all;
+    for (const std::string& e : csv.errors) all += (all.empty() ? "" : "; ") + e;
+    fail(name, 0, all);
+  }
   ArmTrajectory traj;
   traj.source = name;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t lineno = 0, ti = 0, ai = 0, ncols = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const auto cells = splitComma(t);
-    if (!header) {
-      bool has_t = false, has_a = false;
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c] == "time_s") { ti = c; has_t = true; }
-        if (cells[c] == "shoulder_deg") { ai = c; has_a = true; }
-      }
-      if (!has_t || !has_a)
-        fail(name, lineno, "the header needs columns time_s and shoulder_deg, found \"" + t + "\"");
-      ncols = cells.size();
-      header = true;
-      continue;
-    }
-    if (cells.size() != ncols)
-      fail(name, lineno, "expected " + std::to_string(ncols) + " cells, found " +
-                             std::to_string(cells.size()));
-    double tv = 0, av = 0;
-    if (!parseDouble(cells[ti], tv)) fail(name, lineno, "time_s \"" + cells[ti] + "\" is not a number");
-    if (!parseDouble(cells[ai], av))
-      fail(name, lineno, "shoulder_deg \"" + cells[ai] + "\" is not a number");
-    if (!std::isfinite(tv) || !std::isfinite(av)) fail(name, lineno, "value is not finite");
+  if (csv.lines.size() > 10'000'000) fail(name, csv.lines.back(), "more than 10 million samples");
+  for (std::size_t i = 0; i < csv.lines.size(); ++i) {
+    const std::size_t lineno = csv.lines[i];
+    const double tv = csv.columns[0][i], av = csv.columns[1][i];
     if (av < -90.0 || av > 200.0)
       fail(name, lineno, "shoulder_deg = " + formatNumber(av) + " deg is outside -90 to 200 deg");
     if (tv < 0.0) fail(name, lineno, "time_s = " + formatNumber(tv) + " s is negative");
@@ -97,9 +54,7 @@ ArmTrajectory parseTrajectoryCsv(const std::string& text, const std::string& nam
       fail(name, lineno, "time_s = " + formatNumber(tv) + " s does not increase");
     traj.time_s.push_back(tv);
     traj.theta_rad.push_back(degToRad(av));
-    if (traj.time_s.size() > 10'000'000) fail(name, lineno, "more than 10 million samples");
   }
-  if (!header) fail(name, 0, "no header line (time_s, shoulder_deg)");
   if (traj.time_s.size() < 2) fail(name, 0, "needs at least 2 samples");
   return traj;
 }
@@ -115,10 +70,17 @@ ArmTrajectory loadTrajectoryCsv(const std::string& path) {
 }
 
 SwitchEvent parseSwitchEvent(const std::string& text) {
+  auto trimmed = [](std::string_view v) {
+    while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
+    while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.remove_suffix(1);
+    return v;
+  };
   const auto eq = text.find('=');
-  double t = 0, m = 0;
-  if (eq == std::string::npos || !parseDouble(trim(text.substr(0, eq)), t) ||
-      !parseDouble(trim(text.substr(eq + 1)), m))
+  const std::string_view sv(text);
+  const auto tp = eq == std::string::npos ? std::nullopt : parseNumber(trimmed(sv.substr(0, eq)));
+  const auto mp = eq == std::string::npos ? std::nullopt : parseNumber(trimmed(sv.substr(eq + 1)));
+  const double t = tp.value_or(0.0), m = mp.value_or(0.0);
+  if (!tp || !mp)
     throw InputError("switch", "switch event \"" + text + "\" is not accepted: expected T=MODE, "
                                    "e.g. 12.5=1 (time in s, mode -1, 0, 1, 2 or 3)");
   requireInRange("Switch time", "switch", t, 0.0, 1e6, "s");
