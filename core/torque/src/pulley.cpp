@@ -35,27 +35,17 @@ namespace {
 std::string degText(double rad) { return formatNumber(radToDeg(rad), 5) + " deg"; }
 
 std::vector<ParamMeta> makePulleyParams() {
-  return {
+  std::vector<ParamMeta> m = {
       {"k", "Spring stiffness", "K", units::newtonPerMm(), 12000.0, 1000.0, 40000.0, 500.0, 1,
        "Stiffness of the parallel group of three springs, K = 3 k_s (seed 001 table III)"},
       {"li", "Initial extension", "L_i", units::millimetre(), 0.030, 0.0, 0.080, 0.0005, 1,
        "Spring extension at the 170 deg safety limit, set by the pretension screw"},
-      {"r1", "Pulley 2 distance", "r_1", units::millimetre(), 0.020, 0.012, 0.030, 0.0005, 1,
-       "Distance from the F/E joint O to the centre of pulley 2 on the arm link"},
-      {"r2", "Rail distance", "r_2", units::millimetre(), 0.040, 0.034, 0.060, 0.0005, 1,
-       "Distance from O to the guide rail of pulleys 3 and 4"},
-      {"r3", "Joint bar radius", "r_3", units::millimetre(), 0.003, 0.0015, 0.006, 0.0005, 1,
-       "Radius of the sagittal F/E joint bar the rope lies on in phase I"},
-      {"alpha", "Pulley 2 hole angle", "alpha", units::degree(), degToRad(40.0), degToRad(20.0),
-       degToRad(60.0), degToRad(1.0), 0,
-       "Mounting-hole angle of pulley 2, measured back from the hole pattern's zero line"},
-      {"beta", "Pulley 3 angle", "beta", units::degree(), 0.0, degToRad(-30.0), degToRad(30.0),
-       degToRad(0.5), 1, "Angle of pulley 3 seen from O; its rail position is r_2 tan(beta)"},
-      {"r_pulley", "Pulley radius", "r", units::millimetre(), 0.007, 0.004, 0.010, 0.0005, 1,
-       "Radius of pulleys 2, 3 and 4"},
       {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001,
        0, "Largest extension the spring group allows; beyond it the set is invalid"},
   };
+  const std::vector<ParamMeta> rope = ropeGeometryParams(RopeExit::GuidePulley);  // shared ranges
+  m.insert(m.begin() + kRopeGeometryFirst, rope.begin(), rope.end());
+  return m;
 }
 
 }  // namespace
@@ -69,16 +59,8 @@ std::vector<double> makeUniformGrid(std::size_t n) {
 }
 
 PulleyGeometry pulleyGeometryOf(const ParamValues& p) {
-  using namespace pulley_param;
-  PulleyGeometry g;
-  g.r1 = p[kR1];
-  g.r2 = p[kR2];
-  g.r3 = p[kR3];
-  g.alpha = p[kAlpha];
-  g.beta = p[kBeta];
-  g.radius = p[kRadius];
-  g.exit = RopeExit::GuidePulley;
-  return g;
+  static_assert(pulley_param::kR1 == kRopeGeometryFirst && pulley_param::kRadius == kRopeGeometryFirst + 5);
+  return ropeGeometryOf(p, RopeExit::GuidePulley);
 }
 
 Curve calcRopeCurve(const PulleyGeometry& g, const RopeSpring& s,

@@ -295,4 +295,42 @@ RopeState calcRopeState(const PulleyGeometry& g, double theta_rad) {
   return RopeSolver(g).at(theta_rad);
 }
 
+std::vector<ParamMeta> ropeGeometryParams(RopeExit exit) {
+  const bool pose = exit == RopeExit::GuidePulley;  // seed 001's names; else seed 002's
+  return {
+      {"r1", pose ? "Pulley 2 distance" : "Pulley 1 distance", "r_1", units::millimetre(), 0.020, 0.012, 0.030,
+       0.0005, 1,
+       pose ? "Distance from the F/E joint O to the centre of pulley 2 on the arm link"
+            : "Distance from the F/E joint O to the pulley on the arm link"},
+      {"r2", "Rail distance", "r_2", units::millimetre(), 0.040, 0.034, 0.060, 0.0005, 1,
+       pose ? "Distance from O to the guide rail of pulleys 3 and 4"
+            : "Distance from O to the guide rail of the moving pulley"},
+      {"r3", "Joint bar radius", "r_3", units::millimetre(), 0.003, 0.0015, 0.006, 0.0005, 1,
+       "Radius of the sagittal F/E joint bar the rope lies on in phase I"},
+      {"alpha", pose ? "Pulley 2 hole angle" : "Arm pulley hole angle", "alpha", units::degree(),
+       degToRad(40.0), degToRad(20.0), degToRad(60.0), degToRad(1.0), 0,
+       pose ? "Mounting-hole angle of pulley 2, measured back from the hole pattern's zero line"
+            : "Mounting-hole angle of the arm pulley (as HIT-POSE's alpha)"},
+      {"beta", pose ? "Pulley 3 angle" : "Moving pulley angle", "beta", units::degree(), 0.0, degToRad(-30.0),
+       degToRad(30.0), degToRad(0.5), 1,
+       pose ? "Angle of pulley 3 seen from O; its rail position is r_2 tan(beta)"
+            : "Angle of the moving pulley seen from O, set by the motor for the task's PATA"},
+      {"r_pulley", "Pulley radius", pose ? "r" : "R", units::millimetre(), 0.007, 0.004, 0.010, 0.0005, 1,
+       pose ? "Radius of pulleys 2, 3 and 4" : "Radius R_2 = R_3 of the pulleys (7 mm, seed 002)"},
+  };
+}
+
+PulleyGeometry ropeGeometryOf(const std::vector<double>& p, RopeExit exit) {
+  constexpr std::size_t f = kRopeGeometryFirst;
+  PulleyGeometry g;
+  g.r1 = p[f];
+  g.r2 = p[f + 1];
+  g.r3 = p[f + 2];
+  g.alpha = p[f + 3];
+  g.beta = p[f + 4];
+  g.radius = p[f + 5];
+  g.exit = exit;
+  return g;
+}
+
 }  // namespace exo::torque

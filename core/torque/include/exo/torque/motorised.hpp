@@ -1,7 +1,8 @@
 #pragma once
 // Motorised pulley/wire generator with assistance levels and free mode (HIT-SASE, Tian et al.
 // 2025, seed 002; SPEC 4.3), built on the HIT-POSE rope geometry (pulley_geometry.hpp). The
-// model is explained at the top of motorised.cpp.
+// model is explained at the top of motorised.cpp (the mechanism); the per-set PATA fixed point
+// is motorised_setting.cpp, the drive train and the level table motorised_drive.cpp.
 
 #include <cstdint>
 #include <optional>

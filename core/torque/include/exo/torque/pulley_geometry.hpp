@@ -9,6 +9,9 @@
 // (sin theta, -cos theta) (SPEC 2: 0 = hanging, pi/2 = forward, pi = straight up).
 
 #include <string>
+#include <vector>
+
+#include "exo/common/param.hpp"
 
 namespace exo::torque {
 
@@ -66,6 +69,19 @@ struct RopeState {
   std::string invalid_reason;///< empty when the rope path exists; otherwise why (no angle)
   bool valid() const { return invalid_reason.empty(); }
 };
+
+/// Where the six rope-geometry parameters sit in a rope generator's parameter list: r1, r2, r3,
+/// alpha, beta, r_pulley, consecutive from this index (both generators: after K and L_i / l_0).
+inline constexpr std::size_t kRopeGeometryFirst = 2;
+
+/// The metadata of the six rope-geometry parameters both rope generators share (keys "r1",
+/// "r2", "r3", "alpha", "beta", "r_pulley"), with one set of defaults and ranges; the labels
+/// name the pulleys as each device's paper does (`exit`: GuidePulley = HIT-POSE, seed 001;
+/// FixedPulley = HIT-SASE, seed 002).
+std::vector<ParamMeta> ropeGeometryParams(RopeExit exit);
+
+/// The rope layout of a rope generator's values: the six parameters from kRopeGeometryFirst.
+PulleyGeometry ropeGeometryOf(const std::vector<double>& values, RopeExit exit);
 
 /// Checks that do not depend on the arm angle (circles that overlap at every angle). Empty
 /// when fine, otherwise the reason naming the parameters.
