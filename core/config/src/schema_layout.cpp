@@ -1,20 +1,28 @@
-// The device file layout (D-CONFIG-4). Ranges here are the structural sanity bounds of each
-// field; the physical and safety limits that depend on the device and the wearer are checked in
-// validate.cpp against the file's own `limits` section.
+// The device file layout (D-CONFIG-4): the one table of every field the reader checks, the
+// JSON Schema describes and --set may change (schema_check.cpp, json_schema.cpp read it).
+// Ranges here are the structural sanity bounds of each field; the physical and safety limits
+// that depend on the device and the wearer are checked in validate.cpp against the file's own
+// `limits` section. The wearer's and the rail angle's ranges are their metadata's (wearer.hpp,
+// pulley_geometry.hpp), not numbers written again here.
 
 #include "exo/config/schema.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "schema_path.hpp"
+#include "exo/anthropometry/wearer.hpp"
+#include "exo/torque/pulley_geometry.hpp"
 
 namespace exo::config {
 namespace {
 
 using nlohmann::json;
+using detail::joinPath;
 
 DisplayUnit plain(const std::string& si) { return {si, si, 1.0}; }
 
@@ -33,6 +41,28 @@ FieldNode real(const std::string& key, const std::string& label, DisplayUnit uni
   n.param.description = description;
   n.param.decimals = 3;
   return n;
+}
+
+// A real leaf whose label, unit and range are `m`'s (the quantity's own metadata), under the
+// file's key (which carries the SI unit: "beta_rad").
+FieldNode realOf(const ParamMeta& m, const std::string& key, const std::string& description,
+                 unsigned kinds = kAllKinds) {
+  return real(key, m.label, m.unit, m.min_value, m.max_value, description, kinds);
+}
+
+// The rail angle's metadata of a rope generator.
+ParamMeta ropeBeta(torque::RopeExit exit) {
+  for (const ParamMeta& m : torque::ropeGeometryParams(exit))
+    if (m.key == "beta") return m;
+  throw std::logic_error("ropeGeometryParams has no beta");
+}
+
+// The keys of an enumeration table (sexChoices(), segmentTableChoices()).
+template <class E>
+std::vector<std::string> keysOf(const std::vector<EnumChoice<E>>& choices) {
+  std::vector<std::string> keys;
+  for (const auto& c : choices) keys.push_back(c.key);
+  return keys;
 }
 
 FieldNode integer(const std::string& key, const std::string& label, double min_v, double max_v,
@@ -118,10 +148,10 @@ FieldNode makeBody() {
       settable(text("firmware_max_version", StringRule::Semver, "newest firmware that may load it (" + semver + ")")),
   }));
   body.push_back(object("wearer", "the wearer the assistance is made for", {
-      real("height_m", "Stature", units::metre(), 1.2, 2.3, "stature H (m)"),
-      real("mass_kg", "Body mass", units::kilogram(), 30.0, 250.0, "body mass M (kg)"),
-      text("sex", StringRule::Enum, "sex of the segment table", {"m", "f"}),
-      text("segment_table", StringRule::Enum, "anthropometric table", {"winter", "deleva"}),
+      realOf(wearerParams()[0], "height_m", "stature H (m)"),
+      realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
+      text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
+      text("segment_table", StringRule::Enum, "anthropometric table", keysOf(segmentTableChoices())),
       real("load_torque_90deg_Nm", "Arm load at 90 deg", nm, 0.0, 200.0,
            "tau_load(90 deg), straight arm, no tool (N m)"),
   }));
@@ -143,7 +173,7 @@ FieldNode makeBody() {
       optional(real("task_angle_rad", "Task angle", deg, 0.0, kPi,
                     "task angle the PATA was chosen for (rad)")),
       real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
-      real("beta_rad", "Rail angle beta", deg, degToRad(-30.0), degToRad(30.0), "rail angle (rad)"),
+      realOf(ropeBeta(torque::RopeExit::FixedPulley), "beta_rad", "rail angle (rad)"),
   }, kSemiActive));
   body.push_back(object("mechanism", "constants the device uses to move between levels (from the torque model)", {
       real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0, 100000.0,
@@ -190,8 +220,8 @@ FieldNode makeBody() {
       settable(real("pulley_hole_angle_rad", "Pulley hole angle alpha", deg, 0.0, degToRad(90.0),
                     "alpha of that hole (rad)", kPassivePulley)),
       settable(integer("beta_slot", "Beta slot", 0, 20, "slot of pulleys 3 and 4 on the rail", kPassivePulley)),
-      settable(real("beta_rad", "Rail angle beta", deg, degToRad(-30.0), degToRad(30.0),
-                    "beta of that slot (rad)", kPassivePulley)),
+      settable(realOf(ropeBeta(torque::RopeExit::GuidePulley), "beta_rad",
+                      "beta of that slot (rad)", kPassivePulley)),
       settable(real("hinge_start_angle_rad", "Hinge start angle alpha_0", deg, 0.0, kPi,
                     "hinge angle with the spring relaxed (rad)", kPassiveSpringCam)),
   }, kPassive));
@@ -211,206 +241,6 @@ FieldNode makeFile() {
       hex("sha256", 64, "SHA-256 of the compact canonical body, hex"),
       sig,
   });
-}
-
-std::string joinPath(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-bool isHex(const std::string& s, std::size_t len) {
-  return s.size() == len && std::all_of(s.begin(), s.end(), [](char c) {
-           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
-         });
-}
-
-bool isSemver(const std::string& s) {
-  int parts = 0, digits = 0;
-  for (char c : s) {
-    if (c >= '0' && c <= '9') {
-      if (++digits > 4) return false;
-    } else if (c == '.' && digits > 0 && parts < 2) {
-      ++parts;
-      digits = 0;
-    } else {
-      return false;
-    }
-  }
-  return parts == 2 && digits > 0;
-}
-
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || s.size() > 64) return false;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    const bool alnum = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-    if (!alnum && (i == 0 || (c != '.' && c != '_' && c != '-'))) return false;
-  }
-  return true;
-}
-
-std::string describeValue(const json& v) {
-  try {
-    const std::string s = v.dump();
-    return s.size() > 40 ? s.substr(0, 40) + "..." : s;
-  } catch (const std::exception&) {
-    return "(invalid text)";
-  }
-}
-
-void check(const FieldNode& node, const json& v, const std::string& path, unsigned kind,
-           std::vector<std::string>& out) {
-  switch (node.type) {
-    case FieldType::Object: {
-      if (!v.is_object()) { out.push_back(path + ": expected an object, got " + describeValue(v)); return; }
-      for (const auto& c : node.children) {
-        const bool used = (c.kinds & kind) != 0 || (kind == 0 && c.kinds == kAllKinds);
-        const bool known = kind != 0 || c.kinds == kAllKinds;
-        const std::string p = joinPath(path, c.key);
-        if (!v.contains(c.key)) {
-          if (used && !c.optional) out.push_back(p + ": missing");
-          continue;
-        }
-        if (!used && known) {
-          out.push_back(p + ": not used by this device kind");
-          continue;
-        }
-        if (used) check(c, v.at(c.key), p, kind, out);
-      }
-      for (auto it = v.begin(); it != v.end(); ++it) {
-        const bool listed = std::any_of(node.children.begin(), node.children.end(),
-                                        [&](const FieldNode& c) { return c.key == it.key(); });
-        if (!listed) out.push_back(joinPath(path, describeValue(json(it.key()))) + ": unknown field");
-      }
-      return;
-    }
-    case FieldType::Array: {
-      if (!v.is_array()) { out.push_back(path + ": expected an array, got " + describeValue(v)); return; }
-      if (v.size() < node.min_items || v.size() > node.max_items) {
-        out.push_back(path + ": expected " + std::to_string(node.min_items) +
-                      (node.min_items == node.max_items ? "" : " to " + std::to_string(node.max_items)) +
-                      " items, got " + std::to_string(v.size()));
-      }
-      for (std::size_t i = 0; i < v.size() && i < node.max_items; ++i)
-        check(node.children[0], v[i], path + "[" + std::to_string(i) + "]", kind, out);
-      return;
-    }
-    case FieldType::Real:
-    case FieldType::Integer: {
-      const bool is_int = v.is_number_integer();
-      if (!v.is_number() || (node.type == FieldType::Integer && !is_int)) {
-        out.push_back(path + ": expected " + (node.type == FieldType::Integer ? "an integer" : "a number") +
-                      " in " + (node.param.unit.si.empty() ? "(no unit)" : node.param.unit.si) +
-                      ", got " + describeValue(v));
-        return;
-      }
-      double x = v.get<double>();
-      // Reals are stored with 9 significant digits (D-CONFIG-2): a bound like 170 deg in rad
-      // reads back up to 5e-10 relative away, so allow 1e-8 relative at the bounds.
-      const double tol = 1e-8 * std::max(std::fabs(node.param.min_value), std::fabs(node.param.max_value));
-      if (node.type == FieldType::Real && std::isfinite(x)) {
-        if (x < node.param.min_value && x >= node.param.min_value - tol) x = node.param.min_value;
-        if (x > node.param.max_value && x <= node.param.max_value + tol) x = node.param.max_value;
-      }
-      try {
-        requireInRange(node.param.label, path, node.param.unit.toDisplay(x),
-                       node.param.unit.toDisplay(node.param.min_value),
-                       node.param.unit.toDisplay(node.param.max_value), node.param.unit.symbol);
-      } catch (const InputError& e) {
-        out.push_back(e.what());
-      }
-      return;
-    }
-    case FieldType::String: {
-      if (!v.is_string()) { out.push_back(path + ": expected a string, got " + describeValue(v)); return; }
-      const std::string& s = v.get_ref<const std::string&>();
-      bool ok = false;
-      std::string expected;
-      switch (node.rule) {
-        case StringRule::Enum:
-          ok = std::find(node.enum_values.begin(), node.enum_values.end(), s) != node.enum_values.end();
-          expected = "one of";
-          for (const auto& e : node.enum_values) expected += " \"" + e + "\"";
-          break;
-        case StringRule::Semver: ok = isSemver(s); expected = "a version major.minor.patch"; break;
-        case StringRule::Identifier:
-          ok = isIdentifier(s);
-          expected = "1-64 characters A-Z a-z 0-9 . _ - starting with a letter or digit";
-          break;
-        case StringRule::Hex:
-          ok = isHex(s, node.hex_length);
-          expected = std::to_string(node.hex_length) + " lower-case hex digits";
-          break;
-      }
-      if (!ok) out.push_back(path + " = " + describeValue(v) + " is not accepted: expected " + expected);
-      return;
-    }
-  }
-}
-
-json schemaOf(const FieldNode& node) {
-  json s;
-  if (!node.description.empty()) s["description"] = node.description;
-  switch (node.type) {
-    case FieldType::Object: {
-      s["type"] = "object";
-      s["additionalProperties"] = false;
-      json props = json::object();
-      json required = json::array();
-      for (const auto& c : node.children) {
-        props[c.key] = schemaOf(c);
-        if (c.kinds == kAllKinds && !c.optional) required.push_back(c.key);
-      }
-      s["properties"] = props;
-      s["required"] = required;
-      return s;
-    }
-    case FieldType::Array:
-      s["type"] = "array";
-      s["minItems"] = node.min_items;
-      s["maxItems"] = node.max_items;
-      s["items"] = schemaOf(node.children[0]);
-      return s;
-    case FieldType::Real:
-    case FieldType::Integer:
-      s["type"] = node.type == FieldType::Real ? "number" : "integer";
-      s["minimum"] = node.param.min_value;
-      s["maximum"] = node.param.max_value;
-      s["x-unit"] = node.param.unit.si;
-      if (node.type == FieldType::Real) s["x-display-unit"] = node.param.unit.symbol;
-      if (node.settable) s["x-settable"] = true;
-      return s;
-    case FieldType::String:
-      s["type"] = "string";
-      switch (node.rule) {
-        case StringRule::Enum: s["enum"] = node.enum_values; break;
-        case StringRule::Semver: s["pattern"] = "^[0-9]{1,4}\\.[0-9]{1,4}\\.[0-9]{1,4}$"; break;
-        case StringRule::Identifier: s["pattern"] = "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"; break;
-        case StringRule::Hex: s["pattern"] = "^[0-9a-f]{" + std::to_string(node.hex_length) + "}$"; break;
-      }
-      if (node.settable) s["x-settable"] = true;
-      return s;
-  }
-  return s;
-}
-
-// The members a device kind carries, as a JSON Schema fragment below `node`: required members,
-// forbidden ones (false), and the same rule inside nested objects.
-json kindRules(const FieldNode& node, DeviceKind k) {
-  json rules = json::object();
-  json required = json::array();
-  for (const auto& c : node.children) {
-    if (c.kinds != kAllKinds && (c.kinds & kindBit(k)) == 0) {
-      rules["properties"][c.key] = false;
-      continue;
-    }
-    if (c.kinds != kAllKinds && !c.optional) required.push_back(c.key);
-    if (c.type == FieldType::Object) {
-      json inner = kindRules(c, k);
-      if (!inner.empty()) rules["properties"][c.key] = inner;
-    }
-  }
-  if (!required.empty()) rules["required"] = required;
-  return rules;
 }
 
 void collectLeaves(const FieldNode& node, const std::string& path, unsigned kind,
@@ -460,46 +290,10 @@ const FieldNode* findBodyField(const std::string& path) {
   return nullptr;
 }
 
-std::vector<std::string> checkBodyStructure(const nlohmann::json& body) {
-  std::vector<std::string> out;
-  unsigned kind = 0;
-  if (body.is_object() && body.contains("device") && body["device"].is_object() &&
-      body["device"].contains("kind") && body["device"]["kind"].is_string()) {
-    try {
-      kind = kindBit(parseDeviceKind(body["device"]["kind"].get<std::string>()));
-    } catch (const InputError&) {
-      kind = 0;
-    }
-  }
-  check(bodyLayout(), body, "", kind, out);
-  return out;
-}
-
 std::vector<std::string> layoutLeafPaths(unsigned kind_mask) {
   std::vector<std::string> out;
   collectLeaves(bodyLayout(), "", kind_mask, out);
   std::sort(out.begin(), out.end());
-  return out;
-}
-
-nlohmann::json generateJsonSchema() {
-  json s = schemaOf(fileLayout());
-  json out;
-  out["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  out["$id"] = "https://exostudio.example/schema/device-config-v" + std::to_string(kFormatVersion) + ".json";
-  out["title"] = "Exo Studio device configuration, format version " + std::to_string(kFormatVersion);
-  out["x-generated-by"] = "exo::config::generateJsonSchema (core/config/src/schema.cpp); do not edit by hand";
-  for (auto it = s.begin(); it != s.end(); ++it) out[it.key()] = it.value();
-  // Which members each device kind carries: conditionals on body.device.kind.
-  json conditions = json::array();
-  for (DeviceKind k : {DeviceKind::SemiActive, DeviceKind::PassivePulley, DeviceKind::PassiveSpringCam}) {
-    json kind_is;
-    kind_is["properties"]["body"]["properties"]["device"]["properties"]["kind"]["const"] = toString(k);
-    json then;
-    then["properties"]["body"] = kindRules(bodyLayout(), k);
-    conditions.push_back({{"if", kind_is}, {"then", then}});
-  }
-  out["allOf"] = conditions;
   return out;
 }
 
