@@ -1,26 +1,45 @@
 #include "wearer_flags.hpp"
 
 #include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
 
 namespace exo::cli {
 
+namespace {
+// "Stature (m), 1.2 to 2.3": the help and the missing-value message from the metadata.
+std::string rangeText(const ParamMeta& m) {
+  return m.label + " (" + m.unit.symbol + "), " + formatNumber(m.unit.toDisplay(m.min_value)) + " to " +
+         formatNumber(m.unit.toDisplay(m.max_value));
+}
+
+template <class E>
+std::string keysText(const std::vector<EnumChoice<E>>& choices) {
+  std::string s;
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    s += std::string(i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].key;
+  return s;
+}
+}  // namespace
+
 void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
-  auto* h = cmd->add_option("--height", flags.height_m, "Wearer stature (m), 1.20-2.30");
-  auto* w = cmd->add_option("--weight", flags.mass_kg, "Wearer body mass (kg), 30-250");
+  const auto& wp = wearerParams();
+  auto* h = cmd->add_option("--height", flags.height_m, "Wearer " + rangeText(wp[0]));
+  auto* w = cmd->add_option("--weight", flags.mass_kg, "Wearer " + rangeText(wp[1]));
   if (required) {
     h->required();
     w->required();
   }
-  cmd->add_option("--sex", flags.sex, "Sex for the segment table: m or f")->capture_default_str();
-  cmd->add_option("--table", flags.table, "Segment table: winter (default) or deleva")
+  cmd->add_option("--sex", flags.sex, "Sex for the segment table: " + keysText(sexChoices()))->capture_default_str();
+  cmd->add_option("--table", flags.table, "Segment table: " + keysText(segmentTableChoices()))
       ->capture_default_str();
 }
 
 Wearer makeWearerFromFlags(const WearerFlags& flags) {
+  const auto& wp = wearerParams();
   if (!flags.height_m)
-    throw InputError("height_m", "stature (--height) is missing: give it in metres, 1.2 to 2.3");
+    throw InputError(wp[0].key, "stature (--height) is missing: give the " + rangeText(wp[0]));
   if (!flags.mass_kg)
-    throw InputError("mass_kg", "body mass (--weight) is missing: give it in kg, 30 to 250");
+    throw InputError(wp[1].key, "body mass (--weight) is missing: give the " + rangeText(wp[1]));
   WearerSpec spec;
   spec.height_m = *flags.height_m;
   spec.mass_kg = *flags.mass_kg;
@@ -30,8 +49,9 @@ Wearer makeWearerFromFlags(const WearerFlags& flags) {
 }
 
 nlohmann::json wearerInputsJson(const WearerSpec& spec) {
-  return {{"height_m", spec.height_m},
-          {"mass_kg", spec.mass_kg},
+  const auto& wp = wearerParams();
+  return {{wp[0].key, spec.height_m},
+          {wp[1].key, spec.mass_kg},
           {"sex", toString(spec.sex)},
           {"table", toString(spec.table)}};
 }

@@ -156,8 +156,8 @@ std::string badLoadName(const ::testing::TestParamInfo<BadLoad>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllFields, LoadBadInput,
-    ::testing::Values(BadLoad{"elbow_flexion", withElbow(kNan)}, BadLoad{"elbow_flexion", withElbow(-0.1)},
-                      BadLoad{"elbow_flexion", withElbow(degToRad(170))}, BadLoad{"elbow_flexion", withElbow(kInf)},
+    ::testing::Values(BadLoad{"elbow_flexion_rad", withElbow(kNan)}, BadLoad{"elbow_flexion_rad", withElbow(-0.1)},
+                      BadLoad{"elbow_flexion_rad", withElbow(degToRad(170))}, BadLoad{"elbow_flexion_rad", withElbow(kInf)},
                       BadLoad{"tool_mass_kg", withTool(kNan)}, BadLoad{"tool_mass_kg", withTool(-1)},
                       BadLoad{"tool_mass_kg", withTool(300)}, BadLoad{"tool_mass_kg", withTool(kInf)},
                       BadLoad{"tool_distance_m", withTool(1, kNan)}, BadLoad{"tool_distance_m", withTool(1, 0.0)},

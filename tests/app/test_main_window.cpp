@@ -72,7 +72,7 @@ class TestStudio : public QObject {
 
   void bendingTheElbowMovesThePeakEarlier() {
     studio::MainWindow w;
-    auto* elbow = w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion");
+    auto* elbow = w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion_rad");
     elbow->setValue(90.0);
     const QScatterSeries* peak = w.plot()->marker("load_peak");
     QVERIFY(peak->at(0).x() < 80.0);
@@ -117,7 +117,7 @@ class TestStudio : public QObject {
     auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
     mass->setValue(80.0);
     mass->setValue(90.0);  // same field: merges into one undo step
-    w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion")->setValue(45.0);
+    w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion_rad")->setValue(45.0);
     QUndoStack* undo = w.document()->undoStack();
     QCOMPARE(undo->count(), 2);
     QCOMPARE(undo->undoText(), QString("Change Elbow flexion"));
@@ -259,7 +259,7 @@ class TestStudio : public QObject {
     studio::MainWindow w;
     widgets::MechanismPanel* panel = w.mechanismPanel();
     QVERIFY(panel->preset().mechanism == "pulley");  // the default device
-    auto* task = w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle");  // the Task group
+    auto* task = w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle_rad");  // the Task group
     task->setValue(110.0);
     QVERIFY(panel->solveBetaButton()->text().contains("110"));
     panel->solveBetaButton()->click();

@@ -91,7 +91,7 @@ class TestOneRule : public QObject {
     choosePreset(w, "motorised_hit_sase");
     setField(w, "height_m", 1.62);
     setField(w, "mass_kg", 58.0);
-    setField(w, "task_angle", 110.0);
+    setField(w, "task_angle_rad", 110.0);
     w.mechanismPanel()->solveBetaButton()->click();
     const double studio_beta = radToDeg(w.document()->mechanismValues()[torque::motorised_param::kBeta]);
     const nlohmann::json j = cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg", "110",
@@ -110,7 +110,7 @@ class TestOneRule : public QObject {
     choosePreset(w, "motorised_hit_sase");
     setField(w, "height_m", 1.62);
     setField(w, "mass_kg", 58.0);
-    setField(w, "task_angle", 110.0);
+    setField(w, "task_angle_rad", 110.0);
     w.mechanismPanel()->solveBetaButton()->click();
     const double beta = w.document()->mechanismValues()[torque::motorised_param::kBeta];
     QTemporaryDir dir;
@@ -173,7 +173,7 @@ class TestOneRule : public QObject {
     const QString path = dir.filePath("task.exoproj");
     {
       studio::MainWindow w;
-      setField(w, "task_angle", 105.0);
+      setField(w, "task_angle_rad", 105.0);
       QCOMPARE(w.document()->undoStack()->undoText(), QString("Change Task angle"));
       QString error;
       QVERIFY2(w.document()->save(path, &error), qPrintable(error));
@@ -181,7 +181,7 @@ class TestOneRule : public QObject {
     studio::MainWindow w2;
     QVERIFY(w2.openFile(path));
     QVERIFY(qAbs(w2.document()->loadCase().task_angle_rad - degToRad(105.0)) < 1e-12);
-    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle")->value(), 105.0);
+    QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle_rad")->value(), 105.0);
     QVERIFY(w2.mechanismPanel()->solveBetaButton()->text().contains("105"));
   }
 

@@ -25,7 +25,7 @@ class TestWidgets : public QObject {
   void editorComesFromMetadataInDisplayUnits() {
     const ParamMeta& elbow = loadCaseParams()[0];  // stored in rad, shown in deg
     ParamEditor e(elbow);
-    QCOMPARE(e.objectName(), QString("elbow_flexion"));
+    QCOMPARE(e.objectName(), QString("elbow_flexion_rad"));
     QCOMPARE(e.suffix(), QString(" deg"));
     QCOMPARE(e.maximum(), 150.0);
     QCOMPARE(e.minimum(), 0.0);
@@ -73,7 +73,7 @@ class TestWidgets : public QObject {
     p.findChild<QComboBox*>("table")->setCurrentIndex(1);
     QCOMPARE(spy.count(), 2);
     QVERIFY(p.wearerSpec().table == SegmentTableId::DeLeva1996);
-    auto* elbow = p.findChild<ParamEditor*>("elbow_flexion");
+    auto* elbow = p.findChild<ParamEditor*>("elbow_flexion_rad");
     elbow->setValue(30.0);
     QCOMPARE(spy.count(), 3);
     QVERIFY(qAbs(p.loadCase().elbow_flexion_rad - degToRad(30.0)) < 1e-12);
@@ -122,7 +122,7 @@ class TestWidgets : public QObject {
     QVERIFY(p.loadCase() == expected);
     QVERIFY(p.findChild<QLabel*>("device_parts")->text().contains("arm link"));
     // The task angle is part of the task.
-    p.findChild<ParamEditor*>("task_angle")->setValue(110.0);
+    p.findChild<ParamEditor*>("task_angle_rad")->setValue(110.0);
     QCOMPARE(spy.count(), 3);
     QVERIFY(qAbs(p.loadCase().task_angle_rad - degToRad(110.0)) < 1e-12);
   }

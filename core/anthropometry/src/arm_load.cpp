@@ -9,7 +9,7 @@ namespace exo {
 
 const std::vector<ParamMeta>& loadCaseParams() {
   static const std::vector<ParamMeta> params{
-      {"elbow_flexion", "Elbow flexion", "phi", units::degree(), 0.0, 0.0, degToRad(150.0),
+      {"elbow_flexion_rad", "Elbow flexion", "phi", units::degree(), 0.0, 0.0, degToRad(150.0),
        degToRad(5.0), 0, "Elbow flexion; 0 = straight arm, forearm at theta + phi"},
       {"tool_mass_kg", "Tool mass", "m_t", units::kilogram(), 0.0, 0.0, 25.0, 0.1, 2,
        "Mass of the tool held in the hand; 0 = no tool"},
@@ -19,7 +19,7 @@ const std::vector<ParamMeta>& loadCaseParams() {
        "Mass of a device part carried by the upper arm (cuff, arm link)"},
       {"device_distance_m", "Device part distance", "d_d", units::metre(), 0.15, 0.0, 0.5,
        0.005, 3, "COM distance of the device part from the shoulder along the upper arm"},
-      {"task_angle", "Task angle", "theta_task", units::degree(), degToRad(120.0), degToRad(60.0),
+      {"task_angle_rad", "Task angle", "theta_task", units::degree(), degToRad(120.0), degToRad(60.0),
        degToRad(170.0), degToRad(1.0), 0,
        "Shoulder flexion of the overhead task: the angle the peak should sit at"},
   };

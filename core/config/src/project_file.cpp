@@ -51,7 +51,15 @@ void checked(const std::string& source, F&& f) {
 
 }  // namespace
 
+namespace {
+// The file's keys of the wearer and the task are their metadata's keys (wearerParams(),
+// loadCaseParams()), so the two cannot drift apart.
+const std::string& wearerKey(std::size_t i) { return wearerParams()[i].key; }
+const std::string& taskKey(std::size_t i) { return loadCaseParams()[i].key; }
+}  // namespace
+
 std::string formatProject(const Project& p) {
+  using namespace load_case_param;
   json devices = json::array();
   for (const auto& d : p.task.device_masses)
     devices.push_back({{"name", d.name}, {"mass_kg", d.mass_kg}, {"distance_m", d.distance_m}});
@@ -59,16 +67,16 @@ std::string formatProject(const Project& p) {
       {"format", "exostudio-project"},
       {"version", kProjectFormatVersion},
       {"wearer",
-       {{"height_m", p.wearer.height_m},
-        {"mass_kg", p.wearer.mass_kg},
+       {{wearerKey(0), p.wearer.height_m},
+        {wearerKey(1), p.wearer.mass_kg},
         {"sex", toString(p.wearer.sex)},
         {"table", toString(p.wearer.table)}}},
       {"task",
-       {{"elbow_flexion_rad", p.task.elbow_flexion_rad},
-        {"tool_mass_kg", p.task.tool_mass_kg},
-        {"tool_distance_m", p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
+       {{taskKey(kElbow), p.task.elbow_flexion_rad},
+        {taskKey(kToolMass), p.task.tool_mass_kg},
+        {taskKey(kToolDistance), p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
         {"device_masses", devices},
-        {"task_angle_rad", p.task.task_angle_rad}}},
+        {taskKey(kTaskAngle), p.task.task_angle_rad}}},
   };
   if (p.mechanism) {
     json params = json::object();
@@ -105,8 +113,8 @@ Project parseProject(const std::string& body, const std::string& source) {
 
   Project p;
   const json& w = member(j, "wearer", "", source);
-  p.wearer.height_m = number(w, "height_m", "wearer", source);
-  p.wearer.mass_kg = number(w, "mass_kg", "wearer", source);
+  p.wearer.height_m = number(w, wearerKey(0), "wearer", source);
+  p.wearer.mass_kg = number(w, wearerKey(1), "wearer", source);
   checked(source, [&] {
     p.wearer.sex = parseSex(text(w, "sex", "wearer", source));
     p.wearer.table = parseSegmentTableId(text(w, "table", "wearer", source));
@@ -114,9 +122,10 @@ Project parseProject(const std::string& body, const std::string& source) {
   });
 
   const json& t = member(j, "task", "", source);
-  p.task.elbow_flexion_rad = number(t, "elbow_flexion_rad", "task", source);
-  p.task.tool_mass_kg = number(t, "tool_mass_kg", "task", source);
-  const json& td = member(t, "tool_distance_m", "task", source);
+  using namespace load_case_param;
+  p.task.elbow_flexion_rad = number(t, taskKey(kElbow), "task", source);
+  p.task.tool_mass_kg = number(t, taskKey(kToolMass), "task", source);
+  const json& td = member(t, taskKey(kToolDistance), "task", source);
   if (td.is_number()) p.task.tool_distance_m = td.get<double>();
   else if (!td.is_null()) fail(source, "task.tool_distance_m", "must be a number or null");
   const json& devices = member(t, "device_masses", "task", source);
@@ -128,7 +137,7 @@ Project parseProject(const std::string& body, const std::string& source) {
                                     number(devices[i], "distance_m", path, source)});
   }
   // Optional on reading: projects from before it get the default task angle (120 deg).
-  if (t.contains("task_angle_rad")) p.task.task_angle_rad = number(t, "task_angle_rad", "task", source);
+  if (t.contains(taskKey(kTaskAngle))) p.task.task_angle_rad = number(t, taskKey(kTaskAngle), "task", source);
   checked(source, [&] { checkLoadCase(makeWearer(p.wearer), p.task); });
 
   if (auto it = j.find("mechanism"); it != j.end() && !it->is_null()) {

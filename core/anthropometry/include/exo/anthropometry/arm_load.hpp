@@ -47,9 +47,10 @@ struct LoadCase {
   bool operator==(const LoadCase&) const = default;
 };
 
-/// Metadata, in this order (load_case_param::k...): "elbow_flexion" (0-150 deg),
+/// Metadata, in this order (load_case_param::k...); the keys are the project file's:
+/// "elbow_flexion_rad" (0-150 deg),
 /// "tool_mass_kg" (0-25 kg), "tool_distance_m" (0.05-1.5 m), "device_mass_kg" (0-5 kg),
-/// "device_distance_m" (0-0.5 m, and at most the wearer's upper-arm length), "task_angle"
+/// "device_distance_m" (0-0.5 m, and at most the wearer's upper-arm length), "task_angle_rad"
 /// (60-170 deg; 170 deg is seed 001's safety limit).
 const std::vector<ParamMeta>& loadCaseParams();
 namespace load_case_param {
