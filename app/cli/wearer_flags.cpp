@@ -23,8 +23,8 @@ std::string keysText(const std::vector<EnumChoice<E>>& choices) {
 
 void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
   const auto& wp = wearerParams();
-  auto* h = cmd->add_option("--height", flags.height_m, "Wearer " + rangeText(wp[0]));
-  auto* w = cmd->add_option("--weight", flags.mass_kg, "Wearer " + rangeText(wp[1]));
+  auto* h = cmd->add_option("--height", flags.height_m, rangeText(wp[0]) + " (the wearer)");
+  auto* w = cmd->add_option("--weight", flags.mass_kg, rangeText(wp[1]) + " (the wearer)");
   if (required) {
     h->required();
     w->required();
