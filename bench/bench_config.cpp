@@ -52,7 +52,7 @@ void BM_ConfigMotorisedLevelTable(benchmark::State& state) {
   const exo::Wearer w = exo::makeWearer(s);
   const exo::torque::ParamValues p = exo::torque::MotorisedMechanism().defaults();
   for (auto _ : state) {
-    LevelTable t = calcMotorisedLevelTable(w, 0.1, p);
+    DeviceLevelTable t = calcMotorisedLevelTable(w, 0.1, p);
     benchmark::DoNotOptimize(t);
   }
 }

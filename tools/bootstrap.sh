@@ -3,8 +3,9 @@
 # missing, then configures and builds (Release, Ninja) in build/.
 #
 #   tools/bootstrap.sh studio   install, build, start the studio on the default wearer
-#   tools/bootstrap.sh test     install, build, run the whole test suite (ctest), then the
-#                               core and CLI tests again under ASan+UBSan (build-asan/)
+#   tools/bootstrap.sh test     install, build, check the formatting, run the whole test suite
+#                               (ctest), then every test again under ASan+UBSan (build-asan/)
+#                               and the threaded preview under TSan (build-tsan/)
 #   tools/bootstrap.sh build    install and build only
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -61,11 +62,21 @@ case "${1:-}" in
     start=$(date +%s)
     build build -DEXOSTUDIO_WERROR=ON
     ctest --test-dir build --output-on-failure -j2
-    # Core and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer: any report fails.
-    build build-asan -DCMAKE_BUILD_TYPE=Debug -DEXOSTUDIO_SANITIZE=ON -DEXOSTUDIO_BUILD_GUI=OFF \
+    # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, the GUI tests too
+    # (offscreen): any report fails. tools/lsan.supp lists the leaks of system libraries.
+    build build-asan -DCMAKE_BUILD_TYPE=Debug -DEXOSTUDIO_SANITIZE=address -DEXOSTUDIO_BUILD_GUI=ON \
       -DEXOSTUDIO_WERROR=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
       ctest --test-dir build-asan --output-on-failure -j2
+    # The threaded code (the controller preview on a shared motorised model) under
+    # ThreadSanitizer. Qt is not built with TSan, so the GUI's worker is not run here: the
+    # model and the preview it runs are (docs/decisions.md D-STUDIO-CONTROL-6).
+    cmake -S "$here" -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEXOSTUDIO_SANITIZE=thread \
+      -DEXOSTUDIO_BUILD_GUI=OFF -DEXOSTUDIO_BUILD_APPS=OFF -DEXOSTUDIO_WERROR=ON >/dev/null
+    cmake --build build-tsan --target test_control
+    TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+      build-tsan/tests/control/test_control --gtest_filter='PreviewPolicy.*:MotorisedAssistModel.*'
     echo "bootstrap: build and tests took $(($(date +%s) - start)) s"
     ;;
   build)

@@ -195,7 +195,7 @@ void runExport(const ExportFlags& f) {
   });
   const BuiltConfig built = buildDeviceConfig(t, wearer, rail, limit_set, kVersion);
   const DeviceConfig& config = built.config;
-  const std::optional<LevelTable>& levels = built.levels;
+  const std::optional<DeviceLevelTable>& levels = built.levels;
   auto reasons = validateConfig(config);
   if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
   const KeyPaths keys = keyPathsIn(f.key_dir);

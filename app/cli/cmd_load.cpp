@@ -36,7 +36,7 @@ void runLoad(const LoadFlags& f) {
   const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
   const double target = calcTargetTorque(wearer);
   const double inertia = calcArmInertia(wearer, load);
-  const auto warnings = checkFit(wearer.spec, fitRangeBowdenCable());
+  const auto warnings = findFitWarnings(wearer.spec, fitRangeBowdenCable());
   std::vector<double> grid_deg;
   for (double t : grid) grid_deg.push_back(std::round(radToDeg(t) * 1e9) / 1e9);  // 11, not 10.999999
 

@@ -225,7 +225,7 @@ void runPreviewCommand(const PreviewFlags& f) {
     j["target_torque_Nm"] = r.target_torque_Nm;
     j["captured_pata_deg"] = r.captured_pata_rad ? nlohmann::json(radToDeg(*r.captured_pata_rad)) : nlohmann::json(nullptr);
     j["capture_time_s"] = r.capture_time_s ? nlohmann::json(*r.capture_time_s) : nlohmann::json(nullptr);
-    const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
+    const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
     // Encoder targets by core/torque's calcEncoderCounts: the device's level table.
     nlohmann::json lv = nlohmann::json::array();
     for (std::size_t i = 0; i < 3; ++i)
@@ -279,7 +279,7 @@ void runPreviewCommand(const PreviewFlags& f) {
     std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad), *r.capture_time_s);
   else
     std::printf("Captured PATA: none (mode -1 not used, or no held window in it)\n");
-  const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
+  const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
   std::printf("Levels at beta %.1f deg (PATA %.1f deg): rod push %.2f mm, free %.2f mm", radToDeg(L.beta_rad),
               radToDeg(L.pata_rad), mechanism.calcRodNutTravel(L.beta_rad) * 1e3, L.free_m * 1e3);
   for (std::size_t i = 0; i < 3; ++i) std::printf(", %zu: %.2f mm %.2f N m", i + 1, L.travel_m[i] * 1e3, L.torque_Nm[i]);

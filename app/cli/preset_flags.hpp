@@ -82,7 +82,7 @@ inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nul
     c.params = torque::setParam(*c.mech, c.params, key, meta.unit.fromDisplay(display));
   }
   applyWearer(c, flags.sets, wearer);
-  const std::string problem = c.mech->checkParams(c.params);
+  const std::string problem = c.mech->findParamsProblem(c.params);
   if (!problem.empty())
     throw InputError("params", "the parameter set is outside the mechanism's geometry: " + problem);
   return c;

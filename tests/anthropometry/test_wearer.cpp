@@ -68,8 +68,8 @@ TEST(Wearer, RangeEndsAreAccepted) {
 
 TEST(Wearer, OutsideTheDeviceFitRangeIsAWarningNotAnError) {
   const FitRange fit = fitRangeBowdenCable();  // 1.65-1.85 m, seed 000
-  EXPECT_TRUE(checkFit({1.75, 70.0}, fit).empty());
-  const auto warnings = checkFit({1.95, 90.0}, fit);
+  EXPECT_TRUE(findFitWarnings({1.75, 70.0}, fit).empty());
+  const auto warnings = findFitWarnings({1.95, 90.0}, fit);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("height_m"), std::string::npos);
   EXPECT_NE(warnings[0].find("1.95"), std::string::npos);

@@ -220,7 +220,7 @@ class TestStudio : public QObject {
       for (double v : {m.min_value, m.max_value}) {
         torque::ParamValues p = panel->values();
         p[mech.indexOf(m.key)] = v;
-        if (mech.checkParams(p).empty()) continue;
+        if (mech.findParamsProblem(p).empty()) continue;
         panel->form()->editor(m.key)->setValueSi(v);
         found = true;
         break;
@@ -330,7 +330,7 @@ class TestStudio : public QObject {
       for (double v : {m.min_value, m.max_value}) {
         torque::ParamValues p = panel->values();
         p[panel->mechanism().indexOf(m.key)] = v;
-        if (panel->mechanism().checkParams(p).empty()) continue;
+        if (panel->mechanism().findParamsProblem(p).empty()) continue;
         panel->form()->editor(m.key)->setValueSi(v);
         broken = true;
         break;

@@ -40,7 +40,7 @@ DeviceConfig sampleSemiActive(double task_deg, double height_m, double mass_kg) 
   in.mechanism = mechanismRecordOf(p);
   in.limits = semiActiveLimitsOf(p);
   const Wearer w = makeWearer(in.wearer);
-  const LevelTable t = calcMotorisedLevelTable(w, calcBetaForTask(w, degToRad(task_deg), p).beta_rad, p);
+  const DeviceLevelTable t = calcMotorisedLevelTable(w, calcBetaForTask(w, degToRad(task_deg), p).beta_rad, p);
   return makeSemiActiveConfig(in, t, "0.1.0");
 }
 

@@ -66,8 +66,8 @@ TEST(MotorisedLevels, LowLevelIsTheModelsPeakAndHalfTheArmLoadAt90DegForTableIII
     const Wearer w = wearer(r[1], r[0]);
     for (double beta_deg : {-20.0, 0.0, 20.0}) {
       const double beta = degToRad(beta_deg);
-      const LevelTable t = calcMotorisedLevelTable(w, beta, preset());
-      const torque::LevelTable m = torque::calcLevelTable(w, beta, motorisedSetFor(w, beta, preset()));
+      const DeviceLevelTable t = calcMotorisedLevelTable(w, beta, preset());
+      const torque::MotorisedLevels m = torque::calcLevelTable(w, beta, motorisedSetFor(w, beta, preset()));
       ASSERT_EQ(t.levels.size(), 4u);
       EXPECT_EQ(t.model, "motorised");
       for (std::size_t k = 0; k < 4; ++k) {
@@ -83,7 +83,7 @@ TEST(MotorisedLevels, LowLevelIsTheModelsPeakAndHalfTheArmLoadAt90DegForTableIII
 }
 
 TEST(MotorisedLevels, EachLevelAddsSixMillimetresSixSpindleTurnsAndTheCountsAreTheNutTravel) {
-  const LevelTable t = calcMotorisedLevelTable(wearer(1.75, 85), degToRad(10.0), preset());
+  const DeviceLevelTable t = calcMotorisedLevelTable(wearer(1.75, 85), degToRad(10.0), preset());
   const double counts_per_m = 333.0 * 4096.0 / 0.001;  // nut travel / pitch x 333 x 4096
   for (std::size_t k = 0; k <= 3; ++k) {
     const Level& l = t.levels[k];
@@ -113,7 +113,7 @@ TEST(MotorisedLevels, SpringExtensionIsNutTravelPlusPreloadPlusInnerTangentOfSpe
   const Wearer w = wearer(1.70, 68);
   for (double beta_deg : {-30.0, 0.0, 25.0}) {
     const double beta = degToRad(beta_deg);
-    const LevelTable t = calcMotorisedLevelTable(w, beta, p);
+    const DeviceLevelTable t = calcMotorisedLevelTable(w, beta, p);
     const double d = p[mp::kR2] * (std::tan(degToRad(30.0)) + std::tan(beta));
     const double two_r = 2.0 * p[mp::kRadius];
     const double lp = std::sqrt((d + two_r) * (d + two_r) - two_r * two_r);
@@ -125,7 +125,7 @@ TEST(MotorisedLevels, SpringExtensionIsNutTravelPlusPreloadPlusInnerTangentOfSpe
 TEST(MotorisedLevels, FreeModeLeavesTheWireSlackAtEveryAngle) {
   const Wearer w = wearer(1.8, 80);
   const double beta = degToRad(20.0);
-  const LevelTable t = calcMotorisedLevelTable(w, beta, preset());
+  const DeviceLevelTable t = calcMotorisedLevelTable(w, beta, preset());
   const Level& f = t.levels[0];
   EXPECT_EQ(f.level, 0);
   EXPECT_EQ(f.name, "free");
@@ -137,7 +137,7 @@ TEST(MotorisedLevels, FreeModeLeavesTheWireSlackAtEveryAngle) {
   // deg and touches 0 where the rope is longest (the slack limit). 0.5 deg grid here against the
   // model's 0.25 deg: the rope length is smooth, so the grids' maxima differ by far less than 1 um.
   const torque::ParamValues p = motorisedSetFor(w, beta, preset());
-  const torque::LevelTable m = torque::calcLevelTable(w, beta, p);
+  const torque::MotorisedLevels m = torque::calcLevelTable(w, beta, p);
   const torque::RopeSolver rope(torque::motorisedGeometryOf(p));
   const double l_ref = rope.at(m.force_arm_angle_rad).length_m;
   double worst = -1.0;
@@ -152,7 +152,7 @@ TEST(MotorisedLevels, PataIsTheModelsAndBetaForATaskAngleIsSolvedOnTheModel) {
   const torque::MotorisedMechanism mech;
   for (double task_deg : {100.0, 120.0, 140.0}) {
     const torque::BetaSolution s = calcBetaForTask(w, degToRad(task_deg), preset());
-    const LevelTable t = calcMotorisedLevelTable(w, s.beta_rad, preset());
+    const DeviceLevelTable t = calcMotorisedLevelTable(w, s.beta_rad, preset());
     EXPECT_EQ(t.beta_rad, s.beta_rad);
     // solveBetaForPata bisects beta to 1e-4 deg; the PATA reached is within 0.01 deg of the task.
     EXPECT_NEAR(radToDeg(t.pata_rad), task_deg, 0.01);

@@ -58,7 +58,7 @@ TEST(Schema, BodiesTheCodeWritesHaveExactlyTheMetadataKeysForEachKind) {
     std::set<std::string> written;
     leaves(toBody(config), "", written);
     EXPECT_EQ(written, asSet(layoutLeafPaths(kind))) << toString(config.device.kind);
-    EXPECT_TRUE(checkBodyStructure(toBody(config)).empty()) << toString(config.device.kind);
+    EXPECT_TRUE(validateBodyStructure(toBody(config)).empty()) << toString(config.device.kind);
   }
 }
 
@@ -86,7 +86,7 @@ TEST(Schema, StructuralCheckListsEveryProblemWithItsPath) {
   b["controller"]["surprise"] = 1;                         // unknown
   b["device"]["serial"] = "has space";                     // bad identifier
   b["settings"] = json::object();                          // not for this kind
-  const auto p = checkBodyStructure(b);
+  const auto p = validateBodyStructure(b);
   ASSERT_EQ(p.size(), 6u) << ::testing::PrintToString(p);
   auto has = [&](const std::string& s) {
     for (const auto& x : p) if (x.find(s) != std::string::npos) return true;

@@ -39,7 +39,7 @@ TEST(ModeMachine, StartsInFreeModeWithASlackWire) {
 
 TEST(ModeMachine, LevelsAreTheTorqueModelsLevelTable) {
   ModeMachine m(kModel, {});
-  const torque::LevelTable t = kModel.levelTable(m.beta());
+  const torque::MotorisedLevels t = kModel.levelTable(m.beta());
   m.command(1, 0.0);
   const double x1 = m.nutTarget();
   EXPECT_EQ(x1, t.levels[1].nut_travel_m);  // the same numbers, not a re-derivation

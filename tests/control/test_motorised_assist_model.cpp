@@ -24,7 +24,7 @@ TEST(MotorisedAssist, AtEachLevelTheTorqueIsTheTorqueModelsCurve) {
   const torque::MotorisedMechanism mech;
   const std::vector<double> grid = torque::makeUniformGrid(361);
   for (double beta : kBetas) {
-    const torque::LevelTable t = kModel.levelTable(beta);
+    const torque::MotorisedLevels t = kModel.levelTable(beta);
     for (int level = 1; level <= 3; ++level) {
       const torque::Curve c = mech.calcCurve(kModel.paramsAt(beta, level), grid);
       ASSERT_TRUE(c.valid()) << c.invalid_reason;
@@ -44,7 +44,7 @@ TEST(MotorisedAssist, ModeTravelsAreTheTorqueLevelTable) {
   const Wearer& w = fakes::testWearer();
   EXPECT_EQ(kModel.targetTorque(), calcTargetTorque(w));
   for (double beta : kBetas) {
-    const torque::LevelTable t = kModel.levelTable(beta);
+    const torque::MotorisedLevels t = kModel.levelTable(beta);
     const ModeTravels m = kModel.calcModeTravels(beta);
     EXPECT_EQ(m.slack_limit_m, t.levels[0].nut_travel_m);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -119,7 +119,7 @@ TEST(MotorisedAssist, ConstantsComeFromTheParameterSet) {
   EXPECT_GT(kModel.calcSpringForce({x, beta, th}), 0.0);
   // The level table (and so theta_r and L_A'B'(theta_r)) depends on K too: compare at one
   // setting's own reference, the extension at the level-1 nut at theta_r is tau / (r K).
-  const torque::LevelTable a = kModel.levelTable(beta), b = stiff.levelTable(beta);
+  const torque::MotorisedLevels a = kModel.levelTable(beta), b = stiff.levelTable(beta);
   EXPECT_NEAR(a.force_arm_m * (a.levels[1].nut_travel_m + 0.005 + a.inner_tangent_m) * 12000.0,
               kModel.targetTorque(), 1e-9);
   EXPECT_NEAR(b.force_arm_m * (b.levels[1].nut_travel_m + 0.005 + b.inner_tangent_m) * 24000.0,

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
 #include "test_models.hpp"
@@ -56,4 +58,23 @@ TEST(PreviewPolicy, SeedTwoFiguresAreTheSpecsOnes) {
   EXPECT_DOUBLE_EQ(f.battery_life_h, 34.0);
   EXPECT_DOUBLE_EQ(f.step_m, 5.968e-3);
   EXPECT_DOUBLE_EQ(f.step_sd_m, 0.262e-3);
+}
+
+TEST(PreviewPolicy, TwoThreadsSharingOneModelGetTheSameRunAsOne) {
+  // MotorisedAssistModel's per-beta cache (mutex) and its per-thread rope memo are the only
+  // state shared between runs; the studio's worker and the GUI thread may use one model at once.
+  // Under ThreadSanitizer (tools/bootstrap.sh test) a race here is reported; in every build the
+  // two concurrent runs must give exactly the single-threaded series.
+  const PreviewInputs in = levelsScript();
+  const PreviewOutcome alone = runCheckedPreview(in);
+  ASSERT_TRUE(alone.result) << alone.error;
+  PreviewOutcome a, b;
+  std::thread ta([&] { a = runCheckedPreview(in); });
+  std::thread tb([&] { b = runCheckedPreview(in); });
+  ta.join();
+  tb.join();
+  ASSERT_TRUE(a.result && b.result);
+  EXPECT_EQ(a.result->series.nut_travel_m, alone.result->series.nut_travel_m);
+  EXPECT_EQ(b.result->series.assist_torque_Nm, alone.result->series.assist_torque_Nm);
+  EXPECT_EQ(a.result->energy.battery_J, b.result->energy.battery_J);
 }

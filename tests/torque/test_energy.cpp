@@ -52,7 +52,7 @@ TEST(Energy, HoldsAcrossPerturbedSpringCamGeometries) {
            {"r", 1.1}, {"w", 0.95}, {"l0", 0.8}, {"alpha_0", 1.05}, {"k", 0.7}}) {
     ParamValues p = m->defaults();
     p[m->indexOf(key)] *= factor;
-    ASSERT_EQ(m->checkParams(p), "") << key;
+    ASSERT_EQ(m->findParamsProblem(p), "") << key;
     EXPECT_LT(worstEnergyMismatch(*m, p), 1e-4) << key;
   }
 }

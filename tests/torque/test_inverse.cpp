@@ -52,7 +52,7 @@ TEST(Fit, RecoversKnownParametersFromAModelCurve) {
   start[kCamR] *= 1.06;
   start[kRollerW] *= 0.96;
   start[kCavityL0] *= 1.1;
-  ASSERT_EQ(m->checkParams(start), "");
+  ASSERT_EQ(m->findParamsProblem(start), "");
   const FitResult f = fitParams(*m, start, {"r", "w", "l0"}, t);
   EXPECT_EQ(f.status, LsqStatus::Converged);
   EXPECT_LT(f.rms_Nm, 1e-6);
@@ -68,7 +68,7 @@ TEST(Fit, FeatureTargetsAlone) {
   t.peak_Nm = 9.0;
   t.pata_rad = degToRad(105.0);
   const FitResult f = fitParams(*m, m->defaults(), {"k", "alpha_0"}, t);
-  const Peak pk = *findPeak(*m, f.params);
+  const Peak pk = *calcPeak(*m, f.params);
   EXPECT_NEAR(pk.torque_Nm, 9.0, 1e-6);
   EXPECT_NEAR(radToDeg(pk.angle_rad), 105.0, 1e-5);
 }
@@ -91,17 +91,17 @@ TEST(Solve1D, CavityForATargetPeakTorque) {
   const auto m = makeMechanism("spring_cam");
   const Solve1DResult s = solveForPeak(*m, m->defaults(), "l0", 8.0);
   ASSERT_TRUE(s.converged) << s.message;
-  EXPECT_NEAR(findPeak(*m, s.params)->torque_Nm, 8.0, 1e-8);
+  EXPECT_NEAR(calcPeak(*m, s.params)->torque_Nm, 8.0, 1e-8);
   EXPECT_GT(s.value_si, m->defaults()[kCavityL0]);  // more free travel, less compression
 }
 
 TEST(Solve1D, HingeStartAngleForATargetPata) {
   const auto m = makeMechanism("spring_cam");
   const ParamValues p = m->defaults();
-  const double pata0 = findPeak(*m, p)->angle_rad;
+  const double pata0 = calcPeak(*m, p)->angle_rad;
   const Solve1DResult s = solveForPata(*m, p, "alpha_0", degToRad(100.0));
   ASSERT_TRUE(s.converged) << s.message;
-  EXPECT_NEAR(radToDeg(findPeak(*m, s.params)->angle_rad), 100.0, 1e-6);
+  EXPECT_NEAR(radToDeg(calcPeak(*m, s.params)->angle_rad), 100.0, 1e-6);
   // d PATA / d alpha_0 = 1: the shift equals the PATA change.
   EXPECT_NEAR(s.value_si - p[kAlpha0], degToRad(100.0) - pata0, 1e-8);
 }

@@ -29,7 +29,7 @@ Peak brutePeak(const Mechanism& m, const ParamValues& p, double around) {
 TEST(Metrics, RefinedPeakAgreesWithABruteForceSearch) {
   const auto m = makeMechanism("spring_cam");
   const ParamValues p = m->defaults();
-  const Peak pk = *findPeak(*m, p);
+  const Peak pk = *calcPeak(*m, p);
   const Peak brute = brutePeak(*m, p, pk.angle_rad);
   // Brute grid 0.002 deg: its peak is within tau'' h^2/8 ~ 1e-9 N m of the true one, its angle
   // within 0.001 deg.
@@ -42,7 +42,7 @@ TEST(Metrics, RefinedPeakAgreesWithABruteForceSearch) {
 TEST(Metrics, SensitivitiesMatchTheAnalyticDerivatives) {
   const auto m = makeMechanism("spring_cam");
   const ParamValues p = m->defaults();
-  const Peak pk = *findPeak(*m, p);
+  const Peak pk = *calcPeak(*m, p);
   const auto s = calcSensitivities(*m, p);
   ASSERT_EQ(s.size(), p.size());
   EXPECT_NEAR(*s[kSpringK].dpeak_Nm, pk.torque_Nm / p[kSpringK], 1e-6 * pk.torque_Nm / p[kSpringK]);
@@ -61,14 +61,14 @@ TEST(Metrics, SensitivitiesAgreeWithIndependentFiniteDifferences) {
   const auto m = makeMechanism("spring_cam");
   const ParamValues p = m->defaults();
   const auto s = calcSensitivities(*m, p);
-  const Peak base = *findPeak(*m, p);
+  const Peak base = *calcPeak(*m, p);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto& meta = m->params()[i];
     const double h = 1e-3 * (meta.max_value - meta.min_value);
     ParamValues up = p, dn = p;
     up[i] += h;
     dn[i] -= h;
-    if (!m->checkParams(up).empty() || !m->checkParams(dn).empty()) continue;
+    if (!m->findParamsProblem(up).empty() || !m->findParamsProblem(dn).empty()) continue;
     const Peak pu = brutePeak(*m, up, base.angle_rad), pd = brutePeak(*m, dn, base.angle_rad);
     const double dpeak = (pu.torque_Nm - pd.torque_Nm) / (2 * h);
     const double range = meta.max_value - meta.min_value;
@@ -131,7 +131,7 @@ TEST(Metrics, InvalidSetsThrowWithTheReason) {
   const auto m = makeMechanism("spring_cam");
   ParamValues p = m->defaults();
   p[kRollerR3] = 0.02;
-  EXPECT_FALSE(findPeak(*m, p).has_value());
+  EXPECT_FALSE(calcPeak(*m, p).has_value());
   EXPECT_THROW(calcMetrics(*m, p), InputError);
   EXPECT_THROW(calcSensitivities(*m, p), InputError);
 }

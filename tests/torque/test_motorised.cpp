@@ -36,7 +36,7 @@ TEST_P(TableIII, LowLevelPeakTorqueEqualsTauD) {
   const TableIIIRow row = GetParam();
   const Wearer w = makeWearer({row.height_m, row.mass_kg, Sex::Male, SegmentTableId::Winter2009});
   for (double beta : {-30.0, 0.0, 30.0}) {
-    const LevelTable t = calcLevelTable(w, degToRad(beta), MotorisedMechanism().defaults());
+    const MotorisedLevels t = calcLevelTable(w, degToRad(beta), MotorisedMechanism().defaults());
     ASSERT_EQ(t.levels.size(), 4u);
     const double peak = t.levels[1].peak_torque_Nm;
     EXPECT_NEAR(peak, calcTargetTorque(w), 1e-3 * calcTargetTorque(w)) << "beta " << beta;
@@ -65,14 +65,14 @@ TEST(Motorised, FreeModeNutPositionKeepsTheWireSlackAtEveryAngle) {
   // Level 0's nut travel is the slack limit: the spring just reaches zero extension at the
   // angle where the rope is longest, so moving the nut 0.1 mm further would tension it.
   const Wearer w = makeWearer({1.75, 77.0, Sex::Male, SegmentTableId::Winter2009});
-  const LevelTable t = calcLevelTable(w, 0.0, MotorisedMechanism().defaults());
+  const MotorisedLevels t = calcLevelTable(w, 0.0, MotorisedMechanism().defaults());
   EXPECT_LT(t.levels[0].nut_travel_m, t.levels[1].nut_travel_m - 0.010);
   EXPECT_EQ(t.levels[0].peak_torque_Nm, 0.0);
 }
 
 TEST(Motorised, LevelsAreSixMillimetresOfNutTravelApart) {
   const Wearer w = makeWearer({1.70, 68.0, Sex::Male, SegmentTableId::Winter2009});
-  const LevelTable t = calcLevelTable(w, degToRad(10.0), MotorisedMechanism().defaults());
+  const MotorisedLevels t = calcLevelTable(w, degToRad(10.0), MotorisedMechanism().defaults());
   for (int l = 2; l <= 3; ++l) {
     const MotorLevel& a = t.levels[static_cast<std::size_t>(l - 1)];
     const MotorLevel& b = t.levels[static_cast<std::size_t>(l)];
@@ -97,7 +97,7 @@ TEST(Motorised, Seed002EquationsForTheSetPataStroke) {
   const ParamValues p = MotorisedMechanism().defaults();
   const Wearer w = makeWearer({1.75, 85.0, Sex::Male, SegmentTableId::Winter2009});
   for (double beta : {-30.0, -10.0, 0.0, 20.0, 30.0}) {
-    const LevelTable t = calcLevelTable(w, degToRad(beta), p);
+    const MotorisedLevels t = calcLevelTable(w, degToRad(beta), p);
     const double d = 0.040 * (std::tan(degToRad(30.0)) + std::tan(degToRad(beta)));  // eq. 1
     EXPECT_NEAR(t.pulley_travel_m, d, 1e-15);
     EXPECT_NEAR(t.pata_nut_travel_m, -d / std::tan(degToRad(45.0)), 1e-15);      // eq. 2
@@ -134,9 +134,9 @@ TEST(Motorised, NonIntegerLevelIsRejected) {
   const MotorisedMechanism m;
   ParamValues p = m.defaults();
   p[mp::kLevel] = 1.5;
-  EXPECT_NE(m.checkParams(p).find("expected 0, 1, 2 or 3"), std::string::npos);
+  EXPECT_NE(m.findParamsProblem(p).find("expected 0, 1, 2 or 3"), std::string::npos);
   p[mp::kLevel] = 4.0;
-  EXPECT_NE(m.checkParams(p).find("level"), std::string::npos);
+  EXPECT_NE(m.findParamsProblem(p).find("level"), std::string::npos);
 }
 
 TEST(Motorised, MetadataIsComplete) {
@@ -148,7 +148,7 @@ TEST(Motorised, MetadataIsComplete) {
     EXPECT_GE(meta.max_value, meta.default_value) << meta.key;
     EXPECT_GT(meta.step, 0.0) << meta.key;
   }
-  EXPECT_EQ(m.checkParams(m.defaults()), "");
+  EXPECT_EQ(m.findParamsProblem(m.defaults()), "");
   // Default low-level torque: 0.5 tau_load(90 deg) of the paper's 1.70 m, 70 kg reference.
   EXPECT_NEAR(m.defaults()[mp::kTauLow],
               calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})), 1e-12);
@@ -162,7 +162,7 @@ TEST(Motorised, ForceArmMaximumLiesBeyondTheLowLevelPata) {
   const ForceArm fa = calcForceArm(g);
   for (int d = 0; d <= 170; ++d) EXPECT_LE(calcRopeState(g, degToRad(d)).moment_arm_m, fa.arm_m + 1e-15);
   const Wearer w = makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009});
-  const LevelTable t = calcLevelTable(w, 0.0, p);
+  const MotorisedLevels t = calcLevelTable(w, 0.0, p);
   EXPECT_LT(t.levels[1].pata_rad, fa.angle_rad - degToRad(5.0));
   EXPECT_LT(t.force_arm_m, fa.arm_m);
 }

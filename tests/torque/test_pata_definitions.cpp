@@ -1,5 +1,5 @@
 // Two PATA definitions, one per purpose, and the test that they agree:
-//   * torque::findPeak (metrics.hpp): 0.5 deg grid, refined on 0.025 deg, then a parabola;
+//   * torque::calcPeak (metrics.hpp): 0.5 deg grid, refined on 0.025 deg, then a parabola;
 //     smooth in the parameters, so sensitivities can difference it. The studio's summary, its
 //     plot marker and `curve` show it.
 //   * torque::calcPata (pulley_beta.hpp): the parabola through the best three samples of a
@@ -34,7 +34,7 @@ double worstDifferenceDeg(const std::string& preset_name, const std::string& key
   double worst = 0.0;
   for (double v : values) {
     const ParamValues p = key.empty() ? preset.params : setParam(*mech, preset.params, key, v);
-    const auto peak = findPeak(*mech, p);
+    const auto peak = calcPeak(*mech, p);
     EXPECT_TRUE(peak);
     worst = std::max(worst, std::abs(radToDeg(peak->angle_rad - calcPata(*mech, p))));
   }

@@ -44,7 +44,7 @@ TEST(Preset, EveryShippedPresetReadsCleanly) {
     const Preset p = findPreset(n, dirs);
     EXPECT_EQ(p.name, n);
     EXPECT_TRUE(p.warnings.empty()) << n << ": " << p.warnings.front();
-    EXPECT_EQ(makeMechanism(p.mechanism)->checkParams(p.params), "") << n;
+    EXPECT_EQ(makeMechanism(p.mechanism)->findParamsProblem(p.params), "") << n;
   }
 }
 

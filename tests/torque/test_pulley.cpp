@@ -46,7 +46,7 @@ TEST(Pulley, MetadataIsCompleteForEveryParameter) {
     EXPECT_LE(meta.default_value, meta.max_value) << meta.key;
     EXPECT_GT(meta.step, 0.0) << meta.key;
   }
-  EXPECT_EQ(m.checkParams(m.defaults()), "");
+  EXPECT_EQ(m.findParamsProblem(m.defaults()), "");
   EXPECT_EQ(m.indexOf("beta"), pp::kBeta);
 }
 
@@ -180,7 +180,7 @@ std::vector<ParamValues> energySets() {
       p[i] = u(rng);
     }
     p[pp::kTravel] = 0.3;
-    if (m.checkParams(p).empty()) sets.push_back(p);
+    if (m.findParamsProblem(p).empty()) sets.push_back(p);
   }
   return sets;
 }
@@ -236,7 +236,7 @@ TEST(Pulley, SpringPastItsTravelIsInvalidWithTheAngle) {
   EXPECT_NE(c.invalid_reason.find("theta = 0 deg"), std::string::npos) << c.invalid_reason;
   EXPECT_TRUE(c.torque_Nm.empty());
   EXPECT_TRUE(c.energy_J.empty());
-  EXPECT_EQ(m.checkParams(p), c.invalid_reason);
+  EXPECT_EQ(m.findParamsProblem(p), c.invalid_reason);
 }
 
 TEST(Pulley, OverlappingPulleyAndBarIsInvalid) {
@@ -244,18 +244,18 @@ TEST(Pulley, OverlappingPulleyAndBarIsInvalid) {
   ParamValues p = m.defaults();
   p[pp::kR1] = 0.012;
   p[pp::kR3] = 0.006;  // R + r3 = 13 mm > r1
-  const std::string why = m.checkParams(p);
+  const std::string why = m.findParamsProblem(p);
   EXPECT_NE(why.find("overlaps the joint bar"), std::string::npos) << why;
 }
 
 TEST(Pulley, OutOfRangeValueNamesTheKeyAndTheRange) {
   const PulleyMechanism m;
-  const std::string why = m.checkParams(withParam(m.defaults(), pp::kBeta, degToRad(40.0)));
+  const std::string why = m.findParamsProblem(withParam(m.defaults(), pp::kBeta, degToRad(40.0)));
   EXPECT_NE(why.find("beta"), std::string::npos) << why;
   EXPECT_NE(why.find("-30"), std::string::npos) << why;
-  const std::string nan_why = m.checkParams(withParam(m.defaults(), pp::kR1, std::nan("")));
+  const std::string nan_why = m.findParamsProblem(withParam(m.defaults(), pp::kR1, std::nan("")));
   EXPECT_NE(nan_why.find("r1"), std::string::npos) << nan_why;
-  EXPECT_NE(m.checkParams(ParamValues{1.0}), "");
+  EXPECT_NE(m.findParamsProblem(ParamValues{1.0}), "");
 }
 
 TEST(Pulley, RandomSetsGiveFiniteCurvesOrAReasonNeverNaN) {

@@ -23,7 +23,7 @@ PulleyGeometry defaults() { return pulleyGeometryOf(PulleyMechanism().defaults()
 
 TEST(PulleyGeometry, DefaultLayoutIsValidAtEveryAngle) {
   const PulleyGeometry g = defaults();
-  EXPECT_EQ(checkPulleyLayout(g), "");
+  EXPECT_EQ(findPulleyLayoutProblem(g), "");
   for (int d = 0; d <= 180; ++d) {
     const RopeState st = calcRopeState(g, degToRad(d));
     ASSERT_TRUE(st.valid()) << d << " deg: " << st.invalid_reason;
@@ -139,10 +139,10 @@ TEST(PulleyGeometry, FixedPulleyExitIsSeed002InnerTangent) {
 TEST(PulleyGeometry, OverlappingCirclesAreReportedNotNaN) {
   PulleyGeometry g = defaults();
   g.r1 = 0.009;  // pulley 2 (7 mm) would overlap the 3 mm bar
-  EXPECT_NE(checkPulleyLayout(g).find("overlaps the joint bar"), std::string::npos);
+  EXPECT_NE(findPulleyLayoutProblem(g).find("overlaps the joint bar"), std::string::npos);
   g = defaults();
   g.r2 = 0.030;  // r2 - R = 23 mm < r1 + R = 27 mm
-  EXPECT_NE(checkPulleyLayout(g).find("guide rail"), std::string::npos);
+  EXPECT_NE(findPulleyLayoutProblem(g).find("guide rail"), std::string::npos);
 }
 
 TEST(PulleyGeometry, Pulley2TurnsWithTheArmAndBackWithAlpha) {

@@ -122,14 +122,14 @@ TEST(SpringCam, OverlappingRollerIsInvalidWithTheConditionAndTheAngle) {
   EXPECT_TRUE(c.torque_Nm.empty());
   EXPECT_NE(c.invalid_reason.find("negative square root"), std::string::npos) << c.invalid_reason;
   EXPECT_NE(c.invalid_reason.find("theta = "), std::string::npos);
-  EXPECT_EQ(mech->checkParams(p), c.invalid_reason);
+  EXPECT_EQ(mech->findParamsProblem(p), c.invalid_reason);
 }
 
 TEST(SpringCam, CamThatCannotPayOutEnoughCableIsInvalid) {
   const auto mech = makeMechanism("spring_cam");
   ParamValues p = mech->defaults();
   p[kHingeR0] = 0.050;  // twice the cable travel needed for the same hinge rotation
-  const std::string why = mech->checkParams(p);
+  const std::string why = mech->findParamsProblem(p);
   EXPECT_FALSE(why.empty());
   EXPECT_NE(why.find("theta = "), std::string::npos) << why;
 }

@@ -320,7 +320,7 @@ void ControllerPanel::present(const ControllerOutcome& o) {
     arm_plot_->removeCurve("pata");
   nut_plot_->setCurve("target", tr("Target"), s.time_s, scaled(s.nut_target_m, 1e3), QPen(kGrey, 2.0, Qt::DashLine));
   nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3), QPen(kOrange, 1.5));
-  const LevelTable& L = r.task_levels ? *r.task_levels : r.levels;
+  const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
   for (std::size_t i = 0; i < 3; ++i)
     nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels") : QString(),
                         {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3}, QPen(kGreen, 1.0, Qt::DotLine));

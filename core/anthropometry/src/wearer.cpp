@@ -49,7 +49,7 @@ FitRange fitRangeBowdenCable() {
   return {"passive Bowden-cable exoskeleton (Ding et al. 2023)", 1.65, 1.85};
 }
 
-std::vector<std::string> checkFit(const WearerSpec& spec, const FitRange& range) {
+std::vector<std::string> findFitWarnings(const WearerSpec& spec, const FitRange& range) {
   std::vector<std::string> warnings;
   if (spec.height_m < range.min_height_m || spec.height_m > range.max_height_m) {
     warnings.push_back("Stature (height_m) = " + formatNumber(spec.height_m) +

@@ -18,7 +18,7 @@ WearerRecord wearerRecord(const WearerSpec& spec) {
 }
 }  // namespace
 
-DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const LevelTable& table,
+DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const DeviceLevelTable& table,
                                   const std::string& studio_version) {
   if (table.levels.size() != 4)
     throw InputError("levels", "the level table has " + std::to_string(table.levels.size()) +

@@ -133,7 +133,7 @@ json toBody(const DeviceConfig& c) {
 }
 
 DeviceConfig fromBody(const json& b) {
-  const auto problems = checkBodyStructure(b);
+  const auto problems = validateBodyStructure(b);
   if (!problems.empty()) {
     std::string msg = "the configuration body is not valid:";
     for (const auto& p : problems) msg += "\n  - " + p;

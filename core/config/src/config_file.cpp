@@ -157,7 +157,7 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
     }
     r.migration_steps = m.steps;
     r.body = m.body;
-    const auto problems = checkBodyStructure(m.body);
+    const auto problems = validateBodyStructure(m.body);
     if (!problems.empty()) {
       r.status = ReadStatus::InvalidContent;
       for (const auto& p : problems) r.messages.push_back("invalid content: " + p);

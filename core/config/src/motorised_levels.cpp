@@ -41,11 +41,11 @@ torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad, cons
   return torque::solveBetaForPata(mech, motorisedSetFor(wearer, 0.0, base), task_rad);
 }
 
-LevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad, const torque::ParamValues& base) {
+DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad, const torque::ParamValues& base) {
   const torque::ParamValues p = motorisedSetFor(wearer, beta_rad, base);
-  const torque::LevelTable m = torque::calcLevelTable(wearer, beta_rad, p);
+  const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, p);
   const torque::MotorisedMechanism mech;
-  LevelTable t;
+  DeviceLevelTable t;
   t.model = mech.id();
   t.beta_rad = beta_rad;
   t.pata_rad = torque::calcPata(mech, p);

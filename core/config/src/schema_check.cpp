@@ -149,7 +149,7 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
 
 }  // namespace
 
-std::vector<std::string> checkBodyStructure(const nlohmann::json& body) {
+std::vector<std::string> validateBodyStructure(const nlohmann::json& body) {
   std::vector<std::string> out;
   unsigned kind = 0;
   if (body.is_object() && body.contains("device") && body["device"].is_object() &&

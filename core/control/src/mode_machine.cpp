@@ -58,11 +58,11 @@ std::vector<double> modeParamValues(const ModeParams& p) { return valuesOf(field
 
 bool isValidMode(int mode) { return mode >= -1 && mode <= 3; }
 
-LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
+ModeTravelTable calcModeTravelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
                           std::vector<std::string>* warnings) {
   // Level and free travels from the mechanism (core/torque's calcLevelTable), D-CONTROL-14.
   const ModeTravels mt = m.calcModeTravels(beta_rad);
-  LevelTable t;
+  ModeTravelTable t;
   t.beta_rad = beta_rad;
   t.pata_rad = mt.pata_rad;
   t.taut_m = mt.slack_limit_m;
@@ -102,7 +102,7 @@ void ModeMachine::note(double t, const std::string& what) {
   log_.push_back(formatFixed(t, 3) + " s: " + what);
 }
 
-void ModeMachine::rebuildTable() { table_ = calcLevelTable(model_, p_, beta_, &warnings_); }
+void ModeMachine::rebuildTable() { table_ = calcModeTravelTable(model_, p_, beta_, &warnings_); }
 
 void ModeMachine::setTarget(double x) {
   if (x == target_m_) return;

@@ -38,10 +38,10 @@ namespace exo::control {
 namespace mp = torque::motorised_param;
 
 struct MotorisedAssistModel::Setting {
-  Setting(double b, torque::LevelTable t, const torque::PulleyGeometry& g)
+  Setting(double b, torque::MotorisedLevels t, const torque::PulleyGeometry& g)
       : beta(b), table(std::move(t)), solver(g) {}
   double beta;
-  torque::LevelTable table;
+  torque::MotorisedLevels table;
   torque::RopeSolver solver;
   double length_ref_m = 0.0;  ///< L_A'B'(theta_r)
   double offset_m = 0.0;      ///< l_0 + l_p
@@ -109,7 +109,7 @@ std::shared_ptr<const MotorisedAssistModel::Setting> MotorisedAssistModel::setti
   return s;
 }
 
-torque::LevelTable MotorisedAssistModel::levelTable(double beta_rad) const {
+torque::MotorisedLevels MotorisedAssistModel::levelTable(double beta_rad) const {
   return settingFor(beta_rad)->table;
 }
 
@@ -130,7 +130,7 @@ double MotorisedAssistModel::calcRodNutTravel(double beta_rad) const {
 
 ModeTravels MotorisedAssistModel::calcModeTravels(double beta_rad) const {
   const auto s = settingFor(beta_rad);
-  const torque::LevelTable& t = s->table;
+  const torque::MotorisedLevels& t = s->table;
   ModeTravels m;
   m.slack_limit_m = t.levels[0].nut_travel_m;
   for (std::size_t i = 0; i < 3; ++i) {

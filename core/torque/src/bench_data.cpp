@@ -49,7 +49,7 @@ MeasuredComparison compareToMeasured(const Mechanism& mech, const ParamValues& p
                                      const MeasuredCurve& measured) {
   const Curve c = mech.calcCurve(p, measured.theta_rad);
   if (!c.valid()) throw InputError("params", c.invalid_reason);
-  const auto peak = findPeak(mech, p);
+  const auto peak = calcPeak(mech, p);
   MeasuredComparison out;
   out.points = measured.theta_rad.size();
   out.pata_rad = peak->angle_rad;

@@ -35,7 +35,7 @@ std::optional<FitRange> fitRangeFor(const std::string& mechanism_id) {
 std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec, const std::string& mechanism_id) {
   std::vector<WearerWarning> out;
   if (const auto range = fitRangeFor(mechanism_id))
-    for (std::string& text : checkFit(spec, *range)) out.push_back({"outside_fit_range", std::move(text)});
+    for (std::string& text : findFitWarnings(spec, *range)) out.push_back({"outside_fit_range", std::move(text)});
   return out;
 }
 

@@ -38,7 +38,7 @@ FitResult fitParams(const Mechanism& mech, const ParamValues& start,
                     const FitOptions& options) {
   checkTarget(target);
   if (keys.empty()) throw InputError("fit", "no parameters to fit");
-  const std::string problem = mech.checkParams(start);
+  const std::string problem = mech.findParamsProblem(start);
   if (!problem.empty()) throw InputError("params", "the start parameters are invalid: " + problem);
   const auto n = static_cast<Eigen::Index>(keys.size());
   std::vector<std::size_t> idx;
@@ -83,7 +83,7 @@ FitResult fitParams(const Mechanism& mech, const ParamValues& start,
     }
     Eigen::Index k = static_cast<Eigen::Index>(np);
     if (target.peak_Nm || target.pata_rad) {
-      const auto peak = findPeak(mech, p);
+      const auto peak = calcPeak(mech, p);
       if (!peak) return false;
       if (target.peak_Nm) r[k++] = peak->torque_Nm - *target.peak_Nm;
       if (target.pata_rad) r[k++] = (peak->angle_rad - *target.pata_rad) / target.pata_tol_rad;
@@ -214,7 +214,7 @@ Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start,
                            const std::string& key, double target_Nm,
                            std::optional<std::pair<double, double>> range) {
   const MetricFn f = [&](const ParamValues& p) -> std::optional<double> {
-    const auto pk = findPeak(mech, p);
+    const auto pk = calcPeak(mech, p);
     if (!pk) return std::nullopt;
     return pk->torque_Nm;
   };
@@ -225,7 +225,7 @@ Solve1DResult solveForPata(const Mechanism& mech, const ParamValues& start,
                            const std::string& key, double target_rad,
                            std::optional<std::pair<double, double>> range) {
   const MetricFn f = [&](const ParamValues& p) -> std::optional<double> {
-    const auto pk = findPeak(mech, p);
+    const auto pk = calcPeak(mech, p);
     if (!pk) return std::nullopt;
     return pk->angle_rad;
   };

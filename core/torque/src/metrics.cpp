@@ -29,7 +29,7 @@ std::size_t argmax(const std::vector<double>& v) {
 
 double metricsGridStep() { return kPi / (kCoarseSamples - 1); }
 
-std::optional<Peak> findPeak(const Mechanism& mech, const ParamValues& p) {
+std::optional<Peak> calcPeak(const Mechanism& mech, const ParamValues& p) {
   const Curve coarse = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
   if (!coarse.valid()) return std::nullopt;
   const std::size_t i = argmax(coarse.torque_Nm);
@@ -135,7 +135,7 @@ Metrics calcMetrics(const Mechanism& mech, const ParamValues& p) {
   const Curve curve = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
   if (!curve.valid()) throw InputError("params", curve.invalid_reason);
   Metrics m;
-  m.peak = *findPeak(mech, p);
+  m.peak = *calcPeak(mech, p);
   m.critical_rad = mech.calcCriticalAngle(p);
   m.zones = calcZones(mech, p, curve, m.critical_rad);
   m.max_energy_J = *std::max_element(curve.energy_J.begin(), curve.energy_J.end());
@@ -155,8 +155,8 @@ std::vector<std::optional<double>> calcAssistFraction(const Curve& curve,
 }
 
 std::vector<Sensitivity> calcSensitivities(const Mechanism& mech, const ParamValues& p) {
-  const auto base = findPeak(mech, p);
-  if (!base) throw InputError("params", mech.checkParams(p));
+  const auto base = calcPeak(mech, p);
+  if (!base) throw InputError("params", mech.findParamsProblem(p));
   std::vector<Sensitivity> out;
   const auto& metas = mech.params();
   for (std::size_t i = 0; i < metas.size(); ++i) {
@@ -167,9 +167,9 @@ std::vector<Sensitivity> calcSensitivities(const Mechanism& mech, const ParamVal
     ParamValues up = p, down = p;
     up[i] = p[i] + h;
     down[i] = p[i] - h;
-    const std::optional<Peak> pu = up[i] <= metas[i].max_value ? findPeak(mech, up) : std::nullopt;
+    const std::optional<Peak> pu = up[i] <= metas[i].max_value ? calcPeak(mech, up) : std::nullopt;
     const std::optional<Peak> pd =
-        down[i] >= metas[i].min_value ? findPeak(mech, down) : std::nullopt;
+        down[i] >= metas[i].min_value ? calcPeak(mech, down) : std::nullopt;
     if (pu && pd) {
       s.dpeak_Nm = (pu->torque_Nm - pd->torque_Nm) / (2.0 * h);
       s.dpata_rad = (pu->angle_rad - pd->angle_rad) / (2.0 * h);

@@ -118,7 +118,7 @@ Curve MotorisedMechanism::calcCurve(const ParamValues& p,
   return calcRopeCurve(s.geometry, spring, theta_rad);
 }
 
-std::string MotorisedMechanism::checkParams(const ParamValues& p) const {
+std::string MotorisedMechanism::findParamsProblem(const ParamValues& p) const {
   return calcCurve(p, makeUniformGrid(361)).invalid_reason;
 }
 

@@ -83,7 +83,7 @@ std::int64_t calcEncoderCounts(double nut_travel_m) {
   return std::llround(turns * kEncoderLinesPerTurn * kQuadrature);
 }
 
-LevelTable calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base) {
+MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base) {
   using namespace motorised_param;
   const MotorisedMechanism mech;
   requireInRange("Moving pulley angle", "beta", radToDeg(beta_rad), -30.0, 30.0, "deg");
@@ -91,13 +91,13 @@ LevelTable calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValu
   if (p.size() != kCount)
     throw InputError("params", "the level table needs " + std::to_string(kCount) +
                                    " motorised parameter values, got " + std::to_string(p.size()));
-  LevelTable t;
+  MotorisedLevels t;
   t.beta_rad = beta_rad;
   t.target_torque_Nm = calcTargetTorque(wearer);
   p[kBeta] = beta_rad;
   p = motorisedSetForWearer(wearer, p);  // the one tau_low rule (for_wearer.hpp)
   p[kLevel] = 1.0;
-  if (std::string why = mech.checkParams(p); !why.empty())
+  if (std::string why = mech.findParamsProblem(p); !why.empty())
     throw InputError("params", "motorised set is invalid: " + why);
   const Setting s = calcSetting(p);
   t.pulley_travel_m = calcPulleyTravel(p[kR2], beta_rad);

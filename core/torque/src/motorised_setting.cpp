@@ -26,7 +26,7 @@ Setting calcSetting(const ParamValues& p) {
   using namespace motorised_param;
   Setting s;
   s.geometry = motorisedGeometryOf(p);
-  if (std::string why = checkPulleyLayout(s.geometry); !why.empty()) {
+  if (std::string why = findPulleyLayoutProblem(s.geometry); !why.empty()) {
     s.invalid_reason = why;
     return s;
   }

@@ -93,7 +93,7 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
     if (!params.contains(m.key))
       out.warnings.push_back(origin + ": parameter \"" + m.key + "\" missing, using its default " +
                              formatNumber(m.unit.toDisplay(m.default_value)) + " " + m.unit.symbol);
-  const std::string geometry = mech->checkParams(out.params);
+  const std::string geometry = mech->findParamsProblem(out.params);
   if (!geometry.empty()) fail(origin, "params", "the parameter set is invalid: " + geometry);
   return out;
 }

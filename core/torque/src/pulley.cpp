@@ -194,7 +194,7 @@ Curve PulleyMechanism::calcCurve(const ParamValues& p, const std::vector<double>
     return bad;
   }
   const PulleyGeometry g = pulleyGeometryOf(p);
-  if (std::string why = checkPulleyLayout(g); !why.empty()) {
+  if (std::string why = findPulleyLayoutProblem(g); !why.empty()) {
     bad.invalid_reason = why;
     return bad;
   }
@@ -207,7 +207,7 @@ Curve PulleyMechanism::calcCurve(const ParamValues& p, const std::vector<double>
   return calcRopeCurve(g, s, theta_rad);
 }
 
-std::string PulleyMechanism::checkParams(const ParamValues& p) const {
+std::string PulleyMechanism::findParamsProblem(const ParamValues& p) const {
   return calcCurve(p, makeUniformGrid(361)).invalid_reason;  // every 0.5 deg of [0, pi]
 }
 

@@ -159,7 +159,7 @@ double calcPulley2Angle(const PulleyGeometry& g, double theta_rad) {
   return theta_rad - g.alpha + kMountZero;  // docs/decisions.md D-TORQUE-B-1
 }
 
-std::string checkPulleyLayout(const PulleyGeometry& g) {
+std::string findPulleyLayoutProblem(const PulleyGeometry& g) {
   if (g.r1 <= g.radius + g.r3)
     return "pulley 2 (radius " + mm(g.radius) + ") at r1 = " + mm(g.r1) +
            " overlaps the joint bar (radius r3 = " + mm(g.r3) + "): r1 must exceed " +

@@ -301,7 +301,7 @@ std::string SpringCam::title() const {
 
 const std::vector<ParamMeta>& SpringCam::params() const { return springCamParams(); }
 
-std::string SpringCam::checkParams(const ParamValues& p) const {
+std::string SpringCam::findParamsProblem(const ParamValues& p) const {
   std::string problem = findRangeProblem(*this, p);
   if (!problem.empty()) return problem;
   Table t;

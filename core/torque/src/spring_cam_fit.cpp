@@ -30,7 +30,7 @@ std::vector<double> coarseGrid() {
 bool features(const Mechanism& mech, const ParamValues& p, SpringCamFitResult& f) {
   const Curve c = mech.calcCurve(p, coarseGrid());
   if (!c.valid()) return false;
-  const auto peak = findPeak(mech, p);
+  const auto peak = calcPeak(mech, p);
   if (!peak) return false;
   f.torque_at_0_Nm = c.torque_Nm.front();
   f.peak_Nm = peak->torque_Nm;
@@ -55,7 +55,7 @@ SpringCamFitResult evaluateSpringCamFeatures(const ParamValues& p,
   const auto mech = makeMechanism("spring_cam");
   SpringCamFitResult f;
   f.params = p;
-  if (!features(*mech, p, f)) throw InputError("params", mech->checkParams(p));
+  if (!features(*mech, p, f)) throw InputError("params", mech->findParamsProblem(p));
   const Eigen::VectorXd r = scaled(f, target);
   f.rms_residual = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
   f.status = LsqStatus::Converged;
@@ -66,7 +66,7 @@ SpringCamFitResult fitSpringCamToPublished(const ParamValues& start,
                                            const PublishedSpringCamCurve& target,
                                            const CamSearchBounds& bounds) {
   const auto mech = makeMechanism("spring_cam");
-  const std::string problem = mech->checkParams(start);
+  const std::string problem = mech->findParamsProblem(start);
   if (!problem.empty()) throw InputError("params", problem);
   const auto n = static_cast<Eigen::Index>(bounds.keys.size());
   std::vector<std::size_t> idx;

@@ -57,6 +57,6 @@ struct FitRange {
 FitRange fitRangeBowdenCable();
 
 /// Warnings (empty when the wearer fits). Each names the field, the value and the range.
-std::vector<std::string> checkFit(const WearerSpec& spec, const FitRange& range);
+std::vector<std::string> findFitWarnings(const WearerSpec& spec, const FitRange& range);
 
 }  // namespace exo

@@ -1,6 +1,6 @@
 #pragma once
 // Building a configuration from what the fitter enters (the export's model side). The level
-// table comes in as a LevelTable value from whichever torque model computed it.
+// table comes in as a DeviceLevelTable value from whichever torque model computed it.
 
 #include <optional>
 #include <string>
@@ -25,7 +25,7 @@ struct SemiActiveInputs {
 /// The configuration for `in` with the level table `table` (levels[0] free mode, then 1..3).
 /// Throws InputError for a bad wearer or a table without levels 0..3. Does not validate
 /// against limits (validateConfig does); reals are canonicalized.
-DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const LevelTable& table,
+DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const DeviceLevelTable& table,
                                   const std::string& studio_version);
 
 /// Inputs of a passive device's settings sheet.

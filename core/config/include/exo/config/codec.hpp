@@ -17,7 +17,7 @@ namespace exo::config {
 /// The JSON body of `config` (current version layout).
 nlohmann::json toBody(const DeviceConfig& config);
 
-/// The config of a body that passed checkBodyStructure(). Throws InputError listing every
+/// The config of a body that passed validateBodyStructure(). Throws InputError listing every
 /// structural problem otherwise.
 DeviceConfig fromBody(const nlohmann::json& body);
 

@@ -79,7 +79,7 @@ struct RailSetting {
 
 struct BuiltConfig {
   DeviceConfig config;
-  std::optional<LevelTable> levels;  ///< semi-active: the model's table the file stores
+  std::optional<DeviceLevelTable> levels;  ///< semi-active: the model's table the file stores
 };
 
 /// The configuration of `in` for `wearer`. Semi-active: needs the task angle or beta

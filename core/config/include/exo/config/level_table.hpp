@@ -1,7 +1,7 @@
 #pragma once
 // The level table of the semi-active device (SPEC 4.3, 7) as the configuration file stores it:
 // the one boundary between the torque model and the file. core/torque's motorised generator
-// computes it (motorised_levels.hpp); the export takes a LevelTable and writes it unchanged.
+// computes it (motorised_levels.hpp); the export takes a DeviceLevelTable and writes it unchanged.
 //
 // The drive (SPEC 4.3): motor -> gearhead (ratio N) -> ball screw (pitch p) -> nut. A spindle
 // angle theta_s (rad) moves the nut x_n = p theta_s / (2 pi); the motor shaft turns N times the
@@ -42,12 +42,12 @@ struct Level {
 };
 
 /// The table for one wearer and one beta. levels[0] is free mode, then levels 1..3.
-struct LevelTable {
+struct DeviceLevelTable {
   std::string model;            ///< which torque model made it (a mechanism id: "motorised")
   double beta_rad = 0.0;        ///< rail angle the table was computed for (rad)
   double pata_rad = 0.0;        ///< peak assistive torque angle at that beta (rad)
   std::vector<Level> levels;
-  bool operator==(const LevelTable&) const = default;
+  bool operator==(const DeviceLevelTable&) const = default;
 };
 
 /// Motor encoder counts for a spindle angle (rad), rounded to the nearest count.

@@ -31,7 +31,7 @@ torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad, cons
 /// extension x_n + l_0 + l_p at the reference angle (m), spindle angle (rad) and motor target in
 /// quadrature counts as the model gives them; PATA = the level-1 curve's PATA
 /// (torque::calcPata); model = "motorised".
-LevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad, const torque::ParamValues& base);
+DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad, const torque::ParamValues& base);
 
 /// The semi-active device's default hard limits with the spring group's safe extension
 /// `max_spring_extension_m` = the model's spring travel `travel_max` (D-CONFIG-10).

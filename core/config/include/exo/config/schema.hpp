@@ -50,7 +50,7 @@ const FieldNode* findBodyField(const std::string& path);
 
 /// Every problem of `body` (a current-version body) against bodyLayout(), each naming the path,
 /// the value and what is accepted. Empty = structurally valid. Never throws.
-std::vector<std::string> checkBodyStructure(const nlohmann::json& body);
+std::vector<std::string> validateBodyStructure(const nlohmann::json& body);
 
 /// The JSON Schema (draft 2020-12) generated from fileLayout().
 nlohmann::json generateJsonSchema();

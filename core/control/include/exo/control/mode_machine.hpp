@@ -49,7 +49,7 @@ bool setModeParam(ModeParams& p, const std::string& key, double value_si);
 std::vector<double> modeParamValues(const ModeParams& p);
 
 /// The nut travels of the modes for one rod setting.
-struct LevelTable {
+struct ModeTravelTable {
   double beta_rad = 0.0;
   double pata_rad = 0.0;
   double taut_m = 0.0;                 ///< slack limit: above this the wire is taut at some angle
@@ -61,7 +61,7 @@ struct LevelTable {
 /// The table for rod setting beta from the mechanism's mode travels. InputError when the low
 /// level lies outside the stroke; levels 2 and 3 beyond the stroke are clamped to it and noted
 /// in `warnings` (when given).
-LevelTable calcLevelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
+ModeTravelTable calcModeTravelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
                           std::vector<std::string>* warnings = nullptr);
 
 /// True for -1, 0, 1, 2, 3.
@@ -90,7 +90,7 @@ class ModeMachine {
   /// The PATA captured in the current or last capture, if any (rad), and its window.
   const std::optional<HeldWindow>& capture() const { return capture_; }
   std::optional<double> capturedAt() const { return captured_at_; }
-  const LevelTable& levels() const { return table_; }
+  const ModeTravelTable& levels() const { return table_; }
   /// What happened, with times: "12.074 s: mode -1 (capture armed)".
   const std::vector<std::string>& log() const { return log_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -110,7 +110,7 @@ class ModeMachine {
   bool latched_ = false;
   double target_m_ = 0.0;
   int version_ = 0;
-  LevelTable table_;
+  ModeTravelTable table_;
   HeldWindowTracker tracker_;
   std::optional<HeldWindow> capture_;
   std::optional<double> captured_at_;

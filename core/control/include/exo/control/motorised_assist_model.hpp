@@ -43,7 +43,7 @@ class MotorisedAssistModel final : public AssistModel {
   /// The torque model's parameter set (tau_low = this wearer's) with `beta_rad` and `level`.
   torque::ParamValues paramsAt(double beta_rad, int level) const;
   /// core/torque's level table for this wearer at beta (computed once per beta, cached).
-  torque::LevelTable levelTable(double beta_rad) const;
+  torque::MotorisedLevels levelTable(double beta_rad) const;
   const Wearer& wearer() const { return wearer_; }
 
  private:

@@ -74,8 +74,8 @@ struct PreviewResult {
   double target_torque_Nm = 0.0;       ///< low level tau_d
   std::optional<double> captured_pata_rad;
   std::optional<double> capture_time_s;
-  LevelTable levels;                   ///< for the rod setting at the end of the run
-  std::optional<LevelTable> task_levels;  ///< for the rod setting when the ratchet last latched
+  ModeTravelTable levels;                   ///< for the rod setting at the end of the run
+  std::optional<ModeTravelTable> task_levels;  ///< for the rod setting when the ratchet last latched
   StabilityReport stability;           ///< linearised sampled loop
   LoopFailure loop_failure;            ///< from the simulation (divergence / no settling)
   EnergyLedger energy;

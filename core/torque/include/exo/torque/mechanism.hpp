@@ -42,7 +42,7 @@ class Mechanism {
   virtual const std::vector<ParamMeta>& params() const = 0;
   /// Empty when `p` is a valid parameter set (every value within its metadata range and the
   /// geometry closes at every angle in [0, pi]); otherwise the reason.
-  virtual std::string checkParams(const ParamValues& p) const = 0;
+  virtual std::string findParamsProblem(const ParamValues& p) const = 0;
   /// Torque and stored energy at each angle of `theta_rad` (see Curve for invalid sets).
   virtual Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const = 0;
   /// The critical angle theta_c between assistance phase I (low torque) and phase II, where the
@@ -62,7 +62,7 @@ class Mechanism {
   std::size_t indexOf(const std::string& key) const;
 };
 
-/// Additions (torque-a). Parameter access by key, for CLI --set, presets and the fitters.
+/// Parameter access by key, for CLI --set, presets and the fitters.
 
 /// Empty when `p` has one finite value per parameter, each within its metadata range;
 /// otherwise the checkParam message of the first offending value (naming key, value, range).

@@ -26,7 +26,7 @@ struct Peak {
   double torque_Nm = 0.0;
   double angle_rad = 0.0;  ///< PATA
 };
-std::optional<Peak> findPeak(const Mechanism& mech, const ParamValues& p);
+std::optional<Peak> calcPeak(const Mechanism& mech, const ParamValues& p);
 
 /// The one classification of a torque value that every zone (the summary, the plot, the CLI,
 /// the ROM view's torque-side limits) is made of: assisting (tau > tol), zero (|tau| <= tol) or

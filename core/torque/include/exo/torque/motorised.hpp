@@ -48,7 +48,7 @@ class MotorisedMechanism final : public Mechanism {
   std::string id() const override { return "motorised"; }
   std::string title() const override;
   const std::vector<ParamMeta>& params() const override;
-  std::string checkParams(const ParamValues& p) const override;
+  std::string findParamsProblem(const ParamValues& p) const override;
   /// Level 0 (free mode): zero torque and energy at every angle (the wire is slack).
   Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const override;
   std::optional<double> calcCriticalAngle(const ParamValues& p) const override;
@@ -93,7 +93,7 @@ struct MotorLevel {
 };
 
 /// What the configuration file needs for one wearer and one beta.
-struct LevelTable {
+struct MotorisedLevels {
   double beta_rad = 0.0;
   double target_torque_Nm = 0.0;     ///< tau_d = 0.5 tau_load(90 deg) of the wearer
   double pulley_travel_m = 0.0;      ///< d
@@ -110,6 +110,6 @@ struct LevelTable {
 /// MotorisedMechanism set; its tau_low, beta and level are replaced). Level 0's nut position is
 /// the slack limit: the largest nut travel at which the wire is slack at every angle of
 /// [0, 180 deg]. Throws InputError for a beta outside [-30, 30] deg or an invalid set.
-LevelTable calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base);
+MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base);
 
 }  // namespace exo::torque

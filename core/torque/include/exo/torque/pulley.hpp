@@ -39,7 +39,7 @@ class PulleyMechanism final : public Mechanism {
   std::string id() const override { return "pulley"; }
   std::string title() const override;
   const std::vector<ParamMeta>& params() const override;
-  std::string checkParams(const ParamValues& p) const override;
+  std::string findParamsProblem(const ParamValues& p) const override;
   Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const override;
   /// The angle where the rope leaves the joint bar (phase I -> II), rad.
   std::optional<double> calcCriticalAngle(const ParamValues& p) const override;

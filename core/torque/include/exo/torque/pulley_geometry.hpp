@@ -85,7 +85,7 @@ PulleyGeometry ropeGeometryOf(const std::vector<double>& values, RopeExit exit);
 
 /// Checks that do not depend on the arm angle (circles that overlap at every angle). Empty
 /// when fine, otherwise the reason naming the parameters.
-std::string checkPulleyLayout(const PulleyGeometry& g);
+std::string findPulleyLayoutProblem(const PulleyGeometry& g);
 
 /// Evaluates the rope path at many angles for one geometry: everything that does not move with
 /// the arm (pulleys 3 and 4, the bar-to-pulley-3 tangent, the exit segment) is computed once.

@@ -54,7 +54,7 @@ class SpringCam final : public Mechanism {
   std::string id() const override;
   std::string title() const override;
   const std::vector<ParamMeta>& params() const override;
-  std::string checkParams(const ParamValues& p) const override;
+  std::string findParamsProblem(const ParamValues& p) const override;
   Curve calcCurve(const ParamValues& p, const std::vector<double>& theta_rad) const override;
   bool isEnergyConsistent() const override { return variant_ == Variant::ExactTangent; }
 
