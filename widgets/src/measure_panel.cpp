@@ -28,6 +28,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/marker_setup_form.hpp"
 #include "exo/widgets/measure_image_view.hpp"
+#include "measure_overlay.hpp"
 
 namespace exo::widgets {
 
@@ -35,26 +36,13 @@ using namespace exo::imaging;
 
 namespace {
 
-const QColor kShoulderColor(0x1f, 0x77, 0xb4);
-const QColor kElbowColor(0xff, 0x7f, 0x0e);
+const QColor kShoulderColor = kMeasureShoulderColor;
+const QColor kElbowColor = kMeasureElbowColor;
 const QColor kTaskColor(0x2c, 0xa0, 0x2c);
 
-QString deg(double rad) { return QString::number(radToDeg(rad), 'f', 1) + "°"; }
+QString deg(double rad) { return measureDegrees(rad); }
 
 std::string localPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
-
-QPointF qp(Vec2 v) { return {v.x, v.y}; }
-
-QPointF centreOf(const MarkerQuad& q) {
-  QPointF c(0, 0);
-  for (const Vec2& p : q.corners) c += qp(p) / 4.0;
-  return c;
-}
-
-// Rotation in the image (y down) that a positive flexion is, for this facing: forward turns
-// the hanging direction (0, 1) toward +x when facing right, i.e. by -angle in image terms.
-// D-STUDIO-MEASURE-3.
-double imageSense(Facing f) { return f == Facing::Right ? -1.0 : 1.0; }
 
 QLabel* resultLabel(const char* name) {
   auto* l = new QLabel;
@@ -263,29 +251,8 @@ void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup
   showPicked();
   file_label_->setText(tr("%1 — photo, %2 × %3 px").arg(path_).arg(m.width_px).arg(m.height_px));
 
-  std::vector<MeasureImageView::Marker> markers;
-  for (int i = 0; i < kMarkedSegmentCount; ++i) {
-    const auto& q = fr.markers[static_cast<std::size_t>(i)];
-    if (!q) continue;
-    MeasureImageView::Marker mk;
-    mk.label = QString::fromStdString(toLabel(static_cast<MarkedSegment>(i))) +
-               tr(" (id %1)").arg(q->id);
-    for (std::size_t k = 0; k < 4; ++k) mk.corners[k] = qp(q->corners[k]);
-    mk.axis = qp(calcMarkerAxis(*q));  // as seen in the image (no rectification)
-    markers.push_back(mk);
-  }
-  std::vector<MeasureImageView::Angle> angles;
-  const double sense = imageSense(setup.facing);
-  const auto& trunk = fr.markers[0];
-  const auto& upper = fr.markers[1];
-  const auto& fore = fr.markers[2];
-  if (fr.shoulder_rad && trunk && upper)
-    angles.push_back({centreOf(*upper), qp(calcMarkerAxis(*trunk)), sense * *fr.shoulder_rad,
-                      tr("shoulder %1").arg(deg(*fr.shoulder_rad)), kShoulderColor});
-  if (fr.elbow_rad && upper && fore)
-    angles.push_back({centreOf(*fore), qp(calcMarkerAxis(*upper)), sense * *fr.elbow_rad,
-                      tr("elbow %1").arg(deg(*fr.elbow_rad)), kElbowColor});
-  image_->setOverlay(std::move(markers), std::move(angles));
+  MeasureOverlay overlay = makeMeasureOverlay(fr, setup.facing);  // a pure function, tested alone
+  image_->setOverlay(std::move(overlay.markers), std::move(overlay.angles));
 
   const QString not_measured = tr("not measured");
   shoulder_->setText(tr("Shoulder flexion: <b>%1</b>").arg(fr.shoulder_rad ? deg(*fr.shoulder_rad) : not_measured));
