@@ -20,7 +20,8 @@ DeviceConfig sample() {
   in.wearer.mass_kg = 85.0;
   const exo::torque::ParamValues p = exo::torque::MotorisedMechanism().defaults();  // = the preset
   in.mechanism = mechanismRecordOf(p);
-  return makeSemiActiveConfig(in, calcMotorisedLevelTable(exo::makeWearer(in.wearer), 0.0, p), "0.1.0");
+  return makeSemiActiveConfig(in, calcMotorisedLevelTable(exo::makeWearer(in.wearer), 0.0, p),
+                              "0.1.0");
 }
 
 void BM_ConfigReadAndVerify(benchmark::State& state) {

@@ -17,7 +17,8 @@ const exo::Wearer& benchWearer() {
 
 // One whole preview run of a built-in script on the torque model's motorised generator.
 static void runScript(benchmark::State& state, const char* script) {
-  const auto model = exo::control::makeDefaultAssistModel(benchWearer(), exo::assetSearchPath(EXOSTUDIO_ASSET_DIR));
+  const auto model = exo::control::makeDefaultAssistModel(
+      benchWearer(), exo::assetSearchPath(EXOSTUDIO_ASSET_DIR));
   const exo::control::Script sc = exo::control::makeScript(script);
   exo::control::PreviewInputs in;
   in.wearer = benchWearer();
@@ -27,22 +28,27 @@ static void runScript(benchmark::State& state, const char* script) {
   in.initial_mode = sc.initial_mode;
   in.duration_s = sc.duration_s;
   for (auto _ : state) benchmark::DoNotOptimize(exo::control::runPreview(in));
-  state.counters["sim_s_per_s"] =
-      benchmark::Counter(sc.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_s"] = benchmark::Counter(
+      sc.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // The "levels" script (35 s of level changes).
-static void BM_PreviewLevels35s(benchmark::State& state) { runScript(state, "levels"); }
+static void BM_PreviewLevels35s(benchmark::State& state) {
+  runScript(state, "levels");
+}
 BENCHMARK(BM_PreviewLevels35s)->Unit(benchmark::kMillisecond);
 
 // The "paper" script (420 s: capture, rod push, levels, reset) with its arm motion, so the
 // rope state changes every control period.
-static void BM_PreviewPaperScript(benchmark::State& state) { runScript(state, "paper"); }
+static void BM_PreviewPaperScript(benchmark::State& state) {
+  runScript(state, "paper");
+}
 BENCHMARK(BM_PreviewPaperScript)->Unit(benchmark::kMillisecond);
 
 // One spring-force evaluation at a new arm angle (the rope state is recomputed).
 static void BM_MotorisedSpringForce(benchmark::State& state) {
-  const auto model = exo::control::makeDefaultAssistModel(benchWearer(), exo::assetSearchPath(EXOSTUDIO_ASSET_DIR));
+  const auto model = exo::control::makeDefaultAssistModel(
+      benchWearer(), exo::assetSearchPath(EXOSTUDIO_ASSET_DIR));
   double theta = 0.3;
   for (auto _ : state) {
     theta = theta > 2.5 ? 0.3 : theta + 1e-3;

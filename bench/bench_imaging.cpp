@@ -17,7 +17,8 @@ std::string photo(int width, int height, double px_per_m) {
   s.px_per_m = px_per_m;
   s.shoulder_px = {width / 2.0, height * 0.42};
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("exo_bench_side_" + std::to_string(width) + ".png")).string();
+                            ("exo_bench_side_" + std::to_string(width) + ".png"))
+                               .string();
   exo::imaging::writeSyntheticPhoto(path, s, {exo::degToRad(100.0), exo::degToRad(40.0)});
   return path;
 }

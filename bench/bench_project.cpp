@@ -24,7 +24,8 @@ const std::vector<exo::torque::Preset>& presets() {
 exo::config::Project projectWith(const std::string& preset_name) {
   exo::config::Project p;
   for (const auto& preset : presets())
-    if (preset.name == preset_name) p.mechanism = exo::config::ProjectMechanism{preset.mechanism, preset.name, {}};
+    if (preset.name == preset_name)
+      p.mechanism = exo::config::ProjectMechanism{preset.mechanism, preset.name, {}};
   return p;
 }
 
@@ -42,19 +43,39 @@ void runEdits(benchmark::State& state, const std::string& preset, Edit edit) {
   }
 }
 
-void stature(exo::config::Project& p, std::int64_t i) { p.wearer.height_m = i % 2 ? 1.80 : 1.75; }
-void beta(exo::config::Project& p, std::int64_t i) { p.mechanism->params["beta"] = exo::degToRad(i % 2 ? 5.0 : 6.0); }
-void romPitch(exo::config::Project& p, std::int64_t i) { p.rom_design.phi_rad = exo::degToRad(i % 2 ? 15.0 : 14.5); }
-void gain(exo::config::Project& p, std::int64_t i) { p.controller["kp_A_per_rad"] = i % 2 ? 1.0 : 1.1; }
+void stature(exo::config::Project& p, std::int64_t i) {
+  p.wearer.height_m = i % 2 ? 1.80 : 1.75;
+}
+void beta(exo::config::Project& p, std::int64_t i) {
+  p.mechanism->params["beta"] = exo::degToRad(i % 2 ? 5.0 : 6.0);
+}
+void romPitch(exo::config::Project& p, std::int64_t i) {
+  p.rom_design.phi_rad = exo::degToRad(i % 2 ? 15.0 : 14.5);
+}
+void gain(exo::config::Project& p, std::int64_t i) {
+  p.controller["kp_A_per_rad"] = i % 2 ? 1.0 : 1.1;
+}
 
 }  // namespace
 
-static void BM_EditStature_Pulley(benchmark::State& s) { runEdits(s, "pulley_hit_pose", stature); }
-static void BM_EditStature_Motorised(benchmark::State& s) { runEdits(s, "motorised_hit_sase", stature); }
-static void BM_EditBeta_Pulley(benchmark::State& s) { runEdits(s, "pulley_hit_pose", beta); }
-static void BM_EditBeta_Motorised(benchmark::State& s) { runEdits(s, "motorised_hit_sase", beta); }
-static void BM_EditRomPitch(benchmark::State& s) { runEdits(s, "pulley_hit_pose", romPitch); }
-static void BM_EditGain(benchmark::State& s) { runEdits(s, "motorised_hit_sase", gain); }
+static void BM_EditStature_Pulley(benchmark::State& s) {
+  runEdits(s, "pulley_hit_pose", stature);
+}
+static void BM_EditStature_Motorised(benchmark::State& s) {
+  runEdits(s, "motorised_hit_sase", stature);
+}
+static void BM_EditBeta_Pulley(benchmark::State& s) {
+  runEdits(s, "pulley_hit_pose", beta);
+}
+static void BM_EditBeta_Motorised(benchmark::State& s) {
+  runEdits(s, "motorised_hit_sase", beta);
+}
+static void BM_EditRomPitch(benchmark::State& s) {
+  runEdits(s, "pulley_hit_pose", romPitch);
+}
+static void BM_EditGain(benchmark::State& s) {
+  runEdits(s, "motorised_hit_sase", gain);
+}
 BENCHMARK(BM_EditStature_Pulley)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EditStature_Motorised)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EditBeta_Pulley)->Unit(benchmark::kMillisecond);

@@ -8,14 +8,13 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#define EXO_QTEST_MAIN(TestClass)                                  \
-  int main(int argc, char** argv) {                                \
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))            \
-      qputenv("QT_QPA_PLATFORM", "offscreen");                     \
-    QStandardPaths::setTestModeEnabled(true);                      \
-    QApplication app(argc, argv);                                  \
-    QApplication::setOrganizationName("ExoStudioTest");            \
-    QSettings().clear();                                           \
-    TestClass tc;                                                  \
-    return QTest::qExec(&tc, argc, argv);                          \
+#define EXO_QTEST_MAIN(TestClass)                                                                \
+  int main(int argc, char** argv) {                                                              \
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen"); \
+    QStandardPaths::setTestModeEnabled(true);                                                    \
+    QApplication app(argc, argv);                                                                \
+    QApplication::setOrganizationName("ExoStudioTest");                                          \
+    QSettings().clear();                                                                         \
+    TestClass tc;                                                                                \
+    return QTest::qExec(&tc, argc, argv);                                                        \
   }

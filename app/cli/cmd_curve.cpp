@@ -35,7 +35,8 @@ void runCurve(const CurveFlags& f) {
     wearer = makeWearerFromFlags(f.wearer);
     checkLoadCase(*wearer, load);
   }
-  const Configured c = configure(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
+  const Configured c =
+      configure(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
   requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const torque::Curve curve = c.mech->calcCurve(c.params, grid);
@@ -50,7 +51,8 @@ void runCurve(const CurveFlags& f) {
     load_curve = calcLoadCurve(*wearer, load, grid);
     fraction = torque::calcAssistFraction(curve, load_curve);
   }
-  CsvTable table{{"angle_deg", "torque_Nm", "energy_J"}, {grid_deg, curve.torque_Nm, curve.energy_J}};
+  CsvTable table{{"angle_deg", "torque_Nm", "energy_J"},
+                 {grid_deg, curve.torque_Nm, curve.energy_J}};
   if (wearer) {
     table.header.push_back("load_Nm");
     table.columns.push_back(load_curve);
@@ -66,14 +68,18 @@ void runCurve(const CurveFlags& f) {
     j["inputs"]["wearer"] = wearer ? wearerInputsJson(wearer->spec) : nlohmann::json(nullptr);
     j["inputs"]["elbow_deg"] = f.elbow_deg;
     j["inputs"]["tool_kg"] = f.tool_kg;
-    j["mechanism"] = {{"id", c.mech->id()}, {"title", c.mech->title()},
+    j["mechanism"] = {{"id", c.mech->id()},
+                      {"title", c.mech->title()},
                       {"energy_consistent", c.mech->isEnergyConsistent()}};
-    j["preset"] = {{"name", c.preset.name}, {"title", c.preset.title},
-                   {"description", c.preset.description}, {"source", c.preset.source}};
+    j["preset"] = {{"name", c.preset.name},
+                   {"title", c.preset.title},
+                   {"description", c.preset.description},
+                   {"source", c.preset.source}};
     j["params"] = paramsJson(*c.mech, c.params);
     nlohmann::json zones = nlohmann::json::array();
     for (const auto& z : metrics.zones)
-      zones.push_back({{"kind", z.kind}, {"from_deg", radToDeg(z.from_rad)}, {"to_deg", radToDeg(z.to_rad)}});
+      zones.push_back(
+          {{"kind", z.kind}, {"from_deg", radToDeg(z.from_rad)}, {"to_deg", radToDeg(z.to_rad)}});
     j["metrics"] = {{"peak_torque_Nm", metrics.peak.torque_Nm},
                     {"pata_deg", radToDeg(metrics.peak.angle_rad)},
                     {"critical_angle_deg", metrics.critical_rad
@@ -124,16 +130,19 @@ void runCurve(const CurveFlags& f) {
   if (metrics.critical_rad)
     std::printf("Critical angle theta_c %.2f deg\n", radToDeg(*metrics.critical_rad));
   for (const auto& z : metrics.zones)
-    std::printf("  %-9s %7.2f - %7.2f deg\n", z.kind.c_str(), radToDeg(z.from_rad), radToDeg(z.to_rad));
-  std::printf("Largest stored energy %.3f J\n\nSensitivities (per display unit of the parameter):\n",
-              metrics.max_energy_J);
+    std::printf("  %-9s %7.2f - %7.2f deg\n", z.kind.c_str(), radToDeg(z.from_rad),
+                radToDeg(z.to_rad));
+  std::printf(
+      "Largest stored energy %.3f J\n\nSensitivities (per display unit of the parameter):\n",
+      metrics.max_energy_J);
   std::printf("%-8s %16s %16s\n", "key", "dpeak (N m/u)", "dPATA (deg/u)");
   for (std::size_t i = 0; i < sens.size(); ++i) {
     const double scale = metas[i].unit.scale;
-    std::printf("%-8s %16s %16s  (u = %s)\n", sens[i].key.c_str(),
-                sens[i].dpeak_Nm ? formatNumber(*sens[i].dpeak_Nm / scale, 5).c_str() : "-",
-                sens[i].dpata_rad ? formatNumber(radToDeg(*sens[i].dpata_rad) / scale, 5).c_str() : "-",
-                metas[i].unit.symbol.empty() ? "1" : metas[i].unit.symbol.c_str());
+    std::printf(
+        "%-8s %16s %16s  (u = %s)\n", sens[i].key.c_str(),
+        sens[i].dpeak_Nm ? formatNumber(*sens[i].dpeak_Nm / scale, 5).c_str() : "-",
+        sens[i].dpata_rad ? formatNumber(radToDeg(*sens[i].dpata_rad) / scale, 5).c_str() : "-",
+        metas[i].unit.symbol.empty() ? "1" : metas[i].unit.symbol.c_str());
   }
   std::printf("\n%10s %11s %9s", "angle_deg", "torque_Nm", "energy_J");
   if (wearer) std::printf(" %9s %9s", "load_Nm", "assist_%");
@@ -153,8 +162,9 @@ void runCurve(const CurveFlags& f) {
 void registerCurve(CLI::App& app) {
   static CurveFlags flags;
   auto* cmd = app.add_subcommand(
-      "curve", "Torque curve of a mechanism preset, its metrics and sensitivities; with a wearer "
-               "also the arm load and the assist fraction");
+      "curve",
+      "Torque curve of a mechanism preset, its metrics and sensitivities; with a wearer "
+      "also the arm load and the assist fraction");
   addPresetFlags(cmd, flags.preset);
   addWearerFlags(cmd, flags.wearer, false);
   cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion for the load (deg), 0-150")

@@ -26,44 +26,66 @@ void runDiff(const DiffFlags& f) {
   const ReadResult rb = readForDiff(f.b, key ? &*key : nullptr);
   const ConfigDiff d = diffConfigs(ra, rb);
   auto fileJson = [](const std::string& path, const ReadResult& r) {
-    return nlohmann::json{{"path", path}, {"status", toString(r.status)}, {"format_version", r.file_version},
-                          {"sha256", r.sha256}, {"key_id", r.key_id}, {"signed", r.signed_file},
+    return nlohmann::json{{"path", path},
+                          {"status", toString(r.status)},
+                          {"format_version", r.file_version},
+                          {"sha256", r.sha256},
+                          {"key_id", r.key_id},
+                          {"signed", r.signed_file},
                           {"signature_verified", r.signature_checked}};
   };
   if (f.out.json) {
     nlohmann::json changes = nlohmann::json::array();
     for (const auto& c : d.changes) {
-      const char* kind = c.kind == FieldChange::Kind::Changed ? "changed" : c.kind == FieldChange::Kind::Added ? "added" : "removed";
-      changes.push_back({{"kind", kind}, {"path", c.path}, {"old", c.old_value}, {"new", c.new_value},
-                         {"unit", c.unit}, {"text", c.text}});
+      const char* kind = c.kind == FieldChange::Kind::Changed ? "changed"
+                         : c.kind == FieldChange::Kind::Added ? "added"
+                                                              : "removed";
+      changes.push_back({{"kind", kind},
+                         {"path", c.path},
+                         {"old", c.old_value},
+                         {"new", c.new_value},
+                         {"unit", c.unit},
+                         {"text", c.text}});
     }
-    printJson({{"command", "diff"},
-               {"inputs", {{"a", f.a}, {"b", f.b}, {"pubkey", f.pubkey.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.pubkey)}}},
-               {"a", fileJson(f.a, ra)},
-               {"b", fileJson(f.b, rb)},
-               {"same_meaning", d.same_body},
-               {"signature_only", d.signatureOnly()},
-               {"version_changed", d.version_changed},
-               {"changes", changes}});
+    printJson(
+        {{"command", "diff"},
+         {"inputs",
+          {{"a", f.a},
+           {"b", f.b},
+           {"pubkey", f.pubkey.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.pubkey)}}},
+         {"a", fileJson(f.a, ra)},
+         {"b", fileJson(f.b, rb)},
+         {"same_meaning", d.same_body},
+         {"signature_only", d.signatureOnly()},
+         {"version_changed", d.version_changed},
+         {"changes", changes}});
     return;
   }
   for (const auto* r : {&ra, &rb})
     if (r->status != ReadStatus::Ok && r->status != ReadStatus::Unsigned)
       std::cout << "note: " << (r == &ra ? f.a : f.b) << ": " << r->messages.front() << '\n';
   if (d.same_body) {
-    if (d.signatureOnly()) std::cout << "Same settings; only the signature changed (key " << ra.key_id << " -> " << rb.key_id << ")\n";
-    else if (d.version_changed) std::cout << "Same settings; format version " << ra.file_version << " -> " << rb.file_version << "\n";
-    else std::cout << "No difference\n";
+    if (d.signatureOnly())
+      std::cout << "Same settings; only the signature changed (key " << ra.key_id << " -> "
+                << rb.key_id << ")\n";
+    else if (d.version_changed)
+      std::cout << "Same settings; format version " << ra.file_version << " -> " << rb.file_version
+                << "\n";
+    else
+      std::cout << "No difference\n";
     return;
   }
-  std::cout << d.changes.size() << (d.changes.size() == 1 ? " change" : " changes") << " from " << f.a << " to " << f.b << ":\n";
+  std::cout << d.changes.size() << (d.changes.size() == 1 ? " change" : " changes") << " from "
+            << f.a << " to " << f.b << ":\n";
   for (const auto& c : d.changes) std::cout << "  " << c.path << ": " << c.text << '\n';
-  if (d.version_changed) std::cout << "  (format version " << ra.file_version << " -> " << rb.file_version << ")\n";
+  if (d.version_changed)
+    std::cout << "  (format version " << ra.file_version << " -> " << rb.file_version << ")\n";
 }
 
 void registerDiff(CLI::App& app) {
   static DiffFlags flags;
-  auto* cmd = app.add_subcommand("diff", "Compare two device files by meaning (values with units, levels added/removed)");
+  auto* cmd = app.add_subcommand(
+      "diff", "Compare two device files by meaning (values with units, levels added/removed)");
   cmd->add_option("a", flags.a, "The old file (e.g. the one on the device)")->required();
   cmd->add_option("b", flags.b, "The new file")->required();
   cmd->add_option("--pubkey", flags.pubkey, "Also verify both signatures with this public key");

@@ -53,12 +53,14 @@ DeviceKind kindFromFlag(const std::string& s) {
   if (s == "semi-active") return DeviceKind::SemiActive;
   if (s == "pulley") return DeviceKind::PassivePulley;
   if (s == "spring-cam") return DeviceKind::PassiveSpringCam;
-  throw InputError("device", "--device '" + s + "' is not known: expected semi-active, pulley or spring-cam");
+  throw InputError("device",
+                   "--device '" + s + "' is not known: expected semi-active, pulley or spring-cam");
 }
 
 double parseNumber(const std::string& key, const std::string& text) {
   if (const auto v = exo::parseNumber(text)) return *v;
-  throw InputError(key, "--set " + key + "=" + quoteExcerpt(text) + ": the value is not a finite number");
+  throw InputError(
+      key, "--set " + key + "=" + quoteExcerpt(text) + ": the value is not a finite number");
 }
 
 // Range check of a --set value, naming the full key ("controller.kp_A_per_rad").
@@ -167,7 +169,8 @@ void applySets(const std::vector<std::string>& sets, std::map<std::string, Sette
     if (eq == std::string::npos || it == table.end()) {
       std::string known;
       for (const auto& [k, _] : table) known += "\n  " + k;
-      throw InputError("set", "--set '" + item + "' is not KEY=VALUE with a key this device accepts:" + known);
+      throw InputError(
+          "set", "--set '" + item + "' is not KEY=VALUE with a key this device accepts:" + known);
     }
     it->second(item.substr(eq + 1));
   }
@@ -205,14 +208,17 @@ void runExport(const ExportFlags& f) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError("key", std::string(e.what()) + " (create the studio's key pair with `exostudio-cli keygen`)");
+    throw InputError("key", std::string(e.what()) +
+                                " (create the studio's key pair with `exostudio-cli keygen`)");
   }
   const ExportOutcome outcome = exportReplacing(f.output, config, secret);  // keeps F.previous
   const ReadResult& check = outcome.back;
   const PublicKey own = publicKeyOf(secret);
 
   if (config.device.kind == DeviceKind::SemiActive) {
-    CsvTable csv{{"level", "peak_torque_Nm", "nut_travel_m", "spring_extension_m", "spindle_angle_rad", "motor_target_counts"}, {}};
+    CsvTable csv{{"level", "peak_torque_Nm", "nut_travel_m", "spring_extension_m",
+                  "spindle_angle_rad", "motor_target_counts"},
+                 {}};
     csv.columns.assign(6, {});
     std::vector<Level> rows{*config.free_mode};
     rows.insert(rows.end(), config.levels.begin(), config.levels.end());
@@ -245,10 +251,12 @@ void runExport(const ExportFlags& f) {
     j["key_id"] = key_id;
     j["body"] = toBody(config);
     if (levels) j["levels_model"] = levels->model;
-    j["previous_path"] = outcome.previous_path ? nlohmann::json(*outcome.previous_path) : nlohmann::json(nullptr);
+    j["previous_path"] =
+        outcome.previous_path ? nlohmann::json(*outcome.previous_path) : nlohmann::json(nullptr);
     j["replaced_unreadable"] = outcome.replaced_unreadable;
     nlohmann::json changes = nlohmann::json::array();
-    for (const FieldChange& c : outcome.changes) changes.push_back({{"path", c.path}, {"text", c.text}});
+    for (const FieldChange& c : outcome.changes)
+      changes.push_back({{"path", c.path}, {"text", c.text}});
     j["changes"] = changes;
     printJson(j);
     return;
@@ -256,44 +264,59 @@ void runExport(const ExportFlags& f) {
   std::cout << "Wrote " << f.output << " (format version " << kFormatVersion << ", sha256 " << sha
             << ", signed with key " << key_id << ")\n";
   if (config.device.kind == DeviceKind::SemiActive) {
-    std::printf("PATA %.1f deg, beta %.1f deg; arm load at 90 deg %.3f N m\n", radToDeg(config.pata->pata_rad),
-                radToDeg(config.pata->beta_rad), config.wearer.load_torque_90deg_Nm);
-    std::printf("%-6s %-7s %10s %9s %10s %14s\n", "level", "name", "torque_Nm", "nut_mm", "spring_mm", "motor_counts");
+    std::printf("PATA %.1f deg, beta %.1f deg; arm load at 90 deg %.3f N m\n",
+                radToDeg(config.pata->pata_rad), radToDeg(config.pata->beta_rad),
+                config.wearer.load_torque_90deg_Nm);
+    std::printf("%-6s %-7s %10s %9s %10s %14s\n", "level", "name", "torque_Nm", "nut_mm",
+                "spring_mm", "motor_counts");
     std::vector<Level> rows{*config.free_mode};
     rows.insert(rows.end(), config.levels.begin(), config.levels.end());
     for (const Level& l : rows)
-      std::printf("%-6d %-7s %10.3f %9.3f %10.3f %14lld\n", l.level, l.name.c_str(), l.peak_torque_Nm,
-                  l.nut_travel_m * 1e3, l.spring_extension_m * 1e3, static_cast<long long>(l.motor_target_counts));
+      std::printf("%-6d %-7s %10.3f %9.3f %10.3f %14lld\n", l.level, l.name.c_str(),
+                  l.peak_torque_Nm, l.nut_travel_m * 1e3, l.spring_extension_m * 1e3,
+                  static_cast<long long>(l.motor_target_counts));
   } else {
-    std::cout << "Settings sheet for " << toString(config.device.kind) << " (" << config.device.model << ")\n";
+    std::cout << "Settings sheet for " << toString(config.device.kind) << " ("
+              << config.device.model << ")\n";
   }
   if (outcome.previous_path) {
     std::cout << "The file it replaced is kept as " << *outcome.previous_path << ".";
-    if (outcome.replaced_unreadable) std::cout << " It was not a readable device configuration.\n";
-    else if (outcome.changes.empty()) std::cout << " Nothing changed by meaning.\n";
-    else std::cout << " Changes by meaning:\n";
-    for (const FieldChange& c : outcome.changes) std::cout << "  " << c.path << ": " << c.text << "\n";
+    if (outcome.replaced_unreadable)
+      std::cout << " It was not a readable device configuration.\n";
+    else if (outcome.changes.empty())
+      std::cout << " Nothing changed by meaning.\n";
+    else
+      std::cout << " Changes by meaning:\n";
+    for (const FieldChange& c : outcome.changes)
+      std::cout << "  " << c.path << ": " << c.text << "\n";
   }
 }
 
 void registerExport(CLI::App& app) {
   static ExportFlags flags;
-  auto* cmd = app.add_subcommand("export", "Write the signed device configuration file (refuses unsafe settings)");
+  auto* cmd = app.add_subcommand(
+      "export", "Write the signed device configuration file (refuses unsafe settings)");
   addWearerFlags(cmd, flags.wearer, true);
-  cmd->add_option("--device", flags.device, "semi-active (default), pulley or spring-cam")->capture_default_str();
-  cmd->add_option("--preset", flags.preset, "Mechanism preset (name or .json path); default motorised_hit_sase, "
-                                            "pulley_hit_pose or spring_cam for the device");
+  cmd->add_option("--device", flags.device, "semi-active (default), pulley or spring-cam")
+      ->capture_default_str();
+  cmd->add_option("--preset", flags.preset,
+                  "Mechanism preset (name or .json path); default motorised_hit_sase, "
+                  "pulley_hit_pose or spring_cam for the device");
   cmd->add_option("--task-deg", flags.task_deg,
                   "Semi-active: task angle (deg), 90-150; sets beta so the PATA is there unless "
                   "--beta-deg is given too, then it is recorded as the task");
   cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
   cmd->add_option("--serial", flags.serial, "Device serial number");
   cmd->add_option("--model", flags.model, "Device model name");
-  cmd->add_option("--firmware-min", flags.firmware_min, "Oldest firmware that may load the file (x.y.z)");
-  cmd->add_option("--firmware-max", flags.firmware_max, "Newest firmware that may load the file (x.y.z)");
-  cmd->add_option("--set", flags.sets, "KEY=VALUE in SI units, e.g. limits.max_assist_torque_Nm=12 (repeatable; "
-                                       "see docs/cli.md)");
-  cmd->add_option("--key-dir", flags.key_dir, "Directory of the studio's key pair (default ~/.config/exostudio)");
+  cmd->add_option("--firmware-min", flags.firmware_min,
+                  "Oldest firmware that may load the file (x.y.z)");
+  cmd->add_option("--firmware-max", flags.firmware_max,
+                  "Newest firmware that may load the file (x.y.z)");
+  cmd->add_option("--set", flags.sets,
+                  "KEY=VALUE in SI units, e.g. limits.max_assist_torque_Nm=12 (repeatable; "
+                  "see docs/cli.md)");
+  cmd->add_option("--key-dir", flags.key_dir,
+                  "Directory of the studio's key pair (default ~/.config/exostudio)");
   cmd->add_option("-o,--output", flags.output, "The configuration file to write")->required();
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runExport(flags); });

@@ -32,12 +32,15 @@ std::vector<std::string> splitKeys(const std::string& s) {
   std::string k;
   while (std::getline(ss, k, ','))
     if (!k.empty()) keys.push_back(k);
-  if (keys.empty()) throw InputError("fit", "--fit needs at least one parameter key, e.g. --fit l0,k");
+  if (keys.empty())
+    throw InputError("fit", "--fit needs at least one parameter key, e.g. --fit l0,k");
   return keys;
 }
 
 nlohmann::json comparisonJson(const torque::MeasuredComparison& m) {
-  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
   return {{"points", m.points},
           {"rms_Nm", m.rms_Nm},
           {"max_abs_Nm", m.max_abs_Nm},
@@ -49,8 +52,8 @@ nlohmann::json comparisonJson(const torque::MeasuredComparison& m) {
 }
 
 void printComparison(const char* label, const torque::MeasuredComparison& m) {
-  std::printf("%-7s RMS %.4f N m, max %.4f N m at %.1f deg, model peak %.3f N m at %.2f deg",
-              label, m.rms_Nm, m.max_abs_Nm, radToDeg(m.max_at_rad), m.model_peak_Nm,
+  std::printf("%-7s RMS %.4f N m, max %.4f N m at %.1f deg, model peak %.3f N m at %.2f deg", label,
+              m.rms_Nm, m.max_abs_Nm, radToDeg(m.max_at_rad), m.model_peak_Nm,
               radToDeg(m.pata_rad));
   if (m.error_at_pata_Nm) std::printf(", error at the PATA %+.4f N m", *m.error_at_pata_Nm);
   std::printf("\n");
@@ -69,8 +72,9 @@ void runFit(const FitFlags& f) {
   const torque::Curve model_after = c.mech->calcCurve(fit.params, measured.theta_rad);
   std::vector<double> deg;
   for (double t : measured.theta_rad) deg.push_back(cleanDeg(t));
-  writeCsvIfAsked(f.out, {{"angle_deg", "measured_Nm", "model_before_Nm", "model_after_Nm"},
-                          {deg, measured.torque_Nm, model_before.torque_Nm, model_after.torque_Nm}});
+  writeCsvIfAsked(f.out,
+                  {{"angle_deg", "measured_Nm", "model_before_Nm", "model_after_Nm"},
+                   {deg, measured.torque_Nm, model_before.torque_Nm, model_after.torque_Nm}});
   if (!f.out_preset.empty()) {
     torque::Preset p = c.preset;
     p.name = std::filesystem::path(f.out_preset).stem().string();
@@ -87,7 +91,8 @@ void runFit(const FitFlags& f) {
     j["inputs"] = presetInputsJson(f.preset, c);
     j["inputs"]["data"] = f.data;
     j["inputs"]["fit"] = keys;
-    j["inputs"]["out"] = f.out_preset.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.out_preset);
+    j["inputs"]["out"] =
+        f.out_preset.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.out_preset);
     j["status"] = torque::toString(fit.status);
     j["iterations"] = fit.iterations;
     j["evaluations"] = fit.evaluations;
@@ -119,8 +124,9 @@ void runFit(const FitFlags& f) {
 void registerFit(CLI::App& app) {
   static FitFlags flags;
   auto* cmd = app.add_subcommand(
-      "fit", "Fit chosen parameters of a preset to a measured torque curve (bounded "
-             "Levenberg-Marquardt) and report RMS, max and PATA errors before and after");
+      "fit",
+      "Fit chosen parameters of a preset to a measured torque curve (bounded "
+      "Levenberg-Marquardt) and report RMS, max and PATA errors before and after");
   addPresetFlags(cmd, flags.preset);
   cmd->add_option("--data", flags.data, "Measured curve CSV with header angle_deg,torque_Nm")
       ->required()

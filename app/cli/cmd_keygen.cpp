@@ -25,7 +25,9 @@ void runKeygen(const KeygenFlags& f) {
   const std::string id = keyId(keys.public_key);
   if (f.out.json) {
     printJson({{"command", "keygen"},
-               {"inputs", {{"dir", f.dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.dir)}, {"force", f.force}}},
+               {"inputs",
+                {{"dir", f.dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.dir)},
+                 {"force", f.force}}},
                {"dir", paths.dir},
                {"secret_key_path", paths.secret_path},
                {"public_key_path", paths.public_path},
@@ -39,9 +41,12 @@ void runKeygen(const KeygenFlags& f) {
 
 void registerKeygen(CLI::App& app) {
   static KeygenFlags flags;
-  auto* cmd = app.add_subcommand("keygen", "Create the studio's Ed25519 key pair for signing device files");
-  cmd->add_option("--dir", flags.dir, "Key directory (default $XDG_CONFIG_HOME/exostudio or ~/.config/exostudio)");
-  cmd->add_flag("--force", flags.force, "Replace an existing key pair (files signed with the old key stop verifying)");
+  auto* cmd =
+      app.add_subcommand("keygen", "Create the studio's Ed25519 key pair for signing device files");
+  cmd->add_option("--dir", flags.dir,
+                  "Key directory (default $XDG_CONFIG_HOME/exostudio or ~/.config/exostudio)");
+  cmd->add_flag("--force", flags.force,
+                "Replace an existing key pair (files signed with the old key stop verifying)");
   cmd->add_flag("--json", flags.out.json, "Print one JSON object instead of text");
   cmd->callback([] { runKeygen(flags); });
 }

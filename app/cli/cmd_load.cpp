@@ -38,7 +38,8 @@ void runLoad(const LoadFlags& f) {
   const double inertia = calcArmInertia(wearer, load);
   const auto warnings = findFitWarnings(wearer.spec, fitRangeBowdenCable());
   std::vector<double> grid_deg;
-  for (double t : grid) grid_deg.push_back(std::round(radToDeg(t) * 1e9) / 1e9);  // 11, not 10.999999
+  for (double t : grid)
+    grid_deg.push_back(std::round(radToDeg(t) * 1e9) / 1e9);  // 11, not 10.999999
 
   writeCsvIfAsked(f.out, {{"angle_deg", "torque_Nm"}, {grid_deg, tau}});
   if (f.out.json) {
@@ -76,15 +77,16 @@ void runLoad(const LoadFlags& f) {
   std::printf("%-10s %10s %11s %9s\n", "segment", "mass (kg)", "length (m)", "COM (m)");
   for (int i = 0; i < kSegmentCount; ++i) {
     const SegmentParams& s = wearer.segments[static_cast<std::size_t>(i)];
-    std::printf("%-10s %10.3f %11.3f %9.3f\n", toString(static_cast<Segment>(i)).c_str(),
-                s.mass_kg, s.length_m, s.com_m);
+    std::printf("%-10s %10.3f %11.3f %9.3f\n", toString(static_cast<Segment>(i)).c_str(), s.mass_kg,
+                s.length_m, s.com_m);
   }
   std::printf("\nElbow flexion %.1f deg, tool %.2f kg\n", f.elbow_deg, f.tool_kg);
   std::printf("Arm inertia about the shoulder: %.4f kg m^2\n", inertia);
   std::printf("Peak load torque: %.2f N m at %.1f deg\n", peak.torque_Nm, radToDeg(peak.angle_rad));
-  std::printf("Target torque for the semi-active device (50 %% of tau_load(90 deg), straight arm, "
-              "no tool): %.2f N m\n\n",
-              target);
+  std::printf(
+      "Target torque for the semi-active device (50 %% of tau_load(90 deg), straight arm, "
+      "no tool): %.2f N m\n\n",
+      target);
   std::printf("%10s %11s\n", "angle_deg", "torque_Nm");
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (std::fmod(grid_deg[i] + 1e-9, 15.0) < 1e-6 || i + 1 == grid.size())

@@ -29,8 +29,9 @@ struct MarkersFlags {
 
 void runMarkers(const MarkersFlags& f) {
   if (f.output.empty() && f.demo_photo.empty() && f.demo_video.empty())
-    throw InputError("output", "nothing to write: give -o SHEET.pdf|.png, --demo-photo FILE or "
-                               "--demo-video FILE");
+    throw InputError("output",
+                     "nothing to write: give -o SHEET.pdf|.png, --demo-photo FILE or "
+                     "--demo-video FILE");
   const imaging::MarkerSetup setup = makeMarkerSetup(f.markers);
   nlohmann::json j;
   j["command"] = "markers";
@@ -47,9 +48,14 @@ void runMarkers(const MarkersFlags& f) {
     j["inputs"]["size_mm"] = f.size_mm;
     nlohmann::json ms = nlohmann::json::array();
     for (const auto& m : layout.markers)
-      ms.push_back({{"id", m.id}, {"label", m.label}, {"x_mm", m.x_m * 1000.0}, {"y_mm", m.y_m * 1000.0}});
-    j["sheet"] = {{"file", f.output}, {"page", "A4"}, {"page_width_mm", 210.0},
-                  {"page_height_mm", 297.0}, {"marker_size_mm", f.size_mm}, {"markers", ms}};
+      ms.push_back(
+          {{"id", m.id}, {"label", m.label}, {"x_mm", m.x_m * 1000.0}, {"y_mm", m.y_m * 1000.0}});
+    j["sheet"] = {{"file", f.output},
+                  {"page", "A4"},
+                  {"page_width_mm", 210.0},
+                  {"page_height_mm", 297.0},
+                  {"marker_size_mm", f.size_mm},
+                  {"markers", ms}};
     if (!f.json)
       std::cout << "Wrote " << layout.markers.size() << " " << setup.dictionary << " markers of "
                 << formatNumber(f.size_mm) << " mm to " << f.output
@@ -60,12 +66,15 @@ void runMarkers(const MarkersFlags& f) {
   if (!f.demo_photo.empty()) {
     requireInRange("Demo shoulder flexion", "shoulder_deg", f.shoulder_deg, -30.0, 180.0, "deg");
     requireInRange("Demo elbow flexion", "elbow_deg", f.elbow_deg, 0.0, 120.0, "deg");
-    imaging::writeSyntheticPhoto(f.demo_photo, scene, {degToRad(f.shoulder_deg), degToRad(f.elbow_deg)});
+    imaging::writeSyntheticPhoto(f.demo_photo, scene,
+                                 {degToRad(f.shoulder_deg), degToRad(f.elbow_deg)});
     j["inputs"]["demo_photo"] = f.demo_photo;
-    j["demo_photo"] = {{"file", f.demo_photo}, {"shoulder_deg", f.shoulder_deg}, {"elbow_deg", f.elbow_deg}};
+    j["demo_photo"] = {
+        {"file", f.demo_photo}, {"shoulder_deg", f.shoulder_deg}, {"elbow_deg", f.elbow_deg}};
     if (!f.json)
-      std::cout << "Wrote a demo side view at shoulder " << formatNumber(f.shoulder_deg) << " deg, elbow "
-                << formatNumber(f.elbow_deg) << " deg to " << f.demo_photo << '\n';
+      std::cout << "Wrote a demo side view at shoulder " << formatNumber(f.shoulder_deg)
+                << " deg, elbow " << formatNumber(f.elbow_deg) << " deg to " << f.demo_photo
+                << '\n';
   }
   if (!f.demo_video.empty()) {
     const auto motion = imaging::makeDemoMotion(f.fps, degToRad(f.max_deg), degToRad(f.task_deg));
@@ -77,8 +86,11 @@ void runMarkers(const MarkersFlags& f) {
     }
     const auto held = findHeldWindow(t, sh);
     j["inputs"]["demo_video"] = f.demo_video;
-    j["demo_video"] = {{"file", f.demo_video}, {"fps", f.fps}, {"frames", motion.size()},
-                       {"max_deg", f.max_deg}, {"task_deg", held ? radToDeg(held->mean_rad) : f.task_deg},
+    j["demo_video"] = {{"file", f.demo_video},
+                       {"fps", f.fps},
+                       {"frames", motion.size()},
+                       {"max_deg", f.max_deg},
+                       {"task_deg", held ? radToDeg(held->mean_rad) : f.task_deg},
                        {"task_window_start_s", held ? held->start_s : 3.0}};
     if (!f.json)
       std::cout << "Wrote a demo video (" << motion.size() << " frames at " << formatNumber(f.fps)
@@ -91,17 +103,22 @@ void runMarkers(const MarkersFlags& f) {
 void registerMarkers(CLI::App& app) {
   static MarkersFlags flags;
   auto* cmd = app.add_subcommand(
-      "markers", "Printable ArUco marker sheet (PDF/PNG, A4, exact size) and demo inputs for measure");
-  cmd->add_option("-o,--output", flags.output, "Marker sheet to write: FILE.pdf or FILE.png (300 dpi)");
+      "markers",
+      "Printable ArUco marker sheet (PDF/PNG, A4, exact size) and demo inputs for measure");
+  cmd->add_option("-o,--output", flags.output,
+                  "Marker sheet to write: FILE.pdf or FILE.png (300 dpi)");
   cmd->add_option("--size-mm", flags.size_mm, "Marker size: edge of the black square (mm), 10-180")
       ->capture_default_str();
-  cmd->add_option("--ids", flags.ids, "Marker ids on the sheet, e.g. 0,1,2 (default: the three segment ids)")
+  cmd->add_option("--ids", flags.ids,
+                  "Marker ids on the sheet, e.g. 0,1,2 (default: the three segment ids)")
       ->delimiter(',');
   addMarkerFlags(cmd, flags.markers, true);
-  cmd->add_option("--demo-photo", flags.demo_photo, "Also write a synthetic side view (PNG/JPEG) with the markers");
+  cmd->add_option("--demo-photo", flags.demo_photo,
+                  "Also write a synthetic side view (PNG/JPEG) with the markers");
   cmd->add_option("--shoulder-deg", flags.shoulder_deg, "Shoulder flexion of the demo photo (deg)")
       ->capture_default_str();
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion of the demo photo (deg)")->capture_default_str();
+  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion of the demo photo (deg)")
+      ->capture_default_str();
   cmd->add_option("--demo-video", flags.demo_video,
                   "Also write a synthetic MJPG AVI of the demo motion (raise, hold, lower; 6 s)");
   cmd->add_option("--max-deg", flags.max_deg, "Highest shoulder flexion of the demo video (deg)")

@@ -62,8 +62,9 @@ void runPoints(const MeasureFlags& f, const MarkerSetup& setup) {
     p[i] = {f.points[2 * i], f.points[2 * i + 1]};
   }
   const double vertex = calcThreePointAngle(p[0], p[1], p[2]);
-  const double flexion = f.joint == "shoulder" ? calcShoulderFromPoints(p[0], p[1], p[2], setup.facing)
-                                               : calcElbowFromPoints(p[0], p[1], p[2], setup.facing);
+  const double flexion = f.joint == "shoulder"
+                             ? calcShoulderFromPoints(p[0], p[1], p[2], setup.facing)
+                             : calcElbowFromPoints(p[0], p[1], p[2], setup.facing);
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "measure";
@@ -79,7 +80,8 @@ void runPoints(const MeasureFlags& f, const MarkerSetup& setup) {
   std::cout << "Angle at point 2: " << formatFixed(radToDeg(vertex), 1) << " deg\n"
             << (f.joint == "shoulder" ? "Shoulder flexion (hip, shoulder, elbow): "
                                       : "Elbow flexion (shoulder, elbow, wrist): ")
-            << formatFixed(radToDeg(flexion), 1) << " deg (facing " << toString(setup.facing) << ")\n";
+            << formatFixed(radToDeg(flexion), 1) << " deg (facing " << toString(setup.facing)
+            << ")\n";
 }
 
 nlohmann::json markersJson(const FrameMeasurement& fr, const MarkerSetup& setup) {
@@ -110,7 +112,8 @@ void runPhoto(const MeasureFlags& f, const MeasureOptions& opt) {
   const PhotoMeasurement m = measurePhoto(f.file, opt);
   const FrameMeasurement& fr = m.frame;
   if (!fr.shoulder_rad && !fr.elbow_rad) {
-    std::string msg = "no angle can be measured in \"" + f.file + "\": " + describeMissing(fr, opt.setup);
+    std::string msg =
+        "no angle can be measured in \"" + f.file + "\": " + describeMissing(fr, opt.setup);
     if (!m.other_dictionaries.empty()) {
       msg += "; markers of another dictionary are in the picture:";
       for (const auto& d : m.other_dictionaries) msg += " " + d;
@@ -119,12 +122,13 @@ void runPhoto(const MeasureFlags& f, const MeasureOptions& opt) {
     throw InputError("markers", msg);
   }
   const std::string missing = describeMissing(fr, opt.setup);
-  writeCsvIfAsked(f.out, fr.complete() ? CsvTable{{"time_s", "shoulder_deg", "elbow_deg"},
-                                                  {{0.0}, {radToDeg(*fr.shoulder_rad)}, {radToDeg(*fr.elbow_rad)}}}
-                                       : fr.shoulder_rad ? CsvTable{{"time_s", "shoulder_deg"},
-                                                                    {{0.0}, {radToDeg(*fr.shoulder_rad)}}}
-                                                         : CsvTable{{"time_s", "elbow_deg"},
-                                                                    {{0.0}, {radToDeg(*fr.elbow_rad)}}});
+  writeCsvIfAsked(f.out,
+                  fr.complete()
+                      ? CsvTable{{"time_s", "shoulder_deg", "elbow_deg"},
+                                 {{0.0}, {radToDeg(*fr.shoulder_rad)}, {radToDeg(*fr.elbow_rad)}}}
+                  : fr.shoulder_rad
+                      ? CsvTable{{"time_s", "shoulder_deg"}, {{0.0}, {radToDeg(*fr.shoulder_rad)}}}
+                      : CsvTable{{"time_s", "elbow_deg"}, {{0.0}, {radToDeg(*fr.elbow_rad)}}});
   if (!missing.empty()) std::cerr << "warning: " << missing << '\n';
   if (f.out.json) {
     nlohmann::json j;
@@ -169,10 +173,10 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
   std::string warning;
   for (int i = 0; i < kMarkedSegmentCount; ++i)
     if (v.frames_missing[static_cast<std::size_t>(i)] > 0)
-      warning += (warning.empty() ? "" : "; ") + toLabel(static_cast<MarkedSegment>(i)) + " marker (id " +
-                 std::to_string(opt.setup.ids[static_cast<std::size_t>(i)]) + ") missing in " +
-                 std::to_string(v.frames_missing[static_cast<std::size_t>(i)]) + " of " +
-                 std::to_string(n) + " frames";
+      warning += (warning.empty() ? "" : "; ") + toLabel(static_cast<MarkedSegment>(i)) +
+                 " marker (id " + std::to_string(opt.setup.ids[static_cast<std::size_t>(i)]) +
+                 ") missing in " + std::to_string(v.frames_missing[static_cast<std::size_t>(i)]) +
+                 " of " + std::to_string(n) + " frames";
   if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
   if (!elbow_everywhere && !f.out.csv_path.empty())
     std::cerr << "warning: the CSV has no elbow_deg column: the forearm marker is missing in some "
@@ -187,15 +191,20 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
     j["height_px"] = v.height_px;
     j["frame_count"] = n;
     j["frames_measured"] = v.shoulder.time_s.size();
-    j["frames_missing"] = {{"trunk", v.frames_missing[0]}, {"upper_arm", v.frames_missing[1]},
+    j["frames_missing"] = {{"trunk", v.frames_missing[0]},
+                           {"upper_arm", v.frames_missing[1]},
                            {"forearm", v.frames_missing[2]}};
     j["rom"] = {{"shoulder_max_deg", radToDeg(v.shoulder_max.angle_rad)},
                 {"shoulder_max_time_s", v.shoulder_max.time_s},
-                {"elbow_max_deg", v.elbow_max ? nlohmann::json(radToDeg(v.elbow_max->angle_rad)) : nlohmann::json(nullptr)},
-                {"elbow_max_time_s", v.elbow_max ? nlohmann::json(v.elbow_max->time_s) : nlohmann::json(nullptr)}};
+                {"elbow_max_deg", v.elbow_max ? nlohmann::json(radToDeg(v.elbow_max->angle_rad))
+                                              : nlohmann::json(nullptr)},
+                {"elbow_max_time_s",
+                 v.elbow_max ? nlohmann::json(v.elbow_max->time_s) : nlohmann::json(nullptr)}};
     if (v.held)
-      j["task"] = {{"angle_deg", radToDeg(v.held->mean_rad)}, {"window_start_s", v.held->start_s},
-                   {"window_s", 1.0}, {"spread_deg", radToDeg(v.held->spread_rad)},
+      j["task"] = {{"angle_deg", radToDeg(v.held->mean_rad)},
+                   {"window_start_s", v.held->start_s},
+                   {"window_s", 1.0},
+                   {"spread_deg", radToDeg(v.held->spread_rad)},
                    {"rule", "first 1 s window with max - min < 10 deg (SPEC 4.3)"}};
     else
       j["task"] = nullptr;
@@ -210,20 +219,22 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
     return;
   }
   std::cout << "Video " << f.file << " (" << v.width_px << " x " << v.height_px << " px, " << n
-            << " frames at " << formatNumber(v.fps) << " fps), " << opt.setup.dictionary << ", facing "
-            << toString(opt.setup.facing) << "\n\n";
+            << " frames at " << formatNumber(v.fps) << " fps), " << opt.setup.dictionary
+            << ", facing " << toString(opt.setup.facing) << "\n\n";
   std::printf("%9s %13s %10s\n", "time_s", "shoulder_deg", "elbow_deg");
   for (std::size_t i = 0; i < n; ++i)
     std::printf("%9.3f %13s %10s\n", v.time_s[i],
                 v.shoulder_rad[i] ? formatFixed(radToDeg(*v.shoulder_rad[i]), 2).c_str() : "-",
                 v.elbow_rad[i] ? formatFixed(radToDeg(*v.elbow_rad[i]), 2).c_str() : "-");
-  std::cout << "\nRange of motion (maximum shoulder flexion): " << formatFixed(radToDeg(v.shoulder_max.angle_rad), 1)
-            << " deg at " << formatFixed(v.shoulder_max.time_s, 2) << " s\n";
+  std::cout << "\nRange of motion (maximum shoulder flexion): "
+            << formatFixed(radToDeg(v.shoulder_max.angle_rad), 1) << " deg at "
+            << formatFixed(v.shoulder_max.time_s, 2) << " s\n";
   if (v.elbow_max)
-    std::cout << "Maximum elbow flexion: " << formatFixed(radToDeg(v.elbow_max->angle_rad), 1) << " deg at "
-              << formatFixed(v.elbow_max->time_s, 2) << " s\n";
+    std::cout << "Maximum elbow flexion: " << formatFixed(radToDeg(v.elbow_max->angle_rad), 1)
+              << " deg at " << formatFixed(v.elbow_max->time_s, 2) << " s\n";
   if (v.held)
-    std::cout << "Task angle (first 1 s window held within 10 deg, from " << formatFixed(v.held->start_s, 2)
+    std::cout << "Task angle (first 1 s window held within 10 deg, from "
+              << formatFixed(v.held->start_s, 2)
               << " s): " << formatFixed(radToDeg(v.held->mean_rad), 1) << " deg\n";
   else
     std::cout << "Task angle: none (no 1 s window held within 10 deg)\n";
@@ -247,17 +258,21 @@ void registerMeasure(CLI::App& app) {
   static MeasureFlags flags;
   auto* cmd = app.add_subcommand(
       "measure", "Shoulder and elbow flexion from a side-view photo or video with ArUco markers");
-  cmd->add_option("FILE", flags.file, "Photo (PNG, JPEG, ...) or video (AVI, MP4, ...)")->required();
+  cmd->add_option("FILE", flags.file, "Photo (PNG, JPEG, ...) or video (AVI, MP4, ...)")
+      ->required();
   addMarkerFlags(cmd, flags.markers, true);
-  cmd->add_flag("--rectify", flags.rectify,
-                "Undo a tilted camera from the markers' square shape; for markers on flat plates, not on "
-                "round arms (docs/decisions.md D-IMAGING-3)");
+  cmd->add_flag(
+      "--rectify", flags.rectify,
+      "Undo a tilted camera from the markers' square shape; for markers on flat plates, not on "
+      "round arms (docs/decisions.md D-IMAGING-3)");
   cmd->add_option("--fps", flags.fps, "Frame rate of the video (1/s); default: the file's own");
-  cmd->add_option("--points", flags.points,
-                  "Manual fallback: x1,y1,x2,y2,x3,y3 (px) picked on the photo; the angle at point 2")
+  cmd->add_option(
+         "--points", flags.points,
+         "Manual fallback: x1,y1,x2,y2,x3,y3 (px) picked on the photo; the angle at point 2")
       ->delimiter(',');
-  cmd->add_option("--joint", flags.joint,
-                  "With --points: shoulder (hip, shoulder, elbow) or elbow (shoulder, elbow, wrist)")
+  cmd->add_option(
+         "--joint", flags.joint,
+         "With --points: shoulder (hip, shoulder, elbow) or elbow (shoulder, elbow, wrist)")
       ->capture_default_str();
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runMeasure(flags); });

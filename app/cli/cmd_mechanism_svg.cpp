@@ -12,8 +12,8 @@
 #include "exo/torque/mechanism_svg.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
-#include "preset_flags.hpp"
 #include "output.hpp"
+#include "preset_flags.hpp"
 
 namespace exo::cli {
 namespace {
@@ -35,7 +35,8 @@ void runSvg(const SvgFlags& f) {
                                        : torque::pulleyGeometryOf(preset.params);
   const double theta = degToRad(f.angle_deg);
   const torque::Curve c = mech->calcCurve(preset.params, {theta});
-  if (!c.valid()) throw InputError("preset", "preset " + f.preset + " is invalid: " + c.invalid_reason);
+  if (!c.valid())
+    throw InputError("preset", "preset " + f.preset + " is invalid: " + c.invalid_reason);
   const double k = preset.params[0];  // "k" is the first parameter of both rope generators
   torque::SvgCaption cap;
   cap.title = preset.title;
@@ -61,15 +62,15 @@ void runSvg(const SvgFlags& f) {
     return;
   }
   std::cout << "Wrote " << f.output << ": " << preset.title << " at " << formatNumber(f.angle_deg)
-            << " deg, phase " << (st.on_bar ? "I" : "II") << ", L_exo = "
-            << formatFixed(st.moment_arm_m * 1000.0, 2) << " mm, tau = "
-            << formatFixed(cap.torque_Nm, 2) << " N m\n";
+            << " deg, phase " << (st.on_bar ? "I" : "II")
+            << ", L_exo = " << formatFixed(st.moment_arm_m * 1000.0, 2)
+            << " mm, tau = " << formatFixed(cap.torque_Nm, 2) << " N m\n";
 }
 
 void registerMechanismSvg(CLI::App& app) {
   static SvgFlags flags;
-  auto* cmd = app.add_subcommand("mechanism-svg",
-                                 "SVG drawing of a rope generator (pulleys, bar, rope) at one arm angle");
+  auto* cmd = app.add_subcommand(
+      "mechanism-svg", "SVG drawing of a rope generator (pulleys, bar, rope) at one arm angle");
   cmd->add_option("--preset", flags.preset,
                   "Rope-generator preset name or .json file (pulley_hit_pose, motorised_hit_sase)")
       ->capture_default_str();

@@ -65,8 +65,10 @@ void runPopulation(const PopulationFlags& f) {
   torque::PopulationGrid grid;
   grid.height_count = f.heights;
   grid.mass_count = f.masses;
-  if (f.sex == "both") grid.sexes = {Sex::Male, Sex::Female};
-  else grid.sexes = {parseSex(f.sex)};
+  if (f.sex == "both")
+    grid.sexes = {Sex::Male, Sex::Female};
+  else
+    grid.sexes = {parseSex(f.sex)};
   grid.table = parseSegmentTableId(f.table);
   grid.load.elbow_flexion_rad = degToRad(f.elbow_deg);
   grid.load.tool_mass_kg = f.tool_kg;
@@ -98,28 +100,33 @@ void runPopulation(const PopulationFlags& f) {
     j["inputs"]["table"] = f.table;
     j["inputs"]["elbow_deg"] = f.elbow_deg;
     j["inputs"]["tool_kg"] = f.tool_kg;
-    j["inputs"]["fitted_wearer"] = fitted ? wearerInputsJson(fitted->spec) : nlohmann::json(nullptr);
+    j["inputs"]["fitted_wearer"] =
+        fitted ? wearerInputsJson(fitted->spec) : nlohmann::json(nullptr);
     j["params"] = paramsJson(*c.mech, c.params);
     j["assist_torque_Nm"] = r.assist_Nm;
     j["cells_total"] = r.cells.size();
     j["cells_inside"] = r.inside_count;
     nlohmann::json cells = nlohmann::json::array();
     for (const auto& cell : r.cells)
-      cells.push_back({{"height_m", cell.height_m}, {"mass_kg", cell.mass_kg},
-                       {"sex", toString(cell.sex)}, {"load_Nm", cell.load_Nm},
-                       {"assist_fraction", cell.fraction}, {"inside", cell.inside}});
+      cells.push_back({{"height_m", cell.height_m},
+                       {"mass_kg", cell.mass_kg},
+                       {"sex", toString(cell.sex)},
+                       {"load_Nm", cell.load_Nm},
+                       {"assist_fraction", cell.fraction},
+                       {"inside", cell.inside}});
     j["cells"] = cells;
     j["warnings"] = c.preset.warnings;
     printJson(j);
     return;
   }
-  std::printf("Preset %s at the task angle %.1f deg: assist torque %.3f N m\n", c.preset.name.c_str(),
-              f.task_deg, r.assist_Nm);
+  std::printf("Preset %s at the task angle %.1f deg: assist torque %.3f N m\n",
+              c.preset.name.c_str(), f.task_deg, r.assist_Nm);
   std::printf("Band %.0f-%.0f %% of the wearer's load: %zu of %zu wearers inside\n", lo * 100.0,
               hi * 100.0, r.inside_count, r.cells.size());
   for (Sex s : grid.sexes) {
-    std::printf("\n%s: assist %% of load (* = inside the band); rows stature (m), columns mass (kg)\n",
-                s == Sex::Male ? "male" : "female");
+    std::printf(
+        "\n%s: assist %% of load (* = inside the band); rows stature (m), columns mass (kg)\n",
+        s == Sex::Male ? "male" : "female");
     std::printf("%6s", "");
     for (int im = 0; im < grid.mass_count; ++im)
       std::printf(" %6.1f", r.cells[static_cast<std::size_t>(im)].mass_kg);
@@ -128,7 +135,8 @@ void runPopulation(const PopulationFlags& f) {
       if (cell.sex != s) continue;
       if (cell.mass_kg == r.cells.front().mass_kg) std::printf("%6.3f", cell.height_m);
       std::printf(" %5.0f%c", 100.0 * cell.fraction, cell.inside ? '*' : ' ');
-      if (cell.mass_kg == r.cells[static_cast<std::size_t>(grid.mass_count - 1)].mass_kg) std::printf("\n");
+      if (cell.mass_kg == r.cells[static_cast<std::size_t>(grid.mass_count - 1)].mass_kg)
+        std::printf("\n");
     }
   }
   for (const auto& w : c.preset.warnings) std::cout << "warning: " << w << '\n';
@@ -137,8 +145,9 @@ void runPopulation(const PopulationFlags& f) {
 void registerPopulation(CLI::App& app) {
   static PopulationFlags flags;
   auto* cmd = app.add_subcommand(
-      "population", "Assist fraction at the task angle over a grid of wearers (stature 1.50-2.00 m "
-                    "x mass 45-120 kg, both sexes) and who falls inside a band of their load");
+      "population",
+      "Assist fraction at the task angle over a grid of wearers (stature 1.50-2.00 m "
+      "x mass 45-120 kg, both sexes) and who falls inside a band of their load");
   addPresetFlags(cmd, flags.preset);
   cmd->add_option("--task-deg", flags.task_deg, "Task shoulder flexion angle (deg), 1-179")
       ->capture_default_str();
@@ -150,11 +159,15 @@ void registerPopulation(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sex", flags.sex, "both, m or f")->capture_default_str();
   cmd->add_option("--table", flags.table, "Segment table: winter or deleva")->capture_default_str();
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0-150")->capture_default_str();
-  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass in the hand (kg), 0-25")->capture_default_str();
-  cmd->add_option("--height", flags.fitted_height_m,
-                  "Stature (m) of the wearer the setting is fitted for (the motorised low level follows them)");
-  cmd->add_option("--weight", flags.fitted_mass_kg, "Body mass (kg) of the wearer the setting is fitted for");
+  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0-150")
+      ->capture_default_str();
+  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass in the hand (kg), 0-25")
+      ->capture_default_str();
+  cmd->add_option(
+      "--height", flags.fitted_height_m,
+      "Stature (m) of the wearer the setting is fitted for (the motorised low level follows them)");
+  cmd->add_option("--weight", flags.fitted_mass_kg,
+                  "Body mass (kg) of the wearer the setting is fitted for");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runPopulation(flags); });
 }

@@ -8,15 +8,15 @@
 
 #include "command.hpp"
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
+#include "exo/control/motorised_assist_model.hpp"
 #include "exo/control/preview.hpp"
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
-#include "exo/common/asset_dir.hpp"
-#include "exo/control/motorised_assist_model.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/preset.hpp"
 #include "output.hpp"
@@ -60,8 +60,9 @@ double parseNumber(const std::string& key, const std::string& text) {
 void applySet(Setup& s, const std::string& kv) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("set", "--set \"" + kv + "\" is not accepted: expected KEY=VALUE (SI units); "
-                                             "see --list-params");
+    throw InputError("set", "--set \"" + kv +
+                                "\" is not accepted: expected KEY=VALUE (SI units); "
+                                "see --list-params");
   const std::string key = kv.substr(0, eq);
   const double v = parseNumber(key, kv.substr(eq + 1));
   if (setDriveParam(s.in.drive, key, v) || setLoopParam(s.in.loop, key, v) ||
@@ -70,24 +71,34 @@ void applySet(Setup& s, const std::string& kv) {
   if (findParam(s.mech.params(), key)) {
     // The torque model's own parameters; beta, level and tau_low are the controller's outputs.
     if (key == "beta" || key == "level" || key == "tau_low")
-      throw InputError("set", "--set " + key + " is not accepted: the controller sets it (beta by the "
-                              "PATA capture, level by the switch, tau_low from the wearer)");
+      throw InputError("set", "--set " + key +
+                                  " is not accepted: the controller sets it (beta by the "
+                                  "PATA capture, level by the switch, tau_low from the wearer)");
     s.mech_params = torque::setParam(s.mech, s.mech_params, key, v);
     return;
   }
-  throw InputError("set", "--set " + key + " is not accepted: no such parameter; see --list-params");
+  throw InputError("set",
+                   "--set " + key + " is not accepted: no such parameter; see --list-params");
 }
 
 // Every parameter with its value, range and source (the ParamMeta tables of core/control).
 nlohmann::json paramsJson(const Setup& s) {
   nlohmann::json j;
-  auto block = [&](const char* name, const std::vector<ParamMeta>& metas, const std::vector<double>& vals) {
+  auto block = [&](const char* name, const std::vector<ParamMeta>& metas,
+                   const std::vector<double>& vals) {
     nlohmann::json a = nlohmann::json::array();
     for (std::size_t i = 0; i < metas.size(); ++i) {
       const ParamMeta& m = metas[i];
-      a.push_back({{"key", m.key}, {"label", m.label}, {"symbol", m.symbol}, {"si_unit", m.unit.si},
-                   {"display_unit", m.unit.symbol}, {"value_si", vals[i]}, {"default_si", m.default_value},
-                   {"min_si", m.min_value}, {"max_si", m.max_value}, {"source", m.description}});
+      a.push_back({{"key", m.key},
+                   {"label", m.label},
+                   {"symbol", m.symbol},
+                   {"si_unit", m.unit.si},
+                   {"display_unit", m.unit.symbol},
+                   {"value_si", vals[i]},
+                   {"default_si", m.default_value},
+                   {"min_si", m.min_value},
+                   {"max_si", m.max_value},
+                   {"source", m.description}});
     }
     j[name] = a;
   };
@@ -95,10 +106,12 @@ nlohmann::json paramsJson(const Setup& s) {
   block("loop", loopParams(), loopParamValues(s.in.loop));
   block("modes", modeParams(), modeParamValues(s.in.modes));
   block("mechanism", s.mech.params(), s.mech_params);
-  j["transmission"] = {{"screw_pitch_m", torque::kSpindlePitch_m}, {"gear_ratio", torque::kGearRatio},
-                       {"encoder_counts_per_turn", torque::kEncoderLinesPerTurn * torque::kQuadrature},
-                       {"level_step_m", torque::kLevelStep_m},
-                       {"source", "core/torque motorised.hpp (seed 002: 1 mm pitch, 333:1, 1024 CPT x4)"}};
+  j["transmission"] = {
+      {"screw_pitch_m", torque::kSpindlePitch_m},
+      {"gear_ratio", torque::kGearRatio},
+      {"encoder_counts_per_turn", torque::kEncoderLinesPerTurn * torque::kQuadrature},
+      {"level_step_m", torque::kLevelStep_m},
+      {"source", "core/torque motorised.hpp (seed 002: 1 mm pitch, 333:1, 1024 CPT x4)"}};
   return j;
 }
 
@@ -146,13 +159,22 @@ Setup makeSetup(const PreviewFlags& f) {
 }
 
 nlohmann::json transitionJson(const Transition& t) {
-  return {{"kind", t.kind}, {"from_mode", t.from_mode}, {"to_mode", t.to_mode},
-          {"start_s", t.start_s}, {"command_s", t.command_s}, {"from_nut_mm", t.from_m * 1e3},
-          {"to_nut_mm", t.to_m * 1e3}, {"profile_s", t.profile_s}, {"reached", t.reached},
-          {"ended", t.ended}, {"reached_s", t.reached ? nlohmann::json(t.reached_s) : nlohmann::json(nullptr)},
+  return {{"kind", t.kind},
+          {"from_mode", t.from_mode},
+          {"to_mode", t.to_mode},
+          {"start_s", t.start_s},
+          {"command_s", t.command_s},
+          {"from_nut_mm", t.from_m * 1e3},
+          {"to_nut_mm", t.to_m * 1e3},
+          {"profile_s", t.profile_s},
+          {"reached", t.reached},
+          {"ended", t.ended},
+          {"reached_s", t.reached ? nlohmann::json(t.reached_s) : nlohmann::json(nullptr)},
           {"duration_s", t.reached ? nlohmann::json(t.duration_s) : nlohmann::json(nullptr)},
-          {"settled_nut_mm", t.reached ? nlohmann::json(t.settled_travel_m * 1e3) : nlohmann::json(nullptr)},
-          {"energy_J", t.energy_J}, {"mean_power_W", t.reached ? nlohmann::json(t.mean_power_W) : nlohmann::json(nullptr)},
+          {"settled_nut_mm",
+           t.reached ? nlohmann::json(t.settled_travel_m * 1e3) : nlohmann::json(nullptr)},
+          {"energy_J", t.energy_J},
+          {"mean_power_W", t.reached ? nlohmann::json(t.mean_power_W) : nlohmann::json(nullptr)},
           {"peak_current_A", t.peak_current_A}};
 }
 
@@ -169,14 +191,46 @@ CsvTable seriesTable(const PreviewSeries& s) {
     for (double x : v) o.push_back(x * 1e3);
     return o;
   };
-  return {{"time_s", "arm_deg", "switch_mode", "mode", "pata_deg", "beta_deg", "pata_captured",
-           "motor_target_rad", "motor_actual_rad", "motor_target_counts", "motor_actual_counts",
-           "nut_target_mm", "nut_travel_mm", "spring_force_N", "assist_torque_Nm", "motor_current_A",
-           "motor_voltage_V", "electrical_power_W", "battery_power_W", "battery_energy_J"},
-          {s.time_s, deg(s.arm_rad), s.switch_mode, s.mode, deg(s.pata_rad), deg(s.beta_rad), s.captured,
-           s.motor_target_rad, s.motor_actual_rad, s.motor_target_counts, s.motor_actual_counts,
-           mm(s.nut_target_m), mm(s.nut_travel_m), s.spring_force_N, s.assist_torque_Nm, s.current_A,
-           s.voltage_V, s.electrical_W, s.battery_W, s.battery_J}};
+  return {{"time_s",
+           "arm_deg",
+           "switch_mode",
+           "mode",
+           "pata_deg",
+           "beta_deg",
+           "pata_captured",
+           "motor_target_rad",
+           "motor_actual_rad",
+           "motor_target_counts",
+           "motor_actual_counts",
+           "nut_target_mm",
+           "nut_travel_mm",
+           "spring_force_N",
+           "assist_torque_Nm",
+           "motor_current_A",
+           "motor_voltage_V",
+           "electrical_power_W",
+           "battery_power_W",
+           "battery_energy_J"},
+          {s.time_s,
+           deg(s.arm_rad),
+           s.switch_mode,
+           s.mode,
+           deg(s.pata_rad),
+           deg(s.beta_rad),
+           s.captured,
+           s.motor_target_rad,
+           s.motor_actual_rad,
+           s.motor_target_counts,
+           s.motor_actual_counts,
+           mm(s.nut_target_m),
+           mm(s.nut_travel_m),
+           s.spring_force_N,
+           s.assist_torque_Nm,
+           s.current_A,
+           s.voltage_V,
+           s.electrical_W,
+           s.battery_W,
+           s.battery_J}};
 }
 
 void runPreviewCommand(const PreviewFlags& f) {
@@ -193,9 +247,12 @@ void runPreviewCommand(const PreviewFlags& f) {
     for (const char* block : {"drive", "loop", "modes", "mechanism"}) {
       std::cout << block << ":\n";
       for (const auto& m : p[block])
-        std::cout << "  " << m["key"].get<std::string>() << " = " << formatNumber(m["value_si"].get<double>())
-                  << " " << m["si_unit"].get<std::string>() << "  [" << formatNumber(m["min_si"].get<double>())
-                  << ", " << formatNumber(m["max_si"].get<double>()) << "]  " << m["source"].get<std::string>() << "\n";
+        std::cout << "  " << m["key"].get<std::string>() << " = "
+                  << formatNumber(m["value_si"].get<double>()) << " "
+                  << m["si_unit"].get<std::string>() << "  ["
+                  << formatNumber(m["min_si"].get<double>()) << ", "
+                  << formatNumber(m["max_si"].get<double>()) << "]  "
+                  << m["source"].get<std::string>() << "\n";
     }
     return;
   }
@@ -220,49 +277,71 @@ void runPreviewCommand(const PreviewFlags& f) {
     j["inputs"]["switches"] = sw;
     j["inputs"]["set"] = f.sets;
     j["inputs"]["preset"] = f.preset;
-    j["mechanism"] = {{"id", mechanism.id()}, {"title", mechanism.title()}, {"preset", s.preset_origin}};
+    j["mechanism"] = {
+        {"id", mechanism.id()}, {"title", mechanism.title()}, {"preset", s.preset_origin}};
     j["parameters"] = paramsJson(s);
     j["target_torque_Nm"] = r.target_torque_Nm;
-    j["captured_pata_deg"] = r.captured_pata_rad ? nlohmann::json(radToDeg(*r.captured_pata_rad)) : nlohmann::json(nullptr);
-    j["capture_time_s"] = r.capture_time_s ? nlohmann::json(*r.capture_time_s) : nlohmann::json(nullptr);
+    j["captured_pata_deg"] = r.captured_pata_rad ? nlohmann::json(radToDeg(*r.captured_pata_rad))
+                                                 : nlohmann::json(nullptr);
+    j["capture_time_s"] =
+        r.capture_time_s ? nlohmann::json(*r.capture_time_s) : nlohmann::json(nullptr);
     const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
     // Encoder targets by core/torque's calcEncoderCounts: the device's level table.
     nlohmann::json lv = nlohmann::json::array();
     for (std::size_t i = 0; i < 3; ++i)
-      lv.push_back({{"level", i + 1}, {"nut_travel_mm", L.travel_m[i] * 1e3}, {"peak_torque_Nm", L.torque_Nm[i]},
+      lv.push_back({{"level", i + 1},
+                    {"nut_travel_mm", L.travel_m[i] * 1e3},
+                    {"peak_torque_Nm", L.torque_Nm[i]},
                     {"motor_target_counts", torque::calcEncoderCounts(L.travel_m[i])}});
     const double rod = mechanism.calcRodNutTravel(L.beta_rad);
-    j["levels"] = {{"when", r.task_levels ? "ratchet latched" : "end of run"}, {"beta_deg", radToDeg(L.beta_rad)}, {"pata_deg", radToDeg(L.pata_rad)},
-                   {"slack_limit_nut_mm", L.taut_m * 1e3}, {"free_nut_mm", L.free_m * 1e3},
+    j["levels"] = {{"when", r.task_levels ? "ratchet latched" : "end of run"},
+                   {"beta_deg", radToDeg(L.beta_rad)},
+                   {"pata_deg", radToDeg(L.pata_rad)},
+                   {"slack_limit_nut_mm", L.taut_m * 1e3},
+                   {"free_nut_mm", L.free_m * 1e3},
                    {"free_motor_target_counts", torque::calcEncoderCounts(L.free_m)},
-                   {"rod_push_nut_mm", rod * 1e3}, {"rod_push_motor_target_counts", torque::calcEncoderCounts(rod)},
+                   {"rod_push_nut_mm", rod * 1e3},
+                   {"rod_push_motor_target_counts", torque::calcEncoderCounts(rod)},
                    {"table", lv}};
     nlohmann::json tr = nlohmann::json::array();
     for (const auto& t : r.transitions) tr.push_back(transitionJson(t));
     j["transitions"] = tr;
-    j["stability"] = {{"stable", r.stability.stable}, {"spectral_radius", r.stability.spectral_radius},
+    j["stability"] = {{"stable", r.stability.stable},
+                      {"spectral_radius", r.stability.spectral_radius},
                       {"summary", r.stability.summary}};
     j["loop_failure"] = {{"failed", r.loop_failure.failed},
-                         {"time_s", r.loop_failure.failed ? nlohmann::json(r.loop_failure.time_s) : nlohmann::json(nullptr)},
+                         {"time_s", r.loop_failure.failed ? nlohmann::json(r.loop_failure.time_s)
+                                                          : nlohmann::json(nullptr)},
                          {"reason", r.loop_failure.reason}};
     const EnergyLedger& e = r.energy;
-    j["energy"] = {{"battery_J", e.battery_J}, {"electrical_J", e.electrical_J}, {"copper_J", e.copper_J},
-                   {"motor_friction_J", e.motor_friction_J}, {"transmission_J", e.transmission_J},
-                   {"driver_J", e.driver_J}, {"wire_work_J", e.wire_work_J}, {"kinetic_J", r.kinetic_J},
+    j["energy"] = {{"battery_J", e.battery_J},
+                   {"electrical_J", e.electrical_J},
+                   {"copper_J", e.copper_J},
+                   {"motor_friction_J", e.motor_friction_J},
+                   {"transmission_J", e.transmission_J},
+                   {"driver_J", e.driver_J},
+                   {"wire_work_J", e.wire_work_J},
+                   {"kinetic_J", r.kinetic_J},
                    {"balance_residual_J", r.balance_residual_J}};
     j["peak_current_A"] = r.peak_current_A;
     j["mean_battery_power_W"] = r.mean_battery_W;
     j["battery_life_h"] = r.battery_life_h;
     j["paper"] = {{"level_steps", c.level_steps},
-                  {"level_step_mm", c.level_steps ? nlohmann::json(c.mean_step_m * 1e3) : nlohmann::json(nullptr)},
+                  {"level_step_mm",
+                   c.level_steps ? nlohmann::json(c.mean_step_m * 1e3) : nlohmann::json(nullptr)},
                   {"level_step_paper_mm", fig.step_m * 1e3},
-                  {"level_step_time_s", c.level_steps ? nlohmann::json(c.mean_step_time_s) : nlohmann::json(nullptr)},
-                  {"level_step_energy_J", c.level_steps ? nlohmann::json(c.mean_step_energy_J) : nlohmann::json(nullptr)},
-                  {"level_step_power_W", c.level_steps ? nlohmann::json(c.mean_step_power_W) : nlohmann::json(nullptr)},
+                  {"level_step_time_s",
+                   c.level_steps ? nlohmann::json(c.mean_step_time_s) : nlohmann::json(nullptr)},
+                  {"level_step_energy_J",
+                   c.level_steps ? nlohmann::json(c.mean_step_energy_J) : nlohmann::json(nullptr)},
+                  {"level_step_power_W",
+                   c.level_steps ? nlohmann::json(c.mean_step_power_W) : nlohmann::json(nullptr)},
                   {"level_step_power_paper_W", fig.step_power_W},
                   {"command_latency_s", c.latency_s},
-                  {"response_paper_s", fig.response_s}, {"response_paper_sd_s", fig.response_sd_s},
-                  {"battery_life_paper_method_h", c.level_steps ? nlohmann::json(c.paper_style_life_h) : nlohmann::json(nullptr)},
+                  {"response_paper_s", fig.response_s},
+                  {"response_paper_sd_s", fig.response_sd_s},
+                  {"battery_life_paper_method_h",
+                   c.level_steps ? nlohmann::json(c.paper_style_life_h) : nlohmann::json(nullptr)},
                   {"battery_life_paper_h", fig.battery_life_h}};
     j["log"] = r.log;
     j["warnings"] = r.warnings;
@@ -270,48 +349,65 @@ void runPreviewCommand(const PreviewFlags& f) {
     return;
   }
   const WearerSpec& w = s.in.wearer.spec;
-  std::printf("Controller preview: %s, %.1f s (%s)\n", s.source.c_str(), r.duration_s, s.description.c_str());
+  std::printf("Controller preview: %s, %.1f s (%s)\n", s.source.c_str(), r.duration_s,
+              s.description.c_str());
   std::printf("Wearer %s m, %s kg: low level tau_d = %.2f N m (50 %% of tau_load(90 deg))\n",
-              formatNumber(w.height_m).c_str(), formatNumber(w.mass_kg).c_str(), r.target_torque_Nm);
+              formatNumber(w.height_m).c_str(), formatNumber(w.mass_kg).c_str(),
+              r.target_torque_Nm);
   std::printf("Mechanism: %s (%s)\n", mechanism.title().c_str(), s.preset_origin.c_str());
   std::printf("Position loop %.0f Hz: %s\n", s.in.loop.rate_Hz, r.stability.summary.c_str());
   if (r.captured_pata_rad)
-    std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad), *r.capture_time_s);
+    std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad),
+                *r.capture_time_s);
   else
     std::printf("Captured PATA: none (mode -1 not used, or no held window in it)\n");
   const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
-  std::printf("Levels at beta %.1f deg (PATA %.1f deg): rod push %.2f mm, free %.2f mm", radToDeg(L.beta_rad),
-              radToDeg(L.pata_rad), mechanism.calcRodNutTravel(L.beta_rad) * 1e3, L.free_m * 1e3);
-  for (std::size_t i = 0; i < 3; ++i) std::printf(", %zu: %.2f mm %.2f N m", i + 1, L.travel_m[i] * 1e3, L.torque_Nm[i]);
-  std::printf("\n\nTransitions\n%8s %-9s %7s %10s %9s %9s %8s %8s  %s\n", "press_s", "kind", "modes", "travel_mm",
-              "time_s", "energy_J", "power_W", "peak_A", "result");
+  std::printf("Levels at beta %.1f deg (PATA %.1f deg): rod push %.2f mm, free %.2f mm",
+              radToDeg(L.beta_rad), radToDeg(L.pata_rad),
+              mechanism.calcRodNutTravel(L.beta_rad) * 1e3, L.free_m * 1e3);
+  for (std::size_t i = 0; i < 3; ++i)
+    std::printf(", %zu: %.2f mm %.2f N m", i + 1, L.travel_m[i] * 1e3, L.torque_Nm[i]);
+  std::printf("\n\nTransitions\n%8s %-9s %7s %10s %9s %9s %8s %8s  %s\n", "press_s", "kind",
+              "modes", "travel_mm", "time_s", "energy_J", "power_W", "peak_A", "result");
   for (const auto& t : r.transitions) {
     const std::string modes = std::to_string(t.from_mode) + ">" + std::to_string(t.to_mode);
-    std::printf("%8.2f %-9s %7s %10.3f %9s %9.2f %8s %8.3f  %s\n", t.start_s, t.kind.c_str(), modes.c_str(),
-                (t.to_m - t.from_m) * 1e3, t.reached ? formatFixed(t.duration_s, 2).c_str() : "-", t.energy_J,
-                t.reached ? formatFixed(t.mean_power_W, 3).c_str() : "-", t.peak_current_A, t.ended.c_str());
+    std::printf("%8.2f %-9s %7s %10.3f %9s %9.2f %8s %8.3f  %s\n", t.start_s, t.kind.c_str(),
+                modes.c_str(), (t.to_m - t.from_m) * 1e3,
+                t.reached ? formatFixed(t.duration_s, 2).c_str() : "-", t.energy_J,
+                t.reached ? formatFixed(t.mean_power_W, 3).c_str() : "-", t.peak_current_A,
+                t.ended.c_str());
   }
   std::printf("\nBeside seed 002\n");
   if (c.level_steps > 0) {
-    std::printf("  level step travel      %8.4f mm   paper %.3f +- %.3f mm for a 6 mm command\n", c.mean_step_m * 1e3,
-                fig.step_m * 1e3, fig.step_sd_m * 1e3);
-    std::printf("  level step, press to settled %6.2f s  paper: not reported (its 74 ms is the command latency)\n",
-                c.mean_step_time_s);
-    std::printf("  energy per level step  %8.2f J    mean power %.2f W   paper: %.1f W\n", c.mean_step_energy_J,
-                c.mean_step_power_W, fig.step_power_W);
-    std::printf("  battery life, paper's method (pack / (%g x step power)) %.1f h   paper ~%.0f h\n", d.motors,
-                c.paper_style_life_h, fig.battery_life_h);
+    std::printf("  level step travel      %8.4f mm   paper %.3f +- %.3f mm for a 6 mm command\n",
+                c.mean_step_m * 1e3, fig.step_m * 1e3, fig.step_sd_m * 1e3);
+    std::printf(
+        "  level step, press to settled %6.2f s  paper: not reported (its 74 ms is the command "
+        "latency)\n",
+        c.mean_step_time_s);
+    std::printf("  energy per level step  %8.2f J    mean power %.2f W   paper: %.1f W\n",
+                c.mean_step_energy_J, c.mean_step_power_W, fig.step_power_W);
+    std::printf(
+        "  battery life, paper's method (pack / (%g x step power)) %.1f h   paper ~%.0f h\n",
+        d.motors, c.paper_style_life_h, fig.battery_life_h);
   } else {
-    std::printf("  no settled level step (1>2 or 2>3) in this run (paper: 1.2 W per level transition)\n");
+    std::printf(
+        "  no settled level step (1>2 or 2>3) in this run (paper: 1.2 W per level transition)\n");
   }
-  std::printf("  command latency        %8.0f ms   paper %.2f +- %.2f ms (parameter, taken from the paper)\n",
-              c.latency_s * 1e3, fig.response_s * 1e3, fig.response_sd_s * 1e3);
-  std::printf("  battery life over this run repeated %.1f h (%.3f W per motor, %g motors, %.1f Wh)\n",
-              r.battery_life_h, r.mean_battery_W, d.motors, d.battery_energy_J / 3600.0);
-  std::printf("\nPeak current %.3f A; battery energy %.2f J = copper %.2f + motor friction %.2f + transmission %.2f "
-              "+ driver %.2f + wire work %.2f + kinetic %.2g (residual %.2g J)\n",
-              r.peak_current_A, r.energy.battery_J, r.energy.copper_J, r.energy.motor_friction_J,
-              r.energy.transmission_J, r.energy.driver_J, r.energy.wire_work_J, r.kinetic_J, r.balance_residual_J);
+  std::printf(
+      "  command latency        %8.0f ms   paper %.2f +- %.2f ms (parameter, taken from the "
+      "paper)\n",
+      c.latency_s * 1e3, fig.response_s * 1e3, fig.response_sd_s * 1e3);
+  std::printf(
+      "  battery life over this run repeated %.1f h (%.3f W per motor, %g motors, %.1f Wh)\n",
+      r.battery_life_h, r.mean_battery_W, d.motors, d.battery_energy_J / 3600.0);
+  std::printf(
+      "\nPeak current %.3f A; battery energy %.2f J = copper %.2f + motor friction %.2f + "
+      "transmission %.2f "
+      "+ driver %.2f + wire work %.2f + kinetic %.2g (residual %.2g J)\n",
+      r.peak_current_A, r.energy.battery_J, r.energy.copper_J, r.energy.motor_friction_J,
+      r.energy.transmission_J, r.energy.driver_J, r.energy.wire_work_J, r.kinetic_J,
+      r.balance_residual_J);
   for (const auto& l : r.log) std::cout << "  " << l << '\n';
   for (const auto& wn : r.warnings) std::cout << "warning: " << wn << '\n';
 }
@@ -319,22 +415,29 @@ void runPreviewCommand(const PreviewFlags& f) {
 void registerPreview(CLI::App& app) {
   static PreviewFlags flags;
   auto* cmd = app.add_subcommand(
-      "preview", "Semi-active controller preview: mode switch, PATA capture, motor loop, energy (seed 002)");
+      "preview",
+      "Semi-active controller preview: mode switch, PATA capture, motor loop, energy (seed 002)");
   addWearerFlags(cmd, flags.wearer, false);
-  cmd->add_option("--trajectory", flags.trajectory, "Arm angle CSV with columns time_s, shoulder_deg")
+  cmd->add_option("--trajectory", flags.trajectory,
+                  "Arm angle CSV with columns time_s, shoulder_deg")
       ->type_name("FILE.csv");
-  cmd->add_option("--script", flags.script, "Built-in scenario: paper (default), levels, free")->type_name("NAME");
+  cmd->add_option("--script", flags.script, "Built-in scenario: paper (default), levels, free")
+      ->type_name("NAME");
   cmd->add_option("--preset", flags.preset, "Motorised mechanism preset (name or .json path)")
       ->capture_default_str();
-  cmd->add_option("--switch", flags.switches, "Switch press T=MODE (s, -1..3); repeatable; replaces the script's")
+  cmd->add_option("--switch", flags.switches,
+                  "Switch press T=MODE (s, -1..3); repeatable; replaces the script's")
       ->type_name("T=MODE");
   cmd->add_option("--initial-mode", flags.initial_mode, "Mode the nut starts in at rest (0..3)");
-  cmd->add_option("--duration", flags.duration_s, "Run length (s); default the script's or the trajectory's");
+  cmd->add_option("--duration", flags.duration_s,
+                  "Run length (s); default the script's or the trajectory's");
   cmd->add_option("--bandwidth", flags.bandwidth_Hz, "Re-design the PID for this bandwidth (Hz)");
-  cmd->add_option("--set", flags.sets, "Parameter KEY=VALUE in SI units; repeatable; see --list-params")
+  cmd->add_option("--set", flags.sets,
+                  "Parameter KEY=VALUE in SI units; repeatable; see --list-params")
       ->type_name("KEY=VALUE");
   cmd->add_option("--output-hz", flags.output_Hz, "Time-series rate (Hz)")->capture_default_str();
-  cmd->add_flag("--list-params", flags.list_params, "List every parameter with its value, range and source");
+  cmd->add_flag("--list-params", flags.list_params,
+                "List every parameter with its value, range and source");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runPreviewCommand(flags); });
 }

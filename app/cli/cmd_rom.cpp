@@ -12,13 +12,13 @@
 #include "command.hpp"
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
-#include "exo/torque/bench_data.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/reference.hpp"
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
+#include "exo/torque/bench_data.hpp"
 #include "output.hpp"
 
 namespace exo::cli {
@@ -31,9 +31,9 @@ struct FlagOf {
   const char* key;
   const char* flag;
 };
-constexpr FlagOf kDesignFlags[] = {{"phi_rad", "--phi"},          {"dv_m", "--dv"},
-                                   {"db_m", "--db"},              {"duser_m", "--duser"},
-                                   {"dexo_m", "--dexo"},          {"arm_clearance_m", "--clearance"}};
+constexpr FlagOf kDesignFlags[] = {{"phi_rad", "--phi"}, {"dv_m", "--dv"},
+                                   {"db_m", "--db"},     {"duser_m", "--duser"},
+                                   {"dexo_m", "--dexo"}, {"arm_clearance_m", "--clearance"}};
 constexpr FlagOf kLimitFlags[] = {{"exo_h_min_rad", "--exo-h-min"},
                                   {"exo_h_max_rad", "--exo-h-max"},
                                   {"exo_s_min_rad", "--exo-s-min"},
@@ -56,9 +56,8 @@ std::string displayKey(const ParamMeta& m) {
 }
 
 std::string flagHelp(const ParamMeta& m) {
-  return m.description + " (" + m.unit.symbol + ", " +
-         formatNumber(m.unit.toDisplay(m.min_value)) + " to " +
-         formatNumber(m.unit.toDisplay(m.max_value)) + ")";
+  return m.description + " (" + m.unit.symbol + ", " + formatNumber(m.unit.toDisplay(m.min_value)) +
+         " to " + formatNumber(m.unit.toDisplay(m.max_value)) + ")";
 }
 
 // Sets `field` from its display value; an InputError names the flag as well as the field.
@@ -84,14 +83,20 @@ void readTorqueCsv(const std::string& path, std::vector<double>& theta_rad,
   }
 }
 
-double roundDeg(double rad) { return std::round(radToDeg(rad) * 1e6) / 1e6; }
+double roundDeg(double rad) {
+  return std::round(radToDeg(rad) * 1e6) / 1e6;
+}
 
 std::string describe(RomCell c) {
   switch (c) {
-    case RomCell::Free: return "end of the scan";
-    case RomCell::ExoHorizontalLimit: return "exoskeleton's horizontal stop";
-    case RomCell::ExoSagittalLimit: return "exoskeleton's sagittal stop";
-    case RomCell::ArmHitsJoint: return "arm meets the horizontal joint";
+    case RomCell::Free:
+      return "end of the scan";
+    case RomCell::ExoHorizontalLimit:
+      return "exoskeleton's horizontal stop";
+    case RomCell::ExoSagittalLimit:
+      return "exoskeleton's sagittal stop";
+    case RomCell::ArmHitsJoint:
+      return "arm meets the horizontal joint";
   }
   return "";
 }
@@ -99,7 +104,8 @@ std::string describe(RomCell c) {
 void runRom(const RomFlags& f) {
   std::vector<double> dv = toValues(RomDesign{});
   const auto& dm = romDesignParams();
-  for (std::size_t i = 0; i < dm.size(); ++i) setParam(dm[i], kDesignFlags[i].flag, f.design_display[i], dv[i]);
+  for (std::size_t i = 0; i < dm.size(); ++i)
+    setParam(dm[i], kDesignFlags[i].flag, f.design_display[i], dv[i]);
   const RomDesign d = romDesignFromValues(dv);
   ExoJointLimits l;
   double* lfields[] = {&l.h_min_rad, &l.h_max_rad, &l.s_min_rad, &l.s_max_rad};
@@ -130,9 +136,9 @@ void runRom(const RomFlags& f) {
 
   // CSV: the envelope by default, the whole map with --csv-map (docs/decisions.md D-ROM-9).
   if (f.csv_map) {
-    CsvTable t{{"theta_h_deg", "theta_s_deg", "free", "cell_code", "exo_h_deg", "exo_s_deg",
-                "slip_mm"},
-               std::vector<std::vector<double>>(7)};
+    CsvTable t{
+        {"theta_h_deg", "theta_s_deg", "free", "cell_code", "exo_h_deg", "exo_s_deg", "slip_mm"},
+        std::vector<std::vector<double>>(7)};
     for (std::size_t ih = 0; ih < map.h_rad.size(); ++ih)
       for (std::size_t is = 0; is < map.s_rad.size(); ++is) {
         const std::size_t c = ih * map.s_rad.size() + is;
@@ -158,14 +164,18 @@ void runRom(const RomFlags& f) {
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "rom";
-    for (std::size_t i = 0; i < dm.size(); ++i) j["inputs"][displayKey(dm[i])] = f.design_display[i];
-    for (std::size_t i = 0; i < lm.size(); ++i) j["inputs"][displayKey(lm[i])] = f.limits_display[i];
+    for (std::size_t i = 0; i < dm.size(); ++i)
+      j["inputs"][displayKey(dm[i])] = f.design_display[i];
+    for (std::size_t i = 0; i < lm.size(); ++i)
+      j["inputs"][displayKey(lm[i])] = f.limits_display[i];
     j["inputs"]["step_deg"] = f.step_deg;
-    j["inputs"]["torque_csv"] = f.torque_csv.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.torque_csv);
+    j["inputs"]["torque_csv"] =
+        f.torque_csv.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.torque_csv);
     j["inputs"]["zero_tol_Nm"] = f.zero_tol_Nm;
     j["inputs"]["csv_map"] = f.csv_map;
     auto end = [](const RangeEnd& e) {
-      return nlohmann::json{{"angle_deg", radToDeg(e.angle_rad)}, {"limited_by", toString(e.limited_by)}};
+      return nlohmann::json{{"angle_deg", radToDeg(e.angle_rad)},
+                            {"limited_by", toString(e.limited_by)}};
     };
     j["simulated"] = {{"valid", r.valid},
                       {"sagittal_max", end(r.sagittal_max)},
@@ -234,21 +244,23 @@ void runRom(const RomFlags& f) {
     return;
   }
 
-  std::printf("ROM check (seed 001 kinematics): phi %s deg, d_v %s mm, d_b %s mm, D_user %s mm, "
-              "D_exo %s mm, arm clearance %s mm\n",
-              formatNumber(f.design_display[0]).c_str(), formatNumber(f.design_display[1]).c_str(),
-              formatNumber(f.design_display[2]).c_str(), formatNumber(f.design_display[3]).c_str(),
-              formatNumber(f.design_display[4]).c_str(), formatNumber(f.design_display[5]).c_str());
+  std::printf(
+      "ROM check (seed 001 kinematics): phi %s deg, d_v %s mm, d_b %s mm, D_user %s mm, "
+      "D_exo %s mm, arm clearance %s mm\n",
+      formatNumber(f.design_display[0]).c_str(), formatNumber(f.design_display[1]).c_str(),
+      formatNumber(f.design_display[2]).c_str(), formatNumber(f.design_display[3]).c_str(),
+      formatNumber(f.design_display[4]).c_str(), formatNumber(f.design_display[5]).c_str());
   std::printf("Exoskeleton stops: horizontal %s..%s deg, sagittal %s..%s deg\n\n",
               formatNumber(f.limits_display[0]).c_str(), formatNumber(f.limits_display[1]).c_str(),
               formatNumber(f.limits_display[2]).c_str(), formatNumber(f.limits_display[3]).c_str());
   if (!r.valid) {
     std::printf("The arm forward and horizontal (theta_h 0, theta_s 90 deg) collides: no ROM.\n");
   }
-  std::printf("%-26s %10s   %-36s %s\n", "", "simulated", "measured with / without device", "covers");
-  std::printf("%-26s %6.1f deg   %6.2f +- %.2f / %6.2f +- %.2f deg %6s\n", "Sagittal flexion maximum",
-              radToDeg(r.sagittal_max.angle_rad), radToDeg(m_sag.with_rad),
-              radToDeg(m_sag.with_sd_rad), radToDeg(m_sag.without_rad),
+  std::printf("%-26s %10s   %-36s %s\n", "", "simulated", "measured with / without device",
+              "covers");
+  std::printf("%-26s %6.1f deg   %6.2f +- %.2f / %6.2f +- %.2f deg %6s\n",
+              "Sagittal flexion maximum", radToDeg(r.sagittal_max.angle_rad),
+              radToDeg(m_sag.with_rad), radToDeg(m_sag.with_sd_rad), radToDeg(m_sag.without_rad),
               radToDeg(m_sag.without_sd_rad), covers_sag ? "yes" : "no");
   std::printf("%-26s %6.1f deg   %6.2f +- %.2f / %6.2f +- %.2f deg %6s\n", "Horizontal F/E span",
               radToDeg(r.horizontalRange()), radToDeg(m_hor.with_rad), radToDeg(m_hor.with_sd_rad),
@@ -264,9 +276,10 @@ void runRom(const RomFlags& f) {
   std::printf("Map %d x %d at %s deg: %.1f %% of poses free; largest sleeve slip %.1f mm\n",
               grid.countH(), grid.countS(), formatNumber(f.step_deg).c_str(),
               100.0 * map.free_fraction, map.max_abs_slip_free_m * 1e3);
-  std::printf("Safety limit: exoskeleton %.0f deg = wearer %.1f deg; %s\n",
-              radToDeg(safety.exo_limit_rad), radToDeg(safety.wearer_limit_rad),
-              safety.limits_rom ? "it cuts the simulated ROM" : "it does not cut the simulated ROM");
+  std::printf(
+      "Safety limit: exoskeleton %.0f deg = wearer %.1f deg; %s\n", radToDeg(safety.exo_limit_rad),
+      radToDeg(safety.wearer_limit_rad),
+      safety.limits_rom ? "it cuts the simulated ROM" : "it does not cut the simulated ROM");
   if (!f.torque_csv.empty()) {
     if (zones.empty()) std::printf("Zero torque: nowhere on the curve\n");
     for (const auto& z : zones)
@@ -278,14 +291,18 @@ void runRom(const RomFlags& f) {
   for (std::size_t ih = 0; ih < map.h_rad.size(); ++ih) {
     const double h = roundDeg(map.h_rad[ih]);
     if (std::fmod(std::abs(h) + 1e-9, 15.0) > 1e-6 && ih + 1 != map.h_rad.size()) continue;
-    if (map.envelope_valid[ih]) std::printf("  %7.1f  %6.1f\n", h, radToDeg(map.envelope_s_rad[ih]));
-    else std::printf("  %7.1f  none\n", h);
+    if (map.envelope_valid[ih])
+      std::printf("  %7.1f  %6.1f\n", h, radToDeg(map.envelope_s_rad[ih]));
+    else
+      std::printf("  %7.1f  none\n", h);
   }
   const MeasuredRomTable& bc = measuredRomBowdenCable();
-  std::printf("\nMeasured ROM, %s\n(%s), without / with device:\n", bc.device.c_str(), bc.source.c_str());
+  std::printf("\nMeasured ROM, %s\n(%s), without / with device:\n", bc.device.c_str(),
+              bc.source.c_str());
   for (const auto& m : bc.rows)
-    std::printf("  %-18s %6.2f +- %.2f / %6.2f +- %.2f deg\n", m.label.c_str(), radToDeg(m.without_rad),
-                radToDeg(m.without_sd_rad), radToDeg(m.with_rad), radToDeg(m.with_sd_rad));
+    std::printf("  %-18s %6.2f +- %.2f / %6.2f +- %.2f deg\n", m.label.c_str(),
+                radToDeg(m.without_rad), radToDeg(m.without_sd_rad), radToDeg(m.with_rad),
+                radToDeg(m.with_sd_rad));
 }
 
 void registerRom(CLI::App& app) {
@@ -306,12 +323,14 @@ void registerRom(CLI::App& app) {
     cmd->add_option(kLimitFlags[i].flag, flags.limits_display[i], flagHelp(lm[i]))
         ->capture_default_str();
   }
-  cmd->add_option("--step-deg", flags.step_deg, "Map step (deg), 0.25 to 10")->capture_default_str();
+  cmd->add_option("--step-deg", flags.step_deg, "Map step (deg), 0.25 to 10")
+      ->capture_default_str();
   cmd->add_option("--torque-csv", flags.torque_csv,
                   "Torque curve over the exoskeleton's sagittal angle (columns angle_deg, "
                   "torque_Nm) whose zero-torque zones are reported")
       ->type_name("FILE");
-  cmd->add_option("--zero-tol-Nm", flags.zero_tol_Nm, "|torque| at or below this counts as zero (N m)")
+  cmd->add_option("--zero-tol-Nm", flags.zero_tol_Nm,
+                  "|torque| at or below this counts as zero (N m)")
       ->capture_default_str();
   cmd->add_flag("--csv-map", flags.csv_map,
                 "With --csv: write every map pose instead of the envelope");

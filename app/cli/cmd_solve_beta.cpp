@@ -10,8 +10,8 @@
 #include "exo/common/units.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
-#include "preset_flags.hpp"
 #include "output.hpp"
+#include "preset_flags.hpp"
 #include "wearer_flags.hpp"
 
 namespace exo::cli {
@@ -28,11 +28,11 @@ void runSolveBeta(const SolveBetaFlags& f) {
   requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
   std::optional<Wearer> wearer;
   if (f.wearer.given()) wearer = makeWearerFromFlags(f.wearer);
-  const Configured rope = loadRopePreset(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
+  const Configured rope =
+      loadRopePreset(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
   const torque::Preset& preset = rope.preset;
   const auto& mech = rope.mech;
-  const torque::BetaSolution s =
-      torque::solveBetaForPata(*mech, rope.params, degToRad(f.task_deg));
+  const torque::BetaSolution s = torque::solveBetaForPata(*mech, rope.params, degToRad(f.task_deg));
   const bool motorised = mech->id() == "motorised";
   double d = 0.0, x_n = 0.0;
   long long counts = 0;
@@ -45,7 +45,8 @@ void runSolveBeta(const SolveBetaFlags& f) {
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "solve-beta";
-    j["inputs"] = {{"task_deg", f.task_deg}, {"preset", f.preset},
+    j["inputs"] = {{"task_deg", f.task_deg},
+                   {"preset", f.preset},
                    {"wearer", wearer ? wearerInputsJson(wearer->spec) : nlohmann::json(nullptr)}};
     j["mechanism"] = mech->id();
     j["beta_deg"] = radToDeg(s.beta_rad);
@@ -61,14 +62,15 @@ void runSolveBeta(const SolveBetaFlags& f) {
     return;
   }
   std::cout << preset.title << "\n"
-            << "Task angle " << formatNumber(f.task_deg) << " deg: beta = "
-            << formatFixed(radToDeg(s.beta_rad), 2) << " deg (PATA "
+            << "Task angle " << formatNumber(f.task_deg)
+            << " deg: beta = " << formatFixed(radToDeg(s.beta_rad), 2) << " deg (PATA "
             << formatFixed(radToDeg(s.pata_rad), 2) << " deg; reachable "
             << formatFixed(radToDeg(s.reach_lo_rad), 1) << "-"
             << formatFixed(radToDeg(s.reach_hi_rad), 1) << " deg)\n";
   if (motorised)
-    std::cout << "Pulley travel d = " << formatFixed(d * 1000.0, 2) << " mm, nut travel x_n = "
-              << formatFixed(x_n * 1000.0, 2) << " mm (" << counts << " encoder counts)\n";
+    std::cout << "Pulley travel d = " << formatFixed(d * 1000.0, 2)
+              << " mm, nut travel x_n = " << formatFixed(x_n * 1000.0, 2) << " mm (" << counts
+              << " encoder counts)\n";
 }
 
 void registerSolveBeta(CLI::App& app) {

@@ -39,8 +39,10 @@ void runVerify(const VerifyFlags& f) {
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "verify";
-    j["inputs"] = {{"file", f.file}, {"pubkey", key_path},
-                   {"firmware", f.firmware ? nlohmann::json(*f.firmware) : nlohmann::json(nullptr)}};
+    j["inputs"] = {
+        {"file", f.file},
+        {"pubkey", key_path},
+        {"firmware", f.firmware ? nlohmann::json(*f.firmware) : nlohmann::json(nullptr)}};
     j["valid"] = r.ok();
     j["status"] = toString(r.status);
     j["device_check_exit_code"] = static_cast<int>(r.status);
@@ -52,8 +54,8 @@ void runVerify(const VerifyFlags& f) {
     j["signature_verified"] = r.signature_checked;
     printJson(j);
   } else if (r.ok()) {
-    std::cout << "OK: " << f.file << " (format version " << r.file_version << ", sha256 " << r.sha256
-              << ", signature by key " << r.key_id << " verified)\n";
+    std::cout << "OK: " << f.file << " (format version " << r.file_version << ", sha256 "
+              << r.sha256 << ", signature by key " << r.key_id << " verified)\n";
     for (const auto& s : r.migration_steps) std::cout << "  migrated: " << s << '\n';
   }
   if (!r.ok()) {
@@ -66,10 +68,13 @@ void runVerify(const VerifyFlags& f) {
 
 void registerVerify(CLI::App& app) {
   static VerifyFlags flags;
-  auto* cmd = app.add_subcommand("verify", "Check a device file as the device will: checksum, signature, version, limits");
+  auto* cmd = app.add_subcommand(
+      "verify", "Check a device file as the device will: checksum, signature, version, limits");
   cmd->add_option("file", flags.file, "Device configuration file")->required();
-  cmd->add_option("--pubkey", flags.pubkey, "Public key file (default: the studio's own, see keygen)");
-  cmd->add_option("--firmware", flags.firmware, "Also check the file's firmware range against this version");
+  cmd->add_option("--pubkey", flags.pubkey,
+                  "Public key file (default: the studio's own, see keygen)");
+  cmd->add_option("--firmware", flags.firmware,
+                  "Also check the file's firmware range against this version");
   cmd->add_flag("--json", flags.out.json, "Print one JSON object instead of text");
   cmd->callback([] { runVerify(flags); });
 }

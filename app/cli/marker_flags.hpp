@@ -19,10 +19,12 @@ struct MarkerFlags {
 };
 
 inline void addMarkerFlags(CLI::App* cmd, MarkerFlags& f, bool with_facing) {
-  cmd->add_option("--dict", f.dictionary, "ArUco dictionary (OpenCV name, e.g. DICT_4X4_50, DICT_5X5_100)")
+  cmd->add_option("--dict", f.dictionary,
+                  "ArUco dictionary (OpenCV name, e.g. DICT_4X4_50, DICT_5X5_100)")
       ->capture_default_str();
   cmd->add_option("--trunk-id", f.trunk_id, "Marker id on the trunk")->capture_default_str();
-  cmd->add_option("--upper-arm-id", f.upper_arm_id, "Marker id on the upper arm")->capture_default_str();
+  cmd->add_option("--upper-arm-id", f.upper_arm_id, "Marker id on the upper arm")
+      ->capture_default_str();
   cmd->add_option("--forearm-id", f.forearm_id, "Marker id on the forearm")->capture_default_str();
   if (with_facing)
     cmd->add_option("--facing", f.facing,

@@ -11,7 +11,9 @@ void addOutputFlags(CLI::App* cmd, OutputFlags& flags) {
       ->type_name("FILE");
 }
 
-void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }
+void printJson(const nlohmann::json& j) {
+  std::cout << j.dump(2) << '\n';
+}
 
 void writeCsvIfAsked(const OutputFlags& flags, const CsvTable& table) {
   if (flags.csv_path.empty()) return;

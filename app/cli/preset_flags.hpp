@@ -59,9 +59,11 @@ inline void applyWearer(Configured& c, const std::vector<std::string>& sets, con
   for (const std::string& key : torque::wearerDerivedKeys(c.mech->id()))
     for (const auto& s : sets)
       if (s.rfind(key + "=", 0) == 0)
-        throw InputError("set", "--set " + key + " is not accepted with a wearer: it follows the wearer "
-                                "(50 % of the arm load at 90 deg, seed 002); leave out --height and "
-                                "--weight to set it by hand");
+        throw InputError("set",
+                         "--set " + key +
+                             " is not accepted with a wearer: it follows the wearer "
+                             "(50 % of the arm load at 90 deg, seed 002); leave out --height and "
+                             "--weight to set it by hand");
   c.params = torque::setForWearer(c.mech->id(), *wearer, c.params);
 }
 
@@ -95,8 +97,9 @@ inline Configured loadRopePreset(const std::string& name, const Wearer* wearer =
   Configured c;
   c.preset = torque::findPreset(name, defaultAssetSearchPath());
   if (c.preset.mechanism != "pulley" && c.preset.mechanism != "motorised")
-    throw InputError("preset", "preset " + c.preset.name + " is a " + c.preset.mechanism +
-                                   " mechanism: this command needs a rope generator (pulley or motorised)");
+    throw InputError("preset",
+                     "preset " + c.preset.name + " is a " + c.preset.mechanism +
+                         " mechanism: this command needs a rope generator (pulley or motorised)");
   c.mech = torque::makeMechanism(c.preset.mechanism);
   c.params = c.preset.params;
   applyWearer(c, {}, wearer);
@@ -125,6 +128,8 @@ inline nlohmann::json presetInputsJson(const PresetFlags& flags, const Configure
 }
 
 /// Rounds an angle in degrees so that grid values print as 11, not 10.999999999.
-inline double cleanDeg(double rad) { return std::round(radToDeg(rad) * 1e9) / 1e9; }
+inline double cleanDeg(double rad) {
+  return std::round(radToDeg(rad) * 1e9) / 1e9;
+}
 
 }  // namespace exo::cli

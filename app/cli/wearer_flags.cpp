@@ -8,8 +8,8 @@ namespace exo::cli {
 namespace {
 // "Stature (m), 1.2 to 2.3": the help and the missing-value message from the metadata.
 std::string rangeText(const ParamMeta& m) {
-  return m.label + " (" + m.unit.symbol + "), " + formatNumber(m.unit.toDisplay(m.min_value)) + " to " +
-         formatNumber(m.unit.toDisplay(m.max_value));
+  return m.label + " (" + m.unit.symbol + "), " + formatNumber(m.unit.toDisplay(m.min_value)) +
+         " to " + formatNumber(m.unit.toDisplay(m.max_value));
 }
 
 template <class E>
@@ -29,7 +29,8 @@ void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
     h->required();
     w->required();
   }
-  cmd->add_option("--sex", flags.sex, "Sex for the segment table: " + keysText(sexChoices()))->capture_default_str();
+  cmd->add_option("--sex", flags.sex, "Sex for the segment table: " + keysText(sexChoices()))
+      ->capture_default_str();
   cmd->add_option("--table", flags.table, "Segment table: " + keysText(segmentTableChoices()))
       ->capture_default_str();
 }

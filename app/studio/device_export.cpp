@@ -19,14 +19,16 @@
 #include "exo/config/diff.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
-#include "exo/torque/motorised.hpp"
 #include "exo/control/controller_settings.hpp"
+#include "exo/torque/motorised.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
 
 namespace {
-QString q(const std::string& s) { return QString::fromStdString(s); }
+QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
 }  // namespace
 
 QString DeviceExportResult::message() const {
@@ -37,12 +39,14 @@ QString DeviceExportResult::message() const {
   }
   QString m = QObject::tr("Wrote %1 (%2, sha256 %3), signed with key %4.")
                   .arg(path, device_kind, sha256, key_id);
-  m += key_created ? QObject::tr(" A new key pair was created; install the public key %1 on the device.")
-                         .arg(public_key_path)
-                   : QObject::tr(" Public key for the device: %1").arg(public_key_path);
+  m += key_created
+           ? QObject::tr(" A new key pair was created; install the public key %1 on the device.")
+                 .arg(public_key_path)
+           : QObject::tr(" Public key for the device: %1").arg(public_key_path);
   if (previous_path.isEmpty()) return m;
   m += "\n" + QObject::tr("The file it replaced is kept as %1.").arg(previous_path);
-  if (replaced_unreadable) return m + " " + QObject::tr("It was not a readable device configuration.");
+  if (replaced_unreadable)
+    return m + " " + QObject::tr("It was not a readable device configuration.");
   if (changes.isEmpty()) return m + " " + QObject::tr("Nothing changed by meaning.");
   m += " " + QObject::tr("Changes by meaning:");
   for (const QString& c : changes) m += "\n  • " + c;
@@ -55,7 +59,8 @@ QString studioKeyDir() {
   try {
     return QString::fromStdString(config::keyPathsIn("").dir);
   } catch (const std::exception&) {  // neither XDG_CONFIG_HOME nor HOME: Qt's own location
-    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation)).filePath("keys");
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation))
+        .filePath("keys");
   }
 }
 
@@ -63,12 +68,15 @@ ProjectExport exportInputsOf(const StudioDocument& doc) {
   const config::Project& project = doc.project();
   const torque::Preset* preset = doc.currentPreset();
   if (!project.mechanism || !preset)
-    throw InputError("mechanism", "the project has no installed torque generator; choose a preset in the "
-                                  "Torque generator panel");
+    throw InputError("mechanism",
+                     "the project has no installed torque generator; choose a preset in the "
+                     "Torque generator panel");
   const auto kind = config::deviceKindForMechanism(preset->mechanism);
   if (!kind)
-    throw InputError("mechanism", "the " + preset->mechanism + " generator has no device file; choose "
-                                  "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
+    throw InputError("mechanism",
+                     "the " + preset->mechanism +
+                         " generator has no device file; choose "
+                         "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
   torque::Preset edited = *preset;
   edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
   edited.origin = "project mechanism (" + preset->name + ")";
@@ -83,20 +91,24 @@ ProjectExport exportInputsOf(const StudioDocument& doc) {
   return out;
 }
 
-DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path, const QString& key_dir) {
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path,
+                                      const QString& key_dir) {
   DeviceExportResult out;
   out.path = path;
   try {
     const ProjectExport e = exportInputsOf(doc);
-    const config::BuiltConfig built = config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
+    const config::BuiltConfig built =
+        config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     out.device_kind = q(config::toString(built.config.device.kind));
     const std::vector<std::string> reasons = config::validateConfig(built.config);
     if (!reasons.empty()) {  // before a key is made or a file touched
       for (const auto& r : reasons) out.reasons << q(r);
       return out;
     }
-    const config::StudioKey key = config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
-    const config::ExportOutcome done = config::exportReplacing(path.toStdString(), built.config, key.secret);
+    const config::StudioKey key =
+        config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
+    const config::ExportOutcome done =
+        config::exportReplacing(path.toStdString(), built.config, key.secret);
     if (done.previous_path) out.previous_path = q(*done.previous_path);
     out.replaced_unreadable = done.replaced_unreadable;
     for (const config::FieldChange& c : done.changes) out.changes << q(c.path + ": " + c.text);
@@ -125,15 +137,19 @@ void DeviceExporter::exportInteractively() {
 }
 
 DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& key_dir) {
-  const DeviceExportResult r = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
-  status_->showMessage(r.written ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
-                                 : tr("Device configuration refused: %n reason(s)", "", static_cast<int>(r.reasons.size())));
+  const DeviceExportResult r =
+      exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  status_->showMessage(r.written
+                           ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
+                           : tr("Device configuration refused: %n reason(s)", "",
+                                static_cast<int>(r.reasons.size())));
   if (dialog_) dialog_->deleteLater();
-  dialog_ = new QMessageBox(r.written ? QMessageBox::Information : QMessageBox::Warning,
-                            r.written ? tr("Device configuration written") : tr("Unsafe device configuration refused"),
-                            r.written ? tr("The device configuration was written and verified.")
-                                      : tr("The configuration was refused; nothing was written."),
-                            QMessageBox::Ok, window_);
+  dialog_ = new QMessageBox(
+      r.written ? QMessageBox::Information : QMessageBox::Warning,
+      r.written ? tr("Device configuration written") : tr("Unsafe device configuration refused"),
+      r.written ? tr("The device configuration was written and verified.")
+                : tr("The configuration was refused; nothing was written."),
+      QMessageBox::Ok, window_);
   dialog_->setObjectName("device_export_dialog");
   dialog_->setInformativeText(r.message());
   dialog_->setWindowModality(Qt::NonModal);

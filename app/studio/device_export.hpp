@@ -29,12 +29,12 @@ class StudioDocument;
 struct DeviceExportResult {
   bool written = false;
   QString path;
-  QString device_kind;       ///< "semi_active", "passive_pulley", "passive_spring_cam" (when built)
-  QString sha256;            ///< of the canonical body, as read back
+  QString device_kind;  ///< "semi_active", "passive_pulley", "passive_spring_cam" (when built)
+  QString sha256;       ///< of the canonical body, as read back
   QString key_id;
   QString public_key_path;   ///< the file to install on the device
   bool key_created = false;  ///< this export created the studio's key pair
-  QStringList reasons;       ///< why nothing was written: every validation reason, or the input error
+  QStringList reasons;  ///< why nothing was written: every validation reason, or the input error
   /// When the export replaced a file: where its bytes were kept (path + ".previous"), and what
   /// changed by meaning (config::diffConfigs from the old file to the new one; empty when the
   /// old file was no readable configuration, see replaced_unreadable).
@@ -62,7 +62,8 @@ ProjectExport exportInputsOf(const StudioDocument& doc);
 /// pair in `key_dir` (created when missing), through core/config's exportReplacing: a file
 /// already at `path` is kept as `path.previous` and the result lists the changes by meaning.
 /// Never throws.
-DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path, const QString& key_dir);
+DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path,
+                                      const QString& key_dir);
 
 /// The menu action's side: asks for the file, exports, shows the outcome in the status bar and
 /// in a non-modal message box (so nothing blocks; tests read lastDialog()).

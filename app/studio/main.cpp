@@ -17,13 +17,15 @@
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view torque|rom|measure|fits|controller] [--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "Usage: exostudio [--version] [--help] [--view torque|rom|measure|fits|controller] "
+      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
       "  --view NAME         start on the torque view (default), the range-of-motion view, the\n"
       "                      measurement view, the population view (fits) or the controller view\n"
-      "  --measure FILE      open a photo or video in the measurement view (implies --view measure)\n"
+      "  --measure FILE      open a photo or video in the measurement view (implies --view "
+      "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
       ++i;  // Qt's own option, handled by QApplication
     } else if (argv[i][0] == '-') {
-      std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n", argv[i]);
+      std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n",
+                   argv[i]);
       return 2;
     } else {
       project = argv[i];
@@ -74,7 +77,8 @@ int main(int argc, char** argv) {
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project)))
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
-  if (!measure.empty() && !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
+  if (!measure.empty() &&
+      !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
     std::fprintf(stderr, "error: %s\n", window.measurePanel()->message().toStdString().c_str());
   // Waits for the controller view's run (a worker thread) so its plots are in the picture.
   std::function<void()> shoot = [&] {

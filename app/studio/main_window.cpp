@@ -5,22 +5,22 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QUndoStack>
-#include <QDockWidget>
 #include <QHBoxLayout>
-#include <QVBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QUndoStack>
+#include <QVBoxLayout>
 
+#include "device_export.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
-#include "device_export.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/measure_panel.hpp"
@@ -47,7 +47,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_ = new widgets::WearerPanel;
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
-  mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90° (seed 002)"));
+  mech_panel_->setDerived({"tau_low"},
+                          tr("Follows the wearer: 50 % of the arm load at 90° (seed 002)"));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
   summary_ = new QLabel;
@@ -72,7 +73,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controller_panel_ = new widgets::ControllerPanel;
   tabs_->addTab(controller_panel_, tr("Controller (semi-active)"));
   // Tab i is view viewNames()[i].
-  for (int i = 0; i < tabs_->count(); ++i) tabs_->widget(i)->setProperty("view", viewNames().value(i));
+  for (int i = 0; i < tabs_->count(); ++i)
+    tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
@@ -102,13 +104,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(rom_panel_, &widgets::RomPanel::edited, this, [this](int index) {
     config::Project next = doc_->project();
     next.rom_design = rom_panel_->design();
-    doc_->edit(next, tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
+    doc_->edit(next,
+               tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
   });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
-    controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(), doc_->mechanismValues());
+    controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(),
+                                 doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
   connect(controller_panel_, &widgets::ControllerPanel::edited, this, [this](const QString& label) {
@@ -122,7 +126,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1360, 800);
 }
 
-QStringList MainWindow::viewNames() { return {"torque", "rom", "measure", "fits", "controller"}; }
+QStringList MainWindow::viewNames() {
+  return {"torque", "rom", "measure", "fits", "controller"};
+}
 
 bool MainWindow::selectView(const QString& name) {
   for (int i = 0; i < tabs_->count(); ++i)
@@ -147,7 +153,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
   file->addSeparator();
-  file->addAction(tr("&Export device configuration…"), this, [this] { exporter_->exportInteractively(); });
+  file->addAction(tr("&Export device configuration…"), this,
+                  [this] { exporter_->exportInteractively(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -214,8 +221,10 @@ bool MainWindow::confirmDiscard() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (confirmDiscard()) event->accept();
-  else event->ignore();
+  if (confirmDiscard())
+    event->accept();
+  else
+    event->ignore();
 }
 
 void MainWindow::showMechanism() {
@@ -231,17 +240,19 @@ void MainWindow::showMechanism() {
     mech_panel_->setSensitivities({});
     return;
   }
-  mech_panel_->setSensitivities(m.sensitivities);  // computed by the document when the values changed
+  mech_panel_->setSensitivities(
+      m.sensitivities);  // computed by the document when the values changed
   const torque::Preset* preset = doc_->currentPreset();
   population_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
                                preset ? QString::fromStdString(preset->name) : QString(),
                                preset ? preset->mechanism : std::string(), doc_->mechanismValues());
-  rom_panel_->setTorqueLimits(preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
-                              doc_->torqueLimits(), true);
+  rom_panel_->setTorqueLimits(
+      preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
+      doc_->torqueLimits(), true);
   const QColor orange(0xff, 0x7f, 0x0e);
   plot_->setCurve("assist", tr("Assist"), toDegrees(m.theta_rad), m.torque_Nm, QPen(orange, 2.5));
-  plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad),
-                   m.metrics.peak.torque_Nm, orange);
+  plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad), m.metrics.peak.torque_Nm,
+                   orange);
 }
 
 QString MainWindow::summaryHtml() const {
@@ -251,11 +262,13 @@ QString MainWindow::summaryHtml() const {
   auto row = [](const QString& name, const QString& value) {
     return QString("<tr><td>%1</td><td align='right'><b>%2</b></td></tr>").arg(name, value);
   };
-  QString load = "<table cellspacing='3'>" +
-                 row(tr("Peak load"), tr("%1 N·m at %2°").arg(r.peak.torque_Nm, 0, 'f', 2)
-                                          .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)) +
-                 row(tr("Device target (50 % at 90°)"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2)) +
-                 row(tr("Arm inertia"), tr("%1 kg·m²").arg(r.inertia_kgm2, 0, 'f', 3)) + "</table>";
+  QString load =
+      "<table cellspacing='3'>" +
+      row(tr("Peak load"), tr("%1 N·m at %2°")
+                               .arg(r.peak.torque_Nm, 0, 'f', 2)
+                               .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)) +
+      row(tr("Device target (50 % at 90°)"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2)) +
+      row(tr("Arm inertia"), tr("%1 kg·m²").arg(r.inertia_kgm2, 0, 'f', 3)) + "</table>";
   QString segments = "<table cellspacing='3'><tr><th></th><th>mass</th><th>length</th></tr>";
   const char* names[] = {"Upper arm", "Forearm", "Hand"};
   for (int i = 0; i < 3; ++i)
@@ -276,19 +289,29 @@ QString MainWindow::summaryHtml() const {
       text += (text.isEmpty() ? "" : ", ") +
               tr("%1–%2°").arg(radToDeg(z.from_rad), 0, 'f', 0).arg(radToDeg(z.to_rad), 0, 'f', 0);
     }
-    assist = "<table cellspacing='3'>" +
-             row(tr("Peak assist"), tr("%1 N·m").arg(mt.peak.torque_Nm, 0, 'f', 2)) +
-             row(tr("PATA"), tr("%1°").arg(radToDeg(mt.peak.angle_rad), 0, 'f', 1)) +
-             (mt.critical_rad ? row(tr("Critical angle θc"), tr("%1°").arg(radToDeg(*mt.critical_rad), 0, 'f', 1)) : QString()) +
-             (m.assist_at_pata ? row(tr("Assist at PATA"), tr("%1 % of the load").arg(100.0 * *m.assist_at_pata, 0, 'f', 0)) : QString()) +
-             row(tr("Zero torque"), zeros.isEmpty() ? tr("none") : zeros) +
-             (negative.isEmpty() ? QString() : row(tr("Pulls the arm down"), negative)) +
-             row(tr("Max spring energy"), tr("%1 J").arg(mt.max_energy_J, 0, 'f', 2)) + "</table>";
+    assist =
+        "<table cellspacing='3'>" +
+        row(tr("Peak assist"), tr("%1 N·m").arg(mt.peak.torque_Nm, 0, 'f', 2)) +
+        row(tr("PATA"), tr("%1°").arg(radToDeg(mt.peak.angle_rad), 0, 'f', 1)) +
+        (mt.critical_rad
+             ? row(tr("Critical angle θc"), tr("%1°").arg(radToDeg(*mt.critical_rad), 0, 'f', 1))
+             : QString()) +
+        (m.assist_at_pata ? row(tr("Assist at PATA"),
+                                tr("%1 % of the load").arg(100.0 * *m.assist_at_pata, 0, 'f', 0))
+                          : QString()) +
+        row(tr("Zero torque"), zeros.isEmpty() ? tr("none") : zeros) +
+        (negative.isEmpty() ? QString() : row(tr("Pulls the arm down"), negative)) +
+        row(tr("Max spring energy"), tr("%1 J").arg(mt.max_energy_J, 0, 'f', 2)) + "</table>";
   }
   return "<table width='100%'><tr>"
-         "<td valign='top' width='34%'><h3>Arm load</h3>" + load + "</td>"
-         "<td valign='top' width='33%'><h3>Segments</h3>" + segments + "</td>"
-         "<td valign='top' width='33%'><h3>Assist</h3>" + assist + "</td></tr></table>";
+         "<td valign='top' width='34%'><h3>Arm load</h3>" +
+         load +
+         "</td>"
+         "<td valign='top' width='33%'><h3>Segments</h3>" +
+         segments +
+         "</td>"
+         "<td valign='top' width='33%'><h3>Assist</h3>" +
+         assist + "</td></tr></table>";
 }
 
 void MainWindow::updateTitle() {
@@ -301,16 +324,20 @@ void MainWindow::updateTitle() {
 void MainWindow::showResult() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
-  if (rom_panel_->design() != doc_->project().rom_design) rom_panel_->setDesign(doc_->project().rom_design);
-  if (doc_->versions().rom_design != shown_rom_version_) {  // the map is redrawn only when it changed
+  if (rom_panel_->design() != doc_->project().rom_design)
+    rom_panel_->setDesign(doc_->project().rom_design);
+  if (doc_->versions().rom_design !=
+      shown_rom_version_) {  // the map is redrawn only when it changed
     shown_rom_version_ = doc_->versions().rom_design;
     const RomResult& rom = doc_->romResult();
     rom_panel_->setRomResult(rom.map, rom.ranges, rom.safety, rom.error);
   }
   measure_panel_->setDesign(doc_->project().rom_design);
   try {  // checked when the project was read; the panel follows undo, redo and open
-    const control::ControllerSettings want = control::controllerSettingsFrom(doc_->project().controller);
-    if (control::toMap(controller_panel_->settings()) != control::toMap(want)) controller_panel_->setSettings(want);
+    const control::ControllerSettings want =
+        control::controllerSettingsFrom(doc_->project().controller);
+    if (control::toMap(controller_panel_->settings()) != control::toMap(want))
+      controller_panel_->setSettings(want);
   } catch (const InputError&) {
   }
   updateTitle();
@@ -320,9 +347,11 @@ void MainWindow::showResult() {
     statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
     return;
   }
-  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text), false);
+  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
+                     false);
   const std::vector<double> theta_deg = toDegrees(r.theta_rad);
-  plot_->setCurve("load", tr("Arm load"), theta_deg, r.torque_Nm, QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
+  plot_->setCurve("load", tr("Arm load"), theta_deg, r.torque_Nm,
+                  QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
   std::vector<double> half(r.torque_Nm.size());
   for (std::size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * r.torque_Nm[i];
   QPen half_pen(QColor(0x1f, 0x77, 0xb4), 1.5, Qt::DashLine);
@@ -333,7 +362,9 @@ void MainWindow::showResult() {
                    QColor(0xd6, 0x27, 0x28));
   showMechanism();
   summary_->setText(summaryHtml());
-  statusBar()->showMessage(tr("Wearer %1 m, %2 kg").arg(r.wearer.spec.height_m, 0, 'f', 2).arg(r.wearer.spec.mass_kg, 0, 'f', 1));
+  statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
+                               .arg(r.wearer.spec.height_m, 0, 'f', 2)
+                               .arg(r.wearer.spec.mass_kg, 0, 'f', 1));
 }
 
 }  // namespace exo::studio

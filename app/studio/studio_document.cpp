@@ -4,8 +4,8 @@
 
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
-#include "exo/rom/design.hpp"
 #include "exo/common/units.hpp"
+#include "exo/rom/design.hpp"
 
 namespace exo::studio {
 
@@ -15,7 +15,8 @@ namespace {
 // into one step, so holding an arrow key on a spin box undoes in one go.
 class EditCommand : public QUndoCommand {
  public:
-  EditCommand(StudioDocument* doc, config::Project before, config::Project after, const QString& what)
+  EditCommand(StudioDocument* doc, config::Project before, config::Project after,
+              const QString& what)
       : doc_(doc), before_(std::move(before)), after_(std::move(after)), what_(what) {
     setText(what);
   }
@@ -81,13 +82,16 @@ bool StudioDocument::open(const QString& path, QString* error) {
 bool StudioDocument::save(const QString& path, QString* error) {
   if (!loadResult().error.empty()) {  // never write a project that could not be opened again
     if (error)
-      *error = tr("The project has an input error and was not saved: %1").arg(QString::fromStdString(loadResult().error));
+      *error = tr("The project has an input error and was not saved: %1")
+                   .arg(QString::fromStdString(loadResult().error));
     return false;
   }
   try {
     rom::checkRomDesign(project_.rom_design);  // the reader refuses what this refuses
   } catch (const InputError& e) {
-    if (error) *error = tr("The range-of-motion design has an input error and was not saved: %1").arg(e.what());
+    if (error)
+      *error =
+          tr("The range-of-motion design has an input error and was not saved: %1").arg(e.what());
     return false;
   }
   try {
@@ -109,11 +113,17 @@ void StudioDocument::reset() {
   emit fileChanged();
 }
 
-bool StudioDocument::isModified() const { return !undo_->isClean(); }
+bool StudioDocument::isModified() const {
+  return !undo_->isClean();
+}
 
-const torque::Preset* StudioDocument::currentPreset() const { return results_.preset(); }
+const torque::Preset* StudioDocument::currentPreset() const {
+  return results_.preset();
+}
 
-torque::ParamValues StudioDocument::mechanismValues() const { return results_.mechanismValues(); }
+torque::ParamValues StudioDocument::mechanismValues() const {
+  return results_.mechanismValues();
+}
 
 namespace {
 // `base` with its mechanism set to `preset` and `values` (SI, params() order), keyed by name.
@@ -124,7 +134,8 @@ config::Project setMechanism(config::Project base, const torque::Preset& preset,
   m.preset = preset.name;
   const auto mech = torque::makeMechanism(preset.mechanism);
   const auto& metas = mech->params();
-  for (std::size_t i = 0; i < metas.size() && i < values.size(); ++i) m.params[metas[i].key] = values[i];
+  for (std::size_t i = 0; i < metas.size() && i < values.size(); ++i)
+    m.params[metas[i].key] = values[i];
   base.mechanism = std::move(m);
   return base;
 }

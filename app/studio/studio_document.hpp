@@ -47,7 +47,8 @@ class StudioDocument : public QObject {
   /// The project's mechanism values in params() order (empty without a mechanism).
   torque::ParamValues mechanismValues() const;
   /// The project with the mechanism set to `preset` and `values` (SI, params() order).
-  config::Project withMechanism(const torque::Preset& preset, const torque::ParamValues& values) const;
+  config::Project withMechanism(const torque::Preset& preset,
+                                const torque::ParamValues& values) const;
   /// The built-in default project: default wearer, default device (the HIT-POSE pulley preset
   /// when present, else the first preset).
   config::Project defaultProject() const;
@@ -74,7 +75,6 @@ class StudioDocument : public QObject {
   void fileChanged();
 
  private:
-
   std::vector<torque::Preset> presets_;
   config::Project project_;
   project::Results results_{&presets_};

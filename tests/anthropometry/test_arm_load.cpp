@@ -10,7 +10,9 @@
 using namespace exo;
 
 namespace {
-Wearer defaultWearer() { return makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}); }
+Wearer defaultWearer() {
+  return makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009});
+}
 }  // namespace
 
 // SPEC table III (seed 002): tau_d = 0.5 tau_load(90 deg), straight arm, no tool, within 2 %.
@@ -30,14 +32,15 @@ INSTANTIATE_TEST_SUITE_P(Seed002, TableIII,
                          ::testing::Values(TableIIIRow{85, 1.75, 6.30}, TableIIIRow{66, 1.88, 5.26},
                                            TableIIIRow{65, 1.65, 4.55}, TableIIIRow{68, 1.70, 4.90},
                                            TableIIIRow{77, 1.75, 5.71}),
-                         [](const auto& p) { return "W" + std::to_string(static_cast<int>(p.param.mass_kg)); });
+                         [](const auto& p) {
+                           return "W" + std::to_string(static_cast<int>(p.param.mass_kg));
+                         });
 
 TEST(ArmLoad, StraightArmFormulaEqualsGeneralModelAtZeroElbowFlexion) {
   const Wearer w = defaultWearer();
   const auto& s = w.segments;
   // g sin(theta) sum m_i d_i, with d_i the COM distance from the shoulder along the straight arm.
-  const double moment = s[0].mass_kg * s[0].com_m +
-                        s[1].mass_kg * (s[0].length_m + s[1].com_m) +
+  const double moment = s[0].mass_kg * s[0].com_m + s[1].mass_kg * (s[0].length_m + s[1].com_m) +
                         s[2].mass_kg * (s[0].length_m + s[1].length_m + s[2].com_m);
   const double tool = 2.0, dt = 0.65;
   LoadCase load;
@@ -53,7 +56,8 @@ TEST(ArmLoad, StraightArmFormulaEqualsGeneralModelAtZeroElbowFlexion) {
 TEST(ArmLoad, StraightArmWithoutToolIsSymmetricAbout90Degrees) {
   const Wearer w = defaultWearer();
   for (double d = 0.0; d <= 90.0; d += 1.0)
-    EXPECT_NEAR(calcLoadTorque(w, {}, degToRad(90.0 - d)), calcLoadTorque(w, {}, degToRad(90.0 + d)), 1e-12);
+    EXPECT_NEAR(calcLoadTorque(w, {}, degToRad(90.0 - d)),
+                calcLoadTorque(w, {}, degToRad(90.0 + d)), 1e-12);
   const LoadPeak p = calcLoadPeak(calcLoadMoments(w, {}));
   EXPECT_NEAR(radToDeg(p.angle_rad), 90.0, 1e-9);
 }
@@ -116,8 +120,10 @@ TEST(ArmLoad, InertiaOfAStraightArmIsTheParallelAxisSum) {
 // segment sum gives tau_load(90) = 10.30 N m, de Leva 10.17 N m: de Leva's lighter arm (4.94 %
 // against 5.0 % of body mass) with its more distal upper-arm COM nearly cancel. Within 2 %.
 TEST(ArmLoad, WinterVersusDeLevaForOneWearer) {
-  const double winter = calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}), {}, kPi / 2);
-  const double deleva = calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::DeLeva1996}), {}, kPi / 2);
+  const double winter =
+      calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}), {}, kPi / 2);
+  const double deleva =
+      calcLoadTorque(makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::DeLeva1996}), {}, kPi / 2);
   EXPECT_NEAR(winter, 10.30, 0.005);
   EXPECT_NEAR(deleva, 10.17, 0.005);
   EXPECT_NEAR(deleva / winter, 1.0, 0.02);
@@ -141,11 +147,22 @@ TEST_P(LoadBadInput, IsRejectedNamingTheField) {
 }
 
 namespace {
-LoadCase withElbow(double v) { LoadCase l; l.elbow_flexion_rad = v; return l; }
-LoadCase withTool(double m, std::optional<double> d = std::nullopt) {
-  LoadCase l; l.tool_mass_kg = m; l.tool_distance_m = d; return l;
+LoadCase withElbow(double v) {
+  LoadCase l;
+  l.elbow_flexion_rad = v;
+  return l;
 }
-LoadCase withDevice(double m, double d) { LoadCase l; l.device_masses.push_back({"cuff", m, d}); return l; }
+LoadCase withTool(double m, std::optional<double> d = std::nullopt) {
+  LoadCase l;
+  l.tool_mass_kg = m;
+  l.tool_distance_m = d;
+  return l;
+}
+LoadCase withDevice(double m, double d) {
+  LoadCase l;
+  l.device_masses.push_back({"cuff", m, d});
+  return l;
+}
 const double kNan = std::nan("");
 const double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
@@ -156,16 +173,21 @@ std::string badLoadName(const ::testing::TestParamInfo<BadLoad>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllFields, LoadBadInput,
-    ::testing::Values(BadLoad{"elbow_flexion_rad", withElbow(kNan)}, BadLoad{"elbow_flexion_rad", withElbow(-0.1)},
-                      BadLoad{"elbow_flexion_rad", withElbow(degToRad(170))}, BadLoad{"elbow_flexion_rad", withElbow(kInf)},
-                      BadLoad{"tool_mass_kg", withTool(kNan)}, BadLoad{"tool_mass_kg", withTool(-1)},
-                      BadLoad{"tool_mass_kg", withTool(300)}, BadLoad{"tool_mass_kg", withTool(kInf)},
-                      BadLoad{"tool_distance_m", withTool(1, kNan)}, BadLoad{"tool_distance_m", withTool(1, 0.0)},
-                      BadLoad{"tool_distance_m", withTool(1, -0.5)}, BadLoad{"tool_distance_m", withTool(1, 7.0)},
-                      BadLoad{"device_mass_kg", withDevice(kNan, 0.1)}, BadLoad{"device_mass_kg", withDevice(-0.1, 0.1)},
-                      BadLoad{"device_mass_kg", withDevice(50, 0.1)}, BadLoad{"device_distance_m", withDevice(0.1, kNan)},
-                      BadLoad{"device_distance_m", withDevice(0.1, -0.01)},
-                      BadLoad{"device_distance_m", withDevice(0.1, 0.45)}),  // past the elbow
+    ::testing::Values(
+        BadLoad{"elbow_flexion_rad", withElbow(kNan)},
+        BadLoad{"elbow_flexion_rad", withElbow(-0.1)},
+        BadLoad{"elbow_flexion_rad", withElbow(degToRad(170))},
+        BadLoad{"elbow_flexion_rad", withElbow(kInf)}, BadLoad{"tool_mass_kg", withTool(kNan)},
+        BadLoad{"tool_mass_kg", withTool(-1)}, BadLoad{"tool_mass_kg", withTool(300)},
+        BadLoad{"tool_mass_kg", withTool(kInf)}, BadLoad{"tool_distance_m", withTool(1, kNan)},
+        BadLoad{"tool_distance_m", withTool(1, 0.0)}, BadLoad{"tool_distance_m", withTool(1, -0.5)},
+        BadLoad{"tool_distance_m", withTool(1, 7.0)},
+        BadLoad{"device_mass_kg", withDevice(kNan, 0.1)},
+        BadLoad{"device_mass_kg", withDevice(-0.1, 0.1)},
+        BadLoad{"device_mass_kg", withDevice(50, 0.1)},
+        BadLoad{"device_distance_m", withDevice(0.1, kNan)},
+        BadLoad{"device_distance_m", withDevice(0.1, -0.01)},
+        BadLoad{"device_distance_m", withDevice(0.1, 0.45)}),  // past the elbow
     badLoadName);
 
 TEST(AngleGrid, CoversTheRangeInclusiveAndRejectsBadSteps) {

@@ -37,7 +37,8 @@ TEST_P(WearerBadInput, IsRejectedNamingFieldValueAndRange) {
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(e.field(), b.field);
-    EXPECT_NE(msg.find(std::string("(") + b.field + ") = " + b.value_text), std::string::npos) << msg;
+    EXPECT_NE(msg.find(std::string("(") + b.field + ") = " + b.value_text), std::string::npos)
+        << msg;
     const std::string range = std::string(b.field) == "height_m" ? "1.2 to 2.3 m" : "30 to 250 kg";
     EXPECT_NE(msg.find(range), std::string::npos) << msg;
   }
@@ -46,19 +47,15 @@ TEST_P(WearerBadInput, IsRejectedNamingFieldValueAndRange) {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 INSTANTIATE_TEST_SUITE_P(
     AllFields, WearerBadInput,
-    ::testing::Values(BadWearer{std::nan(""), 70, "height_m", "nan"},
-                      BadWearer{kInf, 70, "height_m", "inf"},
-                      BadWearer{-kInf, 70, "height_m", "-inf"},
-                      BadWearer{0.0, 70, "height_m", "0"},
-                      BadWearer{-1.75, 70, "height_m", "-1.75"},
-                      BadWearer{175.0, 70, "height_m", "175"},  // centimetres by mistake
-                      BadWearer{1.19, 70, "height_m", "1.19"},
-                      BadWearer{1.75, std::nan(""), "mass_kg", "nan"},
-                      BadWearer{1.75, kInf, "mass_kg", "inf"},
-                      BadWearer{1.75, 0.0, "mass_kg", "0"},
-                      BadWearer{1.75, -70.0, "mass_kg", "-70"},
-                      BadWearer{1.75, 700.0, "mass_kg", "700"},
-                      BadWearer{1.75, 29.9, "mass_kg", "29.9"}),
+    ::testing::Values(
+        BadWearer{std::nan(""), 70, "height_m", "nan"}, BadWearer{kInf, 70, "height_m", "inf"},
+        BadWearer{-kInf, 70, "height_m", "-inf"}, BadWearer{0.0, 70, "height_m", "0"},
+        BadWearer{-1.75, 70, "height_m", "-1.75"},
+        BadWearer{175.0, 70, "height_m", "175"},  // centimetres by mistake
+        BadWearer{1.19, 70, "height_m", "1.19"}, BadWearer{1.75, std::nan(""), "mass_kg", "nan"},
+        BadWearer{1.75, kInf, "mass_kg", "inf"}, BadWearer{1.75, 0.0, "mass_kg", "0"},
+        BadWearer{1.75, -70.0, "mass_kg", "-70"}, BadWearer{1.75, 700.0, "mass_kg", "700"},
+        BadWearer{1.75, 29.9, "mass_kg", "29.9"}),
     [](const auto& p) { return std::string(p.param.field) + "_" + std::to_string(p.index); });
 
 TEST(Wearer, RangeEndsAreAccepted) {

@@ -7,7 +7,6 @@
 // HOME and XDG_DATA_HOME point at a temporary directory (and test-mode standard paths are on,
 // qt_test_main.hpp), so the studio's key pair is never created in the real home.
 
-#include <QUndoStack>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -17,6 +16,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -143,7 +143,8 @@ class TestControllerView : public QObject {
       if (t.kind != "switch" || t.to_mode != t.from_mode + 1 || t.from_mode < 1) continue;
       QVERIFY2(t.reached, t.ended.c_str());
       const double step_mm = yAt(actual, t.reached_s + 0.5) - yAt(actual, t.start_s);
-      QVERIFY2(std::abs(step_mm - torque::kLevelStep_m * 1e3) < 0.01, qPrintable(QString::number(step_mm)));
+      QVERIFY2(std::abs(step_mm - torque::kLevelStep_m * 1e3) < 0.01,
+               qPrintable(QString::number(step_mm)));
       ++steps;
     }
     QCOMPARE(steps, 2);  // 1 -> 2 and 2 -> 3
@@ -161,7 +162,8 @@ class TestControllerView : public QObject {
       }
     QVERIFY(free_samples > 100);
     // ... and at level 3 it is positive.
-    QVERIFY(*std::max_element(s.assist_torque_Nm.begin(), s.assist_torque_Nm.end()) > r.target_torque_Nm);
+    QVERIFY(*std::max_element(s.assist_torque_Nm.begin(), s.assist_torque_Nm.end()) >
+            r.target_torque_Nm);
 
     // The summary sets the figures beside seed 002's.
     const QString sum = c->summary()->text();
@@ -193,7 +195,8 @@ class TestControllerView : public QObject {
     QVERIFY(!c->outcome()->result);
     const QString msg = c->message()->text();
     QVERIFY(msg.contains("unstable"));
-    QVERIFY2(msg.contains(QString::fromStdString(expected.summary).toHtmlEscaped()), qPrintable(msg));
+    QVERIFY2(msg.contains(QString::fromStdString(expected.summary).toHtmlEscaped()),
+             qPrintable(msg));
     QVERIFY(!c->armPlot()->curve("arm"));
     QVERIFY(!c->nutPlot()->curve("actual"));
     QVERIFY(!c->torquePlot()->curve("assist"));
@@ -258,8 +261,10 @@ class TestControllerView : public QObject {
     QVERIFY(res.key_created);
     QCOMPARE(res.device_kind, QString("semi_active"));
     // The secret key is private (0600), the public key is where the message says.
-    const auto perms = std::filesystem::status((keys + "/device-signing.key").toStdString()).permissions();
-    QCOMPARE(perms & std::filesystem::perms::all, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    const auto perms =
+        std::filesystem::status((keys + "/device-signing.key").toStdString()).permissions();
+    QCOMPARE(perms & std::filesystem::perms::all,
+             std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
     QVERIFY(res.message().contains(res.public_key_path));
     QVERIFY(QFileInfo::exists(res.public_key_path));
     // The status bar names the file and its SHA-256.
@@ -279,10 +284,13 @@ class TestControllerView : public QObject {
     const config::DeviceConfig& cfg = *back.config;
     QCOMPARE(cfg.levels.size(), std::size_t{3});
     // Levels 6 mm apart, as the controller view's nut plot shows them.
-    QVERIFY(std::abs(cfg.levels[1].nut_travel_m - cfg.levels[0].nut_travel_m - torque::kLevelStep_m) < 1e-9);
+    QVERIFY(std::abs(cfg.levels[1].nut_travel_m - cfg.levels[0].nut_travel_m -
+                     torque::kLevelStep_m) < 1e-9);
     // The file carries the gains the view previews (D-STUDIO-CONTROL-2).
     // Reals are stored with 9 significant digits (canonical_json.hpp): relative 1e-8.
-    auto same = [](double file, double view) { return std::abs(file - view) <= 1e-8 * std::abs(view); };
+    auto same = [](double file, double view) {
+      return std::abs(file - view) <= 1e-8 * std::abs(view);
+    };
     QVERIFY(same(cfg.controller->kp_A_per_rad, c->loop().kp_A_per_rad));
     QVERIFY(same(cfg.controller->ki_A_per_rad_s, c->loop().ki_A_per_rad_s));
     QVERIFY(same(cfg.controller->kd_A_s_per_rad, c->loop().kd_A_s_per_rad));
@@ -307,7 +315,8 @@ class TestControllerView : public QObject {
     QCOMPARE(check.exitCode(), 0);
     const config::KeyPaths other = config::keyPathsIn(dir.filePath("other").toStdString());
     config::writeKeyPair(other, config::generateKeyPair(), false);
-    check.start(EXOSTUDIO_DEVICE_CHECK, {path, "--pubkey", QString::fromStdString(other.public_path)});
+    check.start(EXOSTUDIO_DEVICE_CHECK,
+                {path, "--pubkey", QString::fromStdString(other.public_path)});
     QVERIFY(check.waitForFinished(30000));
     QCOMPARE(check.exitCode(), static_cast<int>(config::ReadStatus::BadSignature));
 #endif
@@ -330,7 +339,8 @@ class TestControllerView : public QObject {
     const config::ReadResult back = config::readConfigFile(path.toStdString(), opt);
     QVERIFY(back.ok());
     QVERIFY(back.config->settings);
-    QCOMPARE(*back.config->settings->beta_slot, config::betaSlotForBeta(*back.config->settings->beta_rad));
+    QCOMPARE(*back.config->settings->beta_slot,
+             config::betaSlotForBeta(*back.config->settings->beta_rad));
   }
 
   void theSettingsArePartOfTheProjectWithUndoAndFile() {
@@ -381,7 +391,8 @@ class TestControllerView : public QObject {
     QVERIFY2(changed.written, qPrintable(changed.message()));
     QCOMPARE(readFile(changed.previous_path.toStdString()), first_bytes);
     QVERIFY2(!changed.changes.isEmpty(), qPrintable(changed.message()));
-    QVERIFY2(changed.changes.join("\n").contains("pretension"), qPrintable(changed.changes.join("\n")));
+    QVERIFY2(changed.changes.join("\n").contains("pretension"),
+             qPrintable(changed.changes.join("\n")));
     QVERIFY(w.deviceExporter()->lastDialog()->informativeText().contains(changed.changes.front()));
     // A file that was no configuration: kept all the same, and said so.
     writeFileAtomic(path.toStdString(), "not a device file");
@@ -418,7 +429,8 @@ class TestControllerView : public QObject {
     QVERIFY(box);
     QVERIFY(!box->isModal());
     QVERIFY(box->windowTitle().contains("refused"));
-    for (const auto& r : reasons) QVERIFY2(box->informativeText().contains(QString::fromStdString(r)), r.c_str());
+    for (const auto& r : reasons)
+      QVERIFY2(box->informativeText().contains(QString::fromStdString(r)), r.c_str());
     QVERIFY(w.statusBar()->currentMessage().contains("refused"));
     QVERIFY(!QFileInfo::exists(dir.filePath("keys")));  // nothing was signed, no key was made
   }

@@ -2,8 +2,8 @@
 
 #include <QComboBox>
 #include <QLabel>
-#include <QPushButton>
 #include <QLineSeries>
+#include <QPushButton>
 #include <QScatterSeries>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -13,17 +13,17 @@
 #include "exo/common/check.hpp"
 #include "exo/rom/design.hpp"
 
+#include <QTabWidget>
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
-#include "exo/widgets/curve_plot.hpp"
-#include "exo/widgets/mechanism_panel.hpp"
-#include "exo/widgets/rom_panel.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/torque_limits.hpp"
-#include <QTabWidget>
-#include "exo/widgets/param_form.hpp"
 #include "exo/torque/metrics.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/param_form.hpp"
+#include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
@@ -107,7 +107,8 @@ class TestStudio : public QObject {
     QVERIFY(message->isVisible());
     QVERIFY(message->text().contains("fit range"));
     QVERIFY(message->text().contains("Bowden"));
-    QCOMPARE(QString::fromStdString(w.document()->loadResult().warnings.front().code), QString("outside_fit_range"));
+    QCOMPARE(QString::fromStdString(w.document()->loadResult().warnings.front().code),
+             QString("outside_fit_range"));
     QVERIFY(qAbs(maxY(w.plot()->curve("load")) -
                  calcLoadTorque(makeWearer({1.95, 70.0}), {}, kPi / 2)) < 1e-6);
   }
@@ -259,7 +260,8 @@ class TestStudio : public QObject {
     studio::MainWindow w;
     widgets::MechanismPanel* panel = w.mechanismPanel();
     QVERIFY(panel->preset().mechanism == "pulley");  // the default device
-    auto* task = w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle_rad");  // the Task group
+    auto* task =
+        w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle_rad");  // the Task group
     task->setValue(110.0);
     QVERIFY(panel->solveBetaButton()->text().contains("110"));
     panel->solveBetaButton()->click();
@@ -269,7 +271,8 @@ class TestStudio : public QObject {
     task->setValue(175.0);  // clamped to 170: beyond what beta reaches
     panel->solveBetaButton()->click();
     auto* message = panel->findChild<QLabel*>("mechanism_message");
-    QVERIFY2(message->text().contains("91.6"), qPrintable(message->text()));  // names the reachable range
+    QVERIFY2(message->text().contains("91.6"),
+             qPrintable(message->text()));  // names the reachable range
   }
 
   void theMotorisedLowLevelFollowsTheWearer() {
@@ -285,7 +288,8 @@ class TestStudio : public QObject {
     const double expected = calcTargetTorque(makeWearer({1.75, 85.0}));  // table III: 6.30
     QVERIFY(qAbs(tau->valueSi() - expected) < 1e-9);
     // Level 1 peaks at tau_d (seed 002 table III), within the 0.5 deg plot grid.
-    QVERIFY(qAbs(w.document()->mechanismResult().metrics.peak.torque_Nm - expected) < 0.01 * expected);
+    QVERIFY(qAbs(w.document()->mechanismResult().metrics.peak.torque_Nm - expected) <
+            0.01 * expected);
   }
 
   void theRangeOfMotionViewShowsTheChosenDesignBesideTheMeasuredRom() {
@@ -300,9 +304,10 @@ class TestStudio : public QObject {
     QVERIFY(rom->summary()->text().contains(QString::number(sagittal, 'f', 1) + "°"));
     QVERIFY(rom->summary()->text().contains("164.5"));  // measured with HIT-POSE
     const QString before = rom->summary()->text();
-    rom->form()->editor("phi_rad")->setValue(0.0);      // a smaller pitch shrinks the ROM
+    rom->form()->editor("phi_rad")->setValue(0.0);  // a smaller pitch shrinks the ROM
     QVERIFY(rom->summary()->text() != before);
-    QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <= degToRad(sagittal) + 1e-9);
+    QVERIFY(rom::calcRomRanges(rom->design(), {}).sagittal_max.angle_rad <=
+            degToRad(sagittal) + 1e-9);
   }
 
   void theGeneratorPanelShowsWhatOneStepOfEachEditorDoes() {
@@ -347,13 +352,16 @@ class TestStudio : public QObject {
     widgets::RomPanel* rom = w.romPanel();
     // The default pulley assists everywhere; the safety line sits at the wearer's elevation for
     // the exoskeleton's 170 deg.
-    QVERIFY2(rom->summary()->text().contains("No torque from pulley_hit_pose"), qPrintable(rom->summary()->text()));
+    QVERIFY2(rom->summary()->text().contains("No torque from pulley_hit_pose"),
+             qPrintable(rom->summary()->text()));
     QVERIFY(rom->summary()->text().contains("nowhere"));
-    const rom::SafetyCheck safety = rom::calcSafetyCheck(rom->design(), rom::calcRomRanges(rom->design(), {}));
+    const rom::SafetyCheck safety =
+        rom::calcSafetyCheck(rom->design(), rom::calcRomRanges(rom->design(), {}));
     const QLineSeries* line = rom->plot()->curve("safety");
     QVERIFY(line);
     QVERIFY(qAbs(line->at(0).y() - radToDeg(safety.wearer_limit_rad)) < 1e-9);
-    QVERIFY(rom->summary()->text().contains(QString::number(radToDeg(safety.wearer_limit_rad), 'f', 1) + "°</b>"));
+    QVERIFY(rom->summary()->text().contains(
+        QString::number(radToDeg(safety.wearer_limit_rad), 'f', 1) + "°</b>"));
     // The spring-cam preset gives no torque from about 141.5 deg of the joint on.
     auto* box = w.mechanismPanel()->findChild<QComboBox*>("preset");
     box->setCurrentIndex(box->findData(QString("spring_cam")));
@@ -363,11 +371,15 @@ class TestStudio : public QObject {
     QVERIFY(!m.metrics.zones.empty());
     const torque::Zone& last = m.metrics.zones.back();
     QCOMPARE(QString::fromStdString(last.kind), QString("zero"));
-    const rom::ZeroTorqueZone at_wearer = rom::calcZoneAtWearer(rom->design(), last.from_rad, last.to_rad);
-    const QString expected = QString("%1–%2°").arg(radToDeg(at_wearer.wearer_from_rad), 0, 'f', 1)
+    const rom::ZeroTorqueZone at_wearer =
+        rom::calcZoneAtWearer(rom->design(), last.from_rad, last.to_rad);
+    const QString expected = QString("%1–%2°")
+                                 .arg(radToDeg(at_wearer.wearer_from_rad), 0, 'f', 1)
                                  .arg(radToDeg(at_wearer.wearer_to_rad), 0, 'f', 1);
-    QVERIFY2(rom->summary()->text().contains("No torque from spring_cam"), qPrintable(rom->summary()->text()));
-    QVERIFY2(rom->summary()->text().contains(expected), qPrintable(expected + " in " + rom->summary()->text()));
+    QVERIFY2(rom->summary()->text().contains("No torque from spring_cam"),
+             qPrintable(rom->summary()->text()));
+    QVERIFY2(rom->summary()->text().contains(expected),
+             qPrintable(expected + " in " + rom->summary()->text()));
     QVERIFY(last.from_rad > degToRad(130.0));  // the published curve: zero from about 145 deg
   }
 

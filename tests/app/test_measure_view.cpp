@@ -41,7 +41,9 @@ double degreesAfter(const QString& text, const QString& prefix) {
   return m.hasMatch() ? m.captured(1).toDouble() : std::nan("");
 }
 
-SyntheticScene smallScene() { return makeSmallScene(); }  // 40 px markers
+SyntheticScene smallScene() {
+  return makeSmallScene();
+}  // 40 px markers
 
 QString writePhoto(const QTemporaryDir& dir, const QString& name, const SyntheticScene& scene,
                    double shoulder_deg, double elbow_deg) {
@@ -55,7 +57,8 @@ QPointF rotated(QPointF v, double a) {
 }
 
 double angleBetweenDeg(QPointF a, QPointF b) {
-  return radToDeg(std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y())));
+  return radToDeg(
+      std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y())));
 }
 
 }  // namespace
@@ -69,7 +72,10 @@ class TestMeasureView : public QObject {
     MeasurePanel panel;
     panel.resize(1200, 800);
     panel.show();
-    struct Case { double shoulder, elbow; Facing facing; };
+    struct Case {
+      double shoulder, elbow;
+      Facing facing;
+    };
     for (const Case c : {Case{90.0, 30.0, Facing::Right}, Case{150.0, 60.0, Facing::Right},
                          Case{35.0, 75.0, Facing::Left}}) {
       SyntheticScene scene;  // the default 1280 x 960 demo view
@@ -78,7 +84,8 @@ class TestMeasureView : public QObject {
       panel.setupForm()->facingBox()->setCurrentIndex(c.facing == Facing::Right ? 0 : 1);
       QVERIFY2(panel.openMedia(path), qPrintable(panel.message()));
       // Issue 4: within 1 deg on clean images (the label rounds to 0.1 deg).
-      QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - c.shoulder) < 1.0);
+      QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") -
+                       c.shoulder) < 1.0);
       QVERIFY(std::abs(degreesAfter(panel.elbowLabel()->text(), "Elbow flexion") - c.elbow) < 1.0);
       QVERIFY(panel.message().isEmpty());
 
@@ -90,23 +97,30 @@ class TestMeasureView : public QObject {
       QCOMPARE(view->image().width(), 1280);
       QCOMPARE(view->markers().size(), std::size_t{3});
       double worst_corner = 0.0;
-      const auto truth = calcSyntheticMarkerCorners(scene, {degToRad(c.shoulder), degToRad(c.elbow)});
+      const auto truth =
+          calcSyntheticMarkerCorners(scene, {degToRad(c.shoulder), degToRad(c.elbow)});
       for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t k = 0; k < 4; ++k) {
           const QPointF d = view->markers()[i].corners[k] - QPointF(truth[i][k].x, truth[i][k].y);
           worst_corner = std::max(worst_corner, std::hypot(d.x(), d.y()));
           QVERIFY2(std::hypot(d.x(), d.y()) < 1.5,
-                   qPrintable(QString("marker %1 corner %2: (%3, %4) vs (%5, %6)").arg(i).arg(k)
-                                  .arg(view->markers()[i].corners[k].x()).arg(view->markers()[i].corners[k].y())
-                                  .arg(truth[i][k].x).arg(truth[i][k].y)));
+                   qPrintable(QString("marker %1 corner %2: (%3, %4) vs (%5, %6)")
+                                  .arg(i)
+                                  .arg(k)
+                                  .arg(view->markers()[i].corners[k].x())
+                                  .arg(view->markers()[i].corners[k].y())
+                                  .arg(truth[i][k].x)
+                                  .arg(truth[i][k].y)));
         }
       qInfo("[overlay] worst marker corner %.2f px", worst_corner);
       QCOMPARE(view->angles().size(), std::size_t{2});
       const auto& shoulder_arc = view->angles()[0];
       const QPointF upper_axis = view->markers()[1].axis;
       const QPointF forearm_axis = view->markers()[2].axis;
-      QVERIFY(angleBetweenDeg(rotated(shoulder_arc.from_axis, shoulder_arc.sweep_rad), upper_axis) < 1.0);
-      QVERIFY(angleBetweenDeg(rotated(view->angles()[1].from_axis, view->angles()[1].sweep_rad), forearm_axis) < 1.0);
+      QVERIFY(angleBetweenDeg(rotated(shoulder_arc.from_axis, shoulder_arc.sweep_rad), upper_axis) <
+              1.0);
+      QVERIFY(angleBetweenDeg(rotated(view->angles()[1].from_axis, view->angles()[1].sweep_rad),
+                              forearm_axis) < 1.0);
       QVERIFY(shoulder_arc.text.contains("shoulder"));
     }
   }
@@ -134,7 +148,8 @@ class TestMeasureView : public QObject {
     // Each plotted sample near its true angle: MJPG-compressed 6.7 px cells, 1.5 deg as the
     // core's own video test.
     for (int i = 0; i < shoulder->count(); ++i)
-      QVERIFY(std::abs(shoulder->at(i).y() - radToDeg(motion[static_cast<std::size_t>(i)].shoulder_rad)) < 1.5);
+      QVERIFY(std::abs(shoulder->at(i).y() -
+                       radToDeg(motion[static_cast<std::size_t>(i)].shoulder_rad)) < 1.5);
 
     // The known trajectory: maximum 160 deg at 1.5 s; first held 1 s window [3 s, 4 s) at 95 deg
     // (makeDemoMotion's contract). ROM within 1 deg (issue 4), time within 0.1 s (the median
@@ -153,7 +168,8 @@ class TestMeasureView : public QObject {
     const QLineSeries* task_line = panel.plot()->curve("task");  // the mean over the window
     QCOMPARE(task_line->at(0).x(), 3.0);
     QCOMPARE(task_line->at(1).x(), 4.0);
-    QVERIFY(std::abs(task_line->at(0).y() - degreesAfter(task, "Task angle")) <= 0.05);  // label rounding
+    QVERIFY(std::abs(task_line->at(0).y() - degreesAfter(task, "Task angle")) <=
+            0.05);  // label rounding
     // Beside the design's simulated ROM (default = the chosen design) and HIT-POSE's 164.5 deg.
     const double sim = radToDeg(rom::calcRomRanges(rom::RomDesign{}, {}).sagittal_max.angle_rad);
     QVERIFY2(rom.contains(QString::number(sim, 'f', 1) + "°"), qPrintable(rom));
@@ -172,7 +188,8 @@ class TestMeasureView : public QObject {
     panel.resize(1200, 800);
     panel.show();
     QVERIFY(panel.openMedia(writePhoto(dir, "good.png", smallScene(), 120.0, 20.0)));
-    QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - 120.0) < 1.0);
+    QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - 120.0) <
+            1.0);
 
     // A photo without markers: the error, no angle, no overlay; the photo stays for picking.
     QImage blank(640, 480, QImage::Format_RGB32);
@@ -213,7 +230,8 @@ class TestMeasureView : public QObject {
     QVERIFY(panel.openMedia(writePhoto(dir, "id7.png", other, 80.0, 45.0)));
     QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - 80.0) < 1.0);
     QVERIFY(panel.elbowLabel()->text().contains("not measured"));
-    QVERIFY2(panel.message().contains("forearm marker (DICT_4X4_50 id 2) not found"), qPrintable(panel.message()));
+    QVERIFY2(panel.message().contains("forearm marker (DICT_4X4_50 id 2) not found"),
+             qPrintable(panel.message()));
     QVERIFY(panel.message().contains("other ids seen: 7"));
     panel.setupForm()->idBox(MarkedSegment::Forearm)->setValue(7);  // re-measures at once
     QVERIFY(std::abs(degreesAfter(panel.elbowLabel()->text(), "Elbow flexion") - 45.0) < 1.0);
@@ -238,7 +256,8 @@ class TestMeasureView : public QObject {
     QVERIFY(s > 0.3 && s < 1.0);  // the photo is shown scaled down
     // The joints of the scene (synthetic_view.cpp's geometry): hip straight below the shoulder,
     // elbow along the upper arm turned forward (+x) by the flexion, wrist further by the elbow.
-    const double k = scene.px_per_m, a = degToRad(shoulder_deg), b = degToRad(shoulder_deg + elbow_deg);
+    const double k = scene.px_per_m, a = degToRad(shoulder_deg),
+                 b = degToRad(shoulder_deg + elbow_deg);
     const QPointF sh(scene.shoulder_px.x, scene.shoulder_px.y);
     const QPointF hip = sh + QPointF(0.0, k * scene.trunk_m);
     const QPointF elbow = sh + k * scene.upper_arm_m * QPointF(std::sin(a), std::cos(a));
@@ -251,7 +270,8 @@ class TestMeasureView : public QObject {
     const double e = 0.5 * std::sqrt(2.0) / s;  // D-STUDIO-MEASURE-4
     auto tolerance = [&](QPointF p, QPointF v, QPointF q) {
       const QPointF d1 = p - v, d2 = q - v;
-      return radToDeg(2.0 * e / std::hypot(d1.x(), d1.y()) + 2.0 * e / std::hypot(d2.x(), d2.y())) + 0.05;
+      return radToDeg(2.0 * e / std::hypot(d1.x(), d1.y()) + 2.0 * e / std::hypot(d2.x(), d2.y())) +
+             0.05;
     };
     auto click = [&](QPointF image_px) {
       const QPoint w = view->imageToWidget(image_px).toPoint();  // rounds to the nearest pixel
@@ -276,8 +296,10 @@ class TestMeasureView : public QObject {
     const double tol = tolerance(hip, sh, elbow);
     qInfo("[pick] scale %.3f screen px per image px, tolerance %.2f deg", s, tol);
     QVERIFY(tol < 1.0);  // about 0.9 deg at this scale
-    QVERIFY2(std::abs(degreesAfter(text, "Angle at the shoulder") - shoulder_deg) < tol, qPrintable(text));
-    QVERIFY2(std::abs(degreesAfter(text, "Shoulder flexion") - shoulder_deg) < tol, qPrintable(text));
+    QVERIFY2(std::abs(degreesAfter(text, "Angle at the shoulder") - shoulder_deg) < tol,
+             qPrintable(text));
+    QVERIFY2(std::abs(degreesAfter(text, "Shoulder flexion") - shoulder_deg) < tol,
+             qPrintable(text));
 
     // The elbow: a fourth click starts again; shoulder, elbow, wrist. The angle at the elbow
     // is 180 deg - flexion.
@@ -286,7 +308,8 @@ class TestMeasureView : public QObject {
     QCOMPARE(view->pickedPoints().size(), std::size_t{3});
     const QString el = panel.pickLabel()->text();
     const double tol_el = tolerance(sh, elbow, wrist);
-    QVERIFY2(std::abs(degreesAfter(el, "Angle at the elbow") - (180.0 - elbow_deg)) < tol_el, qPrintable(el));
+    QVERIFY2(std::abs(degreesAfter(el, "Angle at the elbow") - (180.0 - elbow_deg)) < tol_el,
+             qPrintable(el));
     QVERIFY2(std::abs(degreesAfter(el, "Elbow flexion") - elbow_deg) < tol_el, qPrintable(el));
 
     // Leaving picking mode clears the points.

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "device_export.hpp"
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/project_file.hpp"
@@ -21,7 +22,6 @@
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
-#include "device_export.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
 #include "studio_document.hpp"
@@ -63,13 +63,14 @@ class TestOneRule : public QObject {
     setField(w, "mass_kg", 100.0);
     const studio::MechanismResult& m = w.document()->mechanismResult();
     QVERIFY2(m.error.empty(), m.error.c_str());
-    const nlohmann::json j = cliJson({"curve", "--preset", "motorised_hit_sase", "--height", "1.90", "--weight",
-                                      "100", "--step-deg", "0.5", "--json"});
+    const nlohmann::json j = cliJson({"curve", "--preset", "motorised_hit_sase", "--height", "1.90",
+                                      "--weight", "100", "--step-deg", "0.5", "--json"});
     QVERIFY(!j.is_null());
     const auto cli = j["curve"]["torque_Nm"].get<std::vector<double>>();
     QCOMPARE(cli.size(), m.torque_Nm.size());
     double worst = 0.0;
-    for (std::size_t i = 0; i < cli.size(); ++i) worst = std::max(worst, std::abs(cli[i] - m.torque_Nm[i]));
+    for (std::size_t i = 0; i < cli.size(); ++i)
+      worst = std::max(worst, std::abs(cli[i] - m.torque_Nm[i]));
     // The same calls on the same values; JSON carries doubles exactly (17 digits).
     QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
     // tau_low is this wearer's in both, not the preset's 1.70 m / 70 kg one.
@@ -78,8 +79,8 @@ class TestOneRule : public QObject {
     for (const auto& p : j["params"])
       if (p["key"] == "tau_low") QVERIFY(std::abs(p["value_si"].get<double>() - tau_low) < 1e-12);
     // The population of that setting too (the fitted wearer's tau_low).
-    const nlohmann::json pop = cliJson({"population", "--preset", "motorised_hit_sase", "--height", "1.90",
-                                        "--weight", "100", "--task-deg", "110", "--json"});
+    const nlohmann::json pop = cliJson({"population", "--preset", "motorised_hit_sase", "--height",
+                                        "1.90", "--weight", "100", "--task-deg", "110", "--json"});
     QVERIFY(!pop.is_null());
     const torque::MotorisedMechanism mech;
     const torque::Curve at = mech.calcCurve(w.document()->mechanismValues(), {degToRad(110.0)});
@@ -93,15 +94,19 @@ class TestOneRule : public QObject {
     setField(w, "mass_kg", 58.0);
     setField(w, "task_angle_rad", 110.0);
     w.mechanismPanel()->solveBetaButton()->click();
-    const double studio_beta = radToDeg(w.document()->mechanismValues()[torque::motorised_param::kBeta]);
-    const nlohmann::json j = cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg", "110",
-                                      "--height", "1.62", "--weight", "58", "--json"});
+    const double studio_beta =
+        radToDeg(w.document()->mechanismValues()[torque::motorised_param::kBeta]);
+    const nlohmann::json j = cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg",
+                                      "110", "--height", "1.62", "--weight", "58", "--json"});
     QVERIFY(!j.is_null());
-    QVERIFY2(std::abs(j["beta_deg"].get<double>() - studio_beta) < 1e-9,
-             qPrintable(QString("cli %1, studio %2").arg(j["beta_deg"].get<double>()).arg(studio_beta)));
-    QVERIFY2(std::abs(studio_beta - 6.39) < 0.01, qPrintable(QString::number(studio_beta)));  // the figure
+    QVERIFY2(
+        std::abs(j["beta_deg"].get<double>() - studio_beta) < 1e-9,
+        qPrintable(QString("cli %1, studio %2").arg(j["beta_deg"].get<double>()).arg(studio_beta)));
+    QVERIFY2(std::abs(studio_beta - 6.39) < 0.01,
+             qPrintable(QString::number(studio_beta)));  // the figure
     // Without the wearer the CLI keeps the preset's reference wearer (and its 9.85 deg).
-    const nlohmann::json ref = cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg", "110", "--json"});
+    const nlohmann::json ref =
+        cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg", "110", "--json"});
     QVERIFY(std::abs(ref["beta_deg"].get<double>() - 9.85) < 0.01);
   }
 
@@ -119,10 +124,12 @@ class TestOneRule : public QObject {
     const auto res = w.deviceExporter()->exportTo(from_studio, keys);
     QVERIFY2(res.written, qPrintable(res.message()));
     const testing::ProgramRun cli = testing::runProgram(
-        EXOSTUDIO_CLI, {"export", "--height", "1.62", "--weight", "58", "--task-deg", "110", "--beta-deg",
-                        exact(radToDeg(beta)), "--key-dir", keys.toStdString(), "-o", from_cli.toStdString()});
+        EXOSTUDIO_CLI,
+        {"export", "--height", "1.62", "--weight", "58", "--task-deg", "110", "--beta-deg",
+         exact(radToDeg(beta)), "--key-dir", keys.toStdString(), "-o", from_cli.toStdString()});
     QVERIFY2(cli.exit_code == 0, cli.err.c_str());
-    const nlohmann::json d = cliJson({"diff", from_studio.toStdString(), from_cli.toStdString(), "--json"});
+    const nlohmann::json d =
+        cliJson({"diff", from_studio.toStdString(), from_cli.toStdString(), "--json"});
     QVERIFY2(d["same_meaning"].get<bool>(), d.dump(2).c_str());
     QVERIFY(d["changes"].empty());
     // No creation time in the format: the bytes are the same.
@@ -132,8 +139,9 @@ class TestOneRule : public QObject {
     QVERIFY2(body.dump().find("task_angle_rad") != std::string::npos, body.dump().c_str());
     // Exporting again from the CLI keeps the old file as .previous and lists no change.
     const testing::ProgramRun again = testing::runProgram(
-        EXOSTUDIO_CLI, {"export", "--height", "1.62", "--weight", "58", "--task-deg", "110", "--beta-deg",
-                        exact(radToDeg(beta)), "--key-dir", keys.toStdString(), "-o", from_cli.toStdString()});
+        EXOSTUDIO_CLI,
+        {"export", "--height", "1.62", "--weight", "58", "--task-deg", "110", "--beta-deg",
+         exact(radToDeg(beta)), "--key-dir", keys.toStdString(), "-o", from_cli.toStdString()});
     QVERIFY2(again.exit_code == 0, again.err.c_str());
     QVERIFY(QFile::exists(from_cli + ".previous"));
     QVERIFY2(again.out.find("Nothing changed by meaning") != std::string::npos, again.out.c_str());
@@ -144,8 +152,9 @@ class TestOneRule : public QObject {
     const std::string keys = dir.filePath("keys").toStdString();
     QCOMPARE(testing::runProgram(EXOSTUDIO_CLI, {"keygen", "--dir", keys}).exit_code, 0);
     const testing::ProgramRun r = testing::runProgram(
-        EXOSTUDIO_CLI, {"export", "--height", "1.75", "--weight", "70", "--task-deg", "110", "--set",
-                        "controller.kp_A_per_rad=50", "--key-dir", keys, "-o", dir.filePath("u.json").toStdString()});
+        EXOSTUDIO_CLI, {"export", "--height", "1.75", "--weight", "70", "--task-deg", "110",
+                        "--set", "controller.kp_A_per_rad=50", "--key-dir", keys, "-o",
+                        dir.filePath("u.json").toStdString()});
     QCOMPARE(r.exit_code, 2);
     QVERIFY2(r.err.find("unstable") != std::string::npos, r.err.c_str());
     QVERIFY(!QFile::exists(dir.filePath("u.json")));
@@ -195,11 +204,15 @@ class TestOneRule : public QObject {
     QVERIFY(radToDeg(zones.back().from_rad) > 160.0);
     const QString summary = w.summaryLabel()->text();
     QVERIFY2(summary.contains("Pulls the arm down"), qPrintable(summary));
-    QVERIFY2(w.romPanel()->summary()->text().contains("Pulls the arm down"), qPrintable(w.romPanel()->summary()->text()));
+    QVERIFY2(w.romPanel()->summary()->text().contains("Pulls the arm down"),
+             qPrintable(w.romPanel()->summary()->text()));
     // The CLI lists the same zone.
-    const nlohmann::json j = cliJson({"curve", "--preset", "pulley_hit_pose", "--set", "beta=20", "--json"});
-    QCOMPARE(QString::fromStdString(j["metrics"]["zones"].back()["kind"].get<std::string>()), QString("negative"));
-    QVERIFY(std::abs(j["metrics"]["zones"].back()["from_deg"].get<double>() - radToDeg(zones.back().from_rad)) < 1e-9);
+    const nlohmann::json j =
+        cliJson({"curve", "--preset", "pulley_hit_pose", "--set", "beta=20", "--json"});
+    QCOMPARE(QString::fromStdString(j["metrics"]["zones"].back()["kind"].get<std::string>()),
+             QString("negative"));
+    QVERIFY(std::abs(j["metrics"]["zones"].back()["from_deg"].get<double>() -
+                     radToDeg(zones.back().from_rad)) < 1e-9);
   }
 
   void eachResultIsRecomputedOnlyWhenItsInputsChanged() {

@@ -22,8 +22,9 @@ TEST(CliExport, WritesASignedFileWhoseLevelsAreTheMotorisedModels) {
   const std::string base = makeTempDir("export_ok");
   const std::string keys = keyDir(base);
   const std::string out = base + "/device.json";
-  const CliResult r = runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--serial",
-                              "SASE-7", "--key-dir", keys, "-o", out, "--json", "--csv", base + "/levels.csv"});
+  const CliResult r =
+      runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--serial",
+              "SASE-7", "--key-dir", keys, "-o", out, "--json", "--csv", base + "/levels.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["command"], "export");
@@ -52,18 +53,24 @@ TEST(CliExport, WritesASignedFileWhoseLevelsAreTheMotorisedModels) {
     // counts = nut travel / pitch x 333 x 4096; the nut travel is stored with 9 digits
     // (0.01 count), so +-1.
     const double nut = levels[k]["nut_travel_m"].get<double>();
-    EXPECT_LE(std::llabs(levels[k]["motor_target_counts"].get<long long>() - std::llround(nut / 0.001 * 333 * 4096)), 1);
+    EXPECT_LE(std::llabs(levels[k]["motor_target_counts"].get<long long>() -
+                         std::llround(nut / 0.001 * 333 * 4096)),
+              1);
     if (k > 0) {
       EXPECT_NEAR(nut - levels[k - 1]["nut_travel_m"].get<double>(), 0.006, 1e-8);
-      EXPECT_LE(std::llabs(levels[k]["motor_target_counts"].get<long long>() -
-                           levels[k - 1]["motor_target_counts"].get<long long>() - 6LL * 333 * 4096),
-                1);
+      EXPECT_LE(
+          std::llabs(levels[k]["motor_target_counts"].get<long long>() -
+                     levels[k - 1]["motor_target_counts"].get<long long>() - 6LL * 333 * 4096),
+          1);
     }
   }
   EXPECT_EQ(j["body"]["device"]["serial"], "SASE-7");
   EXPECT_EQ(j["sha256"].get<std::string>().size(), 64u);
   const std::string csv = exo::readFile(base + "/levels.csv");
-  EXPECT_EQ(csv.rfind("level,peak_torque_Nm,nut_travel_m,spring_extension_m,spindle_angle_rad,motor_target_counts\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("level,peak_torque_Nm,nut_travel_m,spring_extension_m,spindle_angle_rad,"
+                      "motor_target_counts\n",
+                      0),
+            0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   const CliResult v = runCli({"verify", out, "--pubkey", keys + "/device-signing.pub"});
   EXPECT_EQ(v.exit_code, 0) << v.err;
@@ -74,16 +81,23 @@ TEST(CliExport, AnUnsafeConfigurationIsRefusedWithEveryReasonAndNothingIsWritten
   const std::string base = makeTempDir("export_unsafe");
   const std::string keys = keyDir(base);
   const std::string out = base + "/device.json";
-  const CliResult r = runCli({"export", "--height", "1.75", "--weight", "85", "--beta-deg", "0", "--key-dir", keys,
-                              "-o", out, "--set", "limits.max_assist_torque_Nm=7", "--set",
-                              "limits.max_spring_extension_m=0.03"});
+  const CliResult r =
+      runCli({"export", "--height", "1.75", "--weight", "85", "--beta-deg", "0", "--key-dir", keys,
+              "-o", out, "--set", "limits.max_assist_torque_Nm=7", "--set",
+              "limits.max_spring_extension_m=0.03"});
   EXPECT_EQ(r.exit_code, 2);
   // Motorised model at beta 0 for 1.75 m, 85 kg: medium 7.16, high 8.07 N m; the spring
   // stretches 41.5 / 47.5 / 53.5 mm.
   EXPECT_NE(r.err.find("(5 reasons)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("levels[1].peak_torque_Nm = 7.1612 N m exceeds limits.max_assist_torque_Nm = 7 N m"), std::string::npos);
+  EXPECT_NE(
+      r.err.find(
+          "levels[1].peak_torque_Nm = 7.1612 N m exceeds limits.max_assist_torque_Nm = 7 N m"),
+      std::string::npos);
   EXPECT_NE(r.err.find("levels[2].peak_torque_Nm = 8.0749 N m exceeds"), std::string::npos);
-  EXPECT_NE(r.err.find("levels[0].spring_extension_m = 41.511 mm exceeds limits.max_spring_extension_m = 30 mm"), std::string::npos);
+  EXPECT_NE(
+      r.err.find(
+          "levels[0].spring_extension_m = 41.511 mm exceeds limits.max_spring_extension_m = 30 mm"),
+      std::string::npos);
   EXPECT_NE(r.err.find("levels[1].spring_extension_m = 47.511 mm exceeds"), std::string::npos);
   EXPECT_NE(r.err.find("levels[2].spring_extension_m = 53.511 mm exceeds"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -94,19 +108,21 @@ TEST(CliExport, AnUnsafeConfigurationIsRefusedWithEveryReasonAndNothingIsWritten
 TEST(CliExport, PassiveDevicesExportTheirSettingsSheet) {
   const std::string base = makeTempDir("export_passive");
   const std::string keys = keyDir(base);
-  const CliResult p = runCli({"export", "--device", "pulley", "--height", "1.7", "--weight", "70", "--beta-deg", "10",
-                              "--set", "settings.pretension_m=0.025", "--key-dir",
-                              keys, "-o", base + "/pulley.json", "--json"});
+  const CliResult p = runCli({"export", "--device", "pulley", "--height", "1.7", "--weight", "70",
+                              "--beta-deg", "10", "--set", "settings.pretension_m=0.025",
+                              "--key-dir", keys, "-o", base + "/pulley.json", "--json"});
   ASSERT_EQ(p.exit_code, 0) << p.err;
   const auto pj = p.json();
   const auto& s = pj["body"]["settings"];
   EXPECT_EQ(s["beta_slot"], 8);
-  EXPECT_NEAR(s["beta_rad"].get<double>(), 10.0 * 3.141592653589793 / 180.0, 1e-8);  // 9 digits stored
+  EXPECT_NEAR(s["beta_rad"].get<double>(), 10.0 * 3.141592653589793 / 180.0,
+              1e-8);  // 9 digits stored
   EXPECT_EQ(s["pretension_m"], 0.025);
   EXPECT_EQ(pj["body"]["device"]["kind"], "passive_pulley");
   EXPECT_FALSE(pj["body"].contains("levels"));
-  const CliResult c = runCli({"export", "--device", "spring-cam", "--height", "1.7", "--weight", "70", "--set",
-                              "settings.hinge_start_angle_rad=2.5", "--key-dir", keys, "-o", base + "/cam.json", "--json"});
+  const CliResult c = runCli({"export", "--device", "spring-cam", "--height", "1.7", "--weight",
+                              "70", "--set", "settings.hinge_start_angle_rad=2.5", "--key-dir",
+                              keys, "-o", base + "/cam.json", "--json"});
   ASSERT_EQ(c.exit_code, 0) << c.err;
   const auto cj = c.json();
   EXPECT_EQ(cj["body"]["settings"]["hinge_start_angle_rad"], 2.5);
@@ -122,17 +138,23 @@ TEST(CliExport, BadInputExitsWithTwoAndNamesTheProblem) {
     std::vector<std::string> args;
     std::string message;
   } cases[] = {
-      {{"--task-deg", "170"}, "task angle 170 deg cannot be reached: beta from -30 to +30 deg puts the PATA between"},
-      {{"--task-deg", "120", "--preset", "spring_cam"}, "does not fit the semi-active device (expected 'motorised')"},
+      {{"--task-deg", "170"},
+       "task angle 170 deg cannot be reached: beta from -30 to +30 deg puts the PATA between"},
+      {{"--task-deg", "120", "--preset", "spring_cam"},
+       "does not fit the semi-active device (expected 'motorised')"},
       {{"--task-deg", "120", "--preset", "nope"}, "nope"},
-      {{"--task-deg", "120", "--set", "mechanism.gear_ratio=100"}, "not KEY=VALUE with a key this device accepts"},
+      {{"--task-deg", "120", "--set", "mechanism.gear_ratio=100"},
+       "not KEY=VALUE with a key this device accepts"},
       {{"--task-deg", "120", "--set", "model.k=100"}, "(model.k) = 0.1 N/mm is not accepted"},
       {{"--beta-deg", "40"}, "Rail angle (beta_deg) = 40 deg is not accepted"},
       {{}, "needs --task-deg"},
-      {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=50"}, "make the position loop unstable"},
-      {{"--task-deg", "120", "--set", "levels.peak_torque_Nm=3"}, "not KEY=VALUE with a key this device accepts"},
+      {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=50"},
+       "make the position loop unstable"},
+      {{"--task-deg", "120", "--set", "levels.peak_torque_Nm=3"},
+       "not KEY=VALUE with a key this device accepts"},
       {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=abc"}, "is not a finite number"},
-      {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=500"}, "Proportional gain (controller.kp_A_per_rad) = 500"},
+      {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=500"},
+       "Proportional gain (controller.kp_A_per_rad) = 500"},
       {{"--task-deg", "120", "--device", "hover"}, "--device 'hover' is not known"},
       {{"--task-deg", "120", "--serial", "bad serial"}, "device.serial"},
       {{"--task-deg", "120", "--key-dir", base + "/nokeys"}, "exostudio-cli keygen"},

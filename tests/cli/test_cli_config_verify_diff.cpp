@@ -19,10 +19,14 @@ ConfigFiles makeFiles(const std::string& name) {
   EXPECT_EQ(runCli({"keygen", "--dir", s.keys}).exit_code, 0);
   s.a = s.base + "/a.json";
   s.b = s.base + "/b.json";
-  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--key-dir", s.keys, "-o", s.a,
-                    "--set", "controller.kp_A_per_rad=1"}).exit_code, 0);
-  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "110", "--key-dir", s.keys, "-o", s.b,
-                    "--set", "controller.kp_A_per_rad=1.5"}).exit_code, 0);
+  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120",
+                    "--key-dir", s.keys, "-o", s.a, "--set", "controller.kp_A_per_rad=1"})
+                .exit_code,
+            0);
+  EXPECT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "110",
+                    "--key-dir", s.keys, "-o", s.b, "--set", "controller.kp_A_per_rad=1.5"})
+                .exit_code,
+            0);
   return s;
 }
 }  // namespace
@@ -82,14 +86,17 @@ TEST(CliDiff, ListsChangedValuesWithUnitsAndSpotsASignatureOnlyChange) {
   EXPECT_TRUE(saw_kp);
   EXPECT_TRUE(saw_beta);
   const CliResult text = runCli({"diff", s.a, s.b});
-  EXPECT_NE(text.out.find("controller.kp_A_per_rad: 1 -> 1.5 A/rad (+0.5)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("controller.kp_A_per_rad: 1 -> 1.5 A/rad (+0.5)"), std::string::npos)
+      << text.out;
 
   // Same settings, new key pair: only the signature changes.
   const std::string keys2 = s.base + "/keys2";
   ASSERT_EQ(runCli({"keygen", "--dir", keys2}).exit_code, 0);
   const std::string c = s.base + "/c.json";
-  ASSERT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120", "--key-dir", keys2, "-o", c,
-                    "--set", "controller.kp_A_per_rad=1"}).exit_code, 0);
+  ASSERT_EQ(runCli({"export", "--height", "1.75", "--weight", "85", "--task-deg", "120",
+                    "--key-dir", keys2, "-o", c, "--set", "controller.kp_A_per_rad=1"})
+                .exit_code,
+            0);
   const CliResult sig = runCli({"diff", s.a, c, "--json"});
   ASSERT_EQ(sig.exit_code, 0) << sig.err;
   EXPECT_TRUE(sig.json()["signature_only"].get<bool>());

@@ -41,7 +41,7 @@ TEST(CliCurve, WearerAddsLoadAndAssistFraction) {
   const auto j = r.json();
   const auto& c = j["curve"];
   ASSERT_EQ(c["load_Nm"].size(), 37u);
-  EXPECT_TRUE(c["assist_fraction"][0].is_null());  // no load at 0 deg
+  EXPECT_TRUE(c["assist_fraction"][0].is_null());              // no load at 0 deg
   const double frac = c["assist_fraction"][18].get<double>();  // 90 deg
   EXPECT_NEAR(frac, c["torque_Nm"][18].get<double>() / c["load_Nm"][18].get<double>(), 1e-12);
   EXPECT_NEAR(c["load_Nm"][18].get<double>(), 10.30, 0.01);  // docs/decisions.md D2 figure
@@ -61,8 +61,8 @@ TEST(CliCurve, SetTakesDisplayUnitsAndChangesTheCurve) {
 TEST(CliCurve, TextAndCsv) {
   const std::string dir = makeTempDir("curve_csv");
   const std::string path = dir + "/c.csv";
-  const CliResult r = runCli({"curve", "--preset", "spring_cam", "--height", "1.8", "--weight",
-                              "80", "--csv", path});
+  const CliResult r = runCli(
+      {"curve", "--preset", "spring_cam", "--height", "1.8", "--weight", "80", "--csv", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Peak torque 9.8"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("alpha_0"), std::string::npos);

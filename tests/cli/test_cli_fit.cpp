@@ -10,7 +10,8 @@
 TEST(CliFit, RecoversTheCavityFromAModelCurveAndWritesAPreset) {
   const std::string dir = makeTempDir("fit");
   const std::string data = dir + "/bench.csv", out = dir + "/refit.json";
-  ASSERT_EQ(runCli({"curve", "--preset", "spring_cam", "--step-deg", "2", "--csv", data}).exit_code, 0);
+  ASSERT_EQ(runCli({"curve", "--preset", "spring_cam", "--step-deg", "2", "--csv", data}).exit_code,
+            0);
   const CliResult r = runCli({"fit", "--preset", "spring_cam", "--set", "l0=25", "--data", data,
                               "--fit", "l0", "--out", out, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -52,7 +53,8 @@ TEST(CliFit, BadDataFilesExitWithTwoAndNameTheLine) {
   for (const auto& c : std::vector<Case>{
            {{"fit", "--preset", "spring_cam", "--data", bad, "--fit", "k"}, "line 3: 'x'"},
            {{"fit", "--preset", "spring_cam", "--data", nohdr, "--fit", "k"}, "missing column"},
-           {{"fit", "--preset", "spring_cam", "--data", dir + "/none.csv", "--fit", "k"}, "cannot read"},
+           {{"fit", "--preset", "spring_cam", "--data", dir + "/none.csv", "--fit", "k"},
+            "cannot read"},
            {{"fit", "--preset", "spring_cam", "--data", bad, "--fit", "zz"}, "unknown parameter"},
            {{"fit", "--preset", "spring_cam", "--data", bad}, "--fit"}}) {
     const CliResult r = runCli(c.args);

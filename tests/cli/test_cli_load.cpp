@@ -58,8 +58,10 @@ TEST(CliLoad, BadInputExitsWithTwoAndNamesTheField) {
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
   const CliResult r = runCli({"load", "--height", "1.75", "--weight", "700"});
-  EXPECT_NE(r.err.find("Body mass (mass_kg) = 700 kg is not accepted: expected a value from 30 to 250 kg"),
-            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(
+                "Body mass (mass_kg) = 700 kg is not accepted: expected a value from 30 to 250 kg"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(CliLoad, HelpAndVersionWorkWithoutADisplay) {

@@ -19,7 +19,9 @@ struct TempDir {
 TEST(CliMeasure, PhotoAnglesInJsonMatchTheDemoPhoto) {
   TempDir d("measure_photo");
   const std::string photo = d.path + "/side.png";
-  ASSERT_EQ(runCli({"markers", "--demo-photo", photo, "--shoulder-deg", "75", "--elbow-deg", "40"}).exit_code, 0);
+  ASSERT_EQ(runCli({"markers", "--demo-photo", photo, "--shoulder-deg", "75", "--elbow-deg", "40"})
+                .exit_code,
+            0);
   const CliResult r = runCli({"measure", photo, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
@@ -39,7 +41,9 @@ TEST(CliMeasure, LeftFacingPhotoNeedsFacingLeft) {
   TempDir d("measure_left");
   const std::string photo = d.path + "/left.png";
   ASSERT_EQ(runCli({"markers", "--demo-photo", photo, "--facing", "left", "--shoulder-deg", "120",
-                    "--elbow-deg", "20"}).exit_code, 0);
+                    "--elbow-deg", "20"})
+                .exit_code,
+            0);
   const auto j = runCli({"measure", photo, "--facing", "left", "--json"}).json();
   EXPECT_NEAR(j["shoulder_deg"].get<double>(), 120.0, 1.0);
   EXPECT_NEAR(j["elbow_deg"].get<double>(), 20.0, 1.0);
@@ -78,7 +82,8 @@ TEST(CliMeasure, VideoGivesTrajectoryRomTaskAngleAndACsvForThePreview) {
   EXPECT_DOUBLE_EQ(slow["task"]["window_start_s"].get<double>(), 5.0);
   const CliResult t = runCli({"measure", video});
   EXPECT_NE(t.out.find("Range of motion (maximum shoulder flexion): "), std::string::npos);
-  EXPECT_NE(t.out.find("Task angle (first 1 s window held within 10 deg, from 3.00 s): "), std::string::npos)
+  EXPECT_NE(t.out.find("Task angle (first 1 s window held within 10 deg, from 3.00 s): "),
+            std::string::npos)
       << t.out;
 }
 
@@ -91,11 +96,14 @@ TEST(CliMeasure, ThreePointFallback) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NEAR(r.json()["shoulder_deg"].get<double>(), 90.0, 1e-9);
   EXPECT_NEAR(r.json()["vertex_angle_deg"].get<double>(), 90.0, 1e-9);
-  const CliResult e = runCli({"measure", photo, "--points", "0,0,100,0,100,100", "--joint", "elbow", "--json"});
-  EXPECT_NEAR(e.json()["elbow_deg"].get<double>(), -90.0, 1e-9);  // forearm turned backward (facing right)
+  const CliResult e =
+      runCli({"measure", photo, "--points", "0,0,100,0,100,100", "--joint", "elbow", "--json"});
+  EXPECT_NEAR(e.json()["elbow_deg"].get<double>(), -90.0,
+              1e-9);  // forearm turned backward (facing right)
   const CliResult out = runCli({"measure", photo, "--points", "0,0,5000,0,1,1"});
   EXPECT_EQ(out.exit_code, 2);
-  EXPECT_NE(out.err.find("Point 2 x (points) = 5000 px is not accepted"), std::string::npos) << out.err;
+  EXPECT_NE(out.err.find("Point 2 x (points) = 5000 px is not accepted"), std::string::npos)
+      << out.err;
   EXPECT_EQ(runCli({"measure", photo, "--points", "1,2,3"}).exit_code, 2);
   EXPECT_EQ(runCli({"measure", photo, "--points", "5,5,5,5,9,9"}).exit_code, 2);
 }
@@ -116,19 +124,20 @@ TEST(CliMeasure, ErrorsNameWhatIsWrong) {
   const CliResult c = runCli({"measure", photo, "--dict", "DICT_5X5_100"});  // wrong dictionary
   EXPECT_EQ(c.exit_code, 2);
   EXPECT_NE(c.err.find("no angle can be measured"), std::string::npos) << c.err;
-  EXPECT_NE(c.err.find("DICT_4X4_50"), std::string::npos) << c.err;  // the hint
+  EXPECT_NE(c.err.find("DICT_4X4_50"), std::string::npos) << c.err;               // the hint
   const CliResult m = runCli({"measure", photo, "--forearm-id", "7", "--json"});  // one missing
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_TRUE(m.json()["elbow_deg"].is_null());
   EXPECT_EQ(m.json()["missing"][0], "forearm");
-  EXPECT_NE(m.err.find("warning: forearm marker (DICT_4X4_50 id 7) not found"), std::string::npos) << m.err;
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"measure", photo, "--dict", "DICT_9X9"},
-           {"measure", photo, "--trunk-id", "1"},
-           {"measure", photo, "--upper-arm-id", "99"},
-           {"measure", photo, "--facing", "up"},
-           {"measure", photo, "--fps", "-1"},
-           {"measure"}}) {
+  EXPECT_NE(m.err.find("warning: forearm marker (DICT_4X4_50 id 7) not found"), std::string::npos)
+      << m.err;
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"measure", photo, "--dict", "DICT_9X9"},
+                                             {"measure", photo, "--trunk-id", "1"},
+                                             {"measure", photo, "--upper-arm-id", "99"},
+                                             {"measure", photo, "--facing", "up"},
+                                             {"measure", photo, "--fps", "-1"},
+                                             {"measure"}}) {
     const CliResult r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args.back() << r.err;
     EXPECT_NE(r.err.find("error: "), std::string::npos);
@@ -137,7 +146,8 @@ TEST(CliMeasure, ErrorsNameWhatIsWrong) {
 
 TEST(CliMarkers, SheetAsPdfAndPng) {
   TempDir d("markers_sheet");
-  const CliResult r = runCli({"markers", "-o", d.path + "/s.pdf", "--size-mm", "60", "--ids", "3,4", "--json"});
+  const CliResult r =
+      runCli({"markers", "-o", d.path + "/s.pdf", "--size-mm", "60", "--ids", "3,4", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["sheet"]["marker_size_mm"], 60.0);
@@ -150,7 +160,9 @@ TEST(CliMarkers, SheetAsPdfAndPng) {
   EXPECT_EQ(runCli({"markers"}).exit_code, 2);
   EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.svg"}).exit_code, 2);
   EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.pdf", "--size-mm", "500"}).exit_code, 2);
-  EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.pdf", "--ids", "0,1,2,3,4,5,6,7,8,9,10,11,12"}).exit_code, 2);
+  EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.pdf", "--ids", "0,1,2,3,4,5,6,7,8,9,10,11,12"})
+                .exit_code,
+            2);
   EXPECT_EQ(runCli({"markers", "-o", d.path + "/no/such/dir/s.pdf"}).exit_code, 1);
   const CliResult h = runCli({"markers", "--help"});
   EXPECT_EQ(h.exit_code, 0);

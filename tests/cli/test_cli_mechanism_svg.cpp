@@ -10,8 +10,8 @@
 TEST(CliMechanismSvg, WritesTheDrawingAndReportsThePhase) {
   const std::string dir = makeTempDir("mechanism_svg");
   const std::string path = dir + "/pulley.svg";
-  const CliResult r = runCli({"mechanism-svg", "--preset", "pulley_hit_pose", "--angle-deg", "90",
-                              "-o", path, "--json"});
+  const CliResult r = runCli(
+      {"mechanism-svg", "--preset", "pulley_hit_pose", "--angle-deg", "90", "-o", path, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["command"], "mechanism-svg");
@@ -27,8 +27,8 @@ TEST(CliMechanismSvg, WritesTheDrawingAndReportsThePhase) {
 TEST(CliMechanismSvg, MotorisedPresetInPhaseOne) {
   const std::string dir = makeTempDir("mechanism_svg_m");
   const std::string path = dir + "/m.svg";
-  const CliResult r = runCli({"mechanism-svg", "--preset", "motorised_hit_sase", "--angle-deg",
-                              "20", "-o", path});
+  const CliResult r =
+      runCli({"mechanism-svg", "--preset", "motorised_hit_sase", "--angle-deg", "20", "-o", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("phase I,"), std::string::npos) << r.out;
   EXPECT_TRUE(std::filesystem::exists(path));

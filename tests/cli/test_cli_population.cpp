@@ -8,7 +8,8 @@
 #include "exo/common/atomic_file.hpp"
 
 TEST(CliPopulation, JsonListsEveryWearerWithFractionAndBand) {
-  const CliResult r = runCli({"population", "--preset", "spring_cam", "--task-deg", "110", "--json"});
+  const CliResult r =
+      runCli({"population", "--preset", "spring_cam", "--task-deg", "110", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["command"], "population");
@@ -29,8 +30,9 @@ TEST(CliPopulation, JsonListsEveryWearerWithFractionAndBand) {
 TEST(CliPopulation, BandSexAndGridOptionsAndCsv) {
   const std::string dir = makeTempDir("pop");
   const std::string path = dir + "/pop.csv";
-  const CliResult r = runCli({"population", "--preset", "spring_cam", "--task-deg", "90", "--band",
-                              "50,100", "--sex", "f", "--heights", "3", "--masses", "4", "--csv", path});
+  const CliResult r =
+      runCli({"population", "--preset", "spring_cam", "--task-deg", "90", "--band", "50,100",
+              "--sex", "f", "--heights", "3", "--masses", "4", "--csv", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("female"), std::string::npos);
   const std::string csv = exo::readFile(path);

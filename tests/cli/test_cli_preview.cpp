@@ -9,7 +9,8 @@
 #include "exo/common/atomic_file.hpp"
 
 TEST(CliPreview, LevelsScriptJsonGivesTransitionsBesideThePaper) {
-  const CliResult r = runCli({"preview", "--script", "levels", "--height", "1.75", "--weight", "70", "--json"});
+  const CliResult r =
+      runCli({"preview", "--script", "levels", "--height", "1.75", "--weight", "70", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["command"], "preview");
@@ -31,8 +32,11 @@ TEST(CliPreview, LevelsScriptJsonGivesTransitionsBesideThePaper) {
   EXPECT_LT(std::abs(j["energy"]["balance_residual_J"].get<double>()), 1e-4);
   // Level travels and encoder targets are core/torque's level table (1024 lines x 4 counts).
   const auto& lv = j["levels"]["table"];
-  EXPECT_NEAR(lv[1]["nut_travel_mm"].get<double>() - lv[0]["nut_travel_mm"].get<double>(), 6.0, 1e-9);
-  EXPECT_EQ(lv[1]["motor_target_counts"].get<long long>() - lv[0]["motor_target_counts"].get<long long>(), 8183808);
+  EXPECT_NEAR(lv[1]["nut_travel_mm"].get<double>() - lv[0]["nut_travel_mm"].get<double>(), 6.0,
+              1e-9);
+  EXPECT_EQ(
+      lv[1]["motor_target_counts"].get<long long>() - lv[0]["motor_target_counts"].get<long long>(),
+      8183808);
   EXPECT_EQ(j["mechanism"]["id"], "motorised");
   EXPECT_GT(j["parameters"]["drive"].size(), 15u);
 }
@@ -46,7 +50,10 @@ TEST(CliPreview, TextSummaryAndCsvSeries) {
   EXPECT_NE(r.out.find("Beside seed 002"), std::string::npos);
   EXPECT_NE(r.out.find("paper: 1.2 W"), std::string::npos);
   const std::string csv = exo::readFile(path);
-  EXPECT_EQ(csv.rfind("time_s,arm_deg,switch_mode,mode,pata_deg,beta_deg,pata_captured,motor_target_rad,", 0), 0u);
+  EXPECT_EQ(
+      csv.rfind("time_s,arm_deg,switch_mode,mode,pata_deg,beta_deg,pata_captured,motor_target_rad,",
+                0),
+      0u);
   EXPECT_NE(csv.find("assist_torque_Nm"), std::string::npos);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 201);  // 20 s at 10 Hz, both ends
   std::filesystem::remove_all(dir);
@@ -64,7 +71,8 @@ TEST(CliPreview, RecordedTrajectoryWithSwitchesCapturesThePata) {
     csv += std::to_string(t) + "," + std::to_string(deg) + "\n";
   }
   exo::writeFileAtomic(path, csv);
-  const CliResult r = runCli({"preview", "--trajectory", path, "--switch", "0=-1", "--duration", "5", "--json"});
+  const CliResult r =
+      runCli({"preview", "--trajectory", path, "--switch", "0=-1", "--duration", "5", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_NEAR(j["captured_pata_deg"].get<double>(), 100.0, 0.1);
@@ -114,7 +122,8 @@ TEST(CliPreview, ParametersAreListedAndEditable) {
   EXPECT_NE(u.err.find("|z|"), std::string::npos) << u.err;
   // A stiffer spring group (a torque-model parameter) moves the level-1 nut down.
   const CliResult a = runCli({"preview", "--script", "free", "--duration", "1", "--json"});
-  const CliResult b = runCli({"preview", "--script", "free", "--duration", "1", "--set", "k=24000", "--json"});
+  const CliResult b =
+      runCli({"preview", "--script", "free", "--duration", "1", "--set", "k=24000", "--json"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_LT(b.json()["levels"]["table"][0]["nut_travel_mm"].get<double>(),

@@ -43,10 +43,12 @@ TEST(CliRom, JsonGivesTheChosenDesignsRomBesideTheMeasuredRom) {
 TEST(CliRom, TextShowsSimulatedBesideMeasured) {
   const CliResult r = runCli({"rom"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("Sagittal flexion maximum    168.9 deg   164.46 +- 2.21 / 165.13 +- 2.15 deg"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("Sagittal flexion maximum    168.9 deg   164.46 +- 2.21 / 165.13 +- 2.15 deg"),
+      std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("Horizontal F/E span         187.2 deg   158.28 +- 7.20"), std::string::npos);
+  EXPECT_NE(r.out.find("Horizontal F/E span         187.2 deg   158.28 +- 7.20"),
+            std::string::npos);
   EXPECT_NE(r.out.find("Safety limit: exoskeleton 170 deg = wearer 173.6 deg"), std::string::npos);
   EXPECT_NE(r.out.find("External rotation"), std::string::npos);
 }
@@ -64,11 +66,13 @@ TEST(CliRom, CsvIsTheEnvelopeOrWithCsvMapTheWholeMap) {
   const std::string env = exo::readFile(dir + "/env.csv");
   EXPECT_EQ(env.rfind("theta_h_deg,theta_s_max_deg\n", 0), 0u);
   EXPECT_EQ(std::count(env.begin(), env.end(), '\n'), 1 + 91);
-  const CliResult m = runCli({"rom", "--step-deg", "5", "--csv-map", "--json", "--csv", dir + "/map.csv"});
+  const CliResult m =
+      runCli({"rom", "--step-deg", "5", "--csv-map", "--json", "--csv", dir + "/map.csv"});
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_NO_THROW(m.json());  // JSON mode prints nothing but the object
   const std::string map = exo::readFile(dir + "/map.csv");
-  EXPECT_EQ(map.rfind("theta_h_deg,theta_s_deg,free,cell_code,exo_h_deg,exo_s_deg,slip_mm\n", 0), 0u);
+  EXPECT_EQ(map.rfind("theta_h_deg,theta_s_deg,free,cell_code,exo_h_deg,exo_s_deg,slip_mm\n", 0),
+            0u);
   EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 37 * 37);
   std::filesystem::remove_all(dir);
 }
@@ -76,7 +80,8 @@ TEST(CliRom, CsvIsTheEnvelopeOrWithCsvMapTheWholeMap) {
 TEST(CliRom, TorqueCurveGivesZeroTorqueZonesInBothAngles) {
   const std::string dir = makeTempDir("rom_torque");
   std::string csv = "angle_deg,torque_Nm\n";
-  for (int a = 0; a <= 180; a += 5) csv += std::to_string(a) + "," + (a >= 145 ? "0" : "5.5") + "\n";
+  for (int a = 0; a <= 180; a += 5)
+    csv += std::to_string(a) + "," + (a >= 145 ? "0" : "5.5") + "\n";
   exo::writeFileAtomic(dir + "/t.csv", csv);
   const CliResult r = runCli({"rom", "--torque-csv", dir + "/t.csv", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -86,7 +91,8 @@ TEST(CliRom, TorqueCurveGivesZeroTorqueZonesInBothAngles) {
   EXPECT_NEAR(z[0]["exo_to_deg"].get<double>(), 180.0, 1e-9);
   EXPECT_GT(z[0]["wearer_from_deg"].get<double>(), 145.0);  // the CSE sits behind the CSU
   const CliResult t = runCli({"rom", "--torque-csv", dir + "/t.csv"});
-  EXPECT_NE(t.out.find("Zero torque: exoskeleton 145.0..180.0 deg = wearer"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("Zero torque: exoskeleton 145.0..180.0 deg = wearer"), std::string::npos)
+      << t.out;
   std::filesystem::remove_all(dir);
 }
 

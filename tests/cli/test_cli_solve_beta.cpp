@@ -28,7 +28,8 @@ TEST(CliSolveBeta, MotorisedPresetAlsoGivesTheNutStroke) {
   EXPECT_EQ(j["mechanism"], "motorised");
   EXPECT_NEAR(j["pata_deg"].get<double>(), 100.0, 0.01);
   EXPECT_GT(j["pulley_travel_m"].get<double>(), 0.0);
-  EXPECT_NEAR(j["pata_nut_travel_m"].get<double>(), -j["pulley_travel_m"].get<double>(), 1e-12);  // delta 45 deg
+  EXPECT_NEAR(j["pata_nut_travel_m"].get<double>(), -j["pulley_travel_m"].get<double>(),
+              1e-12);  // delta 45 deg
 }
 
 TEST(CliSolveBeta, TextNamesBetaAndTheReachableRange) {

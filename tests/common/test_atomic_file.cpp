@@ -8,7 +8,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDir(const std::string& name) { return exo::testing::scratchDir(name); }
+fs::path freshDir(const std::string& name) {
+  return exo::testing::scratchDir(name);
+}
 }  // namespace
 
 TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFiles) {

@@ -21,7 +21,8 @@ TEST(Check, MessageNamesFieldValueAndRange) {
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "height_m");
-    EXPECT_STREQ(e.what(), "Stature (height_m) = 3 m is not accepted: expected a value from 1.2 to 2.3 m");
+    EXPECT_STREQ(e.what(),
+                 "Stature (height_m) = 3 m is not accepted: expected a value from 1.2 to 2.3 m");
   }
 }
 
@@ -45,14 +46,23 @@ TEST(Check, RequirePositiveRejectsZeroAndNegative) {
 }
 
 TEST(Param, CheckParamReportsInDisplayUnits) {
-  ParamMeta m{"elbow_flexion", "Elbow flexion", "phi", units::degree(), 0.0, 0.0,
-              degToRad(150.0), degToRad(5.0), 0, ""};
+  ParamMeta m{"elbow_flexion",
+              "Elbow flexion",
+              "phi",
+              units::degree(),
+              0.0,
+              0.0,
+              degToRad(150.0),
+              degToRad(5.0),
+              0,
+              ""};
   try {
     checkParam(m, degToRad(170.0));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "Elbow flexion (elbow_flexion) = 170 deg is not accepted: expected a value from 0 to 150 deg");
+                 "Elbow flexion (elbow_flexion) = 170 deg is not accepted: expected a value from 0 "
+                 "to 150 deg");
   }
 }
 

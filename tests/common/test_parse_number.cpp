@@ -16,8 +16,8 @@ TEST(ParseNumber, AcceptsDecimalNumbersOnly) {
   EXPECT_EQ(parseNumber("1e-3"), 1e-3);
   EXPECT_EQ(parseNumber(".5"), 0.5);
   EXPECT_EQ(parseNumber("010"), 10.0);  // decimal, never octal
-  for (const char* bad : {"", " ", " 1", "1 ", "0x10", "inf", "-inf", "nan", "1,5", "1e999", "+", "-", "++1",
-                          "abc", "1.2.3", "--1", "+-1", "-nan"})
+  for (const char* bad : {"", " ", " 1", "1 ", "0x10", "inf", "-inf", "nan", "1,5", "1e999", "+",
+                          "-", "++1", "abc", "1.2.3", "--1", "+-1", "-nan"})
     EXPECT_FALSE(parseNumber(bad)) << "'" << bad << "'";
 }
 

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "exo/common/asset_dir.hpp"
-#include "exo/testing/scratch_dir.hpp"
 #include "exo/config/build_config.hpp"
 #include "exo/config/motorised_levels.hpp"
+#include "exo/testing/scratch_dir.hpp"
 
 namespace exo::config::fixture {
 
@@ -40,7 +40,8 @@ DeviceConfig sampleSemiActive(double task_deg, double height_m, double mass_kg) 
   in.mechanism = mechanismRecordOf(p);
   in.limits = semiActiveLimitsOf(p);
   const Wearer w = makeWearer(in.wearer);
-  const DeviceLevelTable t = calcMotorisedLevelTable(w, calcBetaForTask(w, degToRad(task_deg), p).beta_rad, p);
+  const DeviceLevelTable t =
+      calcMotorisedLevelTable(w, calcBetaForTask(w, degToRad(task_deg), p).beta_rad, p);
   return makeSemiActiveConfig(in, t, "0.1.0");
 }
 
@@ -66,6 +67,8 @@ const KeyPair& otherKeys() {
   return k;
 }
 
-std::string freshDir(const std::string& name) { return exo::testing::scratchDir("config_" + name); }
+std::string freshDir(const std::string& name) {
+  return exo::testing::scratchDir("config_" + name);
+}
 
 }  // namespace exo::config::fixture

@@ -16,7 +16,8 @@ const torque::Preset& pulleyPreset();     ///< pulley_hit_pose
 const torque::Preset& springCamPreset();  ///< spring_cam
 
 /// Semi-active, 1.75 m 85 kg male (SPEC table III row 1), the model's PATA at `task_deg`.
-DeviceConfig sampleSemiActive(double task_deg = 120.0, double height_m = 1.75, double mass_kg = 85.0);
+DeviceConfig sampleSemiActive(double task_deg = 120.0, double height_m = 1.75,
+                              double mass_kg = 85.0);
 DeviceConfig samplePulley();
 DeviceConfig sampleSpringCam();
 

@@ -50,7 +50,8 @@ TEST(AtomicExport, KillingTheWriterLeavesTheOldOrTheNewFileNeverAHalfOne) {
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status)) << "child exited with " << WEXITSTATUS(status);
     const std::string now = exo::readFile(path);
-    ASSERT_TRUE(now == text_a || now == text_b) << "round " << round << ": a file of " << now.size() << " bytes";
+    ASSERT_TRUE(now == text_a || now == text_b)
+        << "round " << round << ": a file of " << now.size() << " bytes";
     (now == text_a ? saw_a : saw_b)++;
     ReadOptions o;
     o.public_key = &key.public_key;

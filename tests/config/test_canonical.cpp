@@ -19,7 +19,8 @@ TEST(Canonical, KeysAreSortedAndCompactHasNoWhitespace) {
 
 TEST(Canonical, PrettyFormIsOneMemberPerLineWithTwoSpaces) {
   const json j = json::parse(R"({"b": [], "a": {"k": 1.5}, "c": {}})");
-  EXPECT_EQ(canonicalPretty(j), "{\n  \"a\": {\n    \"k\": 1.5\n  },\n  \"b\": [],\n  \"c\": {}\n}\n");
+  EXPECT_EQ(canonicalPretty(j),
+            "{\n  \"a\": {\n    \"k\": 1.5\n  },\n  \"b\": [],\n  \"c\": {}\n}\n");
 }
 
 TEST(Canonical, NumbersHaveNineSignificantDigitsAndNoNegativeZero) {

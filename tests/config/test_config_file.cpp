@@ -15,7 +15,8 @@ using nlohmann::json;
 
 namespace {
 
-ReadResult readWithKey(const std::string& text, const PublicKey& key = fixture::testKeys().public_key,
+ReadResult readWithKey(const std::string& text,
+                       const PublicKey& key = fixture::testKeys().public_key,
                        std::optional<std::string> firmware = std::nullopt) {
   ReadOptions o;
   o.public_key = &key;
@@ -23,7 +24,9 @@ ReadResult readWithKey(const std::string& text, const PublicKey& key = fixture::
   return readConfigText(text, o);
 }
 
-std::string goodFile() { return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key); }
+std::string goodFile() {
+  return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key);
+}
 
 // A version-1 body of the same configuration: motor targets in motor turns, no encoder
 // resolution (D-CONFIG-1).
@@ -32,7 +35,8 @@ json versionOneBody(const DeviceConfig& c) {
   b["format_version"] = 1;
   b["mechanism"].erase("encoder_counts_per_turn");
   auto toTurns = [](json& e) {
-    e["motor_target_turns"] = static_cast<double>(e["motor_target_counts"].get<std::int64_t>()) / 4096.0;
+    e["motor_target_turns"] =
+        static_cast<double>(e["motor_target_counts"].get<std::int64_t>()) / 4096.0;
     e.erase("motor_target_counts");
   };
   for (auto& l : b["levels"]) toTurns(l);
@@ -40,19 +44,23 @@ json versionOneBody(const DeviceConfig& c) {
   return b;
 }
 
-std::string firstMessage(const ReadResult& r) { return r.messages.empty() ? "" : r.messages.front(); }
+std::string firstMessage(const ReadResult& r) {
+  return r.messages.empty() ? "" : r.messages.front();
+}
 
 }  // namespace
 
 TEST(ConfigFile, RoundTripGivesTheSameConfigurationForEveryKind) {
-  for (const DeviceConfig& c : {fixture::sampleSemiActive(), fixture::samplePulley(), fixture::sampleSpringCam()}) {
+  for (const DeviceConfig& c :
+       {fixture::sampleSemiActive(), fixture::samplePulley(), fixture::sampleSpringCam()}) {
     const std::string text = encodeConfigFile(c, &fixture::testKeys().secret_key);
     const ReadResult r = readWithKey(text);
     ASSERT_TRUE(r.ok()) << firstMessage(r);
     EXPECT_TRUE(r.signature_checked);
     EXPECT_EQ(*r.config, c);
     EXPECT_EQ(r.file_version, kFormatVersion);
-    EXPECT_EQ(encodeConfigFile(*r.config, &fixture::testKeys().secret_key), text);  // byte-identical
+    EXPECT_EQ(encodeConfigFile(*r.config, &fixture::testKeys().secret_key),
+              text);  // byte-identical
   }
 }
 
@@ -60,7 +68,8 @@ TEST(ConfigFile, ChecksumAndSignatureAreOverTheCompactCanonicalBody) {
   const json f = json::parse(goodFile());
   const std::string compact = canonicalCompact(f["body"]);
   EXPECT_EQ(f["sha256"], sha256Hex(compact));
-  EXPECT_TRUE(verifySignatureHex(compact, f["signature"]["value"].get<std::string>(), fixture::testKeys().public_key));
+  EXPECT_TRUE(verifySignatureHex(compact, f["signature"]["value"].get<std::string>(),
+                                 fixture::testKeys().public_key));
   EXPECT_EQ(f["signature"]["key_id"], keyId(fixture::testKeys().public_key));
 }
 
@@ -85,7 +94,8 @@ TEST(ConfigFile, TamperedValueWithARecomputedChecksumFailsTheSignature) {
 
 TEST(ConfigFile, TruncatedFilesAreReportedAsTruncated) {
   const std::string text = goodFile();
-  for (std::size_t keep : {std::size_t{0}, std::size_t{1}, text.size() / 2, text.size() - 3, text.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{1}, text.size() / 2, text.size() - 3, text.size() - 1}) {
     const ReadResult r = readWithKey(text.substr(0, keep));
     EXPECT_EQ(r.status, ReadStatus::Truncated) << keep << ": " << firstMessage(r);
     EXPECT_NE(firstMessage(r).find("truncated"), std::string::npos);
@@ -123,9 +133,10 @@ TEST(ConfigFile, UnsignedAndWronglySignedFilesAreRefusedDistinctly) {
 TEST(ConfigFile, MalformedFilesAreRefusedAsMalformed) {
   const std::string good = goodFile();
   const json f = json::parse(good);
-  for (const std::string& text : {std::string("hello"), std::string("[1, 2]"), f.dump(4),  // not canonical
-                                  std::string(R"({"format": "other", "body": {}})"),
-                                  good.substr(0, good.size() - 2) + ",\"x\": 1}\n"}) {
+  for (const std::string& text :
+       {std::string("hello"), std::string("[1, 2]"), f.dump(4),  // not canonical
+        std::string(R"({"format": "other", "body": {}})"),
+        good.substr(0, good.size() - 2) + ",\"x\": 1}\n"}) {
     const ReadResult r = readWithKey(text);
     EXPECT_EQ(r.status, ReadStatus::Malformed) << text.substr(0, 30) << ": " << firstMessage(r);
   }
@@ -166,7 +177,8 @@ TEST(ConfigFile, FirmwareOutsideTheFilesRangeIsRefused) {
 
 TEST(ConfigFile, VersionOneFilesAreMigratedToCounts) {
   const DeviceConfig c = fixture::sampleSemiActive();
-  const ReadResult r = readWithKey(encodeBodyFile(versionOneBody(c), &fixture::testKeys().secret_key));
+  const ReadResult r =
+      readWithKey(encodeBodyFile(versionOneBody(c), &fixture::testKeys().secret_key));
   ASSERT_TRUE(r.ok()) << firstMessage(r);
   EXPECT_EQ(r.file_version, 1);
   EXPECT_EQ(r.migration_steps.size(), 6u);  // 3 levels, free mode, encoder, version
@@ -185,15 +197,16 @@ TEST(ConfigFile, MigrationRoundsFractionalTurnsToTheNearestCount) {
   json b = versionOneBody(fixture::sampleSemiActive());
   // Version 1 meant HIT-SASE's drive: 4096 quadrature counts per motor turn (D-CONFIG-12).
   b["free_mode"]["motor_target_turns"] = -13769.7588;   // x 4096 = -56400932.04
-  b["levels"][0]["motor_target_turns"] = 1000.000122;    // x 4096 = 4096000.4997
-  b["levels"][1]["motor_target_turns"] = 1000.0001226;   // x 4096 = 4096000.5022
+  b["levels"][0]["motor_target_turns"] = 1000.000122;   // x 4096 = 4096000.4997
+  b["levels"][1]["motor_target_turns"] = 1000.0001226;  // x 4096 = 4096000.5022
   const Migration m = migrateBody(b);
   EXPECT_EQ(m.body["free_mode"]["motor_target_counts"], -56400932);
   EXPECT_EQ(m.body["levels"][0]["motor_target_counts"], 4096000);
   EXPECT_EQ(m.body["levels"][1]["motor_target_counts"], 4096001);
   EXPECT_EQ(m.body["mechanism"]["encoder_counts_per_turn"], 4096);
   EXPECT_EQ(m.body["format_version"], 2);
-  EXPECT_NE(std::find(m.steps.begin(), m.steps.end(), "mechanism.encoder_counts_per_turn = 4096 (implied by version 1)"),
+  EXPECT_NE(std::find(m.steps.begin(), m.steps.end(),
+                      "mechanism.encoder_counts_per_turn = 4096 (implied by version 1)"),
             m.steps.end());
 }
 

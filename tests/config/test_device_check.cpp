@@ -19,7 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-
 /// The exit code is `code`: the device side's contract is its exit codes (docs/cli.md).
 struct CheckRun {
   int code = -1;
@@ -46,7 +45,9 @@ class DeviceCheck : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return runCheck(args);
   }
-  std::string good() const { return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key); }
+  std::string good() const {
+    return encodeConfigFile(fixture::sampleSemiActive(), &fixture::testKeys().secret_key);
+  }
   std::string dir_, pub_;
 };
 
@@ -55,7 +56,9 @@ class DeviceCheck : public ::testing::Test {
 TEST_F(DeviceCheck, AGoodFileIsAcceptedAndItsLevelTablePrinted) {
   const CheckRun r = check(good());
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("OK: signature by key " + keyId(fixture::testKeys().public_key) + " verified"), std::string::npos);
+  EXPECT_NE(
+      r.out.find("OK: signature by key " + keyId(fixture::testKeys().public_key) + " verified"),
+      std::string::npos);
   // The motorised model's table for the sample (1.75 m, 85 kg, PATA 120 deg).
   EXPECT_NE(r.out.find("2      medium       7.161"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("8206135"), std::string::npos) << r.out;
@@ -64,7 +67,8 @@ TEST_F(DeviceCheck, AGoodFileIsAcceptedAndItsLevelTablePrinted) {
 TEST_F(DeviceCheck, EachBadFileHasItsOwnExitCodeAndMessage) {
   const std::string g = good();
   std::string tampered = g;
-  tampered.replace(tampered.find("\"peak_torque_Nm\": 8.07490679"), 28, "\"peak_torque_Nm\": 18.0749068");
+  tampered.replace(tampered.find("\"peak_torque_Nm\": 8.07490679"), 28,
+                   "\"peak_torque_Nm\": 18.0749068");
   json b3 = toBody(fixture::sampleSemiActive());
   b3["format_version"] = 3;
   DeviceConfig unsafe = fixture::sampleSemiActive();
@@ -82,7 +86,8 @@ TEST_F(DeviceCheck, EachBadFileHasItsOwnExitCodeAndMessage) {
       {"wrong version", encodeBodyFile(b3, &k), 6, "wrong version: format_version 3"},
       {"tampered", tampered, 7, "checksum mismatch"},
       {"unsigned", encodeConfigFile(fixture::sampleSemiActive(), nullptr), 8, "unsigned"},
-      {"wrongly signed", encodeConfigFile(fixture::sampleSemiActive(), &fixture::otherKeys().secret_key), 9,
+      {"wrongly signed",
+       encodeConfigFile(fixture::sampleSemiActive(), &fixture::otherKeys().secret_key), 9,
        "not with the installed key"},
       {"invalid content", encodeBodyFile(invalid, &k), 10, "levels[0].name: missing"},
       {"unsafe", encodeConfigFile(unsafe, &k), 11, "exceeds limits.max_assist_torque_Nm = 8 N m"},
@@ -103,7 +108,7 @@ TEST_F(DeviceCheck, FirmwareUsageAndUnreadableFilesHaveTheirOwnCodes) {
   EXPECT_EQ(check(good(), {"--firmware", "2.1.0"}).code, 12);
   EXPECT_EQ(check(good(), {"--firmware", "1.2.0"}).code, 0);
   EXPECT_EQ(runCheck({dir_ + "/missing.json", "--pubkey", pub_}).code, 3);
-  EXPECT_EQ(runCheck({dir_ + "/missing.json"}).code, 2);            // no --pubkey
+  EXPECT_EQ(runCheck({dir_ + "/missing.json"}).code, 2);  // no --pubkey
   EXPECT_EQ(runCheck({dir_ + "/x.json", "--pubkey", dir_ + "/none"}).code, 2);
   EXPECT_EQ(runCheck({}).code, 2);
 }

@@ -32,14 +32,18 @@ TEST(DeviceExport, APresetOfAnotherMechanismIsRefused) {
     (void)exportInputsFromPreset(DeviceKind::SemiActive, fixture::pulleyPreset());
     FAIL() << "accepted a pulley preset for the semi-active device";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("does not fit the semi-active device"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not fit the semi-active device"), std::string::npos)
+        << e.what();
   }
-  EXPECT_THROW((void)exportInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::motorisedPreset()), InputError);
+  EXPECT_THROW(
+      (void)exportInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::motorisedPreset()),
+      InputError);
 }
 
 TEST(DeviceExport, TheSemiActiveFileIsTheModelsLevelTableAtTheTaskAngle) {
   const Wearer w = makeWearer({1.75, 85.0});
-  const ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
+  const ExportInputs in =
+      exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
   RailSetting rail;
   rail.task_rad = degToRad(120.0);
   const BuiltConfig b = buildDeviceConfig(in, w, rail, false, "0.1.0");
@@ -50,7 +54,8 @@ TEST(DeviceExport, TheSemiActiveFileIsTheModelsLevelTableAtTheTaskAngle) {
   ASSERT_TRUE(b.config.controller);
   const ControllerGains g = controllerGainsOf(control::ControllerSettings{});
   for (const ControllerGainKey& k : controllerGainKeys())  // reals stored with 9 significant digits
-    EXPECT_NEAR((*b.config.controller).*k.member, g.*k.member, 1e-8 * std::abs(g.*k.member)) << k.file_key;
+    EXPECT_NEAR((*b.config.controller).*k.member, g.*k.member, 1e-8 * std::abs(g.*k.member))
+        << k.file_key;
   expected.controller = b.config.controller;
   EXPECT_EQ(b.config, expected);
   ASSERT_TRUE(b.levels);
@@ -60,7 +65,8 @@ TEST(DeviceExport, TheSemiActiveFileIsTheModelsLevelTableAtTheTaskAngle) {
 
 TEST(DeviceExport, TheRailSettingIsRequiredOnceForTheSemiActiveDevice) {
   const Wearer w = makeWearer({1.75, 70.0});
-  const ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
+  const ExportInputs in =
+      exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
   EXPECT_THROW((void)buildDeviceConfig(in, w, {}, false, "0.1.0"), InputError);
   // Both: beta sets the rod, the task angle is recorded (the studio's case).
   RailSetting both;
@@ -87,11 +93,13 @@ TEST(DeviceExport, TheRailSettingIsRequiredOnceForTheSemiActiveDevice) {
 
 TEST(DeviceExport, PassiveSheetsTakeOnlyTheirOwnSettings) {
   const Wearer w = makeWearer({1.75, 70.0});
-  const ExportInputs cam = exportInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::springCamPreset());
+  const ExportInputs cam =
+      exportInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::springCamPreset());
   RailSetting beta;
   beta.beta_rad = 0.0;
   EXPECT_THROW((void)buildDeviceConfig(cam, w, beta, false, "0.1.0"), InputError);
-  const ExportInputs pulley = exportInputsFromPreset(DeviceKind::PassivePulley, fixture::pulleyPreset());
+  const ExportInputs pulley =
+      exportInputsFromPreset(DeviceKind::PassivePulley, fixture::pulleyPreset());
   beta.beta_rad = degToRad(10.0);
   const BuiltConfig b = buildDeviceConfig(pulley, w, beta, false, "0.1.0");
   EXPECT_EQ(*b.config.settings->beta_slot, 8);  // slots every 5 deg from slot 0 = -30 deg

@@ -38,12 +38,14 @@ TEST(Diff, ChangedValuesAreShownWithUnitsOldAndNew) {
   EXPECT_NE(beta->text.find(" deg (+9.84"), std::string::npos) << beta->text;
   const FieldChange* nut = find(d, "levels[level=2].nut_travel_m");
   ASSERT_NE(nut, nullptr);
-  EXPECT_NE(nut->text.find(" mm (-"), std::string::npos) << nut->text;  // more wire path at larger beta
+  EXPECT_NE(nut->text.find(" mm (-"), std::string::npos)
+      << nut->text;  // more wire path at larger beta
   EXPECT_NE(find(d, "levels[level=2].motor_target_counts"), nullptr);
   // Same wearer: the low level stays tau_d (within 0.1 %, the model's peak grid); the medium
   // level's torque moves with the force arm at the new beta.
   if (const FieldChange* low = find(d, "levels[level=1].peak_torque_Nm")) {
-    EXPECT_NEAR(low->new_value.get<double>(), low->old_value.get<double>(), 1e-3 * low->old_value.get<double>());
+    EXPECT_NEAR(low->new_value.get<double>(), low->old_value.get<double>(),
+                1e-3 * low->old_value.get<double>());
   }
   EXPECT_EQ(find(d, "wearer.height_m"), nullptr);
 }
@@ -80,11 +82,13 @@ TEST(Diff, VersionOneAndVersionTwoOfTheSameSettingsMeanTheSame) {
   v1["format_version"] = 1;
   v1["mechanism"].erase("encoder_counts_per_turn");
   for (json* e : {&v1["levels"][0], &v1["levels"][1], &v1["levels"][2], &v1["free_mode"]}) {
-    (*e)["motor_target_turns"] = static_cast<double>((*e)["motor_target_counts"].get<std::int64_t>()) / 4096.0;
+    (*e)["motor_target_turns"] =
+        static_cast<double>((*e)["motor_target_counts"].get<std::int64_t>()) / 4096.0;
     e->erase("motor_target_counts");
   }
   const auto& k = fixture::testKeys().secret_key;
-  const ConfigDiff d = diffConfigs(readText(encodeBodyFile(v1, &k)), readText(encodeConfigFile(c, &k)));
+  const ConfigDiff d =
+      diffConfigs(readText(encodeBodyFile(v1, &k)), readText(encodeConfigFile(c, &k)));
   EXPECT_TRUE(d.same_body);
   EXPECT_TRUE(d.version_changed);
   EXPECT_FALSE(d.signatureOnly());
@@ -96,7 +100,8 @@ TEST(Diff, PassiveSettingsDiffInDisplayUnits) {
   b.settings->pretension_m = 0.035;
   b.settings->beta_slot = 7;
   const auto& k = fixture::testKeys().secret_key;
-  const ConfigDiff d = diffConfigs(readText(encodeConfigFile(a, &k)), readText(encodeConfigFile(b, &k)));
+  const ConfigDiff d =
+      diffConfigs(readText(encodeConfigFile(a, &k)), readText(encodeConfigFile(b, &k)));
   ASSERT_EQ(d.changes.size(), 2u);
   EXPECT_EQ(find(d, "settings.pretension_m")->text, "30 -> 35 mm (+5)");
   EXPECT_EQ(find(d, "settings.beta_slot")->text, "6 -> 7 (+1)");

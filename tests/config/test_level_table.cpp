@@ -23,7 +23,9 @@ Wearer wearer(double h, double m) {
   s.mass_kg = m;
   return makeWearer(s);
 }
-const torque::ParamValues& preset() { return fixture::motorisedPreset().params; }
+const torque::ParamValues& preset() {
+  return fixture::motorisedPreset().params;
+}
 }  // namespace
 
 TEST(Drive, TheFilesDriveIsTheTorqueModelsDriveInQuadratureCounts) {
@@ -34,7 +36,7 @@ TEST(Drive, TheFilesDriveIsTheTorqueModelsDriveInQuadratureCounts) {
   EXPECT_EQ(countsPerSpindleTurn(d), 333 * 4096);
   // One spindle turn (1 mm of nut travel) in the torque model's counts and in the file's.
   EXPECT_EQ(countsPerSpindleTurn(d), torque::calcEncoderCounts(torque::kSpindlePitch_m));
-  EXPECT_DOUBLE_EQ(spindleAngleFromNutTravel(d, 0.006), 6.0 * 2.0 * kPi);  // +6 mm = 6 turns
+  EXPECT_DOUBLE_EQ(spindleAngleFromNutTravel(d, 0.006), 6.0 * 2.0 * kPi);      // +6 mm = 6 turns
   EXPECT_EQ(motorCountsFromSpindleAngle(d, 6.0 * 2.0 * kPi), 6 * 333 * 4096);  // 8 183 808
   EXPECT_EQ(motorCountsFromSpindleAngle(d, -2.0 * kPi), -333 * 4096);
 }
@@ -61,13 +63,15 @@ TEST(MotorisedLevels, LowLevelIsTheModelsPeakAndHalfTheArmLoadAt90DegForTableIII
   // model against theirs). The model's level-1 peak meets tau_d within 0.1 %: eq. 9 fixes the
   // force at the low level's own PATA (D-TORQUE-B-5), so only the 0.1 deg grid of the peak
   // search separates them.
-  const double rows[][3] = {{85, 1.75, 6.30}, {66, 1.88, 5.26}, {65, 1.65, 4.55}, {68, 1.70, 4.90}, {77, 1.75, 5.71}};
+  const double rows[][3] = {
+      {85, 1.75, 6.30}, {66, 1.88, 5.26}, {65, 1.65, 4.55}, {68, 1.70, 4.90}, {77, 1.75, 5.71}};
   for (const auto& r : rows) {
     const Wearer w = wearer(r[1], r[0]);
     for (double beta_deg : {-20.0, 0.0, 20.0}) {
       const double beta = degToRad(beta_deg);
       const DeviceLevelTable t = calcMotorisedLevelTable(w, beta, preset());
-      const torque::MotorisedLevels m = torque::calcLevelTable(w, beta, motorisedSetFor(w, beta, preset()));
+      const torque::MotorisedLevels m =
+          torque::calcLevelTable(w, beta, motorisedSetFor(w, beta, preset()));
       ASSERT_EQ(t.levels.size(), 4u);
       EXPECT_EQ(t.model, "motorised");
       for (std::size_t k = 0; k < 4; ++k) {
@@ -76,7 +80,8 @@ TEST(MotorisedLevels, LowLevelIsTheModelsPeakAndHalfTheArmLoadAt90DegForTableIII
         EXPECT_EQ(t.levels[k].motor_target_counts, m.levels[k].encoder_counts);
       }
       const double tau_d = calcTargetTorque(w);
-      EXPECT_NEAR(t.levels[1].peak_torque_Nm, tau_d, 1e-3 * tau_d) << r[0] << " kg " << r[1] << " m";
+      EXPECT_NEAR(t.levels[1].peak_torque_Nm, tau_d, 1e-3 * tau_d)
+          << r[0] << " kg " << r[1] << " m";
       EXPECT_NEAR(t.levels[1].peak_torque_Nm, r[2], 0.02 * r[2]) << r[0] << " kg " << r[1] << " m";
     }
   }
@@ -118,7 +123,8 @@ TEST(MotorisedLevels, SpringExtensionIsNutTravelPlusPreloadPlusInnerTangentOfSpe
     const double two_r = 2.0 * p[mp::kRadius];
     const double lp = std::sqrt((d + two_r) * (d + two_r) - two_r * two_r);
     for (const Level& l : t.levels)
-      EXPECT_NEAR(l.spring_extension_m, l.nut_travel_m + p[mp::kL0] + lp, 1e-12) << beta_deg << " deg";
+      EXPECT_NEAR(l.spring_extension_m, l.nut_travel_m + p[mp::kL0] + lp, 1e-12)
+          << beta_deg << " deg";
   }
 }
 

@@ -20,7 +20,7 @@ TEST(PassiveSheet, PulleySheetIsThePulleyPreset) {
   const PassiveInputs in = passiveInputsFromPreset(DeviceKind::PassivePulley, pre);
   const PassiveSettings& s = in.settings;
   EXPECT_EQ(s.spring_stiffness_N_per_m, torque::getParam(*mech, pre.params, "k"));  // 12 N/mm
-  EXPECT_EQ(s.pretension_m, torque::getParam(*mech, pre.params, "li"));            // L_i = 30 mm
+  EXPECT_EQ(s.pretension_m, torque::getParam(*mech, pre.params, "li"));             // L_i = 30 mm
   EXPECT_EQ(*s.pulley_hole_angle_rad, torque::getParam(*mech, pre.params, "alpha"));
   EXPECT_EQ(*s.beta_rad, torque::getParam(*mech, pre.params, "beta"));
   EXPECT_EQ(*s.pulley_hole, 3);  // alpha = 40 deg
@@ -40,7 +40,8 @@ TEST(PassiveSheet, SpringCamSheetIsTheSpringCamPreset) {
   const torque::Preset& pre = fixture::springCamPreset();
   const auto mech = torque::makeMechanism("spring_cam");
   const PassiveInputs in = passiveInputsFromPreset(DeviceKind::PassiveSpringCam, pre);
-  EXPECT_EQ(in.settings.spring_stiffness_N_per_m, torque::getParam(*mech, pre.params, "k"));  // 13.5 N/mm
+  EXPECT_EQ(in.settings.spring_stiffness_N_per_m,
+            torque::getParam(*mech, pre.params, "k"));  // 13.5 N/mm
   EXPECT_EQ(*in.settings.hinge_start_angle_rad, torque::getParam(*mech, pre.params, "alpha_0"));
   EXPECT_NEAR(radToDeg(*in.settings.hinge_start_angle_rad), 148.88, 0.01);  // the fitted alpha_0
   EXPECT_EQ(in.settings.pretension_m, 0.0);
@@ -63,11 +64,16 @@ TEST(PassiveSheet, HolesAndSlotsAreNumberedAndOffGridAnglesOrWrongPresetsAreRefu
   try {
     betaSlotForBeta(degToRad(12.0));
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("settings.beta_rad = 12 deg is not on a rail slot"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("settings.beta_rad = 12 deg is not on a rail slot"),
+              std::string::npos)
+        << e.what();
   }
-  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::PassivePulley, fixture::springCamPreset()), InputError);
-  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::pulleyPreset()), InputError);
-  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::SemiActive, fixture::pulleyPreset()), InputError);
+  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::PassivePulley, fixture::springCamPreset()),
+               InputError);
+  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::PassiveSpringCam, fixture::pulleyPreset()),
+               InputError);
+  EXPECT_THROW(passiveInputsFromPreset(DeviceKind::SemiActive, fixture::pulleyPreset()),
+               InputError);
   EXPECT_EQ(passivePresetName(DeviceKind::PassivePulley), "pulley_hit_pose");
   EXPECT_EQ(passivePresetName(DeviceKind::PassiveSpringCam), "spring_cam");
 }

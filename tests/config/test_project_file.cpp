@@ -94,7 +94,8 @@ TEST(ProjectFile, KeepsTheRomDesignAndReadsFilesFromBeforeIt) {
   EXPECT_EQ(parseProject(j.dump()).rom_design, rom::RomDesign{});
   // Every key of the metadata is written, in SI.
   j = nlohmann::json::parse(formatProject(p));
-  for (const ParamMeta& m : rom::romDesignParams()) EXPECT_TRUE(j["rom_design"].contains(m.key)) << m.key;
+  for (const ParamMeta& m : rom::romDesignParams())
+    EXPECT_TRUE(j["rom_design"].contains(m.key)) << m.key;
   EXPECT_DOUBLE_EQ(j["rom_design"]["dv_m"].get<double>(), 0.095);
 }
 

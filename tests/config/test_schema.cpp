@@ -12,8 +12,8 @@
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/schema.hpp"
-#include "fixtures.hpp"
 #include "exo/testing/scratch_dir.hpp"
+#include "fixtures.hpp"
 
 using namespace exo::config;
 using nlohmann::json;
@@ -22,7 +22,8 @@ namespace {
 
 void leaves(const json& v, const std::string& path, std::set<std::string>& out) {
   if (v.is_object()) {
-    for (auto it = v.begin(); it != v.end(); ++it) leaves(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+    for (auto it = v.begin(); it != v.end(); ++it)
+      leaves(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
   } else if (v.is_array()) {
     for (const auto& e : v) leaves(e, path, out);
   } else {
@@ -30,12 +31,15 @@ void leaves(const json& v, const std::string& path, std::set<std::string>& out) 
   }
 }
 
-std::set<std::string> asSet(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
+std::set<std::string> asSet(const std::vector<std::string>& v) {
+  return {v.begin(), v.end()};
+}
 
 }  // namespace
 
 TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
-  const std::string committed_path = std::string(EXOSTUDIO_ASSET_DIR) + "/schema/device-config.schema.json";
+  const std::string committed_path =
+      std::string(EXOSTUDIO_ASSET_DIR) + "/schema/device-config.schema.json";
   const std::string generated = canonicalPretty(generateJsonSchema());
   std::string committed;
   try {
@@ -46,14 +50,16 @@ TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
   if (committed != generated) {
     const std::string out = exo::testing::scratchDir("schema") + "/device-config.schema.json";
     exo::writeFileAtomic(out, generated);
-    FAIL() << "the schema is out of date: regenerate it with\n  cp " << out << " " << committed_path;
+    FAIL() << "the schema is out of date: regenerate it with\n  cp " << out << " "
+           << committed_path;
   }
 }
 
 TEST(Schema, BodiesTheCodeWritesHaveExactlyTheMetadataKeysForEachKind) {
-  const std::pair<DeviceConfig, unsigned> cases[] = {{fixture::sampleSemiActive(), kSemiActive},
-                                                     {fixture::samplePulley(), kPassivePulley},
-                                                     {fixture::sampleSpringCam(), kPassiveSpringCam}};
+  const std::pair<DeviceConfig, unsigned> cases[] = {
+      {fixture::sampleSemiActive(), kSemiActive},
+      {fixture::samplePulley(), kPassivePulley},
+      {fixture::sampleSpringCam(), kPassiveSpringCam}};
   for (const auto& [config, kind] : cases) {
     std::set<std::string> written;
     leaves(toBody(config), "", written);
@@ -68,28 +74,31 @@ TEST(Schema, GeneratedSchemaCarriesUnitsRangesAndKindRules) {
   const json& torque = body["properties"]["levels"]["items"]["properties"]["peak_torque_Nm"];
   EXPECT_EQ(torque["type"], "number");
   EXPECT_EQ(torque["x-unit"], "N m");
-  EXPECT_EQ(body["properties"]["levels"]["items"]["properties"]["motor_target_counts"]["type"], "integer");
+  EXPECT_EQ(body["properties"]["levels"]["items"]["properties"]["motor_target_counts"]["type"],
+            "integer");
   EXPECT_EQ(body["properties"]["limits"]["properties"]["max_flexion_rad"]["maximum"].get<double>(),
             exo::degToRad(170.0));
   EXPECT_EQ(s["allOf"].size(), 3u);
   EXPECT_EQ(body["additionalProperties"], false);
   // Top-level "required" has only what every kind carries.
   const auto req = body["required"].get<std::vector<std::string>>();
-  EXPECT_EQ(asSet(req), (std::set<std::string>{"device", "format_version", "limits", "studio_version", "wearer"}));
+  EXPECT_EQ(asSet(req), (std::set<std::string>{"device", "format_version", "limits",
+                                               "studio_version", "wearer"}));
 }
 
 TEST(Schema, StructuralCheckListsEveryProblemWithItsPath) {
   json b = toBody(fixture::sampleSemiActive());
-  b["levels"][1].erase("peak_torque_Nm");                 // missing
-  b["levels"][2]["motor_target_counts"] = 1.5;            // not an integer
-  b["wearer"]["height_m"] = 3.0;                           // out of range
-  b["controller"]["surprise"] = 1;                         // unknown
-  b["device"]["serial"] = "has space";                     // bad identifier
-  b["settings"] = json::object();                          // not for this kind
+  b["levels"][1].erase("peak_torque_Nm");       // missing
+  b["levels"][2]["motor_target_counts"] = 1.5;  // not an integer
+  b["wearer"]["height_m"] = 3.0;                // out of range
+  b["controller"]["surprise"] = 1;              // unknown
+  b["device"]["serial"] = "has space";          // bad identifier
+  b["settings"] = json::object();               // not for this kind
   const auto p = validateBodyStructure(b);
   ASSERT_EQ(p.size(), 6u) << ::testing::PrintToString(p);
   auto has = [&](const std::string& s) {
-    for (const auto& x : p) if (x.find(s) != std::string::npos) return true;
+    for (const auto& x : p)
+      if (x.find(s) != std::string::npos) return true;
     return false;
   };
   EXPECT_TRUE(has("levels[1].peak_torque_Nm: missing"));

@@ -24,23 +24,30 @@ std::string errorOf(const std::string& csv) {
 
 TEST(ArmScript, ParsesTheMeasureColumnsInAnyOrderWithExtraColumnsAndComments) {
   const auto t = parseTrajectoryCsv(
-      "# from exostudio-cli measure\nframe,shoulder_deg,time_s\n0,10,0\n1,20,0.5\n\n2,40,1.5\n", "x");
+      "# from exostudio-cli measure\nframe,shoulder_deg,time_s\n0,10,0\n1,20,0.5\n\n2,40,1.5\n",
+      "x");
   ASSERT_EQ(t.time_s.size(), 3u);
   EXPECT_DOUBLE_EQ(t.time_s[2], 1.5);
   EXPECT_NEAR(radToDeg(t.at(0.25)), 15.0, 1e-12);  // linear between samples
   EXPECT_NEAR(radToDeg(t.at(1.0)), 30.0, 1e-12);
-  EXPECT_NEAR(radToDeg(t.at(9.0)), 40.0, 1e-12);   // held after the end
+  EXPECT_NEAR(radToDeg(t.at(9.0)), 40.0, 1e-12);  // held after the end
   EXPECT_NEAR(radToDeg(t.at(-1.0)), 10.0, 1e-12);
 }
 
 TEST(ArmScript, BadCsvNamesTheLineAndTheProblem) {
-  EXPECT_NE(errorOf("time,angle\n0,1\n").find("line 1: missing column 'time_s'"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,abc\n").find("line 3: 'abc' in column 'shoulder_deg' is not a finite number"), std::string::npos);
+  EXPECT_NE(errorOf("time,angle\n0,1\n").find("line 1: missing column 'time_s'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,abc\n")
+                .find("line 3: 'abc' in column 'shoulder_deg' is not a finite number"),
+            std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0.1,nan\n").find("line 3"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0,2\n").find("does not increase"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n1,250\n").find("outside -90 to 200"), std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n0,2\n").find("does not increase"),
+            std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n1,250\n").find("outside -90 to 200"),
+            std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1\n").find("at least 2"), std::string::npos);
-  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1,2\n").find("3 fields, expected 2"), std::string::npos);
+  EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1,2\n").find("3 fields, expected 2"),
+            std::string::npos);
   EXPECT_NE(errorOf("").find("expected a header line"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n-1,1\n0,1\n").find("negative"), std::string::npos);
   EXPECT_NE(errorOf("time_s,shoulder_deg\n0,1e999\n1,1\n").find("line 2"), std::string::npos);
@@ -77,7 +84,8 @@ TEST(ArmScript, BuiltInScriptsAreWellFormed) {
   for (const auto& name : scriptNames()) {
     const Script s = makeScript(name);
     EXPECT_GE(s.arm.duration(), s.duration_s - 1e-9) << name;
-    for (std::size_t i = 1; i < s.arm.time_s.size(); ++i) ASSERT_GT(s.arm.time_s[i], s.arm.time_s[i - 1]);
+    for (std::size_t i = 1; i < s.arm.time_s.size(); ++i)
+      ASSERT_GT(s.arm.time_s[i], s.arm.time_s[i - 1]);
     for (const auto& e : s.switches) EXPECT_LT(e.time_s, s.duration_s) << name;
     EXPECT_FALSE(s.description.empty());
   }

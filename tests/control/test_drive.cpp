@@ -24,7 +24,8 @@ TEST(Drive, SixMillimetresAreSixSpindleTurnsAnd1998MotorTurns) {
   EXPECT_NEAR(calcCountsPerMotorRad() * 2 * kPi, 4096.0, 1e-9);
   EXPECT_EQ(torque::calcEncoderCounts(6e-3), 8183808);
   for (double x : {-0.0301, -0.0123, 0.0042})
-    EXPECT_NEAR(x / kx * calcCountsPerMotorRad(), static_cast<double>(torque::calcEncoderCounts(x)), 0.5);
+    EXPECT_NEAR(x / kx * calcCountsPerMotorRad(), static_cast<double>(torque::calcEncoderCounts(x)),
+                0.5);
   EXPECT_NEAR(calcTransmissionEfficiency(p), 0.65 * 0.9 * 0.81, 1e-12);
 }
 
@@ -47,7 +48,8 @@ TEST(Drive, NoLoadSpeedAtFullVoltageMatchesTheFrictionModel) {
   const PlantContext c{&p, &none, 0.0, 0.0};
   DriveState s;
   EnergyLedger e;
-  const double V = p.max_duty * p.bus_voltage_V, R = p.resistance_ohm, kt = p.torque_constant_Nm_per_A;
+  const double V = p.max_duty * p.bus_voltage_V, R = p.resistance_ohm,
+               kt = p.torque_constant_Nm_per_A;
   for (int k = 0; k < 20000; ++k) {  // 2 s at 0.1 ms
     const double i = (V - kt * s.omega_rad_s) / R;
     stepDrive(c, i, 1e-4, s, e);

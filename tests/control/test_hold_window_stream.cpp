@@ -79,7 +79,7 @@ TEST(HoldWindowStream, WindowEdgesOnARegularGridAgree) {
 TEST(HoldWindowStream, ReturnsAtTheClosingSampleAndStays) {
   HeldWindowTracker tr;
   for (int i = 0; i < 100; ++i) EXPECT_FALSE(tr.feed(i / 100.0, 1.0));  // [0,1) not yet judged
-  const auto r = tr.feed(1.0, 1.0);                                       // closes [0,1)
+  const auto r = tr.feed(1.0, 1.0);                                     // closes [0,1)
   ASSERT_TRUE(r);
   EXPECT_EQ(r->last, 100u);
   EXPECT_FALSE(tr.feed(1.01, 2.0));  // later samples change nothing

@@ -110,9 +110,9 @@ TEST(ModeMachine, RatchetIsResetByMinusOneAfterATask) {
   m.command(1, 31.0);
   m.nutArrived(40.0);  // arriving at a level changes nothing
   EXPECT_TRUE(m.ratchetLatched());
-  m.command(-1, 50.0);  // task done: reset
-  EXPECT_NEAR(m.nutTarget(), m.levels().free_m, 1e-12);  // the wire is slackened first
-  feedArm(m, 50.0, 53.0, [](double) { return 60.0; });   // no capture during a reset
+  m.command(-1, 50.0);                                       // task done: reset
+  EXPECT_NEAR(m.nutTarget(), m.levels().free_m, 1e-12);      // the wire is slackened first
+  feedArm(m, 50.0, 53.0, [](double) { return 60.0; });       // no capture during a reset
   EXPECT_NEAR(radToDeg(m.capture()->mean_rad), 100.0, 0.1);  // still the task's capture
   EXPECT_TRUE(m.ratchetLatched());
   m.nutArrived(80.0);

@@ -84,9 +84,14 @@ TEST(MotorisedAssist, VirtualWorkForceIsDEDxAndTorqueIsMinusDEDtheta) {
     // Central differences of a C1 function (the rope length is C1 through the bar phase
     // change): error ~h^2 E''' ~ 1e-10 with h = 1e-6; tolerance 1e-6 of the value.
     const double h = 1e-6;
-    const double dEdx = (kModel.calcSpringEnergy({x + h, beta, th}) - kModel.calcSpringEnergy({x - h, beta, th})) / (2 * h);
-    EXPECT_NEAR(dEdx, kModel.calcSpringForce({x, beta, th}), 1e-6 * kModel.calcSpringForce({x, beta, th}) + 1e-9);
-    const double dEdt = (kModel.calcSpringEnergy({x, beta, th + h}) - kModel.calcSpringEnergy({x, beta, th - h})) / (2 * h);
+    const double dEdx =
+        (kModel.calcSpringEnergy({x + h, beta, th}) - kModel.calcSpringEnergy({x - h, beta, th})) /
+        (2 * h);
+    EXPECT_NEAR(dEdx, kModel.calcSpringForce({x, beta, th}),
+                1e-6 * kModel.calcSpringForce({x, beta, th}) + 1e-9);
+    const double dEdt =
+        (kModel.calcSpringEnergy({x, beta, th + h}) - kModel.calcSpringEnergy({x, beta, th - h})) /
+        (2 * h);
     const double tau = kModel.calcAssistTorque({x, beta, th});
     EXPECT_NEAR(-dEdt, tau, 1e-6 * std::abs(tau) + 1e-7) << deg;
   }
@@ -99,7 +104,9 @@ TEST(MotorisedAssist, BetaForPataIsTorqueSolveBetaClampedToTheRail) {
   const torque::MotorisedMechanism mech;
   for (double task : {100.0, 110.0, 120.0}) {
     const double beta = kModel.calcBetaForPata(degToRad(task));
-    EXPECT_NEAR(beta, torque::solveBetaForPata(mech, kModel.paramsAt(0.0, 1), degToRad(task)).beta_rad, 1e-15);
+    EXPECT_NEAR(beta,
+                torque::solveBetaForPata(mech, kModel.paramsAt(0.0, 1), degToRad(task)).beta_rad,
+                1e-15);
     EXPECT_NEAR(radToDeg(kModel.calcPata(beta)), task, 0.01);  // solveBetaForPata's guarantee
   }
   EXPECT_EQ(kModel.calcBetaForPata(degToRad(20.0)), hi);   // below the reach: rod fully in

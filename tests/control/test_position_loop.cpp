@@ -16,8 +16,9 @@ using namespace exo::control;
 namespace {
 
 struct StepResult {
-  double overshoot_rad = 0.0;   ///< largest excursion beyond the target
-  double settle_s = -1.0;       ///< last time the error left a +-2 % (or 5 count) band; -1 = never settled
+  double overshoot_rad = 0.0;  ///< largest excursion beyond the target
+  double settle_s =
+      -1.0;  ///< last time the error left a +-2 % (or 5 count) band; -1 = never settled
   double final_error_rad = 0.0;
   double peak_current_A = 0.0;
 };
@@ -160,8 +161,10 @@ TEST(PositionLoop, ClearlyWrongGainsAreFlaggedBothWays) {
     PreviewInputs in;
     in.wearer = fakes::testWearer();
     in.mechanism = &fakes::motorised();
-    if (which == 0) in.loop.kp_A_per_rad = -0.5;
-    else in.loop.kd_A_s_per_rad *= 40.0;
+    if (which == 0)
+      in.loop.kp_A_per_rad = -0.5;
+    else
+      in.loop.kd_A_s_per_rad *= 40.0;
     in.arm = makeScript("levels").arm;
     in.initial_mode = 1;
     in.switches = {{0.1, 2}};

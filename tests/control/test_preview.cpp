@@ -11,7 +11,6 @@
 #include "exo/control/trapezoid.hpp"
 #include "exo/torque/pulley.hpp"
 #include "test_models.hpp"
-#include "exo/control/trapezoid.hpp"
 
 using namespace exo;
 using namespace exo::control;
@@ -42,8 +41,10 @@ PreviewInputs captureScenario() {
   for (int i = 0; i <= 24000; ++i) {
     const double t = i / 100.0;
     double deg = 20.0;
-    if (t >= 0.8 && t < 1.8) deg = 20.0 + 100.0 * (t - 0.8);
-    else if (t >= 1.8 && t < 6.0) deg = 120.0 + std::sin(2 * kPi * 1.1 * t);
+    if (t >= 0.8 && t < 1.8)
+      deg = 20.0 + 100.0 * (t - 0.8);
+    else if (t >= 1.8 && t < 6.0)
+      deg = 120.0 + std::sin(2 * kPi * 1.1 * t);
     in.arm.time_s.push_back(t);
     in.arm.theta_rad.push_back(degToRad(deg));
   }
@@ -56,7 +57,8 @@ void expectBalanced(const PreviewResult& r) {
   // RK4 quadrature of every power term with the same steps: the ledger closes up to the
   // integrator's error in the kinetic energy (O(dt^4)); 1e-6 of the battery energy is ~1000x
   // the residual measured (3e-7 J of 23 J and 4e-6 J of 143 J).
-  EXPECT_LT(std::abs(r.balance_residual_J), 1e-6 * r.energy.battery_J + 1e-9) << r.balance_residual_J;
+  EXPECT_LT(std::abs(r.balance_residual_J), 1e-6 * r.energy.battery_J + 1e-9)
+      << r.balance_residual_J;
   EXPECT_GT(r.energy.copper_J, 0.0);
   EXPECT_GE(r.energy.transmission_J, 0.0);
   EXPECT_GE(r.energy.motor_friction_J, 0.0);
@@ -87,7 +89,8 @@ TEST(Preview, LevelChangeReachesSixMillimetresInTheClosedFormTime) {
   }
   // Before the first press the nut rests at level 1 (beta -30 deg, arm 90 deg): the assist
   // torque is core/torque's level-1 curve there (tolerance as in the capture test below).
-  const torque::Curve c1 = torque::MotorisedMechanism().calcCurve(kModel.paramsAt(r.levels.beta_rad, 1), {degToRad(90.0)});
+  const torque::Curve c1 = torque::MotorisedMechanism().calcCurve(
+      kModel.paramsAt(r.levels.beta_rad, 1), {degToRad(90.0)});
   ASSERT_TRUE(c1.valid());
   EXPECT_GT(c1.torque_Nm[0], 0.0);
   for (std::size_t i = 0; r.series.time_s[i] < 1.0; ++i)
@@ -160,11 +163,12 @@ TEST(Preview, CaptureRatchetLevelAndResetRunEndToEnd) {
   ASSERT_GE(r.transitions.size(), 3u);
   EXPECT_EQ(r.transitions[0].kind, "pata_rod");
   EXPECT_TRUE(r.transitions[0].reached);
-  EXPECT_NEAR(r.transitions[0].to_m, kModel.calcRodNutTravel(kModel.calcBetaForPata(*r.captured_pata_rad)), 1e-12);
-  // At level 1 (from its settling until the reset at 100 s) the simulated assist torque is core/torque's level-1 curve of the
-  // latched beta at the same arm angle. The nut sits within the settle band of the level's
-  // travel (10 counts = 7.3 nm), which moves the torque by at most K 7.3 nm L_exo < 3e-6 N m;
-  // tolerance 1e-5 N m.
+  EXPECT_NEAR(r.transitions[0].to_m,
+              kModel.calcRodNutTravel(kModel.calcBetaForPata(*r.captured_pata_rad)), 1e-12);
+  // At level 1 (from its settling until the reset at 100 s) the simulated assist torque is
+  // core/torque's level-1 curve of the latched beta at the same arm angle. The nut sits within the
+  // settle band of the level's travel (10 counts = 7.3 nm), which moves the torque by at most K 7.3
+  // nm L_exo < 3e-6 N m; tolerance 1e-5 N m.
   ASSERT_TRUE(r.task_levels);
   const double beta = r.task_levels->beta_rad;
   const torque::MotorisedMechanism mech;
@@ -199,9 +203,10 @@ TEST(Preview, SeriesAreFiniteAndConsistent) {
   const auto& s = r.series;
   const std::size_t n = s.time_s.size();
   EXPECT_EQ(n, static_cast<std::size_t>(in.duration_s * in.output_Hz) + 1);
-  for (const auto* col : {&s.arm_rad, &s.mode, &s.pata_rad, &s.motor_target_rad, &s.motor_actual_rad,
-                          &s.nut_travel_m, &s.spring_force_N, &s.assist_torque_Nm, &s.current_A,
-                          &s.voltage_V, &s.electrical_W, &s.battery_W, &s.battery_J}) {
+  for (const auto* col :
+       {&s.arm_rad, &s.mode, &s.pata_rad, &s.motor_target_rad, &s.motor_actual_rad, &s.nut_travel_m,
+        &s.spring_force_N, &s.assist_torque_Nm, &s.current_A, &s.voltage_V, &s.electrical_W,
+        &s.battery_W, &s.battery_J}) {
     ASSERT_EQ(col->size(), n);
     for (double v : *col) ASSERT_TRUE(std::isfinite(v));
   }
@@ -214,9 +219,10 @@ TEST(Preview, SeriesAreFiniteAndConsistent) {
     }
   }
   // Battery life from the run's mean draw per motor.
-  EXPECT_NEAR(r.battery_life_h,
-              in.drive.battery_energy_J / (in.drive.motors * r.energy.battery_J / in.duration_s) / 3600.0,
-              1e-9 * r.battery_life_h);
+  EXPECT_NEAR(
+      r.battery_life_h,
+      in.drive.battery_energy_J / (in.drive.motors * r.energy.battery_J / in.duration_s) / 3600.0,
+      1e-9 * r.battery_life_h);
   const PaperComparison c = comparePaper(in, r);
   EXPECT_NEAR(c.paper_style_life_h,
               in.drive.battery_energy_J / (2.0 * c.mean_step_power_W) / 3600.0, 1e-9);

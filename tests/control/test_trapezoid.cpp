@@ -40,8 +40,9 @@ TEST(Trapezoid, RestToRestMoveTakesTheClosedFormTime) {
     checkProfile(p, 2.0);
   }
   // 6 mm of nut travel = 6 spindle turns = 1998 motor turns: 15.03 s at 8000 rpm.
-  EXPECT_NEAR(calcMoveTime(1998 * 2 * 3.141592653589793, {8000 * 2 * 3.141592653589793 / 60, 20000}),
-              14.985 + 837.758 / 20000, 1e-3);
+  EXPECT_NEAR(
+      calcMoveTime(1998 * 2 * 3.141592653589793, {8000 * 2 * 3.141592653589793 / 60, 20000}),
+      14.985 + 837.758 / 20000, 1e-3);
 }
 
 TEST(Trapezoid, ReplanningMidMoveKeepsPositionAndVelocityContinuous) {

@@ -14,8 +14,8 @@
 #include <string>
 
 #include "exo/config/canonical_json.hpp"
-#include "exo/config/config_file.hpp"
 #include "exo/config/codec.hpp"
+#include "exo/config/config_file.hpp"
 #include "exo/config/diff.hpp"
 
 namespace {
@@ -68,8 +68,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const ReadResult signed_back = readConfigText(file, with_key);
   checkResult(signed_back);
-  require(signed_back.status != ReadStatus::ChecksumMismatch && signed_back.status != ReadStatus::BadSignature &&
-          signed_back.status != ReadStatus::Truncated && signed_back.status != ReadStatus::Unsigned);
+  require(signed_back.status != ReadStatus::ChecksumMismatch &&
+          signed_back.status != ReadStatus::BadSignature &&
+          signed_back.status != ReadStatus::Truncated &&
+          signed_back.status != ReadStatus::Unsigned);
   // The studio's own encoding of an object body is always canonical and a device file.
   if (body.is_object()) require(signed_back.status != ReadStatus::Malformed);
   if (!signed_back.body.is_null()) {

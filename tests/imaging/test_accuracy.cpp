@@ -31,7 +31,8 @@ SyntheticScene testScene(Facing facing) {
   return s;
 }
 
-using Degrade = std::function<cv::Mat(const cv::Mat&, const SyntheticScene&, const JointAngles&, unsigned)>;
+using Degrade =
+    std::function<cv::Mat(const cv::Mat&, const SyntheticScene&, const JointAngles&, unsigned)>;
 
 struct Worst {
   double shoulder_deg = 0.0, elbow_deg = 0.0;
@@ -61,13 +62,18 @@ Worst sweep(const Degrade& degrade, bool rectify = false, double trunk_lean_deg 
 }
 
 void report(const char* name, const Worst& w) {
-  std::printf("[accuracy] %-22s worst shoulder %.2f deg, elbow %.2f deg over %d images (%d undetected)\n",
-              name, w.shoulder_deg, w.elbow_deg, w.cases, w.undetected);
-  ::testing::Test::RecordProperty(std::string(name) + "_worst_shoulder_deg", std::to_string(w.shoulder_deg));
-  ::testing::Test::RecordProperty(std::string(name) + "_worst_elbow_deg", std::to_string(w.elbow_deg));
+  std::printf(
+      "[accuracy] %-22s worst shoulder %.2f deg, elbow %.2f deg over %d images (%d undetected)\n",
+      name, w.shoulder_deg, w.elbow_deg, w.cases, w.undetected);
+  ::testing::Test::RecordProperty(std::string(name) + "_worst_shoulder_deg",
+                                  std::to_string(w.shoulder_deg));
+  ::testing::Test::RecordProperty(std::string(name) + "_worst_elbow_deg",
+                                  std::to_string(w.elbow_deg));
 }
 
-cv::Mat none(const cv::Mat& m, const SyntheticScene&, const JointAngles&, unsigned) { return m; }
+cv::Mat none(const cv::Mat& m, const SyntheticScene&, const JointAngles&, unsigned) {
+  return m;
+}
 cv::Mat noisy(const cv::Mat& m, const SyntheticScene&, const JointAngles&, unsigned seed) {
   return test::addNoise(m, 12.0, seed);  // sigma 12 grey levels: a dim indoor phone picture
 }
@@ -92,13 +98,18 @@ cv::Mat occluded(const cv::Mat& m, const SyntheticScene& s, const JointAngles& a
     return p;
   };
   const Vec2 u = centre(1);
-  cv::Mat out = test::occlude(m, cv::Rect(static_cast<int>(u.x - cell / 2), static_cast<int>(u.y - cell / 2),
-                                          static_cast<int>(cell), static_cast<int>(cell)), 40);
+  cv::Mat out =
+      test::occlude(m,
+                    cv::Rect(static_cast<int>(u.x - cell / 2), static_cast<int>(u.y - cell / 2),
+                             static_cast<int>(cell), static_cast<int>(cell)),
+                    40);
   const Vec2 f = centre(2), br = c[2][2];
   const double n = std::hypot(br.x - f.x, br.y - f.y);
   const Vec2 q{br.x + (br.x - f.x) / n * 0.9 * cell, br.y + (br.y - f.y) / n * 0.9 * cell};
-  return test::occlude(out, cv::Rect(static_cast<int>(q.x - cell), static_cast<int>(q.y - cell),
-                                     static_cast<int>(2 * cell), static_cast<int>(2 * cell)), 90);
+  return test::occlude(out,
+                       cv::Rect(static_cast<int>(q.x - cell), static_cast<int>(q.y - cell),
+                                static_cast<int>(2 * cell), static_cast<int>(2 * cell)),
+                       90);
 }
 cv::Mat everything(const cv::Mat& m, const SyntheticScene& s, const JointAngles& a, unsigned seed) {
   // Tilt, then 1 px blur, noise sigma 6 and JPEG quality 70 (milder than each alone: together
@@ -178,10 +189,11 @@ TEST(Accuracy, MarkerAxisConventionWithoutTheRenderer) {
   cv::copyMakeBorder(big, framed, 60, 60, 60, 60, cv::BORDER_CONSTANT, cv::Scalar(255));
   for (double deg : {0.0, 33.0, 90.0, 147.0, -120.0}) {
     // getRotationMatrix2D turns counter-clockwise on screen for positive angles.
-    const cv::Point2f c(static_cast<float>(framed.cols) / 2.0f, static_cast<float>(framed.rows) / 2.0f);
+    const cv::Point2f c(static_cast<float>(framed.cols) / 2.0f,
+                        static_cast<float>(framed.rows) / 2.0f);
     cv::Mat rot;
-    cv::warpAffine(framed, rot, cv::getRotationMatrix2D(c, deg, 1.0), framed.size(), cv::INTER_LINEAR,
-                   cv::BORDER_CONSTANT, cv::Scalar(255));
+    cv::warpAffine(framed, rot, cv::getRotationMatrix2D(c, deg, 1.0), framed.size(),
+                   cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
     const auto quads = detectMarkerQuads(rot, "DICT_4X4_50");
     ASSERT_EQ(quads.size(), 1u) << deg;
     const Vec2 axis = calcMarkerAxis(quads[0]);
@@ -196,8 +208,8 @@ namespace {
 // the arm markers (a marker wrapped on a round arm looks narrower) and seen through a tilt.
 double worstExact(double yaw_deg, double arm_squeeze, bool rectify) {
   const SyntheticScene s = testScene(Facing::Right);
-  const cv::Matx33d H = test::cameraTilt({s.width_px, s.height_px}, degToRad(yaw_deg), degToRad(yaw_deg / 3.0),
-                                         1.2 * s.width_px);
+  const cv::Matx33d H = test::cameraTilt({s.width_px, s.height_px}, degToRad(yaw_deg),
+                                         degToRad(yaw_deg / 3.0), 1.2 * s.width_px);
   double worst = 0.0;
   for (double sh = 0.0; sh <= 180.0; sh += 22.5)
     for (double el = 0.0; el <= 120.0; el += 40.0) {
@@ -208,7 +220,8 @@ double worstExact(double yaw_deg, double arm_squeeze, bool rectify) {
         Vec2 ctr{0, 0};
         for (const auto& p : c[k]) ctr = {ctr.x + p.x / 4, ctr.y + p.y / 4};
         const double n = std::hypot(c[k][1].x - c[k][0].x, c[k][1].y - c[k][0].y);
-        const Vec2 ex{(c[k][1].x - c[k][0].x) / n, (c[k][1].y - c[k][0].y) / n};  // across the segment
+        const Vec2 ex{(c[k][1].x - c[k][0].x) / n,
+                      (c[k][1].y - c[k][0].y) / n};  // across the segment
         MarkerQuad q;
         q.id = static_cast<int>(k);
         for (std::size_t j = 0; j < 4; ++j) {
@@ -223,7 +236,8 @@ double worstExact(double yaw_deg, double arm_squeeze, bool rectify) {
         quads.push_back(q);
       }
       const FrameMeasurement f = measureFromQuads(quads, s.setup, rectify);
-      worst = std::max({worst, std::abs(radToDeg(*f.shoulder_rad) - sh), std::abs(radToDeg(*f.elbow_rad) - el)});
+      worst = std::max(
+          {worst, std::abs(radToDeg(*f.shoulder_rad) - sh), std::abs(radToDeg(*f.elbow_rad) - el)});
     }
   return worst;
 }
@@ -233,9 +247,12 @@ TEST(Accuracy, RectificationRemovesTiltButReadsRoundArmsAsTilt) {
   // D-IMAGING-3: why --rectify exists and why it is off by default.
   const double tilt_raw = worstExact(15.0, 1.0, false), tilt_fixed = worstExact(15.0, 1.0, true);
   const double round_raw = worstExact(0.0, 0.96, false), round_fixed = worstExact(0.0, 0.96, true);
-  std::printf("[accuracy] exact corners, tilt 15/5 deg: %.3f deg raw, %.3f deg rectified\n", tilt_raw, tilt_fixed);
-  std::printf("[accuracy] exact corners, arm markers 4 %% narrower, square-on: %.3f deg raw, %.3f deg rectified\n",
-              round_raw, round_fixed);
+  std::printf("[accuracy] exact corners, tilt 15/5 deg: %.3f deg raw, %.3f deg rectified\n",
+              tilt_raw, tilt_fixed);
+  std::printf(
+      "[accuracy] exact corners, arm markers 4 %% narrower, square-on: %.3f deg raw, %.3f deg "
+      "rectified\n",
+      round_raw, round_fixed);
   EXPECT_GT(tilt_raw, 1.0);     // the tilt alone costs 1.5 deg
   EXPECT_LT(tilt_fixed, 0.05);  // and the rectification takes it away
   EXPECT_LT(round_raw, 1e-6);   // flattening across a segment leaves its axis alone

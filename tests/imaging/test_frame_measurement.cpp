@@ -58,8 +58,9 @@ TEST(FrameMeasurement, RectificationUndoesACommonShearAndStretch) {
 TEST(FrameMeasurement, AnglesFollowTheSegmentsWhereverTheMarkersSit) {
   const MarkerSetup setup;
   const double sh = degToRad(130.0), el = degToRad(75.0), lean = degToRad(12.0);
-  const std::vector<MarkerQuad> quads = {square(0, {200, 700}, lean), square(2, {900, 90}, lean + sh + el),
-                                         square(1, {600, 300}, lean + sh), square(9, {50, 50}, 0.3)};
+  const std::vector<MarkerQuad> quads = {
+      square(0, {200, 700}, lean), square(2, {900, 90}, lean + sh + el),
+      square(1, {600, 300}, lean + sh), square(9, {50, 50}, 0.3)};
   const FrameMeasurement f = measureFromQuads(quads, setup);
   ASSERT_TRUE(f.complete());
   EXPECT_NEAR(*f.shoulder_rad, sh, 1e-12);  // relative to the leaning trunk

@@ -45,8 +45,10 @@ TEST(JointAngles, ThreePointsGiveTheAngleAtTheMiddlePoint) {
   EXPECT_NEAR(radToDeg(calcShoulderFromPoints(hip, shoulder, elbow, Facing::Right)), 120.0, 1e-9);
   EXPECT_NEAR(radToDeg(calcShoulderFromPoints(hip, shoulder, elbow, Facing::Left)), 240.0, 1e-9);
   // shoulder-elbow-wrist with a right angle at the elbow
-  EXPECT_NEAR(radToDeg(calcElbowFromPoints({0, 0}, {0, 100}, {100, 100}, Facing::Right)), 90.0, 1e-9);
-  EXPECT_NEAR(radToDeg(calcElbowFromPoints({0, 0}, {0, 100}, {-100, 100}, Facing::Right)), -90.0, 1e-9);
+  EXPECT_NEAR(radToDeg(calcElbowFromPoints({0, 0}, {0, 100}, {100, 100}, Facing::Right)), 90.0,
+              1e-9);
+  EXPECT_NEAR(radToDeg(calcElbowFromPoints({0, 0}, {0, 100}, {-100, 100}, Facing::Right)), -90.0,
+              1e-9);
 }
 
 TEST(JointAngles, CoincidentPointsAreAnInputError) {

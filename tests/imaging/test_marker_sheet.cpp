@@ -73,7 +73,8 @@ TEST(MarkerSheet, PngMarkersAreDetectedAtTheStatedSize) {
   ASSERT_EQ(img.rows, 3508);
   const auto quads = detectMarkerQuads(img, spec.dictionary);
   ASSERT_EQ(quads.size(), 4u);
-  for (const auto& q : quads) EXPECT_NEAR(calcMarkerSide(q), 0.045 / 0.0254 * 300.0, 1.0) << q.id;  // 1 px = 0.08 mm
+  for (const auto& q : quads)
+    EXPECT_NEAR(calcMarkerSide(q), 0.045 / 0.0254 * 300.0, 1.0) << q.id;  // 1 px = 0.08 mm
   std::filesystem::remove_all(dir);
 }
 

@@ -21,8 +21,12 @@ using namespace exo;
 using namespace exo::imaging;
 
 namespace {
-std::string tempDir(const std::string& name) { return exo::testing::scratchDir("imaging_" + name); }
-SyntheticScene smallScene() { return makeSmallScene(); }
+std::string tempDir(const std::string& name) {
+  return exo::testing::scratchDir("imaging_" + name);
+}
+SyntheticScene smallScene() {
+  return makeSmallScene();
+}
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
@@ -62,10 +66,11 @@ TEST(Media, VideoOfAKnownMotionGivesItsMaximumAndTaskAngle) {
     worst = std::max({worst, std::abs(*v.shoulder_rad[i] - motion[i].shoulder_rad),
                       std::abs(*v.elbow_rad[i] - motion[i].elbow_rad)});
   }
-  std::printf("[accuracy] video MJPG 800x600: worst frame error %.2f deg, ROM %.2f deg (true %.0f), "
-              "task %.2f deg (true %.0f)\n",
-              radToDeg(worst), radToDeg(v.shoulder_max.angle_rad), max_deg,
-              v.held ? radToDeg(v.held->mean_rad) : -1.0, task_deg);
+  std::printf(
+      "[accuracy] video MJPG 800x600: worst frame error %.2f deg, ROM %.2f deg (true %.0f), "
+      "task %.2f deg (true %.0f)\n",
+      radToDeg(worst), radToDeg(v.shoulder_max.angle_rad), max_deg,
+      v.held ? radToDeg(v.held->mean_rad) : -1.0, task_deg);
   EXPECT_LT(radToDeg(worst), 1.5);  // MJPG-compressed 5 px cells: clean-ish, 1.5 deg
   EXPECT_NEAR(radToDeg(v.shoulder_max.angle_rad), max_deg, 1.0);
   EXPECT_NEAR(v.shoulder_max.time_s, 1.5, 0.1);  // the peak is at 1.5 s
@@ -92,9 +97,11 @@ TEST(Media, PhotoThroughAFileAndItsFps) {
 
 TEST(Media, UnreadableFilesAreInputErrors) {
   const std::string dir = tempDir("bad");
-  EXPECT_NE(errorOf([&] { probeMedia(dir + "/nothing.png"); }).find("does not exist"), std::string::npos);
+  EXPECT_NE(errorOf([&] { probeMedia(dir + "/nothing.png"); }).find("does not exist"),
+            std::string::npos);
   writeFileAtomic(dir + "/empty.png", "");
-  EXPECT_NE(errorOf([&] { measurePhoto(dir + "/empty.png", {}); }).find("is empty"), std::string::npos);
+  EXPECT_NE(errorOf([&] { measurePhoto(dir + "/empty.png", {}); }).find("is empty"),
+            std::string::npos);
   writeFileAtomic(dir + "/junk.avi", std::string(5000, 'x') + "not a video");
   const std::string e = errorOf([&] { measureVideo(dir + "/junk.avi", {}); });
   EXPECT_EQ(e.rfind("file: ", 0), 0u) << e;
@@ -117,7 +124,8 @@ TEST(Media, MissingMarkersAreNamed) {
   // One marker missing: the forearm marker's corner is covered.
   cv::Mat img = renderSideView(s, a);
   const auto c = calcSyntheticMarkerCorners(s, a);
-  img = test::occlude(img, cv::Rect(static_cast<int>(c[2][2].x) - 6, static_cast<int>(c[2][2].y) - 6, 12, 12), 90);
+  img = test::occlude(
+      img, cv::Rect(static_cast<int>(c[2][2].x) - 6, static_cast<int>(c[2][2].y) - 6, 12, 12), 90);
   cv::imwrite(dir + "/one.png", img);
   const PhotoMeasurement one = measurePhoto(dir + "/one.png", {});
   ASSERT_TRUE(one.frame.shoulder_rad.has_value());
@@ -137,7 +145,8 @@ TEST(Media, MissingMarkersAreNamed) {
   writeSyntheticVideo(dir + "/v.avi", other, {a, a, a}, 10.0);
   const std::string e = errorOf([&] { measureVideo(dir + "/v.avi", {}); });
   EXPECT_NE(e.find("markers: no frame"), std::string::npos) << e;
-  EXPECT_NE(e.find("trunk marker (DICT_4X4_50 id 0) missing in 3 of 3 frames"), std::string::npos) << e;
+  EXPECT_NE(e.find("trunk marker (DICT_4X4_50 id 0) missing in 3 of 3 frames"), std::string::npos)
+      << e;
   std::filesystem::remove_all(dir);
 }
 

@@ -13,7 +13,8 @@ TEST(Trajectory, ASingleOutlierFrameDoesNotSetTheMaximum) {
   AngleTrace t;
   for (int i = 0; i < 50; ++i) {
     t.time_s.push_back(i * 0.04);
-    t.angle_rad.push_back(degToRad(i < 25 ? 4.0 * i : 196.0 - 4.0 * i));  // peak 96 deg at i = 24, 25
+    t.angle_rad.push_back(
+        degToRad(i < 25 ? 4.0 * i : 196.0 - 4.0 * i));  // peak 96 deg at i = 24, 25
   }
   t.angle_rad[10] = degToRad(175.0);  // one mis-detected frame
   const TraceMaximum m = calcTraceMaximum(t);

@@ -103,7 +103,8 @@ TEST(ProjectResults, TorqueLimitsAreTheTorqueZonesAtTheWearersElevation) {
   EXPECT_EQ(z.kind, "zero");
   const torque::Zone& tz = r.mechanism().metrics.zones.back();
   EXPECT_DOUBLE_EQ(z.exo_from_rad, tz.from_rad);
-  EXPECT_DOUBLE_EQ(z.wearer_from_rad, rom::calcWearerElevationAtExo(config::Project{}.rom_design, tz.from_rad));
+  EXPECT_DOUBLE_EQ(z.wearer_from_rad,
+                   rom::calcWearerElevationAtExo(config::Project{}.rom_design, tz.from_rad));
 }
 
 TEST(ProjectResults, BadInputIsAResultNotAThrow) {

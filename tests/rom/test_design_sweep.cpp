@@ -89,7 +89,8 @@ TEST(DesignSweep, DbHelpsUpToAPoint) {
     EXPECT_LT(rs[i].sagittal_deg - rs[i - 1].sagittal_deg,
               rs[i - 1].sagittal_deg - rs[i - 2].sagittal_deg);
   }
-  EXPECT_GT(rs[1].sagittal_deg - rs[0].sagittal_deg, 2.0 * (rs[4].sagittal_deg - rs[3].sagittal_deg));
+  EXPECT_GT(rs[1].sagittal_deg - rs[0].sagittal_deg,
+            2.0 * (rs[4].sagittal_deg - rs[3].sagittal_deg));
   EXPECT_DOUBLE_EQ(rs[3].free_fraction, 1.0);  // every pose of the grid is free from 30 mm on
   RomDesign front;
   front.db_m = -0.01;

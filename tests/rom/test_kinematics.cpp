@@ -20,8 +20,8 @@ namespace {
 constexpr double kTolM = 1e-9;
 
 RomDesign randomDesign(std::mt19937& rng) {
-  std::uniform_real_distribution<double> phi(0.0, degToRad(30.0)), dv(0.05, 0.12),
-      db(-0.02, 0.04), dist(0.08, 0.30);
+  std::uniform_real_distribution<double> phi(0.0, degToRad(30.0)), dv(0.05, 0.12), db(-0.02, 0.04),
+      dist(0.08, 0.30);
   RomDesign d;
   d.phi_rad = phi(rng);
   d.dv_m = dv(rng);
@@ -37,10 +37,10 @@ TEST(Dh, TransformIsCraigsModifiedConvention) {
   const DhRow row{0.3, 0.05, 0.02, -0.7};
   const Eigen::Matrix4d t = dhTransform(row).matrix();
   const double ca = std::cos(0.3), sa = std::sin(0.3), ct = std::cos(-0.7), st = std::sin(-0.7);
-  Eigen::Matrix4d expected;  // Craig (2005) eq. 3.6
-  expected << ct, -st, 0, 0.05,            //
-      st * ca, ct * ca, -sa, -sa * 0.02,   //
-      st * sa, ct * sa, ca, ca * 0.02,     //
+  Eigen::Matrix4d expected;               // Craig (2005) eq. 3.6
+  expected << ct, -st, 0, 0.05,           //
+      st * ca, ct * ca, -sa, -sa * 0.02,  //
+      st * sa, ct * sa, ca, ca * 0.02,    //
       0, 0, 0, 1;
   EXPECT_LT((t - expected).cwiseAbs().maxCoeff(), 1e-15);
 }
@@ -153,9 +153,9 @@ TEST(Kinematics, WearerFkOfIkIsTheInputOverARandomSample) {
 TEST(Kinematics, WearerFkOfIkAtTheEdges) {
   const double D = 0.16;
   const std::vector<ShoulderAngles> edges = {
-      {0.0, 0.0},      {1.0, 0.0},      {0.0, kPi},        {-2.0, kPi},  {kPi, kPi / 2},
-      {-kPi, kPi / 2}, {kPi / 2, 1e-12}, {0.0, kPi - 1e-12}, {kPi / 2, kPi / 2},
-      {-kPi / 2, kPi / 2}, {3.0, 2.0}};
+      {0.0, 0.0},         {1.0, 0.0},          {0.0, kPi},       {-2.0, kPi},
+      {kPi, kPi / 2},     {-kPi, kPi / 2},     {kPi / 2, 1e-12}, {0.0, kPi - 1e-12},
+      {kPi / 2, kPi / 2}, {-kPi / 2, kPi / 2}, {3.0, 2.0}};
   for (const auto& e : edges) {
     const Eigen::Vector3d p = calcWearerSleeve(D, e);
     EXPECT_LT((calcWearerSleeve(D, solveWearerIk(p)) - p).norm(), kTolM)
@@ -189,9 +189,13 @@ TEST(Kinematics, ExoFkOfIkIsTheInputOverARandomSampleAndAtTheEdges) {
     EXPECT_LT((calcExoSleeve(d, a) - p).norm(), kTolM) << i;
   }
   RomDesign d;
-  for (const auto& e : std::vector<ShoulderAngles>{
-           {0.0, d.phi_rad}, {0.0, d.phi_rad + kPi}, {kPi / 2, 1.0}, {-kPi / 2, 1.0},
-           {0.0, 0.0}, {0.0, kPi}, {1.0, d.phi_rad - 1e-12}}) {
+  for (const auto& e : std::vector<ShoulderAngles>{{0.0, d.phi_rad},
+                                                   {0.0, d.phi_rad + kPi},
+                                                   {kPi / 2, 1.0},
+                                                   {-kPi / 2, 1.0},
+                                                   {0.0, 0.0},
+                                                   {0.0, kPi},
+                                                   {1.0, d.phi_rad - 1e-12}}) {
     const Eigen::Vector3d p = calcExoSleeve(d, e);
     EXPECT_LT((calcExoSleeve(d, solveExoIk(d, p)) - p).norm(), kTolM) << e.h_rad << " " << e.s_rad;
   }

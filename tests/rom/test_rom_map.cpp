@@ -34,8 +34,8 @@ TEST(RomMap, EveryCellIsTheOnePoseCheck) {
   int blocked = 0;
   for (int ih = 0; ih < static_cast<int>(m.h_rad.size()); ++ih)
     for (int is = 0; is < static_cast<int>(m.s_rad.size()); ++is) {
-      const PoseCheck p = checkWearerPose(d, l, {m.h_rad[static_cast<std::size_t>(ih)],
-                                                 m.s_rad[static_cast<std::size_t>(is)]});
+      const PoseCheck p = checkWearerPose(
+          d, l, {m.h_rad[static_cast<std::size_t>(ih)], m.s_rad[static_cast<std::size_t>(is)]});
       const std::size_t c = m.index(ih, is);
       ASSERT_EQ(m.cells[c], p.cell) << ih << " " << is;
       EXPECT_DOUBLE_EQ(m.exo_h_rad[c], p.exo.h_rad);
@@ -79,7 +79,8 @@ TEST(RomMap, MirrorSymmetricInThetaHForSymmetricStops) {
   const RomMap m = calcRomMap(RomDesign{}, ExoJointLimits{}, RomGrid{});
   const int nh = static_cast<int>(m.h_rad.size()), ns = static_cast<int>(m.s_rad.size());
   for (int ih = 0; ih < nh; ++ih)
-    for (int is = 0; is < ns; ++is) ASSERT_EQ(m.at(ih, is), m.at(nh - 1 - ih, is)) << ih << " " << is;
+    for (int is = 0; is < ns; ++is)
+      ASSERT_EQ(m.at(ih, is), m.at(nh - 1 - ih, is)) << ih << " " << is;
 }
 
 TEST(RomMap, RecomputingIntoTheSameMapDoesNotReallocate) {
@@ -117,8 +118,8 @@ TEST(RomMap, BadInputIsRejectedWithTheField) {
 
 TEST(RomMap, NoNanAnywhereOverRandomDesigns) {
   std::mt19937 rng(31);
-  std::uniform_real_distribution<double> phi(0.0, degToRad(30.0)), dv(0.05, 0.12),
-      db(-0.02, 0.04), dist(0.08, 0.30);
+  std::uniform_real_distribution<double> phi(0.0, degToRad(30.0)), dv(0.05, 0.12), db(-0.02, 0.04),
+      dist(0.08, 0.30);
   for (int i = 0; i < 20; ++i) {
     RomDesign d;
     d.phi_rad = phi(rng);

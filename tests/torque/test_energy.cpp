@@ -23,7 +23,8 @@ double worstEnergyMismatch(const Mechanism& m, const ParamValues& p) {
   // Integral from theta to pi, accumulated from the top.
   std::vector<double> integral(grid.size(), 0.0);
   for (std::size_t i = grid.size() - 1; i-- > 0;)
-    integral[i] = integral[i + 1] + 0.5 * (c.torque_Nm[i] + c.torque_Nm[i + 1]) * (grid[i + 1] - grid[i]);
+    integral[i] =
+        integral[i + 1] + 0.5 * (c.torque_Nm[i] + c.torque_Nm[i + 1]) * (grid[i + 1] - grid[i]);
   const double scale = std::max(integral.front(), 1e-9);
   double worst = 0.0;
   for (std::size_t i = 0; i < grid.size(); ++i)

@@ -56,7 +56,7 @@ TEST(Fit, RecoversKnownParametersFromAModelCurve) {
   const FitResult f = fitParams(*m, start, {"r", "w", "l0"}, t);
   EXPECT_EQ(f.status, LsqStatus::Converged);
   EXPECT_LT(f.rms_Nm, 1e-6);
-  EXPECT_NEAR(f.params[kCamR], truth[kCamR], 1e-7);      // 0.1 um
+  EXPECT_NEAR(f.params[kCamR], truth[kCamR], 1e-7);  // 0.1 um
   EXPECT_NEAR(f.params[kRollerW], truth[kRollerW], 1e-7);
   EXPECT_NEAR(f.params[kCavityL0], truth[kCavityL0], 1e-7);
   EXPECT_EQ(f.params[kSpringK], truth[kSpringK]);  // untouched

@@ -113,7 +113,8 @@ TEST(Metrics, ZonesSplitAtACriticalAngle) {
   EXPECT_EQ(z[1].kind, "phase_I");
   EXPECT_DOUBLE_EQ(z[1].to_rad, 1.2);
   EXPECT_EQ(z[2].kind, "phase_II");
-  EXPECT_NEAR(z[2].to_rad, 2.5, 1e-12);  // line through (1.5, 3), (2, 2) reaches 0 at 3.0 -> clamped
+  EXPECT_NEAR(z[2].to_rad, 2.5,
+              1e-12);  // line through (1.5, 3), (2, 2) reaches 0 at 3.0 -> clamped
   EXPECT_EQ(z[3].kind, "zero");
 }
 

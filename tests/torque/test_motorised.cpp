@@ -100,7 +100,7 @@ TEST(Motorised, Seed002EquationsForTheSetPataStroke) {
     const MotorisedLevels t = calcLevelTable(w, degToRad(beta), p);
     const double d = 0.040 * (std::tan(degToRad(30.0)) + std::tan(degToRad(beta)));  // eq. 1
     EXPECT_NEAR(t.pulley_travel_m, d, 1e-15);
-    EXPECT_NEAR(t.pata_nut_travel_m, -d / std::tan(degToRad(45.0)), 1e-15);      // eq. 2
+    EXPECT_NEAR(t.pata_nut_travel_m, -d / std::tan(degToRad(45.0)), 1e-15);  // eq. 2
     const double dc = d + 0.014;
     EXPECT_NEAR(t.inner_tangent_m, std::sqrt(dc * dc - 0.014 * 0.014), 1e-12);  // eq. 3-4
     // eq. 9: at the PATA the spring extension is x_n + l_0 + l_p and K (...) r = tau.
@@ -121,7 +121,8 @@ TEST(Motorised, EnergyIsConsistentWithTheTorque) {
     const std::size_t n = c.theta_rad.size();
     double integral = 0.0, worst = 0.0, scale = 0.0;
     for (std::size_t k = n - 1; k-- > 0;) {
-      integral += 0.5 * (c.torque_Nm[k] + c.torque_Nm[k + 1]) * (c.theta_rad[k + 1] - c.theta_rad[k]);
+      integral +=
+          0.5 * (c.torque_Nm[k] + c.torque_Nm[k + 1]) * (c.theta_rad[k + 1] - c.theta_rad[k]);
       const double de = c.energy_J[k] - c.energy_J[n - 1];
       worst = std::max(worst, std::abs(integral - de));
       scale = std::max(scale, std::abs(de));
@@ -151,7 +152,8 @@ TEST(Motorised, MetadataIsComplete) {
   EXPECT_EQ(m.findParamsProblem(m.defaults()), "");
   // Default low-level torque: 0.5 tau_load(90 deg) of the paper's 1.70 m, 70 kg reference.
   EXPECT_NEAR(m.defaults()[mp::kTauLow],
-              calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})), 1e-12);
+              calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})),
+              1e-12);
 }
 
 TEST(Motorised, ForceArmMaximumLiesBeyondTheLowLevelPata) {
@@ -160,7 +162,8 @@ TEST(Motorised, ForceArmMaximumLiesBeyondTheLowLevelPata) {
   const ParamValues p = MotorisedMechanism().defaults();
   const PulleyGeometry g = motorisedGeometryOf(p);
   const ForceArm fa = calcForceArm(g);
-  for (int d = 0; d <= 170; ++d) EXPECT_LE(calcRopeState(g, degToRad(d)).moment_arm_m, fa.arm_m + 1e-15);
+  for (int d = 0; d <= 170; ++d)
+    EXPECT_LE(calcRopeState(g, degToRad(d)).moment_arm_m, fa.arm_m + 1e-15);
   const Wearer w = makeWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009});
   const MotorisedLevels t = calcLevelTable(w, 0.0, p);
   EXPECT_LT(t.levels[1].pata_rad, fa.angle_rad - degToRad(5.0));

@@ -8,8 +8,8 @@
 
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
-#include "exo/torque/preset.hpp"
 #include "exo/testing/scratch_dir.hpp"
+#include "exo/torque/preset.hpp"
 
 using namespace exo;
 using namespace exo::torque;
@@ -64,13 +64,15 @@ TEST(Preset, FormatThenParseRoundTrips) {
 TEST(Preset, BadFilesAreReportedClearly) {
   EXPECT_NE(errorOf(replaced(kGood, R"("title": "T", )", "")).find("missing key \"title\""),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(kGood, R"("k": 13500)", R"("kk": 13500)")).find("unknown parameter \"kk\""),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(replaced(kGood, R"("k": 13500)", R"("kk": 13500)")).find("unknown parameter \"kk\""),
+      std::string::npos);
   const std::string range = errorOf(replaced(kGood, R"("r": 0.010539)", R"("r": 0.5)"));
   EXPECT_NE(range.find("(r) = 500 mm"), std::string::npos) << range;
   EXPECT_NE(range.find("from 5 to 60 mm"), std::string::npos) << range;
   EXPECT_NE(errorOf(replaced(kGood, R"("mechanism": "spring_cam")", R"("mechanism": "cam")"))
-                .find("unknown mechanism 'cam'"), std::string::npos);
+                .find("unknown mechanism 'cam'"),
+            std::string::npos);
   const std::string json = errorOf(replaced(kGood, R"("T",)", R"("T")"));
   EXPECT_NE(json.find("malformed JSON"), std::string::npos) << json;
   EXPECT_NE(json.find("line 2"), std::string::npos) << json;

@@ -27,7 +27,9 @@ ParamValues withParam(ParamValues p, std::size_t i, double v) {
   return p;
 }
 
-double pataDeg(const ParamValues& p) { return radToDeg(calcPata(PulleyMechanism(), p)); }
+double pataDeg(const ParamValues& p) {
+  return radToDeg(calcPata(PulleyMechanism(), p));
+}
 
 }  // namespace
 
@@ -88,9 +90,11 @@ TEST(Pulley, PataFollowsEq4WithKNearOne) {
   // theta_PATA = theta_0 + alpha - k beta (seed 001 eq. 4), k "around 1": slopes within 20 %.
   const ParamValues base = PulleyMechanism().defaults();
   const double da = (pataDeg(withParam(base, pp::kAlpha, degToRad(45.0))) -
-                     pataDeg(withParam(base, pp::kAlpha, degToRad(35.0)))) / 10.0;
+                     pataDeg(withParam(base, pp::kAlpha, degToRad(35.0)))) /
+                    10.0;
   const double db = (pataDeg(withParam(base, pp::kBeta, degToRad(5.0))) -
-                     pataDeg(withParam(base, pp::kBeta, degToRad(-5.0)))) / 10.0;
+                     pataDeg(withParam(base, pp::kBeta, degToRad(-5.0)))) /
+                    10.0;
   EXPECT_NEAR(da, 1.0, 0.2);
   EXPECT_NEAR(db, -1.0, 0.2);
 }
@@ -197,7 +201,8 @@ TEST(Pulley, EnergyEqualsTheIntegralOfTorqueWithinOnePercent) {
     const std::size_t n = c.theta_rad.size();
     double integral = 0.0, worst = 0.0, scale = 0.0;
     for (std::size_t k = n - 1; k-- > 0;) {
-      integral += 0.5 * (c.torque_Nm[k] + c.torque_Nm[k + 1]) * (c.theta_rad[k + 1] - c.theta_rad[k]);
+      integral +=
+          0.5 * (c.torque_Nm[k] + c.torque_Nm[k + 1]) * (c.theta_rad[k + 1] - c.theta_rad[k]);
       const double de = c.energy_J[k] - c.energy_J[n - 1];
       worst = std::max(worst, std::abs(integral - de));
       scale = std::max(scale, std::abs(de));
@@ -288,7 +293,8 @@ TEST(Pulley, OverCentreNearTheTopForLargeBeta) {
   // D-TORQUE-B-4: with beta = +30 deg the rope passes over the joint's centre below 170 deg,
   // and the torque turns negative there; with beta = 0 it stays positive up to 170 deg.
   const PulleyMechanism m;
-  const Curve c30 = m.calcCurve(withParam(m.defaults(), pp::kBeta, degToRad(30.0)), {degToRad(170.0)});
+  const Curve c30 =
+      m.calcCurve(withParam(m.defaults(), pp::kBeta, degToRad(30.0)), {degToRad(170.0)});
   EXPECT_LT(c30.torque_Nm[0], 0.0);
   const Curve c0 = m.calcCurve(m.defaults(), makeUniformGrid(171 * 10));
   for (std::size_t i = 0; i < c0.theta_rad.size(); ++i)

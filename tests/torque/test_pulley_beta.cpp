@@ -24,7 +24,8 @@ TEST(SolveBeta, RecoversTheBetaThatProducedAPata) {
 }
 
 TEST(SolveBeta, TaskAngle120IsReachableForBothRopePresets) {
-  for (const Mechanism* m : std::initializer_list<const Mechanism*>{new PulleyMechanism, new MotorisedMechanism}) {
+  for (const Mechanism* m :
+       std::initializer_list<const Mechanism*>{new PulleyMechanism, new MotorisedMechanism}) {
     const BetaSolution s = solveBetaForPata(*m, m->defaults(), degToRad(120.0));
     EXPECT_NEAR(radToDeg(s.pata_rad), 120.0, 0.01);
     EXPECT_GT(s.beta_rad, degToRad(-30.0));

@@ -15,9 +15,13 @@ using namespace exo::torque;
 
 namespace {
 
-double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double dist(Vec2 a, Vec2 b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
-PulleyGeometry defaults() { return pulleyGeometryOf(PulleyMechanism().defaults()); }
+PulleyGeometry defaults() {
+  return pulleyGeometryOf(PulleyMechanism().defaults());
+}
 
 }  // namespace
 
@@ -68,7 +72,8 @@ TEST(PulleyGeometry, WrapAnglesMatchTheTouchingPoints) {
     for (int d = 0; d <= 180; d += 3) {
       const RopeState st = calcRopeState(g, degToRad(d));
       ASSERT_TRUE(st.valid());
-      EXPECT_NEAR(st.wrap2_rad, ccw(st.pulley2, st.leave2, st.anchor), 1e-9) << d;  // clockwise A' -> leave2
+      EXPECT_NEAR(st.wrap2_rad, ccw(st.pulley2, st.leave2, st.anchor), 1e-9)
+          << d;  // clockwise A' -> leave2
       EXPECT_NEAR(st.wrap3_rad, ccw(st.pulley3, st.enter3, st.leave3), 1e-9) << d;
       if (st.on_bar) {
         EXPECT_NEAR(st.wrap_bar_rad, ccw(Vec2{}, st.bar_in, st.bar_out), 1e-9) << d;
@@ -100,8 +105,10 @@ TEST(PulleyGeometry, LengthDerivativeIsMinusTheMomentArm) {
       const double h = 1e-6;
       for (double d = 0.5; d < 180.0; d += 2.5) {
         const double t = degToRad(d);
-        const double dl = (calcRopeState(g, t + h).length_m - calcRopeState(g, t - h).length_m) / (2 * h);
-        EXPECT_NEAR(-dl, calcRopeState(g, t).moment_arm_m, 1e-9) << "beta " << beta << " theta " << d;
+        const double dl =
+            (calcRopeState(g, t + h).length_m - calcRopeState(g, t - h).length_m) / (2 * h);
+        EXPECT_NEAR(-dl, calcRopeState(g, t).moment_arm_m, 1e-9)
+            << "beta " << beta << " theta " << d;
       }
     }
   }
@@ -114,7 +121,7 @@ TEST(PulleyGeometry, LengthAndMomentArmAreContinuousAtTheCriticalAngle) {
   const RopeState b = calcRopeState(g, thc + 1e-7);
   EXPECT_TRUE(a.on_bar);
   EXPECT_FALSE(b.on_bar);
-  EXPECT_NEAR(a.length_m, b.length_m, 1e-8);        // |dL/dtheta| 2e-7 rad < 1e-9 m, plus rounding
+  EXPECT_NEAR(a.length_m, b.length_m, 1e-8);  // |dL/dtheta| 2e-7 rad < 1e-9 m, plus rounding
   EXPECT_NEAR(a.moment_arm_m, b.moment_arm_m, 1e-8);  // L_exo leaves r3 smoothly
   EXPECT_NEAR(a.wrap_bar_rad, 0.0, 1e-5);
 }

@@ -75,9 +75,12 @@ double effect(std::size_t i, Column col) {
   EXPECT_GT(a.critical, kPhaseIAngle + 0.1);  // 20 deg is in phase I for both stepped sets
   EXPECT_GT(b.critical, kPhaseIAngle + 0.1);
   switch (col) {
-    case Column::PhaseI: return 0.5 * (a.phase1 - b.phase1) / m0.peak;
-    case Column::PhaseII: return 0.5 * (a.peak - b.peak) / m0.peak;
-    case Column::Pata: return 0.5 * (a.pata_deg - b.pata_deg);
+    case Column::PhaseI:
+      return 0.5 * (a.phase1 - b.phase1) / m0.peak;
+    case Column::PhaseII:
+      return 0.5 * (a.peak - b.peak) / m0.peak;
+    case Column::Pata:
+      return 0.5 * (a.pata_deg - b.pata_deg);
   }
   return 0.0;
 }
@@ -92,7 +95,7 @@ struct Entry {
   const char* name;  ///< parameter and column, for the test name
   std::size_t param;
   Column column;
-  int expected;      ///< +1 "+", -1 "-", 0 "no impact"
+  int expected;  ///< +1 "+", -1 "-", 0 "no impact"
 };
 
 // Seed 001 table IV.            phase I        phase II        PATA

@@ -27,8 +27,9 @@ TEST(SpringCam, ExactMomentArmIsTheDerivativeOfTheCableTravel) {
   const CamGeometry g = presetGeometry();
   for (double deg = -30.0; deg <= 250.0; deg += 7.5) {
     const double gamma = degToRad(deg), h = 1e-6;
-    const double dx = (calcCamCableExact(g, gamma + h).travel_m -
-                       calcCamCableExact(g, gamma - h).travel_m) / (2.0 * h);
+    const double dx =
+        (calcCamCableExact(g, gamma + h).travel_m - calcCamCableExact(g, gamma - h).travel_m) /
+        (2.0 * h);
     EXPECT_NEAR(calcCamCableExact(g, gamma).arm_m, dx, 1e-8) << "gamma " << deg;
   }
 }
@@ -43,8 +44,9 @@ TEST(SpringCam, PaperArmMatchesExactArmButNotItsOwnTravelDerivative) {
     const CamCable paper = calcCamCablePaper(g, gamma);
     EXPECT_NEAR(paper.arm_m, calcCamCableExact(g, gamma).arm_m, 1e-12) << deg;
     EXPECT_NEAR(paper.wrap_rad, calcCamCableExact(g, gamma).wrap_rad, 1e-12) << deg;
-    const double dx = (calcCamCablePaper(g, gamma + h).travel_m -
-                       calcCamCablePaper(g, gamma - h).travel_m) / (2.0 * h);
+    const double dx =
+        (calcCamCablePaper(g, gamma + h).travel_m - calcCamCablePaper(g, gamma - h).travel_m) /
+        (2.0 * h);
     worst = std::max(worst, std::abs(dx / paper.arm_m - 1.0));
   }
   EXPECT_GT(worst, 0.003);

@@ -13,7 +13,8 @@ namespace {
 imaging::MarkerQuad square(int id, double x, double y) {
   imaging::MarkerQuad q;
   q.id = id;
-  q.corners = {imaging::Vec2{x, y}, imaging::Vec2{x + 40, y}, imaging::Vec2{x + 40, y + 40}, imaging::Vec2{x, y + 40}};
+  q.corners = {imaging::Vec2{x, y}, imaging::Vec2{x + 40, y}, imaging::Vec2{x + 40, y + 40},
+               imaging::Vec2{x, y + 40}};
   return q;
 }
 }  // namespace

@@ -2,8 +2,8 @@
 // panel and the curve plot.
 
 #include <QCheckBox>
-#include <QLabel>
 #include <QComboBox>
+#include <QLabel>
 #include <QLineSeries>
 #include <QSignalSpy>
 #include <QValueAxis>
@@ -52,12 +52,12 @@ class TestWidgets : public QObject {
     ParamEditor e(m);
     QSignalSpy spy(&e, &ParamEditor::valueSiChanged);
     e.setValueSi(0.010539);
-    QCOMPARE(e.value(), 10.5);           // shown rounded to 1 decimal
-    QCOMPARE(e.valueSi(), 0.010539);     // kept exactly
+    QCOMPARE(e.value(), 10.5);        // shown rounded to 1 decimal
+    QCOMPARE(e.valueSi(), 0.010539);  // kept exactly
     QCOMPARE(spy.count(), 1);
-    e.setValueSi(0.010541);              // same display, new value: still announced
+    e.setValueSi(0.010541);  // same display, new value: still announced
     QCOMPARE(spy.count(), 2);
-    e.setValue(12.0);                    // the user types 12 mm
+    e.setValue(12.0);  // the user types 12 mm
     QCOMPARE(e.valueSi(), 0.012);
     QCOMPARE(spy.count(), 3);
   }
@@ -171,7 +171,8 @@ class TestWidgets : public QObject {
         torque::calcPopulation(*mech, values, degToRad(110.0), torque::PopulationGrid{}, 0.3, 0.7);
     QCOMPARE(r->cells.size(), expected.cells.size());
     QCOMPARE(r->inside_count, expected.inside_count);
-    QVERIFY2(panel.summary()->text().contains(QString("%1 of %2 (").arg(expected.inside_count).arg(expected.cells.size())),
+    QVERIFY2(panel.summary()->text().contains(
+                 QString("%1 of %2 (").arg(expected.inside_count).arg(expected.cells.size())),
              qPrintable(panel.summary()->text()));
     // What the map shows: each cell's fill is its class (inside green, below blue, above orange).
     const QImage shot = panel.map()->grab().toImage();
@@ -179,7 +180,8 @@ class TestWidgets : public QObject {
     for (std::size_t i = 0; i < r->cells.size(); i += 7) {
       const QRect cell = panel.map()->cellRect(i);
       QVERIFY(panel.map()->rect().contains(cell));
-      const QColor seen = shot.pixelColor(cell.left() + 1, cell.top() + 1);  // corner: clear of the text
+      const QColor seen =
+          shot.pixelColor(cell.left() + 1, cell.top() + 1);  // corner: clear of the text
       QCOMPARE(seen, PopulationMap::cellColor(r->cells[i], r->band_lo, r->band_hi));
       ++checked;
     }
@@ -190,7 +192,8 @@ class TestWidgets : public QObject {
     QVERIFY(panel.result()->inside_count < expected.inside_count);
     panel.form()->editor("band_lo")->setValue(60.0);
     QVERIFY(!panel.result());
-    QVERIFY2(panel.summary()->text().contains("band_hi_percent"), qPrintable(panel.summary()->text()));
+    QVERIFY2(panel.summary()->text().contains("band_hi_percent"),
+             qPrintable(panel.summary()->text()));
     // No generator: nothing is drawn and the panel says so.
     panel.setDevice({}, {}, {});
     QVERIFY(!panel.result());

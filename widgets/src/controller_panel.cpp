@@ -8,29 +8,29 @@
 #include <QChart>
 #include <QFont>
 #include <QGridLayout>
-#include <QLegend>
-#include <QLegendMarker>
-#include <QLineSeries>
-#include <QValueAxis>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
 #include <QScrollArea>
 #include <QTabWidget>
 #include <QThread>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <type_traits>
 
+#include "controller_summary.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/motorised_assist_model.hpp"
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
 #include "exo/torque/motorised.hpp"
-#include "controller_summary.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_form.hpp"
 
@@ -150,9 +150,12 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   arm_plot_ = makePlot("controller_arm_plot", tr("Arm angle and captured PATA"), tr("Angle (deg)"));
-  nut_plot_ = makePlot("controller_nut_plot", tr("Nut travel: motor target and actual"), tr("Nut travel (mm)"));
-  torque_plot_ = makePlot("controller_torque_plot", tr("Assist torque at the shoulder"), tr("Torque (N·m)"));
-  power_plot_ = makePlot("controller_power_plot", tr("Motor current and battery power"), tr("Current (A) / power (W)"));
+  nut_plot_ = makePlot("controller_nut_plot", tr("Nut travel: motor target and actual"),
+                       tr("Nut travel (mm)"));
+  torque_plot_ =
+      makePlot("controller_torque_plot", tr("Assist torque at the shoulder"), tr("Torque (N·m)"));
+  power_plot_ = makePlot("controller_power_plot", tr("Motor current and battery power"),
+                         tr("Current (A) / power (W)"));
   plots_ = new QWidget;
   auto* grid = new QGridLayout(plots_);
   grid->setContentsMargins(0, 0, 0, 0);
@@ -194,11 +197,19 @@ ControllerPanel::~ControllerPanel() {
   }
 }
 
-DriveParams ControllerPanel::drive() const { return fromForm<DriveParams>(drive_form_, &setDriveParam); }
-LoopParams ControllerPanel::loop() const { return fromForm<LoopParams>(loop_form_, &setLoopParam); }
-ModeParams ControllerPanel::modes() const { return fromForm<ModeParams>(mode_form_, &setModeParam); }
+DriveParams ControllerPanel::drive() const {
+  return fromForm<DriveParams>(drive_form_, &setDriveParam);
+}
+LoopParams ControllerPanel::loop() const {
+  return fromForm<LoopParams>(loop_form_, &setLoopParam);
+}
+ModeParams ControllerPanel::modes() const {
+  return fromForm<ModeParams>(mode_form_, &setModeParam);
+}
 
-ControllerSettings ControllerPanel::settings() const { return {loop(), drive(), modes()}; }
+ControllerSettings ControllerPanel::settings() const {
+  return {loop(), drive(), modes()};
+}
 
 void ControllerPanel::setSettings(const ControllerSettings& s) {
   loop_form_->setValues(loopParamValues(s.loop));  // silent: no changed()
@@ -218,15 +229,16 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
     plots_->hide();
     summary_area_->hide();
     settings_box_->setEnabled(false);
-    const QString current = mechanism_id.empty() ? tr("no torque generator")
-                                                  : tr("the %1 generator").arg(QString::fromStdString(mechanism_id));
-    message_->setText(
-        tr("<h3>The controller preview applies to the motorised generator</h3>"
-           "<p>The project uses %1. The controller (mode switch, PATA capture, motor position loop) "
-           "belongs to the semi-active HIT-SASE device of seed 002.</p>"
-           "<p>To preview it, choose the preset <b>motorised_hit_sase</b> in the "
-           "<i>Torque generator</i> panel on the right.</p>")
-            .arg(current));
+    const QString current = mechanism_id.empty()
+                                ? tr("no torque generator")
+                                : tr("the %1 generator").arg(QString::fromStdString(mechanism_id));
+    message_->setText(tr("<h3>The controller preview applies to the motorised generator</h3>"
+                         "<p>The project uses %1. The controller (mode switch, PATA capture, motor "
+                         "position loop) "
+                         "belongs to the semi-active HIT-SASE device of seed 002.</p>"
+                         "<p>To preview it, choose the preset <b>motorised_hit_sase</b> in the "
+                         "<i>Torque generator</i> panel on the right.</p>")
+                          .arg(current));
     summary_->clear();
     emit shown();
     return;
@@ -239,7 +251,8 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
     in.wearer = makeWearer(wearer);
   } catch (const InputError& e) {
     // The wearer panel reports the rejected input; keep what is shown.
-    message_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
+    message_->setText("<p style='color:#b00020'>" +
+                      QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
     return;
   }
   in.mechanism = values;
@@ -301,7 +314,8 @@ void ControllerPanel::present(const ControllerOutcome& o) {
     message_->setText("<p style='color:#b00020'><b>" +
                       QString::fromStdString(o.error).toHtmlEscaped() + "</b></p><p>" +
                       tr("Change the settings on the left (the default gains place a triple pole "
-                         "at 30 Hz).") + "</p>");
+                         "at 30 Hz).") +
+                      "</p>");
     summary_->setText(summaryHtml(o));
     return;
   }
@@ -315,34 +329,41 @@ void ControllerPanel::present(const ControllerOutcome& o) {
   arm_plot_->setCurve("arm", tr("Arm"), s.time_s, scaled(s.arm_rad, 180.0 / kPi), QPen(kBlue, 1.5));
   if (r.captured_pata_rad && r.capture_time_s)
     arm_plot_->setCurve("pata", tr("PATA %1°").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1),
-                        {*r.capture_time_s, t_end}, {radToDeg(*r.captured_pata_rad), radToDeg(*r.captured_pata_rad)},
+                        {*r.capture_time_s, t_end},
+                        {radToDeg(*r.captured_pata_rad), radToDeg(*r.captured_pata_rad)},
                         QPen(kRed, 2.0, Qt::DashLine));
   else
     arm_plot_->removeCurve("pata");
-  nut_plot_->setCurve("target", tr("Target"), s.time_s, scaled(s.nut_target_m, 1e3), QPen(kGrey, 2.0, Qt::DashLine));
-  nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3), QPen(kOrange, 1.5));
+  nut_plot_->setCurve("target", tr("Target"), s.time_s, scaled(s.nut_target_m, 1e3),
+                      QPen(kGrey, 2.0, Qt::DashLine));
+  nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3),
+                      QPen(kOrange, 1.5));
   const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
   for (std::size_t i = 0; i < 3; ++i)
     nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels") : QString(),
-                        {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3}, QPen(kGreen, 1.0, Qt::DotLine));
+                        {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3},
+                        QPen(kGreen, 1.0, Qt::DotLine));
   torque_plot_->setCurve("assist", tr("Assist"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
-  torque_plot_->setCurve("tau_d", tr("τd %1").arg(r.target_torque_Nm, 0, 'f', 2),
-                         {0.0, t_end}, {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
+  torque_plot_->setCurve("tau_d", tr("τd %1").arg(r.target_torque_Nm, 0, 'f', 2), {0.0, t_end},
+                         {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
   power_plot_->setCurve("current", tr("Current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));
   power_plot_->setCurve("power", tr("Battery (W)"), s.time_s, s.battery_W, QPen(kOrange, 1.5));
   // Only the first level line carries a legend entry.
   for (int i = 2; i <= 3; ++i)
     if (auto* c = nut_plot_->curve(QString("level%1").arg(i)))
       for (QLegendMarker* m : nut_plot_->chart()->legend()->markers(c)) m->setVisible(false);
-  QString msg = tr("<p><b>%1</b> — seed 002's sequence: free mode; −1 with the arm raised and held (PATA "
-                   "capture); levels 1 → 2 → 3 → 1; −1 (reset); 0 (free).</p>")
-                    .arg(tr("Controller preview"));
+  QString msg =
+      tr("<p><b>%1</b> — seed 002's sequence: free mode; −1 with the arm raised and held (PATA "
+         "capture); levels 1 → 2 → 3 → 1; −1 (reset); 0 (free).</p>")
+          .arg(tr("Controller preview"));
   for (const auto& w : r.warnings)
     msg += "<p style='color:#9a6700'>" + QString::fromStdString(w).toHtmlEscaped() + "</p>";
   message_->setText(msg);
   summary_->setText(summaryHtml(o));
 }
 
-QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const { return controllerSummaryHtml(o, drive()); }
+QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
+  return controllerSummaryHtml(o, drive());
+}
 
 }  // namespace exo::widgets

@@ -89,8 +89,12 @@ void CurvePlot::setAxes(const QString& title, const QString& x_title, double x_m
   axis_y_->setTitleText(y_title);
 }
 
-QLineSeries* CurvePlot::curve(const QString& id) const { return curves_.value(id, nullptr); }
-QScatterSeries* CurvePlot::marker(const QString& id) const { return markers_.value(id, nullptr); }
+QLineSeries* CurvePlot::curve(const QString& id) const {
+  return curves_.value(id, nullptr);
+}
+QScatterSeries* CurvePlot::marker(const QString& id) const {
+  return markers_.value(id, nullptr);
+}
 
 void CurvePlot::rescaleY() {
   double lo = 0.0, hi = 1.0;

@@ -59,7 +59,8 @@ void MarkerSetupForm::onDictionaryChanged() {
   silent_ = true;  // clamping the ids to the new range is part of this one change
   for (QSpinBox* box : ids_) {
     box->setRange(0, info.size - 1);
-    box->setToolTip(tr("%1 has ids 0 to %2").arg(QString::fromStdString(info.name)).arg(info.size - 1));
+    box->setToolTip(
+        tr("%1 has ids 0 to %2").arg(QString::fromStdString(info.name)).arg(info.size - 1));
   }
   silent_ = was;
 }
@@ -74,7 +75,8 @@ imaging::MarkerSetup MarkerSetupForm::setup() const {
 
 void MarkerSetupForm::setSetup(const imaging::MarkerSetup& setup) {
   silent_ = true;
-  dict_->setCurrentText(QString::fromStdString(imaging::findMarkerDictionary(setup.dictionary).name));
+  dict_->setCurrentText(
+      QString::fromStdString(imaging::findMarkerDictionary(setup.dictionary).name));
   onDictionaryChanged();
   silent_ = true;
   for (std::size_t i = 0; i < ids_.size(); ++i) ids_[i]->setValue(setup.ids[i]);
@@ -82,6 +84,8 @@ void MarkerSetupForm::setSetup(const imaging::MarkerSetup& setup) {
   silent_ = false;
 }
 
-double MarkerSetupForm::markerSizeM() const { return size_->valueSi(); }
+double MarkerSetupForm::markerSizeM() const {
+  return size_->valueSi();
+}
 
 }  // namespace exo::widgets

@@ -133,7 +133,8 @@ void MeasureImageView::paintEvent(QPaintEvent*) {
     const QPointF out = toPaint(centre) - toPaint(middle);
     if (n.x() * out.x() + n.y() * out.y() < 0.0) n = -n;
     const QSizeF box = fm.boundingRect(m.label).size() + QSizeF(8, 4);
-    const double reach = 0.8 * side * s + 6.0 + std::abs(n.x()) * box.width() / 2 + std::abs(n.y()) * box.height() / 2;
+    const double reach = 0.8 * side * s + 6.0 + std::abs(n.x()) * box.width() / 2 +
+                         std::abs(n.y()) * box.height() / 2;
     drawTag(p, c + n * reach, m.label, marker_color.darker(150));
   }
 
@@ -151,14 +152,17 @@ void MeasureImageView::paintEvent(QPaintEvent*) {
     p.drawPath(arc);
     const QPointF mid = rotated(a.from_axis, a.sweep_rad / 2.0);  // the arc's bisector
     const QSizeF box = fm.boundingRect(a.text).size() + QSizeF(8, 4);
-    drawTag(p, v + mid * (r + 6.0 + std::abs(mid.x()) * box.width() / 2 + std::abs(mid.y()) * box.height() / 2),
+    drawTag(p,
+            v + mid * (r + 6.0 + std::abs(mid.x()) * box.width() / 2 +
+                       std::abs(mid.y()) * box.height() / 2),
             a.text, a.color);
   }
 
   if (!picked_.empty()) {
     const QColor pick(0xd6, 0x27, 0x28);
     p.setPen(QPen(pick, 2.0));
-    for (std::size_t i = 1; i < picked_.size(); ++i) p.drawLine(toPaint(picked_[i - 1]), toPaint(picked_[i]));
+    for (std::size_t i = 1; i < picked_.size(); ++i)
+      p.drawLine(toPaint(picked_[i - 1]), toPaint(picked_[i]));
     for (std::size_t i = 0; i < picked_.size(); ++i) {
       const QPointF c = toPaint(picked_[i]);
       p.setBrush(Qt::white);

@@ -40,9 +40,13 @@ const QColor kShoulderColor = kMeasureShoulderColor;
 const QColor kElbowColor = kMeasureElbowColor;
 const QColor kTaskColor(0x2c, 0xa0, 0x2c);
 
-QString deg(double rad) { return measureDegrees(rad); }
+QString deg(double rad) {
+  return measureDegrees(rad);
+}
 
-std::string localPath(const QString& path) { return QFile::encodeName(path).toStdString(); }
+std::string localPath(const QString& path) {
+  return QFile::encodeName(path).toStdString();
+}
 
 QLabel* resultLabel(const char* name) {
   auto* l = new QLabel;
@@ -58,10 +62,12 @@ QLabel* resultLabel(const char* name) {
 MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   setup_form_ = new MarkerSetupForm;
   setup_form_->setObjectName("measure_setup");
-  rectify_ = new QCheckBox(tr("Undo camera tilt (markers on flat plates)"));  // off: D-STUDIO-MEASURE-2
+  rectify_ =
+      new QCheckBox(tr("Undo camera tilt (markers on flat plates)"));  // off: D-STUDIO-MEASURE-2
   rectify_->setObjectName("measure_rectify");
-  rectify_->setToolTip(tr("Removes a tilted camera from the markers' square shape. Leave off for "
-                          "markers stuck on round arms (D-IMAGING-3)."));
+  rectify_->setToolTip(
+      tr("Removes a tilted camera from the markers' square shape. Leave off for "
+         "markers stuck on round arms (D-IMAGING-3)."));
   auto* sheet = new QPushButton(tr("Save marker sheet…"));
   sheet->setObjectName("measure_sheet");
   sheet_label_ = new QLabel;
@@ -179,7 +185,9 @@ bool MeasurePanel::openMedia(const QString& path) {
   return !has_error_;
 }
 
-QString MeasurePanel::message() const { return message_->text(); }
+QString MeasurePanel::message() const {
+  return message_->text();
+}
 
 void MeasurePanel::clearResults() {
   has_error_ = false;
@@ -221,7 +229,8 @@ void MeasurePanel::showWarning(const QString& text) {
 void MeasurePanel::remeasure() {
   clearResults();  // docs/decisions.md D-STUDIO-MEASURE-1
   if (path_.isEmpty()) return;
-  const bool gui = QGuiApplication::platformName() != "offscreen";  // synchronous: D-STUDIO-MEASURE-7
+  const bool gui =
+      QGuiApplication::platformName() != "offscreen";  // synchronous: D-STUDIO-MEASURE-7
   if (gui) QGuiApplication::setOverrideCursor(Qt::WaitCursor);
   try {
     MeasureOptions opt;
@@ -255,8 +264,10 @@ void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup
   image_->setOverlay(std::move(overlay.markers), std::move(overlay.angles));
 
   const QString not_measured = tr("not measured");
-  shoulder_->setText(tr("Shoulder flexion: <b>%1</b>").arg(fr.shoulder_rad ? deg(*fr.shoulder_rad) : not_measured));
-  elbow_->setText(tr("Elbow flexion: <b>%1</b>").arg(fr.elbow_rad ? deg(*fr.elbow_rad) : not_measured));
+  shoulder_->setText(tr("Shoulder flexion: <b>%1</b>")
+                         .arg(fr.shoulder_rad ? deg(*fr.shoulder_rad) : not_measured));
+  elbow_->setText(
+      tr("Elbow flexion: <b>%1</b>").arg(fr.elbow_rad ? deg(*fr.elbow_rad) : not_measured));
   rom_->setText(tr("Range of motion: from a video"));
   task_->setText(tr("Task angle: from a video"));
   const QString missing = QString::fromStdString(describeMissing(fr, setup));
@@ -285,8 +296,9 @@ QString MeasurePanel::romComparison(double measured_rad) const {
     const rom::RomRanges sim = rom::calcRomRanges(design_, {});
     s += sim.valid ? tr("Simulated for the design: %1").arg(deg(sim.sagittal_max.angle_rad))
                    : tr("Simulated for the design: no free pose");
-    s += tr(" (%1 %2)").arg(measured_rad <= sim.sagittal_max.angle_rad ? tr("covers") : tr("below"),
-                            tr("the measured ROM"));
+    s += tr(" (%1 %2)")
+             .arg(measured_rad <= sim.sagittal_max.angle_rad ? tr("covers") : tr("below"),
+                  tr("the measured ROM"));
   } catch (const InputError& e) {
     s += tr("Simulated for the design: %1").arg(QString::fromStdString(e.what()).toHtmlEscaped());
   }
@@ -297,10 +309,12 @@ QString MeasurePanel::romComparison(double measured_rad) const {
 
 void MeasurePanel::showVideo(const VideoMeasurement& v) {
   const std::size_t n = v.time_s.size();
-  file_label_->setText(tr("%1 — video, %2 frames at %3 fps").arg(path_).arg(n).arg(v.fps, 0, 'g', 4));
+  file_label_->setText(
+      tr("%1 — video, %2 frames at %3 fps").arg(path_).arg(n).arg(v.fps, 0, 'g', 4));
   stack_->setCurrentWidget(plot_);
   const double t_end = n > 0 ? std::max(v.time_s.back(), 1.0) : 1.0;
-  plot_->setAxes(tr("Joint angles over time"), tr("Time t (s)"), 0.0, std::ceil(t_end), tr("Flexion (deg)"));
+  plot_->setAxes(tr("Joint angles over time"), tr("Time t (s)"), 0.0, std::ceil(t_end),
+                 tr("Flexion (deg)"));
   if (std::ceil(t_end) <= 15.0) {  // a tick per whole second, so "%.0f" labels are exact
     plot_->axisX()->setTickCount(static_cast<int>(std::ceil(t_end)) + 1);
   } else {
@@ -317,11 +331,12 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
     plot_->setCurve("elbow", tr("Elbow"), v.elbow.time_s, degs(v.elbow.angle_rad),
                     QPen(kElbowColor, 2.0));
   const double rom_deg = radToDeg(v.shoulder_max.angle_rad);
-  plot_->setMarker("rom", tr("ROM %1").arg(deg(v.shoulder_max.angle_rad)),
-                   v.shoulder_max.time_s, rom_deg, kShoulderColor.darker(130));
+  plot_->setMarker("rom", tr("ROM %1").arg(deg(v.shoulder_max.angle_rad)), v.shoulder_max.time_s,
+                   rom_deg, kShoulderColor.darker(130));
 
   if (!v.shoulder.angle_rad.empty()) {
-    const auto [lo, hi] = std::minmax_element(v.shoulder.angle_rad.begin(), v.shoulder.angle_rad.end());
+    const auto [lo, hi] =
+        std::minmax_element(v.shoulder.angle_rad.begin(), v.shoulder.angle_rad.end());
     shoulder_->setText(tr("Shoulder flexion: %1 to %2 in %3 of %4 frames")
                            .arg(deg(*lo), deg(*hi))
                            .arg(v.shoulder.time_s.size())
@@ -340,8 +355,8 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
 
   if (v.held) {
     const double t0 = v.held->start_s, t1 = t0 + 1.0;  // 1 s windows (SPEC 4.3)
-    plot_->setCurve("task", tr("Task %1").arg(deg(v.held->mean_rad)),
-                    {t0, t1}, {radToDeg(v.held->mean_rad), radToDeg(v.held->mean_rad)},
+    plot_->setCurve("task", tr("Task %1").arg(deg(v.held->mean_rad)), {t0, t1},
+                    {radToDeg(v.held->mean_rad), radToDeg(v.held->mean_rad)},
                     QPen(kTaskColor, 3.0));
     auto* upper = new QLineSeries;
     auto* lower = new QLineSeries;
@@ -360,11 +375,12 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
     plot_->chart()->addSeries(task_window_);
     task_window_->attachAxis(plot_->axisX());
     task_window_->attachAxis(plot_->axisY());
-    task_->setText(tr("Task angle (first 1 s window held within 10°): <b>%1</b>, %2–%3 s, spread %4")
-                       .arg(deg(v.held->mean_rad))
-                       .arg(t0, 0, 'f', 2)
-                       .arg(t1, 0, 'f', 2)
-                       .arg(deg(v.held->spread_rad)));
+    task_->setText(
+        tr("Task angle (first 1 s window held within 10°): <b>%1</b>, %2–%3 s, spread %4")
+            .arg(deg(v.held->mean_rad))
+            .arg(t0, 0, 'f', 2)
+            .arg(t1, 0, 'f', 2)
+            .arg(deg(v.held->spread_rad)));
   } else {
     task_->setText(tr("Task angle: none (no 1 s window held within 10°)"));
   }
@@ -380,8 +396,9 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
 
 void MeasurePanel::showPicked() {
   if (!pick_->isChecked()) {
-    pick_result_->setText(pick_->isEnabled() ? tr("Press the button, then click three points on the photo.")
-                                             : tr("Open a photo, then pick three points on it."));
+    pick_result_->setText(pick_->isEnabled()
+                              ? tr("Press the button, then click three points on the photo.")
+                              : tr("Open a photo, then pick three points on it."));
     return;
   }
   const bool shoulder = pick_joint_->currentData().toString() == "shoulder";
@@ -389,18 +406,22 @@ void MeasurePanel::showPicked() {
                                      : QStringList{tr("shoulder"), tr("elbow"), tr("wrist")};
   const auto& pts = image_->pickedPoints();
   if (pts.size() < 3) {
-    pick_result_->setText(tr("Click point %1 of 3: the %2.").arg(pts.size() + 1).arg(names[static_cast<qsizetype>(pts.size())]));
+    pick_result_->setText(tr("Click point %1 of 3: the %2.")
+                              .arg(pts.size() + 1)
+                              .arg(names[static_cast<qsizetype>(pts.size())]));
     return;
   }
   const Vec2 a{pts[0].x(), pts[0].y()}, b{pts[1].x(), pts[1].y()}, c{pts[2].x(), pts[2].y()};
   try {
     const Facing facing = setup_form_->setup().facing;
     const double vertex = calcThreePointAngle(a, b, c);
-    const double flexion = shoulder ? calcShoulderFromPoints(a, b, c, facing) : calcElbowFromPoints(a, b, c, facing);
+    const double flexion =
+        shoulder ? calcShoulderFromPoints(a, b, c, facing) : calcElbowFromPoints(a, b, c, facing);
     pick_result_->setProperty("vertex_rad", vertex);
-    pick_result_->setText(tr("Angle at the %1: <b>%2</b><br>%3 flexion: <b>%4</b><br>"
-                             "<small>Click again to start over.</small>")
-                              .arg(names[1], deg(vertex), shoulder ? tr("Shoulder") : tr("Elbow"), deg(flexion)));
+    pick_result_->setText(
+        tr("Angle at the %1: <b>%2</b><br>%3 flexion: <b>%4</b><br>"
+           "<small>Click again to start over.</small>")
+            .arg(names[1], deg(vertex), shoulder ? tr("Shoulder") : tr("Elbow"), deg(flexion)));
   } catch (const InputError& e) {
     pick_result_->setText(QString::fromStdString(e.what()).toHtmlEscaped());
   }
@@ -417,7 +438,8 @@ QString MeasurePanel::saveMarkerSheet(const QString& path) {
     spec.setup = setup;
     writeMarkerSheet(localPath(path), spec);
     sheet_label_->setStyleSheet({});
-    sheet_label_->setText(tr("Saved %1 (print at 100 %, check the 100 mm bar)").arg(QFileInfo(path).fileName()));
+    sheet_label_->setText(
+        tr("Saved %1 (print at 100 %, check the 100 mm bar)").arg(QFileInfo(path).fileName()));
     return {};
   } catch (const std::exception& e) {
     const QString msg = QString::fromStdString(e.what());

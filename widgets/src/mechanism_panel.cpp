@@ -1,9 +1,9 @@
 #include "exo/widgets/mechanism_panel.hpp"
 
 #include <QComboBox>
-#include <QHBoxLayout>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -39,8 +39,9 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   // task angle is the project's, edited in the Task group of the wearer panel).
   solve_beta_ = new QPushButton;
   solve_beta_->setObjectName("solve_beta");
-  solve_beta_->setToolTip(tr("Solve for the pulley angle β whose peak assistive torque angle is the "
-                             "task angle (set in the Task group)"));
+  solve_beta_->setToolTip(
+      tr("Solve for the pulley angle β whose peak assistive torque angle is the "
+         "task angle (set in the Task group)"));
   task_row_ = new QWidget;
   auto* task_layout = new QHBoxLayout(task_row_);
   task_layout->setContentsMargins(0, 0, 0, 0);
@@ -84,7 +85,8 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   });
   connect(solve_beta_, &QPushButton::clicked, this, [this] {
     try {
-      const torque::BetaSolution sol = torque::solveBetaForPata(*mechanism_, values(), task_angle_rad_);
+      const torque::BetaSolution sol =
+          torque::solveBetaForPata(*mechanism_, values(), task_angle_rad_);
       ParamEditor* beta = form_->editor("beta");
       const QSignalBlocker block(form_);
       beta->setValueSi(sol.beta_rad);
@@ -101,7 +103,9 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   });
 }
 
-const torque::Preset& MechanismPanel::preset() const { return presets_.at(current_); }
+const torque::Preset& MechanismPanel::preset() const {
+  return presets_.at(current_);
+}
 
 torque::ParamValues MechanismPanel::values() const {
   return form_ ? form_->values() : torque::ParamValues{};
@@ -120,8 +124,10 @@ bool MechanismPanel::select(const std::string& name, const torque::ParamValues& 
     current_ = i;
     mechanism_ = std::move(mech);
     const torque::ParamValues& v = values.empty() ? presets_[i].params : values;
-    if (same_mechanism) form_->setValues(v);
-    else rebuildForm(v);
+    if (same_mechanism)
+      form_->setValues(v);
+    else
+      rebuildForm(v);
     return true;
   }
   return false;
@@ -148,10 +154,14 @@ void MechanismPanel::setSensitivities(const std::vector<torque::Sensitivity>& se
   auto signed_text = [](bool known, double v, int decimals) {
     if (!known) return QString("—");
     const double shown = std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;  // no "-0.00"
-    return (shown > 0.0 ? "+" : shown < 0.0 ? "−" : "") + QString::number(std::abs(shown), 'f', decimals);
+    return (shown > 0.0   ? "+"
+            : shown < 0.0 ? "−"
+                          : "") +
+           QString::number(std::abs(shown), 'f', decimals);
   };
-  QString rows = tr("<tr><th align='left'>+1 step</th><th align='right'>peak (N·m)</th>"
-                    "<th align='right'>PATA (°)</th></tr>");
+  QString rows =
+      tr("<tr><th align='left'>+1 step</th><th align='right'>peak (N·m)</th>"
+         "<th align='right'>PATA (°)</th></tr>");
   for (const torque::Sensitivity& s : sensitivities) {
     const ParamMeta* m = findParam(mechanism_->params(), s.key);
     if (!m) continue;
@@ -161,7 +171,8 @@ void MechanismPanel::setSensitivities(const std::vector<torque::Sensitivity>& se
                 .arg(QString::number(m->unit.toDisplay(step), 'g', 3))
                 .arg(QString::fromStdString(m->unit.symbol).toHtmlEscaped())
                 .arg(signed_text(s.dpeak_Nm.has_value(), s.dpeak_Nm.value_or(0.0) * step, 2),
-                     signed_text(s.dpata_rad.has_value(), radToDeg(s.dpata_rad.value_or(0.0) * step), 1));
+                     signed_text(s.dpata_rad.has_value(),
+                                 radToDeg(s.dpata_rad.value_or(0.0) * step), 1));
   }
   sensitivity_->setText("<table cellspacing='4'>" + rows + "</table>");
   sensitivity_box_->show();
@@ -186,10 +197,12 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
     }
   task_row_->setVisible(form_->editor("beta") != nullptr);
   description_->setText(QString::fromStdString(preset().title));
-  description_->setToolTip(QString::fromStdString(preset().description + "\n\nSource: " + preset().source));
+  description_->setToolTip(
+      QString::fromStdString(preset().description + "\n\nSource: " + preset().source));
   connect(form_, &ParamForm::changed, this, [this](int index) {
-    emit changed(tr("Change %1").arg(QString::fromStdString(
-        mechanism_->params()[static_cast<std::size_t>(index)].label)));
+    emit changed(tr("Change %1")
+                     .arg(QString::fromStdString(
+                         mechanism_->params()[static_cast<std::size_t>(index)].label)));
   });
 }
 

@@ -27,7 +27,9 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
   });
 }
 
-double ParamEditor::valueSi() const { return exact_si_; }
+double ParamEditor::valueSi() const {
+  return exact_si_;
+}
 
 void ParamEditor::setValueSi(double value_si) {
   const double clamped = std::clamp(value_si, meta_.min_value, meta_.max_value);

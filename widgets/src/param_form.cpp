@@ -20,7 +20,8 @@ ParamForm::ParamForm(std::vector<ParamMeta> metas, QWidget* parent)
     l->setToolTip(QString::fromStdString(m.description));
     layout->addRow(l, e);
     editors_.push_back(e);
-    connect(e, &ParamEditor::valueSiChanged, this, [this, i] { emit changed(static_cast<int>(i)); });
+    connect(e, &ParamEditor::valueSiChanged, this,
+            [this, i] { emit changed(static_cast<int>(i)); });
   }
 }
 

@@ -2,8 +2,8 @@
 
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QHelpEvent>
+#include <QLabel>
 #include <QPainter>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -20,7 +20,9 @@ namespace {
 // block's title above it, mass labels below the last one.
 constexpr int kLeft = 60, kTitle = 22, kBottom = 40, kGap = 8, kRight = 8;
 
-QString sexName(Sex s) { return s == Sex::Male ? QObject::tr("Men") : QObject::tr("Women"); }
+QString sexName(Sex s) {
+  return s == Sex::Male ? QObject::tr("Men") : QObject::tr("Women");
+}
 }  // namespace
 
 PopulationMap::PopulationMap(QWidget* parent) : QWidget(parent) {
@@ -28,7 +30,8 @@ PopulationMap::PopulationMap(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 
-void PopulationMap::setResult(const torque::PopulationResult* result, const torque::PopulationGrid& grid,
+void PopulationMap::setResult(const torque::PopulationResult* result,
+                              const torque::PopulationGrid& grid,
                               std::optional<WearerSpec> wearer) {
   result_ = result;
   grid_ = grid;
@@ -52,8 +55,11 @@ bool PopulationMap::event(QEvent* e) {
         const torque::PopulationCell& c = result_->cells[i];
         QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(),
                            tr("%1, %2 m, %3 kg: load %4 N·m, assist %5 % of it")
-                               .arg(sexName(c.sex)).arg(c.height_m, 0, 'f', 2).arg(c.mass_kg, 0, 'f', 0)
-                               .arg(c.load_Nm, 0, 'f', 2).arg(100.0 * c.fraction, 0, 'f', 0),
+                               .arg(sexName(c.sex))
+                               .arg(c.height_m, 0, 'f', 2)
+                               .arg(c.mass_kg, 0, 'f', 0)
+                               .arg(c.load_Nm, 0, 'f', 2)
+                               .arg(100.0 * c.fraction, 0, 'f', 0),
                            this, cellRect(i));
         return true;
       }
@@ -66,12 +72,15 @@ bool PopulationMap::event(QEvent* e) {
 QRect PopulationMap::cellRect(std::size_t index) const {
   const std::size_t per_sex = static_cast<std::size_t>(grid_.height_count * grid_.mass_count);
   const std::size_t sex = index / per_sex, in_sex = index % per_sex;
-  const int ih = static_cast<int>(in_sex) / grid_.mass_count, im = static_cast<int>(in_sex) % grid_.mass_count;
+  const int ih = static_cast<int>(in_sex) / grid_.mass_count,
+            im = static_cast<int>(in_sex) % grid_.mass_count;
   const QRect b = blockRect(sex);
-  const double cw = double(b.width()) / grid_.mass_count, ch = double(b.height()) / grid_.height_count;
+  const double cw = double(b.width()) / grid_.mass_count,
+               ch = double(b.height()) / grid_.height_count;
   const int row = grid_.height_count - 1 - ih;  // tallest on top
   return QRect(QPoint(b.left() + int(std::lround(im * cw)), b.top() + int(std::lround(row * ch))),
-               QPoint(b.left() + int(std::lround((im + 1) * cw)) - 1, b.top() + int(std::lround((row + 1) * ch)) - 1));
+               QPoint(b.left() + int(std::lround((im + 1) * cw)) - 1,
+                      b.top() + int(std::lround((row + 1) * ch)) - 1));
 }
 
 QColor PopulationMap::cellColor(const torque::PopulationCell& c, double band_lo, double band_hi) {
@@ -83,7 +92,8 @@ QColor PopulationMap::cellColor(const torque::PopulationCell& c, double band_lo,
   const QColor far = below ? QColor(0x1f, 0x5f, 0xb4) : QColor(0xd9, 0x5f, 0x0e);
   const QColor near = below ? QColor(0xb8, 0xd3, 0xf0) : QColor(0xfd, 0xd0, 0xa2);
   auto mix = [miss](int a, int b) { return int(std::lround(a + (b - a) * miss)); };
-  return QColor(mix(near.red(), far.red()), mix(near.green(), far.green()), mix(near.blue(), far.blue()));
+  return QColor(mix(near.red(), far.red()), mix(near.green(), far.green()),
+                mix(near.blue(), far.blue()));
 }
 
 void PopulationMap::paintEvent(QPaintEvent*) {
@@ -106,31 +116,39 @@ void PopulationMap::paintEvent(QPaintEvent*) {
   for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
     const QRect b = blockRect(s);
     p.drawRect(b.adjusted(0, 0, -1, -1));
-    p.drawText(QRect(b.left(), b.top() - kTitle, b.width(), kTitle - 3), Qt::AlignHCenter | Qt::AlignBottom,
-               sexName(grid_.sexes[s]));
+    p.drawText(QRect(b.left(), b.top() - kTitle, b.width(), kTitle - 3),
+               Qt::AlignHCenter | Qt::AlignBottom, sexName(grid_.sexes[s]));
     // Stature labels on the left of every block, mass labels below.
     for (int ih = 0; ih < grid_.height_count; ih += (grid_.height_count > 12 ? 2 : 1)) {
-      const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(ih * grid_.mass_count));
+      const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) +
+                                std::size_t(ih * grid_.mass_count));
       const double h = result_->cells[std::size_t(ih * grid_.mass_count)].height_m;
-      p.drawText(QRect(b.left() - kLeft + 2, cr.top(), kLeft - 6, cr.height()), Qt::AlignRight | Qt::AlignVCenter,
-                 QString::number(h, 'f', 2));
+      p.drawText(QRect(b.left() - kLeft + 2, cr.top(), kLeft - 6, cr.height()),
+                 Qt::AlignRight | Qt::AlignVCenter, QString::number(h, 'f', 2));
     }
-    const int every = std::max(1, int(std::ceil(fm.horizontalAdvance("120") * 1.6 / (double(b.width()) / grid_.mass_count))));
+    const int every = std::max(1, int(std::ceil(fm.horizontalAdvance("120") * 1.6 /
+                                                (double(b.width()) / grid_.mass_count))));
     for (int im = 0; s + 1 == grid_.sexes.size() && im < grid_.mass_count; im += every) {
-      const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(im));
-      p.drawText(QRect(cr.center().x() - 20, b.bottom() + 2, 40, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+      const QRect cr =
+          cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(im));
+      p.drawText(QRect(cr.center().x() - 20, b.bottom() + 2, 40, fm.height()),
+                 Qt::AlignHCenter | Qt::AlignTop,
                  QString::number(result_->cells[std::size_t(im)].mass_kg, 'f', 0));
     }
     if (s + 1 == grid_.sexes.size())
-      p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2), Qt::AlignHCenter,
-                 tr("body mass (kg)"));
+      p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2),
+                 Qt::AlignHCenter, tr("body mass (kg)"));
     // The project's wearer, where the grid covers them.
-    if (wearer_ && wearer_->sex == grid_.sexes[s] && grid_.height_count > 1 && grid_.mass_count > 1) {
-      const double fx = (wearer_->mass_kg - grid_.mass_min_kg) / (grid_.mass_max_kg - grid_.mass_min_kg);
-      const double fy = (wearer_->height_m - grid_.height_min_m) / (grid_.height_max_m - grid_.height_min_m);
+    if (wearer_ && wearer_->sex == grid_.sexes[s] && grid_.height_count > 1 &&
+        grid_.mass_count > 1) {
+      const double fx =
+          (wearer_->mass_kg - grid_.mass_min_kg) / (grid_.mass_max_kg - grid_.mass_min_kg);
+      const double fy =
+          (wearer_->height_m - grid_.height_min_m) / (grid_.height_max_m - grid_.height_min_m);
       if (fx >= 0.0 && fx <= 1.0 && fy >= 0.0 && fy <= 1.0) {
         // Cell centres span [half a cell, size - half a cell].
-        const double cw = double(b.width()) / grid_.mass_count, ch = double(b.height()) / grid_.height_count;
+        const double cw = double(b.width()) / grid_.mass_count,
+                     ch = double(b.height()) / grid_.height_count;
         const QPointF at(b.left() + cw * (0.5 + fx * (grid_.mass_count - 1)),
                          b.bottom() - ch * (0.5 + fy * (grid_.height_count - 1)));
         p.setRenderHint(QPainter::Antialiasing);
@@ -158,11 +176,12 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   summary_->setTextFormat(Qt::RichText);
   summary_->setWordWrap(true);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  auto* legend = new QLabel(tr("<p>Each cell: assist at the task angle as a per cent of that wearer's "
-                               "arm load. <span style='color:#2ca02c'>■</span> inside the band, "
-                               "<span style='color:#1f5fb4'>■</span> below it, "
-                               "<span style='color:#d95f0e'>■</span> above it; lighter = closer. "
-                               "The circle is the project's wearer.</p>"));
+  auto* legend =
+      new QLabel(tr("<p>Each cell: assist at the task angle as a per cent of that wearer's "
+                    "arm load. <span style='color:#2ca02c'>■</span> inside the band, "
+                    "<span style='color:#1f5fb4'>■</span> below it, "
+                    "<span style='color:#d95f0e'>■</span> above it; lighter = closer. "
+                    "The circle is the project's wearer.</p>"));
   legend->setWordWrap(true);
 
   auto* box = new QGroupBox(tr("Who this setting fits"));
@@ -180,7 +199,8 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   recompute();
 }
 
-void PopulationPanel::setDevice(const QString& name, const std::string& mechanism_id, torque::ParamValues values) {
+void PopulationPanel::setDevice(const QString& name, const std::string& mechanism_id,
+                                torque::ParamValues values) {
   if (mechanism_id != mechanism_id_) {
     mechanism_id_ = mechanism_id;
     mechanism_ = mechanism_id.empty() ? nullptr : torque::makeMechanism(mechanism_id);
@@ -229,7 +249,8 @@ void PopulationPanel::recompute() {
   try {
     result_ = torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]);
   } catch (const InputError& e) {
-    summary_->setText("<p style='color:#b00020'>" + QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
+    summary_->setText("<p style='color:#b00020'>" +
+                      QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
     map_->setResult(nullptr, grid_, std::nullopt);
     return;
   }
@@ -239,7 +260,8 @@ void PopulationPanel::recompute() {
       tr("<table cellspacing='3'>"
          "<tr><td>Device</td><td align='right'><b>%1</b></td></tr>"
          "<tr><td>Assist at %2°</td><td align='right'><b>%3 N·m</b></td></tr>"
-         "<tr><td>In the %4–%5 % band</td><td align='right'><b>%6 of %7 (%8 %)</b></td></tr></table>")
+         "<tr><td>In the %4–%5 % band</td><td align='right'><b>%6 of %7 (%8 "
+         "%)</b></td></tr></table>")
           .arg(device_name_.toHtmlEscaped())
           .arg(radToDeg(r.task_rad), 0, 'f', 0)
           .arg(r.assist_Nm, 0, 'f', 2)

@@ -35,7 +35,8 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   dl->addWidget(form_);
   dl->addWidget(summary_);
   dl->addStretch(1);
-  design_box->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Preferred);  // the plot takes the rest
+  design_box->setSizePolicy(QSizePolicy::Maximum,
+                            QSizePolicy::Preferred);  // the plot takes the rest
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
@@ -43,15 +44,16 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   updateSummary();
 }
 
-void RomPanel::setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones, bool valid) {
+void RomPanel::setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones,
+                               bool valid) {
   torque_name_ = name;
   torque_zones_ = std::move(zones);
   torque_valid_ = valid;
   updateSummary();
 }
 
-void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges, const rom::SafetyCheck& safety,
-                            const std::string& error) {
+void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges,
+                            const rom::SafetyCheck& safety, const std::string& error) {
   have_result_ = true;
   rom_error_ = QString::fromStdString(error);
   ranges_ = ranges;
@@ -81,27 +83,36 @@ void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges
 
 QString RomPanel::torqueLimitsHtml(const rom::SafetyCheck& safety) const {
   auto deg = [](double rad) { return QString::number(radToDeg(rad), 'f', 1); };
-  QString rows = tr("<tr><td>Safety limit (exoskeleton at %1°)</td><td align='right'><b>%2°</b></td></tr>")
-                     .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
+  QString rows =
+      tr("<tr><td>Safety limit (exoskeleton at %1°)</td><td align='right'><b>%2°</b></td></tr>")
+          .arg(deg(safety.exo_limit_rad), deg(safety.wearer_limit_rad));
   if (safety.limits_rom)
-    rows += tr("<tr><td colspan='2'>The safety limit, not the structure, ends the sagittal range.</td></tr>");
+    rows +=
+        tr("<tr><td colspan='2'>The safety limit, not the structure, ends the sagittal "
+           "range.</td></tr>");
   if (!torque_valid_) {
-    rows += tr("<tr><td colspan='2'>No valid torque generator: no zero-torque zones to show.</td></tr>");
+    rows += tr(
+        "<tr><td colspan='2'>No valid torque generator: no zero-torque zones to show.</td></tr>");
   } else {
     QString zero, negative;
     for (const rom::ZeroTorqueZone& z : torque_zones_) {
       QString& text = z.kind == "negative" ? negative : zero;
-      text += (text.isEmpty() ? "" : ", ") + tr("%1–%2°").arg(deg(z.wearer_from_rad), deg(z.wearer_to_rad));
+      text += (text.isEmpty() ? "" : ", ") +
+              tr("%1–%2°").arg(deg(z.wearer_from_rad), deg(z.wearer_to_rad));
     }
     rows += tr("<tr><td>No torque from %1</td><td align='right'><b>%2</b></td></tr>")
                 .arg(torque_name_.toHtmlEscaped(), zero.isEmpty() ? tr("nowhere") : zero);
     if (!negative.isEmpty())
-      rows += tr("<tr><td>Pulls the arm down</td><td align='right'><b>%1</b></td></tr>").arg(negative);
+      rows +=
+          tr("<tr><td>Pulls the arm down</td><td align='right'><b>%1</b></td></tr>").arg(negative);
   }
-  return tr("<h3>Torque-side limits (wearer's elevation)</h3><table cellspacing='3'>%1</table>").arg(rows);
+  return tr("<h3>Torque-side limits (wearer's elevation)</h3><table cellspacing='3'>%1</table>")
+      .arg(rows);
 }
 
-void RomPanel::setDesign(const rom::RomDesign& design) { form_->setValues(rom::toValues(design)); }
+void RomPanel::setDesign(const rom::RomDesign& design) {
+  form_->setValues(rom::toValues(design));
+}
 
 rom::RomDesign RomPanel::design() const {
   return rom::romDesignFromValues(form_->values());  // romDesignParams() order

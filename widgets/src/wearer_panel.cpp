@@ -14,7 +14,9 @@
 namespace exo::widgets {
 
 namespace {
-QString labelFor(const ParamMeta& m) { return QString::fromStdString(m.label); }
+QString labelFor(const ParamMeta& m) {
+  return QString::fromStdString(m.label);
+}
 }  // namespace
 
 WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
@@ -25,10 +27,12 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   mass_ = new ParamEditor(wp[1]);
   sex_ = new QComboBox;
   sex_->setObjectName("sex");
-  for (const auto& [value, key, label] : sexChoices()) sex_->addItem(tr(label), QString::fromUtf8(key));
+  for (const auto& [value, key, label] : sexChoices())
+    sex_->addItem(tr(label), QString::fromUtf8(key));
   table_ = new QComboBox;
   table_->setObjectName("table");
-  for (const auto& [value, key, label] : segmentTableChoices()) table_->addItem(tr(label), QString::fromUtf8(key));
+  for (const auto& [value, key, label] : segmentTableChoices())
+    table_->addItem(tr(label), QString::fromUtf8(key));
   table_->setToolTip(tr("Segment table for masses, lengths and centres of mass"));
 
   elbow_ = new ParamEditor(lp[kElbow]);
@@ -82,13 +86,14 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
   showDeviceParts();
-  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_, device_mass_,
-                         device_distance_}) {
+  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_,
+                         device_mass_, device_distance_}) {
     const QString label = labelFor(e->meta());
     connect(e, &ParamEditor::valueSiChanged, this, [this, label] { emitIfChanged(label); });
   }
   connect(sex_, &QComboBox::currentIndexChanged, this, [this] { emitIfChanged(tr("Sex")); });
-  connect(table_, &QComboBox::currentIndexChanged, this, [this] { emitIfChanged(tr("Segment table")); });
+  connect(table_, &QComboBox::currentIndexChanged, this,
+          [this] { emitIfChanged(tr("Segment table")); });
   connect(tool_at_hand_, &QCheckBox::toggled, this, [this](bool at_hand) {
     tool_distance_->setEnabled(!at_hand);
     emitIfChanged(tr("Tool position"));
@@ -116,18 +121,18 @@ LoadCase WearerPanel::loadCase() const {
     l.device_masses.front().mass_kg = device_mass_->valueSi();
     l.device_masses.front().distance_m = device_distance_->valueSi();
   } else if (device_mass_->valueSi() > 0.0) {
-    l.device_masses.push_back({"device part", device_mass_->valueSi(), device_distance_->valueSi()});
+    l.device_masses.push_back(
+        {"device part", device_mass_->valueSi(), device_distance_->valueSi()});
   }
   return l;
 }
 
 void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
-  const QSignalBlocker blockers[] = {QSignalBlocker(height_),       QSignalBlocker(mass_),
-                                     QSignalBlocker(sex_),          QSignalBlocker(table_),
-                                     QSignalBlocker(elbow_),        QSignalBlocker(tool_mass_),
-                                     QSignalBlocker(tool_at_hand_), QSignalBlocker(tool_distance_),
-                                     QSignalBlocker(task_angle_),   QSignalBlocker(device_mass_),
-                                     QSignalBlocker(device_distance_)};
+  const QSignalBlocker blockers[] = {
+      QSignalBlocker(height_),       QSignalBlocker(mass_),           QSignalBlocker(sex_),
+      QSignalBlocker(table_),        QSignalBlocker(elbow_),          QSignalBlocker(tool_mass_),
+      QSignalBlocker(tool_at_hand_), QSignalBlocker(tool_distance_),  QSignalBlocker(task_angle_),
+      QSignalBlocker(device_mass_),  QSignalBlocker(device_distance_)};
   height_->setValueSi(wearer.height_m);
   mass_->setValueSi(wearer.mass_kg);
   sex_->setCurrentIndex(sex_->findData(QString::fromStdString(toString(wearer.sex))));
@@ -139,7 +144,8 @@ void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
   if (load.tool_distance_m) tool_distance_->setValueSi(*load.tool_distance_m);
   task_angle_->setValueSi(load.task_angle_rad);
   device_mass_->setValueSi(load.device_masses.empty() ? 0.0 : load.device_masses.front().mass_kg);
-  if (!load.device_masses.empty()) device_distance_->setValueSi(load.device_masses.front().distance_m);
+  if (!load.device_masses.empty())
+    device_distance_->setValueSi(load.device_masses.front().distance_m);
   base_load_ = load;
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();

@@ -17,10 +17,10 @@ const std::vector<ParamMeta>& loadCaseParams() {
        "Tool COM distance from the shoulder along the arm; default the hand's COM"},
       {"device_mass_kg", "Device part mass", "m_d", units::kilogram(), 0.0, 0.0, 5.0, 0.01, 3,
        "Mass of a device part carried by the upper arm (cuff, arm link)"},
-      {"device_distance_m", "Device part distance", "d_d", units::metre(), 0.15, 0.0, 0.5,
-       0.005, 3, "COM distance of the device part from the shoulder along the upper arm"},
-      {"task_angle_rad", "Task angle", "theta_task", units::degree(), degToRad(120.0), degToRad(60.0),
-       degToRad(170.0), degToRad(1.0), 0,
+      {"device_distance_m", "Device part distance", "d_d", units::metre(), 0.15, 0.0, 0.5, 0.005, 3,
+       "COM distance of the device part from the shoulder along the upper arm"},
+      {"task_angle_rad", "Task angle", "theta_task", units::degree(), degToRad(120.0),
+       degToRad(60.0), degToRad(170.0), degToRad(1.0), 0,
        "Shoulder flexion of the overhead task: the angle the peak should sit at"},
   };
   return params;
@@ -66,7 +66,8 @@ LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load) {
 }
 
 double calcLoadTorque(const LoadMoments& m, double theta_rad) {
-  return kGravity * (m.upper_kgm * std::sin(theta_rad) + m.distal_kgm * std::sin(theta_rad + m.phi_rad));
+  return kGravity *
+         (m.upper_kgm * std::sin(theta_rad) + m.distal_kgm * std::sin(theta_rad + m.phi_rad));
 }
 
 double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_rad) {

@@ -70,7 +70,8 @@ const SegmentTable& getSegmentTable(SegmentTableId id, Sex sex) {
 }
 
 const std::vector<EnumChoice<Sex>>& sexChoices() {
-  static const std::vector<EnumChoice<Sex>> c{{Sex::Male, "m", "Male"}, {Sex::Female, "f", "Female"}};
+  static const std::vector<EnumChoice<Sex>> c{{Sex::Male, "m", "Male"},
+                                              {Sex::Female, "f", "Female"}};
   return c;
 }
 
@@ -100,25 +101,35 @@ E parseChoice(const std::vector<EnumChoice<E>>& choices, const std::string& name
     if (name == c.key || name == lower) return c.value;
     keys += std::string(keys.empty() ? "" : " or ") + "'" + c.key + "'";
   }
-  throw InputError(field, std::string(what) + " (" + field + ") = '" + name + "' is not accepted: expected " + keys);
+  throw InputError(field, std::string(what) + " (" + field + ") = '" + name +
+                              "' is not accepted: expected " + keys);
 }
 }  // namespace
 
-std::string toString(SegmentTableId id) { return keyOf(segmentTableChoices(), id); }
+std::string toString(SegmentTableId id) {
+  return keyOf(segmentTableChoices(), id);
+}
 
 SegmentTableId parseSegmentTableId(const std::string& name) {
   return parseChoice(segmentTableChoices(), name, "table", "segment table");
 }
 
-std::string toString(Sex sex) { return keyOf(sexChoices(), sex); }
+std::string toString(Sex sex) {
+  return keyOf(sexChoices(), sex);
+}
 
-Sex parseSex(const std::string& name) { return parseChoice(sexChoices(), name, "sex", "sex"); }
+Sex parseSex(const std::string& name) {
+  return parseChoice(sexChoices(), name, "sex", "sex");
+}
 
 std::string toString(Segment segment) {
   switch (segment) {
-    case Segment::UpperArm: return "upper_arm";
-    case Segment::Forearm: return "forearm";
-    case Segment::Hand: return "hand";
+    case Segment::UpperArm:
+      return "upper_arm";
+    case Segment::Forearm:
+      return "forearm";
+    case Segment::Hand:
+      return "hand";
   }
   return "?";
 }

@@ -11,8 +11,10 @@ namespace exo {
 
 namespace {
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -41,7 +43,9 @@ bool parseNumber(std::string_view s, double& v) {
   return parsed.has_value();
 }
 
-std::string shown(std::string_view s) { return quoteExcerpt(s); }
+std::string shown(std::string_view s) {
+  return quoteExcerpt(s);
+}
 }  // namespace
 
 CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& required) {
@@ -95,8 +99,8 @@ CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& re
     bool ok = true;
     for (std::size_t c = 0; c < fields.size(); ++c) {
       if (!parseNumber(fields[c], values[c])) {
-        error(line_no, shown(fields[c]) + " in column '" + res.header[c] +
-                           "' is not a finite number");
+        error(line_no,
+              shown(fields[c]) + " in column '" + res.header[c] + "' is not a finite number");
         ok = false;
       }
     }
@@ -104,8 +108,10 @@ CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& re
     for (std::size_t r = 0; r < pick.size(); ++r) res.columns[r].push_back(values[pick[r]]);
     res.lines.push_back(line_no);
   }
-  if (!have_header) error(1, "the file is empty: expected a header line naming the columns");
-  else if (res.lines.empty() && res.errors.empty()) error(line_no, "no data rows after the header");
+  if (!have_header)
+    error(1, "the file is empty: expected a header line naming the columns");
+  else if (res.lines.empty() && res.errors.empty())
+    error(line_no, "no data rows after the header");
   if (extra_errors > 0) res.errors.push_back("... and " + std::to_string(extra_errors) + " more");
   return res;
 }

@@ -28,7 +28,8 @@ std::string formatFixed(double value, int decimals) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   std::string s = toChars(value, std::chars_format::fixed, decimals);
-  if (s[0] == '-' && s.find_first_not_of("0.", 1) == std::string::npos) s.erase(0, 1);  // no "-0.00"
+  if (s[0] == '-' && s.find_first_not_of("0.", 1) == std::string::npos)
+    s.erase(0, 1);  // no "-0.00"
   return s;
 }
 

@@ -31,8 +31,9 @@ std::optional<HeldWindow> findHeldWindow(const std::vector<double>& time_s,
     std::size_t last = first;
     while (last < time_s.size() && time_s[last] < end) ++last;
     if (last == time_s.size() && time_s.back() < end - 1e-12 * window_s) break;  // partial window
-    const auto [lo, hi] = std::minmax_element(angle_rad.begin() + static_cast<std::ptrdiff_t>(first),
-                                              angle_rad.begin() + static_cast<std::ptrdiff_t>(last));
+    const auto [lo, hi] =
+        std::minmax_element(angle_rad.begin() + static_cast<std::ptrdiff_t>(first),
+                            angle_rad.begin() + static_cast<std::ptrdiff_t>(last));
     const double spread = *hi - *lo;
     if (spread < max_spread_rad) {
       double sum = 0.0;

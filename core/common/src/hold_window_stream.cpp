@@ -38,7 +38,8 @@ std::optional<HeldWindow> HeldWindowTracker::feed(double time_s, double angle_ra
   if (!std::isfinite(time_s) || !std::isfinite(angle_rad))
     throw InputError("time_s", "angle sample " + std::to_string(count_) + " is not finite");
   if (count_ > 0 && time_s < last_t_)
-    throw InputError("time_s", "angle trace time goes backwards at sample " + std::to_string(count_));
+    throw InputError("time_s",
+                     "angle trace time goes backwards at sample " + std::to_string(count_));
   if (count_ == 0) t0_ = time_s;
   if (count_ > 0 && time_s >= end_) {
     if (judge()) return found_;

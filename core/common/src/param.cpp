@@ -6,15 +6,33 @@
 namespace exo {
 
 namespace units {
-DisplayUnit metre() { return {"m", "m", 1.0}; }
-DisplayUnit millimetre() { return {"m", "mm", 1000.0}; }
-DisplayUnit degree() { return {"rad", "deg", 180.0 / kPi}; }
-DisplayUnit kilogram() { return {"kg", "kg", 1.0}; }
-DisplayUnit newtonMetre() { return {"N m", "N m", 1.0}; }
-DisplayUnit newtonPerMm() { return {"N/m", "N/mm", 1e-3}; }
-DisplayUnit newton() { return {"N", "N", 1.0}; }
-DisplayUnit dimensionless() { return {"", "", 1.0}; }
-DisplayUnit percent() { return {"", "%", 100.0}; }
+DisplayUnit metre() {
+  return {"m", "m", 1.0};
+}
+DisplayUnit millimetre() {
+  return {"m", "mm", 1000.0};
+}
+DisplayUnit degree() {
+  return {"rad", "deg", 180.0 / kPi};
+}
+DisplayUnit kilogram() {
+  return {"kg", "kg", 1.0};
+}
+DisplayUnit newtonMetre() {
+  return {"N m", "N m", 1.0};
+}
+DisplayUnit newtonPerMm() {
+  return {"N/m", "N/mm", 1e-3};
+}
+DisplayUnit newton() {
+  return {"N", "N", 1.0};
+}
+DisplayUnit dimensionless() {
+  return {"", "", 1.0};
+}
+DisplayUnit percent() {
+  return {"", "%", 100.0};
+}
 }  // namespace units
 
 void checkParam(const ParamMeta& meta, double value_si) {

@@ -11,7 +11,8 @@ namespace exo {
 std::optional<double> parseNumber(std::string_view s) {
   // One optional sign, then a digit or a point: from_chars would also take "inf" and "nan".
   const std::size_t mantissa = !s.empty() && (s.front() == '+' || s.front() == '-') ? 1 : 0;
-  if (s.size() <= mantissa || !(std::isdigit(static_cast<unsigned char>(s[mantissa])) || s[mantissa] == '.'))
+  if (s.size() <= mantissa ||
+      !(std::isdigit(static_cast<unsigned char>(s[mantissa])) || s[mantissa] == '.'))
     return std::nullopt;
   if (s.front() == '+') s.remove_prefix(1);
   double v = 0.0;
@@ -34,9 +35,11 @@ std::string quoteExcerpt(std::string_view text) {
   return "'" + std::string(text.substr(0, kMax)) + (text.size() > kMax ? "...'" : "'");
 }
 
-double parseNumberOrThrow(std::string_view text, const std::string& field, const std::string& what) {
+double parseNumberOrThrow(std::string_view text, const std::string& field,
+                          const std::string& what) {
   if (const auto v = parseNumber(text)) return *v;
-  throw InputError(field, what + " = " + quoteExcerpt(text) + " is not accepted: expected a finite decimal number");
+  throw InputError(field, what + " = " + quoteExcerpt(text) +
+                              " is not accepted: expected a finite decimal number");
 }
 
 }  // namespace exo

@@ -50,15 +50,17 @@ std::string passivePresetName(DeviceKind kind) {
 
 namespace {
 // Number of the grid point `x` sits on (first = `first` at `x0`, spacing `step`), or InputError.
-std::int64_t gridNumber(const std::string& field, const std::string& what, double x, double x0, double step,
-                        std::int64_t first, std::int64_t last) {
+std::int64_t gridNumber(const std::string& field, const std::string& what, double x, double x0,
+                        double step, std::int64_t first, std::int64_t last) {
   const double k = (x - x0) / step;
   const auto n = static_cast<std::int64_t>(std::llround(std::isfinite(k) ? k : -1e9));
-  if (!std::isfinite(x) || n < 0 || n > last - first || std::fabs(x - (x0 + static_cast<double>(n) * step)) > 1e-6)
-    throw InputError(field, field + " = " + formatNumber(radToDeg(x), 6) + " deg is not on a " + what + ": " +
-                                what + "s are " + formatNumber(radToDeg(step)) + " deg apart from " +
-                                formatNumber(radToDeg(x0)) + " to " +
-                                formatNumber(radToDeg(x0 + static_cast<double>(last - first) * step)) + " deg");
+  if (!std::isfinite(x) || n < 0 || n > last - first ||
+      std::fabs(x - (x0 + static_cast<double>(n) * step)) > 1e-6)
+    throw InputError(
+        field, field + " = " + formatNumber(radToDeg(x), 6) + " deg is not on a " + what + ": " +
+                   what + "s are " + formatNumber(radToDeg(step)) + " deg apart from " +
+                   formatNumber(radToDeg(x0)) + " to " +
+                   formatNumber(radToDeg(x0 + static_cast<double>(last - first) * step)) + " deg");
   return first + n;
 }
 
@@ -69,21 +71,25 @@ double presetValue(const torque::Preset& preset, const std::string& key) {
 
 // docs/decisions.md D-CONFIG-7 (hole and slot numbering are assumptions).
 std::int64_t pulleyHoleForAlpha(double alpha_rad) {
-  return gridNumber("settings.pulley_hole_angle_rad", "pulley hole", alpha_rad, degToRad(20.0), degToRad(10.0), 1, 5);
+  return gridNumber("settings.pulley_hole_angle_rad", "pulley hole", alpha_rad, degToRad(20.0),
+                    degToRad(10.0), 1, 5);
 }
 
 std::int64_t betaSlotForBeta(double beta_rad) {
-  return gridNumber("settings.beta_rad", "rail slot", beta_rad, degToRad(-30.0), degToRad(5.0), 0, 12);
+  return gridNumber("settings.beta_rad", "rail slot", beta_rad, degToRad(-30.0), degToRad(5.0), 0,
+                    12);
 }
 
 PassiveInputs passiveInputsFromPreset(DeviceKind kind, const torque::Preset& preset) {
   const std::string expected = kind == DeviceKind::PassivePulley      ? "pulley"
                                : kind == DeviceKind::PassiveSpringCam ? "spring_cam"
                                                                       : "";
-  if (expected.empty()) throw InputError("device.kind", "the semi-active device has no settings sheet");
+  if (expected.empty())
+    throw InputError("device.kind", "the semi-active device has no settings sheet");
   if (preset.mechanism != expected)
-    throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism + "' does not fit the " +
-                                   toString(kind) + " device (expected '" + expected + "')");
+    throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
+                                   "' does not fit the " + toString(kind) + " device (expected '" +
+                                   expected + "')");
   PassiveInputs in;
   in.device.kind = kind;
   PassiveSettings& s = in.settings;
@@ -100,7 +106,8 @@ PassiveInputs passiveInputsFromPreset(DeviceKind kind, const torque::Preset& pre
   } else {
     in.device.model = "Ding-2023-Bowden";
     s.spring_part = "compression-" + formatNumber(k / 1000.0, 6) + "N-per-mm";
-    s.pretension_m = 0.0;  // the spring is relaxed at alpha_0 (spring_cam.cpp); l0 is free cable travel
+    s.pretension_m =
+        0.0;  // the spring is relaxed at alpha_0 (spring_cam.cpp); l0 is free cable travel
     s.hinge_start_angle_rad = presetValue(preset, "alpha_0");
   }
   return in;
@@ -118,7 +125,9 @@ DeviceConfig makePassiveConfig(const PassiveInputs& in, const std::string& studi
   if (in.device.kind == DeviceKind::PassivePulley) {
     s.hinge_start_angle_rad.reset();
     if (!s.pulley_hole || !s.pulley_hole_angle_rad || !s.beta_slot || !s.beta_rad)
-      throw InputError("settings", "the pulley device's sheet needs pulley_hole, pulley_hole_angle_rad, beta_slot and beta_rad");
+      throw InputError("settings",
+                       "the pulley device's sheet needs pulley_hole, pulley_hole_angle_rad, "
+                       "beta_slot and beta_rad");
   } else {
     s.pulley_hole.reset();
     s.pulley_hole_angle_rad.reset();

@@ -12,11 +12,16 @@ using nlohmann::json;
 void write(const json& v, bool pretty, int depth, std::string& out) {
   if (depth > kMaxCanonicalDepth)
     throw std::invalid_argument("JSON nesting deeper than " + std::to_string(kMaxCanonicalDepth));
-  const std::string indent = pretty ? std::string(2 * static_cast<std::size_t>(depth + 1), ' ') : "";
-  const std::string close_indent = pretty ? std::string(2 * static_cast<std::size_t>(depth), ' ') : "";
+  const std::string indent =
+      pretty ? std::string(2 * static_cast<std::size_t>(depth + 1), ' ') : "";
+  const std::string close_indent =
+      pretty ? std::string(2 * static_cast<std::size_t>(depth), ' ') : "";
   switch (v.type()) {
     case json::value_t::object: {
-      if (v.empty()) { out += "{}"; return; }
+      if (v.empty()) {
+        out += "{}";
+        return;
+      }
       out += pretty ? "{\n" : "{";
       bool first = true;
       for (auto it = v.begin(); it != v.end(); ++it) {  // std::map: sorted keys
@@ -31,7 +36,10 @@ void write(const json& v, bool pretty, int depth, std::string& out) {
       return;
     }
     case json::value_t::array: {
-      if (v.empty()) { out += "[]"; return; }
+      if (v.empty()) {
+        out += "[]";
+        return;
+      }
       out += pretty ? "[\n" : "[";
       bool first = true;
       for (const auto& e : v) {
@@ -93,7 +101,11 @@ double canonicalRound(double value) {
   return out;
 }
 
-std::string canonicalCompact(const nlohmann::json& value) { return writeTop(value, false); }
-std::string canonicalPretty(const nlohmann::json& value) { return writeTop(value, true); }
+std::string canonicalCompact(const nlohmann::json& value) {
+  return writeTop(value, false);
+}
+std::string canonicalPretty(const nlohmann::json& value) {
+  return writeTop(value, true);
+}
 
 }  // namespace exo::config

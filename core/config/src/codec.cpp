@@ -47,9 +47,12 @@ Level levelOf(const json& j, bool free_mode) {
 
 std::string toString(DeviceKind kind) {
   switch (kind) {
-    case DeviceKind::SemiActive: return "semi_active";
-    case DeviceKind::PassivePulley: return "passive_pulley";
-    case DeviceKind::PassiveSpringCam: return "passive_spring_cam";
+    case DeviceKind::SemiActive:
+      return "semi_active";
+    case DeviceKind::PassivePulley:
+      return "passive_pulley";
+    case DeviceKind::PassiveSpringCam:
+      return "passive_spring_cam";
   }
   return "?";
 }
@@ -58,8 +61,10 @@ DeviceKind parseDeviceKind(const std::string& name) {
   if (name == "semi_active") return DeviceKind::SemiActive;
   if (name == "passive_pulley") return DeviceKind::PassivePulley;
   if (name == "passive_spring_cam") return DeviceKind::PassiveSpringCam;
-  throw InputError("device.kind", "device kind '" + name +
-                                      "' is not known: expected semi_active, passive_pulley or passive_spring_cam");
+  throw InputError(
+      "device.kind",
+      "device kind '" + name +
+          "' is not known: expected semi_active, passive_pulley or passive_spring_cam");
 }
 
 json toBody(const DeviceConfig& c) {
@@ -199,10 +204,12 @@ DeviceConfig fromBody(const json& b) {
     ps.spring_stiffness_N_per_m = s.at("spring_stiffness_N_per_m").get<double>();
     ps.pretension_m = s.at("pretension_m").get<double>();
     if (s.contains("pulley_hole")) ps.pulley_hole = s.at("pulley_hole").get<std::int64_t>();
-    if (s.contains("pulley_hole_angle_rad")) ps.pulley_hole_angle_rad = s.at("pulley_hole_angle_rad").get<double>();
+    if (s.contains("pulley_hole_angle_rad"))
+      ps.pulley_hole_angle_rad = s.at("pulley_hole_angle_rad").get<double>();
     if (s.contains("beta_slot")) ps.beta_slot = s.at("beta_slot").get<std::int64_t>();
     if (s.contains("beta_rad")) ps.beta_rad = s.at("beta_rad").get<double>();
-    if (s.contains("hinge_start_angle_rad")) ps.hinge_start_angle_rad = s.at("hinge_start_angle_rad").get<double>();
+    if (s.contains("hinge_start_angle_rad"))
+      ps.hinge_start_angle_rad = s.at("hinge_start_angle_rad").get<double>();
     c.settings = ps;
   }
   return c;
@@ -224,10 +231,12 @@ Migration migrateBody(json body) {
   Migration m;
   m.from_version = bodyVersion(body);
   if (m.from_version < kOldestFormatVersion || m.from_version > kFormatVersion) {
-    throw InputError("format_version",
-                     "format version " + (m.from_version == 0 ? std::string("(missing)") : std::to_string(m.from_version)) +
-                         " is not supported: this reader reads versions " + std::to_string(kOldestFormatVersion) +
-                         " to " + std::to_string(kFormatVersion));
+    throw InputError(
+        "format_version",
+        "format version " +
+            (m.from_version == 0 ? std::string("(missing)") : std::to_string(m.from_version)) +
+            " is not supported: this reader reads versions " +
+            std::to_string(kOldestFormatVersion) + " to " + std::to_string(kFormatVersion));
   }
   if (m.from_version == 1) {
     // docs/decisions.md D-CONFIG-1, D-CONFIG-12: motor turns -> encoder counts (x 4096).
@@ -250,8 +259,8 @@ Migration migrateBody(json body) {
     if (body.contains("mechanism") && body["mechanism"].is_object() &&
         !body["mechanism"].contains("encoder_counts_per_turn")) {
       body["mechanism"]["encoder_counts_per_turn"] = kVersion1CountsPerTurn;
-      m.steps.push_back("mechanism.encoder_counts_per_turn = " + std::to_string(kVersion1CountsPerTurn) +
-                        " (implied by version 1)");
+      m.steps.push_back("mechanism.encoder_counts_per_turn = " +
+                        std::to_string(kVersion1CountsPerTurn) + " (implied by version 1)");
     }
     body["format_version"] = 2;
     m.steps.push_back("format_version 1 -> 2");

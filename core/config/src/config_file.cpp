@@ -36,17 +36,28 @@ json parseLimited(std::string_view text) {
 
 std::string toString(ReadStatus s) {
   switch (s) {
-    case ReadStatus::Ok: return "ok";
-    case ReadStatus::Unreadable: return "unreadable";
-    case ReadStatus::Truncated: return "truncated";
-    case ReadStatus::Malformed: return "malformed";
-    case ReadStatus::WrongVersion: return "wrong_version";
-    case ReadStatus::ChecksumMismatch: return "checksum_mismatch";
-    case ReadStatus::Unsigned: return "unsigned";
-    case ReadStatus::BadSignature: return "bad_signature";
-    case ReadStatus::InvalidContent: return "invalid_content";
-    case ReadStatus::Unsafe: return "unsafe";
-    case ReadStatus::FirmwareIncompatible: return "firmware_incompatible";
+    case ReadStatus::Ok:
+      return "ok";
+    case ReadStatus::Unreadable:
+      return "unreadable";
+    case ReadStatus::Truncated:
+      return "truncated";
+    case ReadStatus::Malformed:
+      return "malformed";
+    case ReadStatus::WrongVersion:
+      return "wrong_version";
+    case ReadStatus::ChecksumMismatch:
+      return "checksum_mismatch";
+    case ReadStatus::Unsigned:
+      return "unsigned";
+    case ReadStatus::BadSignature:
+      return "bad_signature";
+    case ReadStatus::InvalidContent:
+      return "invalid_content";
+    case ReadStatus::Unsafe:
+      return "unsafe";
+    case ReadStatus::FirmwareIncompatible:
+      return "firmware_incompatible";
   }
   return "?";
 }
@@ -69,7 +80,8 @@ std::string encodeConfigFile(const DeviceConfig& config, const SecretKey* secret
   return encodeBodyFile(toBody(config), secret);
 }
 
-void exportConfigFile(const std::string& path, const DeviceConfig& config, const SecretKey& secret) {
+void exportConfigFile(const std::string& path, const DeviceConfig& config,
+                      const SecretKey& secret) {
   auto reasons = validateConfig(config);
   if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
   writeFileAtomic(path, encodeConfigFile(config, &secret));
@@ -86,25 +98,33 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
       file = parseLimited(text);
     } catch (const json::parse_error& e) {
       if (e.byte >= text.size())
-        return fail(r, ReadStatus::Truncated, "truncated: the JSON text ends early (" + std::to_string(text.size()) + " bytes)");
+        return fail(
+            r, ReadStatus::Truncated,
+            "truncated: the JSON text ends early (" + std::to_string(text.size()) + " bytes)");
       return fail(r, ReadStatus::Malformed, std::string("malformed: not JSON (") + e.what() + ")");
     } catch (const std::exception& e) {
       return fail(r, ReadStatus::Malformed, std::string("malformed: ") + e.what());
     }
     // Envelope.
-    if (!file.is_object() || !file.contains("format") || file["format"] != kFormatName || !file.contains("body") ||
-        !file["body"].is_object())
-      return fail(r, ReadStatus::Malformed, "malformed: not an Exo Studio device file (no \"format\": \"" +
-                                                std::string(kFormatName) + "\" with a \"body\" object)");
+    if (!file.is_object() || !file.contains("format") || file["format"] != kFormatName ||
+        !file.contains("body") || !file["body"].is_object())
+      return fail(r, ReadStatus::Malformed,
+                  "malformed: not an Exo Studio device file (no \"format\": \"" +
+                      std::string(kFormatName) + "\" with a \"body\" object)");
     for (auto it = file.begin(); it != file.end(); ++it)
-      if (it.key() != "body" && it.key() != "format" && it.key() != "sha256" && it.key() != "signature")
-        return fail(r, ReadStatus::Malformed, "malformed: unknown top-level field \"" + it.key() + "\"");
+      if (it.key() != "body" && it.key() != "format" && it.key() != "sha256" &&
+          it.key() != "signature")
+        return fail(r, ReadStatus::Malformed,
+                    "malformed: unknown top-level field \"" + it.key() + "\"");
     const json& body = file["body"];
     r.file_version = bodyVersion(body);
     if (r.file_version < kOldestFormatVersion || r.file_version > kFormatVersion) {
-      const std::string got = r.file_version == 0 ? std::string("missing or not an integer") : std::to_string(r.file_version);
-      return fail(r, ReadStatus::WrongVersion, "wrong version: format_version " + got + "; this reader reads versions " +
-                                                   std::to_string(kOldestFormatVersion) + " to " + std::to_string(kFormatVersion));
+      const std::string got = r.file_version == 0 ? std::string("missing or not an integer")
+                                                  : std::to_string(r.file_version);
+      return fail(r, ReadStatus::WrongVersion,
+                  "wrong version: format_version " + got + "; this reader reads versions " +
+                      std::to_string(kOldestFormatVersion) + " to " +
+                      std::to_string(kFormatVersion));
     }
     if (!file.contains("sha256") || !file["sha256"].is_string())
       return fail(r, ReadStatus::Malformed, "malformed: no \"sha256\" checksum");
@@ -117,35 +137,41 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
     }
     const std::string actual = sha256Hex(compact);
     if (actual != r.sha256)
-      return fail(r, ReadStatus::ChecksumMismatch, "checksum mismatch: the body's SHA-256 is " + actual +
-                                                       " but the file says " + r.sha256 + " (corrupted or edited)");
+      return fail(r, ReadStatus::ChecksumMismatch,
+                  "checksum mismatch: the body's SHA-256 is " + actual + " but the file says " +
+                      r.sha256 + " (corrupted or edited)");
     const std::string canonical = canonicalPretty(file);
     if (canonical != text) {
       if (canonical.size() > text.size() && canonical.compare(0, text.size(), text) == 0)
-        return fail(r, ReadStatus::Truncated, "truncated: the file stops " +
-                                                  std::to_string(canonical.size() - text.size()) + " bytes early");
+        return fail(r, ReadStatus::Truncated,
+                    "truncated: the file stops " + std::to_string(canonical.size() - text.size()) +
+                        " bytes early");
       std::size_t at = 0;
       while (at < canonical.size() && at < text.size() && canonical[at] == text[at]) ++at;
-      return fail(r, ReadStatus::Malformed, "malformed: not in canonical form (first difference at byte " +
-                                                std::to_string(at) + ")");
+      return fail(
+          r, ReadStatus::Malformed,
+          "malformed: not in canonical form (first difference at byte " + std::to_string(at) + ")");
     }
     // Signature.
     if (!file.contains("signature"))
       return fail(r, ReadStatus::Unsigned, "unsigned: the file carries no signature");
     const json& sig = file["signature"];
-    if (!sig.is_object() || !sig.contains("algorithm") || sig["algorithm"] != "ed25519" || !sig.contains("value") ||
-        !sig["value"].is_string() || !sig.contains("key_id") || !sig["key_id"].is_string())
-      return fail(r, ReadStatus::BadSignature, "bad signature: the signature block is not an Ed25519 signature");
+    if (!sig.is_object() || !sig.contains("algorithm") || sig["algorithm"] != "ed25519" ||
+        !sig.contains("value") || !sig["value"].is_string() || !sig.contains("key_id") ||
+        !sig["key_id"].is_string())
+      return fail(r, ReadStatus::BadSignature,
+                  "bad signature: the signature block is not an Ed25519 signature");
     r.signed_file = true;
     r.key_id = sig["key_id"].get<std::string>();
     if (opt.public_key != nullptr) {
       const std::string expected_id = keyId(*opt.public_key);
       if (r.key_id != expected_id)
-        return fail(r, ReadStatus::BadSignature, "bad signature: signed with key " + r.key_id +
-                                                     ", not with the installed key " + expected_id);
+        return fail(r, ReadStatus::BadSignature,
+                    "bad signature: signed with key " + r.key_id + ", not with the installed key " +
+                        expected_id);
       if (!verifySignatureHex(compact, sig["value"].get<std::string>(), *opt.public_key))
-        return fail(r, ReadStatus::BadSignature, "bad signature: the Ed25519 signature does not verify with key " +
-                                                     expected_id);
+        return fail(r, ReadStatus::BadSignature,
+                    "bad signature: the Ed25519 signature does not verify with key " + expected_id);
       r.signature_checked = true;
     }
     // Content.
@@ -176,9 +202,10 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
       const DeviceIdentity& d = r.config->device;
       if (compareVersions(*opt.firmware_version, d.firmware_min_version) < 0 ||
           compareVersions(*opt.firmware_version, d.firmware_max_version) > 0)
-        return fail(r, ReadStatus::FirmwareIncompatible, "firmware incompatible: firmware " + *opt.firmware_version +
-                                                             " is outside the file's range " + d.firmware_min_version +
-                                                             " to " + d.firmware_max_version);
+        return fail(r, ReadStatus::FirmwareIncompatible,
+                    "firmware incompatible: firmware " + *opt.firmware_version +
+                        " is outside the file's range " + d.firmware_min_version + " to " +
+                        d.firmware_max_version);
     }
     r.status = ReadStatus::Ok;
     return r;
@@ -194,7 +221,8 @@ ReadResult readConfigFile(const std::string& path, const ReadOptions& options) {
   if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
   if (!in.is_open() || !in) {
     ReadResult r;
-    return fail(r, ReadStatus::Unreadable, "unreadable: cannot open '" + path + "' as a regular file");
+    return fail(r, ReadStatus::Unreadable,
+                "unreadable: cannot open '" + path + "' as a regular file");
   }
   std::ostringstream ss;
   ss << in.rdbuf();

@@ -64,8 +64,9 @@ ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& prese
   in.kind = kind;
   if (kind == DeviceKind::SemiActive) {
     if (preset.mechanism != "motorised")
-      throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
-                                     "' does not fit the semi-active device (expected 'motorised')");
+      throw InputError("preset",
+                       preset.origin + ": mechanism '" + preset.mechanism +
+                           "' does not fit the semi-active device (expected 'motorised')");
     in.model = preset.params;
     in.semi.limits = semiActiveLimitsOf(in.model);
   } else {
@@ -80,14 +81,17 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
   BuiltConfig out;
   if (in.kind == DeviceKind::SemiActive) {
     if (!rail.task_rad && !rail.beta_rad)
-      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, 90-150 deg) or "
-                                   "--beta-deg (-30 to 30 deg)");
+      throw InputError("task_deg",
+                       "the semi-active device needs --task-deg (the task angle, 90-150 deg) or "
+                       "--beta-deg (-30 to 30 deg)");
     in.semi.wearer = wearer.spec;
     in.semi.mechanism = mechanismRecordOf(in.model);
     // An unstable sampled loop is refused, as the preview refuses to run it (D-STUDIO-CONTROL-1).
-    const control::StabilityReport st = control::calcLoopStability(in.controller.drive, in.controller.loop);
+    const control::StabilityReport st =
+        control::calcLoopStability(in.controller.drive, in.controller.loop);
     if (!st.stable)
-      throw InputError("controller", "the controller gains make the position loop unstable: " + st.summary);
+      throw InputError("controller",
+                       "the controller gains make the position loop unstable: " + st.summary);
     in.semi.controller = controllerGainsOf(in.controller);
     // The spring's safe extension follows model.travel_max unless the limit itself was set.
     if (!spring_limit_given)
@@ -107,7 +111,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
     out.config = makeSemiActiveConfig(in.semi, *out.levels, studio_version);
     return out;
   }
-  if (rail.task_rad) throw InputError("task_deg", "--task-deg applies to the semi-active device only");
+  if (rail.task_rad)
+    throw InputError("task_deg", "--task-deg applies to the semi-active device only");
   if (rail.beta_rad) {
     if (in.kind != DeviceKind::PassivePulley)
       throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
@@ -120,7 +125,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
   return out;
 }
 
-ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, const SecretKey& secret) {
+ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config,
+                           const SecretKey& secret) {
   exportConfigFile(path, config, secret);  // validates first: UnsafeConfigError, nothing written
   // Read the file back as the device will (signature with our own public key).
   const PublicKey own = publicKeyOf(secret);
@@ -128,12 +134,14 @@ ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, 
   back.public_key = &own;
   ReadResult check = readConfigFile(path, back);
   if (!check.ok())
-    throw std::runtime_error("the written file does not read back: " +
-                             (check.messages.empty() ? toString(check.status) : check.messages.front()));
+    throw std::runtime_error(
+        "the written file does not read back: " +
+        (check.messages.empty() ? toString(check.status) : check.messages.front()));
   return check;
 }
 
-ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config, const SecretKey& secret) {
+ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config,
+                              const SecretKey& secret) {
   std::vector<std::string> reasons = validateConfig(config);
   if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));  // before anything is touched
   ExportOutcome out;
@@ -163,9 +171,10 @@ StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {
     writeKeyPair(paths, pair, false);  // secret key created 0600 before any byte is written
     k.created = true;
   } else if (have_secret != have_public) {
-    throw InputError("key", "the key pair in " + paths.dir + " is incomplete (" +
-                                (have_secret ? paths.public_path : paths.secret_path) +
-                                " is missing); restore it or remove the other file to create a new pair");
+    throw InputError("key",
+                     "the key pair in " + paths.dir + " is incomplete (" +
+                         (have_secret ? paths.public_path : paths.secret_path) +
+                         " is missing); restore it or remove the other file to create a new pair");
   }
   k.secret = loadSecretKey(paths.secret_path);
   k.public_key = publicKeyOf(k.secret);

@@ -18,18 +18,23 @@ struct Leaf {
   std::string meta_path;
 };
 
-void flatten(const json& v, const std::string& path, const std::string& meta, std::map<std::string, Leaf>& out) {
-  auto join = [](const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; };
+void flatten(const json& v, const std::string& path, const std::string& meta,
+             std::map<std::string, Leaf>& out) {
+  auto join = [](const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  };
   if (v.is_object()) {
-    for (auto it = v.begin(); it != v.end(); ++it) flatten(it.value(), join(path, it.key()), join(meta, it.key()), out);
+    for (auto it = v.begin(); it != v.end(); ++it)
+      flatten(it.value(), join(path, it.key()), join(meta, it.key()), out);
     return;
   }
   if (v.is_array()) {
     for (std::size_t i = 0; i < v.size(); ++i) {
       const json& e = v[i];
-      const std::string key = (e.is_object() && e.contains("level") && e["level"].is_number_integer())
-                                  ? "[level=" + std::to_string(e["level"].get<std::int64_t>()) + "]"
-                                  : "[" + std::to_string(i) + "]";
+      const std::string key =
+          (e.is_object() && e.contains("level") && e["level"].is_number_integer())
+              ? "[level=" + std::to_string(e["level"].get<std::int64_t>()) + "]"
+              : "[" + std::to_string(i) + "]";
       flatten(e, path + key, meta, out);
     }
     return;
@@ -62,19 +67,24 @@ ReadResult readForDiff(const std::string& path, const PublicKey* key) {
 ConfigDiff diffConfigs(const ReadResult& a, const ReadResult& b) {
   for (const ReadResult* r : {&a, &b})
     if (r->body.is_null())
-      throw InputError("file", "cannot compare: " + (r->messages.empty() ? std::string("no body") : r->messages.front()));
+      throw InputError("file", "cannot compare: " + (r->messages.empty() ? std::string("no body")
+                                                                         : r->messages.front()));
   ConfigDiff d;
   std::map<std::string, Leaf> fa, fb;
   flatten(a.body, "", "", fa);
   flatten(b.body, "", "", fb);
   // Whole levels added or removed are reported once, not field by field.
   std::map<std::string, bool> level_in_a, level_in_b;
-  for (const auto& [p, l] : fa) if (auto lp = levelPrefix(p); !lp.empty()) level_in_a[lp] = true;
-  for (const auto& [p, l] : fb) if (auto lp = levelPrefix(p); !lp.empty()) level_in_b[lp] = true;
+  for (const auto& [p, l] : fa)
+    if (auto lp = levelPrefix(p); !lp.empty()) level_in_a[lp] = true;
+  for (const auto& [p, l] : fb)
+    if (auto lp = levelPrefix(p); !lp.empty()) level_in_b[lp] = true;
   for (const auto& [lp, _] : level_in_a)
-    if (!level_in_b.count(lp)) d.changes.push_back({FieldChange::Kind::Removed, lp, json(), json(), "", "level removed"});
+    if (!level_in_b.count(lp))
+      d.changes.push_back({FieldChange::Kind::Removed, lp, json(), json(), "", "level removed"});
   for (const auto& [lp, _] : level_in_b)
-    if (!level_in_a.count(lp)) d.changes.push_back({FieldChange::Kind::Added, lp, json(), json(), "", "level added"});
+    if (!level_in_a.count(lp))
+      d.changes.push_back({FieldChange::Kind::Added, lp, json(), json(), "", "level added"});
 
   std::map<std::string, bool> paths;
   for (const auto& [p, l] : fa) paths[p] = true;
@@ -85,13 +95,19 @@ ConfigDiff diffConfigs(const ReadResult& a, const ReadResult& b) {
     const auto ia = fa.find(p), ib = fb.find(p);
     const std::string meta = ia != fa.end() ? ia->second.meta_path : ib->second.meta_path;
     const FieldNode* f = findBodyField(meta);
-    const std::string unit = (f != nullptr && (f->type == FieldType::Real || f->type == FieldType::Integer)) ? f->param.unit.si : "";
-    const std::string shown_unit = (f != nullptr && f->type == FieldType::Real) ? f->param.unit.symbol : unit;
+    const std::string unit =
+        (f != nullptr && (f->type == FieldType::Real || f->type == FieldType::Integer))
+            ? f->param.unit.si
+            : "";
+    const std::string shown_unit =
+        (f != nullptr && f->type == FieldType::Real) ? f->param.unit.symbol : unit;
     const std::string suffix = shown_unit.empty() ? "" : " " + shown_unit;
     if (ia == fa.end()) {
-      d.changes.push_back({FieldChange::Kind::Added, p, json(), ib->second.value, unit, "added: " + show(ib->second.value, f) + suffix});
+      d.changes.push_back({FieldChange::Kind::Added, p, json(), ib->second.value, unit,
+                           "added: " + show(ib->second.value, f) + suffix});
     } else if (ib == fb.end()) {
-      d.changes.push_back({FieldChange::Kind::Removed, p, ia->second.value, json(), unit, "removed (was " + show(ia->second.value, f) + suffix + ")"});
+      d.changes.push_back({FieldChange::Kind::Removed, p, ia->second.value, json(), unit,
+                           "removed (was " + show(ia->second.value, f) + suffix + ")"});
     } else if (ia->second.value != ib->second.value) {
       const json& o = ia->second.value;
       const json& n = ib->second.value;
@@ -109,7 +125,8 @@ ConfigDiff diffConfigs(const ReadResult& a, const ReadResult& b) {
   }
   d.same_body = d.changes.empty();
   d.version_changed = a.file_version != b.file_version;
-  d.signature_changed = a.sha256 != b.sha256 || a.key_id != b.key_id || a.signed_file != b.signed_file;
+  d.signature_changed =
+      a.sha256 != b.sha256 || a.key_id != b.key_id || a.signed_file != b.signed_file;
   return d;
 }
 

@@ -14,8 +14,8 @@
 namespace exo::config {
 namespace {
 
-using nlohmann::json;
 using detail::joinPath;
+using nlohmann::json;
 
 json schemaOf(const FieldNode& node) {
   json s;
@@ -52,10 +52,18 @@ json schemaOf(const FieldNode& node) {
     case FieldType::String:
       s["type"] = "string";
       switch (node.rule) {
-        case StringRule::Enum: s["enum"] = node.enum_values; break;
-        case StringRule::Semver: s["pattern"] = "^[0-9]{1,4}\\.[0-9]{1,4}\\.[0-9]{1,4}$"; break;
-        case StringRule::Identifier: s["pattern"] = "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"; break;
-        case StringRule::Hex: s["pattern"] = "^[0-9a-f]{" + std::to_string(node.hex_length) + "}$"; break;
+        case StringRule::Enum:
+          s["enum"] = node.enum_values;
+          break;
+        case StringRule::Semver:
+          s["pattern"] = "^[0-9]{1,4}\\.[0-9]{1,4}\\.[0-9]{1,4}$";
+          break;
+        case StringRule::Identifier:
+          s["pattern"] = "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$";
+          break;
+        case StringRule::Hex:
+          s["pattern"] = "^[0-9a-f]{" + std::to_string(node.hex_length) + "}$";
+          break;
       }
       if (node.settable) s["x-settable"] = true;
       return s;
@@ -89,15 +97,20 @@ nlohmann::json generateJsonSchema() {
   json s = schemaOf(fileLayout());
   json out;
   out["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  out["$id"] = "https://exostudio.example/schema/device-config-v" + std::to_string(kFormatVersion) + ".json";
-  out["title"] = "Exo Studio device configuration, format version " + std::to_string(kFormatVersion);
-  out["x-generated-by"] = "exo::config::generateJsonSchema (core/config/src/schema.cpp); do not edit by hand";
+  out["$id"] =
+      "https://exostudio.example/schema/device-config-v" + std::to_string(kFormatVersion) + ".json";
+  out["title"] =
+      "Exo Studio device configuration, format version " + std::to_string(kFormatVersion);
+  out["x-generated-by"] =
+      "exo::config::generateJsonSchema (core/config/src/schema.cpp); do not edit by hand";
   for (auto it = s.begin(); it != s.end(); ++it) out[it.key()] = it.value();
   // Which members each device kind carries: conditionals on body.device.kind.
   json conditions = json::array();
-  for (DeviceKind k : {DeviceKind::SemiActive, DeviceKind::PassivePulley, DeviceKind::PassiveSpringCam}) {
+  for (DeviceKind k :
+       {DeviceKind::SemiActive, DeviceKind::PassivePulley, DeviceKind::PassiveSpringCam}) {
     json kind_is;
-    kind_is["properties"]["body"]["properties"]["device"]["properties"]["kind"]["const"] = toString(k);
+    kind_is["properties"]["body"]["properties"]["device"]["properties"]["kind"]["const"] =
+        toString(k);
     json then;
     then["properties"]["body"] = kindRules(bodyLayout(), k);
     conditions.push_back({{"if", kind_is}, {"then", then}});

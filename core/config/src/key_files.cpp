@@ -29,7 +29,8 @@ constexpr const char* kPublicTag = "exostudio-ed25519-public-key ";
 // makes files 0644), so the secret never exists on disk readable by others.
 void writeSecretAtomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
-  std::string tmpl = (target.parent_path() / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  std::string tmpl =
+      (target.parent_path() / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) sysFail("create a temporary file for", path);
   bool ok = ::fchmod(fd, 0600) == 0;
@@ -37,8 +38,10 @@ void writeSecretAtomic(const std::string& path, const std::string& content) {
   while (ok && done < content.size()) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) ok = false;
-    else done += static_cast<std::size_t>(n);
+    if (n < 0)
+      ok = false;
+    else
+      done += static_cast<std::size_t>(n);
   }
   ok = ok && ::fsync(fd) == 0;
   const int saved = errno;
@@ -63,9 +66,12 @@ KeyPaths keyPathsIn(const std::string& dir) {
   if (d.empty()) {
     const char* xdg = std::getenv("XDG_CONFIG_HOME");
     const char* home = std::getenv("HOME");
-    if (xdg != nullptr && *xdg != '\0') d = std::string(xdg) + "/exostudio";
-    else if (home != nullptr && *home != '\0') d = std::string(home) + "/.config/exostudio";
-    else throw std::runtime_error("no key directory: set XDG_CONFIG_HOME or HOME, or pass --dir");
+    if (xdg != nullptr && *xdg != '\0')
+      d = std::string(xdg) + "/exostudio";
+    else if (home != nullptr && *home != '\0')
+      d = std::string(home) + "/.config/exostudio";
+    else
+      throw std::runtime_error("no key directory: set XDG_CONFIG_HOME or HOME, or pass --dir");
   }
   return {d, d + "/device-signing.key", d + "/device-signing.pub"};
 }
@@ -74,15 +80,18 @@ void writeKeyPair(const KeyPaths& paths, const KeyPair& keys, bool force) {
   if (!force) {
     for (const auto& p : {paths.secret_path, paths.public_path})
       if (fs::exists(p))
-        throw InputError("dir", "key file '" + p + "' already exists; refusing to overwrite it "
-                                "(pass --force to replace the studio's key pair)");
+        throw InputError("dir", "key file '" + p +
+                                    "' already exists; refusing to overwrite it "
+                                    "(pass --force to replace the studio's key pair)");
   }
   std::error_code ec;
   fs::create_directories(paths.dir, ec);
-  if (ec) throw std::runtime_error("cannot create key directory '" + paths.dir + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create key directory '" + paths.dir + "': " + ec.message());
   ::chmod(paths.dir.c_str(), 0700);
-  writeSecretAtomic(paths.secret_path,
-                    kSecretTag + toHex(keys.secret_key.bytes.data(), keys.secret_key.bytes.size()) + "\n");
+  writeSecretAtomic(
+      paths.secret_path,
+      kSecretTag + toHex(keys.secret_key.bytes.data(), keys.secret_key.bytes.size()) + "\n");
   writeFileAtomic(paths.public_path, formatPublicKeyFile(keys.public_key));
 }
 

@@ -26,7 +26,8 @@ void requireMotorisedSize(const torque::ParamValues& base) {
 }
 }  // namespace
 
-torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad, const torque::ParamValues& base) {
+torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad,
+                                    const torque::ParamValues& base) {
   requireMotorisedSize(base);
   requireInRange("Moving pulley angle", "beta_deg", radToDeg(beta_rad), -30.0, 30.0, "deg");
   torque::ParamValues p = base;
@@ -36,12 +37,14 @@ torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad, const
   return p;
 }
 
-torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad, const torque::ParamValues& base) {
+torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad,
+                                     const torque::ParamValues& base) {
   const torque::MotorisedMechanism mech;
   return torque::solveBetaForPata(mech, motorisedSetFor(wearer, 0.0, base), task_rad);
 }
 
-DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad, const torque::ParamValues& base) {
+DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad,
+                                         const torque::ParamValues& base) {
   const torque::ParamValues p = motorisedSetFor(wearer, beta_rad, base);
   const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, p);
   const torque::MotorisedMechanism mech;

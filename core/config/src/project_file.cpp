@@ -54,8 +54,12 @@ void checked(const std::string& source, F&& f) {
 namespace {
 // The file's keys of the wearer and the task are their metadata's keys (wearerParams(),
 // loadCaseParams()), so the two cannot drift apart.
-const std::string& wearerKey(std::size_t i) { return wearerParams()[i].key; }
-const std::string& taskKey(std::size_t i) { return loadCaseParams()[i].key; }
+const std::string& wearerKey(std::size_t i) {
+  return wearerParams()[i].key;
+}
+const std::string& taskKey(std::size_t i) {
+  return loadCaseParams()[i].key;
+}
 }  // namespace
 
 std::string formatProject(const Project& p) {
@@ -74,7 +78,8 @@ std::string formatProject(const Project& p) {
       {"task",
        {{taskKey(kElbow), p.task.elbow_flexion_rad},
         {taskKey(kToolMass), p.task.tool_mass_kg},
-        {taskKey(kToolDistance), p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
+        {taskKey(kToolDistance),
+         p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
         {"device_masses", devices},
         {taskKey(kTaskAngle), p.task.task_angle_rad}}},
   };
@@ -85,7 +90,8 @@ std::string formatProject(const Project& p) {
   }
   json rom = json::object();
   const std::vector<double> rom_values = rom::toValues(p.rom_design);
-  for (std::size_t i = 0; i < rom_values.size(); ++i) rom[rom::romDesignParams()[i].key] = rom_values[i];
+  for (std::size_t i = 0; i < rom_values.size(); ++i)
+    rom[rom::romDesignParams()[i].key] = rom_values[i];
   j["rom_design"] = rom;
   if (!p.controller.empty()) {
     json controller = json::object();
@@ -108,8 +114,9 @@ Project parseProject(const std::string& body, const std::string& source) {
   const json& version = member(j, "version", "", source);
   if (!version.is_number_integer()) fail(source, "version", "must be an integer");
   if (version.get<int>() < 1 || version.get<int>() > kProjectFormatVersion)
-    fail(source, "version", "is " + version.dump() + "; this studio reads versions 1 to " +
-                                std::to_string(kProjectFormatVersion));
+    fail(source, "version",
+         "is " + version.dump() + "; this studio reads versions 1 to " +
+             std::to_string(kProjectFormatVersion));
 
   Project p;
   const json& w = member(j, "wearer", "", source);
@@ -126,8 +133,10 @@ Project parseProject(const std::string& body, const std::string& source) {
   p.task.elbow_flexion_rad = number(t, taskKey(kElbow), "task", source);
   p.task.tool_mass_kg = number(t, taskKey(kToolMass), "task", source);
   const json& td = member(t, taskKey(kToolDistance), "task", source);
-  if (td.is_number()) p.task.tool_distance_m = td.get<double>();
-  else if (!td.is_null()) fail(source, "task.tool_distance_m", "must be a number or null");
+  if (td.is_number())
+    p.task.tool_distance_m = td.get<double>();
+  else if (!td.is_null())
+    fail(source, "task.tool_distance_m", "must be a number or null");
   const json& devices = member(t, "device_masses", "task", source);
   if (!devices.is_array()) fail(source, "task.device_masses", "must be an array");
   for (std::size_t i = 0; i < devices.size(); ++i) {
@@ -137,7 +146,8 @@ Project parseProject(const std::string& body, const std::string& source) {
                                     number(devices[i], "distance_m", path, source)});
   }
   // Optional on reading: projects from before it get the default task angle (120 deg).
-  if (t.contains(taskKey(kTaskAngle))) p.task.task_angle_rad = number(t, taskKey(kTaskAngle), "task", source);
+  if (t.contains(taskKey(kTaskAngle)))
+    p.task.task_angle_rad = number(t, taskKey(kTaskAngle), "task", source);
   checked(source, [&] { checkLoadCase(makeWearer(p.wearer), p.task); });
 
   if (auto it = j.find("mechanism"); it != j.end() && !it->is_null()) {
@@ -155,7 +165,8 @@ Project parseProject(const std::string& body, const std::string& source) {
 
   if (auto it = j.find("rom_design"); it != j.end()) {
     std::vector<double> values;
-    for (const ParamMeta& m : rom::romDesignParams()) values.push_back(number(*it, m.key, "rom_design", source));
+    for (const ParamMeta& m : rom::romDesignParams())
+      values.push_back(number(*it, m.key, "rom_design", source));
     checked(source, [&] {
       p.rom_design = rom::romDesignFromValues(values);
       rom::checkRomDesign(p.rom_design);

@@ -14,8 +14,8 @@
 namespace exo::config {
 namespace {
 
-using nlohmann::json;
 using detail::joinPath;
+using nlohmann::json;
 
 bool isHex(const std::string& s, std::size_t len) {
   return s.size() == len && std::all_of(s.begin(), s.end(), [](char c) {
@@ -61,7 +61,10 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
            std::vector<std::string>& out) {
   switch (node.type) {
     case FieldType::Object: {
-      if (!v.is_object()) { out.push_back(path + ": expected an object, got " + describeValue(v)); return; }
+      if (!v.is_object()) {
+        out.push_back(path + ": expected an object, got " + describeValue(v));
+        return;
+      }
       for (const auto& c : node.children) {
         const bool used = (c.kinds & kind) != 0 || (kind == 0 && c.kinds == kAllKinds);
         const bool known = kind != 0 || c.kinds == kAllKinds;
@@ -79,16 +82,21 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
       for (auto it = v.begin(); it != v.end(); ++it) {
         const bool listed = std::any_of(node.children.begin(), node.children.end(),
                                         [&](const FieldNode& c) { return c.key == it.key(); });
-        if (!listed) out.push_back(joinPath(path, describeValue(json(it.key()))) + ": unknown field");
+        if (!listed)
+          out.push_back(joinPath(path, describeValue(json(it.key()))) + ": unknown field");
       }
       return;
     }
     case FieldType::Array: {
-      if (!v.is_array()) { out.push_back(path + ": expected an array, got " + describeValue(v)); return; }
+      if (!v.is_array()) {
+        out.push_back(path + ": expected an array, got " + describeValue(v));
+        return;
+      }
       if (v.size() < node.min_items || v.size() > node.max_items) {
-        out.push_back(path + ": expected " + std::to_string(node.min_items) +
-                      (node.min_items == node.max_items ? "" : " to " + std::to_string(node.max_items)) +
-                      " items, got " + std::to_string(v.size()));
+        out.push_back(
+            path + ": expected " + std::to_string(node.min_items) +
+            (node.min_items == node.max_items ? "" : " to " + std::to_string(node.max_items)) +
+            " items, got " + std::to_string(v.size()));
       }
       for (std::size_t i = 0; i < v.size() && i < node.max_items; ++i)
         check(node.children[0], v[i], path + "[" + std::to_string(i) + "]", kind, out);
@@ -98,15 +106,17 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
     case FieldType::Integer: {
       const bool is_int = v.is_number_integer();
       if (!v.is_number() || (node.type == FieldType::Integer && !is_int)) {
-        out.push_back(path + ": expected " + (node.type == FieldType::Integer ? "an integer" : "a number") +
-                      " in " + (node.param.unit.si.empty() ? "(no unit)" : node.param.unit.si) +
-                      ", got " + describeValue(v));
+        out.push_back(path + ": expected " +
+                      (node.type == FieldType::Integer ? "an integer" : "a number") + " in " +
+                      (node.param.unit.si.empty() ? "(no unit)" : node.param.unit.si) + ", got " +
+                      describeValue(v));
         return;
       }
       double x = v.get<double>();
       // Reals are stored with 9 significant digits (D-CONFIG-2): a bound like 170 deg in rad
       // reads back up to 5e-10 relative away, so allow 1e-8 relative at the bounds.
-      const double tol = 1e-8 * std::max(std::fabs(node.param.min_value), std::fabs(node.param.max_value));
+      const double tol =
+          1e-8 * std::max(std::fabs(node.param.min_value), std::fabs(node.param.max_value));
       if (node.type == FieldType::Real && std::isfinite(x)) {
         if (x < node.param.min_value && x >= node.param.min_value - tol) x = node.param.min_value;
         if (x > node.param.max_value && x <= node.param.max_value + tol) x = node.param.max_value;
@@ -121,17 +131,24 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
       return;
     }
     case FieldType::String: {
-      if (!v.is_string()) { out.push_back(path + ": expected a string, got " + describeValue(v)); return; }
+      if (!v.is_string()) {
+        out.push_back(path + ": expected a string, got " + describeValue(v));
+        return;
+      }
       const std::string& s = v.get_ref<const std::string&>();
       bool ok = false;
       std::string expected;
       switch (node.rule) {
         case StringRule::Enum:
-          ok = std::find(node.enum_values.begin(), node.enum_values.end(), s) != node.enum_values.end();
+          ok = std::find(node.enum_values.begin(), node.enum_values.end(), s) !=
+               node.enum_values.end();
           expected = "one of";
           for (const auto& e : node.enum_values) expected += " \"" + e + "\"";
           break;
-        case StringRule::Semver: ok = isSemver(s); expected = "a version major.minor.patch"; break;
+        case StringRule::Semver:
+          ok = isSemver(s);
+          expected = "a version major.minor.patch";
+          break;
         case StringRule::Identifier:
           ok = isIdentifier(s);
           expected = "1-64 characters A-Z a-z 0-9 . _ - starting with a letter or digit";
@@ -141,7 +158,8 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
           expected = std::to_string(node.hex_length) + " lower-case hex digits";
           break;
       }
-      if (!ok) out.push_back(path + " = " + describeValue(v) + " is not accepted: expected " + expected);
+      if (!ok)
+        out.push_back(path + " = " + describeValue(v) + " is not accepted: expected " + expected);
       return;
     }
   }

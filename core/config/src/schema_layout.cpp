@@ -11,20 +11,22 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exo/anthropometry/wearer.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
-#include "schema_path.hpp"
-#include "exo/anthropometry/wearer.hpp"
 #include "exo/torque/pulley_geometry.hpp"
+#include "schema_path.hpp"
 
 namespace exo::config {
 namespace {
 
-using nlohmann::json;
 using detail::joinPath;
+using nlohmann::json;
 
-DisplayUnit plain(const std::string& si) { return {si, si, 1.0}; }
+DisplayUnit plain(const std::string& si) {
+  return {si, si, 1.0};
+}
 
 FieldNode real(const std::string& key, const std::string& label, DisplayUnit unit, double min_si,
                double max_si, const std::string& description, unsigned kinds = kAllKinds) {
@@ -121,8 +123,8 @@ std::vector<FieldNode> levelFields(bool free_mode) {
     f.push_back(real("peak_torque_Nm", "Peak assist torque", units::newtonMetre(), 0.0, 100.0,
                      "assist torque at the PATA (N m)"));
   }
-  f.push_back(real("nut_travel_m", "Nut travel", mm, -0.5, 0.5,
-                   "nut position from the encoder zero (m)"));
+  f.push_back(
+      real("nut_travel_m", "Nut travel", mm, -0.5, 0.5, "nut position from the encoder zero (m)"));
   f.push_back(real("spring_extension_m", "Spring extension", mm, -0.5, 0.5,
                    "spring group extension (m); <= 0 means the wire is slack"));
   f.push_back(real("spindle_angle_rad", "Spindle angle", plain("rad"), -2.0 * kPi * 1000.0,
@@ -138,55 +140,74 @@ FieldNode makeBody() {
   std::vector<FieldNode> body;
   body.push_back(integer("format_version", "Format version", kFormatVersion, kFormatVersion,
                          "version of this layout; older files are migrated on reading"));
-  body.push_back(text("studio_version", StringRule::Semver, "Exo Studio version that wrote the file"));
-  body.push_back(object("device", "which device the file is for", {
-      text("kind", StringRule::Enum, "device kind",
-           {"semi_active", "passive_pulley", "passive_spring_cam"}),
-      settable(text("model", StringRule::Identifier, "device model, e.g. HIT-SASE")),
-      settable(text("serial", StringRule::Identifier, "serial number of the device")),
-      settable(text("firmware_min_version", StringRule::Semver, "oldest firmware that may load it (" + semver + ")")),
-      settable(text("firmware_max_version", StringRule::Semver, "newest firmware that may load it (" + semver + ")")),
-  }));
-  body.push_back(object("wearer", "the wearer the assistance is made for", {
-      realOf(wearerParams()[0], "height_m", "stature H (m)"),
-      realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
-      text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
-      text("segment_table", StringRule::Enum, "anthropometric table", keysOf(segmentTableChoices())),
-      real("load_torque_90deg_Nm", "Arm load at 90 deg", nm, 0.0, 200.0,
-           "tau_load(90 deg), straight arm, no tool (N m)"),
-  }));
-  body.push_back(object("limits", "hard limits the device enforces", {
-      settable(real("max_assist_torque_Nm", "Maximum assist torque", nm, 0.0, 50.0,
-                    "no assist torque may exceed this (N m)")),
-      settable(real("max_load_fraction", "Maximum fraction of the arm load", units::percent(), 0.0, 1.0,
-                    "assist torque / tau_load(90 deg) at most this")),
-      settable(real("max_flexion_rad", "Flexion limit", deg, degToRad(90.0), degToRad(170.0),
-                    "shoulder flexion limit (rad), at most the 170 deg safety limit")),
-      settable(real("nut_travel_min_m", "Nut travel minimum", mm, -0.5, 0.0,
-                    "lowest nut position the screw allows (m)", kSemiActive)),
-      settable(real("nut_travel_max_m", "Nut travel maximum", mm, 0.0, 0.5,
-                    "highest nut position the screw allows (m)", kSemiActive)),
-      settable(real("max_spring_extension_m", "Spring extension maximum", mm, 0.0, 0.5,
-                    "longest safe extension of the spring group (m)", kSemiActive)),
-  }));
-  body.push_back(object("pata", "peak assistive torque angle and rail angle", {
-      optional(real("task_angle_rad", "Task angle", deg, 0.0, kPi,
-                    "task angle the PATA was chosen for (rad)")),
-      real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
-      realOf(ropeBeta(torque::RopeExit::FixedPulley), "beta_rad", "rail angle (rad)"),
-  }, kSemiActive));
-  body.push_back(object("mechanism", "constants the device uses to move between levels (from the torque model)", {
-      real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0, 100000.0,
-           "stiffness of the parallel spring group (N/m)"),
-      real("wire_preload_m", "Wire preload l_0", mm, 0.0, 0.05, "extension keeping the wire taut (m)"),
-      real("level_step_m", "Level step", mm, 0.001, 0.02, "nut travel between levels (m)"),
-      real("screw_pitch_m", "Screw pitch", mm, 1e-4, 0.01, "ball-screw lead (m per spindle turn)"),
-      real("gear_ratio", "Gear ratio", units::dimensionless(), 1.0, 2000.0, "motor turns per spindle turn"),
-      integer("encoder_counts_per_turn", "Encoder resolution", 1, 65536,
-              "encoder counts per motor turn (quadrature)", kAllKinds, "count"),
-  }, kSemiActive));
-  body.push_back(text("levels_model", StringRule::Identifier, "torque model that computed the levels",
-                      {}, kSemiActive));
+  body.push_back(
+      text("studio_version", StringRule::Semver, "Exo Studio version that wrote the file"));
+  body.push_back(
+      object("device", "which device the file is for",
+             {
+                 text("kind", StringRule::Enum, "device kind",
+                      {"semi_active", "passive_pulley", "passive_spring_cam"}),
+                 settable(text("model", StringRule::Identifier, "device model, e.g. HIT-SASE")),
+                 settable(text("serial", StringRule::Identifier, "serial number of the device")),
+                 settable(text("firmware_min_version", StringRule::Semver,
+                               "oldest firmware that may load it (" + semver + ")")),
+                 settable(text("firmware_max_version", StringRule::Semver,
+                               "newest firmware that may load it (" + semver + ")")),
+             }));
+  body.push_back(
+      object("wearer", "the wearer the assistance is made for",
+             {
+                 realOf(wearerParams()[0], "height_m", "stature H (m)"),
+                 realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
+                 text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
+                 text("segment_table", StringRule::Enum, "anthropometric table",
+                      keysOf(segmentTableChoices())),
+                 real("load_torque_90deg_Nm", "Arm load at 90 deg", nm, 0.0, 200.0,
+                      "tau_load(90 deg), straight arm, no tool (N m)"),
+             }));
+  body.push_back(object(
+      "limits", "hard limits the device enforces",
+      {
+          settable(real("max_assist_torque_Nm", "Maximum assist torque", nm, 0.0, 50.0,
+                        "no assist torque may exceed this (N m)")),
+          settable(real("max_load_fraction", "Maximum fraction of the arm load", units::percent(),
+                        0.0, 1.0, "assist torque / tau_load(90 deg) at most this")),
+          settable(real("max_flexion_rad", "Flexion limit", deg, degToRad(90.0), degToRad(170.0),
+                        "shoulder flexion limit (rad), at most the 170 deg safety limit")),
+          settable(real("nut_travel_min_m", "Nut travel minimum", mm, -0.5, 0.0,
+                        "lowest nut position the screw allows (m)", kSemiActive)),
+          settable(real("nut_travel_max_m", "Nut travel maximum", mm, 0.0, 0.5,
+                        "highest nut position the screw allows (m)", kSemiActive)),
+          settable(real("max_spring_extension_m", "Spring extension maximum", mm, 0.0, 0.5,
+                        "longest safe extension of the spring group (m)", kSemiActive)),
+      }));
+  body.push_back(
+      object("pata", "peak assistive torque angle and rail angle",
+             {
+                 optional(real("task_angle_rad", "Task angle", deg, 0.0, kPi,
+                               "task angle the PATA was chosen for (rad)")),
+                 real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
+                 realOf(ropeBeta(torque::RopeExit::FixedPulley), "beta_rad", "rail angle (rad)"),
+             },
+             kSemiActive));
+  body.push_back(object(
+      "mechanism", "constants the device uses to move between levels (from the torque model)",
+      {
+          real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0,
+               100000.0, "stiffness of the parallel spring group (N/m)"),
+          real("wire_preload_m", "Wire preload l_0", mm, 0.0, 0.05,
+               "extension keeping the wire taut (m)"),
+          real("level_step_m", "Level step", mm, 0.001, 0.02, "nut travel between levels (m)"),
+          real("screw_pitch_m", "Screw pitch", mm, 1e-4, 0.01,
+               "ball-screw lead (m per spindle turn)"),
+          real("gear_ratio", "Gear ratio", units::dimensionless(), 1.0, 2000.0,
+               "motor turns per spindle turn"),
+          integer("encoder_counts_per_turn", "Encoder resolution", 1, 65536,
+                  "encoder counts per motor turn (quadrature)", kAllKinds, "count"),
+      },
+      kSemiActive));
+  body.push_back(text("levels_model", StringRule::Identifier,
+                      "torque model that computed the levels", {}, kSemiActive));
   FieldNode levels;
   levels.key = "levels";
   levels.type = FieldType::Array;
@@ -195,52 +216,69 @@ FieldNode makeBody() {
   levels.min_items = levels.max_items = 3;
   levels.children.push_back(object("", "one assistance level", levelFields(false)));
   body.push_back(levels);
-  body.push_back(object("free_mode", "free mode: wire slack, no assist", levelFields(true), kSemiActive));
-  body.push_back(object("controller", "motor position loop (error in rad of the motor shaft, output in A)", {
-      settable(real("control_rate_Hz", "Control rate", plain("Hz"), 100.0, 20000.0, "loop rate (Hz)")),
-      settable(real("kp_A_per_rad", "Proportional gain", plain("A/rad"), 0.0, 100.0, "P gain")),
-      settable(real("ki_A_per_rad_s", "Integral gain", plain("A/(rad s)"), 0.0, 1000.0, "I gain")),
-      settable(real("kd_A_s_per_rad", "Derivative gain", plain("A s/rad"), 0.0, 10.0, "D gain")),
-      settable(real("velocity_ff_A_s_per_rad", "Velocity feed-forward", plain("A s/rad"), 0.0, 10.0,
-                    "current per motor speed")),
-      settable(real("acceleration_ff_A_s2_per_rad", "Acceleration feed-forward", plain("A s^2/rad"), 0.0,
-                    1.0, "current per motor acceleration")),
-      settable(real("max_velocity_rad_per_s", "Move speed limit", plain("rad/s"), 1.0, 2000.0,
-                    "motor shaft speed of a level change (rad/s)")),
-      settable(real("max_acceleration_rad_per_s2", "Move acceleration limit", plain("rad/s^2"), 1.0, 1e6,
-                    "motor shaft acceleration of a level change (rad/s^2)")),
-      settable(real("current_limit_A", "Current limit", plain("A"), 0.01, 5.0, "motor current limit (A)")),
-  }, kSemiActive));
-  body.push_back(object("settings", "settings sheet of a passive device", {
-      settable(text("spring_part", StringRule::Identifier, "spring part number", {}, kPassive)),
-      settable(real("spring_stiffness_N_per_m", "Spring stiffness", units::newtonPerMm(), 100.0, 100000.0,
-                    "spring (group) stiffness (N/m)", kPassive)),
-      settable(real("pretension_m", "Pretension", mm, 0.0, 0.1, "spring pretension / extra cavity (m)", kPassive)),
-      settable(integer("pulley_hole", "Pulley hole", 1, 9, "mounting hole of pulley 2", kPassivePulley)),
-      settable(real("pulley_hole_angle_rad", "Pulley hole angle alpha", deg, 0.0, degToRad(90.0),
-                    "alpha of that hole (rad)", kPassivePulley)),
-      settable(integer("beta_slot", "Beta slot", 0, 20, "slot of pulleys 3 and 4 on the rail", kPassivePulley)),
-      settable(realOf(ropeBeta(torque::RopeExit::GuidePulley), "beta_rad",
-                      "beta of that slot (rad)", kPassivePulley)),
-      settable(real("hinge_start_angle_rad", "Hinge start angle alpha_0", deg, 0.0, kPi,
-                    "hinge angle with the spring relaxed (rad)", kPassiveSpringCam)),
-  }, kPassive));
+  body.push_back(
+      object("free_mode", "free mode: wire slack, no assist", levelFields(true), kSemiActive));
+  body.push_back(object(
+      "controller", "motor position loop (error in rad of the motor shaft, output in A)",
+      {
+          settable(real("control_rate_Hz", "Control rate", plain("Hz"), 100.0, 20000.0,
+                        "loop rate (Hz)")),
+          settable(real("kp_A_per_rad", "Proportional gain", plain("A/rad"), 0.0, 100.0, "P gain")),
+          settable(
+              real("ki_A_per_rad_s", "Integral gain", plain("A/(rad s)"), 0.0, 1000.0, "I gain")),
+          settable(
+              real("kd_A_s_per_rad", "Derivative gain", plain("A s/rad"), 0.0, 10.0, "D gain")),
+          settable(real("velocity_ff_A_s_per_rad", "Velocity feed-forward", plain("A s/rad"), 0.0,
+                        10.0, "current per motor speed")),
+          settable(real("acceleration_ff_A_s2_per_rad", "Acceleration feed-forward",
+                        plain("A s^2/rad"), 0.0, 1.0, "current per motor acceleration")),
+          settable(real("max_velocity_rad_per_s", "Move speed limit", plain("rad/s"), 1.0, 2000.0,
+                        "motor shaft speed of a level change (rad/s)")),
+          settable(real("max_acceleration_rad_per_s2", "Move acceleration limit", plain("rad/s^2"),
+                        1.0, 1e6, "motor shaft acceleration of a level change (rad/s^2)")),
+          settable(real("current_limit_A", "Current limit", plain("A"), 0.01, 5.0,
+                        "motor current limit (A)")),
+      },
+      kSemiActive));
+  body.push_back(object(
+      "settings", "settings sheet of a passive device",
+      {
+          settable(text("spring_part", StringRule::Identifier, "spring part number", {}, kPassive)),
+          settable(real("spring_stiffness_N_per_m", "Spring stiffness", units::newtonPerMm(), 100.0,
+                        100000.0, "spring (group) stiffness (N/m)", kPassive)),
+          settable(real("pretension_m", "Pretension", mm, 0.0, 0.1,
+                        "spring pretension / extra cavity (m)", kPassive)),
+          settable(integer("pulley_hole", "Pulley hole", 1, 9, "mounting hole of pulley 2",
+                           kPassivePulley)),
+          settable(real("pulley_hole_angle_rad", "Pulley hole angle alpha", deg, 0.0,
+                        degToRad(90.0), "alpha of that hole (rad)", kPassivePulley)),
+          settable(integer("beta_slot", "Beta slot", 0, 20, "slot of pulleys 3 and 4 on the rail",
+                           kPassivePulley)),
+          settable(realOf(ropeBeta(torque::RopeExit::GuidePulley), "beta_rad",
+                          "beta of that slot (rad)", kPassivePulley)),
+          settable(real("hinge_start_angle_rad", "Hinge start angle alpha_0", deg, 0.0, kPi,
+                        "hinge angle with the spring relaxed (rad)", kPassiveSpringCam)),
+      },
+      kPassive));
   return object("body", "the signed content", std::move(body));
 }
 
 FieldNode makeFile() {
-  FieldNode sig = object("signature", "Ed25519 signature of the compact canonical body", {
-      text("algorithm", StringRule::Enum, "signature algorithm", {"ed25519"}),
-      hex("key_id", 16, "first 16 hex digits of SHA-256 over the public key"),
-      hex("value", 128, "the 64-byte signature in hex"),
-  });
+  FieldNode sig =
+      object("signature", "Ed25519 signature of the compact canonical body",
+             {
+                 text("algorithm", StringRule::Enum, "signature algorithm", {"ed25519"}),
+                 hex("key_id", 16, "first 16 hex digits of SHA-256 over the public key"),
+                 hex("value", 128, "the 64-byte signature in hex"),
+             });
   sig.optional = true;
-  return object("", "Exo Studio device configuration file", {
-      makeBody(),
-      text("format", StringRule::Enum, "file format name", {kFormatName}),
-      hex("sha256", 64, "SHA-256 of the compact canonical body, hex"),
-      sig,
-  });
+  return object("", "Exo Studio device configuration file",
+                {
+                    makeBody(),
+                    text("format", StringRule::Enum, "file format name", {kFormatName}),
+                    hex("sha256", 64, "SHA-256 of the compact canonical body, hex"),
+                    sig,
+                });
 }
 
 void collectLeaves(const FieldNode& node, const std::string& path, unsigned kind,
@@ -248,9 +286,12 @@ void collectLeaves(const FieldNode& node, const std::string& path, unsigned kind
   for (const auto& c : node.children) {
     if ((c.kinds & kind) == 0) continue;
     const std::string p = joinPath(path, c.key);
-    if (c.type == FieldType::Object) collectLeaves(c, p, kind, out);
-    else if (c.type == FieldType::Array) collectLeaves(c.children[0], p, kind, out);
-    else out.push_back(p);
+    if (c.type == FieldType::Object)
+      collectLeaves(c, p, kind, out);
+    else if (c.type == FieldType::Array)
+      collectLeaves(c.children[0], p, kind, out);
+    else
+      out.push_back(p);
   }
 }
 
@@ -258,9 +299,12 @@ void collectLeaves(const FieldNode& node, const std::string& path, unsigned kind
 
 unsigned kindBit(DeviceKind kind) {
   switch (kind) {
-    case DeviceKind::SemiActive: return kSemiActive;
-    case DeviceKind::PassivePulley: return kPassivePulley;
-    case DeviceKind::PassiveSpringCam: return kPassiveSpringCam;
+    case DeviceKind::SemiActive:
+      return kSemiActive;
+    case DeviceKind::PassivePulley:
+      return kPassivePulley;
+    case DeviceKind::PassiveSpringCam:
+      return kPassiveSpringCam;
   }
   return 0;
 }
@@ -270,14 +314,17 @@ const FieldNode& fileLayout() {
   return file;
 }
 
-const FieldNode& bodyLayout() { return fileLayout().children[0]; }
+const FieldNode& bodyLayout() {
+  return fileLayout().children[0];
+}
 
 const FieldNode* findBodyField(const std::string& path) {
   const FieldNode* node = &bodyLayout();
   std::size_t start = 0;
   while (start <= path.size()) {
     const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string key =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (node->type == FieldType::Array) node = &node->children[0];
     const FieldNode* next = nullptr;
     for (const auto& c : node->children)

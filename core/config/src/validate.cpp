@@ -10,20 +10,28 @@
 namespace exo::config {
 namespace {
 
-std::string mm(double m) { return formatNumber(m * 1000.0, 5) + " mm"; }
-std::string deg(double rad) { return formatNumber(radToDeg(rad), 5) + " deg"; }
-std::string nm(double t) { return formatNumber(t, 5) + " N m"; }
+std::string mm(double m) {
+  return formatNumber(m * 1000.0, 5) + " mm";
+}
+std::string deg(double rad) {
+  return formatNumber(radToDeg(rad), 5) + " deg";
+}
+std::string nm(double t) {
+  return formatNumber(t, 5) + " N m";
+}
 
 void checkDrivePosition(const std::string& where, const Level& l, const MechanismRecord& mech,
                         const HardLimits& lim, std::vector<std::string>& out) {
   if (l.nut_travel_m < lim.nut_travel_min_m || l.nut_travel_m > lim.nut_travel_max_m)
-    out.push_back(where + ".nut_travel_m = " + mm(l.nut_travel_m) + " is outside the screw's range " +
-                  mm(lim.nut_travel_min_m) + " to " + mm(lim.nut_travel_max_m) +
-                  " (limits.nut_travel_min_m, limits.nut_travel_max_m)");
+    out.push_back(where + ".nut_travel_m = " + mm(l.nut_travel_m) +
+                  " is outside the screw's range " + mm(lim.nut_travel_min_m) + " to " +
+                  mm(lim.nut_travel_max_m) + " (limits.nut_travel_min_m, limits.nut_travel_max_m)");
   const double expected_angle = spindleAngleFromNutTravel(mech.drive, l.nut_travel_m);
-  if (std::fabs(l.spindle_angle_rad - expected_angle) > 1e-6 * std::max(1.0, std::fabs(expected_angle)))
+  if (std::fabs(l.spindle_angle_rad - expected_angle) >
+      1e-6 * std::max(1.0, std::fabs(expected_angle)))
     out.push_back(where + ".spindle_angle_rad = " + formatNumber(l.spindle_angle_rad, 9) +
-                  " rad does not match its nut travel (2 pi x_n / p = " + formatNumber(expected_angle, 9) + " rad)");
+                  " rad does not match its nut travel (2 pi x_n / p = " +
+                  formatNumber(expected_angle, 9) + " rad)");
   const std::int64_t expected = motorCountsFromSpindleAngle(mech.drive, expected_angle);
   // +-1 count: the nut travel is stored with 9 significant digits (1e-11 m at 10 mm, 0.004 counts).
   if (std::llabs(l.motor_target_counts - expected) > 1)
@@ -35,12 +43,14 @@ void checkDrivePosition(const std::string& where, const Level& l, const Mechanis
 }  // namespace
 
 UnsafeConfigError::UnsafeConfigError(std::vector<std::string> reasons)
-    : InputError("config", [&] {
-        std::string msg = "the configuration is refused (" + std::to_string(reasons.size()) +
-                          (reasons.size() == 1 ? " reason):" : " reasons):");
-        for (const auto& r : reasons) msg += "\n  - " + r;
-        return msg;
-      }()),
+    : InputError("config",
+                 [&] {
+                   std::string msg = "the configuration is refused (" +
+                                     std::to_string(reasons.size()) +
+                                     (reasons.size() == 1 ? " reason):" : " reasons):");
+                   for (const auto& r : reasons) msg += "\n  - " + r;
+                   return msg;
+                 }()),
       reasons_(std::move(reasons)) {}
 
 int compareVersions(const std::string& a, const std::string& b) {
@@ -72,20 +82,23 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
                   " is newer than device.firmware_max_version " + c.device.firmware_max_version);
   // The 170 deg safety limit (SPEC 4.2: theta_max = 170 deg).
   if (lim.max_flexion_rad > degToRad(170.0) * (1.0 + 1e-8))  // 9-digit storage
-    out.push_back("limits.max_flexion_rad = " + deg(lim.max_flexion_rad) + " exceeds the 170 deg safety limit");
+    out.push_back("limits.max_flexion_rad = " + deg(lim.max_flexion_rad) +
+                  " exceeds the 170 deg safety limit");
 
   double load90 = 0.0;
   try {
     load90 = calcTargetTorque(makeWearer(c.wearer.spec), 1.0);
     if (std::fabs(load90 - c.wearer.load_torque_90deg_Nm) > 1e-6 * load90)
       out.push_back("wearer.load_torque_90deg_Nm = " + nm(c.wearer.load_torque_90deg_Nm) +
-                    " does not match the wearer model (" + nm(load90) + " for this stature and mass)");
+                    " does not match the wearer model (" + nm(load90) +
+                    " for this stature and mass)");
   } catch (const InputError& e) {
     out.push_back(std::string("wearer: ") + e.what());
   }
 
   if (c.device.kind != DeviceKind::SemiActive) {
-    if (c.settings && c.settings->hinge_start_angle_rad && *c.settings->hinge_start_angle_rad > lim.max_flexion_rad)
+    if (c.settings && c.settings->hinge_start_angle_rad &&
+        *c.settings->hinge_start_angle_rad > lim.max_flexion_rad)
       out.push_back("settings.hinge_start_angle_rad = " + deg(*c.settings->hinge_start_angle_rad) +
                     " exceeds limits.max_flexion_rad = " + deg(lim.max_flexion_rad));
     if (!c.settings) out.push_back("settings: missing for a passive device");
@@ -93,37 +106,43 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
   }
 
   if (!c.pata || !c.mechanism || !c.free_mode || !c.controller) {
-    out.push_back("pata, mechanism, free_mode and controller are required for the semi-active device");
+    out.push_back(
+        "pata, mechanism, free_mode and controller are required for the semi-active device");
     return out;
   }
   if (lim.nut_travel_min_m >= lim.nut_travel_max_m)
     out.push_back("limits.nut_travel_min_m = " + mm(lim.nut_travel_min_m) +
                   " is not below limits.nut_travel_max_m = " + mm(lim.nut_travel_max_m));
   if (c.pata->pata_rad > lim.max_flexion_rad)
-    out.push_back("pata.pata_rad = " + deg(c.pata->pata_rad) + " exceeds limits.max_flexion_rad = " +
-                  deg(lim.max_flexion_rad));
+    out.push_back("pata.pata_rad = " + deg(c.pata->pata_rad) +
+                  " exceeds limits.max_flexion_rad = " + deg(lim.max_flexion_rad));
   if (c.pata->task_angle_rad && *c.pata->task_angle_rad > lim.max_flexion_rad)
-    out.push_back("pata.task_angle_rad = " + deg(*c.pata->task_angle_rad) + " exceeds limits.max_flexion_rad = " +
-                  deg(lim.max_flexion_rad));
+    out.push_back("pata.task_angle_rad = " + deg(*c.pata->task_angle_rad) +
+                  " exceeds limits.max_flexion_rad = " + deg(lim.max_flexion_rad));
 
   const char* names[] = {"low", "medium", "high"};
-  if (c.levels.size() != 3) out.push_back("levels: expected 3 levels, got " + std::to_string(c.levels.size()));
+  if (c.levels.size() != 3)
+    out.push_back("levels: expected 3 levels, got " + std::to_string(c.levels.size()));
   for (std::size_t i = 0; i < c.levels.size(); ++i) {
     const Level& l = c.levels[i];
     const std::string where = "levels[" + std::to_string(i) + "]";
     if (l.level != static_cast<int>(i) + 1 || (i < 3 && l.name != names[i]))
-      out.push_back(where + " is level " + std::to_string(l.level) + " '" + l.name + "': expected level " +
-                    std::to_string(i + 1) + " '" + (i < 3 ? names[i] : "?") + "'");
+      out.push_back(where + " is level " + std::to_string(l.level) + " '" + l.name +
+                    "': expected level " + std::to_string(i + 1) + " '" + (i < 3 ? names[i] : "?") +
+                    "'");
     if (l.peak_torque_Nm > lim.max_assist_torque_Nm)
-      out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) + " exceeds limits.max_assist_torque_Nm = " +
-                    nm(lim.max_assist_torque_Nm));
+      out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) +
+                    " exceeds limits.max_assist_torque_Nm = " + nm(lim.max_assist_torque_Nm));
     if (load90 > 0.0 && l.peak_torque_Nm > lim.max_load_fraction * load90 * (1.0 + 1e-9))
       out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) + " is " +
-                    formatNumber(100.0 * l.peak_torque_Nm / load90, 4) + " % of the wearer's arm load " +
-                    nm(load90) + ", above limits.max_load_fraction = " + formatNumber(100.0 * lim.max_load_fraction, 4) + " %");
+                    formatNumber(100.0 * l.peak_torque_Nm / load90, 4) +
+                    " % of the wearer's arm load " + nm(load90) +
+                    ", above limits.max_load_fraction = " +
+                    formatNumber(100.0 * lim.max_load_fraction, 4) + " %");
     if (i > 0 && l.peak_torque_Nm <= c.levels[i - 1].peak_torque_Nm)
-      out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) + " does not rise above the level below (" +
-                    nm(c.levels[i - 1].peak_torque_Nm) + ")");
+      out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) +
+                    " does not rise above the level below (" + nm(c.levels[i - 1].peak_torque_Nm) +
+                    ")");
     if (l.spring_extension_m <= 0.0)
       out.push_back(where + ".spring_extension_m = " + mm(l.spring_extension_m) +
                     ": the wire is slack at an assistance level");
@@ -133,7 +152,8 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     if (i > 0) {
       const double step = l.nut_travel_m - c.levels[i - 1].nut_travel_m;
       if (std::fabs(step - c.mechanism->level_step_m) > 1e-6)  // 1 um: far above storage rounding
-        out.push_back(where + ".nut_travel_m is " + mm(step) + " above the level below, expected mechanism.level_step_m = " +
+        out.push_back(where + ".nut_travel_m is " + mm(step) +
+                      " above the level below, expected mechanism.level_step_m = " +
                       mm(c.mechanism->level_step_m));
     }
     checkDrivePosition(where, l, *c.mechanism, lim, out);

@@ -27,8 +27,8 @@ double ArmTrajectory::at(double t) const {
 namespace {
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
-  throw InputError("trajectory", "trajectory " + name + (line ? " line " + std::to_string(line) : "") +
-                                     ": " + what);
+  throw InputError("trajectory", "trajectory " + name +
+                                     (line ? " line " + std::to_string(line) : "") + ": " + what);
 }
 
 }  // namespace
@@ -81,12 +81,13 @@ SwitchEvent parseSwitchEvent(const std::string& text) {
   const auto mp = eq == std::string::npos ? std::nullopt : parseNumber(trimmed(sv.substr(eq + 1)));
   const double t = tp.value_or(0.0), m = mp.value_or(0.0);
   if (!tp || !mp)
-    throw InputError("switch", "switch event \"" + text + "\" is not accepted: expected T=MODE, "
+    throw InputError("switch", "switch event \"" + text +
+                                   "\" is not accepted: expected T=MODE, "
                                    "e.g. 12.5=1 (time in s, mode -1, 0, 1, 2 or 3)");
   requireInRange("Switch time", "switch", t, 0.0, 1e6, "s");
   if (m != std::round(m) || m < -1 || m > 3)
-    throw InputError("switch", "Switch mode in \"" + text +
-                                   "\" is not accepted: expected -1, 0, 1, 2 or 3");
+    throw InputError("switch",
+                     "Switch mode in \"" + text + "\" is not accepted: expected -1, 0, 1, 2 or 3");
   return {t, static_cast<int>(m)};
 }
 
@@ -115,7 +116,9 @@ double blend(double t, double t0, double t1, double a, double b) {
 
 }  // namespace
 
-std::vector<std::string> scriptNames() { return {"paper", "levels", "free"}; }
+std::vector<std::string> scriptNames() {
+  return {"paper", "levels", "free"};
+}
 
 Script makeScript(const std::string& name) {
   Script s;
@@ -133,15 +136,18 @@ Script makeScript(const std::string& name) {
       if (t < 13.5) return blend(t, 12.0, 13.5, 110.0, 20.0);
       if (t < 90.0) return 20.0;
       if (t < 92.0) return blend(t, 90.0, 92.0, 20.0, 110.0);
-      if (t < 150.0) return 110.0 + 10.0 * std::sin(2.0 * kPi * 0.25 * (t - 92.0));  // overhead work
+      if (t < 150.0)
+        return 110.0 + 10.0 * std::sin(2.0 * kPi * 0.25 * (t - 92.0));  // overhead work
       if (t < 152.0) return blend(t, 150.0, 152.0, 110.0, 20.0);
       return 20.0;
     });
     // Times leave every move room to finish at 0.4 mm/s (the rod push ends near 37 s, level 1
     // near 85 s, the reset near 302 s, free mode near 410 s).
-    s.switches = {{5.0, -1}, {40.0, 1}, {100.0, 2}, {120.0, 3}, {150.0, 1}, {185.0, -1}, {310.0, 0}};
+    s.switches = {{5.0, -1},  {40.0, 1},   {100.0, 2}, {120.0, 3},
+                  {150.0, 1}, {185.0, -1}, {310.0, 0}};
   } else if (name == "levels") {
-    s.description = "starts at level 1 (rod at rest, PATA 149.5 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
+    s.description =
+        "starts at level 1 (rod at rest, PATA 149.5 deg), arm at 90 deg; 2 at 1 s, 3 at 18 s";
     s.duration_s = 35.0;
     s.initial_mode = 1;
     s.arm = sampleArm(name, s.duration_s, [](double) { return 90.0; });

@@ -24,7 +24,8 @@ ControllerSettings controllerSettingsFrom(const std::map<std::string, double>& v
     if (setLoopParam(s.loop, key, value) || setDriveParam(s.drive, key, value) ||
         setModeParam(s.modes, key, value))
       continue;
-    throw InputError(key, "'" + key + "' is not a controller setting (position loop, drive or mode switch)");
+    throw InputError(
+        key, "'" + key + "' is not a controller setting (position loop, drive or mode switch)");
   }
   return s;
 }

@@ -11,28 +11,35 @@
 
 namespace exo::control {
 namespace {
-DisplayUnit unit(const char* si, const char* sym, double scale) { return {si, sym, scale}; }
+DisplayUnit unit(const char* si, const char* sym, double scale) {
+  return {si, sym, scale};
+}
 
 const std::vector<ParamField<ModeParams>>& fields() {
   using P = ModeParams;
   static const std::vector<ParamField<P>> f = {
       {{"window_s", "Capture window", "w", unit("s", "s", 1), 1.0, 0.1, 10, 0.1, 2,
-        "PATA capture window length (seed 002: 1 s)"}, &P::window_s},
+        "PATA capture window length (seed 002: 1 s)"},
+       &P::window_s},
       {{"max_spread_rad", "Capture spread limit", "max-min", units::degree(), degToRad(10.0),
         degToRad(0.5), degToRad(45.0), degToRad(0.5), 1,
-        "A window is held when max - min is below this (seed 002: 10 deg)"}, &P::max_spread_rad},
+        "A window is held when max - min is below this (seed 002: 10 deg)"},
+       &P::max_spread_rad},
       {{"free_slack_m", "Free-mode slack", "s_f", units::millimetre(), 1e-3, 0.0, 10e-3, 0.1e-3, 1,
         "Free mode parks the nut this far below the torque model's slack limit (assumption)"},
        &P::free_slack_m},
-      {{"nut_min_m", "Stroke lower end", "x_min", units::millimetre(), -80e-3, -200e-3, 0.0, 1e-3, 0,
-        "Lowest nut travel (assumption)"}, &P::nut_min_m},
+      {{"nut_min_m", "Stroke lower end", "x_min", units::millimetre(), -80e-3, -200e-3, 0.0, 1e-3,
+        0, "Lowest nut travel (assumption)"},
+       &P::nut_min_m},
       {{"nut_max_m", "Stroke upper end", "x_max", units::millimetre(), 50e-3, 0.0, 200e-3, 1e-3, 0,
-        "Highest nut travel (assumption)"}, &P::nut_max_m},
+        "Highest nut travel (assumption)"},
+       &P::nut_max_m},
       {{"command_latency_s", "Command latency", "t_c", unit("s", "ms", 1e3), 0.074, 0.0, 1.0, 0.001,
         0, "Switch to motor command; seed 002 measured 73.72 +- 36.68 ms, used as given"},
        &P::command_latency_s},
       {{"arm_sample_Hz", "Joint encoder rate", "f_a", unit("Hz", "Hz", 1), 100, 10, 2500, 10, 0,
-        "Rate at which the high level reads the shoulder angle (assumption)"}, &P::arm_sample_Hz},
+        "Rate at which the high level reads the shoulder angle (assumption)"},
+       &P::arm_sample_Hz},
       {{"arm_encoder_counts", "Joint encoder counts", "n_a", units::dimensionless(), 4096, 64,
         1 << 20, 1, 0, "Per turn: KN35 1024 P/R read in quadrature (seed 002)"},
        &P::arm_encoder_counts},
@@ -54,12 +61,16 @@ bool setModeParam(ModeParams& p, const std::string& key, double value_si) {
   return setField(fields(), p, key, value_si);
 }
 
-std::vector<double> modeParamValues(const ModeParams& p) { return valuesOf(fields(), p); }
+std::vector<double> modeParamValues(const ModeParams& p) {
+  return valuesOf(fields(), p);
+}
 
-bool isValidMode(int mode) { return mode >= -1 && mode <= 3; }
+bool isValidMode(int mode) {
+  return mode >= -1 && mode <= 3;
+}
 
 ModeTravelTable calcModeTravelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
-                          std::vector<std::string>* warnings) {
+                                    std::vector<std::string>* warnings) {
   // Level and free travels from the mechanism (core/torque's calcLevelTable), D-CONTROL-14.
   const ModeTravels mt = m.calcModeTravels(beta_rad);
   ModeTravelTable t;
@@ -72,8 +83,8 @@ ModeTravelTable calcModeTravelTable(const AssistModel& m, const ModeParams& p, d
                      "Level torque (target_torque_Nm) = " + formatNumber(m.targetTorque()) +
                          " N m is not accepted: level 1 needs nut travel " +
                          formatNumber(mt.level_m[0] * 1e3, 4) + " mm, outside the stroke " +
-                         formatNumber(p.nut_min_m * 1e3) + " to " + formatNumber(p.nut_max_m * 1e3) +
-                         " mm");
+                         formatNumber(p.nut_min_m * 1e3) + " to " +
+                         formatNumber(p.nut_max_m * 1e3) + " mm");
   for (std::size_t i = 0; i < 3; ++i) {
     double x = mt.level_m[i];
     t.torque_Nm[i] = mt.peak_torque_Nm[i];
@@ -102,7 +113,9 @@ void ModeMachine::note(double t, const std::string& what) {
   log_.push_back(formatFixed(t, 3) + " s: " + what);
 }
 
-void ModeMachine::rebuildTable() { table_ = calcModeTravelTable(model_, p_, beta_, &warnings_); }
+void ModeMachine::rebuildTable() {
+  table_ = calcModeTravelTable(model_, p_, beta_, &warnings_);
+}
 
 void ModeMachine::setTarget(double x) {
   if (x == target_m_) return;
@@ -164,8 +177,9 @@ void ModeMachine::armSample(double t, double theta) {
   const double got = model_.calcPata(pending_beta_);
   // solveBetaForPata meets the PATA within 0.01 deg; a larger gap is the rail's end.
   note(t, "PATA captured: " + formatNumber(radToDeg(want), 5) + " deg (window from " +
-              formatFixed(w->start_s, 3) + " s, spread " + formatNumber(radToDeg(w->spread_rad), 3) +
-              " deg); beta " + formatNumber(radToDeg(pending_beta_), 4) + " deg");
+              formatFixed(w->start_s, 3) + " s, spread " +
+              formatNumber(radToDeg(w->spread_rad), 3) + " deg); beta " +
+              formatNumber(radToDeg(pending_beta_), 4) + " deg");
   if (std::abs(got - want) > degToRad(0.02))
     warnings_.push_back(formatFixed(t, 3) + " s: captured PATA " + formatNumber(radToDeg(want), 4) +
                         " deg is outside the settable range; beta clamped to " +

@@ -67,14 +67,18 @@ MotorisedAssistModel::MotorisedAssistModel(const torque::ParamValues& base, cons
   (void)settingFor(betaRange().first);  // validates the set for this wearer at the rod's rest
 }
 
-std::string MotorisedAssistModel::title() const { return mech_.title(); }
+std::string MotorisedAssistModel::title() const {
+  return mech_.title();
+}
 
 std::pair<double, double> MotorisedAssistModel::betaRange() const {
   const ParamMeta& m = mech_.params()[mp::kBeta];
   return {m.min_value, m.max_value};
 }
 
-double MotorisedAssistModel::targetTorque() const { return p_[mp::kTauLow]; }
+double MotorisedAssistModel::targetTorque() const {
+  return p_[mp::kTauLow];
+}
 
 torque::ParamValues MotorisedAssistModel::paramsAt(double beta_rad, int level) const {
   torque::ParamValues p = p_;
@@ -89,8 +93,9 @@ std::shared_ptr<const MotorisedAssistModel::Setting> MotorisedAssistModel::setti
     const std::lock_guard<std::mutex> lock(mutex_);
     for (std::size_t i = 0; i < cache_.size(); ++i)
       if (cache_[i]->beta == beta_rad) {
-        if (i > 0) std::rotate(cache_.begin(), cache_.begin() + static_cast<std::ptrdiff_t>(i),
-                               cache_.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+        if (i > 0)
+          std::rotate(cache_.begin(), cache_.begin() + static_cast<std::ptrdiff_t>(i),
+                      cache_.begin() + static_cast<std::ptrdiff_t>(i) + 1);
         return cache_.front();
       }
   }
@@ -149,7 +154,8 @@ std::pair<double, double> MotorisedAssistModel::calcExtension(const AssistState&
     const torque::RopeState rope = s->solver.at(theta);
     // A set valid on calcLevelTable's 0.1 deg grid has a rope path between its samples; should
     // one ever fail, the spring is taken as slack rather than producing NaN.
-    m = {s->serial, theta, rope.valid() ? rope.length_m : -1.0, rope.valid() ? rope.moment_arm_m : 0.0};
+    m = {s->serial, theta, rope.valid() ? rope.length_m : -1.0,
+         rope.valid() ? rope.moment_arm_m : 0.0};
     if (!rope.valid()) m.length = s->length_ref_m - s->offset_m - 1.0;  // 1 m slack
   }
   const double ext = std::max(0.0, m.length - s->length_ref_m + st.nut_travel_m + s->offset_m);

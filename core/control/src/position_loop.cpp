@@ -26,43 +26,58 @@ LoopParams designGains(const DriveParams& d, double bandwidth_Hz) {
   return p;
 }
 
-LoopParams defaultLoopParams() { return designGains(DriveParams{}); }
+LoopParams defaultLoopParams() {
+  return designGains(DriveParams{});
+}
 
 namespace {
-DisplayUnit unit(const char* si, const char* sym, double scale) { return {si, sym, scale}; }
+DisplayUnit unit(const char* si, const char* sym, double scale) {
+  return {si, sym, scale};
+}
 
 const std::vector<ParamField<LoopParams>>& fields() {
   using P = LoopParams;
   static const LoopParams d = defaultLoopParams();
   static const std::vector<ParamField<P>> f = {
       {{"rate_Hz", "Position loop rate", "f_s", unit("Hz", "Hz", 1), d.rate_Hz, 100, 20000, 100, 0,
-        "Sampling rate of the PID (EPOS4 position loop 2.5 kHz, datasheet from memory)"}, &P::rate_Hz},
+        "Sampling rate of the PID (EPOS4 position loop 2.5 kHz, datasheet from memory)"},
+       &P::rate_Hz},
       {{"kp_A_per_rad", "Proportional gain", "k_p", unit("A/rad", "A/rad", 1), d.kp_A_per_rad, -10,
-        1000, 0.01, 4, "Default: triple pole at 30 Hz"}, &P::kp_A_per_rad},
+        1000, 0.01, 4, "Default: triple pole at 30 Hz"},
+       &P::kp_A_per_rad},
       {{"ki_A_per_rad_s", "Integral gain", "k_i", unit("A/(rad s)", "A/(rad s)", 1),
-        d.ki_A_per_rad_s, -1000, 1e5, 0.1, 3, "Default: triple pole at 30 Hz"}, &P::ki_A_per_rad_s},
+        d.ki_A_per_rad_s, -1000, 1e5, 0.1, 3, "Default: triple pole at 30 Hz"},
+       &P::ki_A_per_rad_s},
       {{"kd_A_s_per_rad", "Derivative gain", "k_d", unit("A s/rad", "mA s/rad", 1e3),
-        d.kd_A_s_per_rad, -1, 10, 1e-5, 4, "Default: triple pole at 30 Hz"}, &P::kd_A_s_per_rad},
+        d.kd_A_s_per_rad, -1, 10, 1e-5, 4, "Default: triple pole at 30 Hz"},
+       &P::kd_A_s_per_rad},
       {{"kv_A_s_per_rad", "Velocity feed-forward", "k_v", unit("A s/rad", "uA s/rad", 1e6),
-        d.kv_A_s_per_rad, 0, 1, 1e-7, 3, "Default b_m / k_t"}, &P::kv_A_s_per_rad},
+        d.kv_A_s_per_rad, 0, 1, 1e-7, 3, "Default b_m / k_t"},
+       &P::kv_A_s_per_rad},
       {{"ka_A_s2_per_rad", "Acceleration feed-forward", "k_a", unit("A s^2/rad", "uA s^2/rad", 1e6),
-        d.ka_A_s2_per_rad, 0, 1, 1e-7, 3, "Default J / k_t"}, &P::ka_A_s2_per_rad},
+        d.ka_A_s2_per_rad, 0, 1, 1e-7, 3, "Default J / k_t"},
+       &P::ka_A_s2_per_rad},
       {{"derivative_cutoff_Hz", "Derivative filter", "f_d", unit("Hz", "Hz", 1), 500, 1, 1e5, 10, 0,
         "First-order low-pass on the derivative (assumption); must stay below rate/2"},
        &P::derivative_cutoff_Hz},
       {{"max_velocity_rad_s", "Move speed", "v_max", unit("rad/s", "rpm", 60.0 / (2.0 * kPi)),
         d.max_velocity_rad_s, 1, 2000, 1, 0,
-        "Cruise speed of level moves at the motor (assumption 8000 rpm, below the 24 V no-load speed)"},
+        "Cruise speed of level moves at the motor (assumption 8000 rpm, below the 24 V no-load "
+        "speed)"},
        &P::max_velocity_rad_s},
       {{"max_acceleration_rad_s2", "Move acceleration", "a_max", unit("rad/s^2", "rad/s^2", 1),
-        d.max_acceleration_rad_s2, 10, 1e6, 100, 0, "Ramp of level moves at the motor (assumption)"},
+        d.max_acceleration_rad_s2, 10, 1e6, 100, 0,
+        "Ramp of level moves at the motor (assumption)"},
        &P::max_acceleration_rad_s2},
       {{"settle_band_counts", "Settle band", "e_s", unit("counts", "counts", 1), 10, 1, 1e6, 1, 0,
-        "Encoder counts within which the motor is on target (assumption)"}, &P::settle_band_counts},
+        "Encoder counts within which the motor is on target (assumption)"},
+       &P::settle_band_counts},
       {{"settle_hold_s", "Settle hold", "t_h", unit("s", "ms", 1e3), 0.05, 0.001, 5, 0.001, 0,
-        "Time inside the band that counts as settled (assumption)"}, &P::settle_hold_s},
+        "Time inside the band that counts as settled (assumption)"},
+       &P::settle_hold_s},
       {{"settle_timeout_s", "Settle timeout", "t_to", unit("s", "s", 1), 1.0, 0.01, 60, 0.1, 2,
-        "Not settled this long after a move ends: reported as a loop failure"}, &P::settle_timeout_s},
+        "Not settled this long after a move ends: reported as a loop failure"},
+       &P::settle_timeout_s},
   };
   return f;
 }
@@ -76,18 +91,20 @@ const std::vector<ParamMeta>& loopParams() {
 void checkLoopParams(const LoopParams& p) {
   checkFields(fields(), p);
   if (p.derivative_cutoff_Hz >= 0.5 * p.rate_Hz)
-    throw InputError("derivative_cutoff_Hz",
-                     "Derivative filter (derivative_cutoff_Hz) = " +
-                         formatNumber(p.derivative_cutoff_Hz) +
-                         " Hz is not accepted: expected below half the loop rate, " +
-                         formatNumber(0.5 * p.rate_Hz) + " Hz");
+    throw InputError(
+        "derivative_cutoff_Hz",
+        "Derivative filter (derivative_cutoff_Hz) = " + formatNumber(p.derivative_cutoff_Hz) +
+            " Hz is not accepted: expected below half the loop rate, " +
+            formatNumber(0.5 * p.rate_Hz) + " Hz");
 }
 
 bool setLoopParam(LoopParams& p, const std::string& key, double value_si) {
   return setField(fields(), p, key, value_si);
 }
 
-std::vector<double> loopParamValues(const LoopParams& p) { return valuesOf(fields(), p); }
+std::vector<double> loopParamValues(const LoopParams& p) {
+  return valuesOf(fields(), p);
+}
 
 PositionController::PositionController(const LoopParams& p) : p_(p) {}
 
@@ -160,8 +177,9 @@ StabilityReport calcLoopStability(const DriveParams& d, const LoopParams& p) {
     r.spectral_radius = std::max(r.spectral_radius, std::abs(z));
   }
   r.stable = r.spectral_radius < 1.0;
-  r.summary = std::string(r.stable ? "stable" : "UNSTABLE") + ": largest closed-loop pole |z| = " +
-              formatNumber(r.spectral_radius, 6) + " at " + formatNumber(p.rate_Hz) + " Hz";
+  r.summary = std::string(r.stable ? "stable" : "UNSTABLE") +
+              ": largest closed-loop pole |z| = " + formatNumber(r.spectral_radius, 6) + " at " +
+              formatNumber(p.rate_Hz) + " Hz";
   return r;
 }
 

@@ -23,9 +23,9 @@ namespace {
 
 constexpr int kSubsteps = 4;  // RK4 steps per control period (D-CONTROL-8)
 
-void push(PreviewSeries& s, double t, double arm, double sw, double mode, double pata,
-          double beta, double captured, double tgt, double act, double cpr, double kx,
-          double force, double torque, double i, const DrivePowers& pw, double ebat) {
+void push(PreviewSeries& s, double t, double arm, double sw, double mode, double pata, double beta,
+          double captured, double tgt, double act, double cpr, double kx, double force,
+          double torque, double i, const DrivePowers& pw, double ebat) {
   s.time_s.push_back(t);
   s.arm_rad.push_back(arm);
   s.switch_mode.push_back(sw);
@@ -56,12 +56,14 @@ PreviewResult runPreview(const PreviewInputs& in) {
   checkLoopParams(in.loop);
   checkModeParams(in.modes);
   if (in.initial_mode < 0 || in.initial_mode > 3)
-    throw InputError("initial_mode", "Initial mode (initial_mode) = " + std::to_string(in.initial_mode) +
-                                         " is not accepted: expected 0, 1, 2 or 3");
+    throw InputError("initial_mode",
+                     "Initial mode (initial_mode) = " + std::to_string(in.initial_mode) +
+                         " is not accepted: expected 0, 1, 2 or 3");
   if (in.arm.time_s.size() < 2 || in.arm.time_s.size() != in.arm.theta_rad.size())
     throw InputError("trajectory", "the arm trajectory needs at least 2 samples of time and angle");
   const double duration = in.duration_s > 0.0 ? in.duration_s : in.arm.duration();
-  requireInRange("Run duration", "duration_s", duration, 0.01, 3600.0, "s");  // ~7 s CPU per simulated hour
+  requireInRange("Run duration", "duration_s", duration, 0.01, 3600.0,
+                 "s");  // ~7 s CPU per simulated hour
   requireInRange("Output rate", "output_Hz", in.output_Hz, 0.1, in.loop.rate_Hz, "Hz");
   std::vector<SwitchEvent> events = in.switches;
   for (const auto& e : events) {
@@ -84,9 +86,10 @@ PreviewResult runPreview(const PreviewInputs& in) {
   // The mechanism's levels are built for one wearer (seed 002 eq. 7): it must be this one.
   const double tau_wearer = calcTargetTorque(in.wearer);
   if (std::abs(r.target_torque_Nm - tau_wearer) > 1e-9 * tau_wearer)
-    throw InputError("mechanism", "the mechanism's levels are built for tau_d = " +
-                                      formatNumber(r.target_torque_Nm) + " N m, but this wearer's is " +
-                                      formatNumber(tau_wearer) + " N m");
+    throw InputError(
+        "mechanism",
+        "the mechanism's levels are built for tau_d = " + formatNumber(r.target_torque_Nm) +
+            " N m, but this wearer's is " + formatNumber(tau_wearer) + " N m");
   r.stability = calcLoopStability(dp, lp);
   ModeMachine mm(*in.mechanism, in.modes);
   if (in.initial_mode > 0) mm.command(in.initial_mode, 0.0);
@@ -105,7 +108,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
   int switch_mode = in.initial_mode;
   std::vector<std::pair<double, int>> pending;  // (arrival time, mode) in order
   constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  std::size_t open = kNone;          // transition being timed
+  std::size_t open = kNone;  // transition being timed
   bool in_band = false;
   double in_band_since = 0.0;
   double last_good = 0.0;  // last time the loop was settled (or the move ended)
@@ -173,7 +176,8 @@ PreviewResult runPreview(const PreviewInputs& in) {
                                  calcCurrentRange(dp, s.omega_rad_s));
     r.peak_current_A = std::max(r.peak_current_A, std::abs(i));
     if (open != kNone)
-      r.transitions[open].peak_current_A = std::max(r.transitions[open].peak_current_A, std::abs(i));
+      r.transitions[open].peak_current_A =
+          std::max(r.transitions[open].peak_current_A, std::abs(i));
 
     // Settle monitor: after the profile ends, inside the band for settle_hold_s = settled.
     const bool moving = t < profile.endTime();
@@ -214,7 +218,8 @@ PreviewResult runPreview(const PreviewInputs& in) {
                               " counts of its target within " + formatNumber(lp.settle_timeout_s) +
                               " s after the move ended (error " +
                               formatNumber(std::abs(profile.target() - measured) * cpr, 4) +
-                              " counts at " + formatFixed(t, 3) + " s): the position loop is "
+                              " counts at " + formatFixed(t, 3) +
+                              " s): the position loop is "
                               "unstable or too weak"};
       }
     }
@@ -222,15 +227,15 @@ PreviewResult runPreview(const PreviewInputs& in) {
     const PlantContext ctx{&dp, in.mechanism, mm.beta(), arm};
     const AssistState as{s.theta_rad * kx, mm.beta(), arm};
     if (k % out_every == 0) {
-      push(r.series, t, arm, switch_mode, mm.mode(), mm.pata(), mm.beta(),
-           mm.capture() ? 1.0 : 0.0, ref.position, s.theta_rad, cpr, kx,
-           in.mechanism->calcSpringForce(as), in.mechanism->calcAssistTorque(as), i,
-           calcDrivePowers(dp, s, i), e.battery_J);
+      push(r.series, t, arm, switch_mode, mm.mode(), mm.pata(), mm.beta(), mm.capture() ? 1.0 : 0.0,
+           ref.position, s.theta_rad, cpr, kx, in.mechanism->calcSpringForce(as),
+           in.mechanism->calcAssistTorque(as), i, calcDrivePowers(dp, s, i), e.battery_J);
     }
     if (k == steps) break;
     for (int j = 0; j < kSubsteps; ++j) stepDrive(ctx, i, T / kSubsteps, s, e);
     if (!std::isfinite(s.theta_rad) || !std::isfinite(s.omega_rad_s)) {
-      r.loop_failure = {true, t, "the drive state became non-finite at " + formatFixed(t, 3) + " s"};
+      r.loop_failure = {true, t,
+                        "the drive state became non-finite at " + formatFixed(t, 3) + " s"};
       break;
     }
     if (open != kNone) {
@@ -253,9 +258,8 @@ PreviewResult runPreview(const PreviewInputs& in) {
   r.duration_s = duration;
   r.mean_battery_W = e.battery_J / duration;
   // Duty-cycle life; the paper's method is in comparePaper (D-CONTROL-13).
-  r.battery_life_h = r.mean_battery_W > 0.0
-                         ? dp.battery_energy_J / (dp.motors * r.mean_battery_W) / 3600.0
-                         : 0.0;
+  r.battery_life_h =
+      r.mean_battery_W > 0.0 ? dp.battery_energy_J / (dp.motors * r.mean_battery_W) / 3600.0 : 0.0;
   if (mm.capture()) {
     r.captured_pata_rad = mm.capture()->mean_rad;
     r.capture_time_s = mm.capturedAt();
@@ -276,7 +280,8 @@ PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r) {
   // Settled travel before each transition = the previous reached transition's settled travel.
   std::optional<double> last_settled;
   for (const auto& tr : r.transitions) {
-    const bool level_up = tr.kind == "switch" && tr.from_mode >= 1 && tr.to_mode == tr.from_mode + 1;
+    const bool level_up =
+        tr.kind == "switch" && tr.from_mode >= 1 && tr.to_mode == tr.from_mode + 1;
     if (tr.reached && level_up) {
       const double step = tr.settled_travel_m - (last_settled ? *last_settled : tr.from_m);
       ++c.level_steps;
@@ -292,7 +297,8 @@ PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r) {
     c.mean_step_time_s = sum_t / c.level_steps;
     c.mean_step_energy_J = sum_e / c.level_steps;
     c.mean_step_power_W = sum_e / sum_t;
-    c.paper_style_life_h = in.drive.battery_energy_J / (in.drive.motors * c.mean_step_power_W) / 3600.0;
+    c.paper_style_life_h =
+        in.drive.battery_energy_J / (in.drive.motors * c.mean_step_power_W) / 3600.0;
   }
   return c;
 }

@@ -21,7 +21,8 @@ PreviewOutcome runCheckedPreview(const PreviewInputs& in) {
     checkModeParams(in.modes);
     o.stability = calcLoopStability(in.drive, in.loop);
     if (!o.stability.stable) {
-      o.error = "These gains make the position loop unstable, so nothing is simulated. " + o.stability.summary;
+      o.error = "These gains make the position loop unstable, so nothing is simulated. " +
+                o.stability.summary;
       return o;
     }
     o.result = runPreview(in);

@@ -26,16 +26,26 @@
 
 namespace exo::imaging {
 namespace {
-Vec2 mid(Vec2 p, Vec2 q) { return {(p.x + q.x) / 2.0, (p.y + q.y) / 2.0}; }
-Vec2 sub(Vec2 p, Vec2 q) { return {p.x - q.x, p.y - q.y}; }
-double norm(Vec2 v) { return std::hypot(v.x, v.y); }
+Vec2 mid(Vec2 p, Vec2 q) {
+  return {(p.x + q.x) / 2.0, (p.y + q.y) / 2.0};
+}
+Vec2 sub(Vec2 p, Vec2 q) {
+  return {p.x - q.x, p.y - q.y};
+}
+double norm(Vec2 v) {
+  return std::hypot(v.x, v.y);
+}
 Vec2 unit(Vec2 v) {
   const double n = norm(v);
   return n > 0.0 ? Vec2{v.x / n, v.y / n} : Vec2{0.0, 0.0};
 }
 // Edge vectors of the marker's own frame in the image: x (left to right), y (top to bottom).
-Vec2 xEdge(const MarkerQuad& q) { return sub(mid(q.corners[1], q.corners[2]), mid(q.corners[0], q.corners[3])); }
-Vec2 yEdge(const MarkerQuad& q) { return sub(mid(q.corners[3], q.corners[2]), mid(q.corners[0], q.corners[1])); }
+Vec2 xEdge(const MarkerQuad& q) {
+  return sub(mid(q.corners[1], q.corners[2]), mid(q.corners[0], q.corners[3]));
+}
+Vec2 yEdge(const MarkerQuad& q) {
+  return sub(mid(q.corners[3], q.corners[2]), mid(q.corners[0], q.corners[1]));
+}
 double quadArea(const MarkerQuad& q) {
   double s = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -64,7 +74,7 @@ Mat2 calcRectification(const std::vector<MarkerQuad>& quads) {
   int used = 0;
   for (const auto& q : quads) {
     const Vec2 x = xEdge(q), y = yEdge(q);
-    const double det = x.x * y.y - y.x * x.y;  // det of M = [x y]
+    const double det = x.x * y.y - y.x * x.y;                                  // det of M = [x y]
     if (!(det > 1e-9 * (norm(x) * norm(y))) || !std::isfinite(det)) continue;  // mirrored/flat
     // M M^T / det M
     n11 += (x.x * x.x + y.x * y.x) / det;
@@ -94,7 +104,8 @@ namespace {
 // N_i minus the mean (3 entries) and the two opposite-edge parallelism sines; then the
 // regulariser. Empty when a marker folds over (the candidate is unusable).
 constexpr double kRegularisation = 0.02;
-std::vector<double> shapeResiduals(const std::vector<MarkerQuad>& quads, const VanishingLineMap& m) {
+std::vector<double> shapeResiduals(const std::vector<MarkerQuad>& quads,
+                                   const VanishingLineMap& m) {
   std::vector<std::array<double, 3>> shapes;
   std::vector<double> r;
   for (const auto& q0 : quads) {
@@ -149,7 +160,9 @@ VanishingLineMap calcVanishingLineMap(const std::vector<MarkerQuad>& quads) {
     a = m, b = m;
     a.l.y += h, b.l.y -= h;
     const auto rc = shapeResiduals(usable, a), rd = shapeResiduals(usable, b);
-    if (ra.size() != r.size() || rb.size() != r.size() || rc.size() != r.size() || rd.size() != r.size()) break;
+    if (ra.size() != r.size() || rb.size() != r.size() || rc.size() != r.size() ||
+        rd.size() != r.size())
+      break;
     double g11 = 0, g12 = 0, g22 = 0, b1 = 0, b2 = 0;
     for (std::size_t k = 0; k < r.size(); ++k) {
       const double dx = (ra[k] - rb[k]) / (2 * h), dy = (rc[k] - rd[k]) / (2 * h);
@@ -183,8 +196,8 @@ std::vector<MarkedSegment> FrameMeasurement::missing() const {
   return m;
 }
 
-FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected,
-                                  const MarkerSetup& setup, bool rectify) {
+FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected, const MarkerSetup& setup,
+                                  bool rectify) {
   FrameMeasurement f;
   for (const auto& q : detected) {
     bool used = false;
@@ -213,8 +226,12 @@ FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected,
       }
     r = calcRectification(found);
   }
-  const auto axis = [&](MarkedSegment s) { return calcMarkerAxis(*work[static_cast<std::size_t>(s)], r); };
-  const auto has = [&](MarkedSegment s) { return f.markers[static_cast<std::size_t>(s)].has_value(); };
+  const auto axis = [&](MarkedSegment s) {
+    return calcMarkerAxis(*work[static_cast<std::size_t>(s)], r);
+  };
+  const auto has = [&](MarkedSegment s) {
+    return f.markers[static_cast<std::size_t>(s)].has_value();
+  };
   if (has(MarkedSegment::Trunk) && has(MarkedSegment::UpperArm))
     f.shoulder_rad = wrapShoulderAngle(calcForwardRotation(
         axis(MarkedSegment::Trunk), axis(MarkedSegment::UpperArm), setup.facing));

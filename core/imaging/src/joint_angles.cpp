@@ -19,8 +19,9 @@ namespace {
 void requireDirection(Vec2 v, const char* what) {
   const double n = std::hypot(v.x, v.y);
   if (!std::isfinite(n) || n <= 0.0)
-    throw InputError("points", std::string("the ") + what +
-                                   " has no direction: two of its points coincide or are not finite");
+    throw InputError("points",
+                     std::string("the ") + what +
+                         " has no direction: two of its points coincide or are not finite");
 }
 }  // namespace
 

@@ -33,13 +33,14 @@ constexpr double kPngDpi = 300.0;
 
 // White margin kept around the black square (cut line): at least one cell, the detector's
 // quiet zone, and room for the arrow.
-double cutMargin(double marker_m, int cells) { return std::max(marker_m / cells, kArrowSpace); }
+double cutMargin(double marker_m, int cells) {
+  return std::max(marker_m / cells, kArrowSpace);
+}
 
 std::string roleText(int id, const MarkerSetup& setup) {
   static const char* toward[] = {"toward the hips", "toward the elbow", "toward the wrist"};
   for (int i = 0; i < kMarkedSegmentCount; ++i)
-    if (setup.ids[static_cast<std::size_t>(i)] == id)
-      return std::string("arrow ") + toward[i];
+    if (setup.ids[static_cast<std::size_t>(i)] == id) return std::string("arrow ") + toward[i];
   return "arrow toward the distal end";
 }
 
@@ -101,15 +102,15 @@ void drawSheet(SheetCanvas& c, const MarkerSheetSpec& spec, const MarkerSheetLay
 // Raster canvas: page metres -> pixels at kPngDpi.
 class RasterCanvas final : public SheetCanvas {
  public:
-  RasterCanvas(double w_m, double h_m)
-      : img_(px(h_m), px(w_m), CV_8U, cv::Scalar(255)) {}
+  RasterCanvas(double w_m, double h_m) : img_(px(h_m), px(w_m), CV_8U, cv::Scalar(255)) {}
   static int px(double m) { return static_cast<int>(std::lround(m / 0.0254 * kPngDpi)); }
   static double fpx(double m) { return m / 0.0254 * kPngDpi; }
   void fillRect(double x, double y, double w, double h, double grey) override {
     const int x0 = px(x), y0 = px(y), x1 = px(x + w), y1 = px(y + h);  // edges rounded once
     img_(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(grey * 255.0);
   }
-  void line(double x0, double y0, double x1, double y1, double w, double grey, bool dashed) override {
+  void line(double x0, double y0, double x1, double y1, double w, double grey,
+            bool dashed) override {
     const int t = std::max(1, px(w));
     const double len = std::hypot(fpx(x1) - fpx(x0), fpx(y1) - fpx(y0));
     const int pieces = dashed ? std::max(1, static_cast<int>(len / 25.0)) : 1;
@@ -119,15 +120,17 @@ class RasterCanvas final : public SheetCanvas {
                {px(x0 + b * (x1 - x0)), px(y0 + b * (y1 - y0))}, grey * 255.0, t, cv::LINE_AA);
     }
   }
-  void triangle(double xa, double ya, double xb, double yb, double xc, double yc, double grey) override {
+  void triangle(double xa, double ya, double xb, double yb, double xc, double yc,
+                double grey) override {
     const std::vector<cv::Point> p = {{px(xa), px(ya)}, {px(xb), px(yb)}, {px(xc), px(yc)}};
     cv::fillConvexPoly(img_, p, grey * 255.0, cv::LINE_AA);
   }
   void text(double x, double y, const std::string& s, double size_pt, bool bold) override {
     const double cap_px = 0.7 * size_pt / 72.0 * kPngDpi;  // cap height of the font size
-    const double scale = cap_px / 22.0;                     // Hershey simplex: 22 px at scale 1
+    const double scale = cap_px / 22.0;                    // Hershey simplex: 22 px at scale 1
     cv::putText(img_, s, {px(x), px(y)}, cv::FONT_HERSHEY_SIMPLEX, scale, 0.0,
-                std::max(1, static_cast<int>(std::lround(scale * (bold ? 2.5 : 1.5)))), cv::LINE_AA);
+                std::max(1, static_cast<int>(std::lround(scale * (bold ? 2.5 : 1.5)))),
+                cv::LINE_AA);
   }
   const cv::Mat& image() const { return img_; }
 
@@ -160,7 +163,8 @@ std::string encodePngWithDpi(const cv::Mat& img) {
   putU32(body, ppm);
   body += '\x01';  // unit: metre
   chunk += body;
-  putU32(chunk, crc32(reinterpret_cast<const unsigned char*>(body.data()), body.size()) ^ 0xFFFFFFFFu);
+  putU32(chunk,
+         crc32(reinterpret_cast<const unsigned char*>(body.data()), body.size()) ^ 0xFFFFFFFFu);
   std::string out(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(ihdr_end));
   out += chunk;
   out.append(buf.begin() + static_cast<std::ptrdiff_t>(ihdr_end), buf.end());
@@ -172,29 +176,31 @@ std::string encodePngWithDpi(const cv::Mat& img) {
 MarkerSheetLayout calcMarkerSheetLayout(const MarkerSheetSpec& spec) {
   const DictionaryInfo& dict = findMarkerDictionary(spec.dictionary);
   const ParamMeta& size = markerSizeParam();  // one source of truth for the range
-  requireInRange("Marker size", "size_mm", spec.marker_m * 1000.0, size.unit.toDisplay(size.min_value),
-                 size.unit.toDisplay(size.max_value), "mm");
+  requireInRange("Marker size", "size_mm", spec.marker_m * 1000.0,
+                 size.unit.toDisplay(size.min_value), size.unit.toDisplay(size.max_value), "mm");
   if (spec.ids.empty()) throw InputError("ids", "Marker ids (ids) are empty: give at least one id");
   for (std::size_t i = 0; i < spec.ids.size(); ++i) {
     requireInRange("Marker id", "ids", spec.ids[i], 0, dict.size - 1, "");
-    if (std::find(spec.ids.begin(), spec.ids.begin() + static_cast<std::ptrdiff_t>(i), spec.ids[i]) !=
-        spec.ids.begin() + static_cast<std::ptrdiff_t>(i))
-      throw InputError("ids", "Marker ids (ids): id " + std::to_string(spec.ids[i]) +
-                                  " is listed twice");
+    if (std::find(spec.ids.begin(), spec.ids.begin() + static_cast<std::ptrdiff_t>(i),
+                  spec.ids[i]) != spec.ids.begin() + static_cast<std::ptrdiff_t>(i))
+      throw InputError("ids",
+                       "Marker ids (ids): id " + std::to_string(spec.ids[i]) + " is listed twice");
   }
   MarkerSheetLayout L;
   L.marker_m = spec.marker_m;
   const double mc = cutMargin(spec.marker_m, dict.bits + 2);
   const double cell_w = spec.marker_m + 2 * mc + kGap;
   const double cell_h = spec.marker_m + 2 * mc + kLabelSpace + kGap;
-  const double usable_w = L.page_width_m - 2 * kMargin, usable_h = L.page_height_m - 2 * kMargin - kHeader - kFooter;
+  const double usable_w = L.page_width_m - 2 * kMargin,
+               usable_h = L.page_height_m - 2 * kMargin - kHeader - kFooter;
   const int cols = static_cast<int>(std::floor((usable_w + kGap) / cell_w));
   const int rows = static_cast<int>(std::floor((usable_h + kGap) / cell_h));
   const auto fit = static_cast<std::size_t>(std::max(0, cols) * std::max(0, rows));
   if (spec.ids.size() > fit)
     throw InputError("ids", std::to_string(spec.ids.size()) + " markers of " +
-                                formatNumber(spec.marker_m * 1000.0) + " mm do not fit one A4 page: " +
-                                std::to_string(fit) + " do; give fewer ids or a smaller --size-mm");
+                                formatNumber(spec.marker_m * 1000.0) +
+                                " mm do not fit one A4 page: " + std::to_string(fit) +
+                                " do; give fewer ids or a smaller --size-mm");
   for (std::size_t i = 0; i < spec.ids.size(); ++i) {
     const auto col = static_cast<double>(static_cast<int>(i) % cols);
     const auto row = static_cast<double>(static_cast<int>(i) / cols);
@@ -220,7 +226,8 @@ std::string formatMarkerSheetPdf(const MarkerSheetSpec& spec) {
 
 void writeMarkerSheet(const std::string& path, const MarkerSheetSpec& spec) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
   if (ext == ".pdf") {
     writeFileAtomic(path, formatMarkerSheetPdf(spec));
   } else if (ext == ".png") {

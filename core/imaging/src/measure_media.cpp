@@ -115,8 +115,9 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
   VideoMeasurement v;
   v.fps = options.fps > 0.0 ? options.fps : cap.get(cv::CAP_PROP_FPS);
   if (!(v.fps >= 0.1 && v.fps <= 1000.0))
-    throw InputError("fps", "Video frame rate (fps) = " + formatNumber(v.fps) + " 1/s read from \"" +
-                                path + "\" is not usable: expected 0.1 to 1000; give it with --fps");
+    throw InputError("fps", "Video frame rate (fps) = " + formatNumber(v.fps) +
+                                " 1/s read from \"" + path +
+                                "\" is not usable: expected 0.1 to 1000; give it with --fps");
   cv::Mat frame;
   std::size_t index = 0;
   while (cap.read(frame) && !frame.empty()) {
@@ -150,7 +151,8 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
     }
     throw InputError("markers", "no frame of \"" + path +
                                     "\" shows both the trunk and the upper-arm marker, so shoulder "
-                                    "flexion cannot be measured: " + what);
+                                    "flexion cannot be measured: " +
+                                    what);
   }
   v.shoulder_max = calcTraceMaximum(v.shoulder);
   if (!v.elbow.angle_rad.empty()) v.elbow_max = calcTraceMaximum(v.elbow);

@@ -15,7 +15,9 @@
 namespace exo::imaging {
 namespace {
 constexpr double kPtPerM = 72.0 / 0.0254;
-std::string num(double v) { return formatFixed(v, 3); }
+std::string num(double v) {
+  return formatFixed(v, 3);
+}
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -26,8 +28,12 @@ std::string escape(const std::string& s) {
 }
 }  // namespace
 
-std::string PdfCanvas::x(double m) const { return num(m * kPtPerM); }
-std::string PdfCanvas::y(double m) const { return num((height_m_ - m) * kPtPerM); }
+std::string PdfCanvas::x(double m) const {
+  return num(m * kPtPerM);
+}
+std::string PdfCanvas::y(double m) const {
+  return num((height_m_ - m) * kPtPerM);
+}
 
 void PdfCanvas::fillRect(double x_m, double y_m, double w_m, double h_m, double grey) {
   content_ += num(grey) + " g " + x(x_m) + " " + y(y_m + h_m) + " " + num(w_m * kPtPerM) + " " +
@@ -36,8 +42,9 @@ void PdfCanvas::fillRect(double x_m, double y_m, double w_m, double h_m, double 
 
 void PdfCanvas::line(double x0_m, double y0_m, double x1_m, double y1_m, double width_m,
                      double grey, bool dashed) {
-  content_ += num(grey) + " G " + num(width_m * kPtPerM) + " w " + (dashed ? "[3 3] 0 d " : "[] 0 d ") +
-              x(x0_m) + " " + y(y0_m) + " m " + x(x1_m) + " " + y(y1_m) + " l S\n";
+  content_ += num(grey) + " G " + num(width_m * kPtPerM) + " w " +
+              (dashed ? "[3 3] 0 d " : "[] 0 d ") + x(x0_m) + " " + y(y0_m) + " m " + x(x1_m) +
+              " " + y(y1_m) + " l S\n";
 }
 
 void PdfCanvas::triangle(double xa, double ya, double xb, double yb, double xc, double yc,

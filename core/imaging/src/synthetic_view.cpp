@@ -42,8 +42,12 @@ Vec2 direction(const SyntheticScene& s, double angle_rad) {
   const double fwd = s.setup.facing == Facing::Right ? 1.0 : -1.0;
   return {fwd * std::sin(angle_rad), std::cos(angle_rad)};
 }
-Vec2 add(Vec2 p, Vec2 d, double k) { return {p.x + k * d.x, p.y + k * d.y}; }
-cv::Point2d cvp(Vec2 p) { return {p.x, p.y}; }
+Vec2 add(Vec2 p, Vec2 d, double k) {
+  return {p.x + k * d.x, p.y + k * d.y};
+}
+cv::Point2d cvp(Vec2 p) {
+  return {p.x, p.y};
+}
 
 struct Placement {
   Vec2 centre;  // px

@@ -15,16 +15,19 @@ const std::vector<double>& plotGrid() {
 }
 }  // namespace
 
-torque::ParamValues mechanismValuesOf(const config::Project& project, const torque::Preset& preset) {
+torque::ParamValues mechanismValuesOf(const config::Project& project,
+                                      const torque::Preset& preset) {
   const auto mech = torque::makeMechanism(preset.mechanism);
   torque::ParamValues v = preset.params;
   const auto& metas = mech->params();
   if (project.mechanism)
     for (std::size_t i = 0; i < metas.size(); ++i)
-      if (auto it = project.mechanism->params.find(metas[i].key); it != project.mechanism->params.end())
+      if (auto it = project.mechanism->params.find(metas[i].key);
+          it != project.mechanism->params.end())
         v[i] = it->second;
   try {
-    v = torque::setForWearer(preset.mechanism, makeWearer(project.wearer), v);  // the one tau_low rule
+    v = torque::setForWearer(preset.mechanism, makeWearer(project.wearer),
+                             v);  // the one tau_low rule
   } catch (const InputError&) {
     // An invalid wearer is reported by the load result; keep the stored value meanwhile.
   }
@@ -35,7 +38,9 @@ Results::Results(const std::vector<torque::Preset>* presets) : presets_(presets)
 
 void Results::update(const config::Project& p) {
   const PartVersions before = versions_;
-  auto deviceOf = [](const config::Project& x) { return x.mechanism ? x.mechanism->id : std::string(); };
+  auto deviceOf = [](const config::Project& x) {
+    return x.mechanism ? x.mechanism->id : std::string();
+  };
   const bool device = first_ || deviceOf(p) != deviceOf(project_);  // another kind of device
   if (first_ || p.wearer != project_.wearer) ++versions_.wearer;
   if (first_ || p.task != project_.task) ++versions_.task;
@@ -45,7 +50,8 @@ void Results::update(const config::Project& p) {
   first_ = false;
   project_ = p;
   const bool wearer = versions_.wearer != before.wearer, task = versions_.task != before.task,
-             mechanism = versions_.mechanism != before.mechanism, rom = versions_.rom_design != before.rom_design;
+             mechanism = versions_.mechanism != before.mechanism,
+             rom = versions_.rom_design != before.rom_design;
   if (mechanism || wearer) {
     preset_ = nullptr;
     if (project_.mechanism)
@@ -72,7 +78,8 @@ void Results::recomputeLoad() {
     r.peak = calcLoadPeak(m);
     r.target_torque_Nm = calcTargetTorque(r.wearer);
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);
-    r.warnings = torque::findWearerWarnings(project_.wearer, project_.mechanism ? project_.mechanism->id : "");
+    r.warnings = torque::findWearerWarnings(project_.wearer,
+                                            project_.mechanism ? project_.mechanism->id : "");
     load_ = std::move(r);
   } catch (const InputError& e) {
     load_.error = e.what();
@@ -84,7 +91,8 @@ void Results::recomputeMechanism() {
   std::vector<torque::Sensitivity> sensitivities = std::move(mech_.sensitivities);
   mech_ = MechanismResult{};
   if (!preset_) {
-    if (project_.mechanism) mech_.error = "The project's preset '" + project_.mechanism->preset + "' is not installed";
+    if (project_.mechanism)
+      mech_.error = "The project's preset '" + project_.mechanism->preset + "' is not installed";
     sensitivities_for_.clear();
     return;
   }
@@ -125,7 +133,8 @@ void Results::recomputeRom() {
     const rom::RomDesign& d = project_.rom_design;
     const rom::ExoJointLimits limits;
     rom::checkRomDesign(d);
-    rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)), rom_.map);  // reuses the storage
+    rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)),
+                        rom_.map);  // reuses the storage
     rom_.ranges = rom::calcRomRanges(d, limits);
     rom_.safety = rom::calcSafetyCheck(d, rom_.ranges);
   } catch (const InputError& e) {

@@ -15,10 +15,14 @@ namespace exo::rom {
 
 std::string toString(RomCell cell) {
   switch (cell) {
-    case RomCell::Free: return "free";
-    case RomCell::ExoHorizontalLimit: return "exo_horizontal_limit";
-    case RomCell::ExoSagittalLimit: return "exo_sagittal_limit";
-    case RomCell::ArmHitsJoint: return "arm_hits_joint";
+    case RomCell::Free:
+      return "free";
+    case RomCell::ExoHorizontalLimit:
+      return "exo_horizontal_limit";
+    case RomCell::ExoSagittalLimit:
+      return "exo_sagittal_limit";
+    case RomCell::ArmHitsJoint:
+      return "arm_hits_joint";
   }
   return "unknown";
 }

@@ -43,10 +43,10 @@ const std::vector<ParamMeta>& romDesignParams() {
        "Exoskeleton shoulder centre behind the wearer's, seen from above (negative = in front)"},
       {"duser_m", "Sleeve distance (wearer)", "D_user", units::millimetre(), 0.160, 0.080, 0.300,
        0.005, 0, "Wearer's shoulder centre to the arm sleeve"},
-      {"dexo_m", "Sleeve distance (exoskeleton)", "D_exo", units::millimetre(), 0.160, 0.080,
-       0.300, 0.005, 0, "Exoskeleton's shoulder centre to the arm sleeve"},
-      {"arm_clearance_m", "Arm clearance", "r_arm", units::millimetre(), 0.045, 0.020, 0.060,
-       0.001, 0, "Least distance of the upper-arm axis from the horizontal joint's centre"},
+      {"dexo_m", "Sleeve distance (exoskeleton)", "D_exo", units::millimetre(), 0.160, 0.080, 0.300,
+       0.005, 0, "Exoskeleton's shoulder centre to the arm sleeve"},
+      {"arm_clearance_m", "Arm clearance", "r_arm", units::millimetre(), 0.045, 0.020, 0.060, 0.001,
+       0, "Least distance of the upper-arm axis from the horizontal joint's centre"},
   };
   return metas;
 }

@@ -38,7 +38,9 @@ ShoulderAngles sphericalPair(double x, double y, double z) {
   return a;
 }
 
-double pitchSignFactor(PitchSign sign) { return sign == PitchSign::Consistent ? -1.0 : 1.0; }
+double pitchSignFactor(PitchSign sign) {
+  return sign == PitchSign::Consistent ? -1.0 : 1.0;
+}
 
 }  // namespace
 
@@ -73,7 +75,9 @@ ShoulderAngles solveWearerIk(const Eigen::Vector3d& p) {
   return sphericalPair(p.x(), p.y(), p.z());
 }
 
-Eigen::Vector3d getCse(const RomDesign& d) { return {0.0, -d.db_m, 0.0}; }
+Eigen::Vector3d getCse(const RomDesign& d) {
+  return {0.0, -d.db_m, 0.0};
+}
 
 Eigen::Vector3d calcHorizontalAxisUp(const RomDesign& d) {
   // z_2 = RotX(-phi) z_0 points down and forward; the joint sits on its upper side.
@@ -91,7 +95,8 @@ Eigen::Vector3d calcExoSleeve(const RomDesign& d, ShoulderAngles e) {
   const Eigen::Vector3d w(-sp * std::sin(e.h_rad), sp * std::cos(e.h_rad), cp);
   // RotX(-phi) applied to w.
   const double c = std::cos(d.phi_rad), s = std::sin(d.phi_rad);
-  return getCse(d) + d.dexo_m * Eigen::Vector3d(w.x(), c * w.y() + s * w.z(), -s * w.y() + c * w.z());
+  return getCse(d) +
+         d.dexo_m * Eigen::Vector3d(w.x(), c * w.y() + s * w.z(), -s * w.y() + c * w.z());
 }
 
 ShoulderAngles solveExoIk(const RomDesign& d, const Eigen::Vector3d& p) {

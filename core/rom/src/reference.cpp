@@ -9,15 +9,16 @@ namespace {
 
 MeasuredRom row(std::string key, std::string label, double wo, double wo_sd, double w,
                 double w_sd) {
-  return {std::move(key), std::move(label), degToRad(wo), degToRad(wo_sd), degToRad(w),
-          degToRad(w_sd)};
+  return {std::move(key),  std::move(label), degToRad(wo),
+          degToRad(wo_sd), degToRad(w),      degToRad(w_sd)};
 }
 
 }  // namespace
 
 const MeasuredRomTable& measuredRomHitPose() {
   static const MeasuredRomTable t{
-      "hit_pose_2025", "HIT-POSE passive shoulder exoskeleton",
+      "hit_pose_2025",
+      "HIT-POSE passive shoulder exoskeleton",
       "Tian et al. 2025 (seed 001), table V 'Measured ROM without and with HIT-POSE'",
       "5 healthy males, right shoulder, VICON motion capture at 100 Hz; mean +- SD",
       {row("sagittal_fe", "Maximum sagittal F/E angle", 165.13, 2.15, 164.46, 2.21),
@@ -27,7 +28,8 @@ const MeasuredRomTable& measuredRomHitPose() {
 
 const MeasuredRomTable& measuredRomBowdenCable() {
   static const MeasuredRomTable t{
-      "bowden_cable_2023", "Passive Bowden-cable shoulder exoskeleton",
+      "bowden_cable_2023",
+      "Passive Bowden-cable shoulder exoskeleton",
       "Ding et al. 2023 (seed 000), table 2 'Measured ROM of the shoulder joint with and "
       "without the SE'",
       "1 healthy subject, Vicon Vero motion capture, Plug-in-Gait; mean +- SD of five trials",

@@ -19,8 +19,12 @@ int countSamples(double lo, double hi, double step) {
 
 }  // namespace
 
-int RomGrid::countH() const { return countSamples(h_min_rad, h_max_rad, step_rad); }
-int RomGrid::countS() const { return countSamples(s_min_rad, s_max_rad, step_rad); }
+int RomGrid::countH() const {
+  return countSamples(h_min_rad, h_max_rad, step_rad);
+}
+int RomGrid::countS() const {
+  return countSamples(s_min_rad, s_max_rad, step_rad);
+}
 
 RomGrid makeRomGrid(double step_rad) {
   requireInRange("Map step", "step_deg", radToDeg(step_rad), 0.25, 10.0, "deg");
@@ -55,8 +59,10 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
   m.slip_m.resize(nhs * nss);
   m.envelope_s_rad.resize(nhs);
   m.envelope_valid.resize(nhs);
-  for (std::size_t i = 0; i < nhs; ++i) m.h_rad[i] = grid.h_min_rad + static_cast<double>(i) * grid.step_rad;
-  for (std::size_t i = 0; i < nss; ++i) m.s_rad[i] = grid.s_min_rad + static_cast<double>(i) * grid.step_rad;
+  for (std::size_t i = 0; i < nhs; ++i)
+    m.h_rad[i] = grid.h_min_rad + static_cast<double>(i) * grid.step_rad;
+  for (std::size_t i = 0; i < nss; ++i)
+    m.s_rad[i] = grid.s_min_rad + static_cast<double>(i) * grid.step_rad;
 
   const detail::RomKernel k(design, limits);
   std::size_t free_count = 0;
@@ -75,8 +81,10 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
       if (p.cell == RomCell::Free) {
         ++free_count;
         max_slip = std::max(max_slip, std::abs(p.slip_m));  // D-ROM-10: reported, not a limit
-        if (first_free == nss) first_free = top = is;
-        else if (top + 1 == is) top = is;
+        if (first_free == nss)
+          first_free = top = is;
+        else if (top + 1 == is)
+          top = is;
       }
     }
     // docs/decisions.md D-ROM-8: top of the free run from the lowest free pose.

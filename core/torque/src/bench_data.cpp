@@ -20,8 +20,8 @@ MeasuredCurve fromCsv(const CsvReadResult& csv, const std::string& origin) {
     for (std::size_t i = 0; i < csv.lines.size(); ++i) {
       const double a = csv.columns[0][i];
       if (a < 0.0 || a > 180.0) {
-        errors.push_back("line " + std::to_string(csv.lines[i]) + ": angle_deg = " +
-                         formatNumber(a) + " is outside 0 to 180 deg");
+        errors.push_back("line " + std::to_string(csv.lines[i]) +
+                         ": angle_deg = " + formatNumber(a) + " is outside 0 to 180 deg");
         continue;
       }
       m.theta_rad.push_back(degToRad(a));

@@ -17,7 +17,8 @@ ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values) {
   return values;
 }
 
-ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values) {
+ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer,
+                         ParamValues values) {
   if (mechanism_id == "motorised") return motorisedSetForWearer(wearer, std::move(values));
   return values;
 }
@@ -32,10 +33,12 @@ std::optional<FitRange> fitRangeFor(const std::string& mechanism_id) {
   return std::nullopt;
 }
 
-std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec, const std::string& mechanism_id) {
+std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec,
+                                              const std::string& mechanism_id) {
   std::vector<WearerWarning> out;
   if (const auto range = fitRangeFor(mechanism_id))
-    for (std::string& text : findFitWarnings(spec, *range)) out.push_back({"outside_fit_range", std::move(text)});
+    for (std::string& text : findFitWarnings(spec, *range))
+      out.push_back({"outside_fit_range", std::move(text)});
   return out;
 }
 

@@ -68,8 +68,8 @@ FitResult fitParams(const Mechanism& mech, const ParamValues& start,
     return p;
   };
   const std::size_t np = target.theta_rad.size();
-  const Eigen::Index m = static_cast<Eigen::Index>(np) + (target.peak_Nm ? 1 : 0) +
-                         (target.pata_rad ? 1 : 0);
+  const Eigen::Index m =
+      static_cast<Eigen::Index>(np) + (target.peak_Nm ? 1 : 0) + (target.pata_rad ? 1 : 0);
   const ResidualFn fn = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     const ParamValues p = toParams(x);
     r.resize(m);
@@ -167,8 +167,8 @@ Solve1DResult solve1D(const Mechanism& mech, const ParamValues& start, const std
   if (!best) {
     res.message = "the target " + what + " " + show(target) + " is not reachable with " + key +
                   " from " + formatNumber(meta.unit.toDisplay(lo)) + " to " +
-                  formatNumber(meta.unit.toDisplay(hi)) + " " + meta.unit.symbol + ": the " +
-                  what + " ranges from " + show(fmin) + " to " + show(fmax);
+                  formatNumber(meta.unit.toDisplay(hi)) + " " + meta.unit.symbol + ": the " + what +
+                  " ranges from " + show(fmin) + " to " + show(fmax);
     return res;
   }
   double a = xs[*best], b = xs[*best + 1], fa = fs[*best], fb = fs[*best + 1];
@@ -201,7 +201,7 @@ Solve1DResult solve1D(const Mechanism& mech, const ParamValues& start, const std
   res.value_si = x;
   res.params = at(x);
   res.achieved = fx + target;
-  res.converged = std::abs(fx) <= std::max(tol, 1e-6 * std::abs(target)) ;
+  res.converged = std::abs(fx) <= std::max(tol, 1e-6 * std::abs(target));
   if (!res.converged)
     res.message = "the " + what + " jumps near " + key + " = " +
                   formatNumber(meta.unit.toDisplay(x)) + " " + meta.unit.symbol + " (from " +
@@ -210,9 +210,8 @@ Solve1DResult solve1D(const Mechanism& mech, const ParamValues& start, const std
 }
 }  // namespace
 
-Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start,
-                           const std::string& key, double target_Nm,
-                           std::optional<std::pair<double, double>> range) {
+Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start, const std::string& key,
+                           double target_Nm, std::optional<std::pair<double, double>> range) {
   const MetricFn f = [&](const ParamValues& p) -> std::optional<double> {
     const auto pk = calcPeak(mech, p);
     if (!pk) return std::nullopt;
@@ -221,9 +220,8 @@ Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start,
   return solve1D(mech, start, key, target_Nm, 1e-9, f, "peak torque", "N m", 1.0, range);
 }
 
-Solve1DResult solveForPata(const Mechanism& mech, const ParamValues& start,
-                           const std::string& key, double target_rad,
-                           std::optional<std::pair<double, double>> range) {
+Solve1DResult solveForPata(const Mechanism& mech, const ParamValues& start, const std::string& key,
+                           double target_rad, std::optional<std::pair<double, double>> range) {
   const MetricFn f = [&](const ParamValues& p) -> std::optional<double> {
     const auto pk = calcPeak(mech, p);
     if (!pk) return std::nullopt;

@@ -14,10 +14,14 @@ namespace exo::torque {
 
 std::string toString(LsqStatus status) {
   switch (status) {
-    case LsqStatus::Converged: return "converged";
-    case LsqStatus::MaxIterations: return "max_iterations";
-    case LsqStatus::Stalled: return "stalled";
-    case LsqStatus::InvalidStart: return "invalid_start";
+    case LsqStatus::Converged:
+      return "converged";
+    case LsqStatus::MaxIterations:
+      return "max_iterations";
+    case LsqStatus::Stalled:
+      return "stalled";
+    case LsqStatus::InvalidStart:
+      return "invalid_start";
   }
   return "unknown";
 }
@@ -32,9 +36,7 @@ LsqResult solveBoundedLeastSquares(const ResidualFn& fn, const Eigen::VectorXd& 
     if (!(lo[i] < hi[i]))
       throw std::invalid_argument("solveBoundedLeastSquares: lower bound not below upper bound");
   const Eigen::VectorXd span = hi - lo;
-  auto toX = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd {
-    return lo + span.cwiseProduct(z);
-  };
+  auto toX = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd { return lo + span.cwiseProduct(z); };
   LsqResult res;
   Eigen::VectorXd z = ((x0 - lo).cwiseQuotient(span)).cwiseMax(0.0).cwiseMin(1.0);
   Eigen::VectorXd r;
@@ -115,8 +117,7 @@ LsqResult solveBoundedLeastSquares(const ResidualFn& fn, const Eigen::VectorXd& 
       Eigen::VectorXd r_new;
       const bool ok = eval(z_new, r_new);
       const double cost_new = ok ? 0.5 * r_new.squaredNorm() : 0.0;
-      const double predicted =
-          -(g.dot(actual_step) + 0.5 * actual_step.dot(a * actual_step));
+      const double predicted = -(g.dot(actual_step) + 0.5 * actual_step.dot(a * actual_step));
       const double rho = predicted > 0.0 ? (cost - cost_new) / predicted : -1.0;
       if (ok && cost_new < cost && rho > 0.0) {
         const double reduction = (cost - cost_new) / cost;

@@ -20,8 +20,8 @@ std::size_t Mechanism::indexOf(const std::string& key) const {
     if (metas[i].key == key) return i;
   std::string known;
   for (const auto& m : metas) known += (known.empty() ? "" : ", ") + m.key;
-  throw InputError(key, "unknown parameter '" + key + "' for mechanism " + id() +
-                            ": expected one of " + known);
+  throw InputError(
+      key, "unknown parameter '" + key + "' for mechanism " + id() + ": expected one of " + known);
 }
 
 std::string findRangeProblem(const Mechanism& mech, const ParamValues& p) {

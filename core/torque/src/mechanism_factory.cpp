@@ -8,11 +8,14 @@
 
 namespace exo::torque {
 
-std::vector<std::string> mechanismIds() { return {"spring_cam", "spring_cam_paper", "pulley", "motorised"}; }
+std::vector<std::string> mechanismIds() {
+  return {"spring_cam", "spring_cam_paper", "pulley", "motorised"};
+}
 
 std::unique_ptr<Mechanism> makeMechanism(const std::string& id) {
   if (id == "spring_cam") return std::make_unique<SpringCam>(SpringCam::Variant::ExactTangent);
-  if (id == "spring_cam_paper") return std::make_unique<SpringCam>(SpringCam::Variant::PaperFormula);
+  if (id == "spring_cam_paper")
+    return std::make_unique<SpringCam>(SpringCam::Variant::PaperFormula);
   if (id == "pulley") return std::make_unique<PulleyMechanism>();
   if (id == "motorised") return std::make_unique<MotorisedMechanism>();
   std::string known;

@@ -29,13 +29,19 @@ Px toPx(Vec2 p_m) {
   return {(p_m.x * 1000.0 - kXMin) * kScale, (kYMax - p_m.y * 1000.0) * kScale};
 }
 
-std::string num(double v) { return formatFixed(v, 2); }
+std::string num(double v) {
+  return formatFixed(v, 2);
+}
 std::string pt(Vec2 p_m) {
   const Px q = toPx(p_m);
   return num(q.x) + " " + num(q.y);
 }
-Vec2 polar(double r_m, double ang) { return {r_m * std::cos(ang), r_m * std::sin(ang)}; }
-Vec2 add(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+Vec2 polar(double r_m, double ang) {
+  return {r_m * std::cos(ang), r_m * std::sin(ang)};
+}
+Vec2 add(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
 
 /// SVG arc command to `to` on a circle of radius r_m, turning `angle` rad counter-clockwise
 /// (positive) or clockwise (negative) in the torso frame. y is flipped, so counter-clockwise
@@ -50,8 +56,8 @@ std::string arcTo(double r_m, double angle, Vec2 to) {
 
 std::string text(Vec2 at_m, const std::string& s, const std::string& style = "") {
   const Px q = toPx(at_m);
-  return "<text x=\"" + num(q.x) + "\" y=\"" + num(q.y) + "\"" + (style.empty() ? "" : " " + style) +
-         ">" + s + "</text>\n";
+  return "<text x=\"" + num(q.x) + "\" y=\"" + num(q.y) + "\"" +
+         (style.empty() ? "" : " " + style) + ">" + s + "</text>\n";
 }
 
 std::string line(Vec2 a, Vec2 b, const std::string& cls) {
@@ -66,7 +72,9 @@ std::string circle(Vec2 c, double r_m, const std::string& cls) {
          num(r_m * 1000.0 * kScale) + "\"/>\n";
 }
 
-std::string dot(Vec2 c) { return circle(c, 0.00045, "tp"); }
+std::string dot(Vec2 c) {
+  return circle(c, 0.00045, "tp");
+}
 
 /// An angle mark of radius r_m about `c` from polar angle a0 to a1 (counter-clockwise if
 /// a1 > a0), with a label at its middle.
@@ -74,12 +82,17 @@ std::string angleMark(Vec2 c, double r_m, double a0, double a1, const std::strin
                       double label_r_m) {
   std::string s = "<path class=\"ang\" d=\"M " + pt(add(c, polar(r_m, a0))) +
                   arcTo(r_m, a1 - a0, add(c, polar(r_m, a1))) + "\"/>\n";
-  s += text(add(c, polar(label_r_m, 0.5 * (a0 + a1))), label, "class=\"lbl\" text-anchor=\"middle\"");
+  s += text(add(c, polar(label_r_m, 0.5 * (a0 + a1))), label,
+            "class=\"lbl\" text-anchor=\"middle\"");
   return s;
 }
 
-std::string deg(double rad) { return formatNumber(radToDeg(rad), 4) + "\u00b0"; }
-std::string mmText(double m) { return formatNumber(m * 1000.0, 3) + " mm"; }
+std::string deg(double rad) {
+  return formatNumber(radToDeg(rad), 4) + "\u00b0";
+}
+std::string mmText(double m) {
+  return formatNumber(m * 1000.0, 3) + " mm";
+}
 
 }  // namespace
 
@@ -124,7 +137,8 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
   svg << line(o, polar(0.040, arm_dir), "arm");
   svg << text(polar(0.043, arm_dir), "arm", "text-anchor=\"middle\"");
   svg << line(o, st.pulley2, "dim");
-  svg << text(add(polar(0.5 * g.r1, calcPulley2Angle(g, theta_rad)), polar(0.003, calcPulley2Angle(g, theta_rad) + kPi / 2)),
+  svg << text(add(polar(0.5 * g.r1, calcPulley2Angle(g, theta_rad)),
+                  polar(0.003, calcPulley2Angle(g, theta_rad) + kPi / 2)),
               "r1", "class=\"lbl\" text-anchor=\"middle\"");
 
   // theta: from the hanging direction to the arm.
@@ -145,14 +159,17 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
                     "class=\"lbl\" text-anchor=\"middle\"");
   // r2: dimension line from O to the rail, below the drawing.
   const double ydim = -0.057;
-  svg << line({0.0, ydim}, {-g.r2, ydim}, "dim") << line({0.0, ydim - 0.002}, {0.0, ydim + 0.002}, "dim")
+  svg << line({0.0, ydim}, {-g.r2, ydim}, "dim")
+      << line({0.0, ydim - 0.002}, {0.0, ydim + 0.002}, "dim")
       << line({-g.r2, ydim - 0.002}, {-g.r2, ydim + 0.002}, "dim") << line(o, {0.0, ydim}, "ref");
-  svg << text({-0.5 * g.r2, ydim - 0.0045}, "r2 = " + mmText(g.r2), "class=\"lbl\" text-anchor=\"middle\"");
+  svg << text({-0.5 * g.r2, ydim - 0.0045}, "r2 = " + mmText(g.r2),
+              "class=\"lbl\" text-anchor=\"middle\"");
 
   // Circles.
   svg << circle(o, g.r3, "bar");
   svg << text({0.0035, -0.0075}, "r3", "class=\"lbl\"");
-  for (const auto& [c, name] : {std::pair{st.pulley2, "2"}, std::pair{st.pulley3, "3"}, std::pair{st.pulley4, "4"}}) {
+  for (const auto& [c, name] :
+       {std::pair{st.pulley2, "2"}, std::pair{st.pulley3, "3"}, std::pair{st.pulley4, "4"}}) {
     svg << circle(c, R, "pulley") << circle(c, 0.0008, "ctr");
     svg << text(add(c, {0.0, -0.0015}), name, "text-anchor=\"middle\" dy=\"0.9em\"");
   }
@@ -172,7 +189,8 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
   svg << text(add(spring_end, {0.0, -0.003}), "to spring group", "text-anchor=\"middle\"");
   for (Vec2 p : {st.anchor, st.leave2, st.enter3, st.leave3, st.enter4}) svg << dot(p);
   if (st.on_bar) svg << dot(st.bar_in) << dot(st.bar_out);
-  svg << text(add(st.anchor, polar(0.003, std::atan2(st.anchor.y - st.pulley2.y, st.anchor.x - st.pulley2.x))),
+  svg << text(add(st.anchor,
+                  polar(0.003, std::atan2(st.anchor.y - st.pulley2.y, st.anchor.x - st.pulley2.x))),
               "A\u2032", "text-anchor=\"middle\"");
   {
     // B' label outside pulley 4, along its radius through B'.
@@ -195,19 +213,23 @@ std::string renderPulleySvg(const PulleyGeometry& g, double theta_rad, const Svg
   // Caption.
   const double y0 = (kYMax - kYMin) * kScale + 26.0;
   std::ostringstream cap;
-  cap << (caption.title.empty() ? std::string("Pulley/wire generator") : caption.title) << " at \u03b8 = "
-      << deg(theta_rad) << "   phase " << (st.on_bar ? "I (rope on the joint bar)" : "II (rope off the bar)");
+  cap << (caption.title.empty() ? std::string("Pulley/wire generator") : caption.title)
+      << " at \u03b8 = " << deg(theta_rad) << "   phase "
+      << (st.on_bar ? "I (rope on the joint bar)" : "II (rope off the bar)");
   svg << "<text class=\"cap\" x=\"16\" y=\"" << num(y0) << "\">" << cap.str() << "</text>\n";
   std::ostringstream cap2;
   cap2 << "r1 = " << mmText(g.r1) << ", r2 = " << mmText(g.r2) << ", r3 = " << mmText(g.r3)
-       << ", pulley radius " << mmText(R) << ", \u03b1 = " << deg(g.alpha) << ", \u03b2 = "
-       << deg(g.beta) << ", L_A\u2032B\u2032 = " << mmText(st.length_m);
-  svg << "<text class=\"cap\" x=\"16\" y=\"" << num(y0 + 24.0) << "\">" << cap2.str() << "</text>\n";
+       << ", pulley radius " << mmText(R) << ", \u03b1 = " << deg(g.alpha)
+       << ", \u03b2 = " << deg(g.beta) << ", L_A\u2032B\u2032 = " << mmText(st.length_m);
+  svg << "<text class=\"cap\" x=\"16\" y=\"" << num(y0 + 24.0) << "\">" << cap2.str()
+      << "</text>\n";
   if (caption.show_values) {
     std::ostringstream cap3;
-    cap3 << "L_exo = " << mmText(st.moment_arm_m) << ", spring extension \u0394L = "
-         << mmText(caption.extension_m) << ", \u03c4 = " << formatFixed(caption.torque_Nm, 2) << " N m";
-    svg << "<text class=\"cap\" x=\"16\" y=\"" << num(y0 + 48.0) << "\">" << cap3.str() << "</text>\n";
+    cap3 << "L_exo = " << mmText(st.moment_arm_m)
+         << ", spring extension \u0394L = " << mmText(caption.extension_m)
+         << ", \u03c4 = " << formatFixed(caption.torque_Nm, 2) << " N m";
+    svg << "<text class=\"cap\" x=\"16\" y=\"" << num(y0 + 48.0) << "\">" << cap3.str()
+        << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();

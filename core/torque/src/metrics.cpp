@@ -27,7 +27,9 @@ std::size_t argmax(const std::vector<double>& v) {
 }
 }  // namespace
 
-double metricsGridStep() { return kPi / (kCoarseSamples - 1); }
+double metricsGridStep() {
+  return kPi / (kCoarseSamples - 1);
+}
 
 std::optional<Peak> calcPeak(const Mechanism& mech, const ParamValues& p) {
   const Curve coarse = mech.calcCurve(p, uniformGrid(0.0, kPi, kCoarseSamples));
@@ -35,8 +37,8 @@ std::optional<Peak> calcPeak(const Mechanism& mech, const ParamValues& p) {
   const std::size_t i = argmax(coarse.torque_Nm);
   if (i == 0 || i + 1 == coarse.torque_Nm.size())
     return Peak{coarse.torque_Nm[i], coarse.theta_rad[i]};  // at an end of the range
-  const Curve fine =
-      mech.calcCurve(p, uniformGrid(coarse.theta_rad[i - 1], coarse.theta_rad[i + 1], kFineSamples));
+  const Curve fine = mech.calcCurve(
+      p, uniformGrid(coarse.theta_rad[i - 1], coarse.theta_rad[i + 1], kFineSamples));
   if (!fine.valid()) return std::nullopt;
   const auto& f = fine.torque_Nm;
   const std::size_t j = argmax(f);
@@ -55,7 +57,9 @@ ZoneClass classifyTorque(double torque_Nm) {
   return ZoneClass::Zero;
 }
 
-bool isNoAssistZone(const Zone& z) { return z.kind == "zero" || z.kind == "negative"; }
+bool isNoAssistZone(const Zone& z) {
+  return z.kind == "zero" || z.kind == "negative";
+}
 
 std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_rad) {
   std::vector<Zone> zones;
@@ -81,7 +85,7 @@ std::vector<Zone> findZones(const Curve& curve, std::optional<double> critical_r
   for (std::size_t i = 1; i <= tau.size(); ++i) {
     if (i < tau.size() && cls(i) == cls(start)) continue;
     const ZoneClass k = cls(start);
-    const double to = i == tau.size() ? th.back()
+    const double to = i == tau.size()        ? th.back()
                       : k == ZoneClass::Zero ? edge(i, i - 1)
                                              : edge(i - 1, i);
     if (k == ZoneClass::Zero) {
@@ -111,7 +115,9 @@ std::vector<Zone> calcZones(const Mechanism& mech, const ParamValues& p, const C
     return c.valid() ? classifyTorque(c.torque_Nm[0]) : ZoneClass::Zero;
   };
   auto classOf = [](const Zone& z) {
-    return z.kind == "zero" ? ZoneClass::Zero : z.kind == "negative" ? ZoneClass::Negative : ZoneClass::Assist;
+    return z.kind == "zero"       ? ZoneClass::Zero
+           : z.kind == "negative" ? ZoneClass::Negative
+                                  : ZoneClass::Assist;
   };
   for (std::size_t z = 0; z + 1 < zones.size(); ++z) {
     const ZoneClass left = classOf(zones[z]), right = classOf(zones[z + 1]);

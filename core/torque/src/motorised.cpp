@@ -46,7 +46,8 @@ namespace {
 /// Low-level torque of the default: the paper's fixed-assistance reference wearer, 1.70 m and
 /// 70 kg (seed 002, section IV), with the studio's wearer model.
 double defaultTauLow() {
-  static const double tau = calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009}));
+  static const double tau =
+      calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009}));
   return tau;
 }
 
@@ -60,23 +61,23 @@ std::vector<ParamMeta> makeMotorisedParams() {
       {"delta", "Parallelogram base angle", "delta", units::degree(), degToRad(45.0),
        degToRad(20.0), degToRad(70.0), degToRad(1.0), 0,
        "Base angle of the adjustment parallelogram: nut travel x_n = -d / tan(delta)"},
-      {"tau_low", "Low-level torque", "tau", units::newtonMetre(), defaultTauLow(), 0.5, 30.0,
-       0.05, 2, "Peak torque of level 1: 0.5 tau_load(90 deg) of the wearer (seed 002 eq. 7)"},
+      {"tau_low", "Low-level torque", "tau", units::newtonMetre(), defaultTauLow(), 0.5, 30.0, 0.05,
+       2, "Peak torque of level 1: 0.5 tau_load(90 deg) of the wearer (seed 002 eq. 7)"},
       {"level", "Assistance level", "level", units::dimensionless(), 1.0, 0.0, 3.0, 1.0, 0,
        "0 free mode, 1 low, 2 medium (+6 mm nut travel), 3 high (+12 mm)"},
-      {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001,
-       0, "Largest extension the spring group allows; beyond it the set is invalid"},
+      {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001, 0,
+       "Largest extension the spring group allows; beyond it the set is invalid"},
   };
   const std::vector<ParamMeta> rope = ropeGeometryParams(RopeExit::FixedPulley);  // shared ranges
   m.insert(m.begin() + kRopeGeometryFirst, rope.begin(), rope.end());
   return m;
 }
 
-
 }  // namespace
 
 PulleyGeometry motorisedGeometryOf(const ParamValues& p) {
-  static_assert(motorised_param::kR1 == kRopeGeometryFirst && motorised_param::kRadius == kRopeGeometryFirst + 5);
+  static_assert(motorised_param::kR1 == kRopeGeometryFirst &&
+                motorised_param::kRadius == kRopeGeometryFirst + 5);
   return ropeGeometryOf(p, RopeExit::FixedPulley);
 }
 

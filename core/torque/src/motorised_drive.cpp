@@ -15,9 +15,9 @@
 
 namespace exo::torque {
 
-using detail::Setting;
 using detail::calcSetting;
 using detail::levelNut;
+using detail::Setting;
 
 ForceArm calcForceArm(const PulleyGeometry& g) {
   const RopeSolver solver(g);
@@ -75,7 +75,9 @@ double calcSpindleAngle(double nut_travel_m) {
   return 2.0 * kPi / kSpindlePitch_m * nut_travel_m;  // SPEC 4.3: D-TORQUE-B-6
 }
 
-double calcMotorAngle(double nut_travel_m) { return kGearRatio * calcSpindleAngle(nut_travel_m); }
+double calcMotorAngle(double nut_travel_m) {
+  return kGearRatio * calcSpindleAngle(nut_travel_m);
+}
 
 std::int64_t calcEncoderCounts(double nut_travel_m) {
   // docs/decisions.md D-TORQUE-B-7: quadrature, 4 x 1024 counts per motor turn.
@@ -125,7 +127,8 @@ MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const Para
     p[kLevel] = level;
     const Curve c = mech.calcCurve(p, grid);
     if (!c.valid())
-      throw InputError("params", "level " + std::to_string(level) + " is invalid: " + c.invalid_reason);
+      throw InputError("params",
+                       "level " + std::to_string(level) + " is invalid: " + c.invalid_reason);
     if (level > 0) {
       const CurvePeak pk = findCurvePeak(c);
       row.peak_torque_Nm = pk.torque_Nm;

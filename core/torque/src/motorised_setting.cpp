@@ -20,8 +20,6 @@ std::string motorisedRangeProblem(const Mechanism& m, const ParamValues& p) {
   return {};
 }
 
-
-
 Setting calcSetting(const ParamValues& p) {
   using namespace motorised_param;
   Setting s;

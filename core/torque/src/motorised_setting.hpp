@@ -16,9 +16,9 @@ std::string motorisedRangeProblem(const Mechanism& m, const ParamValues& p);
 struct Setting {
   PulleyGeometry geometry;
   ForceArm arm;
-  double length_ref_m = 0.0;   ///< L_A'B'(theta_r)
+  double length_ref_m = 0.0;  ///< L_A'B'(theta_r)
   double inner_tangent_m = 0.0;
-  double low_nut_m = 0.0;      ///< x_n of level 1
+  double low_nut_m = 0.0;  ///< x_n of level 1
   std::string invalid_reason;
 };
 

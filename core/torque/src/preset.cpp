@@ -16,7 +16,8 @@ namespace {
 constexpr const char* kFormat = "exostudio-preset";
 constexpr int kVersion = 1;
 
-[[noreturn]] void fail(const std::string& origin, const std::string& field, const std::string& msg) {
+[[noreturn]] void fail(const std::string& origin, const std::string& field,
+                       const std::string& msg) {
   throw InputError(field, origin + ": " + msg);
 }
 
@@ -45,8 +46,9 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
     fail(origin, "format", "\"format\" is \"" + format + "\", expected \"" + kFormat + "\"");
   if (!j.contains("version")) fail(origin, "version", "missing key \"version\"");
   if (!j["version"].is_number_integer() || j["version"].get<long long>() != kVersion)
-    fail(origin, "version", "\"version\" is " + j["version"].dump() + ", this reader knows version " +
-                                std::to_string(kVersion));
+    fail(origin, "version",
+         "\"version\" is " + j["version"].dump() + ", this reader knows version " +
+             std::to_string(kVersion));
   out.name = requireString(j, "name", origin);
   if (out.name.empty()) fail(origin, "name", "\"name\" is empty");
   out.mechanism = requireString(j, "mechanism", origin);
@@ -65,10 +67,10 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
   for (const auto& item : j.items()) {
     // A named copy, not a structured binding: clang 14 (the fuzz build) cannot capture those.
     const std::string key = item.key();
-    static const char* known[] = {"format", "version", "name", "mechanism", "title",
-                                  "description", "source", "params"};
-    if (std::find_if(std::begin(known), std::end(known),
-                     [&](const char* k) { return key == k; }) == std::end(known))
+    static const char* known[] = {"format", "version",     "name",   "mechanism",
+                                  "title",  "description", "source", "params"};
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
+        std::end(known))
       out.warnings.push_back(origin + ": unknown key \"" + key + "\" ignored");
   }
   out.params = mech->defaults();
@@ -77,8 +79,9 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
     if (!meta) {
       std::string keys;
       for (const auto& m : mech->params()) keys += (keys.empty() ? "" : ", ") + m.key;
-      fail(origin, key, "unknown parameter \"" + key + "\" for mechanism " + out.mechanism +
-                            " (expected " + keys + ")");
+      fail(origin, key,
+           "unknown parameter \"" + key + "\" for mechanism " + out.mechanism + " (expected " +
+               keys + ")");
     }
     if (!value.is_number()) fail(origin, key, "parameter \"" + key + "\" must be a number (SI)");
     const double v = value.get<double>();
@@ -125,9 +128,9 @@ std::vector<std::string> listPresetNames(const std::vector<std::string>& search_
 
 Preset findPreset(const std::string& name_or_path, const std::vector<std::string>& search_dirs) {
   namespace fs = std::filesystem;
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
   if (is_path) return readPresetFile(name_or_path);
   for (const auto& d : search_dirs) {
     const fs::path p = fs::path(d) / "presets" / (name_or_path + ".json");

@@ -32,7 +32,9 @@
 namespace exo::torque {
 namespace {
 
-std::string degText(double rad) { return formatNumber(radToDeg(rad), 5) + " deg"; }
+std::string degText(double rad) {
+  return formatNumber(radToDeg(rad), 5) + " deg";
+}
 
 std::vector<ParamMeta> makePulleyParams() {
   std::vector<ParamMeta> m = {
@@ -40,8 +42,8 @@ std::vector<ParamMeta> makePulleyParams() {
        "Stiffness of the parallel group of three springs, K = 3 k_s (seed 001 table III)"},
       {"li", "Initial extension", "L_i", units::millimetre(), 0.030, 0.0, 0.080, 0.0005, 1,
        "Spring extension at the 170 deg safety limit, set by the pretension screw"},
-      {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001,
-       0, "Largest extension the spring group allows; beyond it the set is invalid"},
+      {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001, 0,
+       "Largest extension the spring group allows; beyond it the set is invalid"},
   };
   const std::vector<ParamMeta> rope = ropeGeometryParams(RopeExit::GuidePulley);  // shared ranges
   m.insert(m.begin() + kRopeGeometryFirst, rope.begin(), rope.end());
@@ -59,7 +61,8 @@ std::vector<double> makeUniformGrid(std::size_t n) {
 }
 
 PulleyGeometry pulleyGeometryOf(const ParamValues& p) {
-  static_assert(pulley_param::kR1 == kRopeGeometryFirst && pulley_param::kRadius == kRopeGeometryFirst + 5);
+  static_assert(pulley_param::kR1 == kRopeGeometryFirst &&
+                pulley_param::kRadius == kRopeGeometryFirst + 5);
   return ropeGeometryOf(p, RopeExit::GuidePulley);
 }
 
@@ -139,8 +142,7 @@ CurvePeak findCurvePeak(const Curve& c) {
   CurvePeak pk;
   if (!c.valid() || c.torque_Nm.empty()) return pk;
   const auto& t = c.torque_Nm;
-  const std::size_t i =
-      static_cast<std::size_t>(std::max_element(t.begin(), t.end()) - t.begin());
+  const std::size_t i = static_cast<std::size_t>(std::max_element(t.begin(), t.end()) - t.begin());
   pk.torque_Nm = t[i];
   pk.angle_rad = c.theta_rad[i];
   if (i > 0 && i + 1 < t.size()) {
@@ -170,7 +172,6 @@ const std::vector<ParamMeta>& PulleyMechanism::params() const {
 }
 
 namespace {
-
 
 RopeSpring pulleySpring(const PulleyGeometry& g, const ParamValues& p, std::string& why) {
   using namespace pulley_param;

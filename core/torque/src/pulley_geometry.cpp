@@ -59,14 +59,30 @@
 namespace exo::torque {
 namespace {
 
-Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-Vec2 left(Vec2 a) { return {-a.y, a.x}; }
-Vec2 right(Vec2 a) { return {a.y, -a.x}; }
+Vec2 operator+(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Vec2 operator-(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Vec2 operator*(double s, Vec2 a) {
+  return {s * a.x, s * a.y};
+}
+double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+double norm(Vec2 a) {
+  return std::sqrt(a.x * a.x + a.y * a.y);
+}
+Vec2 left(Vec2 a) {
+  return {-a.y, a.x};
+}
+Vec2 right(Vec2 a) {
+  return {a.y, -a.x};
+}
 
 constexpr double kTwoPi = 2.0 * kPi;
 /// Zero line of pulley 2's hole pattern relative to the arm's normal (D-TORQUE-B-1).
@@ -99,8 +115,8 @@ Tangent calcTangent(Vec2 c1, double s1, Vec2 c2, double s2) {
   const double len = std::sqrt(std::max(0.0, t2));
   const double inv = 1.0 / dist;
   const Vec2 u = inv * d;
-  const double q = c * inv;   // cos of the angle between u and n
-  const double h = len * inv; // its sine
+  const double q = c * inv;    // cos of the angle between u and n
+  const double h = len * inv;  // its sine
   const Vec2 n = q * u + h * right(u);
   t.p1 = c1 + s1 * n;
   t.p2 = c2 + s2 * n;
@@ -143,7 +159,9 @@ bool segmentCrossesCircleFast(Vec2 a, Vec2 b, Vec2 w, Vec2 c, double radius) {
   if (std::abs(cross(c - a, w)) >= radius) return false;
   return segmentCrossesCircle(a, b, c, radius);
 }
-double dirAngle(Vec2 w) { return std::atan2(w.y, w.x); }
+double dirAngle(Vec2 w) {
+  return std::atan2(w.y, w.x);
+}
 
 /// Marks `st` invalid with `reason` and returns it.
 RopeState fail(RopeState st, const char* reason) {
@@ -151,7 +169,9 @@ RopeState fail(RopeState st, const char* reason) {
   return st;
 }
 
-std::string mm(double m) { return formatNumber(m * 1000.0, 4) + " mm"; }
+std::string mm(double m) {
+  return formatNumber(m * 1000.0, 4) + " mm";
+}
 
 }  // namespace
 
@@ -165,11 +185,12 @@ std::string findPulleyLayoutProblem(const PulleyGeometry& g) {
            " overlaps the joint bar (radius r3 = " + mm(g.r3) + "): r1 must exceed " +
            mm(g.radius + g.r3);
   if (g.r2 <= g.radius + g.r3)
-    return "the guide rail at r2 = " + mm(g.r2) + " puts pulley 3 on the joint bar: r2 must exceed " +
-           mm(g.radius + g.r3);
+    return "the guide rail at r2 = " + mm(g.r2) +
+           " puts pulley 3 on the joint bar: r2 must exceed " + mm(g.radius + g.r3);
   if (g.r2 - g.radius <= g.r1 + g.radius)
-    return "pulley 2's circle (r1 + R = " + mm(g.r1 + g.radius) + ") reaches the guide rail's pulleys (r2 - R = " +
-           mm(g.r2 - g.radius) + "): r2 must exceed r1 + 2 R";
+    return "pulley 2's circle (r1 + R = " + mm(g.r1 + g.radius) +
+           ") reaches the guide rail's pulleys (r2 - R = " + mm(g.r2 - g.radius) +
+           "): r2 must exceed r1 + 2 R";
   return {};
 }
 
@@ -246,7 +267,7 @@ RopeState RopeSolver::at(double theta_rad, double c, double s) const {
   const double bar_wrap = wrapPi(from_bar_dir_ - dir_to_bar);
   double dir_leave2 = 0.0;  // direction of the rope leaving pulley 2
   double dir_enter3 = 0.0;  // direction of the rope reaching pulley 3
-  if (bar_wrap > 0.0) {  // phase I: the rope lies on the bar
+  if (bar_wrap > 0.0) {     // phase I: the rope lies on the bar
     st.on_bar = true;
     const Vec2 w = turn(bar_local_w_);
     st.leave2 = turn(bar_local_p1_);
@@ -277,7 +298,8 @@ RopeState RopeSolver::at(double theta_rad, double c, double s) const {
   // Wrap on pulley 2, clockwise from A' (at psi2 + anchor offset) to the leaving point (at the
   // leaving direction + 90 deg).
   st.wrap2_rad = wrapTwoPi(psi2 + kAnchorOffset - dir_leave2 - 0.5 * kPi);
-  if (st.wrap2_rad > kMaxWrap2) return fail(st, "the rope would unwind past its anchor A' on pulley 2");
+  if (st.wrap2_rad > kMaxWrap2)
+    return fail(st, "the rope would unwind past its anchor A' on pulley 2");
   st.length_m += R * st.wrap2_rad;
 
   st.leave3 = leave3_fixed_;
@@ -298,8 +320,8 @@ RopeState calcRopeState(const PulleyGeometry& g, double theta_rad) {
 std::vector<ParamMeta> ropeGeometryParams(RopeExit exit) {
   const bool pose = exit == RopeExit::GuidePulley;  // seed 001's names; else seed 002's
   return {
-      {"r1", pose ? "Pulley 2 distance" : "Pulley 1 distance", "r_1", units::millimetre(), 0.020, 0.012, 0.030,
-       0.0005, 1,
+      {"r1", pose ? "Pulley 2 distance" : "Pulley 1 distance", "r_1", units::millimetre(), 0.020,
+       0.012, 0.030, 0.0005, 1,
        pose ? "Distance from the F/E joint O to the centre of pulley 2 on the arm link"
             : "Distance from the F/E joint O to the pulley on the arm link"},
       {"r2", "Rail distance", "r_2", units::millimetre(), 0.040, 0.034, 0.060, 0.0005, 1,
@@ -311,11 +333,12 @@ std::vector<ParamMeta> ropeGeometryParams(RopeExit exit) {
        degToRad(40.0), degToRad(20.0), degToRad(60.0), degToRad(1.0), 0,
        pose ? "Mounting-hole angle of pulley 2, measured back from the hole pattern's zero line"
             : "Mounting-hole angle of the arm pulley (as HIT-POSE's alpha)"},
-      {"beta", pose ? "Pulley 3 angle" : "Moving pulley angle", "beta", units::degree(), 0.0, degToRad(-30.0),
-       degToRad(30.0), degToRad(0.5), 1,
+      {"beta", pose ? "Pulley 3 angle" : "Moving pulley angle", "beta", units::degree(), 0.0,
+       degToRad(-30.0), degToRad(30.0), degToRad(0.5), 1,
        pose ? "Angle of pulley 3 seen from O; its rail position is r_2 tan(beta)"
             : "Angle of the moving pulley seen from O, set by the motor for the task's PATA"},
-      {"r_pulley", "Pulley radius", pose ? "r" : "R", units::millimetre(), 0.007, 0.004, 0.010, 0.0005, 1,
+      {"r_pulley", "Pulley radius", pose ? "r" : "R", units::millimetre(), 0.007, 0.004, 0.010,
+       0.0005, 1,
        pose ? "Radius of pulleys 2, 3 and 4" : "Radius R_2 = R_3 of the pulleys (7 mm, seed 002)"},
   };
 }

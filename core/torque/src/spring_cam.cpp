@@ -13,9 +13,9 @@
 // B-D to the roller (it wraps the roller the other way), and on to the spring. With
 // u = (O_2 - O)/l_2, n = u turned by +90 deg, rho = (r + r_3)/l_2 and sigma = sqrt(1 - rho^2):
 // the common normal is v = rho u + sigma n, B = O + r v, D = O_2 - r_3 v, the cable direction is
-// t = sigma u - rho n and the free length is l_3 = l_2 sigma (the appendix's sqrt(l_2^2 - (r+r_3)^2);
-// a negative radicand means the roller overlaps the cam: invalid). The wrap on the cam is
-// gamma - angle(v), and the cable length from A to a fixed exit point beyond the roller is
+// t = sigma u - rho n and the free length is l_3 = l_2 sigma (the appendix's sqrt(l_2^2 -
+// (r+r_3)^2); a negative radicand means the roller overlaps the cam: invalid). The wrap on the cam
+// is gamma - angle(v), and the cable length from A to a fixed exit point beyond the roller is
 //     x_1 = r (gamma - angle(v)) + l_3 - r_3 angle(v) + const
 // (the last term is the change of wrap on the roller). Its moment arm about O_1 is
 //     r_1 = -(B x t)    (2-D cross product),
@@ -26,8 +26,8 @@
 //
 // Cable B at gamma is cable A at pi - gamma (eq. A-5): x_2(gamma) = x_1(pi - gamma),
 // r_2(gamma) = r_1(pi - gamma). Lowering the arm pulls cable B off the cam, so x_2 falls as gamma
-// grows. Spring (eq. A-4): F_1 = k max(0, x_1 - x_10 - l_0). Cam balance (eq. 4): F_2 = F_1 r_1/r_2;
-// hinge torque (eq. A-6): tau = F_2 r_0. Stored energy E = k/2 max(0, x_1 - x_10 - l_0)^2.
+// grows. Spring (eq. A-4): F_1 = k max(0, x_1 - x_10 - l_0). Cam balance (eq. 4): F_2 = F_1
+// r_1/r_2; hinge torque (eq. A-6): tau = F_2 r_0. Stored energy E = k/2 max(0, x_1 - x_10 - l_0)^2.
 //
 // Hinge angle (SPEC 4.1 decision; docs/decisions.md D-TORQUE-1): the paper writes
 // alpha = alpha_0 - (x_2 - x_20)/r_0, which taken literally raises the arm as the spring is
@@ -41,14 +41,15 @@
 // r_1 differs from dx_1/dgamma by up to a few per cent and the energy does not equal the integral
 // of the torque; it is kept to compare against what the authors plotted.
 //
-// Evaluation (speed, SPEC 8; docs/decisions.md D-TORQUE-4). The curve is wanted on a theta grid but the model is explicit in
-// gamma. We tabulate x_1, x_2 and their exact slopes (r_1, -r_2) at nodes gamma_i = i pi/240 from
-// 0 until the hinge angle reaches the lowest requested theta, then, for each theta, solve the cubic
-// Hermite interpolant of x_2 for gamma (Newton on a cubic, no transcendentals) and take x_1, r_1,
-// r_2 from the Hermite cubics at that point. Interpolation error is O(h^4) in travel and O(h^3)
-// in the arms (h = 0.75 deg): below 1e-7 relative, pinned by a test against direct evaluation.
-// Each node is also checked for validity (tangent exists, cables stay wrapped, arms positive), so
-// an invalid set is reported with the condition and the angle where it first fails.
+// Evaluation (speed, SPEC 8; docs/decisions.md D-TORQUE-4). The curve is wanted on a theta grid but
+// the model is explicit in gamma. We tabulate x_1, x_2 and their exact slopes (r_1, -r_2) at nodes
+// gamma_i = i pi/240 from 0 until the hinge angle reaches the lowest requested theta, then, for
+// each theta, solve the cubic Hermite interpolant of x_2 for gamma (Newton on a cubic, no
+// transcendentals) and take x_1, r_1, r_2 from the Hermite cubics at that point. Interpolation
+// error is O(h^4) in travel and O(h^3) in the arms (h = 0.75 deg): below 1e-7 relative, pinned by a
+// test against direct evaluation. Each node is also checked for validity (tangent exists, cables
+// stay wrapped, arms positive), so an invalid set is reported with the condition and the angle
+// where it first fails.
 
 #include "exo/torque/spring_cam.hpp"
 
@@ -62,15 +63,15 @@ namespace exo::torque {
 
 namespace {
 
-constexpr int kNodesPerPi = 240;         // node spacing 0.75 deg (see the header comment)
-constexpr double kPaperSlopeStep = 1e-6; // rad, central difference for the paper's dx/dgamma
+constexpr int kNodesPerPi = 240;          // node spacing 0.75 deg (see the header comment)
+constexpr double kPaperSlopeStep = 1e-6;  // rad, central difference for the paper's dx/dgamma
 
 // Geometry with the per-set constants precomputed.
 struct CamFrame {
   CamGeometry g;
-  double l1 = 0.0;       // |O_1 O_2| (m)
+  double l1 = 0.0;            // |O_1 O_2| (m)
   double px = 0.0, py = 0.0;  // unit vector O_1 -> O_2
-  double beta1 = 0.0;    // |atan(h/w)|
+  double beta1 = 0.0;         // |atan(h/w)|
 };
 
 CamFrame makeFrame(const CamGeometry& g) {
@@ -159,9 +160,9 @@ struct Node {
 // Tabulated cable states. Node i is cam angle gamma_i = i * dg.
 struct Table {
   double dg = kPi / kNodesPerPi;
-  std::vector<double> xa, ma;     // x_1 and dx_1/dgamma
-  std::vector<double> xb, mb;     // x_2 and dx_2/dgamma (= -r_2)
-  std::vector<double> alpha;      // hinge angle (rad), strictly decreasing
+  std::vector<double> xa, ma;  // x_1 and dx_1/dgamma
+  std::vector<double> xb, mb;  // x_2 and dx_2/dgamma (= -r_2)
+  std::vector<double> alpha;   // hinge angle (rad), strictly decreasing
   double x10 = 0.0;
 };
 
@@ -181,8 +182,8 @@ SetValues unpack(const ParamValues& p) {
 }
 
 std::string atAngle(double alpha_rad, double gamma_rad) {
-  return " at theta = " + formatNumber(radToDeg(alpha_rad), 4) + " deg (cam angle gamma = " +
-         formatNumber(radToDeg(gamma_rad), 4) + " deg)";
+  return " at theta = " + formatNumber(radToDeg(alpha_rad), 4) +
+         " deg (cam angle gamma = " + formatNumber(radToDeg(gamma_rad), 4) + " deg)";
 }
 
 }  // namespace
@@ -241,8 +242,8 @@ std::string buildTable(const SetValues& s, double theta_min, bool paper, Table& 
     const auto where = [&] { return atAngle(alpha, gamma); };  // built only for a message
     if (a.cable.free_m < 0.0 || b.cable.free_m < 0.0)
       return std::string("negative square root in l_3 = sqrt(l_2^2 - (r + r_3)^2): the ") +
-             (a.cable.free_m < 0.0 ? "spring-side" : "hinge-side") +
-             " roller overlaps the cam" + where();
+             (a.cable.free_m < 0.0 ? "spring-side" : "hinge-side") + " roller overlaps the cam" +
+             where();
     if (a.cable.wrap_rad <= 0.0)
       return "cable A is not wrapped on the cam (wrap angle " +
              formatNumber(radToDeg(a.cable.wrap_rad), 4) +
@@ -251,7 +252,8 @@ std::string buildTable(const SetValues& s, double theta_min, bool paper, Table& 
       return "cable A would wrap more than one full turn on the cam" + where();
     if (b.cable.wrap_rad <= 0.0)
       return "cable B unwinds completely from the cam (its wrap angle reaches 0): the cam cannot "
-             "pay out enough cable to lower the arm; increase r or dr, or decrease r0" + where();
+             "pay out enough cable to lower the arm; increase r or dr, or decrease r0" +
+             where();
     if (b.cable.wrap_rad >= 2.0 * kPi)
       return "cable B would wrap more than one full turn on the cam" + where();
     if (b.slope <= 0.0)
@@ -299,7 +301,9 @@ std::string SpringCam::title() const {
              : "Spring-cam with Bowden cable (Ding et al. 2023), appendix formulas as printed";
 }
 
-const std::vector<ParamMeta>& SpringCam::params() const { return springCamParams(); }
+const std::vector<ParamMeta>& SpringCam::params() const {
+  return springCamParams();
+}
 
 std::string SpringCam::findParamsProblem(const ParamValues& p) const {
   std::string problem = findRangeProblem(*this, p);
@@ -369,7 +373,10 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
     double u = std::clamp(hermite(X, 0.0, dx / sb0, 1.0, dx / sb1), 0.0, 1.0);
     for (int iter = 0; iter < 60; ++iter) {
       const double fval = hermite(u, xb0, sb0, xb1, sb1) - target;
-      if (fval > 0.0) lo = u; else hi = u;  // x_2 decreases with u
+      if (fval > 0.0)
+        lo = u;
+      else
+        hi = u;  // x_2 decreases with u
       const double d = hermiteSlope(u, xb0, sb0, xb1, sb1);
       const double step = d < 0.0 ? -fval / d : INFINITY;
       // Newton converges quadratically (error after a step ~ step^2 for this smooth cubic), so

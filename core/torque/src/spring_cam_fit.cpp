@@ -37,7 +37,8 @@ bool features(const Mechanism& mech, const ParamValues& p, SpringCamFitResult& f
   f.pata_deg = radToDeg(peak->angle_rad);
   const auto zones = calcZones(mech, p, c, std::nullopt);
   f.zero_from_deg = 180.0;
-  if (!zones.empty() && zones.back().kind == "zero") f.zero_from_deg = radToDeg(zones.back().from_rad);
+  if (!zones.empty() && zones.back().kind == "zero")
+    f.zero_from_deg = radToDeg(zones.back().from_rad);
   return true;
 }
 

@@ -31,7 +31,8 @@ ProgramRun runProgram(const std::string& program, const std::vector<std::string>
     std::vector<char*> argv{prog.data()};
     for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (!std::freopen(out_path.c_str(), "w", stdout) || !std::freopen(err_path.c_str(), "w", stderr))
+    if (!std::freopen(out_path.c_str(), "w", stdout) ||
+        !std::freopen(err_path.c_str(), "w", stderr))
       ::_exit(127);
     ::execv(prog.c_str(), argv.data());
     ::_exit(127);

@@ -17,7 +17,8 @@ class ScratchRoot {
  public:
   ScratchRoot() {
     std::string pattern = (fs::temp_directory_path() / "exo_tests_XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("mkdtemp failed for " + pattern);
     path_ = pattern;
     owner_ = ::getpid();
   }

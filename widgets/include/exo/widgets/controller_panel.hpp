@@ -40,11 +40,12 @@ using ControllerOutcome = control::PreviewOutcome;
 /// Everything a run depends on (SI).
 struct ControllerInputs {
   Wearer wearer = makeWearer({});
-  torque::ParamValues mechanism;  ///< a MotorisedMechanism set (tau_low is replaced from the wearer)
+  torque::ParamValues
+      mechanism;  ///< a MotorisedMechanism set (tau_low is replaced from the wearer)
   control::DriveParams drive;
   control::LoopParams loop = control::defaultLoopParams();
   control::ModeParams modes;
-  double output_Hz = 20.0;        ///< time-series rate of the plots (D-STUDIO-CONTROL-1)
+  double output_Hz = 20.0;  ///< time-series rate of the plots (D-STUDIO-CONTROL-1)
   bool operator==(const ControllerInputs& o) const;
 };
 
@@ -116,7 +117,7 @@ class ControllerPanel : public QWidget {
   QLabel* summary_;
 
   bool applies_ = false;
-  std::optional<ControllerInputs> wanted_;   ///< latest inputs (when the preview applies)
+  std::optional<ControllerInputs> wanted_;  ///< latest inputs (when the preview applies)
   std::optional<ControllerInputs> shown_for_;
   std::optional<ControllerOutcome> shown_;
   QThread* running_ = nullptr;

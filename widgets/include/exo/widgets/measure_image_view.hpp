@@ -20,9 +20,9 @@ class MeasureImageView : public QWidget {
   Q_OBJECT
  public:
   struct Marker {
-    QString label;                  ///< e.g. "upper arm (id 1)"
-    std::array<QPointF, 4> corners; ///< image px, ArUco order
-    QPointF axis;                   ///< unit distal axis in the image
+    QString label;                   ///< e.g. "upper arm (id 1)"
+    std::array<QPointF, 4> corners;  ///< image px, ArUco order
+    QPointF axis;                    ///< unit distal axis in the image
   };
   struct Angle {
     QPointF vertex;     ///< image px: where the arc is drawn

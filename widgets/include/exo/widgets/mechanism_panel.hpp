@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "exo/torque/metrics.hpp"
 #include "exo/torque/mechanism.hpp"
+#include "exo/torque/metrics.hpp"
 #include "exo/torque/preset.hpp"
 
 class QComboBox;

@@ -29,10 +29,9 @@ class ParamEditor : public QDoubleSpinBox {
 
  private:
   ParamMeta meta_;
-  double exact_si_;      ///< the value, unrounded
-  double last_si_;       ///< the value last announced by valueSiChanged
-  bool setting_ = false; ///< inside setValueSi
-
+  double exact_si_;       ///< the value, unrounded
+  double last_si_;        ///< the value last announced by valueSiChanged
+  bool setting_ = false;  ///< inside setValueSi
 };
 
 }  // namespace exo::widgets

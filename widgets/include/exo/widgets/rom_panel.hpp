@@ -41,8 +41,8 @@ class RomPanel : public QWidget {
   void setDesign(const rom::RomDesign& design);
   /// Draws a ROM result (the studio's document computes it only when the design changed);
   /// `error` non-empty: the design is invalid and the others are not drawn.
-  void setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges, const rom::SafetyCheck& safety,
-                    const std::string& error);
+  void setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges,
+                    const rom::SafetyCheck& safety, const std::string& error);
   /// The chosen torque generator's no-assist zones at the wearer's elevation; `valid` false
   /// when there is no valid mechanism. Only the summary changes.
   void setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones, bool valid);

@@ -29,9 +29,9 @@ namespace exo {
 
 /// A device part carried by the upper arm.
 struct ArmBorneMass {
-  std::string name;          ///< e.g. "cuff"
+  std::string name;  ///< e.g. "cuff"
   double mass_kg = 0.0;
-  double distance_m = 0.0;   ///< COM distance from the shoulder along the upper arm (m)
+  double distance_m = 0.0;  ///< COM distance from the shoulder along the upper arm (m)
   bool operator==(const ArmBorneMass&) const = default;
 };
 
@@ -54,7 +54,14 @@ struct LoadCase {
 /// (60-170 deg; 170 deg is seed 001's safety limit).
 const std::vector<ParamMeta>& loadCaseParams();
 namespace load_case_param {
-enum : std::size_t { kElbow = 0, kToolMass, kToolDistance, kDeviceMass, kDeviceDistance, kTaskAngle };
+enum : std::size_t {
+  kElbow = 0,
+  kToolMass,
+  kToolDistance,
+  kDeviceMass,
+  kDeviceDistance,
+  kTaskAngle
+};
 }
 
 /// Checks every field of `load` against its metadata and against the wearer (a device mass must

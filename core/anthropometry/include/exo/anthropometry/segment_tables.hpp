@@ -17,17 +17,17 @@ inline constexpr int kSegmentCount = 3;
 
 /// One row of a table, all dimensionless.
 struct SegmentRatios {
-  double mass_fraction;    ///< segment mass / body mass
-  double com_fraction;     ///< COM distance from proximal joint / segment length
+  double mass_fraction;      ///< segment mass / body mass
+  double com_fraction;       ///< COM distance from proximal joint / segment length
   double gyration_fraction;  ///< sagittal radius of gyration about the COM / segment length
-  double length_fraction;  ///< segment length / stature
+  double length_fraction;    ///< segment length / stature
 };
 
 /// A full table for one sex (Winter's table is the same for both sexes).
 struct SegmentTable {
   SegmentTableId id;
-  std::string name;      ///< short machine name: "winter", "deleva"
-  std::string citation;  ///< where the numbers come from
+  std::string name;                               ///< short machine name: "winter", "deleva"
+  std::string citation;                           ///< where the numbers come from
   std::array<SegmentRatios, kSegmentCount> rows;  ///< indexed by Segment
   double total_arm_mass_fraction;  ///< the table's own whole-arm row (for the sum check)
 };

@@ -27,9 +27,9 @@ const std::vector<ParamMeta>& wearerParams();
 /// One arm segment, SI. Distances along the segment from its proximal joint.
 struct SegmentParams {
   double mass_kg = 0.0;
-  double length_m = 0.0;      ///< proximal joint to distal end point
-  double com_m = 0.0;         ///< proximal joint to centre of mass
-  double gyration_m = 0.0;    ///< radius of gyration about the COM (sagittal axis)
+  double length_m = 0.0;    ///< proximal joint to distal end point
+  double com_m = 0.0;       ///< proximal joint to centre of mass
+  double gyration_m = 0.0;  ///< radius of gyration about the COM (sagittal axis)
   double inertiaCom() const { return mass_kg * gyration_m * gyration_m; }  ///< kg m^2
 };
 
@@ -48,7 +48,7 @@ Wearer makeWearer(const WearerSpec& spec);
 
 /// The stature range a device is made to fit. A wearer outside it gets a warning, not an error.
 struct FitRange {
-  std::string device;     ///< e.g. "Ding et al. 2023 passive Bowden-cable exoskeleton"
+  std::string device;  ///< e.g. "Ding et al. 2023 passive Bowden-cable exoskeleton"
   double min_height_m = 0.0;
   double max_height_m = 0.0;
 };

@@ -3,8 +3,8 @@
 // one row of numbers per line. Blank lines and lines starting with '#' are skipped; "\r\n" line
 // ends are accepted; a field may be wrapped in one pair of double quotes. Numbers are read by
 // parseNumber (parse_number.hpp). This is the project's one CSV reader: bench curves, torque
-// curves and arm trajectories all come through it. The reader never throws and never crashes: every problem is an error entry
-// naming the line (1-based), the column and the offending text.
+// curves and arm trajectories all come through it. The reader never throws and never crashes: every
+// problem is an error entry naming the line (1-based), the column and the offending text.
 
 #include <string>
 #include <string_view>

@@ -12,11 +12,11 @@
 namespace exo {
 
 struct HeldWindow {
-  std::size_t first = 0;   ///< index of the window's first sample
-  std::size_t last = 0;    ///< index one past its last sample
-  double start_s = 0.0;    ///< window start time (s)
-  double mean_rad = 0.0;   ///< mean angle over the window (rad): the task angle
-  double spread_rad = 0.0; ///< max - min over the window (rad)
+  std::size_t first = 0;    ///< index of the window's first sample
+  std::size_t last = 0;     ///< index one past its last sample
+  double start_s = 0.0;     ///< window start time (s)
+  double mean_rad = 0.0;    ///< mean angle over the window (rad): the task angle
+  double spread_rad = 0.0;  ///< max - min over the window (rad)
 };
 
 /// The first held window, or empty when none qualifies. `time_s` must be non-decreasing and as

@@ -37,11 +37,11 @@ class HeldWindowTracker {
   std::optional<HeldWindow> judge();
   double window_s_;
   double max_spread_rad_;
-  std::size_t count_ = 0;        // samples fed so far (index of the next one)
+  std::size_t count_ = 0;  // samples fed so far (index of the next one)
   double t0_ = 0.0, last_t_ = 0.0;
   double start_ = 0.0, end_ = 0.0;  // current window [start, end)
-  std::size_t first_ = 0;        // index of the current window's first sample
-  std::vector<double> angles_;   // the current window's samples, in order (summed in order)
+  std::size_t first_ = 0;           // index of the current window's first sample
+  std::vector<double> angles_;      // the current window's samples, in order (summed in order)
   std::optional<HeldWindow> found_;
 };
 

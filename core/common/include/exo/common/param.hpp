@@ -10,9 +10,9 @@ namespace exo {
 
 /// How an SI quantity is shown: display = si * scale, labelled `symbol`.
 struct DisplayUnit {
-  std::string si;       ///< SI unit name, e.g. "m", "rad", "N/m"
-  std::string symbol;   ///< display unit, e.g. "mm", "deg", "N/mm"
-  double scale = 1.0;   ///< display value per SI value
+  std::string si;      ///< SI unit name, e.g. "m", "rad", "N/m"
+  std::string symbol;  ///< display unit, e.g. "mm", "deg", "N/mm"
+  double scale = 1.0;  ///< display value per SI value
   double toDisplay(double value_si) const { return value_si * scale; }
   double fromDisplay(double value_display) const { return value_display / scale; }
 };
@@ -31,10 +31,10 @@ DisplayUnit percent();        ///< ratio shown as %
 
 /// Metadata of one scalar parameter. All numbers are SI; step is the editor's increment.
 struct ParamMeta {
-  std::string key;          ///< machine name used in files and CLI, e.g. "height_m"
-  std::string label;        ///< human name, e.g. "Stature"
-  std::string symbol;       ///< symbol used in the papers, e.g. "H"
-  DisplayUnit unit;         ///< SI and display unit
+  std::string key;     ///< machine name used in files and CLI, e.g. "height_m"
+  std::string label;   ///< human name, e.g. "Stature"
+  std::string symbol;  ///< symbol used in the papers, e.g. "H"
+  DisplayUnit unit;    ///< SI and display unit
   double default_value = 0.0;
   double min_value = 0.0;
   double max_value = 0.0;

@@ -9,7 +9,11 @@ namespace exo {
 inline constexpr double kGravity = 9.81;  ///< Standard gravity used throughout (m/s^2), SPEC 2.
 inline constexpr double kPi = std::numbers::pi;
 
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
+constexpr double degToRad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 }  // namespace exo

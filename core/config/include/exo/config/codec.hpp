@@ -30,7 +30,7 @@ DeviceConfig canonicalized(const DeviceConfig& config);
 inline constexpr std::int64_t kVersion1CountsPerTurn = kCountsPerMotorTurn;
 
 struct Migration {
-  nlohmann::json body;             ///< in the current layout
+  nlohmann::json body;  ///< in the current layout
   int from_version = kFormatVersion;
   std::vector<std::string> steps;  ///< what was changed, one line per step
 };

@@ -26,16 +26,16 @@ namespace exo::config {
 /// Outcome of reading a file. The values are exostudio-device-check's exit codes.
 enum class ReadStatus : int {
   Ok = 0,
-  Unreadable = 3,            ///< the file cannot be read (missing, permissions)
-  Truncated = 4,             ///< the text ends early (empty, cut JSON, missing tail)
-  Malformed = 5,             ///< not JSON, not a device file, or not in canonical form
-  WrongVersion = 6,          ///< format_version missing or not one this reader migrates
-  ChecksumMismatch = 7,      ///< body does not match sha256: corrupted or edited
-  Unsigned = 8,              ///< no signature
-  BadSignature = 9,          ///< signature invalid, or made with another key
-  InvalidContent = 10,       ///< fields missing, of the wrong type or out of range
-  Unsafe = 11,               ///< valid structure but violates physical or safety limits
-  FirmwareIncompatible = 12, ///< the device's firmware is outside the file's range
+  Unreadable = 3,             ///< the file cannot be read (missing, permissions)
+  Truncated = 4,              ///< the text ends early (empty, cut JSON, missing tail)
+  Malformed = 5,              ///< not JSON, not a device file, or not in canonical form
+  WrongVersion = 6,           ///< format_version missing or not one this reader migrates
+  ChecksumMismatch = 7,       ///< body does not match sha256: corrupted or edited
+  Unsigned = 8,               ///< no signature
+  BadSignature = 9,           ///< signature invalid, or made with another key
+  InvalidContent = 10,        ///< fields missing, of the wrong type or out of range
+  Unsafe = 11,                ///< valid structure but violates physical or safety limits
+  FirmwareIncompatible = 12,  ///< the device's firmware is outside the file's range
 };
 std::string toString(ReadStatus status);  ///< "ok", "truncated", ... (machine names)
 
@@ -45,7 +45,7 @@ inline constexpr std::size_t kMaxFileBytes = 1u << 20;
 struct ReadOptions {
   const PublicKey* public_key = nullptr;  ///< nullptr: signature not checked (studio-side diff)
   std::optional<std::string> firmware_version;  ///< checked against the file's range when set
-  bool validate = true;                   ///< run validateConfig()
+  bool validate = true;                         ///< run validateConfig()
 };
 
 struct ReadResult {
@@ -53,12 +53,12 @@ struct ReadResult {
   std::vector<std::string> messages;  ///< why it was refused (every reason for 10 and 11)
   int file_version = 0;               ///< format_version as stored
   std::vector<std::string> migration_steps;
-  std::string sha256;                 ///< as stored (when the envelope was readable)
-  std::string key_id;                 ///< of the signature, empty when unsigned
+  std::string sha256;  ///< as stored (when the envelope was readable)
+  std::string key_id;  ///< of the signature, empty when unsigned
   bool signed_file = false;
-  bool signature_checked = false;     ///< true when a key was given and the signature verified
-  nlohmann::json body;                ///< migrated body (when structurally readable)
-  std::optional<DeviceConfig> config; ///< set when status is Ok, Unsafe or FirmwareIncompatible
+  bool signature_checked = false;      ///< true when a key was given and the signature verified
+  nlohmann::json body;                 ///< migrated body (when structurally readable)
+  std::optional<DeviceConfig> config;  ///< set when status is Ok, Unsafe or FirmwareIncompatible
   bool ok() const { return status == ReadStatus::Ok; }
 };
 

@@ -36,7 +36,8 @@ std::string sha256Hex(std::string_view data);
 std::string signHex(std::string_view message, const SecretKey& secret);
 
 /// True when `signature_hex` is a valid signature of `message` by `key` (false for malformed hex).
-bool verifySignatureHex(std::string_view message, std::string_view signature_hex, const PublicKey& key);
+bool verifySignatureHex(std::string_view message, std::string_view signature_hex,
+                        const PublicKey& key);
 
 /// A short fingerprint of the key: the first 16 hex characters of SHA-256 over its 32 bytes.
 std::string keyId(const PublicKey& key);

@@ -73,10 +73,10 @@ struct ControllerGains {
 
 /// Safety and physical limits the device enforces (and the export checks).
 struct HardLimits {
-  double max_assist_torque_Nm = 15.0;     ///< no level may exceed this
-  double max_load_fraction = 1.0;         ///< level torque / tau_load(90 deg) at most this
+  double max_assist_torque_Nm = 15.0;           ///< no level may exceed this
+  double max_load_fraction = 1.0;               ///< level torque / tau_load(90 deg) at most this
   double max_flexion_rad = 2.9670597283903604;  ///< 170 deg, the safety limit (SPEC 4.2)
-  double nut_travel_min_m = -0.080;       ///< semi-active: screw stroke (ASSUMPTION, D-CONFIG-10)
+  double nut_travel_min_m = -0.080;  ///< semi-active: screw stroke (ASSUMPTION, D-CONFIG-10)
   double nut_travel_max_m = 0.060;
   double max_spring_extension_m = 0.050;  ///< semi-active: spring group (ASSUMPTION)
   bool operator==(const HardLimits&) const = default;
@@ -105,8 +105,8 @@ struct DeviceConfig {
   // Semi-active only:
   std::optional<PataRecord> pata;
   std::optional<MechanismRecord> mechanism;
-  std::string levels_model;     ///< the torque model that computed levels
-  std::vector<Level> levels;    ///< levels 1..3 (free mode is in free_mode)
+  std::string levels_model;   ///< the torque model that computed levels
+  std::vector<Level> levels;  ///< levels 1..3 (free mode is in free_mode)
   std::optional<Level> free_mode;
   std::optional<ControllerGains> controller;
   // Passive only:

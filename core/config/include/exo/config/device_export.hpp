@@ -19,13 +19,13 @@
 
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/config/build_config.hpp"
-#include "exo/config/diff.hpp"
-#include "exo/control/controller_settings.hpp"
 #include "exo/config/config_file.hpp"
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
+#include "exo/config/diff.hpp"
 #include "exo/config/key_files.hpp"
 #include "exo/config/level_table.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/torque/preset.hpp"
 
 namespace exo::config {
@@ -33,13 +33,15 @@ namespace exo::config {
 /// What an export starts from. Only the part of `kind` is used.
 struct ExportInputs {
   DeviceKind kind = DeviceKind::SemiActive;
-  SemiActiveInputs semi;       ///< semi-active: identity, gains, limits from the model
-  torque::ParamValues model;   ///< semi-active: the motorised set (SI, params() order)
+  SemiActiveInputs semi;      ///< semi-active: identity, gains, limits from the model
+  torque::ParamValues model;  ///< semi-active: the motorised set (SI, params() order)
   /// Semi-active: the controller the file's controller section carries (the preview's settings;
   /// the studio's project keeps them). An unstable loop is refused (D-STUDIO-CONTROL-1/2).
   control::ControllerSettings controller;
-  PassiveInputs passive;       ///< passive: identity, settings sheet, limits
-  DeviceIdentity& identity() { return kind == DeviceKind::SemiActive ? semi.device : passive.device; }
+  PassiveInputs passive;  ///< passive: identity, settings sheet, limits
+  DeviceIdentity& identity() {
+    return kind == DeviceKind::SemiActive ? semi.device : passive.device;
+  }
   HardLimits& limits() { return kind == DeviceKind::SemiActive ? semi.limits : passive.limits; }
 };
 
@@ -95,7 +97,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
 /// `secret`, writes it to `path` atomically and reads it back as the device does (signature with
 /// the secret's own public key, checksum, validation). Returns the read-back result (ok; sha256,
 /// key_id). std::runtime_error when it cannot be written or does not read back.
-ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config, const SecretKey& secret);
+ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config,
+                           const SecretKey& secret);
 
 /// What exportReplacing did.
 struct ExportOutcome {
@@ -109,7 +112,8 @@ struct ExportOutcome {
 /// (only after validation passed, so a refused export touches nothing) and the outcome lists
 /// what changed by meaning: what an engineer checks before the file goes on the device
 /// (D-STUDIO-CONTROL-5; both front ends).
-ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config, const SecretKey& secret);
+ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config,
+                              const SecretKey& secret);
 
 /// The studio's key pair in `paths`.
 struct StudioKey {

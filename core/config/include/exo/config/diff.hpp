@@ -17,11 +17,11 @@ namespace exo::config {
 struct FieldChange {
   enum class Kind { Changed, Added, Removed };
   Kind kind = Kind::Changed;
-  std::string path;        ///< e.g. "levels[level=2].peak_torque_Nm", "levels[level=3]"
+  std::string path;          ///< e.g. "levels[level=2].peak_torque_Nm", "levels[level=3]"
   nlohmann::json old_value;  ///< SI as stored (null when added)
   nlohmann::json new_value;  ///< SI as stored (null when removed)
-  std::string unit;        ///< SI unit of the field ("" for text)
-  std::string text;        ///< one line for people, in display units: "6.3 -> 6.5 N m (+0.2)"
+  std::string unit;          ///< SI unit of the field ("" for text)
+  std::string text;          ///< one line for people, in display units: "6.3 -> 6.5 N m (+0.2)"
 };
 
 struct ConfigDiff {

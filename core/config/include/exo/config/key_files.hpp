@@ -1,7 +1,8 @@
 #pragma once
 // The studio's signing key pair on disk (docs/decisions.md D-CONFIG-3).
 //   <dir>/device-signing.key  "exostudio-ed25519-secret-key <128 hex>\n", mode 0600
-//   <dir>/device-signing.pub  "exostudio-ed25519-public-key <64 hex>\n", mode 0644 (goes on the device)
+//   <dir>/device-signing.pub  "exostudio-ed25519-public-key <64 hex>\n", mode 0644 (goes on the
+//   device)
 // <dir> defaults to $XDG_CONFIG_HOME/exostudio, else ~/.config/exostudio (created with mode 0700).
 
 #include <optional>

@@ -32,20 +32,20 @@ struct Drive {
 /// One row: a mode-switch position (0 = free, 1 low, 2 medium, 3 high).
 struct Level {
   int level = 0;
-  std::string name;                     ///< "free", "low", "medium", "high"
-  double peak_torque_Nm = 0.0;          ///< assist torque at the PATA (N m); 0 in free mode
-  double nut_travel_m = 0.0;            ///< nut position from the encoder's zero (m)
-  double spring_extension_m = 0.0;      ///< spring group extension (m); <= 0 = wire slack
-  double spindle_angle_rad = 0.0;       ///< spindle angle from the zero, 2 pi x_n / p (rad)
-  std::int64_t motor_target_counts = 0; ///< motor position command (encoder counts)
+  std::string name;                      ///< "free", "low", "medium", "high"
+  double peak_torque_Nm = 0.0;           ///< assist torque at the PATA (N m); 0 in free mode
+  double nut_travel_m = 0.0;             ///< nut position from the encoder's zero (m)
+  double spring_extension_m = 0.0;       ///< spring group extension (m); <= 0 = wire slack
+  double spindle_angle_rad = 0.0;        ///< spindle angle from the zero, 2 pi x_n / p (rad)
+  std::int64_t motor_target_counts = 0;  ///< motor position command (encoder counts)
   bool operator==(const Level&) const = default;
 };
 
 /// The table for one wearer and one beta. levels[0] is free mode, then levels 1..3.
 struct DeviceLevelTable {
-  std::string model;            ///< which torque model made it (a mechanism id: "motorised")
-  double beta_rad = 0.0;        ///< rail angle the table was computed for (rad)
-  double pata_rad = 0.0;        ///< peak assistive torque angle at that beta (rad)
+  std::string model;      ///< which torque model made it (a mechanism id: "motorised")
+  double beta_rad = 0.0;  ///< rail angle the table was computed for (rad)
+  double pata_rad = 0.0;  ///< peak assistive torque angle at that beta (rad)
   std::vector<Level> levels;
   bool operator==(const DeviceLevelTable&) const = default;
 };

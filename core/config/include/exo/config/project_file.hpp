@@ -12,8 +12,8 @@
 //                   "dexo_m": 0.16, "arm_clearance_m": 0.045}}
 //
 // "task.task_angle_rad" (the shoulder flexion the task is held at) is optional on reading: older
-// files get 120 deg. "mechanism" is optional; its params are checked by the torque layer that applies them.
-// "rom_design" (the shoulder structure of the range-of-motion view, keys from
+// files get 120 deg. "mechanism" is optional; its params are checked by the torque layer that
+// applies them. "rom_design" (the shoulder structure of the range-of-motion view, keys from
 // rom::romDesignParams()) is optional on reading: files from before it get the default design.
 // "controller" (optional, {key: SI value}) holds the controller preview's settings the user
 // changed, keys from control::controllerSettingsFrom's tables; absent keys take the defaults.

@@ -20,8 +20,13 @@ enum class FieldType { Object, Array, Real, Integer, String };
 enum class StringRule { Enum, Semver, Identifier, Hex };
 
 /// Device kinds as a bit mask.
-enum KindMask : unsigned { kSemiActive = 1u, kPassivePulley = 2u, kPassiveSpringCam = 4u,
-                           kPassive = 6u, kAllKinds = 7u };
+enum KindMask : unsigned {
+  kSemiActive = 1u,
+  kPassivePulley = 2u,
+  kPassiveSpringCam = 4u,
+  kPassive = 6u,
+  kAllKinds = 7u
+};
 unsigned kindBit(DeviceKind kind);
 
 struct FieldNode {

@@ -39,7 +39,7 @@ struct Script {
   std::string description;
   ArmTrajectory arm;
   std::vector<SwitchEvent> switches;
-  int initial_mode = 0;   ///< the nut starts at rest at this mode's travel
+  int initial_mode = 0;  ///< the nut starts at rest at this mode's travel
   double duration_s = 0.0;
 };
 

@@ -32,10 +32,10 @@ struct AssistState {
 
 /// Nut travels of the modes for one rod setting, from the mechanism model.
 struct ModeTravels {
-  double slack_limit_m = 0.0;            ///< the wire is slack at every arm angle at or below this (m)
-  std::array<double, 3> level_m{};       ///< levels 1, 2, 3 (m)
-  std::array<double, 3> peak_torque_Nm{};///< peak of each level's torque curve (N m)
-  double pata_rad = 0.0;                 ///< angle of level 1's peak (rad)
+  double slack_limit_m = 0.0;       ///< the wire is slack at every arm angle at or below this (m)
+  std::array<double, 3> level_m{};  ///< levels 1, 2, 3 (m)
+  std::array<double, 3> peak_torque_Nm{};  ///< peak of each level's torque curve (N m)
+  double pata_rad = 0.0;                   ///< angle of level 1's peak (rad)
 };
 
 class AssistModel {

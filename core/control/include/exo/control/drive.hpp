@@ -34,24 +34,25 @@
 namespace exo::control {
 
 struct DriveParams {
-  double bus_voltage_V = 24.0;           ///< battery / driver supply (seed 002: 24 V)
-  double max_duty = 0.9;                 ///< usable fraction of the supply at the winding (assumption)
-  double max_current_A = 1.5;            ///< driver current limit (seed 002: EPOS4 Compact 24/1.5)
-  double resistance_ohm = 29.4;          ///< terminal resistance (datasheet, from memory)
+  double bus_voltage_V = 24.0;   ///< battery / driver supply (seed 002: 24 V)
+  double max_duty = 0.9;         ///< usable fraction of the supply at the winding (assumption)
+  double max_current_A = 1.5;    ///< driver current limit (seed 002: EPOS4 Compact 24/1.5)
+  double resistance_ohm = 29.4;  ///< terminal resistance (datasheet, from memory)
   double torque_constant_Nm_per_A = 0.0206;  ///< k_t = k_e (datasheet, from memory)
-  double rotor_inertia_kgm2 = 1.03e-7;   ///< motor rotor (datasheet, from memory: 1.03 g cm^2)
-  double gear_inertia_kgm2 = 0.05e-7;    ///< gearhead at its input (assumption)
-  double motor_friction_Nm = 0.24e-3;    ///< c_m, half the no-load torque (from memory + assumption)
-  double motor_viscous_Nms = 2.1e-7;     ///< b_m, the other half at no-load speed (same)
-  double friction_smoothing_rad_s = 0.5; ///< omega_e of the smoothed sign (assumption)
-  double gear_efficiency = 0.65;         ///< 4 stages at 0.9 each (datasheet, from memory)
-  double screw_efficiency = 0.9;         ///< ball screw (assumption)
-  double wire_efficiency = 0.81;         ///< nut to spring group (seed 002: 81 +- 4 %)
-  double transmission_friction_Nm = 0.05e-3;  ///< c_t, unloaded gear and nut friction at the motor (assumption)
-  double driver_efficiency = 0.92;       ///< battery to winding (assumption)
-  double standby_power_W = 0.0;          ///< driver logic draw; 0 = motor power only, as seed 002 counts
+  double rotor_inertia_kgm2 = 1.03e-7;       ///< motor rotor (datasheet, from memory: 1.03 g cm^2)
+  double gear_inertia_kgm2 = 0.05e-7;        ///< gearhead at its input (assumption)
+  double motor_friction_Nm = 0.24e-3;  ///< c_m, half the no-load torque (from memory + assumption)
+  double motor_viscous_Nms = 2.1e-7;   ///< b_m, the other half at no-load speed (same)
+  double friction_smoothing_rad_s = 0.5;  ///< omega_e of the smoothed sign (assumption)
+  double gear_efficiency = 0.65;          ///< 4 stages at 0.9 each (datasheet, from memory)
+  double screw_efficiency = 0.9;          ///< ball screw (assumption)
+  double wire_efficiency = 0.81;          ///< nut to spring group (seed 002: 81 +- 4 %)
+  double transmission_friction_Nm =
+      0.05e-3;  ///< c_t, unloaded gear and nut friction at the motor (assumption)
+  double driver_efficiency = 0.92;  ///< battery to winding (assumption)
+  double standby_power_W = 0.0;     ///< driver logic draw; 0 = motor power only, as seed 002 counts
   double battery_energy_J = 81.6 * 3600.0;  ///< pack energy (seed 002: 81.6 Wh)
-  double motors = 2.0;                   ///< motors on the pack (seed 002: two)
+  double motors = 2.0;                      ///< motors on the pack (seed 002: two)
 };
 
 /// Metadata of every DriveParams field, in declaration order (keys = field names).
@@ -82,20 +83,20 @@ struct DriveState {
 
 /// Running energy integrals (J) since the start of the run.
 struct EnergyLedger {
-  double battery_J = 0.0;          ///< drawn from the pack
-  double electrical_J = 0.0;       ///< delivered to the winding terminals (may fall when regenerating)
-  double copper_J = 0.0;           ///< R i^2
-  double motor_friction_J = 0.0;   ///< tau_motor omega
-  double transmission_J = 0.0;     ///< tau_trans omega (gear, screw, wire)
-  double driver_J = 0.0;           ///< P_bat - P_el (driver loss, dumped regeneration, standby)
-  double wire_work_J = 0.0;        ///< integral of F_s dx_n
+  double battery_J = 0.0;     ///< drawn from the pack
+  double electrical_J = 0.0;  ///< delivered to the winding terminals (may fall when regenerating)
+  double copper_J = 0.0;      ///< R i^2
+  double motor_friction_J = 0.0;  ///< tau_motor omega
+  double transmission_J = 0.0;    ///< tau_trans omega (gear, screw, wire)
+  double driver_J = 0.0;          ///< P_bat - P_el (driver loss, dumped regeneration, standby)
+  double wire_work_J = 0.0;       ///< integral of F_s dx_n
 };
 
 /// Everything the plant needs besides its state: the mechanism and its setting.
 struct PlantContext {
   const DriveParams* drive = nullptr;
   const AssistModel* mechanism = nullptr;
-  double beta_rad = 0.0;   ///< rod setting held by the ratchet
+  double beta_rad = 0.0;       ///< rod setting held by the ratchet
   double theta_arm_rad = 0.0;  ///< shoulder angle (held over the step)
 };
 

@@ -32,14 +32,14 @@
 namespace exo::control {
 
 struct ModeParams {
-  double window_s = 1.0;                    ///< capture window (seed 002: 1 s)
+  double window_s = 1.0;                        ///< capture window (seed 002: 1 s)
   double max_spread_rad = 0.17453292519943295;  ///< capture spread limit (seed 002: 10 deg)
-  double free_slack_m = 1e-3;               ///< free mode: nut this far below the slack limit (assumption)
-  double nut_min_m = -80e-3;                ///< spindle stroke, lower end (assumption)
-  double nut_max_m = 50e-3;                 ///< spindle stroke, upper end (assumption)
-  double command_latency_s = 0.074;         ///< switch to motor command (seed 002 measured 74 ms)
-  double arm_sample_Hz = 100.0;             ///< joint encoder read rate (assumption)
-  double arm_encoder_counts = 4096.0;       ///< joint encoder counts per turn (seed 002: 1024 P/R, x4)
+  double free_slack_m = 1e-3;        ///< free mode: nut this far below the slack limit (assumption)
+  double nut_min_m = -80e-3;         ///< spindle stroke, lower end (assumption)
+  double nut_max_m = 50e-3;          ///< spindle stroke, upper end (assumption)
+  double command_latency_s = 0.074;  ///< switch to motor command (seed 002 measured 74 ms)
+  double arm_sample_Hz = 100.0;      ///< joint encoder read rate (assumption)
+  double arm_encoder_counts = 4096.0;  ///< joint encoder counts per turn (seed 002: 1024 P/R, x4)
 };
 
 const std::vector<ParamMeta>& modeParams();
@@ -52,17 +52,17 @@ std::vector<double> modeParamValues(const ModeParams& p);
 struct ModeTravelTable {
   double beta_rad = 0.0;
   double pata_rad = 0.0;
-  double taut_m = 0.0;                 ///< slack limit: above this the wire is taut at some angle
-  double free_m = 0.0;                 ///< free-mode travel
-  std::array<double, 3> travel_m{};    ///< levels 1, 2, 3
-  std::array<double, 3> torque_Nm{};   ///< peak torque of each level
+  double taut_m = 0.0;                ///< slack limit: above this the wire is taut at some angle
+  double free_m = 0.0;                ///< free-mode travel
+  std::array<double, 3> travel_m{};   ///< levels 1, 2, 3
+  std::array<double, 3> torque_Nm{};  ///< peak torque of each level
 };
 
 /// The table for rod setting beta from the mechanism's mode travels. InputError when the low
 /// level lies outside the stroke; levels 2 and 3 beyond the stroke are clamped to it and noted
 /// in `warnings` (when given).
 ModeTravelTable calcModeTravelTable(const AssistModel& m, const ModeParams& p, double beta_rad,
-                          std::vector<std::string>* warnings = nullptr);
+                                    std::vector<std::string>* warnings = nullptr);
 
 /// True for -1, 0, 1, 2, 3.
 bool isValidMode(int mode);

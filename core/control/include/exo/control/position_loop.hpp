@@ -37,11 +37,12 @@ struct LoopParams {
   double kv_A_s_per_rad = 0.0;          ///< velocity feed-forward
   double ka_A_s2_per_rad = 0.0;         ///< acceleration feed-forward
   double derivative_cutoff_Hz = 500.0;  ///< first-order filter on the derivative (assumption)
-  double max_velocity_rad_s = 8000.0 * 2.0 * 3.141592653589793 / 60.0;  ///< move speed (assumption: 8000 rpm)
-  double max_acceleration_rad_s2 = 20000.0;  ///< move acceleration (assumption)
-  double settle_band_counts = 10.0;     ///< |error| counted as on target (assumption)
-  double settle_hold_s = 0.05;          ///< time inside the band to count as settled (assumption)
-  double settle_timeout_s = 1.0;        ///< after the move, not settled by then = loop failure
+  double max_velocity_rad_s =
+      8000.0 * 2.0 * 3.141592653589793 / 60.0;  ///< move speed (assumption: 8000 rpm)
+  double max_acceleration_rad_s2 = 20000.0;     ///< move acceleration (assumption)
+  double settle_band_counts = 10.0;             ///< |error| counted as on target (assumption)
+  double settle_hold_s = 0.05;    ///< time inside the band to count as settled (assumption)
+  double settle_timeout_s = 1.0;  ///< after the move, not settled by then = loop failure
 };
 
 /// PID gains from pole placement (triple pole at -2 pi bandwidth_Hz) and plant-inverse
@@ -76,10 +77,10 @@ class PositionController {
 };
 
 struct StabilityReport {
-  double spectral_radius = 0.0;               ///< largest |pole| of the sampled closed loop
-  bool stable = false;                        ///< spectral_radius < 1
-  std::vector<std::complex<double>> poles;    ///< closed-loop poles (z-plane)
-  std::string summary;                        ///< one line for reports
+  double spectral_radius = 0.0;             ///< largest |pole| of the sampled closed loop
+  bool stable = false;                      ///< spectral_radius < 1
+  std::vector<std::complex<double>> poles;  ///< closed-loop poles (z-plane)
+  std::string summary;                      ///< one line for reports
 };
 
 StabilityReport calcLoopStability(const DriveParams& drive, const LoopParams& loop);

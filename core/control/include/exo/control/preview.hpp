@@ -25,16 +25,16 @@
 namespace exo::control {
 
 struct PreviewInputs {
-  Wearer wearer = makeWearer({});         ///< must be the wearer the mechanism was built for
+  Wearer wearer = makeWearer({});  ///< must be the wearer the mechanism was built for
   DriveParams drive;
   LoopParams loop = defaultLoopParams();
   ModeParams modes;
   const AssistModel* mechanism = nullptr;  ///< required (e.g. makeDefaultAssistModel(wearer, dirs))
   ArmTrajectory arm;
-  std::vector<SwitchEvent> switches;       ///< any order; sorted by time
-  int initial_mode = 0;                    ///< 0..3: the nut starts at rest there
-  double duration_s = 0.0;                 ///< 0 = the trajectory's duration
-  double output_Hz = 50.0;                 ///< time-series rate
+  std::vector<SwitchEvent> switches;  ///< any order; sorted by time
+  int initial_mode = 0;               ///< 0..3: the nut starts at rest there
+  double duration_s = 0.0;            ///< 0 = the trajectory's duration
+  double output_Hz = 50.0;            ///< time-series rate
 };
 
 /// One row per output sample (SI; angles in rad).
@@ -46,18 +46,19 @@ struct PreviewSeries {
 };
 
 struct Transition {
-  std::string kind;         ///< "switch" or "pata_rod" (the move after a capture)
+  std::string kind;  ///< "switch" or "pata_rod" (the move after a capture)
   int from_mode = 0, to_mode = 0;
-  double start_s = 0.0;     ///< switch press (or capture) time
-  double command_s = 0.0;   ///< when the target reached the position loop
+  double start_s = 0.0;             ///< switch press (or capture) time
+  double command_s = 0.0;           ///< when the target reached the position loop
   double from_m = 0.0, to_m = 0.0;  ///< nut target before and after (m)
-  double profile_s = 0.0;   ///< planned move duration (s)
+  double profile_s = 0.0;           ///< planned move duration (s)
   bool reached = false;
-  std::string ended;        ///< "reached", "superseded" (a new target came first), "run ended", "loop failure"
-  double reached_s = 0.0;   ///< when it settled
-  double duration_s = 0.0;  ///< reached_s - start_s (0 unless reached)
+  std::string
+      ended;  ///< "reached", "superseded" (a new target came first), "run ended", "loop failure"
+  double reached_s = 0.0;         ///< when it settled
+  double duration_s = 0.0;        ///< reached_s - start_s (0 unless reached)
   double settled_travel_m = 0.0;  ///< nut travel when it settled
-  double energy_J = 0.0;    ///< battery energy over [start, reached]
+  double energy_J = 0.0;          ///< battery energy over [start, reached]
   double mean_power_W = 0.0;
   double peak_current_A = 0.0;
 };
@@ -71,20 +72,21 @@ struct LoopFailure {
 struct PreviewResult {
   PreviewSeries series;
   std::vector<Transition> transitions;
-  double target_torque_Nm = 0.0;       ///< low level tau_d
+  double target_torque_Nm = 0.0;  ///< low level tau_d
   std::optional<double> captured_pata_rad;
   std::optional<double> capture_time_s;
-  ModeTravelTable levels;                   ///< for the rod setting at the end of the run
-  std::optional<ModeTravelTable> task_levels;  ///< for the rod setting when the ratchet last latched
-  StabilityReport stability;           ///< linearised sampled loop
-  LoopFailure loop_failure;            ///< from the simulation (divergence / no settling)
+  ModeTravelTable levels;  ///< for the rod setting at the end of the run
+  std::optional<ModeTravelTable>
+      task_levels;            ///< for the rod setting when the ratchet last latched
+  StabilityReport stability;  ///< linearised sampled loop
+  LoopFailure loop_failure;   ///< from the simulation (divergence / no settling)
   EnergyLedger energy;
-  double kinetic_J = 0.0;              ///< rotor kinetic energy at the end
-  double balance_residual_J = 0.0;     ///< battery - (losses + dKE + wire work)
+  double kinetic_J = 0.0;           ///< rotor kinetic energy at the end
+  double balance_residual_J = 0.0;  ///< battery - (losses + dKE + wire work)
   double peak_current_A = 0.0;
   double duration_s = 0.0;
-  double mean_battery_W = 0.0;         ///< per motor over the run
-  double battery_life_h = 0.0;         ///< pack / (motors x mean_battery_W), the run repeated
+  double mean_battery_W = 0.0;  ///< per motor over the run
+  double battery_life_h = 0.0;  ///< pack / (motors x mean_battery_W), the run repeated
   std::vector<std::string> log, warnings;
 };
 
@@ -93,14 +95,15 @@ PreviewResult runPreview(const PreviewInputs& in);
 
 /// Figures beside seed 002 (SPEC 4.3).
 struct PaperComparison {
-  int level_steps = 0;                  ///< settled level-up transitions 1->2, 2->3
-  double mean_step_m = 0.0;             ///< settled nut travel change per level step (paper: 6 mm)
-  double max_step_error_m = 0.0;        ///< worst |step - 6 mm| (torque::kLevelStep_m)
-  double mean_step_time_s = 0.0;        ///< press to settled (paper's 74 ms is the command latency only)
+  int level_steps = 0;            ///< settled level-up transitions 1->2, 2->3
+  double mean_step_m = 0.0;       ///< settled nut travel change per level step (paper: 6 mm)
+  double max_step_error_m = 0.0;  ///< worst |step - 6 mm| (torque::kLevelStep_m)
+  double mean_step_time_s = 0.0;  ///< press to settled (paper's 74 ms is the command latency only)
   double mean_step_energy_J = 0.0;
-  double mean_step_power_W = 0.0;       ///< paper: 1.2 W during a level transition
-  double latency_s = 0.0;               ///< modelled command latency (paper: 73.72 +- 36.68 ms)
-  double paper_style_life_h = 0.0;      ///< pack / (motors x mean_step_power_W), as the paper does (34 h)
+  double mean_step_power_W = 0.0;  ///< paper: 1.2 W during a level transition
+  double latency_s = 0.0;          ///< modelled command latency (paper: 73.72 +- 36.68 ms)
+  double paper_style_life_h =
+      0.0;  ///< pack / (motors x mean_step_power_W), as the paper does (34 h)
 };
 PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r);
 

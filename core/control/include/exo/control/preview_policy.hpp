@@ -12,11 +12,11 @@ namespace exo::control {
 
 /// Seed 002's figures (SPEC 4.3), SI.
 struct Seed002Figures {
-  double response_s = 0.07372;      ///< mode-switch response, 73.72 +- 36.68 ms
+  double response_s = 0.07372;  ///< mode-switch response, 73.72 +- 36.68 ms
   double response_sd_s = 0.03668;
-  double step_power_W = 1.2;        ///< per level transition
-  double battery_life_h = 34.0;     ///< 81.6 Wh, two motors
-  double step_m = 5.968e-3;         ///< measured nut step for a 6 mm command
+  double step_power_W = 1.2;     ///< per level transition
+  double battery_life_h = 34.0;  ///< 81.6 Wh, two motors
+  double step_m = 5.968e-3;      ///< measured nut step for a 6 mm command
   double step_sd_m = 0.262e-3;
 };
 const Seed002Figures& seed002Figures();

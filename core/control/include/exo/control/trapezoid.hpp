@@ -26,7 +26,8 @@ class TrapezoidProfile {
   explicit TrapezoidProfile(double position = 0.0);
   /// From (x0, v0) at time t0 to rest at x1. |v0| above max_velocity is clamped to it.
   /// InputError unless the limits are finite and positive.
-  static TrapezoidProfile plan(double t0_s, double x0, double v0, double x1, const MotionLimits& lim);
+  static TrapezoidProfile plan(double t0_s, double x0, double v0, double x1,
+                               const MotionLimits& lim);
 
   ProfileSample at(double t_s) const;
   double startTime() const { return t0_; }

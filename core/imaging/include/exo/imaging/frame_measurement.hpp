@@ -36,7 +36,8 @@ Vec2 calcMarkerAxis(const MarkerQuad& quad, const Mat2& rectify = {});
 Mat2 calcRectification(const std::vector<MarkerQuad>& quads);
 
 /// A projective map of the image plane that sends the line 1 + l . (p - centre) / scale = 0
-/// (the plane's vanishing line) to infinity: p -> centre + (p - centre) / (1 + l . (p - centre) / scale).
+/// (the plane's vanishing line) to infinity: p -> centre + (p - centre) / (1 + l . (p - centre) /
+/// scale).
 struct VanishingLineMap {
   Vec2 centre{0.0, 0.0};  ///< px
   double scale = 1000.0;  ///< px
@@ -56,9 +57,9 @@ double calcMarkerSide(const MarkerQuad& quad);
 
 struct FrameMeasurement {
   std::array<std::optional<MarkerQuad>, kMarkedSegmentCount> markers;  ///< per MarkedSegment
-  std::vector<int> other_ids;           ///< detected ids of the dictionary used by no segment
-  std::optional<double> shoulder_rad;   ///< needs the trunk and upper-arm markers
-  std::optional<double> elbow_rad;      ///< needs the upper-arm and forearm markers
+  std::vector<int> other_ids;          ///< detected ids of the dictionary used by no segment
+  std::optional<double> shoulder_rad;  ///< needs the trunk and upper-arm markers
+  std::optional<double> elbow_rad;     ///< needs the upper-arm and forearm markers
   /// Segments whose marker was not found, in MarkedSegment order.
   std::vector<MarkedSegment> missing() const;
   bool complete() const { return shoulder_rad && elbow_rad; }
@@ -67,8 +68,8 @@ struct FrameMeasurement {
 /// Picks each segment's marker among `detected` (the largest when an id appears twice) and
 /// measures what it can. `rectify` = true first removes the camera tilt (calcVanishingLineMap,
 /// then calcRectification); false uses the image directions as they are.
-FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected,
-                                  const MarkerSetup& setup, bool rectify = true);
+FrameMeasurement measureFromQuads(const std::vector<MarkerQuad>& detected, const MarkerSetup& setup,
+                                  bool rectify = true);
 
 /// A sentence naming what is missing, e.g. "forearm marker (DICT_4X4_50 id 2) not found;
 /// found: trunk (id 0), upper arm (id 1)". Empty when nothing is missing.

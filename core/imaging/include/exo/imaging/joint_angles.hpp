@@ -33,8 +33,7 @@ struct JointAngles {
 double calcForwardRotation(Vec2 from, Vec2 to, Facing facing);
 
 /// Joint angles from the three distal axes (any length > 0), in MarkedSegment order.
-JointAngles calcJointAngles(Vec2 trunk_axis, Vec2 upper_arm_axis, Vec2 forearm_axis,
-                            Facing facing);
+JointAngles calcJointAngles(Vec2 trunk_axis, Vec2 upper_arm_axis, Vec2 forearm_axis, Facing facing);
 
 /// Wraps an angle (rad) into the shoulder range [-pi/2, 3 pi/2).
 double wrapShoulderAngle(double rad);

@@ -27,7 +27,7 @@ std::string toString(Facing facing);
 Facing parseFacing(std::string_view text);
 
 struct MarkerSetup {
-  std::string dictionary = "DICT_4X4_50";  ///< OpenCV predefined dictionary name
+  std::string dictionary = "DICT_4X4_50";             ///< OpenCV predefined dictionary name
   std::array<int, kMarkedSegmentCount> ids{0, 1, 2};  ///< marker id per MarkedSegment
   Facing facing = Facing::Right;
   int idOf(MarkedSegment s) const { return ids[static_cast<std::size_t>(s)]; }

@@ -23,13 +23,13 @@ struct MarkerSheetSpec {
 /// One marker's place on the page, in metres from the page's top-left corner.
 struct MarkerPlacement {
   int id = 0;
-  double x_m = 0.0;     ///< left edge of the black square
-  double y_m = 0.0;     ///< top edge of the black square
-  std::string label;    ///< e.g. "id 1 - upper arm"
+  double x_m = 0.0;   ///< left edge of the black square
+  double y_m = 0.0;   ///< top edge of the black square
+  std::string label;  ///< e.g. "id 1 - upper arm"
 };
 
 struct MarkerSheetLayout {
-  double page_width_m = 0.210;   ///< A4
+  double page_width_m = 0.210;  ///< A4
   double page_height_m = 0.297;
   double marker_m = 0.05;
   std::vector<MarkerPlacement> markers;

@@ -50,18 +50,18 @@ struct PhotoMeasurement {
 PhotoMeasurement measurePhoto(const std::string& path, const MeasureOptions& options);
 
 struct VideoMeasurement {
-  double fps = 0.0;               ///< frames per second used for the frame times
+  double fps = 0.0;  ///< frames per second used for the frame times
   int width_px = 0;
   int height_px = 0;
-  std::vector<double> time_s;     ///< per frame read: index / fps (s)
+  std::vector<double> time_s;                       ///< per frame read: index / fps (s)
   std::vector<std::optional<double>> shoulder_rad;  ///< per frame; empty = not measured
   std::vector<std::optional<double>> elbow_rad;     ///< per frame; empty = not measured
   std::array<std::size_t, kMarkedSegmentCount> frames_missing{};  ///< frames without that marker
-  AngleTrace shoulder;            ///< the measured shoulder samples
-  AngleTrace elbow;               ///< the measured elbow samples
-  TraceMaximum shoulder_max;      ///< range of motion: maximum shoulder flexion
+  AngleTrace shoulder;                                            ///< the measured shoulder samples
+  AngleTrace elbow;                                               ///< the measured elbow samples
+  TraceMaximum shoulder_max;              ///< range of motion: maximum shoulder flexion
   std::optional<TraceMaximum> elbow_max;  ///< empty when the elbow was never measured
-  std::optional<HeldWindow> held; ///< first held 1 s window of the shoulder trace: task angle
+  std::optional<HeldWindow> held;  ///< first held 1 s window of the shoulder trace: task angle
 };
 
 /// Measures every frame of a video. InputError (field "file") when unreadable or without

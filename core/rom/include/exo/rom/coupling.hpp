@@ -15,7 +15,7 @@ enum class RomCell : std::uint8_t {
   Free = 0,                ///< the exoskeleton follows within its joint limits, arm clear
   ExoHorizontalLimit = 1,  ///< the needed theta_h,exo is outside the horizontal joint's stops
   ExoSagittalLimit = 2,    ///< the needed theta_s,exo is outside the sagittal joint's stops
-  ArmHitsJoint = 3,        ///< the upper arm comes closer than the clearance to the horizontal joint
+  ArmHitsJoint = 3,  ///< the upper arm comes closer than the clearance to the horizontal joint
 };
 
 /// Machine name: "free", "exo_horizontal_limit", "exo_sagittal_limit", "arm_hits_joint".

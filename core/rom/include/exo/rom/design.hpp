@@ -45,7 +45,8 @@ void checkRomDesign(const RomDesign& design);
 struct ExoJointLimits {
   double h_min_rad = degToRad(-90.0);  ///< horizontal F/E joint, lower stop (rad)
   double h_max_rad = degToRad(90.0);   ///< horizontal F/E joint, upper stop (rad)
-  double s_min_rad = degToRad(-45.0);  ///< sagittal F/E joint, lower stop (rad), negative = extension
+  double s_min_rad =
+      degToRad(-45.0);  ///< sagittal F/E joint, lower stop (rad), negative = extension
   double s_max_rad = degToRad(170.0);  ///< sagittal F/E joint, upper stop (rad): seed 001's
                                        ///< theta_s,exo maximum, the 170 deg safety limit
   bool operator==(const ExoJointLimits&) const = default;

@@ -15,12 +15,12 @@ struct RangeEnd {
 };
 
 struct RomRanges {
-  bool valid = false;      ///< the arm forward and horizontal is free (otherwise all ends are 0)
-  RangeEnd sagittal_max;   ///< highest elevation in the sagittal plane (may pass pi: backwards);
-                           ///< scanned up to 270 deg
-  RangeEnd sagittal_min;   ///< lowest elevation; negative = extension; scanned down to -90 deg
-  RangeEnd horizontal_max; ///< outward theta_h with theta_s = 90 deg; scanned up to 180 deg
-  RangeEnd horizontal_min; ///< inward (negative) theta_h with theta_s = 90 deg; down to -180 deg
+  bool valid = false;       ///< the arm forward and horizontal is free (otherwise all ends are 0)
+  RangeEnd sagittal_max;    ///< highest elevation in the sagittal plane (may pass pi: backwards);
+                            ///< scanned up to 270 deg
+  RangeEnd sagittal_min;    ///< lowest elevation; negative = extension; scanned down to -90 deg
+  RangeEnd horizontal_max;  ///< outward theta_h with theta_s = 90 deg; scanned up to 180 deg
+  RangeEnd horizontal_min;  ///< inward (negative) theta_h with theta_s = 90 deg; down to -180 deg
   double horizontalRange() const { return horizontal_max.angle_rad - horizontal_min.angle_rad; }
   double sagittalRange() const { return sagittal_max.angle_rad - sagittal_min.angle_rad; }
 };

@@ -19,10 +19,10 @@ struct MeasuredRom {
 
 /// A published table of measured ROM.
 struct MeasuredRomTable {
-  std::string id;        ///< "hit_pose_2025" or "bowden_cable_2023"
-  std::string device;    ///< the device worn
-  std::string source;    ///< citation with the table number
-  std::string method;    ///< who was measured, how
+  std::string id;      ///< "hit_pose_2025" or "bowden_cable_2023"
+  std::string device;  ///< the device worn
+  std::string source;  ///< citation with the table number
+  std::string method;  ///< who was measured, how
   std::vector<MeasuredRom> rows;
 };
 

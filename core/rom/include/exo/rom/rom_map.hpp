@@ -29,17 +29,17 @@ RomGrid makeRomGrid(double step_rad);
 /// The map for one design. Cells are stored theta_h-major: index ih * countS() + is.
 struct RomMap {
   RomGrid grid;
-  std::vector<double> h_rad;            ///< theta_h,user samples (rad)
-  std::vector<double> s_rad;            ///< theta_s,user samples (rad)
-  std::vector<RomCell> cells;           ///< outcome per pose
-  std::vector<double> exo_h_rad;        ///< theta_h,exo that follows each pose (rad)
-  std::vector<double> exo_s_rad;        ///< theta_s,exo that follows each pose (rad)
-  std::vector<double> slip_m;           ///< sleeve slide along the arm per pose (m)
-  std::vector<double> envelope_s_rad;   ///< per theta_h: highest theta_s of the free run that
-                                        ///< starts at the lowest free pose (rad)
+  std::vector<double> h_rad;                 ///< theta_h,user samples (rad)
+  std::vector<double> s_rad;                 ///< theta_s,user samples (rad)
+  std::vector<RomCell> cells;                ///< outcome per pose
+  std::vector<double> exo_h_rad;             ///< theta_h,exo that follows each pose (rad)
+  std::vector<double> exo_s_rad;             ///< theta_s,exo that follows each pose (rad)
+  std::vector<double> slip_m;                ///< sleeve slide along the arm per pose (m)
+  std::vector<double> envelope_s_rad;        ///< per theta_h: highest theta_s of the free run that
+                                             ///< starts at the lowest free pose (rad)
   std::vector<std::uint8_t> envelope_valid;  ///< per theta_h: 1 when the column has a free pose
-  double free_fraction = 0;             ///< free cells / all cells
-  double max_abs_slip_free_m = 0;       ///< largest |slip| over the free cells (m)
+  double free_fraction = 0;                  ///< free cells / all cells
+  double max_abs_slip_free_m = 0;            ///< largest |slip| over the free cells (m)
 
   std::size_t index(int ih, int is) const;
   RomCell at(int ih, int is) const { return cells[index(ih, is)]; }

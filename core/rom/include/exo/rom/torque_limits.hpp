@@ -24,7 +24,7 @@ struct ZeroTorqueZone {
   double exo_to_rad = 0.0;       ///< last sample's theta_s,exo (rad)
   double wearer_from_rad = 0.0;  ///< the wearer's elevation there (rad)
   double wearer_to_rad = 0.0;
-  std::string kind = "zero";     ///< "zero", or "negative" (the generator pulls the arm down)
+  std::string kind = "zero";  ///< "zero", or "negative" (the generator pulls the arm down)
 };
 
 /// The interval [exo_from, exo_to] of theta_s,exo (rad) seen from the wearer. The studio maps

@@ -24,10 +24,10 @@ MeasuredCurve readMeasuredCurve(const std::string& path);
 
 struct MeasuredComparison {
   std::size_t points = 0;
-  double rms_Nm = 0.0;       ///< RMS of model - measured over the points
-  double max_abs_Nm = 0.0;   ///< largest |model - measured|
-  double max_at_rad = 0.0;   ///< where it occurs
-  double pata_rad = 0.0;     ///< the model's PATA
+  double rms_Nm = 0.0;      ///< RMS of model - measured over the points
+  double max_abs_Nm = 0.0;  ///< largest |model - measured|
+  double max_at_rad = 0.0;  ///< where it occurs
+  double pata_rad = 0.0;    ///< the model's PATA
   double model_peak_Nm = 0.0;
   /// Measured torque at the model's PATA (linear interpolation between the nearest measured
   /// angles on either side; empty when the PATA lies outside the measured range) and the error

@@ -42,6 +42,7 @@ struct WearerWarning {
 
 /// The warnings about `spec` for the device built on `mechanism_id` (empty: none). The one
 /// source the studio's wearer panel, its summary and the CLI ask.
-std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec, const std::string& mechanism_id);
+std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec,
+                                              const std::string& mechanism_id);
 
 }  // namespace exo::torque

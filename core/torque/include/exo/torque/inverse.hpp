@@ -37,9 +37,9 @@ struct FitResult {
   LsqStatus status = LsqStatus::Stalled;
   int iterations = 0;
   int evaluations = 0;
-  double rms_Nm = 0.0;            ///< over the target points (0 when there are none)
+  double rms_Nm = 0.0;  ///< over the target points (0 when there are none)
   double max_abs_Nm = 0.0;
-  double cost = 0.0;              ///< 0.5 |weighted residual|^2, features included
+  double cost = 0.0;  ///< 0.5 |weighted residual|^2, features included
 };
 
 /// Throws InputError for an unknown key, an invalid start, a target with mismatched columns,
@@ -50,23 +50,23 @@ FitResult fitParams(const Mechanism& mech, const ParamValues& start,
 
 /// Result of a 1-D solve.
 struct Solve1DResult {
-  ParamValues params;        ///< start with the parameter set to the solution
-  double value_si = 0.0;     ///< the parameter's solution (SI)
-  double achieved = 0.0;     ///< peak (N m) or PATA (rad) achieved
+  ParamValues params;     ///< start with the parameter set to the solution
+  double value_si = 0.0;  ///< the parameter's solution (SI)
+  double achieved = 0.0;  ///< peak (N m) or PATA (rad) achieved
   bool converged = false;
-  std::string message;       ///< why not, naming the reachable range
+  std::string message;  ///< why not, naming the reachable range
 };
 
 /// Sets parameter `key` so that the peak torque equals `target_Nm`, searching its metadata range
 /// (or [lo, hi] when given): 33 samples, then bisection with the Illinois rule on the bracket
 /// nearest the start value, to 1e-9 N m or 1e-12 of the range.
-Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start,
-                           const std::string& key, double target_Nm,
+Solve1DResult solveForPeak(const Mechanism& mech, const ParamValues& start, const std::string& key,
+                           double target_Nm,
                            std::optional<std::pair<double, double>> range = std::nullopt);
 
 /// Same for the PATA (rad), to 1e-9 rad.
-Solve1DResult solveForPata(const Mechanism& mech, const ParamValues& start,
-                           const std::string& key, double target_rad,
+Solve1DResult solveForPata(const Mechanism& mech, const ParamValues& start, const std::string& key,
+                           double target_rad,
                            std::optional<std::pair<double, double>> range = std::nullopt);
 
 }  // namespace exo::torque

@@ -37,7 +37,7 @@ struct LsqOptions {
 struct LsqResult {
   Eigen::VectorXd x;
   Eigen::VectorXd residual;
-  double cost = 0.0;            ///< 0.5 |r|^2 at x
+  double cost = 0.0;  ///< 0.5 |r|^2 at x
   int iterations = 0;
   int evaluations = 0;
   LsqStatus status = LsqStatus::Stalled;

@@ -73,8 +73,7 @@ double getParam(const Mechanism& mech, const ParamValues& p, const std::string& 
 
 /// `p` with parameter `key` set to `value_si`, checked by checkParam (InputError naming the
 /// key, the value and the range in display units).
-ParamValues setParam(const Mechanism& mech, ParamValues p, const std::string& key,
-                     double value_si);
+ParamValues setParam(const Mechanism& mech, ParamValues p, const std::string& key, double value_si);
 
 /// The mechanism with this id ("spring_cam", "pulley", "motorised"); throws InputError otherwise.
 std::unique_ptr<Mechanism> makeMechanism(const std::string& id);

@@ -12,10 +12,10 @@ namespace exo::torque {
 
 /// What is written in the drawing's caption besides the geometry.
 struct SvgCaption {
-  std::string title;          ///< e.g. the preset's name
-  double torque_Nm = 0.0;     ///< tau at this angle
-  double extension_m = 0.0;   ///< spring extension dL at this angle
-  bool show_values = false;   ///< print torque and extension
+  std::string title;         ///< e.g. the preset's name
+  double torque_Nm = 0.0;    ///< tau at this angle
+  double extension_m = 0.0;  ///< spring extension dL at this angle
+  bool show_values = false;  ///< print torque and extension
 };
 
 /// The SVG document (UTF-8 text) of geometry `g` at flexion `theta_rad`. Throws

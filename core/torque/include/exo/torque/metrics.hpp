@@ -76,10 +76,10 @@ std::vector<std::optional<double>> calcAssistFraction(const Curve& curve,
 /// d peak / d p and d PATA / d p for one parameter, per SI unit of the parameter.
 struct Sensitivity {
   std::string key;
-  double step_si = 0.0;               ///< finite-difference step used
-  bool central = true;                ///< false: one-sided (the parameter sits at a bound)
-  std::optional<double> dpeak_Nm;     ///< N m per SI unit; empty when no valid neighbour
-  std::optional<double> dpata_rad;    ///< rad per SI unit
+  double step_si = 0.0;             ///< finite-difference step used
+  bool central = true;              ///< false: one-sided (the parameter sits at a bound)
+  std::optional<double> dpeak_Nm;   ///< N m per SI unit; empty when no valid neighbour
+  std::optional<double> dpata_rad;  ///< rad per SI unit
 };
 
 /// Central differences with step 1e-4 of each parameter's metadata range (one-sided at a bound

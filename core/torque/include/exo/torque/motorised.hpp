@@ -17,28 +17,28 @@
 namespace exo::torque {
 
 /// Drive train of seed 002 (Maxon EC-max 16 + GP 22 S spindle drive + Encoder 16 EASY).
-inline constexpr double kSpindlePitch_m = 0.001;      ///< ball-screw pitch p (m per turn)
-inline constexpr double kGearRatio = 333.0;           ///< motor turns per spindle turn
-inline constexpr int kEncoderLinesPerTurn = 1024;     ///< encoder counts per turn (CPT), 1 channel
-inline constexpr int kQuadrature = 4;                 ///< EPOS4 counts both edges of A and B
-inline constexpr double kLevelStep_m = 0.006;         ///< nut travel between levels (6 mm)
+inline constexpr double kSpindlePitch_m = 0.001;   ///< ball-screw pitch p (m per turn)
+inline constexpr double kGearRatio = 333.0;        ///< motor turns per spindle turn
+inline constexpr int kEncoderLinesPerTurn = 1024;  ///< encoder counts per turn (CPT), 1 channel
+inline constexpr int kQuadrature = 4;              ///< EPOS4 counts both edges of A and B
+inline constexpr double kLevelStep_m = 0.006;      ///< nut travel between levels (6 mm)
 inline constexpr int kMaxLevel = 3;
 
 /// Parameter order of MotorisedMechanism.
 namespace motorised_param {
 enum : std::size_t {
-  kK = 0,    ///< "k": spring group stiffness K (N/m)
-  kL0,       ///< "l0": initial tension length l_0 (m)
-  kR1,       ///< "r1" (m)
-  kR2,       ///< "r2" (m)
-  kR3,       ///< "r3" (m)
-  kAlpha,    ///< "alpha" (rad)
-  kBeta,     ///< "beta" (rad), set by the motor in mode -1
-  kRadius,   ///< "r_pulley": R_2 = R_3 (m)
-  kDelta,    ///< "delta": parallelogram base angle (rad)
-  kTauLow,   ///< "tau_low": low-level peak torque, 0.5 tau_load(90 deg) of the wearer (N m)
-  kLevel,    ///< "level": 0 free mode, 1 low, 2 medium, 3 high
-  kTravel,   ///< "travel_max": largest spring extension (m)
+  kK = 0,   ///< "k": spring group stiffness K (N/m)
+  kL0,      ///< "l0": initial tension length l_0 (m)
+  kR1,      ///< "r1" (m)
+  kR2,      ///< "r2" (m)
+  kR3,      ///< "r3" (m)
+  kAlpha,   ///< "alpha" (rad)
+  kBeta,    ///< "beta" (rad), set by the motor in mode -1
+  kRadius,  ///< "r_pulley": R_2 = R_3 (m)
+  kDelta,   ///< "delta": parallelogram base angle (rad)
+  kTauLow,  ///< "tau_low": low-level peak torque, 0.5 tau_load(90 deg) of the wearer (N m)
+  kLevel,   ///< "level": 0 free mode, 1 low, 2 medium, 3 high
+  kTravel,  ///< "travel_max": largest spring extension (m)
   kCount
 };
 }  // namespace motorised_param
@@ -83,22 +83,22 @@ std::int64_t calcEncoderCounts(double nut_travel_m);
 
 /// One row of the device's level table.
 struct MotorLevel {
-  int level = 0;                 ///< 0 free, 1 low, 2 medium, 3 high
-  double nut_travel_m = 0.0;     ///< x_n from the spring's l_0 reference (m)
+  int level = 0;              ///< 0 free, 1 low, 2 medium, 3 high
+  double nut_travel_m = 0.0;  ///< x_n from the spring's l_0 reference (m)
   double spindle_angle_rad = 0.0;
   double motor_angle_rad = 0.0;
   std::int64_t encoder_counts = 0;
-  double peak_torque_Nm = 0.0;   ///< peak of the level's curve (0 in free mode)
-  double pata_rad = 0.0;         ///< angle of that peak (0 in free mode)
+  double peak_torque_Nm = 0.0;  ///< peak of the level's curve (0 in free mode)
+  double pata_rad = 0.0;        ///< angle of that peak (0 in free mode)
 };
 
 /// What the configuration file needs for one wearer and one beta.
 struct MotorisedLevels {
   double beta_rad = 0.0;
-  double target_torque_Nm = 0.0;     ///< tau_d = 0.5 tau_load(90 deg) of the wearer
-  double pulley_travel_m = 0.0;      ///< d
-  double pata_nut_travel_m = 0.0;    ///< x_n = -d / tan(delta) of the set-PATA stroke (mode -1)
-  double pata_motor_angle_rad = 0.0; ///< motor angle of that stroke
+  double target_torque_Nm = 0.0;      ///< tau_d = 0.5 tau_load(90 deg) of the wearer
+  double pulley_travel_m = 0.0;       ///< d
+  double pata_nut_travel_m = 0.0;     ///< x_n = -d / tan(delta) of the set-PATA stroke (mode -1)
+  double pata_motor_angle_rad = 0.0;  ///< motor angle of that stroke
   std::int64_t pata_encoder_counts = 0;
   double inner_tangent_m = 0.0;      ///< l_p
   double force_arm_m = 0.0;          ///< r

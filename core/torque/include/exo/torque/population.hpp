@@ -14,28 +14,28 @@ namespace exo::torque {
 
 struct PopulationGrid {
   double height_min_m = 1.50, height_max_m = 2.00;
-  int height_count = 11;   ///< >= 1 (1 = height_min only)
+  int height_count = 11;  ///< >= 1 (1 = height_min only)
   double mass_min_kg = 45.0, mass_max_kg = 120.0;
   int mass_count = 16;
   std::vector<Sex> sexes{Sex::Male, Sex::Female};
   SegmentTableId table = SegmentTableId::Winter2009;
-  LoadCase load;           ///< posture and tool, the same for every wearer
+  LoadCase load;  ///< posture and tool, the same for every wearer
 };
 
 struct PopulationCell {
   double height_m = 0.0;
   double mass_kg = 0.0;
   Sex sex = Sex::Male;
-  double load_Nm = 0.0;    ///< tau_load at the task angle
-  double fraction = 0.0;   ///< assist / load
-  bool inside = false;     ///< band_lo <= fraction <= band_hi
+  double load_Nm = 0.0;   ///< tau_load at the task angle
+  double fraction = 0.0;  ///< assist / load
+  bool inside = false;    ///< band_lo <= fraction <= band_hi
 };
 
 struct PopulationResult {
   double task_rad = 0.0;
-  double assist_Nm = 0.0;  ///< the mechanism's torque at the task angle
+  double assist_Nm = 0.0;               ///< the mechanism's torque at the task angle
   double band_lo = 0.0, band_hi = 0.0;  ///< fractions, e.g. 0.3 and 0.7
-  std::vector<PopulationCell> cells;     ///< sex-major, then height, then mass
+  std::vector<PopulationCell> cells;    ///< sex-major, then height, then mass
   std::size_t inside_count = 0;
 };
 

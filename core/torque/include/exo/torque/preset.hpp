@@ -24,9 +24,9 @@ struct Preset {
   std::string title;
   std::string description;
   std::string source;
-  ParamValues params;     ///< SI, in the mechanism's params() order
+  ParamValues params;  ///< SI, in the mechanism's params() order
   std::vector<std::string> warnings;
-  std::string origin;     ///< file path, or what the text came from
+  std::string origin;  ///< file path, or what the text came from
 };
 
 /// Parses preset JSON text; `origin` prefixes every message.

@@ -19,15 +19,15 @@ inline constexpr double kPulleyThetaMax = degToRad(170.0);
 /// Parameter order of PulleyMechanism (index into ParamValues).
 namespace pulley_param {
 enum : std::size_t {
-  kK = 0,        ///< "k": spring group stiffness K (N/m)
-  kLi,           ///< "li": initial extension L_i at theta_max (m)
-  kR1,           ///< "r1": O to pulley 2 (m)
-  kR2,           ///< "r2": O to guide rail (m)
-  kR3,           ///< "r3": joint bar radius (m)
-  kAlpha,        ///< "alpha": mounting-hole angle of pulley 2 (rad)
-  kBeta,         ///< "beta": angle of pulley 3 (rad)
-  kRadius,       ///< "r_pulley": pulley radius (m)
-  kTravel,       ///< "travel_max": largest extension of the spring group (m)
+  kK = 0,   ///< "k": spring group stiffness K (N/m)
+  kLi,      ///< "li": initial extension L_i at theta_max (m)
+  kR1,      ///< "r1": O to pulley 2 (m)
+  kR2,      ///< "r2": O to guide rail (m)
+  kR3,      ///< "r3": joint bar radius (m)
+  kAlpha,   ///< "alpha": mounting-hole angle of pulley 2 (rad)
+  kBeta,    ///< "beta": angle of pulley 3 (rad)
+  kRadius,  ///< "r_pulley": pulley radius (m)
+  kTravel,  ///< "travel_max": largest extension of the spring group (m)
   kCount
 };
 }  // namespace pulley_param

@@ -36,37 +36,37 @@ inline constexpr double kGuideSpacing = 0.020;
 
 /// The design values that place the circles. SI units.
 struct PulleyGeometry {
-  double r1 = 0.020;       ///< distance from O to the centre of pulley 2 (m)
-  double r2 = 0.040;       ///< distance from O to the guide rail (m)
-  double r3 = 0.003;       ///< radius of the F/E joint bar, centred on O (m)
+  double r1 = 0.020;                  ///< distance from O to the centre of pulley 2 (m)
+  double r2 = 0.040;                  ///< distance from O to the guide rail (m)
+  double r3 = 0.003;                  ///< radius of the F/E joint bar, centred on O (m)
   double alpha = 0.6981317007977318;  ///< mounting-hole angle of pulley 2 (rad), 40 deg
-  double beta = 0.0;       ///< angle of pulley 3 seen from O (rad); rail coordinate r2 tan(beta)
-  double radius = 0.007;   ///< radius of pulleys 2, 3 and 4 (m)
+  double beta = 0.0;      ///< angle of pulley 3 seen from O (rad); rail coordinate r2 tan(beta)
+  double radius = 0.007;  ///< radius of pulleys 2, 3 and 4 (m)
   RopeExit exit = RopeExit::GuidePulley;
 };
 
 /// The rope path at one arm angle, from A' (anchored on pulley 2) to B' (on pulley 4).
 /// Points are in the torso frame (m); wrap angles (rad) are non-negative.
 struct RopeState {
-  Vec2 pulley2;              ///< centre of pulley 2 (moves with the arm)
-  Vec2 pulley3;              ///< centre of pulley 3 (on the rail)
-  Vec2 pulley4;              ///< centre of pulley 4
-  Vec2 anchor;               ///< A': the rope's end, fixed on the rim of pulley 2
-  Vec2 leave2;               ///< where the rope leaves pulley 2 (tangent point)
-  Vec2 bar_in;               ///< where the rope meets the joint bar (phase I; else = leave2)
-  Vec2 bar_out;              ///< where it leaves the bar (phase I; else = leave2)
-  Vec2 enter3;               ///< tangent point where the rope reaches pulley 3
-  Vec2 leave3;               ///< where it leaves pulley 3
-  Vec2 enter4;               ///< B': where it reaches pulley 4
-  double wrap2_rad = 0.0;    ///< arc on pulley 2 from A' (clockwise)
-  double wrap_bar_rad = 0.0; ///< arc on the bar (counter-clockwise), 0 in phase II
-  double wrap3_rad = 0.0;    ///< arc on pulley 3 (counter-clockwise)
-  bool on_bar = false;       ///< phase I: the rope lies on the joint bar
-  double length_m = 0.0;     ///< L_A'B', rope length from A' to B'
-  double exit_length_m = 0.0;///< length of the segment pulley 3 -> pulley 4 (l_p for FixedPulley)
-  double moment_arm_m = 0.0; ///< L_exo: signed distance from O to the rope leaving pulley 2,
-                             ///< positive when the tension lifts the arm
-  std::string invalid_reason;///< empty when the rope path exists; otherwise why (no angle)
+  Vec2 pulley2;                ///< centre of pulley 2 (moves with the arm)
+  Vec2 pulley3;                ///< centre of pulley 3 (on the rail)
+  Vec2 pulley4;                ///< centre of pulley 4
+  Vec2 anchor;                 ///< A': the rope's end, fixed on the rim of pulley 2
+  Vec2 leave2;                 ///< where the rope leaves pulley 2 (tangent point)
+  Vec2 bar_in;                 ///< where the rope meets the joint bar (phase I; else = leave2)
+  Vec2 bar_out;                ///< where it leaves the bar (phase I; else = leave2)
+  Vec2 enter3;                 ///< tangent point where the rope reaches pulley 3
+  Vec2 leave3;                 ///< where it leaves pulley 3
+  Vec2 enter4;                 ///< B': where it reaches pulley 4
+  double wrap2_rad = 0.0;      ///< arc on pulley 2 from A' (clockwise)
+  double wrap_bar_rad = 0.0;   ///< arc on the bar (counter-clockwise), 0 in phase II
+  double wrap3_rad = 0.0;      ///< arc on pulley 3 (counter-clockwise)
+  bool on_bar = false;         ///< phase I: the rope lies on the joint bar
+  double length_m = 0.0;       ///< L_A'B', rope length from A' to B'
+  double exit_length_m = 0.0;  ///< length of the segment pulley 3 -> pulley 4 (l_p for FixedPulley)
+  double moment_arm_m = 0.0;   ///< L_exo: signed distance from O to the rope leaving pulley 2,
+                               ///< positive when the tension lifts the arm
+  std::string invalid_reason;  ///< empty when the rope path exists; otherwise why (no angle)
   bool valid() const { return invalid_reason.empty(); }
 };
 
@@ -110,11 +110,11 @@ class RopeSolver {
   Vec2 leave3_fixed_, enter4_;
   double exit_length_ = 0.0;
   bool exit_ok_ = false;
-  double bar_local_dir_ = 0.0;   ///< direction angle of the pulley 2 -> bar tangent, pulley-2 frame
-  double from_bar_dir_ = 0.0;    ///< direction angle of the bar -> pulley 3 tangent
-  double leave3_angle_ = 0.0;    ///< polar angle of leave3 about pulley 3
+  double bar_local_dir_ = 0.0;  ///< direction angle of the pulley 2 -> bar tangent, pulley-2 frame
+  double from_bar_dir_ = 0.0;   ///< direction angle of the bar -> pulley 3 tangent
+  double leave3_angle_ = 0.0;   ///< polar angle of leave3 about pulley 3
   bool from_bar_hits_pulley4_ = false;
-  Vec2 exit_dir_;                ///< unit direction of the pulley 3 -> pulley 4 segment
+  Vec2 exit_dir_;                           ///< unit direction of the pulley 3 -> pulley 4 segment
   double anchor_c_ = 1.0, anchor_s_ = 0.0;  ///< rotation from pulley 2's radius to A'
 };
 

@@ -14,8 +14,18 @@
 namespace exo::torque {
 
 /// Indices into the spring-cam ParamValues.
-enum SpringCamParam : std::size_t { kSpringK, kHingeR0, kCamR, kCamDr, kRollerR3, kRollerH,
-                                    kRollerW, kCavityL0, kAlpha0, kSpringCamParamCount };
+enum SpringCamParam : std::size_t {
+  kSpringK,
+  kHingeR0,
+  kCamR,
+  kCamDr,
+  kRollerR3,
+  kRollerH,
+  kRollerW,
+  kCavityL0,
+  kAlpha0,
+  kSpringCamParamCount
+};
 
 /// The cam and roller geometry (m), the part of the parameters the cable geometry depends on.
 struct CamGeometry {

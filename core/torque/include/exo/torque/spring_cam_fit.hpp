@@ -14,10 +14,10 @@ namespace exo::torque {
 /// The published behaviour, each with the tolerance that scales its residual (one tolerance =
 /// residual 1). Tolerances reflect how precisely the text states each fact ("about").
 struct PublishedSpringCamCurve {
-  double torque_at_0_Nm = 1.0;        ///< "small assistive torque (about 1 Nm) near 0 deg"
-  double peak_Nm = 10.0;              ///< "maximum assistive torque is approximately 10 Nm"
-  double pata_deg = 105.0;            ///< SPEC 4.1: peak near 105 deg (text: 90-120 deg)
-  double zero_from_deg = 145.0;       ///< "not compressed (from 145 deg to 180 deg)"
+  double torque_at_0_Nm = 1.0;   ///< "small assistive torque (about 1 Nm) near 0 deg"
+  double peak_Nm = 10.0;         ///< "maximum assistive torque is approximately 10 Nm"
+  double pata_deg = 105.0;       ///< SPEC 4.1: peak near 105 deg (text: 90-120 deg)
+  double zero_from_deg = 145.0;  ///< "not compressed (from 145 deg to 180 deg)"
   double torque_tol_Nm = 0.5;
   double angle_tol_deg = 5.0;
 };
@@ -26,8 +26,8 @@ struct SpringCamFitResult {
   ParamValues params;
   LsqStatus status = LsqStatus::Stalled;
   int iterations = 0;
-  double rms_residual = 0.0;     ///< RMS of the four scaled residuals (1 = one tolerance)
-  double torque_at_0_Nm = 0.0;   ///< achieved values
+  double rms_residual = 0.0;    ///< RMS of the four scaled residuals (1 = one tolerance)
+  double torque_at_0_Nm = 0.0;  ///< achieved values
   double peak_Nm = 0.0;
   double pata_deg = 0.0;
   double zero_from_deg = 0.0;
