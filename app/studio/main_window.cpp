@@ -12,6 +12,9 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -33,6 +36,21 @@
 namespace exo::studio {
 
 namespace {
+// A view or dock in a frameless scroll area, so the window's minimum size stays small. A dock
+// keeps its panel's full width and scrolls only vertically.
+QScrollArea* scrolled(QWidget* w, bool dock = false) {
+  auto* area = new QScrollArea;
+  area->setWidget(w);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  if (dock) {
+    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    area->setMinimumWidth(w->minimumSizeHint().width() +
+                          area->verticalScrollBar()->sizeHint().width());
+  }
+  return area;
+}
+
 // Results are SI; the plots are in degrees.
 std::vector<double> toDegrees(const std::vector<double>& rad) {
   std::vector<double> deg(rad.size());
@@ -56,6 +74,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   summary_->setTextFormat(Qt::RichText);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // Its width follows the view (resizeEvent folds three columns into two), never the reverse.
+  summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
   auto* torque_page = new QWidget;
   auto* layout = new QVBoxLayout(torque_page);
@@ -65,13 +85,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_ = new QTabWidget;
   tabs_->setObjectName("views");
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
-  tabs_->addTab(rom_panel_, tr("Range of motion"));
+  tabs_->addTab(scrolled(rom_panel_), tr("Range of motion"));
   measure_panel_ = new widgets::MeasurePanel;  // its ROM design follows the project: showResult()
-  tabs_->addTab(measure_panel_, tr("Measure"));
+  tabs_->addTab(scrolled(measure_panel_), tr("Measure"));
   population_panel_ = new widgets::PopulationPanel;
-  tabs_->addTab(population_panel_, tr("Who it fits"));
+  tabs_->addTab(scrolled(population_panel_), tr("Who it fits"));
   controller_panel_ = new widgets::ControllerPanel;
-  tabs_->addTab(controller_panel_, tr("Controller (semi-active)"));
+  tabs_->addTab(scrolled(controller_panel_), tr("Controller (semi-active)"));
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
@@ -79,13 +99,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
   mech_dock->setObjectName("mechanism_dock");
-  mech_dock->setWidget(mech_panel_);
+  mech_dock->setWidget(scrolled(mech_panel_, true));
   mech_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::RightDockWidgetArea, mech_dock);
 
   auto* dock = new QDockWidget(tr("Wearer and task"));
   dock->setObjectName("wearer_dock");
-  dock->setWidget(panel_);
+  dock->setWidget(scrolled(panel_, true));
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
@@ -123,7 +143,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controllerInputs();
   showResult();
   updateTitle();
-  resize(1360, 800);
+  // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
+  // views and docks scroll when there is less room than they would like).
+  const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
+  resize(std::min(1360, avail.width()), std::min(800, avail.height()));
 }
 
 QStringList MainWindow::viewNames() {
@@ -303,6 +326,10 @@ QString MainWindow::summaryHtml() const {
         (negative.isEmpty() ? QString() : row(tr("Pulls the arm down"), negative)) +
         row(tr("Max spring energy"), tr("%1 J").arg(mt.max_energy_J, 0, 'f', 2)) + "</table>";
   }
+  if (summary_narrow_)  // a small screen: the segments under the load, two columns
+    return "<table width='100%'><tr><td valign='top' width='50%'><h3>Arm load</h3>" + load +
+           "<h3>Segments</h3>" + segments + "</td><td valign='top' width='50%'><h3>Assist</h3>" +
+           assist + "</td></tr></table>";
   return "<table width='100%'><tr>"
          "<td valign='top' width='34%'><h3>Arm load</h3>" +
          load +
@@ -312,6 +339,15 @@ QString MainWindow::summaryHtml() const {
          "</td>"
          "<td valign='top' width='33%'><h3>Assist</h3>" +
          assist + "</td></tr></table>";
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // Three summary columns need about 720 px; below that they fold into two.
+  const bool narrow = tabs_->width() < 760;
+  if (narrow == summary_narrow_) return;
+  summary_narrow_ = narrow;
+  summary_->setText(summaryHtml());
 }
 
 void MainWindow::updateTitle() {

@@ -57,6 +57,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void buildMenus();
@@ -77,7 +78,9 @@ class MainWindow : public QMainWindow {
   widgets::PopulationPanel* population_panel_;
   widgets::ControllerPanel* controller_panel_;
   DeviceExporter* exporter_;
-  std::uint64_t shown_rom_version_ = 0;  ///< the document's ROM design version the ROM view shows
+  std::uint64_t shown_rom_version_ = 0;
+  bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
+                                 ///< document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

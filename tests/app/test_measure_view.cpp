@@ -343,9 +343,9 @@ class TestMeasureView : public QObject {
   void theMainWindowHasTheMeasureTab() {
     studio::MainWindow w;
     QTabWidget* tabs = w.views();
-    const int i = tabs->indexOf(w.measurePanel());
-    QVERIFY(i >= 0);
-    QCOMPARE(tabs->tabText(i), QString("Measure"));
+    QVERIFY(w.selectView("measure"));  // the view's page holds the panel (in a scroll area)
+    QVERIFY(tabs->currentWidget()->isAncestorOf(w.measurePanel()));
+    QCOMPARE(tabs->tabText(tabs->currentIndex()), QString("Measure"));
   }
 };
 

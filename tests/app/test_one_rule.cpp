@@ -3,10 +3,12 @@
 // file), and the studio's document keeps what its panels do not show. Each test drives the
 // real window and the real CLI binary.
 
+#include <QApplication>
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QUndoStack>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -213,6 +215,26 @@ class TestOneRule : public QObject {
              QString("negative"));
     QVERIFY(std::abs(j["metrics"]["zones"].back()["from_deg"].get<double>() -
                      radToDeg(zones.back().from_rad)) < 1e-9);
+  }
+
+  void ctrlZInACommittedFieldUndoesTheEdit() {
+    // With a field focused, Ctrl+Z after Enter is the studio's undo (the document goes back and
+    // the field shows it); the spin box's own text undo only applies to uncommitted typing.
+    studio::MainWindow w;
+    w.show();
+    QApplication::setActiveWindow(&w);
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    auto* stature = w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m");
+    stature->setFocus();
+    stature->selectAll();
+    QTest::keyClicks(stature, "1.80");
+    QTest::keyClick(stature, Qt::Key_Return);
+    QCOMPARE(w.document()->wearer().height_m, 1.80);
+    QTest::keySequence(stature, QKeySequence(QKeySequence::Undo));  // Ctrl+Z
+    QCOMPARE(w.document()->wearer().height_m, 1.75);
+    QCOMPARE(stature->value(), 1.75);
+    QTest::keySequence(stature, QKeySequence(QKeySequence::Redo));  // the platform's redo keys
+    QCOMPARE(w.document()->wearer().height_m, 1.80);
   }
 
   void eachResultIsRecomputedOnlyWhenItsInputsChanged() {

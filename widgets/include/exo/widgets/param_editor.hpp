@@ -27,6 +27,9 @@ class ParamEditor : public QDoubleSpinBox {
   /// Emitted only when the SI value really changes.
   void valueSiChanged(double value_si);
 
+ protected:
+  bool event(QEvent* event) override;
+
  private:
   ParamMeta meta_;
   double exact_si_;       ///< the value, unrounded
