@@ -47,6 +47,17 @@ void setField(studio::MainWindow& w, const char* key, double display_value) {
   w.wearerPanel()->findChild<widgets::ParamEditor*>(key)->setValue(display_value);
 }
 
+// The issue's case through the real widgets: the motorised device, a 1.62 m, 58 kg wearer, a
+// 110 deg task, "Set beta for the task". Returns the project's beta (rad).
+double fitTheIssuesWearer(studio::MainWindow& w) {
+  choosePreset(w, "motorised_hit_sase");
+  setField(w, "height_m", 1.62);
+  setField(w, "mass_kg", 58.0);
+  setField(w, "task_angle_rad", 110.0);
+  w.mechanismPanel()->solveBetaButton()->click();
+  return w.document()->mechanismValues()[torque::motorised_param::kBeta];
+}
+
 std::string exact(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -91,13 +102,7 @@ class TestOneRule : public QObject {
 
   void solvingBetaForATaskGivesTheSameBetaInTheCliAndTheStudio() {
     studio::MainWindow w;
-    choosePreset(w, "motorised_hit_sase");
-    setField(w, "height_m", 1.62);
-    setField(w, "mass_kg", 58.0);
-    setField(w, "task_angle_rad", 110.0);
-    w.mechanismPanel()->solveBetaButton()->click();
-    const double studio_beta =
-        radToDeg(w.document()->mechanismValues()[torque::motorised_param::kBeta]);
+    const double studio_beta = radToDeg(fitTheIssuesWearer(w));
     const nlohmann::json j = cliJson({"solve-beta", "--preset", "motorised_hit_sase", "--task-deg",
                                       "110", "--height", "1.62", "--weight", "58", "--json"});
     QVERIFY(!j.is_null());
@@ -114,12 +119,7 @@ class TestOneRule : public QObject {
 
   void theSameInputsExportTheSameDeviceFileFromBothFrontEnds() {
     studio::MainWindow w;
-    choosePreset(w, "motorised_hit_sase");
-    setField(w, "height_m", 1.62);
-    setField(w, "mass_kg", 58.0);
-    setField(w, "task_angle_rad", 110.0);
-    w.mechanismPanel()->solveBetaButton()->click();
-    const double beta = w.document()->mechanismValues()[torque::motorised_param::kBeta];
+    const double beta = fitTheIssuesWearer(w);
     QTemporaryDir dir;
     const QString keys = dir.filePath("keys"), from_studio = dir.filePath("studio.json"),
                   from_cli = dir.filePath("cli.json");

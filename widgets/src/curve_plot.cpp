@@ -9,8 +9,10 @@
 
 namespace exo::widgets {
 
-CurvePlot::CurvePlot(QWidget* parent) : QChartView(parent) {
-  auto* chart = new QChart;
+// The view is built with its chart: QChartView(parent) would make a default chart that a later
+// setChart() releases without deleting (LeakSanitizer found one per plot).
+CurvePlot::CurvePlot(QWidget* parent) : QChartView(new QChart, parent) {
+  QChart* chart = this->chart();
   chart->setTitle(tr("Shoulder torque"));
   chart->legend()->setAlignment(Qt::AlignBottom);
   axis_x_ = new QValueAxis;
@@ -24,7 +26,6 @@ CurvePlot::CurvePlot(QWidget* parent) : QChartView(parent) {
   axis_y_->setLabelFormat("%.1f");
   chart->addAxis(axis_x_, Qt::AlignBottom);
   chart->addAxis(axis_y_, Qt::AlignLeft);
-  setChart(chart);
   setRenderHint(QPainter::Antialiasing);
   setMinimumSize(480, 320);
 }

@@ -5,12 +5,13 @@
 // (control::kDefaultScript), with live plots of arm angle and captured PATA, nut target and
 // travel, assist torque, motor current and battery power, and a summary beside seed 002's
 // figures. The gains, drive constants and mode-switch settings are editors generated from
-// core/control's metadata; they are the view's own state (not in the project file).
+// core/control's metadata; they are part of the project (its "controller" map, one undo step
+// per edit through the window) and the device file's controller section comes from them.
 //
 // A run of the 420 s default scenario takes about a second, so it runs on a worker thread; the
-// result of an outdated input set is dropped and the latest inputs run next. An unstable gain
-// set (the linearised sampled loop, calcLoopStability) is not simulated: the view shows the
-// core's reason and no series.
+// result of an outdated input set is dropped and the latest inputs run next. The policy is
+// core/control's runCheckedPreview, the CLI's too: an unstable gain set (the linearised sampled
+// loop, calcLoopStability) is not simulated, and the view shows the core's reason and no series.
 
 #include <QWidget>
 #include <memory>

@@ -1,6 +1,8 @@
 #pragma once
-// Parameter metadata: the single source of truth for every editable quantity (wearer inputs,
-// mechanism parameters). Panels, validators, CLI flags and file schemas are generated from it.
+// Parameter metadata: the single source of truth for every editable quantity (wearer and task
+// inputs, mechanism parameters, the ROM design, the controller settings). Editors, range
+// checks, CLI --set flags and help, project-file keys and the device schema's leaves read it
+// (docs/decisions.md D-ONE-5 lists what is still bound by index).
 // Values are stored in SI; a DisplayUnit converts to what a person reads (mm, deg, N/mm).
 
 #include <string>
