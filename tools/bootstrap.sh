@@ -77,7 +77,7 @@ case "${1:-}" in
       -DEXOSTUDIO_BUILD_GUI=OFF -DEXOSTUDIO_BUILD_APPS=OFF -DEXOSTUDIO_WERROR=ON >/dev/null
     cmake --build build-tsan --target test_control
     TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-      build-tsan/tests/control/test_control --gtest_filter='PreviewPolicy.*:MotorisedAssistModel.*'
+      build-tsan/tests/control/test_control --gtest_filter='PreviewPolicy.*:MotorisedAssist.*'
     echo "bootstrap: build and tests took $(($(date +%s) - start)) s"
     ;;
   build)
