@@ -95,9 +95,9 @@ MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const Para
                                    " motorised parameter values, got " + std::to_string(p.size()));
   MotorisedLevels t;
   t.beta_rad = beta_rad;
-  t.target_torque_Nm = calcTargetTorque(wearer);
   p[kBeta] = beta_rad;
   p = motorisedSetForWearer(wearer, p);  // the one tau_low rule (for_wearer.hpp)
+  t.target_torque_Nm = p[kTauLow];
   p[kLevel] = 1.0;
   if (std::string why = mech.findParamsProblem(p); !why.empty())
     throw InputError("params", "motorised set is invalid: " + why);
