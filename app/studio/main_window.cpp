@@ -202,7 +202,25 @@ bool MainWindow::openFile(const QString& path) {
   QString error;
   if (doc_->open(path, &error)) {
     lastError_.clear();
-    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    const QStringList& problems = doc_->openProblems();
+    if (problems.isEmpty()) {
+      statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+      return true;
+    }
+    // Opened, but not all of it: say which values were not taken, before the user saves.
+    const QString summary =
+        tr("Opened %1, but %n value(s) in it could not be used and were replaced; the project "
+           "is marked as changed.",
+           "", static_cast<int>(problems.size()))
+            .arg(QFileInfo(path).fileName());
+    statusBar()->showMessage(summary);
+    if (isVisible() && QGuiApplication::platformName() != "offscreen") {
+      QMessageBox box(QMessageBox::Warning, tr("Some values were not taken from the project"),
+                      summary, QMessageBox::Ok, this);
+      box.setInformativeText(problems.front());
+      box.setDetailedText(problems.join("\n\n"));
+      box.exec();
+    }
     return true;
   }
   statusBar()->showMessage(tr("Could not open %1").arg(path));

@@ -66,11 +66,19 @@ void StudioDocument::setProject(const config::Project& project) {
 
 bool StudioDocument::open(const QString& path, QString* error) {
   try {
-    config::Project p = config::readProject(path.toStdString());
-    makeWearer(p.wearer);  // already checked by the reader; cheap
-    setProject(p);
+    config::ProjectRead r = config::readProjectSalvaged(path.toStdString(), &presets_);
+    QStringList problems;
+    for (const auto& problem : r.problems) problems << QString::fromStdString(problem.message);
+    if (!r.project.mechanism) {  // no device could be read: the studio's default one is shown
+      r.project.mechanism = defaultProject().mechanism;
+      if (r.project.mechanism && !problems.isEmpty())
+        problems << tr("The default device (%1) is shown instead.")
+                        .arg(QString::fromStdString(r.project.mechanism->preset));
+    }
+    setProject(r.project);
     undo_->clear();
     file_path_ = path;
+    open_problems_ = problems;
     emit fileChanged();
     return true;
   } catch (const std::exception& e) {
@@ -97,6 +105,7 @@ bool StudioDocument::save(const QString& path, QString* error) {
   try {
     config::writeProject(path.toStdString(), project_);
     file_path_ = path;
+    open_problems_.clear();
     undo_->setClean();
     emit fileChanged();
     return true;
@@ -110,11 +119,12 @@ void StudioDocument::reset() {
   setProject(defaultProject());
   undo_->clear();
   file_path_.clear();
+  open_problems_.clear();
   emit fileChanged();
 }
 
 bool StudioDocument::isModified() const {
-  return !undo_->isClean();
+  return !undo_->isClean() || !open_problems_.isEmpty();
 }
 
 const torque::Preset* StudioDocument::currentPreset() const {

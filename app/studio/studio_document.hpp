@@ -8,6 +8,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <optional>
 #include <vector>
 
@@ -60,8 +61,13 @@ class StudioDocument : public QObject {
   /// Replaces the project without an undo step (used by undo/redo and by open()).
   void setProject(const config::Project& project);
 
-  /// Opens a project file. On failure the document is unchanged and `error` says why.
+  /// Opens a project file, as much of it as can be read (config::salvageProject): each value
+  /// not taken from the file is replaced and named in openProblems(), and the document counts
+  /// as modified until saved. On failure (not a project at all) the document is unchanged and
+  /// `error` says why.
   bool open(const QString& path, QString* error);
+  /// What the last open() could not take from its file, one sentence each (empty: all of it).
+  const QStringList& openProblems() const { return open_problems_; }
   /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
   bool save(const QString& path, QString* error);
   /// Back to the built-in default wearer, with a fresh undo history and no file.
@@ -80,6 +86,7 @@ class StudioDocument : public QObject {
   project::Results results_{&presets_};
   QUndoStack* undo_;
   QString file_path_;
+  QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
 };
 
 }  // namespace exo::studio

@@ -6,11 +6,14 @@
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QUndoStack>
 
+#include <nlohmann/json.hpp>
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/config/project_file.hpp"
 #include "exo/rom/design.hpp"
 
 #include <QTabWidget>
@@ -151,18 +154,50 @@ class TestStudio : public QObject {
     QCOMPARE(w2.document()->undoStack()->count(), 0);
   }
 
-  void aBadProjectFileIsRefusedAndLosesNothing() {
+  void aFileThatIsNotAProjectIsRefusedAndLosesNothing() {
     QTemporaryDir dir;
     const QString path = dir.filePath("broken.exoproj");
     exo::writeFileAtomic(path.toStdString(), R"({"format": "exostudio-project", "version": 1,
-      "wearer": {"height_m": 17.5, "mass_kg": 70, "sex": "m", "table": "winter"}})");
+      "wearer": {"height_m": 1.8, "mass_kg": 7)");  // cut off in the middle
     studio::MainWindow w;
     w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(77.0);
     QVERIFY(!w.openFile(path));
-    QVERIFY(w.lastError().contains("height_m"));
-    QVERIFY(w.lastError().contains("broken.exoproj"));
+    QVERIFY(w.lastError().contains(path));
+    QVERIFY(w.lastError().contains("the file is cut off at line 2"));
     QCOMPARE(w.document()->wearer().mass_kg, 77.0);  // the edit in progress is kept
     QCOMPARE(w.document()->undoStack()->count(), 1);
+  }
+
+  void aProjectWithBadValuesOpensWithThemNamedAndNeverWritesThemBack() {
+    // k = 1e9-like values, beta = 100 rad and a stature of 17.5 m opened without a word, the
+    // spin boxes showed clamped values, and Save wrote the bad values back.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("odd.exoproj");
+    config::Project p;
+    p.mechanism = config::ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.1}}};
+    nlohmann::json j = nlohmann::json::parse(config::formatProject(p));
+    j["wearer"]["height_m"] = 17.5;
+    j["mechanism"]["params"]["beta"] = 100.0;
+    j["mechanism"]["params"]["r1"] = 1e9;
+    exo::writeFileAtomic(path.toStdString(), j.dump(2));
+    studio::MainWindow w;
+    QVERIFY(w.openFile(path));
+    const QStringList problems = w.document()->openProblems();
+    QCOMPARE(problems.size(), 3);
+    QVERIFY(problems.join("\n").contains("wearer.height_m"));
+    QVERIFY(problems.join("\n").contains("mechanism.params.beta"));
+    QVERIFY(problems.join("\n").contains("mechanism.params.r1"));
+    QVERIFY(w.statusBar()->currentMessage().contains("3 value(s)"));
+    QVERIFY(w.isWindowModified());  // the project is not what the file says until saved
+    QCOMPARE(w.document()->wearer().height_m, 1.75);
+    QCOMPARE(w.document()->project().mechanism->params.count("beta"), std::size_t{0});
+    QString error;
+    QVERIFY(w.document()->save(path, &error));
+    QVERIFY(!w.isWindowModified());
+    const std::string saved = exo::readFile(path.toStdString());
+    QVERIFY(saved.find("17.5") == std::string::npos);
+    QVERIFY(saved.find("1000000000") == std::string::npos);
+    QVERIFY(config::readProjectSalvaged(path.toStdString()).problems.empty());
   }
 
   void aProjectWithAnInputErrorIsNotSaved() {

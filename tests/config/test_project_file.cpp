@@ -59,10 +59,11 @@ TEST(ProjectFile, SavesAtomicallyAndReadsBack) {
 
 TEST(ProjectFile, BadFilesNameTheKeyAndTheProblem) {
   const std::string good = formatProject(sample());
-  expectError("{\"format\": ", "is not valid JSON");
+  expectError("{\"format\": ", "the file is cut off at line 1");
+  expectError("{\"format\" 1}", "is not valid JSON at line 1, column 11");
   expectError("[1, 2]", "must be a JSON object");
-  expectError(R"({"format": "other", "version": 1})", "'format' must be \"exostudio-project\"");
-  expectError(R"({"format": "exostudio-project", "version": 7})", "'version' is 7");
+  expectError(R"({"format": "other", "version": 1})", "'format' is the text 'other'");
+  expectError(R"({"format": "exostudio-project", "version": 7})", "'version' is the number 7");
   expectError(R"({"format": "exostudio-project", "version": 1})", "'wearer' is missing");
   std::string s = good;
   s.replace(s.find("\"height_m\": 1.68"), 16, "\"height_m\": \"tall\"");

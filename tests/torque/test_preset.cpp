@@ -74,7 +74,7 @@ TEST(Preset, BadFilesAreReportedClearly) {
                 .find("unknown mechanism 'cam'"),
             std::string::npos);
   const std::string json = errorOf(replaced(kGood, R"("T",)", R"("T")"));
-  EXPECT_NE(json.find("malformed JSON"), std::string::npos) << json;
+  EXPECT_NE(json.find("not valid JSON"), std::string::npos) << json;
   EXPECT_NE(json.find("line 2"), std::string::npos) << json;
   EXPECT_NE(errorOf(replaced(kGood, R"("version": 1)", R"("version": 2)")).find("version"),
             std::string::npos);
@@ -85,7 +85,7 @@ TEST(Preset, BadFilesAreReportedClearly) {
   EXPECT_NE(errorOf(replaced(kGood, R"("k": 13500)", R"("k": "stiff")")).find("must be a number"),
             std::string::npos);
   EXPECT_NE(errorOf("[1, 2]").find("JSON object"), std::string::npos);
-  EXPECT_NE(errorOf("").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(errorOf("").find("the file is empty"), std::string::npos);
 }
 
 TEST(Preset, MissingParameterTakesItsDefaultWithAWarning) {
@@ -118,4 +118,18 @@ TEST(AssetDir, EnvironmentComesFirst) {
   EXPECT_EQ(findPreset("t", dirs).name, "t");
   EXPECT_EQ(findPreset("spring_cam", dirs).name, "spring_cam");  // falls through to the tree
   fs::remove_all(d);
+}
+
+TEST(Preset, ADeeplyNestedValueIsRefusedWithAShortMessage) {
+  // "version" nested 100 000 deep crashed every preset command (exit 139).
+  const std::string deep =
+      replaced(kGood, R"("version": 1)",
+               "\"version\": " + std::string(100000, '[') + std::string(100000, ']'));
+  const std::string e = errorOf(deep);
+  EXPECT_NE(e.find("nested deeper than 64 levels"), std::string::npos) << e.substr(0, 300);
+  EXPECT_LT(e.size(), 200u);
+  // 20 levels parse, and the version is then described, not dumped.
+  const std::string twenty = errorOf(replaced(
+      kGood, R"("version": 1)", "\"version\": " + std::string(20, '[') + std::string(20, ']')));
+  EXPECT_NE(twenty.find("\"version\" is an array"), std::string::npos) << twenty;
 }

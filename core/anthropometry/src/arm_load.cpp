@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 
 namespace exo {
@@ -34,12 +35,22 @@ void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
   if (load.tool_distance_m) checkParam(p[kToolDistance], *load.tool_distance_m);
   checkParam(p[kTaskAngle], load.task_angle_rad);
   const double upper_len = wearer.get(Segment::UpperArm).length_m;
+  if (load.device_masses.size() > kMaxDeviceParts)
+    throw InputError("device_masses", std::to_string(load.device_masses.size()) +
+                                          " device parts are not accepted: at most " +
+                                          std::to_string(kMaxDeviceParts) + " ride on the arm");
   for (const auto& d : load.device_masses) {
     checkParam(p[kDeviceMass], d.mass_kg);
     checkParam(p[kDeviceDistance], d.distance_m);
     requireInRange("Device part distance on the upper arm of this wearer", "device_distance_m",
                    d.distance_m, 0.0, upper_len, "m");
   }
+  double total = 0.0;
+  for (const auto& d : load.device_masses) total += d.mass_kg;
+  if (!(total <= kMaxDeviceMassTotalKg))
+    throw InputError("device_masses", "device parts of " + formatNumber(total) +
+                                          " kg together are not accepted: at most " +
+                                          formatNumber(kMaxDeviceMassTotalKg) + " kg in all");
 }
 
 LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load) {

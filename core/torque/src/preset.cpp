@@ -9,6 +9,7 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/json_text.hpp"
 
 namespace exo::torque {
 
@@ -24,30 +25,25 @@ constexpr int kVersion = 1;
 std::string requireString(const nlohmann::json& j, const std::string& key,
                           const std::string& origin) {
   if (!j.contains(key)) fail(origin, key, "missing key \"" + key + "\"");
-  if (!j[key].is_string()) fail(origin, key, "\"" + key + "\" must be a string");
+  if (!j[key].is_string())
+    fail(origin, key, "\"" + key + "\" must be a string, not " + describeJsonValue(j[key]));
   return j[key].get<std::string>();
 }
 }  // namespace
 
 Preset parsePreset(std::string_view text, const std::string& origin) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    const auto p = what.find("parse error");
-    fail(origin, "preset", "malformed JSON: " + (p == std::string::npos ? what : what.substr(p)));
-  }
-  if (!j.is_object()) fail(origin, "preset", "a preset must be a JSON object");
+  const nlohmann::json j = parseJsonText(text, origin, "preset", "preset");
+  if (!j.is_object())
+    fail(origin, "preset", "a preset must be a JSON object, not " + describeJsonValue(j));
   Preset out;
   out.origin = origin;
   const std::string format = requireString(j, "format", origin);
   if (format != kFormat)
     fail(origin, "format", "\"format\" is \"" + format + "\", expected \"" + kFormat + "\"");
   if (!j.contains("version")) fail(origin, "version", "missing key \"version\"");
-  if (!j["version"].is_number_integer() || j["version"].get<long long>() != kVersion)
+  if (!j["version"].is_number_integer() || j["version"] != kVersion)
     fail(origin, "version",
-         "\"version\" is " + j["version"].dump() + ", this reader knows version " +
+         "\"version\" is " + describeJsonValue(j["version"]) + ", this reader knows version " +
              std::to_string(kVersion));
   out.name = requireString(j, "name", origin);
   if (out.name.empty()) fail(origin, "name", "\"name\" is empty");
@@ -83,7 +79,9 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
            "unknown parameter \"" + key + "\" for mechanism " + out.mechanism + " (expected " +
                keys + ")");
     }
-    if (!value.is_number()) fail(origin, key, "parameter \"" + key + "\" must be a number (SI)");
+    if (!value.is_number())
+      fail(origin, key,
+           "parameter \"" + key + "\" must be a number (SI), not " + describeJsonValue(value));
     const double v = value.get<double>();
     try {
       checkParam(*meta, v);

@@ -47,6 +47,13 @@ struct LoadCase {
   bool operator==(const LoadCase&) const = default;
 };
 
+/// At most this many device parts ride on the arm, weighing at most this much together: a
+/// shoulder exoskeleton's arm-borne parts are a cuff, a link and a housing of some 0.1 kg each
+/// (seed 000); the limits only catch files that cannot be a device (docs/decisions.md
+/// D-BAD-PROJ-3).
+inline constexpr std::size_t kMaxDeviceParts = 16;
+inline constexpr double kMaxDeviceMassTotalKg = 5.0;
+
 /// Metadata, in this order (load_case_param::k...); the keys are the project file's:
 /// "elbow_flexion_rad" (0-150 deg),
 /// "tool_mass_kg" (0-25 kg), "tool_distance_m" (0.05-1.5 m), "device_mass_kg" (0-5 kg),

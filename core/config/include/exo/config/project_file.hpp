@@ -17,8 +17,11 @@
 // rom::romDesignParams()) is optional on reading: files from before it get the default design.
 // "controller" (optional, {key: SI value}) holds the controller preview's settings the user
 // changed, keys from control::controllerSettingsFrom's tables; absent keys take the defaults.
-// Reading never crashes and never half-applies: it returns a whole project or an error that
-// names the file, the key and the problem. Saving is atomic.
+// Reading never crashes. parseProject returns a whole project or an error listing every
+// problem; salvageProject (what the studio opens with) returns what can be read, with each value
+// that could not be taken from the file replaced by its default (a mechanism value: the preset's)
+// and named, so a user sees what was not loaded and Save never writes back a value nobody
+// entered (docs/decisions.md D-BAD-PROJ-1). Saving is atomic.
 
 #include <map>
 #include <optional>
@@ -28,6 +31,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/rom/design.hpp"
+#include "exo/torque/preset.hpp"
 
 namespace exo::config {
 
@@ -53,14 +57,38 @@ struct Project {
 /// The project as JSON text (sorted keys, 2-space indent, ends with a newline).
 std::string formatProject(const Project& project);
 
-/// Parses and validates project JSON. Throws InputError whose message names `source` (a path or
-/// "<memory>"), the key and the problem: malformed JSON (with its byte position), wrong format
-/// name, a version newer than this studio reads, a missing or mistyped key, an out-of-range
-/// value (via the wearer and load-case checks).
+/// One value of a project file that was not taken as it stands: the file's key path
+/// ("wearer.height_m") and a sentence naming the value, what is accepted and what is used.
+struct ProjectProblem {
+  std::string key;
+  std::string message;
+};
+
+/// A project as far as its file could be read, and what could not be.
+struct ProjectRead {
+  Project project;
+  std::vector<ProjectProblem> problems;
+};
+
+/// Reads project JSON, replacing every missing, mistyped or out-of-range value by its default
+/// and naming it in `problems`. With `installed`, the mechanism's preset must be one of them and
+/// must be of the file's mechanism. Throws InputError only when nothing can be read: not JSON
+/// (first line in plain words, details after it), nested deeper than kMaxJsonDepth, not a
+/// project (format), or a version this studio does not read.
+ProjectRead salvageProject(const std::string& text, const std::string& source = "<memory>",
+                           const std::vector<torque::Preset>* installed = nullptr);
+
+/// Parses and validates project JSON: the project, or InputError naming `source` and every
+/// problem salvageProject finds (one per line).
 Project parseProject(const std::string& text, const std::string& source = "<memory>");
 
-/// Reads a project file (InputError as parseProject; a missing file names the path).
+/// Reads a project file (InputError as parseProject; a missing file or a directory names the
+/// path).
 Project readProject(const std::string& path);
+
+/// Reads a project file as salvageProject does.
+ProjectRead readProjectSalvaged(const std::string& path,
+                                const std::vector<torque::Preset>* installed = nullptr);
 
 /// Writes a project file atomically: a crash never leaves a half-written project.
 void writeProject(const std::string& path, const Project& project);

@@ -1,0 +1,182 @@
+// Opening what can be opened: every value a project file cannot give is replaced and named
+// (config::salvageProject), and nothing nobody entered is written back.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "exo/common/asset_dir.hpp"
+#include "exo/common/check.hpp"
+#include "exo/config/project_file.hpp"
+
+using namespace exo;
+using namespace exo::config;
+using nlohmann::json;
+
+namespace {
+
+json goodFile() {
+  Project p;
+  p.mechanism = ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.2}}};
+  return json::parse(formatProject(p));
+}
+
+std::string joined(const ProjectRead& r) {
+  std::string s;
+  for (const auto& p : r.problems) s += p.message + "\n";
+  return s;
+}
+
+const std::vector<torque::Preset>& installed() {
+  static const std::vector<torque::Preset> presets = [] {
+    std::vector<torque::Preset> v;
+    const auto dirs = assetSearchPath(EXOSTUDIO_ASSET_DIR);
+    for (const auto& name : torque::listPresetNames(dirs)) v.push_back(torque::findPreset(name, dirs));
+    return v;
+  }();
+  return presets;
+}
+
+std::string strictError(const std::string& text) {
+  try {
+    parseProject(text, "p.exoproj");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ProjectSalvage, AGoodFileHasNoProblems) {
+  const ProjectRead r = salvageProject(goodFile().dump(), "p", &installed());
+  EXPECT_TRUE(r.problems.empty()) << joined(r);
+  EXPECT_EQ(r.project.mechanism->params.at("beta"), 0.2);
+}
+
+TEST(ProjectSalvage, AVersionIsComparedWithoutNarrowing) {
+  // 2^32 + 1 used to open as version 1 (get<int>() truncates).
+  json j = goodFile();
+  j["version"] = 4294967297LL;
+  EXPECT_NE(strictError(j.dump()).find("'version' is the number 4294967297"), std::string::npos);
+  j["version"] = 1.0;  // a float is not an integer version
+  EXPECT_NE(strictError(j.dump()).find("'version'"), std::string::npos);
+}
+
+TEST(ProjectSalvage, AnOverflowingNumberNamesTheFileTheKeyAndTheLine) {
+  std::string text = goodFile().dump(2);
+  const std::string key = "\"height_m\": 1.75";
+  text.replace(text.find(key), key.size(), "\"height_m\": 1e400");
+  const std::string e = strictError(text);
+  EXPECT_EQ(e.substr(0, e.find('\n')).find("project p.exoproj: \"height_m\" is '1e400', too large"),
+            0u)
+      << e;
+}
+
+TEST(ProjectSalvage, ADeeplyNestedValueIsRefusedShortly) {
+  // The studio crashed on a project whose wearer.height_m was nested 100 000 deep.
+  std::string text = goodFile().dump();
+  const std::string key = "\"height_m\":1.75";
+  text.replace(text.find(key), key.size(),
+               "\"height_m\":" + std::string(100000, '[') + std::string(100000, ']'));
+  const std::string e = strictError(text);
+  EXPECT_NE(e.find("nested deeper than 64 levels"), std::string::npos);
+  EXPECT_LT(e.size(), 200u);
+}
+
+TEST(ProjectSalvage, DevicePartsAreLimitedInCountAndMass) {
+  // 200 000 parts of 0.01 kg (2 000 kg on the upper arm) opened silently.
+  json j = goodFile();
+  std::string parts;
+  for (int i = 0; i < 200000; ++i)
+    parts += std::string(i ? "," : "") + R"({"name":"p","mass_kg":0.01,"distance_m":0.1})";
+  std::string text = j.dump();
+  const std::string empty = "\"device_masses\":[]";
+  text.replace(text.find(empty), empty.size(), "\"device_masses\":[" + parts + "]");
+  ProjectRead r = salvageProject(text, "p");
+  ASSERT_EQ(r.problems.size(), 1u) << joined(r);
+  EXPECT_NE(r.problems[0].message.find("holds 200000 parts; at most 16 are accepted"),
+            std::string::npos);
+  EXPECT_EQ(r.project.task.device_masses.size(), kMaxDeviceParts);
+  // Heavy parts: those that would bring the total past 5 kg are left out, each named.
+  j["task"]["device_masses"] = json::array();
+  for (int i = 0; i < 3; ++i)
+    j["task"]["device_masses"].push_back({{"name", "h"}, {"mass_kg", 2.0}, {"distance_m", 0.1}});
+  r = salvageProject(j.dump(), "p");
+  EXPECT_EQ(r.project.task.device_masses.size(), 2u);
+  ASSERT_EQ(r.problems.size(), 1u) << joined(r);
+  EXPECT_EQ(r.problems[0].key, "task.device_masses[2]");
+  EXPECT_NE(r.problems[0].message.find("6 kg; at most 5 kg"), std::string::npos) << joined(r);
+  // The core check agrees, so the CLI and every other caller refuse the same.
+  LoadCase many;
+  many.device_masses.assign(17, {"p", 0.01, 0.1});
+  EXPECT_THROW(checkLoadCase(makeWearer({}), many), InputError);
+}
+
+TEST(ProjectSalvage, BadMechanismValuesAreNamedAndNotKept) {
+  // k = 1e9, beta = 100 rad, an unknown key: opened without a word, and Save wrote them back.
+  json j = goodFile();
+  j["mechanism"]["params"] = {{"beta", 100.0}, {"alpha", 1e9}, {"stiffness", 3.0}, {"r1", 0.02}};
+  const ProjectRead r = salvageProject(j.dump(), "p", &installed());
+  const std::string all = joined(r);
+  ASSERT_EQ(r.problems.size(), 3u) << all;
+  EXPECT_EQ(r.problems[0].key, "mechanism.params.alpha");
+  EXPECT_EQ(r.problems[1].key, "mechanism.params.beta");
+  EXPECT_NE(all.find("(beta) = 5729.58 deg is not accepted"), std::string::npos) << all;
+  EXPECT_NE(all.find("the preset's value"), std::string::npos) << all;
+  EXPECT_NE(all.find("'mechanism.params.stiffness' is not a parameter of the pulley mechanism"),
+            std::string::npos)
+      << all;
+  // Only the good value is kept; the others fall back to the preset's, and are not saved.
+  const auto& params = r.project.mechanism->params;
+  EXPECT_EQ(params.size(), 1u);
+  EXPECT_EQ(params.count("r1"), 1u);
+  EXPECT_EQ(formatProject(r.project).find("1000000000"), std::string::npos);
+  // The strict reader lists every problem, one per line.
+  const std::string e = strictError(j.dump());
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 2) << e;
+}
+
+TEST(ProjectSalvage, TheMechanismMustAgreeWithItsPreset) {
+  json j = goodFile();
+  j["mechanism"]["id"] = "spring_cam";  // contradicts pulley_hit_pose
+  ProjectRead r = salvageProject(j.dump(), "p", &installed());
+  ASSERT_EQ(r.problems.size(), 1u) << joined(r);
+  EXPECT_EQ(r.problems[0].key, "mechanism.id");
+  EXPECT_EQ(r.project.mechanism->id, "pulley");
+  EXPECT_EQ(r.project.mechanism->params.at("beta"), 0.2);
+  // A preset that is not installed: an installed one of the same mechanism, with the values.
+  j = goodFile();
+  j["mechanism"]["preset"] = "my_lab_pulley";
+  r = salvageProject(j.dump(), "p", &installed());
+  ASSERT_EQ(r.problems.size(), 1u) << joined(r);
+  EXPECT_NE(r.problems[0].message.find("'my_lab_pulley', which is not installed"),
+            std::string::npos);
+  EXPECT_EQ(r.project.mechanism->preset, "pulley_hit_pose");
+  EXPECT_EQ(r.project.mechanism->params.at("beta"), 0.2);
+  // An unknown mechanism: no device, said.
+  j["mechanism"]["id"] = "hydraulic";
+  r = salvageProject(j.dump(), "p", &installed());
+  EXPECT_FALSE(r.project.mechanism.has_value());
+  EXPECT_NE(joined(r).find("without its device"), std::string::npos) << joined(r);
+}
+
+TEST(ProjectSalvage, EveryPartIsReadOnItsOwn) {
+  json j = goodFile();
+  j["wearer"]["height_m"] = 0.0;
+  j["wearer"]["sex"] = "x";
+  j["task"]["tool_mass_kg"] = "heavy";
+  j["rom_design"]["dv_m"] = 7.0;
+  j["controller"] = {{"no_such_gain", 1.0}};
+  j["extra"] = 1;
+  const ProjectRead r = salvageProject(j.dump(), "p", &installed());
+  std::vector<std::string> keys;
+  for (const auto& p : r.problems) keys.push_back(p.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"extra", "wearer.height_m", "wearer.sex",
+                                            "task.tool_mass_kg", "rom_design.dv_m",
+                                            "controller.no_such_gain"}))
+      << joined(r);
+  EXPECT_EQ(r.project.wearer, WearerSpec{});  // the defaults stand in for the bad values
+  EXPECT_NE(joined(r).find("1.75 m is used instead"), std::string::npos) << joined(r);
+  EXPECT_EQ(r.project.mechanism->params.at("beta"), 0.2);  // the good parts are read
+}
