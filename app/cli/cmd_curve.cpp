@@ -27,6 +27,7 @@ struct CurveFlags {
 };
 
 void runCurve(const CurveFlags& f) {
+  checkFiles(csvOutput(f.out), {{"--preset", f.preset.preset}}, f.out.json);
   std::optional<Wearer> wearer;
   LoadCase load;
   load.elbow_flexion_rad = degToRad(f.elbow_deg);

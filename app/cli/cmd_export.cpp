@@ -177,6 +177,16 @@ void applySets(const std::vector<std::string>& sets, std::map<std::string, Sette
 }
 
 void runExport(const ExportFlags& f) {
+  if (f.output == "-")
+    throw InputError("output",
+                     "-o needs a file name: '-' (standard output) is not accepted for a "
+                     "device file, which keeps the one it replaces as FILE.previous");
+  std::vector<NamedFile> outputs = {{"-o", f.output}, {"-o's backup", f.output + ".previous"}};
+  for (const NamedFile& c : csvOutput(f.out)) outputs.push_back(c);
+  checkFiles(
+      outputs,
+      {{"--preset", f.preset.value_or("")}, {"the signing key", keyPathsIn(f.key_dir).secret_path}},
+      f.out.json);
   const DeviceKind kind = kindFromFlag(f.device);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
   const std::string preset_name = f.preset ? *f.preset : defaultPresetName(kind);

@@ -60,6 +60,9 @@ void printComparison(const char* label, const torque::MeasuredComparison& m) {
 }
 
 void runFit(const FitFlags& f) {
+  std::vector<NamedFile> outputs = csvOutput(f.out);
+  if (!f.out_preset.empty()) outputs.push_back({"--out", f.out_preset});
+  checkFiles(outputs, {{"--data", f.data}, {"--preset", f.preset.preset}}, f.out.json);
   const Configured c = configure(f.preset);
   const std::vector<std::string> keys = splitKeys(f.keys);
   for (const auto& k : keys) (void)c.mech->indexOf(k);
@@ -77,12 +80,13 @@ void runFit(const FitFlags& f) {
                    {deg, measured.torque_Nm, model_before.torque_Nm, model_after.torque_Nm}});
   if (!f.out_preset.empty()) {
     torque::Preset p = c.preset;
-    p.name = std::filesystem::path(f.out_preset).stem().string();
+    p.name = f.out_preset == "-" ? c.preset.name + "_fitted"
+                                 : std::filesystem::path(f.out_preset).stem().string();
     p.params = fit.params;
     p.description = c.preset.description + " Refitted (" + f.keys + ") to " + f.data + ": RMS " +
                     formatNumber(after.rms_Nm, 4) + " N m over " + std::to_string(after.points) +
                     " points.";
-    writeFileAtomic(f.out_preset, torque::formatPreset(p));
+    writeOutput(f.out_preset, torque::formatPreset(p));
   }
   const auto& metas = c.mech->params();
   if (f.out.json) {

@@ -25,6 +25,7 @@ struct LoadFlags {
 };
 
 void runLoad(const LoadFlags& f) {
+  checkFiles(csvOutput(f.out), {}, f.out.json);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
   LoadCase load;
   load.elbow_flexion_rad = degToRad(f.elbow_deg);

@@ -28,6 +28,15 @@ struct MarkersFlags {
 };
 
 void runMarkers(const MarkersFlags& f) {
+  std::vector<NamedFile> outputs;
+  for (const NamedFile& o : std::vector<NamedFile>{
+           {"-o", f.output}, {"--demo-photo", f.demo_photo}, {"--demo-video", f.demo_video}})
+    if (!o.path.empty()) {
+      if (o.path == "-")  // images and PDF are not sent to a terminal
+        throw InputError(o.flag, o.flag + " needs a file name: '-' (standard output) is for text");
+      outputs.push_back(o);
+    }
+  checkFiles(outputs, {}, f.json);
   if (f.output.empty() && f.demo_photo.empty() && f.demo_video.empty())
     throw InputError("output",
                      "nothing to write: give -o SHEET.pdf|.png, --demo-photo FILE or "

@@ -241,6 +241,7 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
 }
 
 void runMeasure(const MeasureFlags& f) {
+  checkFiles(csvOutput(f.out), {{"FILE", f.file}}, f.out.json);
   const MarkerSetup setup = makeMarkerSetup(f.markers);
   if (f.fps != 0.0) requireInRange("Video frame rate", "fps", f.fps, 0.1, 1000.0, "1/s");
   if (!f.points.empty()) return runPoints(f, setup);

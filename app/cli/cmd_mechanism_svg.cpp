@@ -26,6 +26,7 @@ struct SvgFlags {
 };
 
 void runSvg(const SvgFlags& f) {
+  checkFiles({{"-o", f.output}}, {{"--preset", f.preset}}, f.out.json);
   requireInRange("Arm angle", "angle_deg", f.angle_deg, 0.0, 180.0, "deg");
   const Configured rope = loadRopePreset(f.preset);
   const torque::Preset& preset = rope.preset;
@@ -44,7 +45,7 @@ void runSvg(const SvgFlags& f) {
   cap.extension_m = k > 0.0 ? std::sqrt(2.0 * c.energy_J[0] / k) : 0.0;
   cap.show_values = true;
   const std::string svg = torque::renderPulleySvg(g, theta, cap);
-  writeFileAtomic(f.output, svg);
+  writeOutput(f.output, svg);
   const torque::RopeState st = torque::calcRopeState(g, theta);
   if (f.out.json) {
     nlohmann::json j;

@@ -47,6 +47,7 @@ std::pair<double, double> parseBand(const std::string& s) {
 }
 
 void runPopulation(const PopulationFlags& f) {
+  checkFiles(csvOutput(f.out), {{"--preset", f.preset.preset}}, f.out.json);
   // The wearer the setting was fitted for (the motorised low level follows them, as in the
   // studio); the grid's table, and its sex when the grid has one.
   std::optional<Wearer> fitted;

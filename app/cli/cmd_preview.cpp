@@ -234,6 +234,9 @@ CsvTable seriesTable(const PreviewSeries& s) {
 }
 
 void runPreviewCommand(const PreviewFlags& f) {
+  checkFiles(csvOutput(f.out),
+             {{"--trajectory", f.trajectory}, {"--script", f.script}, {"--preset", f.preset}},
+             f.out.json);
   requireInRange("Output rate", "output_hz", f.output_Hz, 0.1, 2500.0, "Hz");
   Setup s = makeSetup(f);
   const MotorisedAssistModel mechanism(s.mech_params, s.in.wearer);  // D-CONTROL-1

@@ -102,6 +102,7 @@ std::string describe(RomCell c) {
 }
 
 void runRom(const RomFlags& f) {
+  checkFiles(csvOutput(f.out), {{"--torque-csv", f.torque_csv}}, f.out.json);
   std::vector<double> dv = toValues(RomDesign{});
   const auto& dm = romDesignParams();
   for (std::size_t i = 0; i < dm.size(); ++i)

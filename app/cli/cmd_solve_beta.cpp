@@ -25,6 +25,7 @@ struct SolveBetaFlags {
 };
 
 void runSolveBeta(const SolveBetaFlags& f) {
+  checkFiles(csvOutput(f.out), {{"--preset", f.preset}}, f.out.json);
   requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
   std::optional<Wearer> wearer;
   if (f.wearer.given()) wearer = makeWearerFromFlags(f.wearer);

@@ -1,11 +1,14 @@
 #pragma once
 // Output conventions shared by every CLI command: human-readable text by default; --json prints
 // one JSON object (inputs echoed, results, units in the keys); --csv FILE writes the command's
-// table atomically. See docs/cli.md.
+// table atomically ("-": to standard output, the text report then goes to standard error).
+// Before writing, every command checks the files it names (checkFiles). See docs/cli.md.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "exo/common/csv.hpp"
 
@@ -19,7 +22,30 @@ struct OutputFlags {
 /// Adds --json and --csv FILE to `cmd`.
 void addOutputFlags(CLI::App* cmd, OutputFlags& flags);
 
-/// Prints `j` as one JSON object on stdout.
+/// A file a command names on its command line: the flag and the path ("-": standard output).
+struct NamedFile {
+  std::string flag;
+  std::string path;
+};
+
+/// Checks, before anything is written, the files one command writes and reads. InputError (exit
+/// 2) for two outputs naming the same file (after resolving links), an output naming an input,
+/// an output that exists and is not a regular file, an output onto a signing key file, and
+/// standard output ("-") taken twice or together with --json. Empty paths are not given.
+void checkFiles(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs,
+                bool json);
+
+/// `flags.csv_path` as an output for checkFiles (none when not asked).
+std::vector<NamedFile> csvOutput(const OutputFlags& flags);
+
+/// Writes `content` to `path` atomically, or to standard output for "-".
+void writeOutput(const std::string& path, std::string_view content);
+
+/// From now on the command's text report goes to standard error (standard output carries data).
+void sendTextToStderr();
+
+/// Prints `j` as one JSON object on stdout (text that is not UTF-8, such as a file name in
+/// another encoding, is shown with replacement characters).
 void printJson(const nlohmann::json& j);
 
 /// Writes `table` to flags.csv_path when given; in text mode says where it went.

@@ -22,7 +22,8 @@ TEST(CliBadFiles, ADeeplyNestedPresetIsRefusedByEveryCommandThatReadsOne) {
   // "version" nested 100 000 deep: exit 139 (the message dumped it recursively) in all six.
   const std::string dir = makeTempDir("deep-preset");
   const std::string path = dir + "/deep.json";
-  exo::writeFileAtomic(path, presetWithVersion(std::string(100000, '[') + std::string(100000, ']')));
+  exo::writeFileAtomic(path,
+                       presetWithVersion(std::string(100000, '[') + std::string(100000, ']')));
   const std::vector<std::vector<std::string>> commands = {
       {"curve", "--preset", path},
       {"population", "--preset", path},

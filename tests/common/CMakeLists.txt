@@ -1,1 +1,1 @@
-exo_add_gtest(test_common SOURCES test_check.cpp test_atomic_file.cpp test_hold_window.cpp test_format.cpp test_parse_number.cpp test_json_text.cpp LIBS exo::common)
+exo_add_gtest(test_common SOURCES test_check.cpp test_atomic_file.cpp test_hold_window.cpp test_format.cpp test_parse_number.cpp test_json_text.cpp test_file_target.cpp LIBS exo::common)

@@ -31,7 +31,8 @@ const std::vector<torque::Preset>& installed() {
   static const std::vector<torque::Preset> presets = [] {
     std::vector<torque::Preset> v;
     const auto dirs = assetSearchPath(EXOSTUDIO_ASSET_DIR);
-    for (const auto& name : torque::listPresetNames(dirs)) v.push_back(torque::findPreset(name, dirs));
+    for (const auto& name : torque::listPresetNames(dirs))
+      v.push_back(torque::findPreset(name, dirs));
     return v;
   }();
   return presets;
@@ -172,9 +173,9 @@ TEST(ProjectSalvage, EveryPartIsReadOnItsOwn) {
   const ProjectRead r = salvageProject(j.dump(), "p", &installed());
   std::vector<std::string> keys;
   for (const auto& p : r.problems) keys.push_back(p.key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"extra", "wearer.height_m", "wearer.sex",
-                                            "task.tool_mass_kg", "rom_design.dv_m",
-                                            "controller.no_such_gain"}))
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"extra", "wearer.height_m", "wearer.sex", "task.tool_mass_kg",
+                                      "rom_design.dv_m", "controller.no_such_gain"}))
       << joined(r);
   EXPECT_EQ(r.project.wearer, WearerSpec{});  // the defaults stand in for the bad values
   EXPECT_NE(joined(r).find("1.75 m is used instead"), std::string::npos) << joined(r);

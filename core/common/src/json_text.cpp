@@ -30,9 +30,8 @@ TextPosition positionOf(std::string_view text, std::size_t byte) {
 }
 
 bool isBlank(std::string_view text) {
-  return std::all_of(text.begin(), text.end(), [](char c) {
-    return c == ' ' || c == '\n' || c == '\r' || c == '\t';
-  });
+  return std::all_of(text.begin(), text.end(),
+                     [](char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; });
 }
 
 // The number the parser could not hold: "number overflow parsing '1e400'" names it; the text
@@ -46,14 +45,13 @@ std::string overflowMessage(std::string_view text, const std::string& what) {
   if (at == std::string::npos) return out;
   // The key in front of the number, when it is a member of an object: "...": <spaces> token.
   std::size_t k = at;
-  while (k > 0 && (text[k - 1] == ' ' || text[k - 1] == '\t' || text[k - 1] == '\n' ||
-                   text[k - 1] == '\r'))
+  while (k > 0 &&
+         (text[k - 1] == ' ' || text[k - 1] == '\t' || text[k - 1] == '\n' || text[k - 1] == '\r'))
     --k;
   if (k > 0 && text[k - 1] == ':') {
     std::size_t close = text.rfind('"', k - 1);
-    std::size_t open = close == std::string_view::npos || close == 0
-                           ? std::string_view::npos
-                           : text.rfind('"', close - 1);
+    std::size_t open = close == std::string_view::npos || close == 0 ? std::string_view::npos
+                                                                     : text.rfind('"', close - 1);
     if (open != std::string_view::npos)
       out = "\"" + std::string(text.substr(open + 1, std::min<std::size_t>(close - open - 1, 40))) +
             "\" is " + quoteExcerpt(token) + ", too large (numbers must be finite)";

@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/common/file_target.hpp"
 
 namespace exo::config {
 namespace {
@@ -74,6 +76,20 @@ KeyPaths keyPathsIn(const std::string& dir) {
       throw std::runtime_error("no key directory: set XDG_CONFIG_HOME or HOME, or pass --dir");
   }
   return {d, d + "/device-signing.key", d + "/device-signing.pub"};
+}
+
+bool isSigningKeyFile(const std::string& path) {
+  try {
+    const KeyPaths d = keyPathsIn();
+    if (isSameFile(path, d.secret_path) || isSameFile(path, d.public_path)) return true;
+  } catch (const std::runtime_error&) {
+    // No default directory (neither XDG_CONFIG_HOME nor HOME): only the content tells.
+  }
+  std::ifstream in(path, std::ios::binary);
+  char head[32] = {};
+  in.read(head, sizeof head);
+  const std::string start(head, static_cast<std::size_t>(in.gcount()));
+  return start.rfind(kSecretTag, 0) == 0 || start.rfind(kPublicTag, 0) == 0;
 }
 
 void writeKeyPair(const KeyPaths& paths, const KeyPair& keys, bool force) {

@@ -223,8 +223,8 @@ class Salvage {
       if (preset.name == preset_name) {
         if (preset.mechanism != id)
           problem("mechanism.id", "is " + quoteExcerpt(id) + " but the preset '" + preset.name +
-                                      "' is a " + preset.mechanism + " mechanism: " +
-                                      preset.mechanism + " is used");
+                                      "' is a " + preset.mechanism +
+                                      " mechanism: " + preset.mechanism + " is used");
         id = preset.mechanism;
         return &preset;
       }
@@ -261,7 +261,8 @@ class Salvage {
                                              *id + " mechanism; " + none);
     ProjectMechanism m{*id, preset ? preset->name : *preset_name, {}};
     const torque::ParamValues base = preset ? preset->params : mech->defaults();
-    if (const json* params = object(*o, "params", "mechanism", false, "the preset's values are used"))
+    if (const json* params =
+            object(*o, "params", "mechanism", false, "the preset's values are used"))
       for (const auto& item : params->items()) {
         const std::string key = "mechanism.params." + item.key().substr(0, 40);
         const ParamMeta* meta = findParam(mech->params(), item.key());

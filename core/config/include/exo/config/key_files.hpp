@@ -34,6 +34,11 @@ PublicKey loadPublicKey(const std::string& path);
 /// Reads a secret key file. Refuses (InputError) a file readable by group or others, like ssh.
 SecretKey loadSecretKey(const std::string& path);
 
+/// True when `path` names one of the default key files (keyPathsIn()), or an existing file that
+/// holds a key (its first line starts with a key file's tag): no command but `keygen --force`
+/// may write onto it (docs/decisions.md D-BAD-OUT-4).
+bool isSigningKeyFile(const std::string& path);
+
 /// The text of a public key file.
 std::string formatPublicKeyFile(const PublicKey& key);
 
