@@ -2,6 +2,7 @@
 // (docs/decisions.md D-CONFIG-8). Exit 0 when both files could be compared.
 
 #include <iostream>
+#include <tuple>
 
 #include "command.hpp"
 #include "exo/common/check.hpp"
@@ -24,6 +25,14 @@ void runDiff(const DiffFlags& f) {
   if (!f.pubkey.empty()) key = loadPublicKey(f.pubkey);
   const ReadResult ra = readForDiff(f.a, key ? &*key : nullptr);
   const ReadResult rb = readForDiff(f.b, key ? &*key : nullptr);
+  // Name the file that cannot be compared, with every reason (issue 9).
+  for (const auto& [label, path, r] : {std::tuple{"A", &f.a, &ra}, std::tuple{"B", &f.b, &rb}}) {
+    if (!r->body.is_null()) continue;
+    std::string msg = "cannot compare: file " + std::string(label) + " '" + *path +
+                      "' is refused (" + toString(r->status) + ")";
+    for (const auto& m : r->messages) msg += "\n  " + m;
+    throw InputError(label == std::string("A") ? "a" : "b", msg);
+  }
   const ConfigDiff d = diffConfigs(ra, rb);
   auto fileJson = [](const std::string& path, const ReadResult& r) {
     return nlohmann::json{{"path", path},

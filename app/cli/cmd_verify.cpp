@@ -34,7 +34,7 @@ void runVerify(const VerifyFlags& f) {
   const PublicKey key = loadPublicKey(key_path);
   ReadOptions opt;
   opt.public_key = &key;
-  opt.firmware_version = f.firmware;
+  if (f.firmware) opt.firmware_version = parseVersionOrThrow(*f.firmware, "firmware");
   const ReadResult r = readConfigFile(f.file, opt);
   if (f.out.json) {
     nlohmann::json j;

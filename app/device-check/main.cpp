@@ -15,6 +15,7 @@
 #include "exo/common/units.hpp"
 #include "exo/config/config_file.hpp"
 #include "exo/config/key_files.hpp"
+#include "exo/config/version.hpp"
 
 namespace {
 
@@ -95,7 +96,11 @@ int main(int argc, char** argv) {
   }
   exo::config::ReadOptions opt;
   opt.public_key = &key;
-  opt.firmware_version = firmware;
+  try {  // strict major.minor.patch: a malformed version is a usage error (D-BAD-DEV-1)
+    opt.firmware_version = exo::config::parseVersionOrThrow(firmware, "--firmware");
+  } catch (const exo::InputError& e) {
+    return usage(e.what());
+  }
   const exo::config::ReadResult r = exo::config::readConfigFile(file, opt);
   if (!r.ok()) {
     std::cerr << "REFUSED (" << exo::config::toString(r.status) << ", exit "

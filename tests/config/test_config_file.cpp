@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "exo/common/check.hpp"
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
@@ -20,7 +21,7 @@ ReadResult readWithKey(const std::string& text,
                        std::optional<std::string> firmware = std::nullopt) {
   ReadOptions o;
   o.public_key = &key;
-  o.firmware_version = std::move(firmware);
+  if (firmware) o.firmware_version = parseVersionOrThrow(*firmware, "firmware");
   return readConfigText(text, o);
 }
 
@@ -214,4 +215,58 @@ TEST(ConfigFile, MissingFileIsUnreadable) {
   ReadOptions o;
   EXPECT_EQ(readConfigFile("/nonexistent/dir/file.json", o).status, ReadStatus::Unreadable);
   EXPECT_EQ(readConfigFile(fixture::freshDir("a_directory"), o).status, ReadStatus::Unreadable);
+}
+
+TEST(ConfigFile, ADirectoryIsSaidToBeADirectory) {  // #9
+  ReadOptions o;
+  const ReadResult r = readConfigFile(fixture::freshDir("a_directory"), o);
+  EXPECT_EQ(r.status, ReadStatus::Unreadable);
+  EXPECT_NE(firstMessage(r).find("it is a directory, not a device file"), std::string::npos)
+      << firstMessage(r);
+  EXPECT_NE(firstMessage(readConfigFile("/nonexistent/dir/file.json", o)).find("no such file"),
+            std::string::npos);
+}
+
+TEST(ConfigFile, AnOutOfRangeFormatVersionIsShownAsWritten) {  // #9
+  const std::pair<json, std::string> cases[] = {
+      {json(std::int64_t{4294967298}), "format_version 4294967298;"},
+      {json(-1), "format_version -1;"},
+      {json("2"), "format_version not an integer ('\"2\"');"},
+  };
+  for (const auto& [v, text] : cases) {
+    json b = toBody(fixture::sampleSemiActive());
+    b["format_version"] = v;
+    const ReadResult r = readWithKey(encodeBodyFile(b, &fixture::testKeys().secret_key));
+    EXPECT_EQ(r.status, ReadStatus::WrongVersion);
+    EXPECT_NE(firstMessage(r).find(text), std::string::npos) << firstMessage(r);
+  }
+  json b = toBody(fixture::sampleSemiActive());
+  b.erase("format_version");
+  EXPECT_NE(firstMessage(readWithKey(encodeBodyFile(b, &fixture::testKeys().secret_key)))
+                .find("format_version missing;"),
+            std::string::npos);
+}
+
+TEST(ConfigFile, ABodyOfAnotherVersionThanItSaysIsRefusedWithEveryMismatch) {  // #9
+  // Version 1 said, version 2 body (counts, encoder resolution), correctly re-signed.
+  json b = toBody(fixture::sampleSemiActive());
+  b["format_version"] = 1;
+  const ReadResult r = readWithKey(encodeBodyFile(b, &fixture::testKeys().secret_key));
+  EXPECT_EQ(r.status, ReadStatus::WrongVersion);
+  ASSERT_EQ(r.messages.size(), 5u);  // 3 levels, free mode, encoder resolution
+  EXPECT_EQ(r.messages[0],
+            "wrong version: format_version is 1 but levels[0].motor_target_counts is a version 2 "
+            "field (version 1 stores motor_target_turns)");
+  EXPECT_EQ(r.messages[4],
+            "wrong version: format_version is 1 but mechanism.encoder_counts_per_turn is a "
+            "version 2 field (version 1 implies 4096 counts per motor turn)");
+  // And the other way: version 2 said, a version-1 level.
+  json b2 = toBody(fixture::sampleSemiActive());
+  b2["free_mode"]["motor_target_turns"] = 1.0;
+  const ReadResult r2 = readWithKey(encodeBodyFile(b2, &fixture::testKeys().secret_key));
+  EXPECT_EQ(r2.status, ReadStatus::WrongVersion);
+  EXPECT_EQ(firstMessage(r2),
+            "wrong version: format_version is 2 but free_mode.motor_target_turns is a version 1 "
+            "field (version 2 stores motor_target_counts)");
+  EXPECT_THROW(migrateBody(b), exo::InputError);
 }

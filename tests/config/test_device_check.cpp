@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "exo/common/atomic_file.hpp"
@@ -111,4 +112,76 @@ TEST_F(DeviceCheck, FirmwareUsageAndUnreadableFilesHaveTheirOwnCodes) {
   EXPECT_EQ(runCheck({dir_ + "/missing.json"}).code, 2);  // no --pubkey
   EXPECT_EQ(runCheck({dir_ + "/x.json", "--pubkey", dir_ + "/none"}).code, 2);
   EXPECT_EQ(runCheck({}).code, 2);
+}
+
+TEST_F(DeviceCheck, AMalformedFirmwareVersionIsAUsageError) {  // #9, D-BAD-DEV-1
+  for (const char* v : {"1", "1.0.0.0", " 1.0.0", "1.0.0-rc1", "1.0.0junk", "abc", "01.0.0"}) {
+    const CheckRun r = check(good(), {"--firmware", v});
+    EXPECT_EQ(r.code, 2) << "'" << v << "': " << r.err;
+    EXPECT_NE(r.err.find("--firmware = '" + std::string(v) + "' is not accepted"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  EXPECT_EQ(check(good(), {"--firmware", "1.999.999"}).code, 0);
+  EXPECT_EQ(check(good(), {"--firmware", "1.1000.0"}).code, 12);
+}
+
+TEST_F(DeviceCheck, ADirectoryIsRefusedAsADirectory) {  // #9
+  const CheckRun r = runCheck({dir_, "--pubkey", pub_});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("it is a directory, not a device file"), std::string::npos) << r.err;
+  const CheckRun key = runCheck({dir_ + "/x.json", "--pubkey", dir_});
+  EXPECT_EQ(key.code, 2);
+  EXPECT_NE(key.err.find("Is a directory"), std::string::npos) << key.err;
+}
+
+TEST_F(DeviceCheck, AVersionOneHeaderOnAVersionTwoBodyIsAWrongVersion) {  // #9, D-BAD-DEV-2
+  json b = toBody(fixture::sampleSemiActive());
+  b["format_version"] = 1;
+  const CheckRun r = check(encodeBodyFile(b, &fixture::testKeys().secret_key));
+  EXPECT_EQ(r.code, 6) << r.err;
+  EXPECT_NE(r.err.find("format_version is 1 but levels[0].motor_target_counts is a version 2"),
+            std::string::npos)
+      << r.err;
+  b["format_version"] = std::int64_t{4294967298};
+  const CheckRun big = check(encodeBodyFile(b, &fixture::testKeys().secret_key));
+  EXPECT_EQ(big.code, 6);
+  EXPECT_NE(big.err.find("format_version 4294967298;"), std::string::npos) << big.err;
+}
+
+TEST_F(DeviceCheck, ACorrectlySignedFileWhoseRowsContradictEachOtherIsUnsafe) {  // #9
+  // Each body is edited and re-signed with the installed key, as a forger with the key would.
+  const auto& k = fixture::testKeys().secret_key;
+  const json g = toBody(fixture::sampleSemiActive());
+  const struct {
+    std::string name;
+    std::function<void(json&)> edit;
+    std::string reason;
+  } cases[] = {
+      {"torques not increasing",
+       [](json& b) { b["levels"][2]["peak_torque_Nm"] = b["levels"][1]["peak_torque_Nm"]; },
+       "levels[2].peak_torque_Nm = 7.16"},
+      {"motor counts off the nut travel",
+       [](json& b) {
+         b["levels"][1]["motor_target_counts"] =
+             b["levels"][1]["motor_target_counts"].get<std::int64_t>() + 4096;
+       },
+       "levels[1].motor_target_counts = "},
+      {"spring extension off the inner tangent",
+       [](json& b) {
+         b["levels"][0]["spring_extension_m"] =
+             b["levels"][0]["spring_extension_m"].get<double>() + 0.002;
+       },
+       "levels[0].spring_extension_m = "},
+      {"low level not the wearer's", [](json& b) { b["levels"][0]["peak_torque_Nm"] = 6.0; },
+       "levels[0].peak_torque_Nm = 6 N m is not the low level of this wearer"},
+  };
+  for (const auto& c : cases) {
+    json b = g;
+    c.edit(b);
+    const CheckRun r = check(encodeBodyFile(b, &k));
+    EXPECT_EQ(r.code, 11) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("unsafe: " + c.reason), std::string::npos) << c.name << ": " << r.err;
+  }
 }

@@ -94,9 +94,3 @@ TEST(Validate, PassiveHingeStartBeyondTheFlexionLimitIsRefused) {
   EXPECT_TRUE(contains(
       r, "settings.hinge_start_angle_rad = 175 deg exceeds limits.max_flexion_rad = 170 deg"));
 }
-
-TEST(Validate, VersionsCompareNumerically) {
-  EXPECT_LT(compareVersions("1.9.0", "1.10.0"), 0);
-  EXPECT_EQ(compareVersions("2.0.0", "2.0.0"), 0);
-  EXPECT_GT(compareVersions("2.0.1", "2.0.0"), 0);
-}

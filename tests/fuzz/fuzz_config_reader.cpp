@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   ReadOptions with_key;
   with_key.public_key = &keys().public_key;
-  with_key.firmware_version = "1.0.0";
+  with_key.firmware_version = exo::config::Version{1, 0, 0};
   checkResult(readConfigText(text, with_key));
 
   ReadOptions no_key;

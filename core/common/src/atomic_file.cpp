@@ -64,6 +64,11 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
 }
 
 std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {  // an ifstream opens it and reads "" (issue 9)
+    errno = EISDIR;
+    fail("read", path);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("read", path);
   std::ostringstream ss;

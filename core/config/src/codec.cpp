@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "exo/common/check.hpp"
+#include "exo/common/parse_number.hpp"
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/schema.hpp"
 
@@ -227,6 +228,41 @@ int bodyVersion(const json& body) {
   return (x >= 0 && x <= 1000000) ? static_cast<int>(x) : 0;
 }
 
+std::string describeFormatVersion(const json& body) {
+  if (!body.is_object() || !body.contains("format_version")) return "missing";
+  const json& v = body["format_version"];
+  if (!v.is_number_integer()) return "not an integer (" + quoteExcerpt(v.dump()) + ")";
+  return v.dump();  // the integer as written, even beyond 32 bits (issue 9)
+}
+
+std::vector<std::string> findVersionMismatches(const json& body) {
+  std::vector<std::string> out;
+  const int version = bodyVersion(body);
+  if (version < kOldestFormatVersion || version > kFormatVersion) return out;
+  const std::string said = "format_version is " + std::to_string(version) + " but ";
+  auto entry = [&](const json& e, const std::string& where) {
+    if (!e.is_object()) return;
+    if (version == 1 && e.contains("motor_target_counts"))
+      out.push_back(said + where +
+                    ".motor_target_counts is a version 2 field (version 1 stores "
+                    "motor_target_turns)");
+    if (version >= 2 && e.contains("motor_target_turns"))
+      out.push_back(said + where +
+                    ".motor_target_turns is a version 1 field (version 2 stores "
+                    "motor_target_counts)");
+  };
+  if (body.contains("levels") && body["levels"].is_array())
+    for (std::size_t i = 0; i < body["levels"].size() && i < 16; ++i)
+      entry(body["levels"][i], "levels[" + std::to_string(i) + "]");
+  if (body.contains("free_mode")) entry(body["free_mode"], "free_mode");
+  if (version == 1 && body.contains("mechanism") && body["mechanism"].is_object() &&
+      body["mechanism"].contains("encoder_counts_per_turn"))
+    out.push_back(said +
+                  "mechanism.encoder_counts_per_turn is a version 2 field (version 1 implies " +
+                  std::to_string(kVersion1CountsPerTurn) + " counts per motor turn)");
+  return out;
+}
+
 Migration migrateBody(json body) {
   Migration m;
   m.from_version = bodyVersion(body);
@@ -238,6 +274,9 @@ Migration migrateBody(json body) {
             " is not supported: this reader reads versions " +
             std::to_string(kOldestFormatVersion) + " to " + std::to_string(kFormatVersion));
   }
+  // D-BAD-DEV-2: a body of another version than it says is refused, not half migrated.
+  if (const auto wrong = findVersionMismatches(body); !wrong.empty())
+    throw InputError("format_version", wrong.front());
   if (m.from_version == 1) {
     // docs/decisions.md D-CONFIG-1, D-CONFIG-12: motor turns -> encoder counts (x 4096).
     const auto counts_per_turn = static_cast<double>(kVersion1CountsPerTurn);

@@ -119,12 +119,10 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
     const json& body = file["body"];
     r.file_version = bodyVersion(body);
     if (r.file_version < kOldestFormatVersion || r.file_version > kFormatVersion) {
-      const std::string got = r.file_version == 0 ? std::string("missing or not an integer")
-                                                  : std::to_string(r.file_version);
       return fail(r, ReadStatus::WrongVersion,
-                  "wrong version: format_version " + got + "; this reader reads versions " +
-                      std::to_string(kOldestFormatVersion) + " to " +
-                      std::to_string(kFormatVersion));
+                  "wrong version: format_version " + describeFormatVersion(body) +
+                      "; this reader reads versions " + std::to_string(kOldestFormatVersion) +
+                      " to " + std::to_string(kFormatVersion));
     }
     if (!file.contains("sha256") || !file["sha256"].is_string())
       return fail(r, ReadStatus::Malformed, "malformed: no \"sha256\" checksum");
@@ -174,7 +172,12 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
                     "bad signature: the Ed25519 signature does not verify with key " + expected_id);
       r.signature_checked = true;
     }
-    // Content.
+    // Content. The body must be of the version it says (D-BAD-DEV-2), every mismatch listed.
+    if (const auto wrong = findVersionMismatches(body); !wrong.empty()) {
+      r.status = ReadStatus::WrongVersion;
+      for (const auto& w : wrong) r.messages.push_back("wrong version: " + w);
+      return r;
+    }
     Migration m;
     try {
       m = migrateBody(body);
@@ -200,10 +203,12 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
     }
     if (opt.firmware_version) {
       const DeviceIdentity& d = r.config->device;
-      if (compareVersions(*opt.firmware_version, d.firmware_min_version) < 0 ||
-          compareVersions(*opt.firmware_version, d.firmware_max_version) > 0)
+      // Both passed the structural check, which uses the same parser (D-BAD-DEV-1).
+      const auto lo = parseVersion(d.firmware_min_version);
+      const auto hi = parseVersion(d.firmware_max_version);
+      if (!lo || !hi || *opt.firmware_version < *lo || *opt.firmware_version > *hi)
         return fail(r, ReadStatus::FirmwareIncompatible,
-                    "firmware incompatible: firmware " + *opt.firmware_version +
+                    "firmware incompatible: firmware " + toString(*opt.firmware_version) +
                         " is outside the file's range " + d.firmware_min_version + " to " +
                         d.firmware_max_version);
     }
@@ -216,13 +221,19 @@ ReadResult readConfigText(std::string_view text, const ReadOptions& opt) {
 }
 
 ReadResult readConfigFile(const std::string& path, const ReadOptions& options) {
+  namespace fs = std::filesystem;
   std::error_code ec;
   std::ifstream in;
-  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_regular_file(st)) in.open(path, std::ios::binary);
   if (!in.is_open() || !in) {
+    // Say what is there instead (issue 9): every reader of device files comes through here.
+    const std::string what = fs::is_directory(st)      ? "it is a directory, not a device file"
+                             : !fs::exists(st)         ? "no such file"
+                             : fs::is_regular_file(st) ? "it cannot be opened (permissions?)"
+                                                       : "it is not a regular file";
     ReadResult r;
-    return fail(r, ReadStatus::Unreadable,
-                "unreadable: cannot open '" + path + "' as a regular file");
+    return fail(r, ReadStatus::Unreadable, "unreadable: '" + path + "': " + what);
   }
   std::ostringstream ss;
   ss << in.rdbuf();

@@ -56,7 +56,8 @@ json schemaOf(const FieldNode& node) {
           s["enum"] = node.enum_values;
           break;
         case StringRule::Semver:
-          s["pattern"] = "^[0-9]{1,4}\\.[0-9]{1,4}\\.[0-9]{1,4}$";
+          // exo::config::parseVersion's rule (D-BAD-DEV-1): no leading zeros, no tags.
+          s["pattern"] = "^(0|[1-9][0-9]{0,3})\\.(0|[1-9][0-9]{0,3})\\.(0|[1-9][0-9]{0,3})$";
           break;
         case StringRule::Identifier:
           s["pattern"] = "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$";

@@ -100,7 +100,12 @@ std::string formatPublicKeyFile(const PublicKey& key) {
 }
 
 PublicKey loadPublicKey(const std::string& path) {
-  std::string text = trimLine(readFile(path));
+  std::string text;
+  try {
+    text = trimLine(readFile(path));
+  } catch (const std::runtime_error& e) {  // the path is the user's input (issue 9: exit 2)
+    throw InputError("pubkey", e.what());
+  }
   if (text.rfind(kPublicTag, 0) == 0) text = text.substr(std::strlen(kPublicTag));
   const auto raw = fromHex(text, 32);
   if (!raw)

@@ -9,6 +9,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "exo/config/version.hpp"
 #include "schema_path.hpp"
 
 namespace exo::config {
@@ -21,21 +22,6 @@ bool isHex(const std::string& s, std::size_t len) {
   return s.size() == len && std::all_of(s.begin(), s.end(), [](char c) {
            return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
          });
-}
-
-bool isSemver(const std::string& s) {
-  int parts = 0, digits = 0;
-  for (char c : s) {
-    if (c >= '0' && c <= '9') {
-      if (++digits > 4) return false;
-    } else if (c == '.' && digits > 0 && parts < 2) {
-      ++parts;
-      digits = 0;
-    } else {
-      return false;
-    }
-  }
-  return parts == 2 && digits > 0;
 }
 
 bool isIdentifier(const std::string& s) {
@@ -146,8 +132,8 @@ void check(const FieldNode& node, const json& v, const std::string& path, unsign
           for (const auto& e : node.enum_values) expected += " \"" + e + "\"";
           break;
         case StringRule::Semver:
-          ok = isSemver(s);
-          expected = "a version major.minor.patch";
+          ok = parseVersion(s).has_value();  // the one strict parser (D-BAD-DEV-1)
+          expected = "a version " + versionRuleText();
           break;
         case StringRule::Identifier:
           ok = isIdentifier(s);

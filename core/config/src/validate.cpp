@@ -1,14 +1,20 @@
 #include "exo/config/validate.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <optional>
+#include <tuple>
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "exo/config/version.hpp"
+#include "exo/torque/for_wearer.hpp"
+#include "exo/torque/motorised.hpp"
 
 namespace exo::config {
 namespace {
+
+namespace mp = torque::motorised_param;
 
 std::string mm(double m) {
   return formatNumber(m * 1000.0, 5) + " mm";
@@ -40,6 +46,47 @@ void checkDrivePosition(const std::string& where, const Level& l, const Mechanis
                   std::to_string(expected) + " counts)");
 }
 
+// D-BAD-DEV-3: every row's spring extension is its nut travel + l_0 + the one inner tangent l_p
+// of the rail setting (motorised_levels.cpp, seed 002 eq. 9); l_p >= 0 (a tangent length).
+// Free mode's row is the reference. 0.1 um: the values are stored with 9 significant digits
+// (<= 1e-10 m at 0.1 m), and 0.1 um of spring is 1.2 mN at 12 N/mm.
+void checkOneInnerTangent(const DeviceConfig& c, std::vector<std::string>& out) {
+  constexpr double kTol_m = 1e-7;
+  const double l0 = c.mechanism->wire_preload_m;
+  auto tangent = [&](const Level& l) { return l.spring_extension_m - l.nut_travel_m - l0; };
+  const double lp = tangent(*c.free_mode);
+  if (lp < -kTol_m)
+    out.push_back("free_mode.spring_extension_m = " + mm(c.free_mode->spring_extension_m) +
+                  " is below its nut travel " + mm(c.free_mode->nut_travel_m) +
+                  " + mechanism.wire_preload_m " + mm(l0) +
+                  ": the inner tangent l_p would be negative (" + mm(lp) + ")");
+  for (std::size_t i = 0; i < c.levels.size(); ++i) {
+    const Level& l = c.levels[i];
+    if (std::fabs(tangent(l) - lp) > kTol_m)
+      out.push_back("levels[" + std::to_string(i) + "].spring_extension_m = " +
+                    mm(l.spring_extension_m) + " is not its nut travel " + mm(l.nut_travel_m) +
+                    " + mechanism.wire_preload_m " + mm(l0) + " + the inner tangent " + mm(lp) +
+                    " of free mode (expected " + mm(l.nut_travel_m + l0 + lp) + ", +-0.0001 mm)");
+  }
+}
+
+// Both ends through the one strict parser (D-BAD-DEV-1), then min <= max.
+void checkFirmwareRange(const DeviceIdentity& d, std::vector<std::string>& out) {
+  std::optional<Version> lo, hi;
+  for (const auto& [field, text, v] :
+       {std::tuple{"device.firmware_min_version", &d.firmware_min_version, &lo},
+        std::tuple{"device.firmware_max_version", &d.firmware_max_version, &hi}}) {
+    try {
+      *v = parseVersionOrThrow(*text, field);
+    } catch (const InputError& e) {
+      out.push_back(e.what());
+    }
+  }
+  if (lo && hi && *lo > *hi)
+    out.push_back("device.firmware_min_version " + d.firmware_min_version +
+                  " is newer than device.firmware_max_version " + d.firmware_max_version);
+}
+
 }  // namespace
 
 UnsafeConfigError::UnsafeConfigError(std::vector<std::string> reasons)
@@ -53,41 +100,22 @@ UnsafeConfigError::UnsafeConfigError(std::vector<std::string> reasons)
                  }()),
       reasons_(std::move(reasons)) {}
 
-int compareVersions(const std::string& a, const std::string& b) {
-  auto parts = [](const std::string& s) {
-    std::array<long, 3> p{0, 0, 0};
-    std::istringstream in(s);
-    std::string item;
-    for (std::size_t i = 0; i < 3 && std::getline(in, item, '.'); ++i) {
-      try {
-        p[i] = std::stol(item);
-      } catch (const std::exception&) {
-        p[i] = 0;
-      }
-    }
-    return p;
-  };
-  const auto pa = parts(a), pb = parts(b);
-  for (std::size_t i = 0; i < 3; ++i)
-    if (pa[i] != pb[i]) return pa[i] < pb[i] ? -1 : 1;
-  return 0;
-}
-
 std::vector<std::string> validateConfig(const DeviceConfig& c) {
   std::vector<std::string> out;
   const HardLimits& lim = c.limits;
 
-  if (compareVersions(c.device.firmware_min_version, c.device.firmware_max_version) > 0)
-    out.push_back("device.firmware_min_version " + c.device.firmware_min_version +
-                  " is newer than device.firmware_max_version " + c.device.firmware_max_version);
+  checkFirmwareRange(c.device, out);
   // The 170 deg safety limit (SPEC 4.2: theta_max = 170 deg).
   if (lim.max_flexion_rad > degToRad(170.0) * (1.0 + 1e-8))  // 9-digit storage
     out.push_back("limits.max_flexion_rad = " + deg(lim.max_flexion_rad) +
                   " exceeds the 170 deg safety limit");
 
-  double load90 = 0.0;
+  double load90 = 0.0, tau_low = 0.0;
   try {
-    load90 = calcTargetTorque(makeWearer(c.wearer.spec), 1.0);
+    const Wearer wearer = makeWearer(c.wearer.spec);
+    load90 = calcTargetTorque(wearer, 1.0);
+    tau_low =
+        torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0))[mp::kTauLow];
     if (std::fabs(load90 - c.wearer.load_torque_90deg_Nm) > 1e-6 * load90)
       out.push_back("wearer.load_torque_90deg_Nm = " + nm(c.wearer.load_torque_90deg_Nm) +
                     " does not match the wearer model (" + nm(load90) +
@@ -163,6 +191,14 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     out.push_back("free_mode.spring_extension_m = " + mm(f.spring_extension_m) +
                   ": the spring is stretched in free mode (must be <= 0, wire slack)");
   checkDrivePosition("free_mode", f, *c.mechanism, lim, out);
+  checkOneInnerTangent(c, out);
+  // D-BAD-DEV-3: the low level's nut travel puts the level-1 peak at tau_low of the wearer, the
+  // one rule (for_wearer.hpp); 1e-6 relative (the model reaches it to 1e-9, storage to 5e-10).
+  if (tau_low > 0.0 && !c.levels.empty() &&
+      std::fabs(c.levels[0].peak_torque_Nm - tau_low) > 1e-6 * tau_low)
+    out.push_back("levels[0].peak_torque_Nm = " + nm(c.levels[0].peak_torque_Nm) +
+                  " is not the low level of this wearer: tau_low = 0.5 tau_load(90 deg) = " +
+                  nm(tau_low) + " (+-1e-6 relative)");
   return out;
 }
 

@@ -12,7 +12,8 @@ namespace exo {
 /// system error on failure; the previous file, if any, is then untouched.
 void writeFileAtomic(const std::string& path, std::string_view content);
 
-/// Reads a whole file. Throws std::runtime_error naming the path when it cannot be read.
+/// Reads a whole file. Throws std::runtime_error naming the path when it cannot be read or is a
+/// directory ("cannot read 'd': Is a directory").
 std::string readFile(const std::string& path);
 
 }  // namespace exo

@@ -38,9 +38,20 @@ struct Migration {
 /// The body's format_version, or 0 when it has none that is an integer.
 int bodyVersion(const nlohmann::json& body);
 
+/// The body's format_version for a message: its JSON text ("4294967298", "-1"), "missing", or
+/// "not an integer ('\"2\"')".
+std::string describeFormatVersion(const nlohmann::json& body);
+
+/// Every field of `body` that belongs to another format version than its format_version says
+/// (docs/decisions.md D-BAD-DEV-2): a version-1 body with motor_target_counts or
+/// mechanism.encoder_counts_per_turn, a version-2 body with motor_target_turns. Each names the
+/// path and what that version stores instead. Empty when they agree (or the version is unknown).
+std::vector<std::string> findVersionMismatches(const nlohmann::json& body);
+
 /// Migrates a body of version kOldestFormatVersion..kFormatVersion to the current layout. Fields
 /// a migration needs but that are missing or of the wrong type are left for the structural
-/// check to report. Throws InputError for another version.
+/// check to report. Throws InputError for another version and for a body whose fields belong to
+/// another version (findVersionMismatches).
 Migration migrateBody(nlohmann::json body);
 
 }  // namespace exo::config

@@ -20,6 +20,7 @@
 
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
+#include "exo/config/version.hpp"
 
 namespace exo::config {
 
@@ -44,8 +45,10 @@ inline constexpr std::size_t kMaxFileBytes = 1u << 20;
 
 struct ReadOptions {
   const PublicKey* public_key = nullptr;  ///< nullptr: signature not checked (studio-side diff)
-  std::optional<std::string> firmware_version;  ///< checked against the file's range when set
-  bool validate = true;                         ///< run validateConfig()
+  /// Checked against the file's range when set (parse it with parseVersionOrThrow: a malformed
+  /// version is the caller's bad input, not a property of the file).
+  std::optional<Version> firmware_version;
+  bool validate = true;  ///< run validateConfig()
 };
 
 struct ReadResult {

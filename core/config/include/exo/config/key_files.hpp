@@ -28,7 +28,7 @@ KeyPaths keyPathsIn(const std::string& dir = {});
 void writeKeyPair(const KeyPaths& paths, const KeyPair& keys, bool force);
 
 /// Reads a public key file (or a bare 64-hex-character line). Throws InputError naming the path
-/// when the content is not a public key, std::runtime_error when it cannot be read.
+/// when it cannot be read (missing, a directory) or its content is not a public key.
 PublicKey loadPublicKey(const std::string& path);
 
 /// Reads a secret key file. Refuses (InputError) a file readable by group or others, like ssh.

@@ -17,10 +17,12 @@ namespace exo::config {
 ///  - each level: torque <= limits.max_assist_torque_Nm and <= max_load_fraction tau_load(90);
 ///    torque rising with the level; nut travel within [nut_travel_min_m, nut_travel_max_m];
 ///    spring extension > 0 and <= max_spring_extension_m; levels level_step_m apart; motor
-///    target = the nut travel in encoder counts (+-1 count);
+///    target = the nut travel in encoder counts (+-1 count); level 1's torque = tau_low of the
+///    wearer (0.5 tau_load(90 deg), +-1e-6 relative); every row's spring extension = its nut
+///    travel + l_0 + one inner tangent l_p >= 0 (+-0.1 um) (docs/decisions.md D-BAD-DEV-3);
 ///  - free mode: wire slack (spring extension <= 0), nut travel and motor target in range;
 ///  - the PATA and the task angle at most limits.max_flexion_rad (itself <= 170 deg);
-///  - firmware_min_version <= firmware_max_version;
+///  - firmware_min_version and firmware_max_version versions (version.hpp), min <= max;
 ///  - passive: the hinge start angle at most the flexion limit.
 std::vector<std::string> validateConfig(const DeviceConfig& config);
 
@@ -33,8 +35,5 @@ class UnsafeConfigError : public InputError {
  private:
   std::vector<std::string> reasons_;
 };
-
-/// Compares "major.minor.patch" versions: <0, 0, >0. Unparsable parts count as 0.
-int compareVersions(const std::string& a, const std::string& b);
 
 }  // namespace exo::config
