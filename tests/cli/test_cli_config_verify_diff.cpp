@@ -105,3 +105,38 @@ TEST(CliDiff, ListsChangedValuesWithUnitsAndSpotsASignatureOnlyChange) {
   EXPECT_EQ(runCli({"diff", s.a, s.base + "/missing.json"}).exit_code, 2);
   std::filesystem::remove_all(s.base);
 }
+
+TEST(CliVerify, AMissingPublicKeyOrAMalformedFirmwareIsBadInput) {  // #9: exit 2 as documented
+  const ConfigFiles s = makeFiles("verify_bad_input");
+  const CliResult missing = runCli({"verify", s.a, "--pubkey", s.base + "/MISSING"});
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_NE(missing.err.find("MISSING"), std::string::npos) << missing.err;
+  const CliResult dir = runCli({"verify", s.a, "--pubkey", s.keys});
+  EXPECT_EQ(dir.exit_code, 2) << dir.err;
+  EXPECT_NE(dir.err.find("Is a directory"), std::string::npos) << dir.err;
+  const std::string pub = s.keys + "/device-signing.pub";
+  const CliResult fw = runCli({"verify", s.a, "--pubkey", pub, "--firmware", "1.0.0-rc1"});
+  EXPECT_EQ(fw.exit_code, 2) << fw.err;
+  EXPECT_NE(fw.err.find("pre-release and build tags"), std::string::npos) << fw.err;
+  std::filesystem::remove_all(s.base);
+}
+
+TEST(CliDiff, NamesWhichFileCannotBeComparedAndADirectoryAsOne) {  // #9
+  const ConfigFiles s = makeFiles("diff_bad_input");
+  const CliResult b_missing = runCli({"diff", s.a, s.base + "/missing.json"});
+  EXPECT_EQ(b_missing.exit_code, 2);
+  EXPECT_NE(b_missing.err.find("cannot compare: file B '" + s.base + "/missing.json'"),
+            std::string::npos)
+      << b_missing.err;
+  const CliResult a_dir = runCli({"diff", s.keys, s.b});
+  EXPECT_EQ(a_dir.exit_code, 2);
+  EXPECT_NE(a_dir.err.find("cannot compare: file A '" + s.keys + "'"), std::string::npos)
+      << a_dir.err;
+  EXPECT_NE(a_dir.err.find("it is a directory, not a device file"), std::string::npos) << a_dir.err;
+  exo::writeFileAtomic(s.base + "/junk.json", "{not json");
+  const CliResult b_junk = runCli({"diff", s.a, s.base + "/junk.json"});
+  EXPECT_EQ(b_junk.exit_code, 2);
+  EXPECT_NE(b_junk.err.find("file B"), std::string::npos) << b_junk.err;
+  EXPECT_NE(b_junk.err.find("malformed"), std::string::npos) << b_junk.err;
+  std::filesystem::remove_all(s.base);
+}
