@@ -25,7 +25,7 @@ void runDiff(const DiffFlags& f) {
   if (!f.pubkey.empty()) key = loadPublicKey(f.pubkey);
   const ReadResult ra = readForDiff(f.a, key ? &*key : nullptr);
   const ReadResult rb = readForDiff(f.b, key ? &*key : nullptr);
-  // Name the file that cannot be compared, with every reason (issue 9).
+  // Name the file that cannot be compared, with every reason (D-BAD-DEV-4).
   for (const auto& [label, path, r] : {std::tuple{"A", &f.a, &ra}, std::tuple{"B", &f.b, &rb}}) {
     if (!r->body.is_null()) continue;
     std::string msg = "cannot compare: file " + std::string(label) + " '" + *path +

@@ -35,3 +35,15 @@ TEST(AtomicFile, FailureNamesThePathAndKeepsNothing) {
   }
   EXPECT_THROW(exo::readFile(path), std::runtime_error);
 }
+
+TEST(AtomicFile, ReadingADirectorySaysItIsOne) {  // #9: an ifstream opens it and reads ""
+  const fs::path d = freshDir("atomic_dir");
+  try {
+    (void)exo::readFile(d.string());
+    FAIL() << "read a directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'" + d.string() + "': Is a directory"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(d);
+}

@@ -227,7 +227,7 @@ ReadResult readConfigFile(const std::string& path, const ReadOptions& options) {
   const fs::file_status st = fs::status(path, ec);
   if (fs::is_regular_file(st)) in.open(path, std::ios::binary);
   if (!in.is_open() || !in) {
-    // Say what is there instead (issue 9): every reader of device files comes through here.
+    // Say what is there instead (D-BAD-DEV-4): every reader of device files comes through here.
     const std::string what = fs::is_directory(st)      ? "it is a directory, not a device file"
                              : !fs::exists(st)         ? "no such file"
                              : fs::is_regular_file(st) ? "it cannot be opened (permissions?)"

@@ -103,7 +103,7 @@ PublicKey loadPublicKey(const std::string& path) {
   std::string text;
   try {
     text = trimLine(readFile(path));
-  } catch (const std::runtime_error& e) {  // the path is the user's input (issue 9: exit 2)
+  } catch (const std::runtime_error& e) {  // the path is the user's input (D-BAD-DEV-4: exit 2)
     throw InputError("pubkey", e.what());
   }
   if (text.rfind(kPublicTag, 0) == 0) text = text.substr(std::strlen(kPublicTag));
