@@ -36,10 +36,10 @@ TEST(CrossField, EveryFileTheExportWritesPassesAndReadsBack) {
   };
   // The CLI's --task-deg alone (beta solved), --beta-deg alone, both (the studio's case:
   // the project's beta and its recorded task angle, D-STUDIO-CONTROL-4).
-  const Rail rails[] = {{110.0, {}}, {120.0, {}}, {130.0, {}}, {{}, -10.0},
+  const Rail rails[] = {{110.0, {}}, {120.0, {}}, {130.0, {}},  {{}, -10.0},
                         {{}, 0.0},   {{}, 10.0},  {120.0, 0.0}, {110.0, 6.39}};
-  const WearerSpec wearers[] = {{1.55, 50.0, Sex::Female}, {1.62, 58.0}, {1.75, 85.0},
-                                {1.90, 100.0}};
+  const WearerSpec wearers[] = {
+      {1.55, 50.0, Sex::Female}, {1.62, 58.0}, {1.75, 85.0}, {1.90, 100.0}};
   for (const WearerSpec& spec : wearers) {
     for (const Rail& rail : rails) {
       RailSetting r;
@@ -47,10 +47,10 @@ TEST(CrossField, EveryFileTheExportWritesPassesAndReadsBack) {
       if (rail.beta_deg) r.beta_rad = degToRad(*rail.beta_deg);
       const BuiltConfig b = buildDeviceConfig(in, makeWearer(spec), r, false, "0.1.0");
       const auto reasons = validateConfig(b.config);
-      EXPECT_TRUE(reasons.empty()) << spec.height_m << " m " << spec.mass_kg << " kg, task "
-                                   << rail.task_deg.value_or(-1) << " beta "
-                                   << rail.beta_deg.value_or(-99) << ":\n"
-                                   << joined(reasons);
+      EXPECT_TRUE(reasons.empty())
+          << spec.height_m << " m " << spec.mass_kg << " kg, task " << rail.task_deg.value_or(-1)
+          << " beta " << rail.beta_deg.value_or(-99) << ":\n"
+          << joined(reasons);
       ReadOptions o;
       o.public_key = &fixture::testKeys().public_key;
       const ReadResult back =
