@@ -109,8 +109,10 @@ void writeFileAtomic(const std::string& requested, std::string_view content) {
 
 std::string readFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error("cannot read '" + path + "': it is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec)) {  // an ifstream opens it and reads "" (issue 9)
+    errno = EISDIR;
+    fail("read", path);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("read", path);
   std::ostringstream ss;

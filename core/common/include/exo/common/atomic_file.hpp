@@ -15,8 +15,8 @@ namespace exo {
 /// and the system error on failure; the previous file, if any, is then untouched.
 void writeFileAtomic(const std::string& path, std::string_view content);
 
-/// Reads a whole file. Throws std::runtime_error naming the path when it cannot be read or is
-/// not a regular file (a directory is said to be one, not read as empty).
+/// Reads a whole file. Throws std::runtime_error naming the path when it cannot be read or is a
+/// directory ("cannot read 'd': Is a directory").
 std::string readFile(const std::string& path);
 
 }  // namespace exo
