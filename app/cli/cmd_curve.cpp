@@ -10,6 +10,7 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/metrics.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "preset_flags.hpp"
 #include "wearer_flags.hpp"
@@ -37,7 +38,6 @@ void runCurve(const CurveFlags& f) {
   }
   const Configured c =
       configure(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
-  requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const torque::Curve curve = c.mech->calcCurve(c.params, grid);
   if (!curve.valid()) throw InputError("params", curve.invalid_reason);
@@ -167,12 +167,14 @@ void registerCurve(CLI::App& app) {
       "also the arm load and the assist fraction");
   addPresetFlags(cmd, flags.preset);
   addWearerFlags(cmd, flags.wearer, false);
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion for the load (deg), 0-150")
-      ->capture_default_str();
-  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass held in the hand (kg), 0-25")
-      ->capture_default_str();
-  cmd->add_option("--step-deg", flags.step_deg, "Angle step of the curve (deg), 0.01-45")
-      ->capture_default_str();
+  using namespace load_case_param;
+  const auto& lp = loadCaseParams();
+  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]),
+                  "Elbow flexion for the load (deg)");
+  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
+                  "Tool mass held in the hand (kg)");
+  addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
+                  "Angle step of the curve (deg)");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runCurve(flags); });
 }

@@ -29,6 +29,7 @@
 #include "exo/control/controller_settings.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
 
@@ -57,19 +58,13 @@ DeviceKind kindFromFlag(const std::string& s) {
                    "--device '" + s + "' is not known: expected semi-active, pulley or spring-cam");
 }
 
-double parseNumber(const std::string& key, const std::string& text) {
-  if (const auto v = exo::parseNumber(text)) return *v;
-  throw InputError(
-      key, "--set " + key + "=" + quoteExcerpt(text) + ": the value is not a finite number");
-}
-
-// Range check of a --set value, naming the full key ("controller.kp_A_per_rad").
-void checkSet(const std::string& key, double x) {
-  if (const FieldNode* f = findBodyField(key)) {
-    ParamMeta m = f->param;
-    m.key = key;
-    checkParam(m, x);
-  }
+// A --set value in SI, checked against the device schema's leaf of the key (its metadata): the
+// message names the full key ("controller.kp_A_per_rad"), the value and the range, in SI as the
+// value is given (D-BAD-CLI-3).
+double parseSet(const std::string& key, const std::string& text) {
+  if (const FieldNode* f = findBodyField(key))
+    return parseNumberIn("--set " + key, text, siRangeOf(f->param));
+  return parseNumberOrThrow(text, key, "--set " + key);
 }
 
 // Every input --set may change, bound to where it goes. Values are SI (the key's unit).
@@ -81,8 +76,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
   std::map<std::string, Setter> s;
   auto real = [&s](const std::string& key, std::vector<double*> dests) {
     s[key] = [key, dests](const std::string& v) {
-      const double x = parseNumber(key, v);
-      checkSet(key, x);
+      const double x = parseSet(key, v);
       for (double* d : dests) *d = x;
     };
   };
@@ -105,10 +99,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
       const ParamMeta meta = metas[i];
       const std::string key = "model." + meta.key;
       s[key] = [&t, key, meta, i](const std::string& v) {
-        const double x = parseNumber(key, v);
-        ParamMeta m = meta;
-        m.key = key;
-        checkParam(m, x);
+        const double x = parseNumberIn("--set " + key, v, siRangeOf(meta));
         t.model[i] = x;
       };
     }
@@ -118,8 +109,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
       const std::string key = std::string("controller.") + g.file_key;
       const std::string settings_key = g.settings_key;
       s[key] = [&t, key, settings_key](const std::string& v) {
-        const double x = parseNumber(key, v);
-        checkSet(key, x);
+        const double x = parseSet(key, v);
         std::map<std::string, double> values = control::toMap(t.controller);
         values[settings_key] = x;
         t.controller = control::controllerSettingsFrom(values);
@@ -133,16 +123,14 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
     if (kind == DeviceKind::PassivePulley) {
       auto integer = [&s](const std::string& key, std::optional<std::int64_t>* dest) {
         s[key] = [key, dest](const std::string& v) {
-          const double x = parseNumber(key, v);
-          checkSet(key, x);
+          const double x = parseSet(key, v);
           if (x != std::floor(x)) throw InputError(key, key + " must be a whole number, got " + v);
           *dest = static_cast<std::int64_t>(x);
         };
       };
       auto optreal = [&s](const std::string& key, std::optional<double>* dest) {
         s[key] = [key, dest](const std::string& v) {
-          const double x = parseNumber(key, v);
-          checkSet(key, x);
+          const double x = parseSet(key, v);
           *dest = x;
         };
       };
@@ -152,8 +140,7 @@ std::map<std::string, Setter> setters(Targets& t, DeviceKind kind) {
       optreal("settings.beta_rad", &p.beta_rad);
     } else {
       s["settings.hinge_start_angle_rad"] = [&p](const std::string& v) {
-        const double x = parseNumber("settings.hinge_start_angle_rad", v);
-        checkSet("settings.hinge_start_angle_rad", x);
+        const double x = parseSet("settings.hinge_start_angle_rad", v);
         p.hinge_start_angle_rad = x;
       };
     }
@@ -302,10 +289,13 @@ void registerExport(CLI::App& app) {
   cmd->add_option("--preset", flags.preset,
                   "Mechanism preset (name or .json path); default motorised_hit_sase, "
                   "pulley_hit_pose or spring_cam for the device");
-  cmd->add_option("--task-deg", flags.task_deg,
-                  "Semi-active: task angle (deg), 90-150; sets beta so the PATA is there unless "
+  addNumberOption(cmd, "--task-deg", flags.task_deg, flexionRange("Task angle"),
+                  "Semi-active: task angle (deg); sets beta so the PATA is there unless "
                   "--beta-deg is given too, then it is recorded as the task");
-  cmd->add_option("--beta-deg", flags.beta_deg, "Rail angle beta (deg), -30 to 30");
+  static const torque::MotorisedMechanism motorised;
+  NumberRange beta = rangeOf(motorised.params()[torque::motorised_param::kBeta]);
+  beta.label = "Rail angle";
+  addNumberOption(cmd, "--beta-deg", flags.beta_deg, beta, "Rail angle beta (deg)");
   cmd->add_option("--serial", flags.serial, "Device serial number");
   cmd->add_option("--model", flags.model, "Device model name");
   cmd->add_option("--firmware-min", flags.firmware_min,

@@ -9,6 +9,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
 
@@ -30,7 +31,6 @@ void runLoad(const LoadFlags& f) {
   load.elbow_flexion_rad = degToRad(f.elbow_deg);
   load.tool_mass_kg = f.tool_kg;
   load.tool_distance_m = f.tool_m;
-  requireInRange("Angle step", "step_deg", f.step_deg, 0.01, 45.0, "deg");
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const std::vector<double> tau = calcLoadCurve(wearer, load, grid);
   const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
@@ -99,14 +99,16 @@ void registerLoad(CLI::App& app) {
   static LoadFlags flags;
   auto* cmd = app.add_subcommand("load", "Arm load torque tau_load(theta) of a wearer, 0-180 deg");
   addWearerFlags(cmd, flags.wearer, true);
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0 = straight, 0-150")
-      ->capture_default_str();
-  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass held in the hand (kg), 0-25")
-      ->capture_default_str();
-  cmd->add_option("--tool-m", flags.tool_m,
+  using namespace load_case_param;
+  const auto& lp = loadCaseParams();
+  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]),
+                  "Elbow flexion (deg), 0 = straight");
+  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
+                  "Tool mass held in the hand (kg)");
+  addNumberOption(cmd, "--tool-m", flags.tool_m, rangeOf(lp[kToolDistance]),
                   "Tool distance from the shoulder along the arm (m); default the hand COM");
-  cmd->add_option("--step-deg", flags.step_deg, "Angle step of the curve (deg)")
-      ->capture_default_str();
+  addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
+                  "Angle step of the curve (deg)");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runLoad(flags); });
 }

@@ -8,6 +8,7 @@
 #include "exo/common/format.hpp"
 #include "exo/common/hold_window.hpp"
 #include "exo/common/units.hpp"
+#include "exo/imaging/marker_params.hpp"
 #include "exo/imaging/marker_sheet.hpp"
 #include "exo/imaging/synthetic_view.hpp"
 #include "marker_flags.hpp"
@@ -64,8 +65,6 @@ void runMarkers(const MarkersFlags& f) {
   imaging::SyntheticScene scene;
   scene.setup = setup;
   if (!f.demo_photo.empty()) {
-    requireInRange("Demo shoulder flexion", "shoulder_deg", f.shoulder_deg, -30.0, 180.0, "deg");
-    requireInRange("Demo elbow flexion", "elbow_deg", f.elbow_deg, 0.0, 120.0, "deg");
     imaging::writeSyntheticPhoto(f.demo_photo, scene,
                                  {degToRad(f.shoulder_deg), degToRad(f.elbow_deg)});
     j["inputs"]["demo_photo"] = f.demo_photo;
@@ -107,25 +106,33 @@ void registerMarkers(CLI::App& app) {
       "Printable ArUco marker sheet (PDF/PNG, A4, exact size) and demo inputs for measure");
   cmd->add_option("-o,--output", flags.output,
                   "Marker sheet to write: FILE.pdf or FILE.png (300 dpi)");
-  cmd->add_option("--size-mm", flags.size_mm, "Marker size: edge of the black square (mm), 10-180")
-      ->capture_default_str();
-  cmd->add_option("--ids", flags.ids,
-                  "Marker ids on the sheet, e.g. 0,1,2 (default: the three segment ids)")
-      ->delimiter(',');
+  addNumberOption(cmd, "--size-mm", flags.size_mm, rangeOf(imaging::markerSizeParam()),
+                  "Marker size: edge of the black square (mm)");
+  addIntegerListOption(cmd, "--ids", flags.ids, markerIdRange("Marker id"),
+                       "Marker ids on the sheet, e.g. 0,1,2 (default: the three segment ids)");
   addMarkerFlags(cmd, flags.markers, true);
   cmd->add_option("--demo-photo", flags.demo_photo,
                   "Also write a synthetic side view (PNG/JPEG) with the markers");
-  cmd->add_option("--shoulder-deg", flags.shoulder_deg, "Shoulder flexion of the demo photo (deg)")
-      ->capture_default_str();
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion of the demo photo (deg)")
-      ->capture_default_str();
+  // No metadata for the demo inputs: their ranges are stated here once (D-BAD-CLI-2).
+  addNumberOption(cmd, "--shoulder-deg", flags.shoulder_deg,
+                  {"Demo shoulder flexion", -30.0, 180.0, "deg", ""},
+                  "Shoulder flexion of the demo photo (deg)");
+  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg,
+                  {"Demo elbow flexion", 0.0, 120.0, "deg", ""},
+                  "Elbow flexion of the demo photo (deg)");
   cmd->add_option("--demo-video", flags.demo_video,
                   "Also write a synthetic MJPG AVI of the demo motion (raise, hold, lower; 6 s)");
-  cmd->add_option("--max-deg", flags.max_deg, "Highest shoulder flexion of the demo video (deg)")
-      ->capture_default_str();
-  cmd->add_option("--task-deg", flags.task_deg, "Held shoulder flexion of the demo video (deg)")
-      ->capture_default_str();
-  cmd->add_option("--fps", flags.fps, "Frame rate of the demo video (1/s)")->capture_default_str();
+  const imaging::DemoMotionRanges demo = imaging::demoMotionRanges();
+  addNumberOption(cmd, "--max-deg", flags.max_deg,
+                  {"Demo maximum angle", demo.max_lo_deg, demo.max_hi_deg, "deg", ""},
+                  "Highest shoulder flexion of the demo video (deg)");
+  addNumberOption(cmd, "--task-deg", flags.task_deg,
+                  {"Demo task angle", demo.task_lo_deg, demo.max_hi_deg - demo.task_margin_deg,
+                   "deg", " (and " + formatNumber(demo.task_margin_deg) + " deg below --max-deg)"},
+                  "Held shoulder flexion of the demo video (deg)");
+  addNumberOption(cmd, "--fps", flags.fps,
+                  {"Video frame rate", demo.fps_lo, demo.fps_hi, "1/s", ""},
+                  "Frame rate of the demo video (1/s)");
   cmd->add_flag("--json", flags.json, "Print one JSON object instead of text");
   cmd->callback([] { runMarkers(flags); });
 }

@@ -242,7 +242,6 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
 
 void runMeasure(const MeasureFlags& f) {
   const MarkerSetup setup = makeMarkerSetup(f.markers);
-  if (f.fps != 0.0) requireInRange("Video frame rate", "fps", f.fps, 0.1, 1000.0, "1/s");
   if (!f.points.empty()) return runPoints(f, setup);
   MeasureOptions opt;
   opt.setup = setup;
@@ -265,11 +264,15 @@ void registerMeasure(CLI::App& app) {
       "--rectify", flags.rectify,
       "Undo a tilted camera from the markers' square shape; for markers on flat plates, not on "
       "round arms (docs/decisions.md D-IMAGING-3)");
-  cmd->add_option("--fps", flags.fps, "Frame rate of the video (1/s); default: the file's own");
-  cmd->add_option(
-         "--points", flags.points,
-         "Manual fallback: x1,y1,x2,y2,x3,y3 (px) picked on the photo; the angle at point 2")
-      ->delimiter(',');
+  // No metadata: the override's range and the pixel range are stated here once (D-BAD-CLI-2);
+  // the photo's own size is checked with the points (runPoints).
+  addNumberOption(cmd, "--fps", flags.fps, {"Video frame rate", 0.1, 1000.0, "1/s", ""},
+                  "Frame rate of the video (1/s); default: the file's own")
+      ->default_str("");
+  addNumberListOption(
+      cmd, "--points", flags.points,
+      {"Point coordinate", 0.0, 65535.0, "px", " (and inside the photo)"},
+      "Manual fallback: x1,y1,x2,y2,x3,y3 (px) picked on the photo; the angle at point 2");
   cmd->add_option(
          "--joint", flags.joint,
          "With --points: shoulder (hip, shoulder, elbow) or elbow (shoulder, elbow, wrist)")

@@ -12,6 +12,7 @@
 #include "exo/torque/mechanism_svg.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "preset_flags.hpp"
 
@@ -26,7 +27,6 @@ struct SvgFlags {
 };
 
 void runSvg(const SvgFlags& f) {
-  requireInRange("Arm angle", "angle_deg", f.angle_deg, 0.0, 180.0, "deg");
   const Configured rope = loadRopePreset(f.preset);
   const torque::Preset& preset = rope.preset;
   const auto& mech = rope.mech;
@@ -74,8 +74,8 @@ void registerMechanismSvg(CLI::App& app) {
   cmd->add_option("--preset", flags.preset,
                   "Rope-generator preset name or .json file (pulley_hit_pose, motorised_hit_sase)")
       ->capture_default_str();
-  cmd->add_option("--angle-deg", flags.angle_deg, "Shoulder flexion (deg), 0-180")
-      ->capture_default_str();
+  addNumberOption(cmd, "--angle-deg", flags.angle_deg, flexionRange("Arm angle"),
+                  "Shoulder flexion (deg)");
   cmd->add_option("-o,--output", flags.output, "SVG file to write")->required();
   cmd->add_flag("--json", flags.out.json, "Print one JSON object");
   cmd->callback([] { runSvg(flags); });

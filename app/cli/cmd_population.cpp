@@ -32,17 +32,17 @@ struct PopulationFlags {
   OutputFlags out;
 };
 
+// LO,HI in per cent, each edge within its metadata (populationParams), LO <= HI.
 std::pair<double, double> parseBand(const std::string& s) {
+  const auto& pp = torque::populationParams();
   const auto comma = s.find(',');
-  auto num = [&](const std::string& t) {
-    if (const auto v = parseNumber(t)) return *v;
-    throw InputError("band", "--band " + quoteExcerpt(s) + " is not LO,HI in per cent, e.g. 30,70");
-  };
   if (comma == std::string::npos)
-    throw InputError("band", "--band '" + s + "' is not LO,HI in per cent, e.g. 30,70");
-  const double lo = num(s.substr(0, comma)), hi = num(s.substr(comma + 1));
-  requireInRange("Band lower edge", "band_lo_percent", lo, 0.0, 1000.0, "%");
-  requireInRange("Band upper edge", "band_hi_percent", hi, lo, 1000.0, "%");
+    throw InputError("band", "Band (--band) = " + quoteExcerpt(s) +
+                                 " is not accepted: expected LO,HI in per cent, each " +
+                                 rangeText(rangeOf(pp[1])) + ", e.g. 30,70");
+  const double lo = parseNumberIn("--band", s.substr(0, comma), rangeOf(pp[1]));
+  const double hi = parseNumberIn("--band", s.substr(comma + 1), rangeOf(pp[2]));
+  requireInRange("Band upper edge", "band_hi_percent", hi, lo, rangeOf(pp[2]).hi, "%");
   return {lo / 100.0, hi / 100.0};
 }
 
@@ -60,8 +60,6 @@ void runPopulation(const PopulationFlags& f) {
   }
   const Configured c = configure(f.preset, fitted ? &*fitted : nullptr);
   const auto [lo, hi] = parseBand(f.band);
-  requireInRange("Stature grid size", "heights", f.heights, 1, 1000, "");
-  requireInRange("Mass grid size", "masses", f.masses, 1, 1000, "");
   torque::PopulationGrid grid;
   grid.height_count = f.heights;
   grid.mass_count = f.masses;
@@ -72,8 +70,6 @@ void runPopulation(const PopulationFlags& f) {
   grid.table = parseSegmentTableId(f.table);
   grid.load.elbow_flexion_rad = degToRad(f.elbow_deg);
   grid.load.tool_mass_kg = f.tool_kg;
-  checkParam(loadCaseParams()[0], grid.load.elbow_flexion_rad);
-  checkParam(loadCaseParams()[1], grid.load.tool_mass_kg);
   const torque::PopulationResult r =
       torque::calcPopulation(*c.mech, c.params, degToRad(f.task_deg), grid, lo, hi);
 
@@ -149,24 +145,30 @@ void registerPopulation(CLI::App& app) {
       "Assist fraction at the task angle over a grid of wearers (stature 1.50-2.00 m "
       "x mass 45-120 kg, both sexes) and who falls inside a band of their load");
   addPresetFlags(cmd, flags.preset);
-  cmd->add_option("--task-deg", flags.task_deg, "Task shoulder flexion angle (deg), 1-179")
-      ->capture_default_str();
+  const auto& pp = torque::populationParams();
+  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(pp[0]),
+                  "Task shoulder flexion angle (deg)");
   cmd->add_option("--band", flags.band, "Band of the wearer's load, LO,HI in per cent")
       ->capture_default_str();
-  cmd->add_option("--heights", flags.heights, "Number of statures from 1.50 to 2.00 m")
-      ->capture_default_str();
-  cmd->add_option("--masses", flags.masses, "Number of masses from 45 to 120 kg")
-      ->capture_default_str();
+  // No metadata: the grid sizes are calcPopulation's range (one constant).
+  addIntegerOption(cmd, "--heights", flags.heights,
+                   {"Stature grid size", 1, torque::kPopulationGridMax, "", ""},
+                   "Number of statures from 1.50 to 2.00 m");
+  addIntegerOption(cmd, "--masses", flags.masses,
+                   {"Mass grid size", 1, torque::kPopulationGridMax, "", ""},
+                   "Number of masses from 45 to 120 kg");
   cmd->add_option("--sex", flags.sex, "both, m or f")->capture_default_str();
   cmd->add_option("--table", flags.table, "Segment table: winter or deleva")->capture_default_str();
-  cmd->add_option("--elbow-deg", flags.elbow_deg, "Elbow flexion (deg), 0-150")
-      ->capture_default_str();
-  cmd->add_option("--tool-kg", flags.tool_kg, "Tool mass in the hand (kg), 0-25")
-      ->capture_default_str();
-  cmd->add_option(
-      "--height", flags.fitted_height_m,
+  using namespace load_case_param;
+  const auto& lp = loadCaseParams();
+  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]), "Elbow flexion (deg)");
+  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
+                  "Tool mass in the hand (kg)");
+  const auto& wp = wearerParams();
+  addNumberOption(
+      cmd, "--height", flags.fitted_height_m, rangeOf(wp[0]),
       "Stature (m) of the wearer the setting is fitted for (the motorised low level follows them)");
-  cmd->add_option("--weight", flags.fitted_mass_kg,
+  addNumberOption(cmd, "--weight", flags.fitted_mass_kg, rangeOf(wp[1]),
                   "Body mass (kg) of the wearer the setting is fitted for");
   addOutputFlags(cmd, flags.out);
   cmd->callback([] { runPopulation(flags); });

@@ -19,6 +19,7 @@
 #include "exo/control/preview_setup.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/preset.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "wearer_flags.hpp"
 
@@ -51,10 +52,11 @@ struct Setup {
   std::string description;
 };
 
-double parseNumber(const std::string& key, const std::string& text) {
-  if (const auto v = exo::parseNumber(text)) return *v;
-  throw InputError(key, "--set " + key + "=" + quoteExcerpt(text) +
-                            " is not accepted: the value must be a finite number (SI units)");
+// The metadata of a --set key: the drive, loop, mode or mechanism table's entry, or nullptr.
+const ParamMeta* findSetParam(const Setup& s, const std::string& key) {
+  for (const auto* metas : {&driveParams(), &loopParams(), &modeParams(), &s.mech.params()})
+    if (const ParamMeta* m = findParam(*metas, key)) return m;
+  return nullptr;
 }
 
 void applySet(Setup& s, const std::string& kv) {
@@ -64,7 +66,13 @@ void applySet(Setup& s, const std::string& kv) {
                                 "\" is not accepted: expected KEY=VALUE (SI units); "
                                 "see --list-params");
   const std::string key = kv.substr(0, eq);
-  const double v = parseNumber(key, kv.substr(eq + 1));
+  const ParamMeta* meta = findSetParam(s, key);
+  if (!meta)
+    throw InputError("set",
+                     "--set " + key + " is not accepted: no such parameter; see --list-params");
+  // SI, as the keys say (battery_energy_J, rotor_inertia_kgm2): the range is stated in SI too
+  // (D-BAD-CLI-3).
+  const double v = parseNumberIn("--set " + key, kv.substr(eq + 1), siRangeOf(*meta));
   if (setDriveParam(s.in.drive, key, v) || setLoopParam(s.in.loop, key, v) ||
       setModeParam(s.in.modes, key, v))
     return;
@@ -142,12 +150,8 @@ Setup makeSetup(const PreviewFlags& f) {
     for (const auto& e : f.switches) s.in.switches.push_back(parseSwitchEvent(e));
   }
   if (f.initial_mode) s.in.initial_mode = *f.initial_mode;
-  if (f.duration_s) {
-    requireInRange("Run duration", "duration_s", *f.duration_s, 0.01, 3600.0, "s");
-    s.in.duration_s = *f.duration_s;
-  }
+  if (f.duration_s) s.in.duration_s = *f.duration_s;
   if (f.bandwidth_Hz) {
-    requireInRange("Loop bandwidth", "bandwidth_Hz", *f.bandwidth_Hz, 0.1, 1000.0, "Hz");
     const LoopParams d = designGains(s.in.drive, *f.bandwidth_Hz);
     s.in.loop.kp_A_per_rad = d.kp_A_per_rad;
     s.in.loop.ki_A_per_rad_s = d.ki_A_per_rad_s;
@@ -155,6 +159,11 @@ Setup makeSetup(const PreviewFlags& f) {
   }
   for (const auto& kv : f.sets) applySet(s, kv);
   s.in.output_Hz = f.output_Hz;
+  try {
+    checkOutputRate(s.in.output_Hz, s.in.loop.rate_Hz);  // a rate the series really has (issue 9)
+  } catch (const InputError& e) {
+    throw InputError(e.field(), std::string("--output-hz: ") + e.what());
+  }
   return s;
 }
 
@@ -234,7 +243,6 @@ CsvTable seriesTable(const PreviewSeries& s) {
 }
 
 void runPreviewCommand(const PreviewFlags& f) {
-  requireInRange("Output rate", "output_hz", f.output_Hz, 0.1, 2500.0, "Hz");
   Setup s = makeSetup(f);
   const MotorisedAssistModel mechanism(s.mech_params, s.in.wearer);  // D-CONTROL-1
   s.in.mechanism = &mechanism;
@@ -428,14 +436,23 @@ void registerPreview(CLI::App& app) {
   cmd->add_option("--switch", flags.switches,
                   "Switch press T=MODE (s, -1..3); repeatable; replaces the script's")
       ->type_name("T=MODE");
-  cmd->add_option("--initial-mode", flags.initial_mode, "Mode the nut starts in at rest (0..3)");
-  cmd->add_option("--duration", flags.duration_s,
+  addIntegerOption(cmd, "--initial-mode", flags.initial_mode, {"Initial mode", 0, 3, "", ""},
+                   "Mode the nut starts in at rest");
+  addNumberOption(cmd, "--duration", flags.duration_s,
+                  {"Run duration", kPreviewDurationMin_s, kPreviewDurationMax_s, "s", ""},
                   "Run length (s); default the script's or the trajectory's");
-  cmd->add_option("--bandwidth", flags.bandwidth_Hz, "Re-design the PID for this bandwidth (Hz)");
+  // No metadata: the bandwidth's range is stated here once (D-BAD-CLI-2).
+  addNumberOption(cmd, "--bandwidth", flags.bandwidth_Hz, {"Loop bandwidth", 0.1, 1000.0, "Hz", ""},
+                  "Re-design the PID for this bandwidth (Hz)");
   cmd->add_option("--set", flags.sets,
-                  "Parameter KEY=VALUE in SI units; repeatable; see --list-params")
+                  "Parameter KEY=VALUE in SI units (the key's unit, e.g. k=24000 N/m); "
+                  "repeatable; the range in messages is SI too; see --list-params")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--output-hz", flags.output_Hz, "Time-series rate (Hz)")->capture_default_str();
+  const ParamMeta& rate = *findParam(loopParams(), "rate_Hz");
+  addNumberOption(
+      cmd, "--output-hz", flags.output_Hz,
+      {"Output rate", 0.1, rate.max_value, "Hz", " (and the loop rate divided by a whole number)"},
+      "Time-series rate (Hz)");
   cmd->add_flag("--list-params", flags.list_params,
                 "List every parameter with its value, range and source");
   addOutputFlags(cmd, flags.out);

@@ -19,6 +19,7 @@
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
 #include "exo/torque/bench_data.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 
 namespace exo::cli {
@@ -56,8 +57,7 @@ std::string displayKey(const ParamMeta& m) {
 }
 
 std::string flagHelp(const ParamMeta& m) {
-  return m.description + " (" + m.unit.symbol + ", " + formatNumber(m.unit.toDisplay(m.min_value)) +
-         " to " + formatNumber(m.unit.toDisplay(m.max_value)) + ")";
+  return m.description + " (" + m.unit.symbol + ")";  // the range is appended by addNumberOption
 }
 
 // Sets `field` from its display value; an InputError names the flag as well as the field.
@@ -118,7 +118,6 @@ void runRom(const RomFlags& f) {
     throw InputError(e.field(), std::string("--clearance: ") + e.what());
   }
   const RomGrid grid = makeRomGrid(degToRad(f.step_deg));
-  requireInRange("Zero-torque tolerance", "tol_Nm", f.zero_tol_Nm, 0.0, 1e3, "N m");
   std::vector<double> curve_theta, curve_tau;
   if (!f.torque_csv.empty()) readTorqueCsv(f.torque_csv, curve_theta, curve_tau);
   const std::vector<ZeroTorqueZone> zones =
@@ -313,25 +312,25 @@ void registerRom(CLI::App& app) {
   flags.design_display.resize(dm.size());
   for (std::size_t i = 0; i < dm.size(); ++i) {
     flags.design_display[i] = dm[i].unit.toDisplay(dm[i].default_value);
-    cmd->add_option(kDesignFlags[i].flag, flags.design_display[i], flagHelp(dm[i]))
-        ->capture_default_str();
+    addNumberOption(cmd, kDesignFlags[i].flag, flags.design_display[i], rangeOf(dm[i]),
+                    flagHelp(dm[i]));
   }
   const auto& lm = exoJointLimitParams();
   flags.limits_display.resize(lm.size());
   for (std::size_t i = 0; i < lm.size(); ++i) {
     flags.limits_display[i] = lm[i].unit.toDisplay(lm[i].default_value);
-    cmd->add_option(kLimitFlags[i].flag, flags.limits_display[i], flagHelp(lm[i]))
-        ->capture_default_str();
+    addNumberOption(cmd, kLimitFlags[i].flag, flags.limits_display[i], rangeOf(lm[i]),
+                    flagHelp(lm[i]));
   }
-  cmd->add_option("--step-deg", flags.step_deg, "Map step (deg), 0.25 to 10")
-      ->capture_default_str();
+  addNumberOption(cmd, "--step-deg", flags.step_deg,
+                  {"Map step", kRomStepMinDeg, kRomStepMaxDeg, "deg", ""}, "Map step (deg)");
   cmd->add_option("--torque-csv", flags.torque_csv,
                   "Torque curve over the exoskeleton's sagittal angle (columns angle_deg, "
                   "torque_Nm) whose zero-torque zones are reported")
       ->type_name("FILE");
-  cmd->add_option("--zero-tol-Nm", flags.zero_tol_Nm,
-                  "|torque| at or below this counts as zero (N m)")
-      ->capture_default_str();
+  addNumberOption(cmd, "--zero-tol-Nm", flags.zero_tol_Nm,
+                  {"Zero-torque tolerance", 0.0, kZeroTolMax_Nm, "N m", ""},
+                  "|torque| at or below this counts as zero (N m)");
   cmd->add_flag("--csv-map", flags.csv_map,
                 "With --csv: write every map pose instead of the envelope");
   addOutputFlags(cmd, flags.out);

@@ -10,6 +10,7 @@
 #include "exo/common/units.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
+#include "number_flags.hpp"
 #include "output.hpp"
 #include "preset_flags.hpp"
 #include "wearer_flags.hpp"
@@ -25,7 +26,6 @@ struct SolveBetaFlags {
 };
 
 void runSolveBeta(const SolveBetaFlags& f) {
-  requireInRange("Task angle", "task_deg", f.task_deg, 0.0, 180.0, "deg");
   std::optional<Wearer> wearer;
   if (f.wearer.given()) wearer = makeWearerFromFlags(f.wearer);
   const Configured rope =
@@ -76,7 +76,9 @@ void runSolveBeta(const SolveBetaFlags& f) {
 void registerSolveBeta(CLI::App& app) {
   static SolveBetaFlags flags;
   auto* cmd = app.add_subcommand("solve-beta", "Pulley angle beta for a target PATA (task angle)");
-  cmd->add_option("--task-deg", flags.task_deg, "Task angle = target PATA (deg)")->required();
+  addNumberOption(cmd, "--task-deg", flags.task_deg, flexionRange("Task angle"),
+                  "Task angle = target PATA (deg)")
+      ->required();
   cmd->add_option("--preset", flags.preset,
                   "Rope-generator preset name or .json file (pulley_hit_pose, motorised_hit_sase)")
       ->capture_default_str();

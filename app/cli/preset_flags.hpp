@@ -6,7 +6,6 @@
 //                             repeatable (docs/decisions.md D-TORQUE-7)
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -16,10 +15,10 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
-#include "exo/common/parse_number.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
+#include "number_flags.hpp"
 
 namespace exo::cli {
 
@@ -44,12 +43,6 @@ inline void addPresetFlags(CLI::App* cmd, PresetFlags& flags) {
                   "(mm, deg, N/mm), e.g. --set l0=25 --set k=12; repeatable. The text output of "
                   "'exostudio-cli curve' lists every key with its unit")
       ->type_name("KEY=VALUE");
-}
-
-inline double parseDisplayNumber(const std::string& key, const std::string& text) {
-  if (const auto v = exo::parseNumber(text)) return *v;
-  throw InputError(key, "--set " + key + "=" + text.substr(0, 40) + ": " + quoteExcerpt(text) +
-                            " is not a finite number");
 }
 
 /// With a wearer, the parameters the mechanism takes from the wearer (torque::setForWearer: the
@@ -80,7 +73,7 @@ inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nul
     const std::string key = s.substr(0, eq);
     const std::size_t i = c.mech->indexOf(key);
     const ParamMeta& meta = c.mech->params()[i];
-    const double display = parseDisplayNumber(key, s.substr(eq + 1));
+    const double display = parseNumberIn("--set " + key, s.substr(eq + 1), rangeOf(meta));
     c.params = torque::setParam(*c.mech, c.params, key, meta.unit.fromDisplay(display));
   }
   applyWearer(c, flags.sets, wearer);

@@ -2,6 +2,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "number_flags.hpp"
 
 namespace exo::cli {
 
@@ -23,8 +24,10 @@ std::string keysText(const std::vector<EnumChoice<E>>& choices) {
 
 void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
   const auto& wp = wearerParams();
-  auto* h = cmd->add_option("--height", flags.height_m, rangeText(wp[0]) + " (the wearer)");
-  auto* w = cmd->add_option("--weight", flags.mass_kg, rangeText(wp[1]) + " (the wearer)");
+  auto* h = addNumberOption(cmd, "--height", flags.height_m, exo::cli::rangeOf(wp[0]),
+                            wp[0].label + " of the wearer (" + wp[0].unit.symbol + ")");
+  auto* w = addNumberOption(cmd, "--weight", flags.mass_kg, exo::cli::rangeOf(wp[1]),
+                            wp[1].label + " of the wearer (" + wp[1].unit.symbol + ")");
   if (required) {
     h->required();
     w->required();

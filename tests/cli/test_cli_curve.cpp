@@ -79,12 +79,14 @@ TEST(CliCurve, BadInputExitsWithTwoAndNamesTheProblem) {
   };
   for (const auto& c : std::vector<Case>{
            {{"curve", "--preset", "nope"}, "unknown preset 'nope'"},
-           {{"curve", "--preset", "spring_cam", "--set", "r=70"}, "Cam radius (r) = 70 mm"},
+           {{"curve", "--preset", "spring_cam", "--set", "r=70"},
+            "Cam radius (--set r) = '70' is not accepted"},
            {{"curve", "--preset", "spring_cam", "--set", "zz=1"}, "unknown parameter 'zz'"},
-           {{"curve", "--preset", "spring_cam", "--set", "r=abc"}, "not a finite number"},
+           {{"curve", "--preset", "spring_cam", "--set", "r=abc"},
+            "(--set r) = 'abc' is not accepted: expected a decimal number from"},
            {{"curve", "--preset", "spring_cam", "--set", "r"}, "not KEY=VALUE"},
            {{"curve", "--preset", "spring_cam", "--set", "r3=20"}, "negative square root"},
-           {{"curve", "--preset", "spring_cam", "--step-deg", "0"}, "step_deg"},
+           {{"curve", "--preset", "spring_cam", "--step-deg", "0"}, "(--step-deg) = '0'"},
            {{"curve", "--preset", "spring_cam", "--height", "1.75"}, "--weight"},
            {{"curve", "--preset", "/no/such.json"}, "cannot read preset file"},
            {{"curve"}, "--preset"}}) {

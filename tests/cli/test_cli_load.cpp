@@ -59,7 +59,7 @@ TEST(CliLoad, BadInputExitsWithTwoAndNamesTheField) {
   }
   const CliResult r = runCli({"load", "--height", "1.75", "--weight", "700"});
   EXPECT_NE(r.err.find(
-                "Body mass (mass_kg) = 700 kg is not accepted: expected a value from 30 to 250 kg"),
+                "Body mass (--weight) = '700' is not accepted: expected a value from 30 to 250 kg"),
             std::string::npos)
       << r.err;
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -160,4 +161,35 @@ TEST(CliPreview, BadInputExitsWithTwo) {
   const CliResult h = runCli({"preview", "--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("--trajectory"), std::string::npos);
+}
+
+// #9: --output-hz 1000 ran at 833 Hz (one sample every 3 periods of the 2500 Hz loop) while the
+// JSON said 1000: a rate that is not the loop rate over a whole number is refused, naming the
+// nearest two; one that is runs at exactly that rate.
+TEST(CliPreview, OutputRateMustDivideTheLoopRate) {
+  const CliResult r =
+      runCli({"preview", "--script", "free", "--duration", "1", "--output-hz", "1000"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--output-hz"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("= 1000 Hz is not accepted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("833.33"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1250 Hz"), std::string::npos) << r.err;
+  const std::string csv = makeTempDir("preview_rate") + "/series.csv";
+  const CliResult ok = runCli({"preview", "--script", "free", "--duration", "1", "--output-hz",
+                               "1250", "--csv", csv, "--json"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_DOUBLE_EQ(ok.json()["inputs"]["output_hz"].get<double>(), 1250.0);
+  const std::string text = exo::readFile(csv);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 1251);  // header + 0..1 s at 1250 Hz
+}
+
+// #9: preview --set is SI, and so is its message: k=20 is 20 N/m, refused with the SI range
+// (it used to read as "0.02 N/mm ... expected 1 to 40 N/mm").
+TEST(CliPreview, SetIsSiInItsMessageToo) {
+  const CliResult r = runCli({"preview", "--set", "k=20"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("(--set k) = '20' is not accepted: expected a value from 1000 to 40000 N/m"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("N/mm"), std::string::npos) << r.err;
 }

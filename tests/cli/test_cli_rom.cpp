@@ -104,19 +104,19 @@ TEST(CliRom, BadInputExitsWithTwoAndNamesTheField) {
   exo::writeFileAtomic(dir + "/down.csv", "angle_deg,torque_Nm\n5,1\n0,1\n");
   exo::writeFileAtomic(dir + "/empty.csv", "");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"rom", "--phi", "45"}, "phi_rad"},
-      {{"rom", "--phi", "nan"}, "phi_rad"},
-      {{"rom", "--dv", "10"}, "dv_m"},
-      {{"rom", "--db", "100"}, "db_m"},
-      {{"rom", "--duser", "0"}, "duser_m"},
-      {{"rom", "--dexo", "-160"}, "dexo_m"},
+      {{"rom", "--phi", "45"}, "(--phi) = '45'"},
+      {{"rom", "--phi", "nan"}, "(--phi) = 'nan'"},
+      {{"rom", "--dv", "10"}, "(--dv) = '10'"},
+      {{"rom", "--db", "100"}, "(--db) = '100'"},
+      {{"rom", "--duser", "0"}, "(--duser) = '0'"},
+      {{"rom", "--dexo", "-160"}, "(--dexo) = '-160'"},
       {{"rom", "--clearance", "60", "--dv", "50", "--db", "-20", "--phi", "0"}, "arm_clearance_m"},
-      {{"rom", "--exo-s-max", "250"}, "exo_s_max_rad"},
-      {{"rom", "--exo-h-min", "10"}, "exo_h_min_rad"},
-      {{"rom", "--step-deg", "0"}, "step_deg"},
-      {{"rom", "--step-deg", "0.01"}, "step_deg"},
-      {{"rom", "--zero-tol-Nm", "-1", "--torque-csv", dir + "/down.csv"}, "tol_Nm"},
-      {{"rom", "--zero-tol-Nm", "nan"}, "tol_Nm"},
+      {{"rom", "--exo-s-max", "250"}, "(--exo-s-max) = '250'"},
+      {{"rom", "--exo-h-min", "10"}, "(--exo-h-min) = '10'"},
+      {{"rom", "--step-deg", "0"}, "(--step-deg) = '0'"},
+      {{"rom", "--step-deg", "0.01"}, "(--step-deg) = '0.01'"},
+      {{"rom", "--zero-tol-Nm", "-1", "--torque-csv", dir + "/down.csv"}, "(--zero-tol-Nm) = '-1'"},
+      {{"rom", "--zero-tol-Nm", "nan"}, "(--zero-tol-Nm) = 'nan'"},
       {{"rom", "--torque-csv", dir + "/missing.csv"}, "cannot read"},
       {{"rom", "--torque-csv", dir + "/noheader.csv"}, "missing column 'angle_deg'"},
       {{"rom", "--torque-csv", dir + "/nan.csv"}, "line 3"},
@@ -133,7 +133,7 @@ TEST(CliRom, BadInputExitsWithTwoAndNamesTheField) {
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
   const CliResult r = runCli({"rom", "--dv", "10"});
-  EXPECT_NE(r.err.find("--dv: Vertical distance (dv_m) = 10 mm is not accepted: expected a value "
+  EXPECT_NE(r.err.find("Vertical distance (--dv) = '10' is not accepted: expected a value "
                        "from 50 to 120 mm"),
             std::string::npos)
       << r.err;
@@ -144,6 +144,6 @@ TEST(CliRom, HelpListsTheDesignFlagsWithTheirRanges) {
   const CliResult h = runCli({"rom", "--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("--phi"), std::string::npos);
-  EXPECT_NE(h.out.find("deg, 0 to 30"), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("(deg); from 0 to 30 deg"), std::string::npos) << h.out;
   EXPECT_NE(h.out.find("--csv-map"), std::string::npos);
 }

@@ -228,6 +228,27 @@ TEST(Preview, SeriesAreFiniteAndConsistent) {
               in.drive.battery_energy_J / (2.0 * c.mean_step_power_W) / 3600.0, 1e-9);
 }
 
+// #9: the series takes one sample every n loop periods, so only loop / n is accepted: 1000 Hz at
+// the 2500 Hz loop used to run at 833 Hz while the inputs said 1000.
+TEST(Preview, OutputRateMustBeTheLoopRateOverAWholeNumber) {
+  EXPECT_NO_THROW(checkOutputRate(50.0, 2500.0));
+  EXPECT_NO_THROW(checkOutputRate(2500.0, 2500.0));
+  EXPECT_NO_THROW(checkOutputRate(833.3333333, 2500.0));
+  try {
+    checkOutputRate(1000.0, 2500.0);
+    FAIL() << "1000 Hz accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "output_Hz");
+    EXPECT_NE(std::string(e.what()).find("= 1000 Hz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nearest are 833.33"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("and 1250 Hz"), std::string::npos) << e.what();
+  }
+  PreviewInputs in = fromScript("levels");
+  in.duration_s = 1.0;
+  in.output_Hz = 1000.0;
+  EXPECT_THROW(runPreview(in), InputError);
+}
+
 TEST(Preview, BadInputsAreRejectedWithTheirField) {
   auto fieldOf = [](PreviewInputs in) {
     try {

@@ -50,6 +50,21 @@ void push(PreviewSeries& s, double t, double arm, double sw, double mode, double
 
 }  // namespace
 
+void checkOutputRate(double output_Hz, double loop_Hz) {
+  // Issue 9: one sample every n loop periods, so only loop / n is a rate the series can have
+  // (1000 Hz at 2500 Hz used to give 833 Hz while the inputs said 1000).
+  const double ratio = loop_Hz / output_Hz;
+  const double n = std::round(ratio);
+  if (n >= 1.0 && std::abs(ratio - n) <= 1e-6 * ratio) return;
+  const double below = loop_Hz / std::ceil(ratio),
+               above = loop_Hz / std::max(1.0, std::floor(ratio));
+  throw InputError("output_Hz", "Output rate (output_Hz) = " + formatNumber(output_Hz) +
+                                    " Hz is not accepted: expected the loop rate " +
+                                    formatNumber(loop_Hz) +
+                                    " Hz divided by a whole number; the nearest are " +
+                                    formatNumber(below) + " and " + formatNumber(above) + " Hz");
+}
+
 PreviewResult runPreview(const PreviewInputs& in) {
   if (!in.mechanism) throw InputError("mechanism", "the preview needs a mechanism model");
   checkDriveParams(in.drive);
@@ -62,9 +77,10 @@ PreviewResult runPreview(const PreviewInputs& in) {
   if (in.arm.time_s.size() < 2 || in.arm.time_s.size() != in.arm.theta_rad.size())
     throw InputError("trajectory", "the arm trajectory needs at least 2 samples of time and angle");
   const double duration = in.duration_s > 0.0 ? in.duration_s : in.arm.duration();
-  requireInRange("Run duration", "duration_s", duration, 0.01, 3600.0,
-                 "s");  // ~7 s CPU per simulated hour
+  requireInRange("Run duration", "duration_s", duration, kPreviewDurationMin_s,
+                 kPreviewDurationMax_s, "s");
   requireInRange("Output rate", "output_Hz", in.output_Hz, 0.1, in.loop.rate_Hz, "Hz");
+  checkOutputRate(in.output_Hz, in.loop.rate_Hz);
   std::vector<SwitchEvent> events = in.switches;
   for (const auto& e : events) {
     requireInRange("Switch time", "switch", e.time_s, 0.0, 1e6, "s");

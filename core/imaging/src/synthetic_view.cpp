@@ -204,11 +204,17 @@ void writeSyntheticPhoto(const std::string& path, const SyntheticScene& scene,
   if (!ok) throw std::runtime_error("cannot write image " + path);
 }
 
+DemoMotionRanges demoMotionRanges() {
+  return {};
+}
+
 std::vector<JointAngles> makeDemoMotion(double fps, double max_rad, double task_rad) {
-  requireInRange("Video frame rate", "fps", fps, 1.0, 240.0, "1/s");
-  requireInRange("Demo maximum angle", "max_deg", radToDeg(max_rad), 30.0, 180.0, "deg");
-  requireInRange("Demo task angle", "task_deg", radToDeg(task_rad), 20.0, radToDeg(max_rad) - 25.0,
+  const DemoMotionRanges r = demoMotionRanges();
+  requireInRange("Video frame rate", "fps", fps, r.fps_lo, r.fps_hi, "1/s");
+  requireInRange("Demo maximum angle", "max_deg", radToDeg(max_rad), r.max_lo_deg, r.max_hi_deg,
                  "deg");
+  requireInRange("Demo task angle", "task_deg", radToDeg(task_rad), r.task_lo_deg,
+                 radToDeg(max_rad) - r.task_margin_deg, "deg");
   const double rest = degToRad(10.0), sway = degToRad(1.5);
   const auto ease = [](double a, double b, double u) {  // cosine ease from a to b, u in [0, 1]
     return a + (b - a) * 0.5 * (1.0 - std::cos(kPi * u));
@@ -233,7 +239,8 @@ std::vector<JointAngles> makeDemoMotion(double fps, double max_rad, double task_
 
 void writeSyntheticVideo(const std::string& path, const SyntheticScene& scene,
                          const std::vector<JointAngles>& frames, double fps) {
-  requireInRange("Video frame rate", "fps", fps, 1.0, 240.0, "1/s");
+  const DemoMotionRanges r = demoMotionRanges();
+  requireInRange("Video frame rate", "fps", fps, r.fps_lo, r.fps_hi, "1/s");
   if (frames.empty()) throw InputError("frames", "a synthetic video needs at least one frame");
   checkScene(scene);
   cv::VideoWriter writer(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps,

@@ -27,7 +27,7 @@ int RomGrid::countS() const {
 }
 
 RomGrid makeRomGrid(double step_rad) {
-  requireInRange("Map step", "step_deg", radToDeg(step_rad), 0.25, 10.0, "deg");
+  requireInRange("Map step", "step_deg", radToDeg(step_rad), kRomStepMinDeg, kRomStepMaxDeg, "deg");
   RomGrid g;
   g.step_rad = step_rad;
   return g;
@@ -47,7 +47,8 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
                     RomMap& m) {
   checkRomDesign(design);
   checkExoJointLimits(limits);
-  requireInRange("Map step", "step_deg", radToDeg(grid.step_rad), 0.25, 10.0, "deg");
+  requireInRange("Map step", "step_deg", radToDeg(grid.step_rad), kRomStepMinDeg, kRomStepMaxDeg,
+                 "deg");
   const int nh = grid.countH(), ns = grid.countS();
   const auto nhs = static_cast<std::size_t>(nh), nss = static_cast<std::size_t>(ns);
   m.grid = grid;

@@ -31,7 +31,7 @@ std::vector<ZeroTorqueZone> findZeroTorqueZones(const RomDesign& design,
     throw InputError("torque_Nm", "torque curve is not accepted: expected as many torque values (" +
                                       std::to_string(torque_Nm.size()) + ") as angles (" +
                                       std::to_string(theta_rad.size()) + "), at least one");
-  requireInRange("Zero-torque tolerance", "tol_Nm", tol_Nm, 0.0, 1e3, "N m");
+  requireInRange("Zero-torque tolerance", "tol_Nm", tol_Nm, 0.0, kZeroTolMax_Nm, "N m");
   for (std::size_t i = 0; i < theta_rad.size(); ++i) {
     if (!std::isfinite(theta_rad[i]) || (i > 0 && !(theta_rad[i] > theta_rad[i - 1])))
       throw InputError("theta_rad", "torque curve angle " + std::to_string(i) + " = " +

@@ -23,8 +23,8 @@ PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, dou
   requireInRange("Band lower edge", "band_lo_percent", band_lo * 100.0, 0.0, 1000.0, "%");
   requireInRange("Band upper edge", "band_hi_percent", band_hi * 100.0, band_lo * 100.0, 1000.0,
                  "%");
-  requireInRange("Stature grid size", "height_count", grid.height_count, 1, 1000, "");
-  requireInRange("Mass grid size", "mass_count", grid.mass_count, 1, 1000, "");
+  requireInRange("Stature grid size", "height_count", grid.height_count, 1, kPopulationGridMax, "");
+  requireInRange("Mass grid size", "mass_count", grid.mass_count, 1, kPopulationGridMax, "");
   const Curve c = mech.calcCurve(p, {task_rad});
   if (!c.valid()) throw InputError("params", c.invalid_reason);
   PopulationResult out;

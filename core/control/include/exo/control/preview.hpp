@@ -24,6 +24,9 @@
 
 namespace exo::control {
 
+/// The run lengths runPreview accepts (s): about 7 s of CPU per simulated hour.
+inline constexpr double kPreviewDurationMin_s = 0.01, kPreviewDurationMax_s = 3600.0;
+
 struct PreviewInputs {
   Wearer wearer = makeWearer({});  ///< must be the wearer the mechanism was built for
   DriveParams drive;
@@ -92,6 +95,11 @@ struct PreviewResult {
 
 /// Runs the preview. InputError for bad inputs (naming the field).
 PreviewResult runPreview(const PreviewInputs& in);
+
+/// Throws InputError ("output_Hz") unless `output_Hz` is `loop_Hz` divided by a whole number
+/// (the series takes one sample every n loop periods; within 1e-6 relative), naming the nearest
+/// two rates that are. runPreview checks it.
+void checkOutputRate(double output_Hz, double loop_Hz);
 
 /// Figures beside seed 002 (SPEC 4.3).
 struct PaperComparison {

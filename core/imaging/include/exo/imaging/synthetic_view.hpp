@@ -48,6 +48,15 @@ void writeSyntheticPhoto(const std::string& path, const SyntheticScene& scene,
 /// 20 deg <= task <= max - 25 deg (so that no earlier window looks held).
 std::vector<JointAngles> makeDemoMotion(double fps, double max_rad, double task_rad);
 
+/// The ranges makeDemoMotion and writeSyntheticVideo accept (the CLI's flags state them too).
+struct DemoMotionRanges {
+  double fps_lo = 1.0, fps_hi = 240.0;           ///< frame rate (1/s)
+  double max_lo_deg = 30.0, max_hi_deg = 180.0;  ///< highest flexion (deg)
+  double task_lo_deg = 20.0;                     ///< held flexion, at least (deg)
+  double task_margin_deg = 25.0;                 ///< held flexion, at most max - this (deg)
+};
+DemoMotionRanges demoMotionRanges();
+
 /// Writes one frame per entry as an MJPG AVI at `fps` frames per second.
 void writeSyntheticVideo(const std::string& path, const SyntheticScene& scene,
                          const std::vector<JointAngles>& frames, double fps);

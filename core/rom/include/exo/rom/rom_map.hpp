@@ -23,6 +23,9 @@ struct RomGrid {
   int countS() const;  ///< samples along theta_s
 };
 
+/// The map steps makeRomGrid and calcRomMap accept (deg).
+inline constexpr double kRomStepMinDeg = 0.25, kRomStepMaxDeg = 10.0;
+
 /// The default grid with `step_rad`; throws InputError ("step_deg") unless 0.25-10 deg.
 RomGrid makeRomGrid(double step_rad);
 

@@ -18,6 +18,9 @@ namespace exo::rom {
 /// plane (theta_h,exo = 0): seed 001's pipeline as written, exoskeleton FK then wearer IK (rad).
 double calcWearerElevationAtExo(const RomDesign& design, double exo_s_rad);
 
+/// The largest zero-torque tolerance findZeroTorqueZones accepts (N m).
+inline constexpr double kZeroTolMax_Nm = 1e3;
+
 /// A run of consecutive samples with |torque| <= tolerance.
 struct ZeroTorqueZone {
   double exo_from_rad = 0.0;     ///< first sample's theta_s,exo (rad)

@@ -12,6 +12,9 @@
 
 namespace exo::torque {
 
+/// Most statures and most masses a grid may have (calcPopulation's range, the CLI's flags).
+inline constexpr int kPopulationGridMax = 1000;
+
 struct PopulationGrid {
   double height_min_m = 1.50, height_max_m = 2.00;
   int height_count = 11;  ///< >= 1 (1 = height_min only)
