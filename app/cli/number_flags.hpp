@@ -8,7 +8,7 @@
 //   "Stature (--height) = 'abc' is not accepted: expected a decimal number from 1.2 to 2.3 m"
 //   "Stature (--height) = '1e308' is not accepted: expected a value from 1.2 to 2.3 m"
 // The range comes from the parameter's metadata (rangeOf) wherever one exists; a flag without
-// metadata states its range once, at its registration (docs/decisions.md D-BAD-CLI-2).
+// metadata states its range once, at its registration (docs/decisions.md D-BAD-CLI-1, -2).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>

@@ -52,7 +52,7 @@ void push(PreviewSeries& s, double t, double arm, double sw, double mode, double
 
 void checkOutputRate(double output_Hz, double loop_Hz) {
   // Issue 9: one sample every n loop periods, so only loop / n is a rate the series can have
-  // (1000 Hz at 2500 Hz used to give 833 Hz while the inputs said 1000).
+  // (1000 Hz at 2500 Hz used to give 833 Hz while the inputs said 1000; D-BAD-CLI-4).
   const double ratio = loop_Hz / output_Hz;
   const double n = std::round(ratio);
   if (n >= 1.0 && std::abs(ratio - n) <= 1e-6 * ratio) return;
