@@ -51,9 +51,9 @@ TEST(CliOutputPaths, DashIsStandardOutputWithTheTextOnStandardError) {
 TEST(CliOutputPaths, TwoOutputsOrAnOutputAndAnInputOnOneFileAreRefused) {
   const std::string d = makeTempDir("out-same");
   // export -o F --csv F reported a signed file and left the CSV in F.
-  const CliResult ex = runCli(with({"export", "--key-dir", d + "/keys", "-o", d + "/f.json",
-                                    "--csv", d + "/./f.json"},
-                                   kWearer));
+  const CliResult ex = runCli(
+      with({"export", "--key-dir", d + "/keys", "-o", d + "/f.json", "--csv", d + "/./f.json"},
+           kWearer));
   EXPECT_EQ(ex.exit_code, 2);
   EXPECT_NE(ex.err.find("-o and --csv name the same file"), std::string::npos) << ex.err;
   EXPECT_FALSE(fs::exists(d + "/f.json"));

@@ -43,8 +43,8 @@ std::string resolveWriteTarget(const std::string& path, const std::string& field
   if (ec) throw InputError(field, refused + "a symbolic link that leads nowhere" + kept);
   const fs::file_status t = fs::status(target, ec);
   if (ec || t.type() != fs::file_type::regular)
-    throw InputError(field, refused + "a symbolic link to " + kindOf(t) + " (" + target.string() +
-                                ")" + kept);
+    throw InputError(
+        field, refused + "a symbolic link to " + kindOf(t) + " (" + target.string() + ")" + kept);
   return target.string();  // written through the link: the link stays, its file is replaced
 }
 
