@@ -75,8 +75,13 @@ int main(int argc, char** argv) {
   exo::studio::MainWindow window;
   window.selectView(QString::fromStdString(view));
   window.show();
-  if (!project.empty() && !window.openFile(QString::fromStdString(project)))
+  if (!project.empty() && !window.openFile(QString::fromStdString(project))) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
+    if (!screenshot.empty()) {  // no picture of a project that is not there (D-BAD-UI-4)
+      std::fprintf(stderr, "error: no screenshot written: the project did not open\n");
+      return 1;
+    }
+  }
   if (!measure.empty() &&
       !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
     std::fprintf(stderr, "error: %s\n", window.measurePanel()->message().toStdString().c_str());

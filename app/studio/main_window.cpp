@@ -26,6 +26,7 @@
 #include "exo/common/version.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/file_problem.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/population_panel.hpp"
@@ -65,8 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_ = new widgets::WearerPanel;
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
-  mech_panel_->setDerived({"tau_low"},
-                          tr("Follows the wearer: 50 % of the arm load at 90° (seed 002)"));
+  mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90°"));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
   summary_ = new QLabel;
@@ -206,8 +206,8 @@ bool MainWindow::openFile(const QString& path) {
     return true;
   }
   statusBar()->showMessage(tr("Could not open %1").arg(path));
-  if (isVisible() && QGuiApplication::platformName() != "offscreen")
-    QMessageBox::warning(this, tr("Could not open the project"), error);
+  if (isVisible())  // summary as the text, the parser's own text folded away (D-BAD-UI-5)
+    widgets::showFileProblem(this, tr("Could not open the project"), error);
   lastError_ = error;
   return false;
 }

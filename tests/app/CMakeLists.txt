@@ -10,3 +10,7 @@ endif()
 exo_add_qtest(test_one_rule SOURCES test_one_rule.cpp LIBS exo_studio exo::test_support)
 target_compile_definitions(test_one_rule PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
 add_dependencies(test_one_rule exostudio-cli)
+# Issue 9 in the studio: bad values typed into fields, broken projects opened.
+exo_add_qtest(test_studio_bad_input SOURCES test_studio_bad_input.cpp LIBS exo_studio)
+target_compile_definitions(test_studio_bad_input PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
+add_dependencies(test_studio_bad_input exostudio)

@@ -4,12 +4,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLineSeries>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QValueAxis>
 
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/file_problem.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/population_panel.hpp"
@@ -18,6 +21,27 @@
 
 using namespace exo;
 using namespace exo::widgets;
+
+namespace {
+// The panel shown and active, and the editor `key` focused (key events need an active window).
+ParamEditor* activeEditor(QWidget& panel, const char* key) {
+  if (!panel.isVisible()) {
+    panel.show();
+    QApplication::setActiveWindow(&panel);
+    if (!QTest::qWaitForWindowActive(&panel)) qWarning("window not active");
+  }
+  auto* e = panel.findChild<ParamEditor*>(key);
+  e->setFocus();
+  return e;
+}
+// Replaces the number in the field by `text`, typed key by key.
+void typeInto(ParamEditor* e, const char* text) {
+  e->setFocus();
+  e->selectAll();
+  QTest::keyClick(e, Qt::Key_Delete);
+  QTest::keyClicks(e, text);
+}
+}  // namespace
 
 class TestWidgets : public QObject {
   Q_OBJECT
@@ -198,6 +222,114 @@ class TestWidgets : public QObject {
     panel.setDevice({}, {}, {});
     QVERIFY(!panel.result());
     QVERIFY(panel.summary()->text().contains("No torque generator"));
+  }
+  // Issue 9: typed into Stature, 2.5 m was silently accepted as 2.00 m and 0 reverted to 1.75.
+  void aStatureOutOfRangeStaysTypedAndSaysWhy() {
+    WearerPanel p;
+    ParamEditor* stature = activeEditor(p, "height_m");
+    QSignalSpy edited(&p, &WearerPanel::edited);
+    typeInto(stature, "2.5");
+    QTest::keyClick(stature, Qt::Key_Return);
+    QCOMPARE(stature->text(), QString("2.5 m"));  // kept as typed
+    QCOMPARE(stature->valueSi(), 1.75);           // not taken
+    QCOMPARE(edited.count(), 0);
+    const QString says = stature->messageLabel()->text();
+    QVERIFY2(says.contains("Stature must be from 1.20 to 2.30 m"), qPrintable(says));
+    QVERIFY2(says.contains("2.5 m is not accepted"), qPrintable(says));
+    QVERIFY2(says.contains("keeps 1.75 m"), qPrintable(says));
+    QVERIFY(stature->messageLabel()->isVisible());
+    // Leaving the field: still typed, still said; the panel's value is the last good one.
+    p.findChild<ParamEditor*>("mass_kg")->setFocus();
+    QCOMPARE(stature->text(), QString("2.5 m"));
+    QVERIFY(stature->messageLabel()->isVisible());
+    QCOMPARE(p.wearerSpec().height_m, 1.75);
+    // A refresh with the kept value does not wipe it.
+    p.setValues(p.wearerSpec(), p.loadCase());
+    QCOMPARE(stature->text(), QString("2.5 m"));
+    QVERIFY(stature->messageLabel()->isVisible());
+    // Fixed: taken, and the message goes.
+    stature->setFocus();
+    typeInto(stature, "1.80");
+    QTest::keyClick(stature, Qt::Key_Return);
+    QCOMPARE(stature->valueSi(), 1.80);
+    QCOMPARE(edited.count(), 1);
+    QVERIFY(stature->message().isEmpty());
+    QVERIFY(!stature->messageLabel()->isVisible());
+  }
+
+  void aStatureOfZeroIsRefusedNotReverted() {  // issue 9
+    WearerPanel p;
+    ParamEditor* stature = activeEditor(p, "height_m");
+    typeInto(stature, "0");
+    p.findChild<ParamEditor*>("mass_kg")->setFocus();  // leave the field
+    QCOMPARE(stature->text(), QString("0 m"));
+    QCOMPARE(stature->valueSi(), 1.75);
+    QVERIFY2(stature->message().contains("0 m is not accepted"), qPrintable(stature->message()));
+  }
+
+  void aBodyMassOf1e9IsRefusedNotTurnedInto19() {  // issue 9
+    WearerPanel p;
+    ParamEditor* mass = activeEditor(p, "mass_kg");
+    typeInto(mass, "1e9");
+    QCOMPARE(mass->text(), QString("1e9 kg"));  // the keystroke 'e' is not dropped
+    QTest::keyClick(mass, Qt::Key_Tab);
+    QCOMPARE(mass->text(), QString("1e9 kg"));
+    QCOMPARE(mass->valueSi(), 70.0);
+    const QString says = mass->message();
+    QVERIFY2(says.contains("Body mass must be from 30.0 to 250.0 kg"), qPrintable(says));
+    QVERIFY2(says.contains("1e9 kg is not accepted"), qPrintable(says));
+  }
+
+  void typedTextIsNeverRoundedOrReadAsAnotherNumber() {  // issue 9
+    WearerPanel p;
+    ParamEditor* stature = activeEditor(p, "height_m");
+    typeInto(stature, "1.755");  // more decimals than the field has: not rounded to 1.76
+    QTest::keyClick(stature, Qt::Key_Return);
+    QCOMPARE(stature->valueSi(), 1.75);
+    QVERIFY2(stature->message().contains("at most 2 decimals"), qPrintable(stature->message()));
+    ParamEditor* tool = activeEditor(p, "tool_mass_kg");
+    typeInto(tool, "2,5");  // not 25 kg (a group separator), not 2.5 kg
+    QTest::keyClick(tool, Qt::Key_Return);
+    QCOMPARE(tool->valueSi(), 0.0);
+    QVERIFY2(tool->message().contains("is not a number"), qPrintable(tool->message()));
+    QVERIFY2(tool->message().contains("decimal mark"), qPrintable(tool->message()));
+    typeInto(tool, "abc");
+    QTest::keyClick(tool, Qt::Key_Return);
+    QVERIFY2(tool->message().contains("“abc” is not a number"), qPrintable(tool->message()));
+  }
+
+  void tooltipAndMessageComeFromTheMetadata() {  // issue 9: one source for the range
+    WearerPanel p;
+    for (ParamEditor* e : p.findChildren<ParamEditor*>()) {
+      const ParamMeta& m = e->meta();
+      const QString range = e->rangeText();
+      QVERIFY2(range.contains(QString::number(m.unit.toDisplay(m.min_value), 'f', m.decimals)),
+               qPrintable(range));
+      QVERIFY2(range.contains(QString::number(m.unit.toDisplay(m.max_value), 'f', m.decimals)),
+               qPrintable(range));
+      QVERIFY2(e->toolTip().contains(range), qPrintable(e->toolTip()));
+      QVERIFY2(e->toolTip().contains(QString::fromStdString(m.description)),
+               qPrintable(e->toolTip()));
+      QVERIFY2(!e->toolTip().contains("SPEC"), qPrintable(e->toolTip()));
+      QVERIFY(e->messageLabel()->parentWidget() != e);  // placed under the field
+    }
+    QVERIFY(p.findChild<ParamEditor*>("height_m")->toolTip().contains("from 1.20 to 2.30 m"));
+  }
+
+  void aFileProblemShowsItsSummaryAndFoldsTheDetails() {  // issue 9
+    const auto two =
+        splitFileProblem("the file is cut off at line 19\n[json.exception.parse_error]");
+    QCOMPARE(two.text, QString("the file is cut off at line 19"));
+    QCOMPARE(two.details, QString("[json.exception.parse_error]"));
+    const auto one = splitFileProblem(
+        "project a.exoproj: is not valid JSON: [json.exception.parse_error.101] parse error");
+    QCOMPARE(one.text, QString("project a.exoproj: is not valid JSON"));
+    QCOMPARE(one.details, QString("[json.exception.parse_error.101] parse error"));
+    QCOMPARE(splitFileProblem("plain").details, QString());
+    QWidget parent;
+    QMessageBox* box = showFileProblem(&parent, "Could not open", "summary\ndetail 1\ndetail 2");
+    QCOMPARE(box->text(), QString("summary"));
+    QCOMPARE(box->detailedText(), QString("detail 1\ndetail 2"));
   }
 };
 

@@ -164,7 +164,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(torque_plot_, 1, 0);
   grid->addWidget(power_plot_, 1, 1);
 
-  auto* settings_box = new QGroupBox(tr("Controller of the motorised device (SPEC 6)"));
+  auto* settings_box = new QGroupBox(tr("Controller of the motorised device"));
   settings_box_ = settings_box;
   auto* sl = new QVBoxLayout(settings_box);
   sl->addWidget(settings, 1);

@@ -42,7 +42,7 @@ MarkerSetupForm::MarkerSetupForm(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Wearer faces"), facing_);
   size_ = new ParamEditor(imaging::markerSizeParam());
   size_->setObjectName("marker_size");
-  form->addRow(tr("Printed size"), size_);
+  addParamRow(form, tr("Printed size"), size_);
   onDictionaryChanged();
   connect(dict_, &QComboBox::currentTextChanged, this, [this] {
     onDictionaryChanged();

@@ -18,7 +18,7 @@ ParamForm::ParamForm(std::vector<ParamMeta> metas, QWidget* parent)
     if (!m.symbol.empty()) label += QString::fromStdString("  (" + m.symbol + ")");
     auto* l = new QLabel(label);
     l->setToolTip(QString::fromStdString(m.description));
-    layout->addRow(l, e);
+    addParamRow(layout, l, e);  // the field and its message line (issue 9)
     editors_.push_back(e);
     connect(e, &ParamEditor::valueSiChanged, this,
             [this, i] { emit changed(static_cast<int>(i)); });

@@ -52,23 +52,23 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
 
   auto* wearer_box = new QGroupBox(tr("Wearer"));
   auto* wf = new QFormLayout(wearer_box);
-  wf->addRow(labelFor(wp[0]), height_);
-  wf->addRow(labelFor(wp[1]), mass_);
+  addParamRow(wf, labelFor(wp[0]), height_);
+  addParamRow(wf, labelFor(wp[1]), mass_);
   wf->addRow(tr("Sex"), sex_);
   wf->addRow(tr("Segment table"), table_);
 
   auto* task_box = new QGroupBox(tr("Task"));
   auto* tf = new QFormLayout(task_box);
-  tf->addRow(labelFor(lp[kTaskAngle]), task_angle_);
-  tf->addRow(labelFor(lp[kElbow]), elbow_);
-  tf->addRow(labelFor(lp[kToolMass]), tool_mass_);
+  addParamRow(tf, labelFor(lp[kTaskAngle]), task_angle_);
+  addParamRow(tf, labelFor(lp[kElbow]), elbow_);
+  addParamRow(tf, labelFor(lp[kToolMass]), tool_mass_);
   tf->addRow(tr("Tool position"), tool_at_hand_);
-  tf->addRow(labelFor(lp[kToolDistance]), tool_distance_);
+  addParamRow(tf, labelFor(lp[kToolDistance]), tool_distance_);
 
   auto* device_box = new QGroupBox(tr("Arm-borne device part"));
   auto* df = new QFormLayout(device_box);
-  df->addRow(labelFor(lp[kDeviceMass]), device_mass_);
-  df->addRow(labelFor(lp[kDeviceDistance]), device_distance_);
+  addParamRow(df, labelFor(lp[kDeviceMass]), device_mass_);
+  addParamRow(df, labelFor(lp[kDeviceDistance]), device_distance_);
   df->addRow(device_parts_);
 
   message_ = new QLabel;

@@ -8,9 +8,9 @@ namespace exo {
 const std::vector<ParamMeta>& wearerParams() {
   static const std::vector<ParamMeta> params{
       {"height_m", "Stature", "H", units::metre(), 1.75, 1.20, 2.30, 0.01, 2,
-       "Standing height of the wearer (SPEC 3: plausible adults 1.20-2.30 m)"},
+       "Standing height of the wearer"},
       {"mass_kg", "Body mass", "M", units::kilogram(), 70.0, 30.0, 250.0, 0.5, 1,
-       "Body mass of the wearer (SPEC 3: plausible adults 30-250 kg)"},
+       "Body mass of the wearer"},
   };
   return params;
 }

@@ -19,11 +19,11 @@ const std::vector<ParamField<ModeParams>>& fields() {
   using P = ModeParams;
   static const std::vector<ParamField<P>> f = {
       {{"window_s", "Capture window", "w", unit("s", "s", 1), 1.0, 0.1, 10, 0.1, 2,
-        "PATA capture window length (seed 002: 1 s)"},
+        "PATA capture window length (HIT-SASE: 1 s)"},
        &P::window_s},
       {{"max_spread_rad", "Capture spread limit", "max-min", units::degree(), degToRad(10.0),
         degToRad(0.5), degToRad(45.0), degToRad(0.5), 1,
-        "A window is held when max - min is below this (seed 002: 10 deg)"},
+        "A window is held when max - min is below this (HIT-SASE: 10 deg)"},
        &P::max_spread_rad},
       {{"free_slack_m", "Free-mode slack", "s_f", units::millimetre(), 1e-3, 0.0, 10e-3, 0.1e-3, 1,
         "Free mode parks the nut this far below the torque model's slack limit (assumption)"},
@@ -35,13 +35,13 @@ const std::vector<ParamField<ModeParams>>& fields() {
         "Highest nut travel (assumption)"},
        &P::nut_max_m},
       {{"command_latency_s", "Command latency", "t_c", unit("s", "ms", 1e3), 0.074, 0.0, 1.0, 0.001,
-        0, "Switch to motor command; seed 002 measured 73.72 +- 36.68 ms, used as given"},
+        0, "Switch to motor command; HIT-SASE measured 73.72 +- 36.68 ms, used as given"},
        &P::command_latency_s},
       {{"arm_sample_Hz", "Joint encoder rate", "f_a", unit("Hz", "Hz", 1), 100, 10, 2500, 10, 0,
         "Rate at which the high level reads the shoulder angle (assumption)"},
        &P::arm_sample_Hz},
       {{"arm_encoder_counts", "Joint encoder counts", "n_a", units::dimensionless(), 4096, 64,
-        1 << 20, 1, 0, "Per turn: KN35 1024 P/R read in quadrature (seed 002)"},
+        1 << 20, 1, 0, "Per turn: KN35 1024 P/R read in quadrature (as in HIT-SASE)"},
        &P::arm_encoder_counts},
   };
   return f;

@@ -92,7 +92,7 @@ const std::vector<ParamMeta>& exoJointLimitParams() {
        "Lower stop of the exoskeleton's sagittal F/E joint (negative = extension)"},
       {"exo_s_max_rad", "Sagittal joint upper stop", "theta_s,exo,max", units::degree(),
        degToRad(170.0), degToRad(90.0), degToRad(200.0), degToRad(1.0), 0,
-       "Upper stop of the exoskeleton's sagittal F/E joint (seed 001: 170 deg safety limit)"},
+       "Upper stop of the exoskeleton's sagittal F/E joint (170 deg safety limit)"},
   };
   return metas;
 }

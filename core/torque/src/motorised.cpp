@@ -54,15 +54,15 @@ double defaultTauLow() {
 std::vector<ParamMeta> makeMotorisedParams() {
   std::vector<ParamMeta> m = {
       {"k", "Spring stiffness", "K", units::newtonPerMm(), 12000.0, 1000.0, 40000.0, 500.0, 1,
-       "Stiffness of the parallel spring group (seed 002 eq. 9; 12 N/mm as in seed 001)"},
+       "Stiffness of the parallel spring group (12 N/mm, as in HIT-POSE)"},
       {"l0", "Initial tension length", "l_0", units::millimetre(), 0.005, 0.0, 0.030, 0.0005, 1,
-       "Spring extension at nut travel zero (seed 002 eq. 9)"},
+       "Spring extension at nut travel zero"},
       // delta and travel_max are not in the papers: docs/decisions.md D-TORQUE-B-9.
       {"delta", "Parallelogram base angle", "delta", units::degree(), degToRad(45.0),
        degToRad(20.0), degToRad(70.0), degToRad(1.0), 0,
        "Base angle of the adjustment parallelogram: nut travel x_n = -d / tan(delta)"},
       {"tau_low", "Low-level torque", "tau", units::newtonMetre(), defaultTauLow(), 0.5, 30.0, 0.05,
-       2, "Peak torque of level 1: 0.5 tau_load(90 deg) of the wearer (seed 002 eq. 7)"},
+       2, "Peak torque of level 1: half the wearer's load torque at 90 deg"},
       {"level", "Assistance level", "level", units::dimensionless(), 1.0, 0.0, 3.0, 1.0, 0,
        "0 free mode, 1 low, 2 medium (+6 mm nut travel), 3 high (+12 mm)"},
       {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001, 0,

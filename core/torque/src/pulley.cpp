@@ -39,7 +39,7 @@ std::string degText(double rad) {
 std::vector<ParamMeta> makePulleyParams() {
   std::vector<ParamMeta> m = {
       {"k", "Spring stiffness", "K", units::newtonPerMm(), 12000.0, 1000.0, 40000.0, 500.0, 1,
-       "Stiffness of the parallel group of three springs, K = 3 k_s (seed 001 table III)"},
+       "Stiffness of the parallel group of three springs, K = 3 k_s (as in HIT-POSE)"},
       {"li", "Initial extension", "L_i", units::millimetre(), 0.030, 0.0, 0.080, 0.0005, 1,
        "Spring extension at the 170 deg safety limit, set by the pretension screw"},
       {"travel_max", "Spring travel", "dL_max", units::millimetre(), 0.100, 0.020, 0.300, 0.001, 0,

@@ -339,7 +339,8 @@ std::vector<ParamMeta> ropeGeometryParams(RopeExit exit) {
             : "Angle of the moving pulley seen from O, set by the motor for the task's PATA"},
       {"r_pulley", "Pulley radius", pose ? "r" : "R", units::millimetre(), 0.007, 0.004, 0.010,
        0.0005, 1,
-       pose ? "Radius of pulleys 2, 3 and 4" : "Radius R_2 = R_3 of the pulleys (7 mm, seed 002)"},
+       pose ? "Radius of pulleys 2, 3 and 4"
+            : "Radius R_2 = R_3 of the pulleys (7 mm in HIT-SASE)"},
   };
 }
 
