@@ -90,7 +90,7 @@ TEST(CliPreview, ParametersAreListedAndEditable) {
     if (p["key"] == "max_current_A") {
       found = true;
       EXPECT_DOUBLE_EQ(p["value_si"].get<double>(), 1.5);
-      EXPECT_NE(p["source"].get<std::string>().find("seed 002"), std::string::npos);
+      EXPECT_NE(p["source"].get<std::string>().find("HIT-SASE"), std::string::npos);
     }
   }
   EXPECT_TRUE(found);

@@ -233,11 +233,13 @@ class TestWidgets : public QObject {
     QCOMPARE(stature->text(), QString("2.5 m"));  // kept as typed
     QCOMPARE(stature->valueSi(), 1.75);           // not taken
     QCOMPARE(edited.count(), 0);
-    const QString says = stature->messageLabel()->text();
+    const QString says = stature->message();
     QVERIFY2(says.contains("Stature must be from 1.20 to 2.30 m"), qPrintable(says));
     QVERIFY2(says.contains("2.5 m is not accepted"), qPrintable(says));
     QVERIFY2(says.contains("keeps 1.75 m"), qPrintable(says));
     QVERIFY(stature->messageLabel()->isVisible());
+    const QChar nbsp(0x00A0);  // number and unit are not split when the line wraps
+    QVERIFY(stature->messageLabel()->text().contains(QString("2.30") + nbsp + "m;"));
     // Leaving the field: still typed, still said; the panel's value is the last good one.
     p.findChild<ParamEditor*>("mass_kg")->setFocus();
     QCOMPARE(stature->text(), QString("2.5 m"));

@@ -4,6 +4,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -46,8 +47,7 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
   // Once a refusal is shown it follows the text: it changes as the user types and goes when
   // the text is a value of the field again (fixed, or reverted by the arrows or undo).
   connect(lineEdit(), &QLineEdit::textChanged, this, [this] {
-    if (message_ && !message_->text().isEmpty())
-      showRefusal(!rejection(lineEdit()->text()).isEmpty());
+    if (!message_text_.isEmpty()) showRefusal(!rejection(lineEdit()->text()).isEmpty());
   });
 }
 
@@ -100,7 +100,8 @@ QString ParamEditor::rangeText() const {
 }
 
 QString ParamEditor::message() const {
-  return message_ ? message_->text() : QString();
+  QString plain = message_text_;
+  return plain.replace(QChar(0x00A0), ' ');
 }
 
 QString ParamEditor::rejection(const QString& text) const {
@@ -192,13 +193,23 @@ void ParamEditor::keepRefused(const QString& typed) {
 void ParamEditor::showRefusal(bool refused) {
   if (!message_) return;
   if (!refused) {
+    message_text_.clear();
     message_->clear();
     message_->hide();
     lineEdit()->setPalette(good_palette_);
     return;
   }
-  message_->setText(rejection(lineEdit()->text()) + " " +
-                    tr("The project keeps %1.").arg(textFromValue(value()) + suffix()));
+  QString text = rejection(lineEdit()->text()) + " " +
+                 tr("The project keeps %1.").arg(textFromValue(value()) + suffix());
+  // A number and its unit stay on one line when the message wraps ("2.30 m", not "2.30 / m").
+  if (!meta_.unit.symbol.empty()) {
+    const QString unit = QString::fromStdString(meta_.unit.symbol);
+    const QString nbsp(QChar(0x00A0));
+    text.replace(QRegularExpression("(\\d) " + QRegularExpression::escape(unit) + "(?!\\w)"),
+                 "\\1" + nbsp + QString(unit).replace(' ', nbsp));
+  }
+  message_text_ = text;
+  message_->setText(text);
   message_->show();
   QPalette red = good_palette_;
   red.setColor(QPalette::Text, QColor(kRefusedColour));

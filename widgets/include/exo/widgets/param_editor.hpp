@@ -39,6 +39,7 @@ class ParamEditor : public QDoubleSpinBox {
   /// The accepted range in words, from the metadata: "from 1.20 to 2.30 m".
   QString rangeText() const;
   /// Why the field's text is not taken, with what the project keeps; empty when it is taken.
+  /// (The message line shows it with each number and its unit kept on one line.)
   QString message() const;
   /// The message line; a form puts it under the field (addParamRow()). Hidden when empty.
   QLabel* messageLabel() const { return message_; }
@@ -69,6 +70,7 @@ class ParamEditor : public QDoubleSpinBox {
   double last_si_;        ///< the value last announced by valueSiChanged
   bool setting_ = false;  ///< inside setValueSi
   QPointer<QLabel> message_;
+  QString message_text_;   ///< what message_ shows (empty: nothing refused)
   QPalette good_palette_;  ///< the line edit's own palette (refused text is drawn red)
 };
 
