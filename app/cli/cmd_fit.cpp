@@ -64,6 +64,7 @@ void runFit(const FitFlags& f) {
   const std::vector<std::string> keys = splitKeys(f.keys);
   for (const auto& k : keys) (void)c.mech->indexOf(k);
   const torque::MeasuredCurve measured = torque::readMeasuredCurve(f.data);
+  printInputWarnings(measured.warnings);
   const torque::MeasuredComparison before = torque::compareToMeasured(*c.mech, c.params, measured);
   const torque::FitResult fit = torque::fitToMeasured(*c.mech, c.params, keys, measured);
   const torque::MeasuredComparison after = torque::compareToMeasured(*c.mech, fit.params, measured);
@@ -101,6 +102,7 @@ void runFit(const FitFlags& f) {
     j["params_before"] = paramsJson(*c.mech, c.params);
     j["params"] = paramsJson(*c.mech, fit.params);
     j["warnings"] = c.preset.warnings;
+    for (const auto& w : measured.warnings) j["warnings"].push_back(w);
     printJson(j);
     return;
   }

@@ -129,6 +129,7 @@ Setup makeSetup(const PreviewFlags& f) {
     throw InputError("trajectory", "give either --trajectory FILE or --script NAME, not both");
   if (!f.trajectory.empty()) {
     s.in.arm = loadTrajectoryCsv(f.trajectory);
+    printInputWarnings(s.in.arm.warnings);
     s.source = f.trajectory;
     s.description = "recorded trajectory";
   } else {
@@ -344,7 +345,8 @@ void runPreviewCommand(const PreviewFlags& f) {
                    c.level_steps ? nlohmann::json(c.paper_style_life_h) : nlohmann::json(nullptr)},
                   {"battery_life_paper_h", fig.battery_life_h}};
     j["log"] = r.log;
-    j["warnings"] = r.warnings;
+    j["warnings"] = s.in.arm.warnings;  // the trajectory file's, then the run's
+    for (const auto& w : r.warnings) j["warnings"].push_back(w);
     printJson(j);
     return;
   }

@@ -76,6 +76,7 @@ void readTorqueCsv(const std::string& path, std::vector<double>& theta_rad,
                    std::vector<double>& torque_Nm) {
   try {
     torque::MeasuredCurve m = torque::readMeasuredCurve(path);
+    printInputWarnings(m.warnings);  // rom's JSON has no warnings array
     theta_rad = std::move(m.theta_rad);
     torque_Nm = std::move(m.torque_Nm);
   } catch (const InputError& e) {

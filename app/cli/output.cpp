@@ -22,6 +22,10 @@ void writeCsvIfAsked(const OutputFlags& flags, const CsvTable& table) {
     std::cout << "Wrote " << table.columns.front().size() << " rows to " << flags.csv_path << '\n';
 }
 
+void printInputWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "warning: " << w << '\n';
+}
+
 nlohmann::json toJsonArray(const std::vector<double>& values) {
   nlohmann::json a = nlohmann::json::array();
   for (double v : values) a.push_back(v);

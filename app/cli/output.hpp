@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "exo/common/csv.hpp"
 
@@ -24,6 +25,10 @@ void printJson(const nlohmann::json& j);
 
 /// Writes `table` to flags.csv_path when given; in text mode says where it went.
 void writeCsvIfAsked(const OutputFlags& flags, const CsvTable& table);
+
+/// Prints each warning about an input file as "warning: ..." on stderr (in text and JSON mode
+/// alike, so that stdout stays the result: docs/cli.md).
+void printInputWarnings(const std::vector<std::string>& warnings);
 
 /// A column as a JSON array.
 nlohmann::json toJsonArray(const std::vector<double>& values);

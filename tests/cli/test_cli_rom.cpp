@@ -100,7 +100,8 @@ TEST(CliRom, BadInputExitsWithTwoAndNamesTheField) {
   const std::string dir = makeTempDir("rom_bad");
   exo::writeFileAtomic(dir + "/noheader.csv", "1,2\n3,4\n");
   exo::writeFileAtomic(dir + "/nan.csv", "angle_deg,torque_Nm\n0,1\n5,nan\n");
-  exo::writeFileAtomic(dir + "/ragged.csv", "angle_deg,torque_Nm\n0,1\n5\n");
+  // More cells than the header (a row with fewer is left out with a warning: D-BAD-CSV-2).
+  exo::writeFileAtomic(dir + "/ragged.csv", "angle_deg,torque_Nm\n0,1\n5,1,2\n");
   exo::writeFileAtomic(dir + "/down.csv", "angle_deg,torque_Nm\n5,1\n0,1\n");
   exo::writeFileAtomic(dir + "/empty.csv", "");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {

@@ -1,1 +1,2 @@
-exo_add_gtest(test_common SOURCES test_check.cpp test_atomic_file.cpp test_hold_window.cpp test_format.cpp test_parse_number.cpp LIBS exo::common)
+exo_add_gtest(test_common SOURCES test_check.cpp test_atomic_file.cpp test_hold_window.cpp test_format.cpp test_parse_number.cpp
+  test_csv_read.cpp test_quote_excerpt.cpp LIBS exo::common)

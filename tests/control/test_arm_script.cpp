@@ -54,6 +54,26 @@ TEST(ArmScript, BadCsvNamesTheLineAndTheProblem) {
   EXPECT_THROW(loadTrajectoryCsv("/nonexistent/dir/t.csv"), InputError);
 }
 
+// Issue 9: a trajectory cut in the middle of its last row is read with a warning naming the line;
+// one saved with a byte-order mark is accepted.
+TEST(ArmScript, ACutTrajectoryIsReadWithAWarningNamingTheLine) {
+  const auto cut = parseTrajectoryCsv("time_s,shoulder_deg\n0,10\n0.5,20\n1.0,3", "t.csv");
+  EXPECT_EQ(cut.time_s.size(), 3u);
+  ASSERT_EQ(cut.warnings.size(), 1u);
+  EXPECT_EQ(cut.warnings[0],
+            "trajectory t.csv line 4: the file ends without a newline after this row: it may be "
+            "cut short");
+  const auto short_row = parseTrajectoryCsv("time_s,shoulder_deg\n0,10\n0.5,20\n1.0", "t.csv");
+  EXPECT_EQ(short_row.time_s.size(), 2u);
+  ASSERT_EQ(short_row.warnings.size(), 1u);
+  EXPECT_EQ(
+      short_row.warnings[0].rfind("trajectory t.csv line 4: 1 field where the header has 2", 0),
+      0u);
+  const auto bom = parseTrajectoryCsv("\xEF\xBB\xBFtime_s,shoulder_deg\n0,10\n1,20\n", "t.csv");
+  EXPECT_EQ(bom.time_s.size(), 2u);
+  EXPECT_TRUE(bom.warnings.empty());
+}
+
 TEST(ArmScript, ParserNeverCrashesOnGarbage) {
   // Fixed-seed random bytes and mutations of a valid file: only InputError or success.
   std::uint32_t x = 12345u;

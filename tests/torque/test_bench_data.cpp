@@ -25,10 +25,12 @@ TEST(CsvRead, ParsesRequiredColumnsSkippingCommentsAndBlankLines) {
 
 TEST(CsvRead, ReportsEveryBadRowWithItsLineNumber) {
   const auto r = parseCsv("angle_deg,torque_Nm\n1,2\nx,3\n4\n5,inf\n", {"angle_deg", "torque_Nm"});
-  ASSERT_EQ(r.errors.size(), 3u);
+  ASSERT_EQ(r.errors.size(), 2u);
   EXPECT_EQ(r.errors[0], "line 3: 'x' in column 'angle_deg' is not a finite number");
-  EXPECT_EQ(r.errors[1], "line 4: 1 fields, expected 2 as in the header");
-  EXPECT_EQ(r.errors[2], "line 5: 'inf' in column 'torque_Nm' is not a finite number");
+  EXPECT_EQ(r.errors[1], "line 5: 'inf' in column 'torque_Nm' is not a finite number");
+  // A row cut short is a warning (left out), not an error (issue 9, D-BAD-CSV-2).
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].rfind("line 4: 1 field where the header has 2", 0), 0u);
   EXPECT_NE(parseCsv("a,b\n1,2\n", {"angle_deg"}).errors.at(0).find("missing column 'angle_deg'"),
             std::string::npos);
   EXPECT_NE(parseCsv("", {"a"}).errors.at(0).find("empty"), std::string::npos);
@@ -60,6 +62,20 @@ TEST(BenchData, MeasuredCurveErrorsNameTheLines) {
     EXPECT_NE(m.find("line 4: 'abc'"), std::string::npos) << m;
   }
   EXPECT_THROW(parseMeasuredCurve("angle_deg,torque_Nm\n10,1\n200,2\n", "b"), InputError);
+}
+
+// Issue 9: a bench file cut in its last row is read with a warning naming the file and the line;
+// a byte-order mark is accepted.
+TEST(BenchData, ACutFileIsReadWithAWarningNamingTheLine) {
+  const MeasuredCurve m = parseMeasuredCurve(
+      "\xEF\xBB\xBF"
+      "angle_deg,torque_Nm\n10,1\n20,2\n30",
+      "bench.csv");
+  EXPECT_EQ(m.theta_rad.size(), 2u);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0].rfind("bench.csv: line 4: 1 field where the header has 2", 0), 0u)
+      << m.warnings[0];
+  EXPECT_TRUE(parseMeasuredCurve("angle_deg,torque_Nm\n10,1\n", "b").warnings.empty());
 }
 
 // A measurement equal to the model plus 0.2 N m: RMS and max are 0.2, the error at the PATA is

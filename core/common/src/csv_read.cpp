@@ -46,18 +46,36 @@ bool parseNumber(std::string_view s, double& v) {
 std::string shown(std::string_view s) {
   return quoteExcerpt(s);
 }
+
+// A list of "line N: ..." entries that stops at 20 and then counts ("... and N more").
+struct Notes {
+  std::vector<std::string>& list;
+  std::size_t extra = 0;
+  void add(std::size_t line, const std::string& msg) {
+    constexpr std::size_t kMax = 20;
+    if (list.size() < kMax)
+      list.push_back("line " + std::to_string(line) + ": " + msg);
+    else
+      ++extra;
+  }
+  void close() {
+    if (extra > 0) list.push_back("... and " + std::to_string(extra) + " more");
+  }
+};
+
+std::string cells(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " field" : " fields");
+}
 }  // namespace
 
 CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& required) {
   CsvReadResult res;
-  constexpr std::size_t kMaxErrors = 20;
-  std::size_t extra_errors = 0;
-  auto error = [&](std::size_t line, const std::string& msg) {
-    if (res.errors.size() < kMaxErrors)
-      res.errors.push_back("line " + std::to_string(line) + ": " + msg);
-    else
-      ++extra_errors;
-  };
+  Notes errors{res.errors}, warnings{res.warnings};
+  auto error = [&](std::size_t line, const std::string& msg) { errors.add(line, msg); };
+  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: it is not part of the first
+  // column's name (D-BAD-CSV-1).
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
   std::vector<std::size_t> pick;
   bool have_header = false;
   std::size_t line_no = 0;
@@ -67,7 +85,8 @@ CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& re
     const std::size_t nl = text.find('\n', pos);
     const std::string_view raw =
         text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
+    const bool unterminated = nl == std::string_view::npos;  // the last line, without '\n'
+    pos = unterminated ? text.size() + 1 : nl + 1;
     ++line_no;
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
@@ -80,19 +99,29 @@ CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& re
         for (std::size_t c = 0; c < fields.size(); ++c)
           if (fields[c] == name) found = c;
         if (found == fields.size()) {
-          std::string hdr;
-          for (auto f : fields) hdr += (hdr.empty() ? "" : ",") + std::string(f);
-          error(line_no, "missing column '" + name + "' in the header (found: " + hdr +
+          error(line_no, "missing column '" + name + "' in the header (found: " + shown(line) +
                              "); the first line must name the columns");
         }
         pick.push_back(found);
       }
-      if (!res.errors.empty()) return res;
+      if (!res.errors.empty()) {
+        errors.close();
+        return res;
+      }
       continue;
     }
-    if (fields.size() != res.header.size()) {
-      error(line_no, std::to_string(fields.size()) + " fields, expected " +
-                         std::to_string(res.header.size()) + " as in the header");
+    if (fields.size() > res.header.size()) {
+      error(line_no, cells(fields.size()) + ", expected " + std::to_string(res.header.size()) +
+                         " as in the header");
+      continue;
+    }
+    // A row cut short (a file truncated while written, a cell forgotten) has nothing to misread:
+    // it is left out and the user is told which line (D-BAD-CSV-2).
+    if (fields.size() < res.header.size()) {
+      warnings.add(line_no, cells(fields.size()) + " where the header has " +
+                                std::to_string(res.header.size()) +
+                                (unterminated ? " and no newline at the end of the file" : "") +
+                                ": the row looks cut short and is left out");
       continue;
     }
     std::vector<double> values(fields.size());
@@ -100,19 +129,24 @@ CsvReadResult parseCsv(std::string_view text, const std::vector<std::string>& re
     for (std::size_t c = 0; c < fields.size(); ++c) {
       if (!parseNumber(fields[c], values[c])) {
         error(line_no,
-              shown(fields[c]) + " in column '" + res.header[c] + "' is not a finite number");
+              shown(fields[c]) + " in column " + shown(res.header[c]) + " is not a finite number");
         ok = false;
       }
     }
     if (!ok) continue;
     for (std::size_t r = 0; r < pick.size(); ++r) res.columns[r].push_back(values[pick[r]]);
     res.lines.push_back(line_no);
+    // A file cut inside its last row can still have every cell ("1.5,4" of "1.5,42"): read,
+    // but said (D-BAD-CSV-2).
+    if (unterminated)
+      warnings.add(line_no, "the file ends without a newline after this row: it may be cut short");
   }
   if (!have_header)
     error(1, "the file is empty: expected a header line naming the columns");
   else if (res.lines.empty() && res.errors.empty())
     error(line_no, "no data rows after the header");
-  if (extra_errors > 0) res.errors.push_back("... and " + std::to_string(extra_errors) + " more");
+  errors.close();
+  warnings.close();
   return res;
 }
 

@@ -30,11 +30,6 @@ std::optional<std::int64_t> parseInteger(std::string_view s) {
   return v;
 }
 
-std::string quoteExcerpt(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  return "'" + std::string(text.substr(0, kMax)) + (text.size() > kMax ? "...'" : "'");
-}
-
 double parseNumberOrThrow(std::string_view text, const std::string& field,
                           const std::string& what) {
   if (const auto v = parseNumber(text)) return *v;

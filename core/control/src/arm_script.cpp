@@ -43,6 +43,7 @@ ArmTrajectory parseTrajectoryCsv(const std::string& text, const std::string& nam
   }
   ArmTrajectory traj;
   traj.source = name;
+  for (const std::string& w : csv.warnings) traj.warnings.push_back("trajectory " + name + " " + w);
   if (csv.lines.size() > 10'000'000) fail(name, csv.lines.back(), "more than 10 million samples");
   for (std::size_t i = 0; i < csv.lines.size(); ++i) {
     const std::size_t lineno = csv.lines[i];

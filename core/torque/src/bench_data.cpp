@@ -16,6 +16,7 @@ namespace {
 MeasuredCurve fromCsv(const CsvReadResult& csv, const std::string& origin) {
   std::vector<std::string> errors = csv.errors;
   MeasuredCurve m;
+  for (const auto& w : csv.warnings) m.warnings.push_back(origin + ": " + w);
   if (csv.ok()) {
     for (std::size_t i = 0; i < csv.lines.size(); ++i) {
       const double a = csv.columns[0][i];
@@ -31,6 +32,7 @@ MeasuredCurve fromCsv(const CsvReadResult& csv, const std::string& origin) {
   if (!errors.empty()) {
     std::string msg = origin + ": bad measured curve (columns angle_deg,torque_Nm):";
     for (const auto& e : errors) msg += "\n  " + e;
+    for (const auto& w : csv.warnings) msg += "\n  warning: " + w;
     throw InputError("csv", msg);
   }
   return m;

@@ -25,6 +25,9 @@ std::optional<std::int64_t> parseInteger(std::string_view text);
 double parseNumberOrThrow(std::string_view text, const std::string& field, const std::string& what);
 
 /// At most 40 characters of `text` in quotes, with "..." when cut: for messages that quote input.
+/// Characters that would not show are written as their code (a byte-order mark as U+FEFF, a tab
+/// as U+0009, a byte that is not UTF-8 as \xFF), so the message is always valid UTF-8 and every
+/// character in the quote can be seen (quote_excerpt.cpp).
 std::string quoteExcerpt(std::string_view text);
 
 }  // namespace exo

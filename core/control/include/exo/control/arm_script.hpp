@@ -10,16 +10,19 @@ namespace exo::control {
 
 /// Shoulder flexion over time; linear between samples, held beyond the ends.
 struct ArmTrajectory {
-  std::vector<double> time_s;     ///< strictly increasing
-  std::vector<double> theta_rad;  ///< shoulder flexion (rad)
-  std::string source;             ///< file name or script name
+  std::vector<double> time_s;         ///< strictly increasing
+  std::vector<double> theta_rad;      ///< shoulder flexion (rad)
+  std::string source;                 ///< file name or script name
+  std::vector<std::string> warnings;  ///< "trajectory <name> line 9: ..." (a row cut short, say)
   double at(double t_s) const;
   double duration() const { return time_s.empty() ? 0.0 : time_s.back(); }
 };
 
 /// Parses CSV text. Never crashes: InputError naming `name`, the line and the problem for a
 /// missing column, a non-number, a non-finite value, an angle outside -90..200 deg, time not
-/// increasing, fewer than 2 rows or a negative start time.
+/// increasing, fewer than 2 rows or a negative start time. What may be a file cut short (a row
+/// with fewer cells than the header, no newline after the last row) is read with a warning in
+/// ArmTrajectory::warnings (csv_read.hpp).
 ArmTrajectory parseTrajectoryCsv(const std::string& text, const std::string& name);
 /// Reads and parses a file (a file that cannot be read is bad input too: InputError).
 ArmTrajectory loadTrajectoryCsv(const std::string& path);

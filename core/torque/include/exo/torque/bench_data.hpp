@@ -15,10 +15,12 @@ namespace exo::torque {
 struct MeasuredCurve {
   std::vector<double> theta_rad;
   std::vector<double> torque_Nm;
+  std::vector<std::string> warnings;  ///< "<origin>: line 9: ..." (a row cut short, say)
 };
 
 /// Parses CSV text with columns angle_deg (0-180) and torque_Nm (other columns ignored).
-/// InputError listing the line-numbered problems (never a crash).
+/// InputError listing the line-numbered problems (never a crash); what may be a file cut short
+/// is read with a warning in MeasuredCurve::warnings (csv_read.hpp).
 MeasuredCurve parseMeasuredCurve(std::string_view text, const std::string& origin);
 MeasuredCurve readMeasuredCurve(const std::string& path);
 
