@@ -17,7 +17,7 @@ if(Python3_Interpreter_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE no_jsonschema
                   OUTPUT_QUIET ERROR_QUIET)
   if(no_jsonschema EQUAL 0)
-    file(GLOB signed_samples ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/*_signed.json)
+    file(GLOB signed_samples ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/fuzz_config_reader/*_signed.json)
     add_test(NAME ConfigSchema.ValidatesWithPythonJsonschema
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
                      ${PROJECT_SOURCE_DIR}/assets/schema/device-config.schema.json ${signed_samples})

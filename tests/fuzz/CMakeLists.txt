@@ -1,10 +1,23 @@
-# libFuzzer targets (clang only). Built when EXOSTUDIO_FUZZ is on; tools/fuzz-config.sh configures
-# a separate build directory with clang++-14, instruments every library with
-# -fsanitize=fuzzer-no-link,address,undefined, builds fuzz_config_reader and runs it.
+# libFuzzer targets (clang only), one per reader of user files. Built when EXOSTUDIO_FUZZ is on;
+# tools/fuzz.sh configures a separate build directory with clang++-14, instruments every library
+# with -fsanitize=fuzzer-no-link,address,undefined, builds every target below in one build and
+# runs each for a bounded time on its seed corpus tests/fuzz/corpus/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "EXOSTUDIO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
-add_executable(fuzz_config_reader fuzz_config_reader.cpp)
-target_link_libraries(fuzz_config_reader PRIVATE exo::config)
-target_compile_options(fuzz_config_reader PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-target_link_options(fuzz_config_reader PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+function(exo_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+endfunction()
+exo_add_fuzzer(fuzz_config_reader exo::config)     # device file (config::readConfigText)
+exo_add_fuzzer(fuzz_project_reader exo::config)    # project file (config::parseProject)
+exo_add_fuzzer(fuzz_preset_reader exo::torque)     # preset (torque::parsePreset)
+exo_add_fuzzer(fuzz_bench_csv exo::torque)         # fit --data (torque::parseMeasuredCurve)
+exo_add_fuzzer(fuzz_trajectory_csv exo::control)   # preview --trajectory (control::parseTrajectoryCsv)
+exo_add_fuzzer(fuzz_torque_csv exo::torque exo::rom)  # rom --torque-csv (+ rom::findZeroTorqueZones)
+# tools/fuzz.sh builds them all with one target.
+set(fuzzers fuzz_config_reader fuzz_project_reader fuzz_preset_reader fuzz_bench_csv
+            fuzz_trajectory_csv fuzz_torque_csv)
+add_custom_target(fuzzers DEPENDS ${fuzzers})
