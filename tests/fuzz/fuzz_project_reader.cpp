@@ -1,6 +1,7 @@
-// libFuzzer target for the project reader (config::parseProject): arbitrary bytes give a project
-// or an InputError with a message, never a crash, a hang or another exception. A
-// project that was read saves (formatProject) to text that reads back as the same project.
+// libFuzzer target for the project readers (config::parseProject, and config::salvageProject,
+// what the studio opens a project with): arbitrary bytes give a project or an InputError with a
+// message, never a crash, a hang or another exception. A project that was read, or salvaged,
+// saves (formatProject) to text that parseProject reads back as the same project.
 
 #include <cstddef>
 #include <cstdint>
@@ -13,13 +14,19 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace exo;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  config::Project p;
   try {
-    p = config::parseProject(text, "fuzz.exoproj");
+    const config::Project p = config::parseProject(text, "fuzz.exoproj");
+    fuzz::require(config::parseProject(config::formatProject(p), "back.exoproj") == p);
   } catch (const InputError& e) {
     fuzz::requireMessage(e.what());
-    return 0;
   }
-  fuzz::require(config::parseProject(config::formatProject(p), "back.exoproj") == p);
+  try {
+    const config::ProjectRead r = config::salvageProject(text, "fuzz.exoproj");
+    for (const auto& problem : r.problems) fuzz::requireMessage(problem.message);
+    fuzz::require(config::parseProject(config::formatProject(r.project), "back.exoproj") ==
+                  r.project);
+  } catch (const InputError& e) {
+    fuzz::requireMessage(e.what());
+  }
   return 0;
 }
