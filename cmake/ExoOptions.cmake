@@ -4,7 +4,7 @@ option(EXOSTUDIO_BUILD_APPS  "Build the command-line programs and the installer"
 option(EXOSTUDIO_BUILD_TESTS "Build the test suite" ON)
 option(EXOSTUDIO_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(EXOSTUDIO_WERROR      "Treat compiler warnings as errors (CI sets this)" OFF)
-option(EXOSTUDIO_FUZZ        "Build the libFuzzer targets in tests/fuzz (clang only; tools/fuzz-*.sh)" OFF)
+option(EXOSTUDIO_FUZZ        "Build the libFuzzer targets in tests/fuzz (clang only; tools/fuzz.sh)" OFF)
 set(EXOSTUDIO_SANITIZE OFF CACHE STRING "OFF, ON or address (ASan + UBSan), thread (TSan)")
 
 set(CMAKE_CXX_STANDARD 20)
