@@ -51,6 +51,10 @@ void printJson(const nlohmann::json& j);
 /// Writes `table` to flags.csv_path when given; in text mode says where it went.
 void writeCsvIfAsked(const OutputFlags& flags, const CsvTable& table);
 
+/// Prints each warning about an input file as "warning: ..." on stderr (in text and JSON mode
+/// alike, so that stdout stays the result: docs/cli.md).
+void printInputWarnings(const std::vector<std::string>& warnings);
+
 /// A column as a JSON array.
 nlohmann::json toJsonArray(const std::vector<double>& values);
 
