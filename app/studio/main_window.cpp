@@ -214,13 +214,9 @@ bool MainWindow::openFile(const QString& path) {
            "", static_cast<int>(problems.size()))
             .arg(QFileInfo(path).fileName());
     statusBar()->showMessage(summary);
-    if (isVisible() && QGuiApplication::platformName() != "offscreen") {
-      QMessageBox box(QMessageBox::Warning, tr("Some values were not taken from the project"),
-                      summary, QMessageBox::Ok, this);
-      box.setInformativeText(problems.front());
-      box.setDetailedText(problems.join("\n\n"));
-      box.exec();
-    }
+    if (isVisible())  // the summary as the text, every value not taken in the details
+      widgets::showFileProblem(this, tr("Some values were not taken from the project"),
+                               summary + "\n" + problems.join("\n"));
     return true;
   }
   statusBar()->showMessage(tr("Could not open %1").arg(path));
