@@ -62,50 +62,48 @@ std::int64_t parseIntegerIn(const std::string& name, std::string_view text,
   return *v;
 }
 
-CLI::Option* addNumberOption(CLI::App* cmd, const std::string& flag, double& target,
-                             const NumberRange& range, const std::string& help) {
+namespace {
+// One scalar option read as text and converted by `parse` (plain or optional target alike).
+template <class T, class Parse>
+CLI::Option* addParsedOption(CLI::App* cmd, const std::string& flag, T& target,
+                             const NumberRange& range, const std::string& help,
+                             const char* type_name, Parse parse) {
   return cmd
       ->add_option_function<std::string>(
           flag,
-          [&target, flag, range](const std::string& s) { target = parseNumberIn(flag, s, range); },
+          [&target, flag, range, parse](const std::string& s) { target = parse(flag, s, range); },
           helpWithRange(help, range))
-      ->type_name("NUMBER")
+      ->type_name(type_name);
+}
+
+int parseIntIn(const std::string& flag, const std::string& s, const NumberRange& range) {
+  return static_cast<int>(parseIntegerIn(flag, s, range));
+}
+double parseDoubleIn(const std::string& flag, const std::string& s, const NumberRange& range) {
+  return parseNumberIn(flag, s, range);
+}
+}  // namespace
+
+CLI::Option* addNumberOption(CLI::App* cmd, const std::string& flag, double& target,
+                             const NumberRange& range, const std::string& help) {
+  return addParsedOption(cmd, flag, target, range, help, "NUMBER", parseDoubleIn)
       ->default_str(formatNumber(target));
 }
 
 CLI::Option* addNumberOption(CLI::App* cmd, const std::string& flag, std::optional<double>& target,
                              const NumberRange& range, const std::string& help) {
-  return cmd
-      ->add_option_function<std::string>(
-          flag,
-          [&target, flag, range](const std::string& s) { target = parseNumberIn(flag, s, range); },
-          helpWithRange(help, range))
-      ->type_name("NUMBER");
+  return addParsedOption(cmd, flag, target, range, help, "NUMBER", parseDoubleIn);
 }
 
 CLI::Option* addIntegerOption(CLI::App* cmd, const std::string& flag, int& target,
                               const NumberRange& range, const std::string& help) {
-  return cmd
-      ->add_option_function<std::string>(
-          flag,
-          [&target, flag, range](const std::string& s) {
-            target = static_cast<int>(parseIntegerIn(flag, s, range));
-          },
-          helpWithRange(help, range))
-      ->type_name("INT")
+  return addParsedOption(cmd, flag, target, range, help, "INT", parseIntIn)
       ->default_str(std::to_string(target));
 }
 
 CLI::Option* addIntegerOption(CLI::App* cmd, const std::string& flag, std::optional<int>& target,
                               const NumberRange& range, const std::string& help) {
-  return cmd
-      ->add_option_function<std::string>(
-          flag,
-          [&target, flag, range](const std::string& s) {
-            target = static_cast<int>(parseIntegerIn(flag, s, range));
-          },
-          helpWithRange(help, range))
-      ->type_name("INT");
+  return addParsedOption(cmd, flag, target, range, help, "INT", parseIntIn);
 }
 
 CLI::Option* addNumberListOption(CLI::App* cmd, const std::string& flag,
