@@ -50,3 +50,10 @@ TEST(CliBadFiles, AMidlyNestedValueIsDescribedNotDumped) {
   EXPECT_NE(r.err.find("\"version\" is an array"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("[["), std::string::npos) << r.err;
 }
+
+TEST(CliBadFiles, APresetThatIsADirectoryIsSaidToBeOne) {
+  const std::string dir = makeTempDir("dir-preset");
+  const CliResult r = runCli({"curve", "--preset", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("Is a directory"), std::string::npos) << r.err;
+}

@@ -51,6 +51,13 @@ TEST(JsonText, SyntaxErrorsAreSaidForPeopleWithTheDetailsAfter) {
   EXPECT_EQ(errorOf(" \n "), "f.json: the file is empty (a preset is a JSON object)");
 }
 
+TEST(JsonText, TheDetailsQuoteOnlyAnExcerptOfTheToken) {
+  // The parser's text quotes the token it stopped at: a 100 000-character string cut off.
+  const std::string e = errorOf("{\"a\": \"" + std::string(100000, 'x'));
+  EXPECT_NE(e.find("cut off at line 1"), std::string::npos);
+  EXPECT_LT(e.size(), 400u);
+}
+
 TEST(JsonText, ANumberTooLargeNamesItsKeyAndLine) {
   // 1e400 was "[json.exception.out_of_range.406] number overflow" with no key or line.
   const std::string e = errorOf("{\n  \"height_m\": 1e400\n}");

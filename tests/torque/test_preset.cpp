@@ -65,7 +65,7 @@ TEST(Preset, BadFilesAreReportedClearly) {
   EXPECT_NE(errorOf(replaced(kGood, R"("title": "T", )", "")).find("missing key \"title\""),
             std::string::npos);
   EXPECT_NE(
-      errorOf(replaced(kGood, R"("k": 13500)", R"("kk": 13500)")).find("unknown parameter \"kk\""),
+      errorOf(replaced(kGood, R"("k": 13500)", R"("kk": 13500)")).find("unknown parameter 'kk'"),
       std::string::npos);
   const std::string range = errorOf(replaced(kGood, R"("r": 0.010539)", R"("r": 0.5)"));
   EXPECT_NE(range.find("(r) = 500 mm"), std::string::npos) << range;

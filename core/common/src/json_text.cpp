@@ -59,6 +59,13 @@ std::string overflowMessage(std::string_view text, const std::string& what) {
   return out + " at line " + std::to_string(positionOf(text, at).line);
 }
 
+// The parser's text, which quotes the token it stopped at: at most 240 characters of it.
+std::string details(const char* what) {
+  constexpr std::size_t kMax = 240;
+  const std::string_view text(what);
+  return "\nDetails: " + std::string(text.substr(0, kMax)) + (text.size() > kMax ? "..." : "");
+}
+
 }  // namespace
 
 std::size_t findJsonNestingExcess(std::string_view text, int limit) {
@@ -107,9 +114,9 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& source,
     else
       summary = "the file is not valid JSON at line " + std::to_string(at.line) + ", column " +
                 std::to_string(at.column) + "; this is not a " + kind + " file";
-    throw InputError(field, in + summary + "\nDetails: " + e.what());
+    throw InputError(field, in + summary + details(e.what()));
   } catch (const nlohmann::json::exception& e) {  // out_of_range 406: a number overflows
-    throw InputError(field, in + overflowMessage(text, e.what()) + "\nDetails: " + e.what());
+    throw InputError(field, in + overflowMessage(text, e.what()) + details(e.what()));
   }
 }
 

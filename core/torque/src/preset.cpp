@@ -10,6 +10,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/json_text.hpp"
+#include "exo/common/parse_number.hpp"
 
 namespace exo::torque {
 
@@ -67,7 +68,7 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
                                   "title",  "description", "source", "params"};
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
         std::end(known))
-      out.warnings.push_back(origin + ": unknown key \"" + key + "\" ignored");
+      out.warnings.push_back(origin + ": unknown key " + quoteExcerpt(key) + " ignored");
   }
   out.params = mech->defaults();
   for (const auto& [key, value] : params.items()) {
@@ -76,8 +77,8 @@ Preset parsePreset(std::string_view text, const std::string& origin) {
       std::string keys;
       for (const auto& m : mech->params()) keys += (keys.empty() ? "" : ", ") + m.key;
       fail(origin, key,
-           "unknown parameter \"" + key + "\" for mechanism " + out.mechanism + " (expected " +
-               keys + ")");
+           "unknown parameter " + quoteExcerpt(key) + " for mechanism " + out.mechanism +
+               " (expected " + keys + ")");
     }
     if (!value.is_number())
       fail(origin, key,
@@ -104,7 +105,7 @@ Preset readPresetFile(const std::string& path) {
   try {
     text = readFile(path);
   } catch (const std::exception& e) {
-    throw InputError("preset", "cannot read preset file '" + path + "'");
+    throw InputError("preset", std::string("preset file: ") + e.what());  // names the path
   }
   return parsePreset(text, path);
 }
