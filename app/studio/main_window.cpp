@@ -208,11 +208,15 @@ bool MainWindow::openFile(const QString& path) {
       return true;
     }
     // Opened, but not all of it: say which values were not taken, before the user saves.
+    const QString name = QFileInfo(path).fileName();
     const QString summary =
-        tr("Opened %1, but %n value(s) in it could not be used and were replaced; the project "
-           "is marked as changed.",
-           "", static_cast<int>(problems.size()))
-            .arg(QFileInfo(path).fileName());
+        problems.size() == 1
+            ? tr("Opened %1, but one value in it could not be used and was replaced; the "
+                 "project is marked as changed.")
+                  .arg(name)
+            : tr("Opened %1, but %2 values in it could not be used and were replaced; the "
+                 "project is marked as changed.")
+                  .arg(name, QString::number(problems.size()));
     statusBar()->showMessage(summary);
     if (isVisible())  // the summary as the text, every value not taken in the details
       widgets::showFileProblem(this, tr("Some values were not taken from the project"),

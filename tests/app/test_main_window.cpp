@@ -187,7 +187,7 @@ class TestStudio : public QObject {
     QVERIFY(problems.join("\n").contains("wearer.height_m"));
     QVERIFY(problems.join("\n").contains("mechanism.params.beta"));
     QVERIFY(problems.join("\n").contains("mechanism.params.r1"));
-    QVERIFY(w.statusBar()->currentMessage().contains("3 value(s)"));
+    QVERIFY(w.statusBar()->currentMessage().contains("but 3 values in it could not be used"));
     QVERIFY(w.isWindowModified());  // the project is not what the file says until saved
     QCOMPARE(w.document()->wearer().height_m, 1.75);
     QCOMPARE(w.document()->project().mechanism->params.count("beta"), std::size_t{0});
