@@ -64,12 +64,14 @@ case "${1:-}" in
     build build -DEXOSTUDIO_WERROR=ON
     ctest --test-dir build --output-on-failure -j2
     # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, the GUI tests too
-    # (offscreen): any report fails. tools/lsan.supp lists the leaks of system libraries.
+    # (offscreen): any report fails. tools/lsan.supp lists the leaks of system libraries. The
+    # table of 262 bad flag values (4.5 min under ASan, the same parser each time) runs in the
+    # Release pass only; the other CliBadValues cases run here (docs/decisions.md D-BAD-CLI-5).
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DEXOSTUDIO_SANITIZE=address -DEXOSTUDIO_BUILD_GUI=ON \
       -DEXOSTUDIO_WERROR=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
-      ctest --test-dir build-asan --output-on-failure -j2
+      ctest --test-dir build-asan --output-on-failure -j2 -E '^CliBadValues[.]EveryNumericFlag'
     # The threaded code (the controller preview on a shared motorised model) under
     # ThreadSanitizer. Qt is not built with TSan, so the GUI's worker is not run here: the
     # model and the preview it runs are (docs/decisions.md D-STUDIO-CONTROL-6).
