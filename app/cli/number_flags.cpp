@@ -106,36 +106,35 @@ CLI::Option* addIntegerOption(CLI::App* cmd, const std::string& flag, std::optio
   return addParsedOption(cmd, flag, target, range, help, "INT", parseIntIn);
 }
 
-CLI::Option* addNumberListOption(CLI::App* cmd, const std::string& flag,
-                                 std::vector<double>& target, const NumberRange& range,
-                                 const std::string& help) {
+namespace {
+// A comma-separated list read as text, each item converted by `parse`; "" is refused as ''.
+template <class T, class Parse>
+CLI::Option* addParsedListOption(CLI::App* cmd, const std::string& flag, std::vector<T>& target,
+                                 const NumberRange& range, const std::string& help,
+                                 const char* type_name, Parse parse) {
   return cmd
       ->add_option_function<std::vector<std::string>>(
           flag,
-          [&target, flag, range](const std::vector<std::string>& items) {
+          [&target, flag, range, parse](const std::vector<std::string>& items) {
             target.clear();
-            if (items.empty()) parseNumberIn(flag, "", range);  // "--points ''": refused as ''
-            for (const auto& s : items) target.push_back(parseNumberIn(flag, s, range));
+            if (items.empty()) parse(flag, "", range);  // "--points ''": refused as ''
+            for (const auto& s : items) target.push_back(parse(flag, s, range));
           },
           helpWithRange(help, range))
-      ->type_name("NUMBER,...")
+      ->type_name(type_name)
       ->delimiter(',');
+}
+}  // namespace
+
+CLI::Option* addNumberListOption(CLI::App* cmd, const std::string& flag,
+                                 std::vector<double>& target, const NumberRange& range,
+                                 const std::string& help) {
+  return addParsedListOption(cmd, flag, target, range, help, "NUMBER,...", parseDoubleIn);
 }
 
 CLI::Option* addIntegerListOption(CLI::App* cmd, const std::string& flag, std::vector<int>& target,
                                   const NumberRange& range, const std::string& help) {
-  return cmd
-      ->add_option_function<std::vector<std::string>>(
-          flag,
-          [&target, flag, range](const std::vector<std::string>& items) {
-            target.clear();
-            if (items.empty()) parseIntegerIn(flag, "", range);  // "--ids ''": refused as ''
-            for (const auto& s : items)
-              target.push_back(static_cast<int>(parseIntegerIn(flag, s, range)));
-          },
-          helpWithRange(help, range))
-      ->type_name("INT,...")
-      ->delimiter(',');
+  return addParsedListOption(cmd, flag, target, range, help, "INT,...", parseIntIn);
 }
 
 }  // namespace exo::cli
