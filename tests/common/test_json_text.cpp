@@ -58,6 +58,14 @@ TEST(JsonText, TheDetailsQuoteOnlyAnExcerptOfTheToken) {
   EXPECT_LT(e.size(), 400u);
 }
 
+TEST(JsonText, ABinaryFileIsNotJsonAndSaysSo) {
+  std::string binary = "\x89PNG\r\n\x1a\n";
+  for (int i = 0; i < 256; ++i) binary += static_cast<char>(i);
+  const std::string e = errorOf(binary);
+  EXPECT_EQ(e.rfind("f.json: the file is not valid JSON at line 1", 0), 0u) << e;
+  EXPECT_LT(e.size(), 400u);
+}
+
 TEST(JsonText, ANumberTooLargeNamesItsKeyAndLine) {
   // 1e400 was "[json.exception.out_of_range.406] number overflow" with no key or line.
   const std::string e = errorOf("{\n  \"height_m\": 1e400\n}");
