@@ -17,7 +17,7 @@ packages=(
   libeigen3-dev libassimp-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libsodium-dev
   clang clang-format libclang-rt-14-dev python3-jsonschema locales
-  xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core
+  xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core poppler-utils
 )
 
 install_missing() {
@@ -67,8 +67,10 @@ case "${1:-}" in
     # (offscreen): any report fails. tools/lsan.supp lists the leaks of system libraries. The
     # table of 262 bad flag values (4.5 min under ASan, the same parser each time) runs in the
     # Release pass only; the other CliBadValues cases run here (docs/decisions.md D-BAD-CLI-5).
-    build build-asan -DCMAKE_BUILD_TYPE=Debug -DEXOSTUDIO_SANITIZE=address -DEXOSTUDIO_BUILD_GUI=ON \
-      -DEXOSTUDIO_WERROR=ON
+    # Debug (assertions, Eigen's NaN-initialised matrices) at -O1, as ASan's authors advise: the
+    # tests run about twice as fast as at -O0 (docs/decisions.md D-CI-1).
+    build build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DEXOSTUDIO_SANITIZE=address \
+      -DEXOSTUDIO_BUILD_GUI=ON -DEXOSTUDIO_WERROR=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
       ctest --test-dir build-asan --output-on-failure -j2 -E '^CliBadValues[.]EveryNumericFlag'

@@ -31,6 +31,7 @@
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
+#include "exo/widgets/torque_plot.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "studio_document.hpp"
 
@@ -52,12 +53,6 @@ QScrollArea* scrolled(QWidget* w, bool dock = false) {
   return area;
 }
 
-// Results are SI; the plots are in degrees.
-std::vector<double> toDegrees(const std::vector<double>& rad) {
-  std::vector<double> deg(rad.size());
-  std::transform(rad.begin(), rad.end(), deg.begin(), [](double r) { return radToDeg(r); });
-  return deg;
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -274,8 +269,7 @@ void MainWindow::showMechanism() {
     mech_panel_->select(preset->name, doc_->mechanismValues());
   mech_panel_->setMessage(QString::fromStdString(m.error));
   if (!m.error.empty() || m.torque_Nm.empty()) {
-    plot_->removeCurve("assist");
-    plot_->removeCurve("pata");
+    widgets::showAssist(*plot_, m);
     rom_panel_->setTorqueLimits({}, {}, false);
     population_panel_->setInputs(doc_->wearer(), doc_->loadCase(), {}, {}, {});
     mech_panel_->setSensitivities({});
@@ -290,10 +284,7 @@ void MainWindow::showMechanism() {
   rom_panel_->setTorqueLimits(
       preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
       doc_->torqueLimits(), true);
-  const QColor orange(0xff, 0x7f, 0x0e);
-  plot_->setCurve("assist", tr("Assist"), toDegrees(m.theta_rad), m.torque_Nm, QPen(orange, 2.5));
-  plot_->setMarker("pata", tr("PATA"), radToDeg(m.metrics.peak.angle_rad), m.metrics.peak.torque_Nm,
-                   orange);
+  widgets::showAssist(*plot_, m);
 }
 
 QString MainWindow::summaryHtml() const {
@@ -403,17 +394,7 @@ void MainWindow::showResult() {
   }
   panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
                      false);
-  const std::vector<double> theta_deg = toDegrees(r.theta_rad);
-  plot_->setCurve("load", tr("Arm load"), theta_deg, r.torque_Nm,
-                  QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
-  std::vector<double> half(r.torque_Nm.size());
-  for (std::size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * r.torque_Nm[i];
-  QPen half_pen(QColor(0x1f, 0x77, 0xb4), 1.5, Qt::DashLine);
-  plot_->setCurve("load_half", tr("50 % of load"), theta_deg, half, half_pen);
-  plot_->setMarker("load_peak", tr("Peak load"), radToDeg(r.peak.angle_rad), r.peak.torque_Nm,
-                   QColor(0x1f, 0x77, 0xb4));
-  plot_->setMarker("target", tr("Device target"), 90.0, r.target_torque_Nm,
-                   QColor(0xd6, 0x27, 0x28));
+  widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
   showMechanism();
   summary_->setText(summaryHtml());
   statusBar()->showMessage(tr("Wearer %1 m, %2 kg")

@@ -1,0 +1,19 @@
+#pragma once
+// What the torque view draws, from the project's results: the wearer's load, 50 % of it, its
+// peak, the device target, the task angle, and the generator's assist with its PATA. One place
+// for the studio's torque view, the fitting report and `exostudio-cli curve --plot`, so the
+// three show the same plot.
+
+#include "exo/project/results.hpp"
+#include "exo/widgets/curve_plot.hpp"
+
+namespace exo::widgets {
+
+/// Draws the load curves and markers of `load` and a vertical line at `task_rad` (the shoulder
+/// flexion the task is held at). Leaves the plot as it was when `load.error` is set.
+void showLoad(CurvePlot& plot, const project::LoadResult& load, double task_rad);
+
+/// Draws the assist curve and its PATA, or removes them when `mech` has no curve (an error).
+void showAssist(CurvePlot& plot, const project::MechanismResult& mech);
+
+}  // namespace exo::widgets
