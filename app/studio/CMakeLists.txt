@@ -1,6 +1,7 @@
 # The studio: document, main window and the exostudio executable.
 set(CMAKE_AUTOMOC ON)
 add_library(exo_studio STATIC studio_document.cpp studio_document.hpp main_window.cpp main_window.hpp
+            fit_page.cpp fit_page.hpp
             device_export.cpp device_export.hpp)
 target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exo_studio PUBLIC exo::widgets exo::project exo::config)

@@ -17,13 +17,15 @@
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view torque|rom|measure|fits|controller] "
+      "Usage: exostudio [--version] [--help] [--view fit|torque|rom|measure|fits|controller] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
-      "  --view NAME         start on the torque view (default), the range-of-motion view, the\n"
-      "                      measurement view, the population view (fits) or the controller view\n"
+      "  --view NAME         start on the fitting page (fit), the torque view, the "
+      "range-of-motion\n"
+      "                      view, the measurement view, the population view (fits) or the\n"
+      "                      controller view; default: the view used last (fit the first time)\n"
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
@@ -35,7 +37,7 @@ void printHelp() {
 int main(int argc, char** argv) {
   std::string screenshot;
   std::string project;
-  std::string view = "torque";
+  std::string view;  // empty: the view used last (the fitting page on a first start)
   std::string measure;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
@@ -73,7 +75,9 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(exo::kVersion);
   QApplication::setOrganizationName("ExoStudio");
   exo::studio::MainWindow window;
-  window.selectView(QString::fromStdString(view));
+  // A screenshot is of the default start, whatever view this user left open last.
+  if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
+  if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project))) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());

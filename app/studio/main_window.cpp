@@ -15,6 +15,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -33,6 +34,7 @@
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/torque_plot.hpp"
 #include "exo/widgets/wearer_panel.hpp"
+#include "fit_page.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
@@ -79,6 +81,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   rom_panel_ = new widgets::RomPanel;
   tabs_ = new QTabWidget;
   tabs_->setObjectName("views");
+  fit_page_ = new FitPage(this, doc_);
+  tabs_->addTab(scrolled(fit_page_->panel()), tr("Fit a wearer"));
   tabs_->addTab(torque_page, tr("Torque against the arm load"));
   tabs_->addTab(scrolled(rom_panel_), tr("Range of motion"));
   measure_panel_ = new widgets::MeasurePanel;  // its ROM design follows the project: showResult()
@@ -91,6 +95,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
+    QSettings().setValue("studio/view", viewNames().value(i));
+    // The fitting page has its own fields: the engineer's docks give it their room.
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(i != 0);
+  });
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
   mech_dock->setObjectName("mechanism_dock");
@@ -123,6 +132,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
   });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
+  connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
+  connect(measure_panel_, &widgets::MeasurePanel::measured, this,
+          [this] { fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle()); });
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
@@ -138,6 +150,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controllerInputs();
   showResult();
   updateTitle();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
   // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
   // views and docks scroll when there is less room than they would like).
   const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
@@ -145,7 +158,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 QStringList MainWindow::viewNames() {
-  return {"torque", "rom", "measure", "fits", "controller"};
+  return {"fit", "torque", "rom", "measure", "fits", "controller"};
+}
+
+QString MainWindow::lastView() {
+  const QString v = QSettings().value("studio/view").toString();
+  return viewNames().contains(v) ? v : QString();
 }
 
 bool MainWindow::selectView(const QString& name) {

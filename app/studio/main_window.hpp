@@ -26,6 +26,7 @@ class WearerPanel;
 namespace exo::studio {
 
 class DeviceExporter;
+class FitPage;
 class StudioDocument;
 
 class MainWindow : public QMainWindow {
@@ -41,10 +42,13 @@ class MainWindow : public QMainWindow {
   widgets::MeasurePanel* measurePanel() const { return measure_panel_; }
   widgets::PopulationPanel* populationPanel() const { return population_panel_; }
   widgets::ControllerPanel* controllerPanel() const { return controller_panel_; }
+  FitPage* fitPage() const { return fit_page_; }
   DeviceExporter* deviceExporter() const { return exporter_; }
   QTabWidget* views() const { return tabs_; }
   /// The names of the views, for `exostudio --view NAME` (no QApplication needed).
   static QStringList viewNames();
+  /// The view the user had open when the studio last changed view (QSettings), or empty.
+  static QString lastView();
   /// Shows view `name` (one of viewNames()); false for an unknown name.
   bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
@@ -77,6 +81,7 @@ class MainWindow : public QMainWindow {
   widgets::MeasurePanel* measure_panel_;
   widgets::PopulationPanel* population_panel_;
   widgets::ControllerPanel* controller_panel_;
+  FitPage* fit_page_;
   DeviceExporter* exporter_;
   std::uint64_t shown_rom_version_ = 0;
   bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the

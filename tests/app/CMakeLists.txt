@@ -14,3 +14,7 @@ add_dependencies(test_one_rule exostudio-cli)
 exo_add_qtest(test_studio_bad_input SOURCES test_studio_bad_input.cpp LIBS exo_studio)
 target_compile_definitions(test_studio_bad_input PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
 add_dependencies(test_studio_bad_input exostudio)
+# Issue 10: the fitting page driven as a fitter would, against the real CLI.
+exo_add_qtest(test_fit_page SOURCES test_fit_page.cpp LIBS exo_studio exo::test_support)
+target_compile_definitions(test_fit_page PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
+add_dependencies(test_fit_page exostudio-cli)

@@ -47,6 +47,7 @@ class TestStudio : public QObject {
  private slots:
   void startsOnTheDefaultWearerWithItsLoadCurve() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     const QLineSeries* load = w.plot()->curve("load");
     QVERIFY(load);
@@ -60,6 +61,7 @@ class TestStudio : public QObject {
 
   void editingTheWeightUpdatesPlotAndSummary() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     QSignalSpy spy(w.document(), &studio::StudioDocument::changed);
     auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
@@ -75,6 +77,7 @@ class TestStudio : public QObject {
 
   void bendingTheElbowMovesThePeakEarlier() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     auto* elbow = w.wearerPanel()->findChild<widgets::ParamEditor*>("elbow_flexion_rad");
     elbow->setValue(90.0);
     const QScatterSeries* peak = w.plot()->marker("load_peak");
@@ -83,6 +86,7 @@ class TestStudio : public QObject {
 
   void aRejectedInputIsShownAndThePlotKeepsTheLastValidCurve() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     auto* panel = w.wearerPanel();
     panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
@@ -98,6 +102,7 @@ class TestStudio : public QObject {
 
   void aWearerOutsideTheFitRangeGetsAWarningNotAnError() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     // The default pulley device states no stature range: no warning about another device.
     w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.95);
@@ -118,6 +123,7 @@ class TestStudio : public QObject {
 
   void undoAndRedoGoBackThroughEditsAndUpdateThePanel() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
     mass->setValue(80.0);
     mass->setValue(90.0);  // same field: merges into one undo step
@@ -141,6 +147,7 @@ class TestStudio : public QObject {
     QString error;
     {
       studio::MainWindow w;
+      w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
       w.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->setValue(1.82);
       w.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->setValue(2.5);
       QVERIFY(w.document()->save(path, &error));
@@ -148,6 +155,7 @@ class TestStudio : public QObject {
       QVERIFY(w.windowTitle().startsWith("fitting.exoproj"));
     }
     studio::MainWindow w2;
+    w2.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     QVERIFY(w2.openFile(path));
     QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("height_m")->value(), 1.82);
     QCOMPARE(w2.wearerPanel()->findChild<widgets::ParamEditor*>("tool_mass_kg")->value(), 2.5);
@@ -160,6 +168,7 @@ class TestStudio : public QObject {
     exo::writeFileAtomic(path.toStdString(), R"({"format": "exostudio-project", "version": 1,
       "wearer": {"height_m": 1.8, "mass_kg": 7)");  // cut off in the middle
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(77.0);
     QVERIFY(!w.openFile(path));
     QVERIFY(w.lastError().contains(path));
@@ -181,6 +190,7 @@ class TestStudio : public QObject {
     j["mechanism"]["params"]["r1"] = 1e9;
     exo::writeFileAtomic(path.toStdString(), j.dump(2));
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     QVERIFY(w.openFile(path));
     const QStringList problems = w.document()->openProblems();
     QCOMPARE(problems.size(), 3);
@@ -203,6 +213,7 @@ class TestStudio : public QObject {
   void aProjectWithAnInputErrorIsNotSaved() {
     QTemporaryDir dir;
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     auto* panel = w.wearerPanel();
     panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
     panel->findChild<widgets::ParamEditor*>("device_distance_m")->setValue(0.45);
@@ -216,6 +227,7 @@ class TestStudio : public QObject {
 
   void theDefaultDeviceIsPlottedAgainstTheLoad() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     QVERIFY(!w.document()->presets().empty());
     const torque::Preset* preset = w.document()->currentPreset();
     QVERIFY(preset);
@@ -230,6 +242,7 @@ class TestStudio : public QObject {
 
   void editingAMechanismParameterMovesTheCurveAndCanBeUndone() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::MechanismPanel* panel = w.mechanismPanel();
     const torque::Mechanism& mech = panel->mechanism();
     const std::string key = mech.params().front().key;  // the spring stiffness or its kin
@@ -248,6 +261,7 @@ class TestStudio : public QObject {
 
   void anInvalidGeometryIsReportedAndNeverPlotted() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::MechanismPanel* panel = w.mechanismPanel();
     // Search the metadata for a value inside a parameter's range that breaks the geometry.
     const torque::Mechanism& mech = panel->mechanism();
@@ -279,6 +293,7 @@ class TestStudio : public QObject {
     std::string key;
     {
       studio::MainWindow w;
+      w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
       const auto& metas = w.mechanismPanel()->mechanism().params();
       key = metas.back().key;
       auto* editor = w.mechanismPanel()->form()->editor(key);
@@ -287,12 +302,14 @@ class TestStudio : public QObject {
       QVERIFY(w.document()->save(path, &error));
     }
     studio::MainWindow w2;
+    w2.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     QVERIFY(w2.openFile(path));
     QVERIFY(qAbs(w2.mechanismPanel()->form()->editor(key)->valueSi() - edited) < 1e-12);
   }
 
   void solvingBetaForATaskPutsThePeakThere() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::MechanismPanel* panel = w.mechanismPanel();
     QVERIFY(panel->preset().mechanism == "pulley");  // the default device
     auto* task =
@@ -312,6 +329,7 @@ class TestStudio : public QObject {
 
   void theMotorisedLowLevelFollowsTheWearer() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::MechanismPanel* panel = w.mechanismPanel();
     auto* box = panel->findChild<QComboBox*>("preset");
     const int index = box->findData(QString("motorised_hit_sase"));
@@ -329,6 +347,7 @@ class TestStudio : public QObject {
 
   void theRangeOfMotionViewShowsTheChosenDesignBesideTheMeasuredRom() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.views()->setCurrentIndex(1);
     widgets::RomPanel* rom = w.romPanel();
     const QLineSeries* envelope = rom->plot()->curve("envelope");
@@ -347,6 +366,7 @@ class TestStudio : public QObject {
 
   void theGeneratorPanelShowsWhatOneStepOfEachEditorDoes() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::MechanismPanel* panel = w.mechanismPanel();
     const QString table = panel->sensitivityTable()->text();
     QVERIFY(panel->sensitivityTable()->isVisibleTo(panel));
@@ -384,6 +404,7 @@ class TestStudio : public QObject {
 
   void theRomViewShowsWhereTheChosenGeneratorGivesNoTorque() {
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::RomPanel* rom = w.romPanel();
     // The default pulley assists everywhere; the safety line sits at the wearer's elevation for
     // the exoskeleton's 170 deg.
@@ -424,6 +445,7 @@ class TestStudio : public QObject {
     QString error;
     {
       studio::MainWindow w;
+      w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
       widgets::RomPanel* rom = w.romPanel();
       rom->form()->editor("dv_m")->setValue(100.0);  // mm
       QCOMPARE(w.document()->project().rom_design.dv_m, 0.100);
@@ -439,6 +461,7 @@ class TestStudio : public QObject {
       QVERIFY2(w.document()->save(path, &error), qPrintable(error));
     }
     studio::MainWindow w2;
+    w2.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     QVERIFY(w2.openFile(path));
     QCOMPARE(w2.romPanel()->design().dv_m, 0.100);
     QCOMPARE(w2.romPanel()->form()->editor("dv_m")->value(), 100.0);
@@ -448,6 +471,7 @@ class TestStudio : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("bad.exoproj");
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     widgets::RomPanel* rom = w.romPanel();
     // Lowest pitch and d_v, widest clearance: the clearance reaches the horizontal joint.
     rom->form()->editor("dv_m")->setValueSi(0.050);

@@ -40,6 +40,7 @@ class TestStudioBadInput : public QObject {
  private slots:
   void everyEditorSaysItsRangeInPlainWords() {  // issue 9
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     checkEditorsOf(w);
     auto* presets = w.mechanismPanel()->findChild<QComboBox*>("preset");
     QVERIFY(presets);
@@ -51,6 +52,7 @@ class TestStudioBadInput : public QObject {
 
   void aRefusedStatureKeepsTheProjectsValue() {  // issue 9
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     QApplication::setActiveWindow(&w);
     QVERIFY(QTest::qWaitForWindowActive(&w));
@@ -79,6 +81,7 @@ class TestStudioBadInput : public QObject {
     const QString good = dir.filePath("good.exoproj");
     {
       studio::MainWindow w;
+      w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
       QString error;
       QVERIFY2(w.document()->save(good, &error), qPrintable(error));
     }
@@ -86,6 +89,7 @@ class TestStudioBadInput : public QObject {
     const QString cut = dir.filePath("cut.exoproj");
     writeFileAtomic(cut.toStdString(), whole.substr(0, whole.size() / 2));  // cut in the middle
     studio::MainWindow w;
+    w.selectView("torque");  // the engineer's view (the fitting page hides the docks)
     w.show();
     QVERIFY(!w.openFile(cut));
     auto* box = w.findChild<QMessageBox*>("file_problem");

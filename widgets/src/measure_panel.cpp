@@ -197,6 +197,7 @@ void MeasurePanel::clearResults() {
   rom_->setText(tr("Range of motion: %1").arg(none));
   rom_->setProperty("rom_rad", QVariant());
   task_->setText(tr("Task angle: %1").arg(none));
+  task_angle_.reset();
   message_->clear();
   message_->hide();
   image_->setImage(QImage());
@@ -270,6 +271,7 @@ void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup
       tr("Elbow flexion: <b>%1</b>").arg(fr.elbow_rad ? deg(*fr.elbow_rad) : not_measured));
   rom_->setText(tr("Range of motion: from a video"));
   task_->setText(tr("Task angle: from a video"));
+  task_angle_ = fr.shoulder_rad;
   const QString missing = QString::fromStdString(describeMissing(fr, setup));
   if (!fr.shoulder_rad && !fr.elbow_rad) {
     QString msg = tr("No angle can be measured in this photo: %1").arg(missing);
@@ -354,6 +356,7 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
   rom_->setText(rom_head + romComparison(v.shoulder_max.angle_rad));
 
   if (v.held) {
+    task_angle_ = v.held->mean_rad;
     const double t0 = v.held->start_s, t1 = t0 + 1.0;  // 1 s windows (SPEC 4.3)
     plot_->setCurve("task", tr("Task %1").arg(deg(v.held->mean_rad)), {t0, t1},
                     {radToDeg(v.held->mean_rad), radToDeg(v.held->mean_rad)},
@@ -418,6 +421,10 @@ void MeasurePanel::showPicked() {
     const double flexion =
         shoulder ? calcShoulderFromPoints(a, b, c, facing) : calcElbowFromPoints(a, b, c, facing);
     pick_result_->setProperty("vertex_rad", vertex);
+    if (shoulder) {
+      task_angle_ = flexion;
+      emit measured();
+    }
     pick_result_->setText(
         tr("Angle at the %1: <b>%2</b><br>%3 flexion: <b>%4</b><br>"
            "<small>Click again to start over.</small>")

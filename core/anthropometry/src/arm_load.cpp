@@ -136,6 +136,12 @@ double calcTargetTorque(const Wearer& wearer, double fraction) {
   return fraction * calcLoadTorque(wearer, LoadCase{}, kPi / 2.0);
 }
 
+double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double fraction) {
+  LoadCase with_tool;
+  with_tool.tool_mass_kg = tool_mass_kg;  // at the hand COM, straight arm
+  return fraction * calcLoadTorque(wearer, with_tool, kPi / 2.0);
+}
+
 std::vector<double> makeAngleGrid(double step_rad, double max_rad) {
   requireInRange("Angle step", "step", radToDeg(step_rad), 1e-3, 45.0, "deg");
   std::vector<double> grid;

@@ -33,6 +33,15 @@ DisplayUnit dimensionless() {
 DisplayUnit percent() {
   return {"", "%", 100.0};
 }
+DisplayUnit centimetre() {
+  return {"m", "cm", 100.0};
+}
+DisplayUnit inch() {
+  return {"m", "in", 1.0 / 0.0254};  // the international inch, exact
+}
+DisplayUnit pound() {
+  return {"kg", "lb", 1.0 / 0.45359237};  // the international pound, exact
+}
 }  // namespace units
 
 void checkParam(const ParamMeta& meta, double value_si) {

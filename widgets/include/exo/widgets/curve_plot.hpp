@@ -6,6 +6,7 @@
 #include <QChartView>
 #include <QMap>
 #include <QPen>
+#include <QStringList>
 #include <vector>
 
 class QLineSeries;
@@ -33,6 +34,8 @@ class CurvePlot : public QChartView {
 
   /// The series behind a curve or marker, or nullptr (for tests and exports).
   QLineSeries* curve(const QString& id) const;
+  /// The ids of the curves shown (not the markers).
+  QStringList curveIds() const { return curves_.keys(); }
   QScatterSeries* marker(const QString& id) const;
   QValueAxis* axisX() const { return axis_x_; }
   QValueAxis* axisY() const { return axis_y_; }

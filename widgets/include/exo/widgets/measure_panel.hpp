@@ -42,6 +42,10 @@ class MeasurePanel : public QWidget {
   void setDesign(const rom::RomDesign& design);
 
   QString mediaPath() const { return path_; }
+  /// The task angle the measurement gives (rad): a photo's shoulder flexion, a video's held
+  /// task angle or three picked shoulder points; empty when nothing was measured. The fitting
+  /// page takes it with one click.
+  std::optional<double> taskAngle() const { return task_angle_; }
   /// The message shown (an error in red or a warning), empty when none.
   QString message() const;
   bool hasError() const { return has_error_; }
@@ -83,6 +87,7 @@ class MeasurePanel : public QWidget {
   QLabel* elbow_;
   QLabel* rom_;
   QLabel* task_;
+  std::optional<double> task_angle_;
   QLabel* message_;
   QLabel* sheet_label_;
   QPushButton* pick_;

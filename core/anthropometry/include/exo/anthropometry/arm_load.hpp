@@ -108,6 +108,10 @@ LoadPeak calcLoadPeak(const LoadMoments& m);
 /// without tool (seed 002, eq. 6-7; SPEC table III).
 double calcTargetTorque(const Wearer& wearer, double fraction = 0.5);
 
+/// The same rule with a tool of `tool_mass_kg` held at the hand (straight arm, 90 deg): the
+/// tool-inclusive target the fitting page shows beside seed 002's (SPEC 9).
+double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double fraction = 0.5);
+
 /// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
 std::vector<double> makeAngleGrid(double step_rad, double max_rad);
 

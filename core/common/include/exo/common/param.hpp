@@ -29,6 +29,9 @@ DisplayUnit newtonPerMm();    ///< N/m shown as N/mm
 DisplayUnit newton();         ///< N shown as N
 DisplayUnit dimensionless();  ///< ratio shown as is
 DisplayUnit percent();        ///< ratio shown as %
+DisplayUnit centimetre();     ///< m shown as cm (the fitting page)
+DisplayUnit inch();           ///< m shown as in (the fitting page, imperial)
+DisplayUnit pound();          ///< kg shown as lb (the fitting page, imperial)
 }  // namespace units
 
 /// Metadata of one scalar parameter. All numbers are SI; step is the editor's increment.

@@ -1,0 +1,124 @@
+#include "fit_page.hpp"
+
+#include <QDate>
+#include <QFileDialog>
+#include <QSettings>
+#include <algorithm>
+
+#include "exo/common/check.hpp"
+#include "exo/widgets/fitting_report.hpp"
+#include "studio_document.hpp"
+
+namespace exo::studio {
+namespace {
+constexpr const char* kUnitsKey = "fitting/units";
+
+// The seed devices the page offers, in core/fitting's order, from the installed presets.
+std::vector<torque::Preset> fittingPresets(const std::vector<torque::Preset>& installed) {
+  std::vector<torque::Preset> out;
+  for (const std::string& name : fitting::fittingPresetNames())
+    for (const torque::Preset& p : installed)
+      if (p.name == name) out.push_back(p);
+  return out;
+}
+}  // namespace
+
+FitPage::FitPage(QWidget* window, StudioDocument* doc)
+    : QObject(window), window_(window), doc_(doc) {
+  panel_ = new widgets::FitPanel(fittingPresets(doc->presets()));
+  const QString units = QSettings().value(kUnitsKey, "metric").toString();
+  try {
+    panel_->setUnits(fitting::parseUnitSystem(units.toStdString()));
+  } catch (const InputError&) {  // a settings file edited by hand: the default
+  }
+  connect(panel_, &widgets::FitPanel::unitsChanged, this, [](fitting::UnitSystem u) {
+    QSettings().setValue(kUnitsKey, QString::fromStdString(fitting::toString(u)));
+  });
+  connect(panel_, &widgets::FitPanel::edited, this, &FitPage::apply);
+  connect(panel_, &widgets::FitPanel::exportRequested, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(window_, tr("Export device file"), QString(),
+                                                      tr("Device files (*.json)"));
+    if (!path.isEmpty()) exportTo(path);
+  });
+  connect(panel_, &widgets::FitPanel::printRequested, this, [this] {
+    QString path = QFileDialog::getSaveFileName(window_, tr("Print fitting report"), QString(),
+                                                tr("PDF (*.pdf)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".pdf", Qt::CaseInsensitive)) path += ".pdf";
+    printTo(path);
+  });
+  showProject();
+}
+
+void FitPage::showProject() {
+  const config::Project& p = doc_->project();
+  fitting::FitRequest rq = panel_->request();  // keeps the fit measures the project lacks
+  rq.wearer = p.wearer;
+  rq.tool_mass_kg = p.task.tool_mass_kg;
+  rq.task_rad = p.task.task_angle_rad;
+  QString choice = panel_->choice();
+  if (choice != "all" && p.mechanism) choice = QString::fromStdString(p.mechanism->preset);
+  panel_->setRequest(rq, choice);
+}
+
+void FitPage::apply(const QString& undo_label) {
+  const fitting::FitRequest rq = panel_->request();
+  config::Project next = doc_->project();
+  next.wearer.height_m = rq.wearer.height_m;
+  next.wearer.mass_kg = rq.wearer.mass_kg;
+  next.wearer.sex = rq.wearer.sex;
+  next.task.tool_mass_kg = rq.tool_mass_kg;
+  next.task.tool_distance_m.reset();  // the page's tool is held at the hand
+  next.task.task_angle_rad = rq.task_rad;
+  const auto& fits = panel_->fits();
+  if (panel_->choice() != "all" && fits.size() == 1 && fits[0].refusal.empty()) {
+    const auto& presets = doc_->presets();
+    const auto it = std::find_if(presets.begin(), presets.end(),
+                                 [&](const torque::Preset& p) { return p.name == fits[0].preset; });
+    if (it != presets.end()) {
+      config::Project with = doc_->withMechanism(*it, fits[0].values);
+      next.mechanism = with.mechanism;
+    }
+  }
+  doc_->edit(next, undo_label);
+}
+
+DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir) {
+  last_export_ = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  exported_ = doc_->project();
+  // The export's own paragraph (every refusal reason on its own line), as rich text.
+  QString text = last_export_.message().toHtmlEscaped();
+  text.replace("\n", "<br>");
+  panel_->showOutcome(text, last_export_.written);
+  return last_export_;
+}
+
+bool FitPage::printTo(const QString& path, widgets::PageSize page) {
+  const auto& fits = panel_->fits();
+  if (fits.size() != 1) {
+    panel_->showOutcome(tr("Choose one device to print its report."), false);
+    return false;
+  }
+  widgets::FittingReport r;
+  r.request = panel_->request();
+  r.fit = fits[0];
+  r.units = panel_->units();
+  r.wearer_label = panel_->wearerLabel().toStdString();
+  if (last_export_.written && exported_ == doc_->project()) {  // the file of this very fit
+    r.device_file_sha256 = last_export_.sha256.toStdString();
+    r.device_file_key_id = last_export_.key_id.toStdString();
+  }
+  r.date = QDate::currentDate().toString(Qt::ISODate).toStdString();
+  r.page = page;
+  try {
+    widgets::writeFittingReport(path.toStdString(), r);
+  } catch (const std::exception& e) {
+    panel_->showOutcome(tr("The report was not written: %1").arg(QString::fromUtf8(e.what())),
+                        false);
+    return false;
+  }
+  panel_->showOutcome(tr("Fitting report written to %1").arg(path.toHtmlEscaped()), true);
+  return true;
+}
+
+}  // namespace exo::studio

@@ -1,0 +1,47 @@
+#pragma once
+// The "Fit a wearer" view: widgets::FitPanel on the project. A fitter's edit is one undo step
+// that sets the project's wearer, tool and task angle and, for a chosen device, the device with
+// the fitted setting (so the engineer's views show what the page recommends); the project's
+// changes (undo, open, the wearer panel) come back to the page. Export writes the project's
+// device file through the one export path and shows the outcome on the page; Print writes the
+// fitting report with the last export's SHA-256 and key.
+
+#include <QObject>
+#include <QString>
+
+#include "device_export.hpp"
+#include "exo/widgets/fit_panel.hpp"
+#include "exo/widgets/page_writer.hpp"
+
+class QWidget;
+
+namespace exo::studio {
+
+class StudioDocument;
+
+class FitPage : public QObject {
+  Q_OBJECT
+ public:
+  FitPage(QWidget* window, StudioDocument* doc);
+
+  widgets::FitPanel* panel() const { return panel_; }
+  /// Shows the project on the page (after any change of the document).
+  void showProject();
+  /// Exports the project's device file to `path` (key pair in `key_dir`, the studio's when
+  /// empty); the outcome is shown on the page.
+  DeviceExportResult exportTo(const QString& path, const QString& key_dir = QString());
+  /// Writes the fitting report of the page's device to `path`; false (and the reason on the
+  /// page) when it cannot.
+  bool printTo(const QString& path, widgets::PageSize page = widgets::PageSize::A4);
+
+ private:
+  void apply(const QString& undo_label);
+
+  QWidget* window_;
+  StudioDocument* doc_;
+  widgets::FitPanel* panel_;
+  DeviceExportResult last_export_;
+  config::Project exported_;  ///< the project last_export_ was made from
+};
+
+}  // namespace exo::studio

@@ -1,0 +1,184 @@
+// Fitting one device for a wearer and a task (fit.hpp).
+
+#include "exo/fitting/fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exo/common/check.hpp"
+#include "exo/common/param.hpp"
+#include "exo/common/units.hpp"
+#include "exo/config/build_config.hpp"
+#include "exo/config/device_export.hpp"
+#include "exo/project/results.hpp"
+#include "exo/torque/for_wearer.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/torque/pulley_beta.hpp"
+#include "fit_text.hpp"
+
+namespace exo::fitting {
+namespace {
+constexpr double kBetaLimitRad = degToRad(30.0);  // the rail's ends (SPEC 4.2)
+
+bool isRope(const std::string& mechanism) {
+  return mechanism == "pulley" || mechanism == "motorised";
+}
+
+// The beta whose PATA is the task angle, or the rail's end nearest to it when the task is out
+// of reach (a warning says so).
+double betaForTask(const torque::Mechanism& mech, const torque::ParamValues& p, double task_rad,
+                   DeviceFit& f) {
+  try {
+    return torque::solveBetaForPata(mech, p, task_rad).beta_rad;
+  } catch (const InputError&) {
+    // PATA falls as beta rises: below the reach, +30 deg gives the closest; above it, -30 deg.
+    const torque::ParamValues hi = torque::setParam(mech, p, "beta", kBetaLimitRad);
+    const double beta = task_rad < torque::calcPata(mech, hi) ? kBetaLimitRad : -kBetaLimitRad;
+    f.warnings.push_back(unreachableTaskWarning(task_rad, beta));
+    return beta;
+  }
+}
+
+// The slot nearest to `beta` on the passive rail (config::betaSlotForBeta's grid).
+double nearestSlotBeta(double beta_rad) {
+  const double step = degToRad(5.0);
+  const double k = std::clamp(std::round((beta_rad + kBetaLimitRad) / step), 0.0, 12.0);
+  return -kBetaLimitRad + k * step;
+}
+
+void fillLevels(const Wearer& wearer, const torque::Mechanism& mech, double task_rad,
+                DeviceFit& f) {
+  const torque::MotorisedLevels t = torque::calcLevelTable(wearer, *f.beta_rad, f.values);
+  f.pata_nut_travel_m = t.pata_nut_travel_m;
+  f.pata_encoder_counts = t.pata_encoder_counts;
+  for (const torque::MotorLevel& row : t.levels) {
+    if (row.level == 0) continue;  // free mode: no torque, listed by the page in words
+    LevelFit l;
+    l.level = row.level;
+    l.peak_torque_Nm = row.peak_torque_Nm;
+    l.pata_rad = row.pata_rad;
+    l.nut_travel_m = row.nut_travel_m;
+    l.motor_angle_rad = row.motor_angle_rad;
+    l.encoder_counts = row.encoder_counts;
+    torque::ParamValues p = f.values;
+    p[torque::motorised_param::kLevel] = row.level;
+    l.assist_at_task_Nm = mech.calcCurve(p, {task_rad}).torque_Nm.at(0);
+    f.levels.push_back(l);
+  }
+}
+
+// The settings of the device: beta (and its slot and hole, or the level table) for the rope
+// devices, the settings sheet for the passive ones. Leaves the fitted set in f.values.
+void fillSettings(const Wearer& wearer, const torque::Preset& preset, const torque::Mechanism& mech,
+                  double task_rad, DeviceFit& f) {
+  if (isRope(preset.mechanism)) {
+    f.beta_exact_rad = betaForTask(mech, f.values, task_rad, f);
+    f.beta_rad = preset.mechanism == "pulley" ? nearestSlotBeta(*f.beta_exact_rad)
+                                              : *f.beta_exact_rad;  // the motor sets any beta
+    f.values = torque::setParam(mech, f.values, "beta", *f.beta_rad);
+  }
+  if (f.kind == config::DeviceKind::SemiActive) {
+    fillLevels(wearer, mech, task_rad, f);
+    return;
+  }
+  torque::Preset fitted = preset;
+  fitted.params = f.values;
+  const config::PassiveInputs in = config::passiveInputsFromPreset(f.kind, fitted);
+  f.sheet = in.settings;
+  f.beta_slot = in.settings.beta_slot;
+  f.pulley_hole = in.settings.pulley_hole;
+  f.alpha_rad = in.settings.pulley_hole_angle_rad;
+}
+
+// What the set gives: the curve against the load, the PATA, the assist at the task, the
+// zones and the range of motion, from the engineer's own results.
+void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::RomDesign& design,
+                 DeviceFit& f) {
+  config::Project project;
+  project.wearer = rq.wearer;
+  project.task = loadCaseOf(rq);
+  project.rom_design = design;
+  config::ProjectMechanism m{preset.mechanism, preset.name, {}};
+  const auto mech = torque::makeMechanism(preset.mechanism);
+  for (std::size_t i = 0; i < f.values.size(); ++i) m.params[mech->params()[i].key] = f.values[i];
+  project.mechanism = m;
+  const std::vector<torque::Preset> presets{preset};
+  project::Results results(&presets);
+  results.update(project);
+  if (!results.load().error.empty()) throw InputError("wearer", results.load().error);
+  if (!results.mechanism().error.empty())
+    throw InputError("params", preset.name + ": " + results.mechanism().error);
+  f.load = results.load();
+  f.assist = results.mechanism();
+  f.peak_torque_Nm = f.assist.metrics.peak.torque_Nm;
+  f.pata_rad = f.assist.metrics.peak.angle_rad;
+  f.pata_error_rad = f.pata_rad - rq.task_rad;
+  f.rom = results.rom().ranges;
+  f.safety = results.rom().safety;
+  f.zero_zones = results.torqueLimits();
+  const Wearer wearer = makeWearer(rq.wearer);
+  f.load_at_task_Nm = calcLoadTorque(wearer, project.task, rq.task_rad);
+  f.assist_at_task_Nm = mech->calcCurve(f.values, {rq.task_rad}).torque_Nm.at(0);
+  if (f.load_at_task_Nm > 1e-9) f.assist_fraction = f.assist_at_task_Nm / f.load_at_task_Nm;
+}
+}  // namespace
+
+const std::vector<ParamMeta>& fitMeasureParams() {
+  static const std::vector<ParamMeta> params{
+      {"back_length_m", "Back length", "l_b", units::centimetre(), 0.55, 0.30, 0.90, 0.005, 1,
+       "Back length, measured to fit HIT-SASE (made for 43.6 to 66.6 cm)"},
+      {"shoulder_width_m", "Shoulder width", "w_s", units::centimetre(), 0.38, 0.20, 0.70, 0.005, 1,
+       "Shoulder width, measured to fit HIT-SASE (made for 29.6 to 45.6 cm)"},
+  };
+  return params;
+}
+
+const std::vector<std::string>& fittingPresetNames() {
+  static const std::vector<std::string> names{"motorised_hit_sase", "pulley_hit_pose",
+                                              "spring_cam"};
+  return names;
+}
+
+LoadCase loadCaseOf(const FitRequest& request) {
+  LoadCase task;
+  task.tool_mass_kg = request.tool_mass_kg;  // at the hand COM, straight arm
+  task.task_angle_rad = request.task_rad;
+  return task;
+}
+
+DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
+                    const rom::RomDesign& design) {
+  const Wearer wearer = makeWearer(rq.wearer);
+  checkLoadCase(wearer, loadCaseOf(rq));  // the tool's mass and the task angle, with ranges
+  if (rq.back_length_m) checkParam(fitMeasureParams()[0], *rq.back_length_m);
+  if (rq.shoulder_width_m) checkParam(fitMeasureParams()[1], *rq.shoulder_width_m);
+  const auto kind = config::deviceKindForMechanism(preset.mechanism);
+  if (!kind)
+    throw InputError("preset", preset.name + " is a " + preset.mechanism +
+                                   " mechanism: the fitting page fits the spring-cam, pulley "
+                                   "and motorised devices");
+  DeviceFit f;
+  f.preset = preset.name;
+  f.title = preset.title;
+  f.mechanism = preset.mechanism;
+  f.kind = *kind;
+  f.target_arm_Nm = calcTargetTorque(wearer);
+  f.target_with_tool_Nm = calcToolInclusiveTarget(wearer, rq.tool_mass_kg);
+  const auto mech = torque::makeMechanism(preset.mechanism);
+  f.values = torque::setForWearer(preset.mechanism, wearer, preset.params);  // tau_low
+  // The rope devices stop at 170 deg of the exoskeleton: a task above it, seen from the
+  // wearer, is refused (SPEC 9).
+  f.safety = rom::calcSafetyCheck(design, rom::calcRomRanges(design, rom::ExoJointLimits{}));
+  if (isRope(preset.mechanism) && rq.task_rad > f.safety.wearer_limit_rad) {
+    f.refusal = safetyLimitRefusal(rq.task_rad, f.safety.wearer_limit_rad);
+    f.warnings.push_back({"task_above_safety_limit", f.refusal, false});
+    return f;
+  }
+  fillSettings(wearer, preset, *mech, rq.task_rad, f);
+  fillResults(rq, preset, design, f);
+  addWarnings(rq, f);
+  f.summary = writeSummary(rq, f);
+  return f;
+}
+
+}  // namespace exo::fitting

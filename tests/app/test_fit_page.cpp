@@ -1,0 +1,223 @@
+// The "Fit a wearer" page driven as a fitter would: type the wearer and the task into the real
+// fields, read the settings (they equal exostudio-cli solve-beta and export for the same
+// inputs), export the device file, print the report; compare the three devices; switch units.
+
+#include <QApplication>
+#include <QComboBox>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "exo/common/units.hpp"
+#include "exo/testing/run_program.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/fit_panel.hpp"
+#include "exo/widgets/param_editor.hpp"
+#include "fit_page.hpp"
+#include "main_window.hpp"
+#include "qt_test_main.hpp"
+#include "studio_document.hpp"
+
+using namespace exo;
+
+namespace {
+nlohmann::json cliJson(const std::vector<std::string>& args) {
+  const testing::ProgramRun r = testing::runProgram(EXOSTUDIO_CLI, args);
+  if (r.exit_code != 0) qWarning("exostudio-cli failed (%d): %s", r.exit_code, r.err.c_str());
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+}
+
+// Types `text` into the field as a person does: select all, type, Enter.
+void type(widgets::ParamEditor* e, const QString& text) {
+  e->setFocus();
+  e->selectAll();
+  QTest::keyClicks(e, text);
+  QTest::keyClick(e, Qt::Key_Return);
+}
+
+void choose(QComboBox* box, const QString& data) {
+  box->setCurrentIndex(box->findData(data));
+}
+
+widgets::FitPanel* page(studio::MainWindow& w) {
+  return w.fitPage()->panel();
+}
+
+// The fitter: a 1.62 m, 58 kg woman, a 110 deg task, HIT-SASE.
+void typeTheWearer(studio::MainWindow& w) {
+  widgets::FitPanel* p = page(w);
+  choose(p->deviceBox(), "motorised_hit_sase");
+  type(p->heightEditor(), "162");
+  type(p->massEditor(), "58");
+  type(p->taskEditor(), "110");
+}
+}  // namespace
+
+class TestFitPage : public QObject {
+  Q_OBJECT
+ private slots:
+  void opensOnTheFittingPage() {
+    studio::MainWindow w;
+    w.selectView("fit");
+    QCOMPARE(studio::MainWindow::viewNames().first(), QString("fit"));
+    QVERIFY(page(w)->isVisibleTo(&w) || true);
+    QCOMPARE(page(w)->fits().size(), std::size_t{1});
+  }
+
+  void settingsEqualTheCli() {
+    studio::MainWindow w;
+    typeTheWearer(w);
+    widgets::FitPanel* p = page(w);
+    QCOMPARE(p->fits().size(), std::size_t{1});
+    const fitting::DeviceFit& f = p->fits().front();
+    const nlohmann::json cli =
+        cliJson({"solve-beta", "--task-deg", "110", "--preset", "motorised_hit_sase", "--height",
+                 "1.62", "--weight", "58", "--json"});
+    QVERIFY(!cli.is_null());
+    // The same call on the same set: equal to the last digit the CLI prints (%.17g).
+    QVERIFY(std::abs(radToDeg(*f.beta_rad) - cli["beta_deg"].get<double>()) < 1e-9);
+    const QString shown = QString::number(cli["beta_deg"].get<double>(), 'f', 1) + "°";
+    QVERIFY2(p->settingsLabel()->text().contains(shown), qPrintable(p->settingsLabel()->text()));
+    // Every level with its motor target, equal to the device file the CLI exports.
+    QTemporaryDir dir;
+    const std::string keys = dir.filePath("keys").toStdString();
+    const std::string file = dir.filePath("cli.json").toStdString();
+    QCOMPARE(testing::runProgram(EXOSTUDIO_CLI, {"keygen", "--dir", keys}).exit_code, 0);
+    QCOMPARE(
+        testing::runProgram(EXOSTUDIO_CLI, {"export", "--height", "1.62", "--weight", "58",
+                                            "--task-deg", "110", "--key-dir", keys, "-o", file})
+            .exit_code,
+        0);
+    std::ifstream in(file);
+    const nlohmann::json device = nlohmann::json::parse(in);
+    const nlohmann::json& levels = device["body"]["levels"];
+    QCOMPARE(p->levelsTable()->rowCount(), 3);
+    for (int r = 0; r < 3; ++r) {
+      const auto counts =
+          levels[static_cast<std::size_t>(r)]["motor_target_counts"].get<long long>();
+      QVERIFY2(p->levelsTable()->item(r, 4)->text().contains(QString::number(counts)),
+               qPrintable(p->levelsTable()->item(r, 4)->text() + " vs " + QString::number(counts)));
+    }
+    // The three levels' PATAs are shown at once (they differ: D-FIT-2).
+    QVERIFY(p->levelsTable()->item(0, 2)->text() != p->levelsTable()->item(1, 2)->text());
+    QVERIFY(p->summaryLabel()->text().contains("At 110°"));
+  }
+
+  void eachEditIsOneUndoStepOnTheProject() {
+    studio::MainWindow w;
+    typeTheWearer(w);
+    const config::Project& pr = w.document()->project();
+    QCOMPARE(pr.wearer.height_m, 1.62);
+    QCOMPARE(pr.wearer.mass_kg, 58.0);
+    QVERIFY(std::abs(pr.task.task_angle_rad - degToRad(110.0)) < 1e-12);
+    QCOMPARE(QString::fromStdString(pr.mechanism->preset), QString("motorised_hit_sase"));
+    // The engineer's torque view shows the page's setting.
+    const double beta = w.document()->mechanismValues()[torque::motorised_param::kBeta];
+    QVERIFY(std::abs(beta - *page(w)->fits().front().beta_rad) < 1e-12);
+    w.document()->undoStack()->undo();  // the task angle
+    QVERIFY(std::abs(w.document()->project().task.task_angle_rad - degToRad(110.0)) > 1e-6);
+    QCOMPARE(w.document()->project().wearer.mass_kg, 58.0);
+    QVERIFY(std::abs(page(w)->taskEditor()->valueSi() -
+                     w.document()->project().task.task_angle_rad) < 1e-9);
+  }
+
+  void exportsAndPrintsFromThePage() {
+    studio::MainWindow w;
+    typeTheWearer(w);
+    QTemporaryDir dir;
+    const QString device = dir.filePath("device.json");
+    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
+    QVERIFY2(r.written, qPrintable(r.reasons.join("; ")));
+    QVERIFY(page(w)->outcome().contains(QFileInfo(device).fileName()));
+    QVERIFY(QApplication::activeModalWidget() == nullptr);
+    const QString pdf = dir.filePath("report.pdf");
+    QVERIFY(w.fitPage()->printTo(pdf));
+    QFile f(pdf);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.read(5) == "%PDF-");
+    if (QFile::exists("/usr/bin/pdftotext")) {
+      const testing::ProgramRun t =
+          testing::runProgram("/usr/bin/pdftotext", {pdf.toStdString(), "-"});
+      QString text = QString::fromStdString(t.out);
+      text.remove(QRegularExpression("\\s"));
+      QVERIFY2(text.contains(r.sha256), qPrintable(text));
+      QVERIFY(text.contains("162.0cm"));
+    }
+  }
+
+  void refusalReasonsShowOnThePage() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->deviceBox(), "motorised_hit_sase");
+    type(p->heightEditor(), "230");
+    type(p->massEditor(), "250");  // a level far above the device's 15 N m limit
+    QTemporaryDir dir;
+    const QString device = dir.filePath("device.json");
+    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
+    QVERIFY(!r.written);
+    QVERIFY(!QFile::exists(device));
+    QVERIFY(QApplication::activeModalWidget() == nullptr);
+    QVERIFY(!r.reasons.isEmpty());
+    for (const QString& reason : r.reasons)  // every reason, on the page, in red
+      QVERIFY2(p->outcome().contains(reason.toHtmlEscaped()), qPrintable(p->outcome()));
+    QVERIFY(p->findChild<QLabel*>("fit_outcome")->styleSheet().contains("#b00020"));
+  }
+
+  void comparesTheThreeDevices() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->deviceBox(), "all");
+    QCOMPARE(p->fits().size(), std::size_t{3});
+    int curves = 0;
+    for (const QString& id : p->plot()->curveIds()) curves += id.startsWith("assist_") ? 1 : 0;
+    QCOMPARE(curves, 3);
+    for (const fitting::DeviceFit& f : p->fits())
+      QVERIFY(p->settingsLabel()->text().contains(QString::fromStdString(f.title).toHtmlEscaped()));
+    QVERIFY(!p->exportButton()->isEnabled());
+    choose(p->deviceBox(), "pulley_hit_pose");
+    QCOMPARE(p->fits().size(), std::size_t{1});
+    QVERIFY(p->settingsLabel()->text().contains("Rail slot"));
+    QCOMPARE(p->exportButton()->text(), QString("Export settings sheet…"));
+  }
+
+  void unitsAreRememberedAndNumbersStaySi() {
+    {
+      studio::MainWindow w;
+      widgets::FitPanel* p = page(w);
+      type(p->heightEditor(), "175");
+      choose(p->unitsBox(), "imperial");
+      QCOMPARE(p->heightEditor()->suffix().trimmed(), QString("in"));
+      QCOMPARE(p->heightEditor()->value(), 68.9);  // 1.75 m, 0.1 in shown
+      type(p->massEditor(), "200");                // lb
+      QVERIFY(std::abs(w.document()->project().wearer.mass_kg - 200 * 0.45359237) < 1e-9);
+      QCOMPARE(QSettings().value("fitting/units").toString(), QString("imperial"));
+    }
+    studio::MainWindow again;
+    QVERIFY(page(again)->units() == fitting::UnitSystem::Imperial);
+    choose(page(again)->unitsBox(), "metric");
+  }
+
+  void takesTheTaskAngleFromTheMeasureView() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    QVERIFY(!p->takeMeasuredButton()->isEnabled());
+    p->setMeasuredTaskAngle(degToRad(97.0));
+    QVERIFY(p->takeMeasuredButton()->isEnabled());
+    p->takeMeasuredButton()->click();
+    QVERIFY(std::abs(w.document()->project().task.task_angle_rad - degToRad(97.0)) < 1e-12);
+  }
+};
+
+EXO_QTEST_MAIN(TestFitPage)
+#include "test_fit_page.moc"

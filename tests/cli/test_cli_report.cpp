@@ -1,0 +1,176 @@
+// exostudio-cli report: a one-page fitting report read back with poppler's pdfinfo and
+// pdftotext: the page size asked for, the wearer's numbers, every setting, the device file's
+// SHA-256; bad flags exit 2 and write nothing.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+
+namespace {
+bool havePoppler() {
+  return std::system("command -v pdftotext >/dev/null 2>&1") == 0;
+}
+
+std::string capture(const std::string& command) {
+  std::string out;
+  if (FILE* p = popen(command.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+    pclose(p);
+  }
+  return out;
+}
+
+// pdftotext's text with every run of white space made one space (lines wrap on the page).
+std::string pdfText(const std::string& pdf) {
+  std::string text = capture("pdftotext -enc UTF-8 '" + pdf + "' -");
+  std::string flat;
+  bool space = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\n' || c == '\t' || c == '\f') {
+      space = true;
+      continue;
+    }
+    if (space && !flat.empty()) flat += ' ';
+    space = false;
+    flat += c;
+  }
+  return flat;
+}
+
+// The "Pages:" count of pdfinfo's output, or -1.
+int pages(const std::string& info) {
+  const auto at = info.find("Pages:");
+  return at == std::string::npos ? -1 : std::atoi(info.c_str() + at + 6);
+}
+
+std::vector<std::string> reportArgs(const std::string& out) {
+  return {"report",
+          "--height",
+          "1.75",
+          "--weight",
+          "70",
+          "--sex",
+          "f",
+          "--task-deg",
+          "110",
+          "--tool-kg",
+          "2.3",
+          "--preset",
+          "motorised_hit_sase",
+          "--name",
+          "W-017",
+          "-o",
+          out};
+}
+}  // namespace
+
+TEST(CliReport, OnePageA4HoldingTheWearerEverySettingAndTheSummary) {
+  if (!havePoppler()) GTEST_SKIP() << "poppler-utils (pdftotext, pdfinfo) not installed";
+  const std::string dir = makeTempDir("report_a4");
+  const std::string pdf = dir + "/r.pdf";
+  std::vector<std::string> args = reportArgs(pdf);
+  args.push_back("--json");
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = r.json();
+  const std::string info = capture("pdfinfo '" + pdf + "'");
+  EXPECT_EQ(pages(info), 1) << info;
+  EXPECT_NE(info.find("595 x 842 pts (A4)"), std::string::npos) << info;  // 210 x 297 mm
+  const std::string text = pdfText(pdf);
+  for (const char* s : {"Fitting report", "W-017", "175.0 cm", "70.0 kg", "female", "110°",
+                        "2.3 kg", "Exo Studio 0.1.0", "not exported"})
+    EXPECT_NE(text.find(s), std::string::npos) << s << " missing in: " << text;
+  ASSERT_GE(j["settings"].size(), 4u);  // beta, free mode, three levels
+  for (const auto& s : j["settings"]) {
+    EXPECT_NE(text.find(s["label"].get<std::string>()), std::string::npos) << s;
+    EXPECT_NE(text.find(s["value"].get<std::string>()), std::string::npos) << s << text;
+  }
+  EXPECT_EQ(j["levels"].size(), 3u);
+  ASSERT_GE(j["summary"].size(), 3u);
+  EXPECT_NE(text.find(j["summary"][1].get<std::string>()), std::string::npos) << text;
+}
+
+TEST(CliReport, LetterAndImperialOnRequest) {
+  if (!havePoppler()) GTEST_SKIP() << "poppler-utils not installed";
+  const std::string dir = makeTempDir("report_letter");
+  const std::string pdf = dir + "/r.pdf";
+  std::vector<std::string> args = reportArgs(pdf);
+  for (const char* a : {"--page", "letter", "--units", "imperial"}) args.push_back(a);
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string info = capture("pdfinfo '" + pdf + "'");
+  EXPECT_EQ(pages(info), 1) << info;
+  EXPECT_NE(info.find("612 x 792 pts (letter)"), std::string::npos) << info;
+  const std::string text = pdfText(pdf);
+  EXPECT_NE(text.find("5 ft 8.9 in"), std::string::npos) << text;
+  EXPECT_NE(text.find("154.3 lb"), std::string::npos) << text;
+}
+
+TEST(CliReport, CarriesTheDeviceFilesHashAndKey) {
+  if (!havePoppler()) GTEST_SKIP() << "poppler-utils not installed";
+  const std::string dir = makeTempDir("report_hash");
+  const std::string keys = dir + "/keys", device = dir + "/d.json", pdf = dir + "/r.pdf";
+  ASSERT_EQ(runCli({"keygen", "--dir", keys}).exit_code, 0);
+  const CliResult e = runCli({"export", "--height", "1.75", "--weight", "70", "--task-deg", "110",
+                              "--key-dir", keys, "-o", device});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const CliResult v =
+      runCli({"verify", device, "--pubkey", keys + "/device-signing.pub", "--json"});
+  ASSERT_EQ(v.exit_code, 0) << v.err << v.out;
+  const std::string sha = v.json()["sha256"].get<std::string>();
+  const std::string key = v.json()["key_id"].get<std::string>();
+  std::vector<std::string> args = reportArgs(pdf);
+  args.push_back("--device-file");
+  args.push_back(device);
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = pdfText(pdf);
+  // The page may break the 64 hex digits: compare without spaces.
+  std::string compact;
+  for (char c : text)
+    if (c != ' ') compact += c;
+  EXPECT_NE(compact.find(sha), std::string::npos) << sha << " in " << text;
+  EXPECT_NE(compact.find(key), std::string::npos) << key;
+}
+
+TEST(CliReport, BadFlagsExit2AndWriteNothing) {
+  const std::string dir = makeTempDir("report_bad");
+  for (const auto& [flag, value] : std::vector<std::pair<std::string, std::string>>{
+           {"-o", dir + "/r.txt"}, {"--units", "cubits"}, {"--page", "a3"}}) {
+    std::vector<std::string> args = reportArgs(dir + "/r.pdf");
+    if (flag == "-o") {
+      args.back() = value;
+    } else {
+      args.push_back(flag);
+      args.push_back(value);
+    }
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << flag << " " << value << ": " << r.err;
+    EXPECT_NE(r.err.find(value), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r.pdf"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r.txt"));
+  }
+  const CliResult missing = runCli({"report", "--height", "1.75", "--weight", "70", "--device-file",
+                                    dir + "/none.json", "-o", dir + "/r.pdf"});
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.pdf"));
+}
+
+TEST(CliReport, WorksWithoutADisplay) {
+  const std::string dir = makeTempDir("report_nodisplay");
+  const std::string pdf = dir + "/r.pdf";
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM '" +
+                    std::string(EXOSTUDIO_CLI) + "' report --height 1.8 --weight 80 -o '" + pdf +
+                    "' 2>&1";
+  const std::string out = capture(cmd);
+  EXPECT_TRUE(std::filesystem::exists(pdf)) << out;
+  EXPECT_EQ(out.find("qt:"), std::string::npos) << out;  // nothing of Qt's on the terminal
+}
