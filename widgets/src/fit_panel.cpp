@@ -81,10 +81,11 @@ FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
   levels_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   levels_->horizontalHeader()->setStretchLastSection(true);
   levels_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  levels_->setMaximumHeight(130);
+  levels_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  levels_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   plot_ = new CurvePlot;
   plot_->setObjectName("fit_plot");
-  plot_->setMinimumHeight(220);
+  plot_->setMinimumHeight(250);
   assist_ = textLabel("fit_assist");
   summary_ = textLabel("fit_summary");
   warnings_ = textLabel("fit_warnings");
@@ -286,6 +287,10 @@ void FitPanel::showOne(const fitting::DeviceFit& f) {
         tr("nut %1 mm, %2 counts").arg(1000.0 * l.nut_travel_m, 0, 'f', 2).arg(l.encoder_counts)};
     for (int c = 0; c < cells.size(); ++c) levels_->setItem(r, c, new QTableWidgetItem(cells[c]));
   }
+  levels_->resizeRowsToContents();  // exactly its rows: the plot keeps the room
+  int height = levels_->horizontalHeader()->sizeHint().height() + 2 * levels_->frameWidth();
+  for (int r = 0; r < levels_->rowCount(); ++r) height += levels_->rowHeight(r);
+  levels_->setFixedHeight(height);
   for (const QString& id : plot_->curveIds())
     if (id.startsWith("assist_")) plot_->removeCurve(id);
   if (f.refusal.empty()) {
