@@ -123,7 +123,7 @@ void registerReport(CLI::App& app) {
       "warnings");
   addWearerFlags(cmd, flags.wearer, true);
   const auto& lp = loadCaseParams();
-  addNumberOption(cmd, "--task-deg", flags.task_deg, flexionRange("Task angle"),
+  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[load_case_param::kTaskAngle]),
                   "Shoulder flexion the task is held at (deg)")
       ->capture_default_str();
   addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[load_case_param::kToolMass]),

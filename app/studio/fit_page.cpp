@@ -12,6 +12,7 @@
 namespace exo::studio {
 namespace {
 constexpr const char* kUnitsKey = "fitting/units";
+constexpr const char* kPaperKey = "fitting/paper";
 
 // The seed devices the page offers, in core/fitting's order, from the installed presets.
 std::vector<torque::Preset> fittingPresets(const std::vector<torque::Preset>& installed) {
@@ -34,6 +35,11 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
   connect(panel_, &widgets::FitPanel::unitsChanged, this, [](fitting::UnitSystem u) {
     QSettings().setValue(kUnitsKey, QString::fromStdString(fitting::toString(u)));
   });
+  panel_->setPaper(QSettings().value(kPaperKey).toString() == "letter" ? widgets::PageSize::Letter
+                                                                       : widgets::PageSize::A4);
+  connect(panel_, &widgets::FitPanel::paperChanged, this, [](widgets::PageSize p) {
+    QSettings().setValue(kPaperKey, p == widgets::PageSize::Letter ? "letter" : "a4");
+  });
   connect(panel_, &widgets::FitPanel::edited, this, &FitPage::apply);
   connect(panel_, &widgets::FitPanel::exportRequested, this, [this] {
     const QString path = QFileDialog::getSaveFileName(window_, tr("Export device file"), QString(),
@@ -45,7 +51,7 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
                                                 tr("PDF (*.pdf)"));
     if (path.isEmpty()) return;
     if (!path.endsWith(".pdf", Qt::CaseInsensitive)) path += ".pdf";
-    printTo(path);
+    printTo(path, panel_->paper());
   });
   showProject();
 }

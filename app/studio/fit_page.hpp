@@ -30,8 +30,8 @@ class FitPage : public QObject {
   /// Exports the project's device file to `path` (key pair in `key_dir`, the studio's when
   /// empty); the outcome is shown on the page.
   DeviceExportResult exportTo(const QString& path, const QString& key_dir = QString());
-  /// Writes the fitting report of the page's device to `path`; false (and the reason on the
-  /// page) when it cannot.
+  /// Writes the fitting report of the page's device to `path` on `page` (Print uses the page's
+  /// paper box, remembered); false (and the reason on the page) when it cannot.
   bool printTo(const QString& path, widgets::PageSize page = widgets::PageSize::A4);
 
  private:

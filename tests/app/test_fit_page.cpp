@@ -208,6 +208,25 @@ class TestFitPage : public QObject {
     choose(page(again)->unitsBox(), "metric");
   }
 
+  void printsOnTheRememberedPaper() {
+    QTemporaryDir dir;
+    {
+      studio::MainWindow w;
+      choose(page(w)->paperBox(), "letter");
+      QCOMPARE(QSettings().value("fitting/paper").toString(), QString("letter"));
+    }
+    studio::MainWindow w;
+    QVERIFY(page(w)->paper() == widgets::PageSize::Letter);
+    const QString pdf = dir.filePath("letter.pdf");
+    QVERIFY(w.fitPage()->printTo(pdf, page(w)->paper()));
+    if (QFile::exists("/usr/bin/pdfinfo")) {
+      const testing::ProgramRun info = testing::runProgram("/usr/bin/pdfinfo", {pdf.toStdString()});
+      QVERIFY2(info.out.find("612 x 792 pts (letter)") != std::string::npos, info.out.c_str());
+      QVERIFY2(info.out.find("Pages:           1") != std::string::npos, info.out.c_str());
+    }
+    choose(page(w)->paperBox(), "a4");
+  }
+
   void takesTheTaskAngleFromTheMeasureView() {
     studio::MainWindow w;
     widgets::FitPanel* p = page(w);

@@ -93,10 +93,16 @@ FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
   export_->setObjectName("fit_export");
   print_ = new QPushButton(tr("Print fitting report…"));
   print_->setObjectName("fit_print");
+  paper_ = new QComboBox;
+  paper_->setObjectName("fit_paper");
+  paper_->addItem(tr("A4"), "a4");
+  paper_->addItem(tr("Letter"), "letter");
+  paper_->setToolTip(tr("Paper of the fitting report"));
   outcome_ = textLabel("fit_outcome");
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(export_);
   buttons->addWidget(print_);
+  buttons->addWidget(paper_);
   buttons->addStretch(1);
   for (QWidget* w : std::initializer_list<QWidget*>{title_, settings_, levels_})
     right->addWidget(w);
@@ -119,6 +125,7 @@ FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
   connect(device_, &QComboBox::currentIndexChanged, this, [this] {
     if (!setting_) changed(tr("Fit: choose %1").arg(device_->currentText()));
   });
+  connect(paper_, &QComboBox::currentIndexChanged, this, [this] { emit paperChanged(paper()); });
   connect(export_, &QPushButton::clicked, this, &FitPanel::exportRequested);
   connect(print_, &QPushButton::clicked, this, &FitPanel::printRequested);
   refit();
@@ -200,6 +207,15 @@ fitting::FitRequest FitPanel::request() const {
     rq.shoulder_width_m = shoulder_->valueSi();
   }
   return rq;
+}
+
+PageSize FitPanel::paper() const {
+  return paper_->currentData().toString() == "letter" ? PageSize::Letter : PageSize::A4;
+}
+
+void FitPanel::setPaper(PageSize paper) {
+  const QSignalBlocker block(paper_);
+  paper_->setCurrentIndex(paper == PageSize::Letter ? 1 : 0);
 }
 
 QString FitPanel::choice() const {

@@ -15,6 +15,7 @@
 
 #include "exo/fitting/fit.hpp"
 #include "exo/fitting/fitter_units.hpp"
+#include "exo/widgets/page_writer.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -43,6 +44,10 @@ class FitPanel : public QWidget {
   QString choice() const;
   QString wearerLabel() const;
 
+  /// The report's paper: A4 or Letter (the box beside Print).
+  PageSize paper() const;
+  void setPaper(PageSize paper);
+
   void setUnits(fitting::UnitSystem units);
   fitting::UnitSystem units() const { return units_; }
 
@@ -62,6 +67,7 @@ class FitPanel : public QWidget {
   CurvePlot* plot() const { return plot_; }
   QPushButton* exportButton() const { return export_; }
   QPushButton* printButton() const { return print_; }
+  QComboBox* paperBox() const { return paper_; }
   QPushButton* takeMeasuredButton() const { return take_measured_; }
   QComboBox* deviceBox() const { return device_; }
   QComboBox* unitsBox() const { return units_box_; }
@@ -74,6 +80,7 @@ class FitPanel : public QWidget {
   /// A field changed (one undo step), with the step's label ("Fit: change Stature").
   void edited(const QString& undo_label);
   void unitsChanged(fitting::UnitSystem units);
+  void paperChanged(PageSize paper);
   void exportRequested();
   void printRequested();
 
@@ -115,6 +122,7 @@ class FitPanel : public QWidget {
   QLabel* warnings_ = nullptr;
   QPushButton* export_ = nullptr;
   QPushButton* print_ = nullptr;
+  QComboBox* paper_ = nullptr;
   QLabel* outcome_ = nullptr;
 };
 
