@@ -33,9 +33,7 @@ using namespace exo;
 
 namespace {
 nlohmann::json cliJson(const std::vector<std::string>& args) {
-  const testing::ProgramRun r = testing::runProgram(EXOSTUDIO_CLI, args);
-  if (r.exit_code != 0) qWarning("exostudio-cli failed (%d): %s", r.exit_code, r.err.c_str());
-  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  return testing::runProgramJson(EXOSTUDIO_CLI, args);
 }
 
 // Types `text` into the field as a person does: select all, type, Enter.

@@ -47,4 +47,13 @@ ProgramRun runProgram(const std::string& program, const std::vector<std::string>
   return r;
 }
 
+nlohmann::json runProgramJson(const std::string& program, const std::vector<std::string>& args) {
+  const ProgramRun r = runProgram(program, args);
+  if (r.exit_code != 0) {
+    std::fprintf(stderr, "%s failed (%d): %s\n", program.c_str(), r.exit_code, r.err.c_str());
+    return nullptr;
+  }
+  return nlohmann::json::parse(r.out);
+}
+
 }  // namespace exo::testing

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a real program of this build (fork + execv, no shell) and captures what it printed.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -15,5 +16,9 @@ struct ProgramRun {
 /// Runs `program` with `args` passed as they are; stdout and stderr go through files in a
 /// scratch directory, so output of any size is captured without a pipe dead-lock.
 ProgramRun runProgram(const std::string& program, const std::vector<std::string>& args);
+
+/// runProgram, then its stdout as JSON; null (and the exit code and stderr on stderr) when the
+/// program failed, so a test's comparison fails naming why.
+nlohmann::json runProgramJson(const std::string& program, const std::vector<std::string>& args);
 
 }  // namespace exo::testing
