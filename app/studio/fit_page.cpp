@@ -56,7 +56,14 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
   showProject();
 }
 
+void FitPage::setActive(bool active) {
+  active_ = active;
+  if (active_ && pending_) showProject();
+}
+
 void FitPage::showProject() {
+  pending_ = !active_;
+  if (pending_) return;
   const config::Project& p = doc_->project();
   fitting::FitRequest rq = panel_->request();  // keeps the fit measures the project lacks
   rq.wearer = p.wearer;

@@ -25,8 +25,11 @@ class FitPage : public QObject {
   FitPage(QWidget* window, StudioDocument* doc);
 
   widgets::FitPanel* panel() const { return panel_; }
-  /// Shows the project on the page (after any change of the document).
+  /// Shows the project on the page (after any change of the document). While the page is not
+  /// the current view it only notes that it must (a fit costs a few ms: the engineer's edits
+  /// elsewhere do not pay for it), and catches up when it becomes current (setActive).
   void showProject();
+  void setActive(bool active);
   /// Exports the project's device file to `path` (key pair in `key_dir`, the studio's when
   /// empty); the outcome is shown on the page.
   DeviceExportResult exportTo(const QString& path, const QString& key_dir = QString());
@@ -40,6 +43,8 @@ class FitPage : public QObject {
   QWidget* window_;
   StudioDocument* doc_;
   widgets::FitPanel* panel_;
+  bool active_ = true;
+  bool pending_ = false;
   DeviceExportResult last_export_;
   config::Project exported_;  ///< the project last_export_ was made from
 };

@@ -99,6 +99,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     QSettings().setValue("studio/view", viewNames().value(i));
     // The fitting page has its own fields: the engineer's docks give it their room.
     for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(i != 0);
+    fit_page_->setActive(i == 0);
   });
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));

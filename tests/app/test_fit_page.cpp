@@ -225,6 +225,18 @@ class TestFitPage : public QObject {
     choose(page(w)->paperBox(), "a4");
   }
 
+  void catchesUpWhenItBecomesTheCurrentView() {
+    studio::MainWindow w;
+    w.selectView("torque");
+    config::Project next = w.document()->project();
+    next.wearer.height_m = 1.90;  // an edit made on the engineer's side
+    w.document()->edit(next, "Change Stature");
+    QVERIFY(std::abs(page(w)->heightEditor()->valueSi() - 1.90) > 1e-6);  // not fitted yet
+    w.selectView("fit");
+    QVERIFY(std::abs(page(w)->heightEditor()->valueSi() - 1.90) < 1e-9);
+    QCOMPARE(page(w)->fits().front().load.wearer.spec.height_m, 1.90);
+  }
+
   void takesTheTaskAngleFromTheMeasureView() {
     studio::MainWindow w;
     widgets::FitPanel* p = page(w);

@@ -32,6 +32,10 @@ QLabel* textLabel(const char* name) {
   l->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   return l;
 }
+bool sameRequest(const fitting::FitRequest& a, const fitting::FitRequest& b) {
+  return a.wearer == b.wearer && a.tool_mass_kg == b.tool_mass_kg && a.task_rad == b.task_rad &&
+         a.back_length_m == b.back_length_m && a.shoulder_width_m == b.shoulder_width_m;
+}
 }  // namespace
 
 FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
@@ -226,6 +230,8 @@ QString FitPanel::wearerLabel() const {
 }
 
 void FitPanel::setRequest(const fitting::FitRequest& request, const QString& choice) {
+  // The document's echo of the page's own edit: the fits shown are already these (D-FIT-9).
+  if (!fits_.empty() && choice == this->choice() && sameRequest(request, this->request())) return;
   setting_ = true;
   request_ = request;
   const int i = device_->findData(choice);

@@ -103,7 +103,7 @@ void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::
   for (std::size_t i = 0; i < f.values.size(); ++i) m.params[mech->params()[i].key] = f.values[i];
   project.mechanism = m;
   const std::vector<torque::Preset> presets{preset};
-  project::Results results(&presets);
+  project::Results results(&presets, {false, false});  // no sensitivities, no pose map
   results.update(project);
   if (!results.load().error.empty()) throw InputError("wearer", results.load().error);
   if (!results.mechanism().error.empty())

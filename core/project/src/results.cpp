@@ -34,7 +34,8 @@ torque::ParamValues mechanismValuesOf(const config::Project& project,
   return v;
 }
 
-Results::Results(const std::vector<torque::Preset>* presets) : presets_(presets) {}
+Results::Results(const std::vector<torque::Preset>* presets, ResultsOptions options)
+    : presets_(presets), options_(options) {}
 
 void Results::update(const config::Project& p) {
   const PartVersions before = versions_;
@@ -109,7 +110,8 @@ void Results::recomputeMechanism() {
     mech_.theta_rad = plotGrid();
     // Two curves per parameter: only when the values themselves changed (a wearer edit changes
     // the motorised tau_low, and so the values, but not e.g. the pulley's).
-    if (values_ != sensitivities_for_ || mech->id() != sensitivities_id_) {
+    if (options_.sensitivities &&
+        (values_ != sensitivities_for_ || mech->id() != sensitivities_id_)) {
       ++counts_.sensitivities;
       sensitivities = torque::calcSensitivities(*mech, values_);
       sensitivities_for_ = values_;
@@ -133,8 +135,9 @@ void Results::recomputeRom() {
     const rom::RomDesign& d = project_.rom_design;
     const rom::ExoJointLimits limits;
     rom::checkRomDesign(d);
-    rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)),
-                        rom_.map);  // reuses the storage
+    if (options_.rom_map)
+      rom::calcRomMapInto(d, limits, rom::makeRomGrid(degToRad(1.0)),
+                          rom_.map);  // reuses the storage
     rom_.ranges = rom::calcRomRanges(d, limits);
     rom_.safety = rom::calcSafetyCheck(d, rom_.ranges);
   } catch (const InputError& e) {

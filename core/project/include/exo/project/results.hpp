@@ -81,11 +81,18 @@ struct RecomputeCounts {
 /// preset. An invalid wearer leaves the stored values.
 torque::ParamValues mechanismValuesOf(const config::Project& project, const torque::Preset& preset);
 
+/// What a Results computes beyond the curves: the views need everything; the fitting page
+/// (core/fitting) needs neither the sensitivities nor the pose map, only the ranges.
+struct ResultsOptions {
+  bool sensitivities = true;  ///< two curves per parameter (the mechanism panel's table)
+  bool rom_map = true;        ///< the 1 deg pose map (the ROM view's picture)
+};
+
 class Results {
  public:
   /// `presets`: the installed presets the project's mechanism is looked up in (kept by pointer:
   /// must outlive this object).
-  explicit Results(const std::vector<torque::Preset>* presets);
+  explicit Results(const std::vector<torque::Preset>* presets, ResultsOptions options = {});
 
   /// Brings every result up to date with `project`, recomputing only what depends on a part
   /// that changed since the last call (everything on the first call).
@@ -111,6 +118,7 @@ class Results {
   void recomputeTorqueLimits();
 
   const std::vector<torque::Preset>* presets_;
+  ResultsOptions options_;
   bool first_ = true;
   config::Project project_;
   PartVersions versions_;
