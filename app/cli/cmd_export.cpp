@@ -43,6 +43,7 @@ struct ExportFlags {
   std::string device = "semi-active";
   std::optional<std::string> preset;
   std::optional<double> task_deg, beta_deg;
+  std::optional<double> target_tool_kg;  ///< the tool-inclusive target (D-FIT-10)
   std::optional<std::string> serial, model, firmware_min, firmware_max;
   std::vector<std::string> sets;
   std::string key_dir;
@@ -187,6 +188,12 @@ void runExport(const ExportFlags& f) {
   auto table = setters(t, kind);
   applySets(f.sets, table);
 
+  if (f.target_tool_kg) {
+    if (kind != DeviceKind::SemiActive)
+      throw InputError("--target-tool-kg",
+                       "--target-tool-kg applies to the semi-active device only (its level 1)");
+    t.semi.target = {true, *f.target_tool_kg};
+  }
   RailSetting rail;
   if (f.task_deg) rail.task_rad = degToRad(*f.task_deg);
   if (f.beta_deg) rail.beta_rad = degToRad(*f.beta_deg);
@@ -306,6 +313,10 @@ void registerExport(CLI::App& app) {
   NumberRange beta = rangeOf(motorised.params()[torque::motorised_param::kBeta]);
   beta.label = "Rail angle";
   addNumberOption(cmd, "--beta-deg", flags.beta_deg, beta, "Rail angle beta (deg)");
+  addNumberOption(cmd, "--target-tool-kg", flags.target_tool_kg,
+                  rangeOf(loadCaseParams()[load_case_param::kToolMass]),
+                  "Semi-active: level 1 is 50 % of the load at 90 deg with a tool of this mass at "
+                  "the hand, instead of the arm alone (recorded in the file)");
   cmd->add_option("--serial", flags.serial, "Device serial number");
   cmd->add_option("--model", flags.model, "Device model name");
   cmd->add_option("--firmware-min", flags.firmware_min,

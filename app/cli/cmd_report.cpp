@@ -29,6 +29,7 @@ struct ReportFlags {
   std::string units = "metric";
   std::string page = "a4";
   std::string out;
+  bool target_with_tool = false;
   bool json = false;
 };
 
@@ -65,6 +66,7 @@ nlohmann::json fitJson(const ReportFlags& f, const fitting::DeviceFit& fit) {
   j["assist_fraction"] = opt(fit.assist_fraction);
   j["target_Nm"] = fit.target_arm_Nm;
   j["target_with_tool_Nm"] = fit.target_with_tool_Nm;
+  j["target_follows"] = fit.target_with_tool ? "arm_and_tool" : "arm";
   nlohmann::json warnings = nlohmann::json::array();
   for (const fitting::FitWarning& w : fit.warnings)
     warnings.push_back({{"code", w.code}, {"text", w.text}, {"caution", w.caution}});
@@ -86,6 +88,9 @@ void runReport(const ReportFlags& f) {
   r.request.wearer = makeWearerFromFlags(f.wearer).spec;
   r.request.task_rad = degToRad(f.task_deg);
   r.request.tool_mass_kg = f.tool_kg;
+  if (f.target_with_tool && f.tool_kg <= 0.0)
+    throw InputError("--target-with-tool", "--target-with-tool needs the tool's mass: --tool-kg");
+  r.request.target_with_tool = f.target_with_tool;
   r.wearer_label = f.name;
   r.fit = fitting::fitDevice(r.request, torque::findPreset(f.preset, defaultAssetSearchPath()));
   if (!f.device_file.empty()) {
@@ -131,6 +136,8 @@ void registerReport(CLI::App& app) {
   cmd->add_option("--preset", flags.preset,
                   "Device: motorised_hit_sase, pulley_hit_pose or spring_cam (or a preset file)")
       ->capture_default_str();
+  cmd->add_flag("--target-with-tool", flags.target_with_tool,
+                "HIT-SASE's level 1 follows the load with the tool (default: the arm alone)");
   cmd->add_option("--name", flags.name, "Wearer's name or code printed on the report (optional)");
   cmd->add_option("--device-file", flags.device_file,
                   "The exported device file: its SHA-256 and signing key go on the report");

@@ -87,6 +87,7 @@ ProjectExport exportInputsOf(const StudioDocument& doc) {
     out.inputs.controller = control::controllerSettingsFrom(project.controller);
     out.rail.beta_rad = edited.params[torque::motorised_param::kBeta];
     out.rail.task_rad = project.task.task_angle_rad;
+    out.inputs.semi.target = config::assistTargetOf(project);  // and what level 1 follows
   }
   return out;
 }

@@ -69,6 +69,7 @@ void FitPage::showProject() {
   rq.wearer = p.wearer;
   rq.tool_mass_kg = p.task.tool_mass_kg;
   rq.task_rad = p.task.task_angle_rad;
+  rq.target_with_tool = p.target_with_tool;
   QString choice = panel_->choice();
   if (choice != "all" && p.mechanism) choice = QString::fromStdString(p.mechanism->preset);
   panel_->setRequest(rq, choice);
@@ -83,6 +84,7 @@ void FitPage::apply(const QString& undo_label) {
   next.task.tool_mass_kg = rq.tool_mass_kg;
   next.task.tool_distance_m.reset();  // the page's tool is held at the hand
   next.task.task_angle_rad = rq.task_rad;
+  next.target_with_tool = rq.target_with_tool;
   const auto& fits = panel_->fits();
   if (panel_->choice() != "all" && fits.size() == 1 && fits[0].refusal.empty()) {
     const auto& presets = doc_->presets();

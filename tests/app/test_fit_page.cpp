@@ -3,6 +3,7 @@
 // inputs), export the device file, print the report; compare the three devices; switch units.
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QLabel>
@@ -223,6 +224,37 @@ class TestFitPage : public QObject {
       QVERIFY2(info.out.find("Pages:           1") != std::string::npos, info.out.c_str());
     }
     choose(page(w)->paperBox(), "a4");
+  }
+
+  void theToolInclusiveTargetIsAChoiceKeptInTheProjectAndTheFile() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->deviceBox(), "motorised_hit_sase");
+    QVERIFY(!p->targetWithToolBox()->isEnabled());  // no tool, nothing to include
+    type(p->toolEditor(), "1.5");
+    QVERIFY(p->targetWithToolBox()->isEnabled());
+    const double arm_level1 = p->fits().front().levels.front().peak_torque_Nm;
+    p->targetWithToolBox()->setChecked(true);
+    QVERIFY(w.document()->project().target_with_tool);
+    const fitting::DeviceFit& f = p->fits().front();
+    QVERIFY(std::abs(f.levels.front().peak_torque_Nm - f.target_with_tool_Nm) <
+            1e-6 * f.target_with_tool_Nm);
+    QVERIFY(f.levels.front().peak_torque_Nm > 1.5 * arm_level1);
+    QVERIFY2(p->summaryLabel()->text().contains("chosen instead of the usual"),
+             qPrintable(p->summaryLabel()->text()));
+    // The engineer's torque view follows: its level 1 (tau_low) is the same.
+    const double tau_low = w.document()->mechanismValues()[torque::motorised_param::kTauLow];
+    QVERIFY(std::abs(tau_low - f.target_with_tool_Nm) < 1e-12);
+    QTemporaryDir dir;
+    const QString device = dir.filePath("device.json");
+    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
+    QVERIFY2(r.written, qPrintable(r.reasons.join("; ")));
+    std::ifstream in(device.toStdString());
+    const nlohmann::json file = nlohmann::json::parse(in);
+    QCOMPARE(file["body"]["wearer"]["target_tool_mass_kg"].get<double>(), 1.5);
+    w.document()->undoStack()->undo();
+    QVERIFY(!w.document()->project().target_with_tool);
+    QVERIFY(!p->targetWithToolBox()->isChecked());
   }
 
   void catchesUpWhenItBecomesTheCurrentView() {

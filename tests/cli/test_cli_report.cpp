@@ -174,3 +174,37 @@ TEST(CliReport, WorksWithoutADisplay) {
   EXPECT_TRUE(std::filesystem::exists(pdf)) << out;
   EXPECT_EQ(out.find("qt:"), std::string::npos) << out;  // nothing of Qt's on the terminal
 }
+
+TEST(CliReport, TheToolInclusiveTargetIsTheFittersChoice) {
+  const std::string dir = makeTempDir("report_tool_target");
+  std::vector<std::string> args = {"report", "--height",  "1.75",         "--weight",
+                                   "70",     "--tool-kg", "1.5",          "--task-deg",
+                                   "110",    "-o",        dir + "/r.pdf", "--json"};
+  const CliResult arm = runCli(args);
+  ASSERT_EQ(arm.exit_code, 0) << arm.err;
+  EXPECT_EQ(arm.json()["target_follows"], "arm");
+  args.push_back("--target-with-tool");
+  const CliResult tool = runCli(args);
+  ASSERT_EQ(tool.exit_code, 0) << tool.err;
+  const nlohmann::json j = tool.json();
+  EXPECT_EQ(j["target_follows"], "arm_and_tool");
+  EXPECT_NEAR(j["levels"][0]["peak_torque_Nm"].get<double>(),
+              j["target_with_tool_Nm"].get<double>(),
+              1e-6 * j["target_with_tool_Nm"].get<double>());
+  // The same choice through export: the device file records it and its level 1 is the same.
+  const std::string keys = dir + "/keys", device = dir + "/d.json";
+  ASSERT_EQ(runCli({"keygen", "--dir", keys}).exit_code, 0);
+  const CliResult e =
+      runCli({"export", "--height", "1.75", "--weight", "70", "--task-deg", "110",
+              "--target-tool-kg", "1.5", "--key-dir", keys, "-o", device, "--json"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const nlohmann::json body = e.json()["body"];
+  EXPECT_EQ(body["wearer"]["target_tool_mass_kg"].get<double>(), 1.5);
+  EXPECT_NEAR(body["levels"][0]["peak_torque_Nm"].get<double>(),
+              j["levels"][0]["peak_torque_Nm"].get<double>(), 1e-6);
+  // Without the tool's mass there is nothing to include.
+  const CliResult bad = runCli(
+      {"report", "--height", "1.75", "--weight", "70", "--target-with-tool", "-o", dir + "/x.pdf"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--tool-kg"), std::string::npos) << bad.err;
+}

@@ -12,7 +12,6 @@
 #include "exo/config/canonical_json.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/schema.hpp"
-#include "exo/testing/scratch_dir.hpp"
 #include "fixtures.hpp"
 
 using namespace exo::config;
@@ -48,7 +47,10 @@ TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
     committed.clear();  // reported below with the command that creates it
   }
   if (committed != generated) {
-    const std::string out = exo::testing::scratchDir("schema") + "/device-config.schema.json";
+    // In the working directory, not a scratch one: this process removes its scratch
+    // directories when it exits, and the hint must still name a file then.
+    const std::string out =
+        (std::filesystem::current_path() / "device-config.schema.generated.json").string();
     exo::writeFileAtomic(out, generated);
     FAIL() << "the schema is out of date: regenerate it with\n  cp " << out << " "
            << committed_path;
@@ -56,8 +58,10 @@ TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
 }
 
 TEST(Schema, BodiesTheCodeWritesHaveExactlyTheMetadataKeysForEachKind) {
+  DeviceConfig with_tool = fixture::sampleSemiActive();  // every optional key written
+  with_tool.wearer.target_tool_mass_kg = 2.3;
   const std::pair<DeviceConfig, unsigned> cases[] = {
-      {fixture::sampleSemiActive(), kSemiActive},
+      {with_tool, kSemiActive},
       {fixture::samplePulley(), kPassivePulley},
       {fixture::sampleSpringCam(), kPassiveSpringCam}};
   for (const auto& [config, kind] : cases) {
@@ -66,6 +70,9 @@ TEST(Schema, BodiesTheCodeWritesHaveExactlyTheMetadataKeysForEachKind) {
     EXPECT_EQ(written, asSet(layoutLeafPaths(kind))) << toString(config.device.kind);
     EXPECT_TRUE(validateBodyStructure(toBody(config)).empty()) << toString(config.device.kind);
   }
+  // Without the tool-inclusive target the key is absent, and the body is still whole.
+  EXPECT_FALSE(toBody(fixture::sampleSemiActive())["wearer"].contains("target_tool_mass_kg"));
+  EXPECT_TRUE(validateBodyStructure(toBody(fixture::sampleSemiActive())).empty());
 }
 
 TEST(Schema, GeneratedSchemaCarriesUnitsRangesAndKindRules) {

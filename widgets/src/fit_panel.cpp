@@ -34,7 +34,8 @@ QLabel* textLabel(const char* name) {
 }
 bool sameRequest(const fitting::FitRequest& a, const fitting::FitRequest& b) {
   return a.wearer == b.wearer && a.tool_mass_kg == b.tool_mass_kg && a.task_rad == b.task_rad &&
-         a.back_length_m == b.back_length_m && a.shoulder_width_m == b.shoulder_width_m;
+         a.target_with_tool == b.target_with_tool && a.back_length_m == b.back_length_m &&
+         a.shoulder_width_m == b.shoulder_width_m;
 }
 }  // namespace
 
@@ -159,6 +160,15 @@ void FitPanel::buildInputs() {
   form_->addRow(tr("Sex"), sex_);
   connect(sex_, &QComboBox::currentIndexChanged, this, [this] { changed(tr("Fit: change Sex")); });
   tool_ = editor(lp[load_case_param::kToolMass], request_.tool_mass_kg);
+  target_tool_ = new QCheckBox(tr("Level 1 follows the load with the tool"));
+  target_tool_->setObjectName("fit_target_tool");
+  target_tool_->setToolTip(
+      tr("HIT-SASE's usual rule is half of the arm alone at 90°; this "
+         "takes half of the arm and the tool instead"));
+  target_tool_->setChecked(request_.target_with_tool);
+  form_->addRow(QString(), target_tool_);
+  connect(target_tool_, &QCheckBox::toggled, this,
+          [this] { changed(tr("Fit: target with the tool")); });
   task_ = editor(lp[load_case_param::kTaskAngle], request_.task_rad);
   take_measured_ = new QPushButton(tr("Use the measured angle"));
   take_measured_->setToolTip(tr("The task angle of the photo or video in the Measure view"));
@@ -203,6 +213,7 @@ fitting::FitRequest FitPanel::request() const {
   rq.wearer.mass_kg = mass_->valueSi();
   rq.wearer.sex = sex_->currentData().toString() == "m" ? Sex::Male : Sex::Female;
   rq.tool_mass_kg = tool_->valueSi();
+  rq.target_with_tool = target_tool_->isChecked() && rq.tool_mass_kg > 0.0;
   rq.task_rad = task_->valueSi();
   rq.back_length_m.reset();
   rq.shoulder_width_m.reset();
@@ -236,7 +247,8 @@ void FitPanel::setRequest(const fitting::FitRequest& request, const QString& cho
   request_ = request;
   const int i = device_->findData(choice);
   if (i >= 0) device_->setCurrentIndex(i);
-  const QSignalBlocker b1(height_), b2(mass_), b3(sex_), b4(tool_), b5(task_);
+  const QSignalBlocker b1(height_), b2(mass_), b3(sex_), b4(tool_), b5(task_), b6(target_tool_);
+  target_tool_->setChecked(request.target_with_tool);
   height_->setValueSi(request.wearer.height_m);
   mass_->setValueSi(request.wearer.mass_kg);
   sex_->setCurrentIndex(request.wearer.sex == Sex::Male ? 0 : 1);
@@ -281,6 +293,9 @@ void FitPanel::refit() {
     input_error_->show();
   }
   const bool one = fits_.size() == 1;
+  // The choice is the semi-active device's: its level 1 is set to the target.
+  target_tool_->setVisible(choice() == "motorised_hit_sase" || choice() == "all");
+  target_tool_->setEnabled(rq.tool_mass_kg > 0.0);
   levels_->setVisible(one && !fits_[0].levels.empty());
   export_->setEnabled(one && fits_[0].refusal.empty());
   print_->setEnabled(one);
@@ -321,7 +336,7 @@ void FitPanel::showOne(const fitting::DeviceFit& f) {
   } else {
     showAssist(*plot_, {});
   }
-  assist_->setText(assistHtml(rq, f, units_));
+  assist_->setText(assistHtml(rq, f));
   summary_->setText(summaryHtml(f));
   warnings_->setText(warningsHtml(f.warnings));
 }

@@ -33,14 +33,8 @@ QString settingsHtml(const fitting::DeviceFit& f) {
   return html + "</table>";
 }
 
-QString assistHtml(const fitting::FitRequest& rq, const fitting::DeviceFit& f,
-                   fitting::UnitSystem units) {
+QString assistHtml(const fitting::FitRequest& rq, const fitting::DeviceFit& f) {
   if (!f.refusal.empty()) return QString();
-  const QString tool =
-      rq.tool_mass_kg > 0.0
-          ? QObject::tr("; with the %1 tool it would be %2")
-                .arg(esc(fitting::formatMass(rq.tool_mass_kg, units)), nm(f.target_with_tool_Nm))
-          : QString();
   QString zones;
   for (const rom::ZeroTorqueZone& z : f.zero_zones)
     zones += (zones.isEmpty() ? "" : ", ") + deg(z.wearer_from_rad) + "–" + deg(z.wearer_to_rad);
@@ -50,8 +44,7 @@ QString assistHtml(const fitting::FitRequest& rq, const fitting::DeviceFit& f,
                  .arg(nm(f.assist_at_task_Nm), nm(f.load_at_task_Nm), percent(f.assist_fraction))) +
          row(QObject::tr("Peak"),
              QObject::tr("%1 at %2").arg(nm(f.peak_torque_Nm), deg(f.pata_rad))) +
-         row(QObject::tr("The setting follows"),
-             QObject::tr("%1, half the arm alone at 90°%2").arg(nm(f.target_arm_Nm), tool)) +
+         row(QObject::tr("The setting follows"), esc(fitting::describeTarget(rq, f))) +
          (f.rom.valid
               ? row(QObject::tr("Range of motion left"),
                     QObject::tr("up to %1 forward, %2 side to side")

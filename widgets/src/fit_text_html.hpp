@@ -11,8 +11,7 @@
 namespace exo::widgets {
 
 QString settingsHtml(const fitting::DeviceFit& f);
-QString assistHtml(const fitting::FitRequest& rq, const fitting::DeviceFit& f,
-                   fitting::UnitSystem units);
+QString assistHtml(const fitting::FitRequest& rq, const fitting::DeviceFit& f);
 QString summaryHtml(const fitting::DeviceFit& f);
 QString warningsHtml(const std::vector<fitting::FitWarning>& warnings);
 /// The devices side by side: setting, assist at the task, per cent of the load, PATA, warnings.

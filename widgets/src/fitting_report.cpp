@@ -156,10 +156,7 @@ void drawAssist(Flow& flow, const fitting::FitRequest& rq, const fitting::Device
                     ? " = " + QString::number(100.0 * *f.assist_fraction, 'f', 0) + " % of the load"
                     : QString()));
   flow.row("Peak", nm(f.peak_torque_Nm) + " at " + deg(f.pata_rad, 1) + " (PATA)");
-  flow.row("Target the setting follows",
-           nm(f.target_arm_Nm) + ": half the arm's load at 90°, straight arm, no tool" +
-               (rq.tool_mass_kg > 0.0 ? "; with the tool it would be " + nm(f.target_with_tool_Nm)
-                                      : QString()));
+  flow.row("Target the setting follows", q(fitting::describeTarget(rq, f)));
 }
 
 void drawRom(Flow& flow, const fitting::DeviceFit& f) {

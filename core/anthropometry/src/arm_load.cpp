@@ -142,6 +142,11 @@ double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double
   return fraction * calcLoadTorque(wearer, with_tool, kPi / 2.0);
 }
 
+double calcAssistTarget(const Wearer& wearer, const AssistTarget& target) {
+  return target.with_tool ? calcToolInclusiveTarget(wearer, target.tool_mass_kg)
+                          : calcTargetTorque(wearer);
+}
+
 std::vector<double> makeAngleGrid(double step_rad, double max_rad) {
   requireInRange("Angle step", "step", radToDeg(step_rad), 1e-3, 45.0, "deg");
   std::vector<double> grid;

@@ -12,9 +12,11 @@
 namespace exo::config {
 
 namespace {
-WearerRecord wearerRecord(const WearerSpec& spec) {
+WearerRecord wearerRecord(const WearerSpec& spec, const AssistTarget& target = {}) {
   const Wearer w = makeWearer(spec);  // InputError names the field
-  return {spec, calcTargetTorque(w, 1.0)};
+  WearerRecord r{spec, calcTargetTorque(w, 1.0), std::nullopt};
+  if (target.with_tool) r.target_tool_mass_kg = target.tool_mass_kg;
+  return r;
 }
 }  // namespace
 
@@ -31,7 +33,7 @@ DeviceConfig makeSemiActiveConfig(const SemiActiveInputs& in, const DeviceLevelT
   c.studio_version = studio_version;
   c.device = in.device;
   c.device.kind = DeviceKind::SemiActive;
-  c.wearer = wearerRecord(in.wearer);
+  c.wearer = wearerRecord(in.wearer, in.target);
   c.limits = in.limits;
   c.pata = PataRecord{in.task_angle_rad, table.pata_rad, table.beta_rad};
   c.mechanism = in.mechanism;

@@ -83,6 +83,8 @@ json toBody(const DeviceConfig& c) {
                  {"sex", exo::toString(w.sex)},
                  {"segment_table", exo::toString(w.table)},
                  {"load_torque_90deg_Nm", c.wearer.load_torque_90deg_Nm}};
+  if (c.wearer.target_tool_mass_kg)  // only for the tool-inclusive target (D-FIT-10)
+    b["wearer"]["target_tool_mass_kg"] = *c.wearer.target_tool_mass_kg;
   const HardLimits& L = c.limits;
   b["limits"] = {{"max_assist_torque_Nm", L.max_assist_torque_Nm},
                  {"max_load_fraction", L.max_load_fraction},
@@ -160,6 +162,8 @@ DeviceConfig fromBody(const json& b) {
   c.wearer.spec.sex = parseSex(w.at("sex").get<std::string>());
   c.wearer.spec.table = parseSegmentTableId(w.at("segment_table").get<std::string>());
   c.wearer.load_torque_90deg_Nm = w.at("load_torque_90deg_Nm").get<double>();
+  if (w.contains("target_tool_mass_kg"))
+    c.wearer.target_tool_mass_kg = w.at("target_tool_mass_kg").get<double>();
   const json& L = b.at("limits");
   c.limits.max_assist_torque_Nm = L.at("max_assist_torque_Nm").get<double>();
   c.limits.max_load_fraction = L.at("max_load_fraction").get<double>();

@@ -102,12 +102,12 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
       in.semi.task_angle_rad = *rail.task_rad;
     }
     if (rail.task_rad && !rail.beta_rad) {
-      beta = calcBetaForTask(wearer, *rail.task_rad, in.model).beta_rad;  // the model's PATA
+      beta = calcBetaForTask(wearer, *rail.task_rad, in.model, in.semi.target).beta_rad;
     } else {
       requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
       beta = *rail.beta_rad;
     }
-    out.levels = calcMotorisedLevelTable(wearer, beta, in.model);
+    out.levels = calcMotorisedLevelTable(wearer, beta, in.model, in.semi.target);
     out.config = makeSemiActiveConfig(in.semi, *out.levels, studio_version);
     return out;
   }

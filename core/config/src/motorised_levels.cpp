@@ -27,26 +27,27 @@ void requireMotorisedSize(const torque::ParamValues& base) {
 }  // namespace
 
 torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad,
-                                    const torque::ParamValues& base) {
+                                    const torque::ParamValues& base, const AssistTarget& target) {
   requireMotorisedSize(base);
   requireInRange("Moving pulley angle", "beta_deg", radToDeg(beta_rad), -30.0, 30.0, "deg");
   torque::ParamValues p = base;
   p[mp::kBeta] = beta_rad;
-  p = torque::motorisedSetForWearer(wearer, p);
+  p = torque::motorisedSetForWearer(wearer, p, target);
   p[mp::kLevel] = 1.0;
   return p;
 }
 
 torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad,
-                                     const torque::ParamValues& base) {
+                                     const torque::ParamValues& base, const AssistTarget& target) {
   const torque::MotorisedMechanism mech;
-  return torque::solveBetaForPata(mech, motorisedSetFor(wearer, 0.0, base), task_rad);
+  return torque::solveBetaForPata(mech, motorisedSetFor(wearer, 0.0, base, target), task_rad);
 }
 
 DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad,
-                                         const torque::ParamValues& base) {
-  const torque::ParamValues p = motorisedSetFor(wearer, beta_rad, base);
-  const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, p);
+                                         const torque::ParamValues& base,
+                                         const AssistTarget& target) {
+  const torque::ParamValues p = motorisedSetFor(wearer, beta_rad, base, target);
+  const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, p, target);
   const torque::MotorisedMechanism mech;
   DeviceLevelTable t;
   t.model = mech.id();

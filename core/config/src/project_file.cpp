@@ -63,12 +63,17 @@ std::string formatProject(const Project& p) {
   for (std::size_t i = 0; i < rom_values.size(); ++i)
     rom[rom::romDesignParams()[i].key] = rom_values[i];
   j["rom_design"] = rom;
+  if (p.target_with_tool) j["target"] = "arm_and_tool";  // absent: "arm", as files before it
   if (!p.controller.empty()) {
     json controller = json::object();
     for (const auto& [k, v] : p.controller) controller[k] = v;
     j["controller"] = controller;
   }
   return j.dump(2) + "\n";
+}
+
+AssistTarget assistTargetOf(const Project& project) {
+  return {project.target_with_tool, project.target_with_tool ? project.task.tool_mass_kg : 0.0};
 }
 
 ProjectRead salvageProject(const std::string& body, const std::string& source,

@@ -309,6 +309,17 @@ class Salvage {
     }
   }
 
+  void target(const json& file) {
+    const auto it = file.find("target");
+    if (it == file.end()) return;  // seed 002's rule, as every file before the key
+    if (it->is_string() && (*it == "arm" || *it == "arm_and_tool")) {
+      out_.project.target_with_tool = *it == "arm_and_tool";
+      return;
+    }
+    problem("target", "must be \"arm\" or \"arm_and_tool\", not " + describeJsonValue(*it) +
+                          "; \"arm\" (the arm alone) is used instead");
+  }
+
   void controller(const json& file) {
     const json* o = object(file, "controller", "", true, "the default settings are used");
     if (!o) return;
@@ -337,13 +348,15 @@ class Salvage {
 ProjectRead salvageProjectBody(const json& file, const std::vector<torque::Preset>* installed) {
   ProjectRead r;
   Salvage s(r);
-  s.unknownKeys(file, "",
-                {"format", "version", "wearer", "task", "mechanism", "rom_design", "controller"});
+  s.unknownKeys(
+      file, "",
+      {"format", "version", "wearer", "task", "mechanism", "rom_design", "controller", "target"});
   s.wearer(file);
   s.task(file);
   s.mechanism(file, installed);
   s.romDesign(file);
   s.controller(file);
+  s.target(file);
   return r;
 }
 

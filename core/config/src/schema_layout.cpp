@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
@@ -154,17 +155,20 @@ FieldNode makeBody() {
                  settable(text("firmware_max_version", StringRule::Semver,
                                "newest firmware that may load it (" + semver + ")")),
              }));
-  body.push_back(
-      object("wearer", "the wearer the assistance is made for",
-             {
-                 realOf(wearerParams()[0], "height_m", "stature H (m)"),
-                 realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
-                 text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
-                 text("segment_table", StringRule::Enum, "anthropometric table",
-                      keysOf(segmentTableChoices())),
-                 real("load_torque_90deg_Nm", "Arm load at 90 deg", nm, 0.0, 200.0,
-                      "tau_load(90 deg), straight arm, no tool (N m)"),
-             }));
+  body.push_back(object(
+      "wearer", "the wearer the assistance is made for",
+      {
+          realOf(wearerParams()[0], "height_m", "stature H (m)"),
+          realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
+          text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
+          text("segment_table", StringRule::Enum, "anthropometric table",
+               keysOf(segmentTableChoices())),
+          real("load_torque_90deg_Nm", "Arm load at 90 deg", nm, 0.0, 200.0,
+               "tau_load(90 deg), straight arm, no tool (N m)"),
+          // Only when level 1 follows the tool-inclusive target (D-FIT-10).
+          optional(realOf(loadCaseParams()[load_case_param::kToolMass], "target_tool_mass_kg",
+                          "the target includes a tool of this mass at the hand (kg)", kSemiActive)),
+      }));
   body.push_back(object(
       "limits", "hard limits the device enforces",
       {

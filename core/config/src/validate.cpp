@@ -111,11 +111,19 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
                   " exceeds the 170 deg safety limit");
 
   double load90 = 0.0, tau_low = 0.0;
+  // What a level is compared with: the arm's load at 90 deg, or with the tool when level 1
+  // follows the tool-inclusive target (D-FIT-10).
+  double load_ref = 0.0;
+  std::string load_words = "the wearer's arm load";
   try {
     const Wearer wearer = makeWearer(c.wearer.spec);
     load90 = calcTargetTorque(wearer, 1.0);
-    tau_low =
-        torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0))[mp::kTauLow];
+    const AssistTarget target{c.wearer.target_tool_mass_kg.has_value(),
+                              c.wearer.target_tool_mass_kg.value_or(0.0)};
+    tau_low = torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0),
+                                            target)[mp::kTauLow];
+    load_ref = target.with_tool ? 2.0 * tau_low : load90;
+    if (target.with_tool) load_words = "the load of the wearer's arm and tool";
     if (std::fabs(load90 - c.wearer.load_torque_90deg_Nm) > 1e-6 * load90)
       out.push_back("wearer.load_torque_90deg_Nm = " + nm(c.wearer.load_torque_90deg_Nm) +
                     " does not match the wearer model (" + nm(load90) +
@@ -161,11 +169,10 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     if (l.peak_torque_Nm > lim.max_assist_torque_Nm)
       out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) +
                     " exceeds limits.max_assist_torque_Nm = " + nm(lim.max_assist_torque_Nm));
-    if (load90 > 0.0 && l.peak_torque_Nm > lim.max_load_fraction * load90 * (1.0 + 1e-9))
+    if (load_ref > 0.0 && l.peak_torque_Nm > lim.max_load_fraction * load_ref * (1.0 + 1e-9))
       out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) + " is " +
-                    formatNumber(100.0 * l.peak_torque_Nm / load90, 4) +
-                    " % of the wearer's arm load " + nm(load90) +
-                    ", above limits.max_load_fraction = " +
+                    formatNumber(100.0 * l.peak_torque_Nm / load_ref, 4) + " % of " + load_words +
+                    " " + nm(load_ref) + ", above limits.max_load_fraction = " +
                     formatNumber(100.0 * lim.max_load_fraction, 4) + " %");
     if (i > 0 && l.peak_torque_Nm <= c.levels[i - 1].peak_torque_Nm)
       out.push_back(where + ".peak_torque_Nm = " + nm(l.peak_torque_Nm) +

@@ -20,6 +20,10 @@ namespace exo::fitting {
 namespace {
 constexpr double kBetaLimitRad = degToRad(30.0);  // the rail's ends (SPEC 4.2)
 
+AssistTarget targetOf(const FitRequest& rq) {
+  return {rq.target_with_tool, rq.target_with_tool ? rq.tool_mass_kg : 0.0};
+}
+
 bool isRope(const std::string& mechanism) {
   return mechanism == "pulley" || mechanism == "motorised";
 }
@@ -46,9 +50,11 @@ double nearestSlotBeta(double beta_rad) {
   return -kBetaLimitRad + k * step;
 }
 
-void fillLevels(const Wearer& wearer, const torque::Mechanism& mech, double task_rad,
+void fillLevels(const Wearer& wearer, const torque::Mechanism& mech, const FitRequest& rq,
                 DeviceFit& f) {
-  const torque::MotorisedLevels t = torque::calcLevelTable(wearer, *f.beta_rad, f.values);
+  const double task_rad = rq.task_rad;
+  const torque::MotorisedLevels t =
+      torque::calcLevelTable(wearer, *f.beta_rad, f.values, targetOf(rq));
   f.pata_nut_travel_m = t.pata_nut_travel_m;
   f.pata_encoder_counts = t.pata_encoder_counts;
   for (const torque::MotorLevel& row : t.levels) {
@@ -70,7 +76,8 @@ void fillLevels(const Wearer& wearer, const torque::Mechanism& mech, double task
 // The settings of the device: beta (and its slot and hole, or the level table) for the rope
 // devices, the settings sheet for the passive ones. Leaves the fitted set in f.values.
 void fillSettings(const Wearer& wearer, const torque::Preset& preset, const torque::Mechanism& mech,
-                  double task_rad, DeviceFit& f) {
+                  const FitRequest& rq, DeviceFit& f) {
+  const double task_rad = rq.task_rad;
   if (isRope(preset.mechanism)) {
     f.beta_exact_rad = betaForTask(mech, f.values, task_rad, f);
     f.beta_rad = preset.mechanism == "pulley" ? nearestSlotBeta(*f.beta_exact_rad)
@@ -78,7 +85,7 @@ void fillSettings(const Wearer& wearer, const torque::Preset& preset, const torq
     f.values = torque::setParam(mech, f.values, "beta", *f.beta_rad);
   }
   if (f.kind == config::DeviceKind::SemiActive) {
-    fillLevels(wearer, mech, task_rad, f);
+    fillLevels(wearer, mech, rq, f);
     return;
   }
   torque::Preset fitted = preset;
@@ -98,6 +105,7 @@ void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::
   project.wearer = rq.wearer;
   project.task = loadCaseOf(rq);
   project.rom_design = design;
+  project.target_with_tool = rq.target_with_tool;
   config::ProjectMechanism m{preset.mechanism, preset.name, {}};
   const auto mech = torque::makeMechanism(preset.mechanism);
   for (std::size_t i = 0; i < f.values.size(); ++i) m.params[mech->params()[i].key] = f.values[i];
@@ -165,7 +173,8 @@ DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
   f.target_arm_Nm = calcTargetTorque(wearer);
   f.target_with_tool_Nm = calcToolInclusiveTarget(wearer, rq.tool_mass_kg);
   const auto mech = torque::makeMechanism(preset.mechanism);
-  f.values = torque::setForWearer(preset.mechanism, wearer, preset.params);  // tau_low
+  f.target_with_tool = rq.target_with_tool;
+  f.values = torque::setForWearer(preset.mechanism, wearer, preset.params, targetOf(rq));
   // The rope devices stop at 170 deg of the exoskeleton: a task above it, seen from the
   // wearer, is refused (SPEC 9).
   f.safety = rom::calcSafetyCheck(design, rom::calcRomRanges(design, rom::ExoJointLimits{}));
@@ -174,7 +183,7 @@ DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
     f.warnings.push_back({"task_above_safety_limit", f.refusal, false});
     return f;
   }
-  fillSettings(wearer, preset, *mech, rq.task_rad, f);
+  fillSettings(wearer, preset, *mech, rq, f);
   fillResults(rq, preset, design, f);
   addWarnings(rq, f);
   f.summary = writeSummary(rq, f);

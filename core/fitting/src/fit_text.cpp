@@ -147,6 +147,16 @@ void addWarnings(const FitRequest& rq, DeviceFit& f) {
                           true});
 }
 
+std::string describeTarget(const FitRequest& rq, const DeviceFit& f) {
+  if (f.target_with_tool)
+    return nm(f.target_with_tool_Nm) + ": half of " + loadWords(rq) +
+           " at 90°, chosen instead of the usual half of the arm alone (" + nm(f.target_arm_Nm) +
+           ")";
+  std::string s = nm(f.target_arm_Nm) + ": half of the arm alone at 90° (the usual rule)";
+  if (rq.tool_mass_kg > 0.0) s += "; with the tool it would be " + nm(f.target_with_tool_Nm);
+  return s;
+}
+
 std::vector<SettingLine> describeSettings(const DeviceFit& f) {
   std::vector<SettingLine> out;
   if (f.mechanism == "motorised" && f.beta_rad) {
@@ -206,15 +216,9 @@ std::vector<std::string> writeSummary(const FitRequest& rq, const DeviceFit& f) 
     s.push_back("At " + task + " this setting carries " +
                 percent(std::max(0.0, *f.assist_fraction)) + " of the weight of " + loadWords(rq) +
                 " (" + nm(f.assist_at_task_Nm) + " of " + nm(f.load_at_task_Nm) + ").");
-  std::string target =
-      f.mechanism == "motorised"
-          ? "Level 1 follows the usual rule: half of what your arm alone weighs at 90°, " +
-                nm(f.target_arm_Nm)
-          : "For comparison, the usual target is half of what your arm alone weighs at 90°, " +
-                nm(f.target_arm_Nm);
-  if (rq.tool_mass_kg > 0.0)
-    target += "; counting the tool it would be " + nm(f.target_with_tool_Nm);
-  s.push_back(target + ".");
+  s.push_back(
+      (f.mechanism == "motorised" ? "Level 1 is set to " : "For comparison, the target is ") +
+      describeTarget(rq, f) + ".");
   for (const torque::Zone& z : f.assist.metrics.zones)
     if (torque::isNoAssistZone(z) && z.from_rad < 1e-9) {
       s.push_back("Below " + deg(z.to_rad) +

@@ -26,8 +26,8 @@ torque::ParamValues mechanismValuesOf(const config::Project& project,
           it != project.mechanism->params.end())
         v[i] = it->second;
   try {
-    v = torque::setForWearer(preset.mechanism, makeWearer(project.wearer),
-                             v);  // the one tau_low rule
+    v = torque::setForWearer(preset.mechanism, makeWearer(project.wearer), v,
+                             config::assistTargetOf(project));  // the one tau_low rule
   } catch (const InputError&) {
     // An invalid wearer is reported by the load result; keep the stored value meanwhile.
   }
@@ -45,7 +45,10 @@ void Results::update(const config::Project& p) {
   const bool device = first_ || deviceOf(p) != deviceOf(project_);  // another kind of device
   if (first_ || p.wearer != project_.wearer) ++versions_.wearer;
   if (first_ || p.task != project_.task) ++versions_.task;
-  if (first_ || p.mechanism != project_.mechanism) ++versions_.mechanism;
+  // What the semi-active target follows is part of the mechanism's values (tau_low).
+  if (first_ || p.mechanism != project_.mechanism ||
+      p.target_with_tool != project_.target_with_tool)
+    ++versions_.mechanism;
   if (first_ || p.rom_design != project_.rom_design) ++versions_.rom_design;
   if (first_ || p.controller != project_.controller) ++versions_.controller;
   first_ = false;
@@ -53,7 +56,7 @@ void Results::update(const config::Project& p) {
   const bool wearer = versions_.wearer != before.wearer, task = versions_.task != before.task,
              mechanism = versions_.mechanism != before.mechanism,
              rom = versions_.rom_design != before.rom_design;
-  if (mechanism || wearer) {
+  if (mechanism || wearer || task) {  // the task's tool, when the target includes it
     preset_ = nullptr;
     if (project_.mechanism)
       for (const auto& preset : *presets_)
@@ -77,7 +80,7 @@ void Results::recomputeLoad() {
     r.theta_rad = plotGrid();
     r.torque_Nm = calcLoadCurve(r.wearer, project_.task, r.theta_rad);
     r.peak = calcLoadPeak(m);
-    r.target_torque_Nm = calcTargetTorque(r.wearer);
+    r.target_torque_Nm = calcAssistTarget(r.wearer, config::assistTargetOf(project_));
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);
     r.warnings = torque::findWearerWarnings(project_.wearer,
                                             project_.mechanism ? project_.mechanism->id : "");

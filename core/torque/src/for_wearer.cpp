@@ -8,18 +8,24 @@
 
 namespace exo::torque {
 
-ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values) {
+ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values,
+                                  const AssistTarget& target) {
   using namespace motorised_param;
   if (values.size() != kCount)
     throw InputError("params", "the motorised model takes " + std::to_string(kCount) +
                                    " parameter values, got " + std::to_string(values.size()));
-  values[kTauLow] = calcTargetTorque(wearer);  // seed 002 eq. 7: 50 % of tau_load(90 deg)
-  return values;
+  // seed 002 eq. 7: 50 % of tau_load(90 deg); with the tool when the fitter chose it (D-FIT-4)
+  if (!target.with_tool) {
+    values[kTauLow] = calcTargetTorque(wearer);
+    return values;
+  }
+  const MotorisedMechanism mech;
+  return setParam(mech, std::move(values), "tau_low", calcAssistTarget(wearer, target));
 }
 
-ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer,
-                         ParamValues values) {
-  if (mechanism_id == "motorised") return motorisedSetForWearer(wearer, std::move(values));
+ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values,
+                         const AssistTarget& target) {
+  if (mechanism_id == "motorised") return motorisedSetForWearer(wearer, std::move(values), target);
   return values;
 }
 

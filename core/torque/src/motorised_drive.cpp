@@ -85,7 +85,8 @@ std::int64_t calcEncoderCounts(double nut_travel_m) {
   return std::llround(turns * kEncoderLinesPerTurn * kQuadrature);
 }
 
-MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base) {
+MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base,
+                               const AssistTarget& target) {
   using namespace motorised_param;
   const MotorisedMechanism mech;
   requireInRange("Moving pulley angle", "beta", radToDeg(beta_rad), -30.0, 30.0, "deg");
@@ -96,7 +97,7 @@ MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const Para
   MotorisedLevels t;
   t.beta_rad = beta_rad;
   p[kBeta] = beta_rad;
-  p = motorisedSetForWearer(wearer, p);  // the one tau_low rule (for_wearer.hpp)
+  p = motorisedSetForWearer(wearer, p, target);  // the one tau_low rule (for_wearer.hpp)
   t.target_torque_Nm = p[kTauLow];
   p[kLevel] = 1.0;
   if (std::string why = mech.findParamsProblem(p); !why.empty())

@@ -75,6 +75,7 @@ class FitPanel : public QWidget {
   ParamEditor* massEditor() const { return mass_; }
   ParamEditor* toolEditor() const { return tool_; }
   ParamEditor* taskEditor() const { return task_; }
+  QCheckBox* targetWithToolBox() const { return target_tool_; }
 
  signals:
   /// A field changed (one undo step), with the step's label ("Fit: change Stature").
@@ -109,6 +110,7 @@ class FitPanel : public QWidget {
   QPushButton* take_measured_ = nullptr;
   QComboBox* device_ = nullptr;
   QCheckBox* measured_fit_ = nullptr;
+  QCheckBox* target_tool_ = nullptr;
   ParamEditor* back_ = nullptr;
   ParamEditor* shoulder_ = nullptr;
   QLabel* input_error_ = nullptr;

@@ -112,6 +112,18 @@ double calcTargetTorque(const Wearer& wearer, double fraction = 0.5);
 /// tool-inclusive target the fitting page shows beside seed 002's (SPEC 9).
 double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double fraction = 0.5);
 
+/// What the semi-active device's target follows (SPEC 9): seed 002's rule (the arm alone,
+/// the default), or the fitter's choice of the same rule with the task's tool at the hand. Kept
+/// in the project and, when it is the tool's, in the device file (docs/decisions.md D-FIT-4).
+struct AssistTarget {
+  bool with_tool = false;
+  double tool_mass_kg = 0.0;  ///< the tool at the hand, when with_tool
+  bool operator==(const AssistTarget&) const = default;
+};
+
+/// 50 % of the load at 90 deg under `target`: calcTargetTorque, or calcToolInclusiveTarget.
+double calcAssistTarget(const Wearer& wearer, const AssistTarget& target);
+
 /// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
 std::vector<double> makeAngleGrid(double step_rad, double max_rad);
 

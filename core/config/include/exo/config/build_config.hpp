@@ -16,7 +16,8 @@ namespace exo::config {
 struct SemiActiveInputs {
   WearerSpec wearer;
   std::optional<double> task_angle_rad;  ///< recorded in pata when the PATA was chosen for a task
-  DeviceIdentity device;                 ///< kind is forced to SemiActive
+  AssistTarget target;    ///< what level 1 follows (with the tool: recorded in the wearer record)
+  DeviceIdentity device;  ///< kind is forced to SemiActive
   MechanismRecord mechanism;
   ControllerGains controller;
   HardLimits limits;

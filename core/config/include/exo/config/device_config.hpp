@@ -35,6 +35,9 @@ struct DeviceIdentity {
 struct WearerRecord {
   WearerSpec spec;
   double load_torque_90deg_Nm = 0.0;  ///< tau_load(90 deg), straight arm, no tool (N m)
+  /// Present when the fitter chose the tool-inclusive target: level 1 is 50 % of the load at
+  /// 90 deg with a tool of this mass at the hand (kg). Absent: seed 002's rule, the arm alone.
+  std::optional<double> target_tool_mass_kg;
   bool operator==(const WearerRecord&) const = default;
 };
 

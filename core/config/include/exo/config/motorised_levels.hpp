@@ -17,16 +17,18 @@ namespace exo::config {
 inline constexpr const char* kSemiActivePreset = "motorised_hit_sase";
 
 /// The model's set for `wearer` at `beta_rad`: `base` (a MotorisedMechanism set, SI) with beta,
-/// tau_low = 0.5 tau_load(90 deg) of the wearer and level 1. InputError when `base` has the wrong
+/// tau_low = calcAssistTarget(wearer, target) and level 1. InputError when `base` has the wrong
 /// size or beta is outside [-30, 30] deg.
 torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad,
-                                    const torque::ParamValues& base);
+                                    const torque::ParamValues& base,
+                                    const AssistTarget& target = {});
 
 /// The rail angle beta (rad) whose level-1 PATA is the task angle `task_rad` for this wearer:
 /// torque::solveBetaForPata on the motorised mechanism. InputError (field task_deg) naming the
 /// reachable range when the task angle is outside it.
 torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad,
-                                     const torque::ParamValues& base);
+                                     const torque::ParamValues& base,
+                                     const AssistTarget& target = {});
 
 /// The level table of `wearer` at `beta_rad` (torque::calcLevelTable): rows 0 free, 1 low,
 /// 2 medium, 3 high; peak torque of each level's curve (N m), nut travel x_n (m), spring
@@ -34,7 +36,8 @@ torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad,
 /// quadrature counts as the model gives them; PATA = the level-1 curve's PATA
 /// (torque::calcPata); model = "motorised".
 DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad,
-                                         const torque::ParamValues& base);
+                                         const torque::ParamValues& base,
+                                         const AssistTarget& target = {});
 
 /// The semi-active device's default hard limits with the spring group's safe extension
 /// `max_spring_extension_m` = the model's spring travel `travel_max` (D-CONFIG-10).

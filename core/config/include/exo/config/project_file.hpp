@@ -15,6 +15,8 @@
 // files get 120 deg. "mechanism" is optional; its params are checked by the torque layer that
 // applies them. "rom_design" (the shoulder structure of the range-of-motion view, keys from
 // rom::romDesignParams()) is optional on reading: files from before it get the default design.
+// "target" (optional, "arm" or "arm_and_tool", absent = "arm") is what the semi-active
+// device's level 1 follows (Project::target_with_tool).
 // "controller" (optional, {key: SI value}) holds the controller preview's settings the user
 // changed, keys from control::controllerSettingsFrom's tables; absent keys take the defaults.
 // Reading never crashes. parseProject returns a whole project or an error listing every
@@ -51,8 +53,14 @@ struct Project {
   std::optional<ProjectMechanism> mechanism;
   rom::RomDesign rom_design;  ///< the shoulder structure checked in the range-of-motion view
   std::map<std::string, double> controller;  ///< controller preview settings (SI), by key
+  /// The semi-active device's target includes the task's tool (the fitter's choice, SPEC 9);
+  /// false: seed 002's rule, the arm alone.
+  bool target_with_tool = false;
   bool operator==(const Project&) const = default;
 };
+
+/// What the project's semi-active device targets: the arm alone, or with the task's tool.
+AssistTarget assistTargetOf(const Project& project);
 
 /// The project as JSON text (sorted keys, 2-space indent, ends with a newline).
 std::string formatProject(const Project& project);

@@ -37,7 +37,10 @@ struct FitRequest {
   WearerSpec wearer;
   double tool_mass_kg = 0.0;             ///< 0 = no tool; held at the hand
   double task_rad = 1.9198621771937625;  ///< shoulder flexion the task is held at (110 deg)
-  std::optional<double> back_length_m;   ///< HIT-SASE's fit measures, when measured
+  /// The semi-active device's level 1 follows the load with the tool (the fitter's choice);
+  /// false: seed 002's rule, the arm alone (SPEC 9).
+  bool target_with_tool = false;
+  std::optional<double> back_length_m;  ///< HIT-SASE's fit measures, when measured
   std::optional<double> shoulder_width_m;
 };
 
@@ -97,10 +100,12 @@ struct DeviceFit {
   double load_at_task_Nm = 0.0;  ///< arm (and tool) load at the task angle
   double assist_at_task_Nm = 0.0;
   std::optional<double> assist_fraction;  ///< assist / load at the task angle
-  /// What the setting follows: seed 002's target, 50 % of the arm's load at 90 deg, straight,
-  /// no tool (the semi-active low level is set to it).
+  /// Seed 002's target, 50 % of the arm's load at 90 deg, straight, no tool, and the same rule
+  /// with the tool at the hand; the semi-active low level follows the one the request chose.
   double target_arm_Nm = 0.0;
-  double target_with_tool_Nm = 0.0;  ///< the same rule with the tool at the hand (shown beside)
+  double target_with_tool_Nm = 0.0;
+  bool target_with_tool = false;  ///< which one the setting follows
+  double targetNm() const { return target_with_tool ? target_with_tool_Nm : target_arm_Nm; }
   /// The load (arm and tool) and the set's curve with its metrics and zones, 0-180 deg in
   /// 0.5 deg steps: project::Results', as the torque view shows them (widgets::showLoad).
   project::LoadResult load;
@@ -127,6 +132,10 @@ struct SettingLine {
   std::string label;
   std::string value;
 };
+
+/// The target the setting follows, in words with its number: "4.0 N·m: half of the arm alone
+/// at 90° (the usual rule); with the tool it would be 11.0 N·m", or the tool-inclusive one.
+std::string describeTarget(const FitRequest& request, const DeviceFit& f);
 
 /// Every setting of `f` as the page, the report and the CLI's text list it (levels included).
 std::vector<SettingLine> describeSettings(const DeviceFit& f);

@@ -44,7 +44,7 @@ struct LoadResult {
   std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
   std::vector<double> torque_Nm;  ///< tau_load at each angle
   LoadPeak peak;
-  double target_torque_Nm = 0.0;  ///< 0.5 tau_load(90 deg), straight arm, no tool
+  double target_torque_Nm = 0.0;  ///< 0.5 tau_load(90 deg), straight arm (with the tool if chosen)
   double inertia_kgm2 = 0.0;
   /// About this wearer for the device in use (torque::findWearerWarnings).
   std::vector<torque::WearerWarning> warnings;

@@ -12,18 +12,22 @@
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/torque/mechanism.hpp"
 
 namespace exo::torque {
 
-/// A MotorisedMechanism set with tau_low = calcTargetTorque(wearer). InputError when `values`
-/// has the wrong size.
-ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values);
+/// A MotorisedMechanism set with tau_low = calcAssistTarget(wearer, target): seed 002's
+/// 0.5 tau_load(90 deg) by default, or the same rule with the tool (the fitter's choice).
+/// InputError when `values` has the wrong size, or the target leaves tau_low's range.
+ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values,
+                                  const AssistTarget& target = {});
 
 /// `values` of the mechanism `mechanism_id` for `wearer`: motorisedSetForWearer for
 /// "motorised", `values` unchanged for every other mechanism.
-ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values);
+ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values,
+                         const AssistTarget& target = {});
 
 /// The keys of `mechanism_id`'s parameters that setForWearer replaces ("tau_low" for the
 /// motorised generator): editors show them read-only, flags refuse them.

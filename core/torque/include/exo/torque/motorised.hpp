@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/mechanism.hpp"
@@ -110,6 +111,7 @@ struct MotorisedLevels {
 /// MotorisedMechanism set; its tau_low, beta and level are replaced). Level 0's nut position is
 /// the slack limit: the largest nut travel at which the wire is slack at every angle of
 /// [0, 180 deg]. Throws InputError for a beta outside [-30, 30] deg or an invalid set.
-MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base);
+MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const ParamValues& base,
+                               const AssistTarget& target = {});
 
 }  // namespace exo::torque
