@@ -1,11 +1,12 @@
 // Imaging: measuring one photo (read, detect three markers, angles) at two picture sizes, and
-// the marker sheet PDF. The photos are synthetic side views written once to the temp dir.
+// the marker sheet's drawing (layout and marker cells; painting it is Qt's, in widgets). The photos
+// are synthetic side views written once to the temp dir.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "exo/common/units.hpp"
-#include "exo/imaging/marker_sheet.hpp"
+#include "exo/imaging/marker_sheet_drawing.hpp"
 #include "exo/imaging/measure_media.hpp"
 #include "exo/imaging/synthetic_view.hpp"
 
@@ -32,8 +33,8 @@ static void BM_MeasurePhoto(benchmark::State& state) {
 }
 BENCHMARK(BM_MeasurePhoto)->Arg(640)->Arg(1280)->Arg(1920)->Unit(benchmark::kMillisecond);
 
-static void BM_MarkerSheetPdf(benchmark::State& state) {
+static void BM_MarkerSheetDrawing(benchmark::State& state) {
   exo::imaging::MarkerSheetSpec spec;
-  for (auto _ : state) benchmark::DoNotOptimize(exo::imaging::formatMarkerSheetPdf(spec));
+  for (auto _ : state) benchmark::DoNotOptimize(exo::imaging::calcMarkerSheetDrawing(spec));
 }
-BENCHMARK(BM_MarkerSheetPdf)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MarkerSheetDrawing)->Unit(benchmark::kMicrosecond);

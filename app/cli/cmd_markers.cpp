@@ -1,5 +1,7 @@
-// exostudio-cli markers: the printable ArUco marker sheet (PDF or PNG), and synthetic demo
-// inputs for `measure` (a side-view photo at given angles, a video of a known motion).
+// exostudio-cli markers: the printable ArUco marker sheet (PDF, SVG or PNG; A4 or Letter), and
+// synthetic demo inputs for `measure` (a side-view photo at given angles, a video of a known
+// motion). The sheet is painted by widgets with QPainter on an offscreen QApplication, so no
+// display is needed.
 
 #include <iostream>
 
@@ -7,10 +9,13 @@
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/hold_window.hpp"
+#include "exo/common/page_size.hpp"
 #include "exo/common/units.hpp"
 #include "exo/imaging/marker_params.hpp"
 #include "exo/imaging/marker_sheet.hpp"
 #include "exo/imaging/synthetic_view.hpp"
+#include "exo/widgets/marker_sheet_page.hpp"
+#include "exo/widgets/offscreen_app.hpp"
 #include "marker_flags.hpp"
 #include "output.hpp"
 
@@ -20,6 +25,7 @@ namespace {
 struct MarkersFlags {
   std::string output;
   double size_mm = 50.0;
+  std::string page = "a4";
   std::vector<int> ids;  // empty = the three setup ids
   MarkerFlags markers;
   std::string demo_photo, demo_video;
@@ -40,9 +46,10 @@ void runMarkers(const MarkersFlags& f) {
   checkFiles(outputs, {}, f.json);
   if (f.output.empty() && f.demo_photo.empty() && f.demo_video.empty())
     throw InputError("output",
-                     "nothing to write: give -o SHEET.pdf|.png, --demo-photo FILE or "
+                     "nothing to write: give -o SHEET.pdf|.svg|.png, --demo-photo FILE or "
                      "--demo-video FILE");
   const imaging::MarkerSetup setup = makeMarkerSetup(f.markers);
+  const PageSize page = parsePageSize(f.page);
   nlohmann::json j;
   j["command"] = "markers";
   j["inputs"] = markerSetupJson(setup);
@@ -51,25 +58,28 @@ void runMarkers(const MarkersFlags& f) {
     spec.dictionary = setup.dictionary;
     spec.ids = f.ids.empty() ? std::vector<int>(setup.ids.begin(), setup.ids.end()) : f.ids;
     spec.marker_m = f.size_mm / 1000.0;
+    spec.page = page;
     spec.setup = setup;
     const auto layout = imaging::calcMarkerSheetLayout(spec);
-    imaging::writeMarkerSheet(f.output, spec);
+    widgets::ensureOffscreenApp();
+    widgets::writeMarkerSheet(f.output, spec);
     j["inputs"]["output"] = f.output;
     j["inputs"]["size_mm"] = f.size_mm;
+    j["inputs"]["page"] = toString(spec.page);
     nlohmann::json ms = nlohmann::json::array();
     for (const auto& m : layout.markers)
       ms.push_back(
           {{"id", m.id}, {"label", m.label}, {"x_mm", m.x_m * 1000.0}, {"y_mm", m.y_m * 1000.0}});
     j["sheet"] = {{"file", f.output},
-                  {"page", "A4"},
-                  {"page_width_mm", 210.0},
-                  {"page_height_mm", 297.0},
+                  {"page", toLabel(layout.page)},
+                  {"page_width_mm", layout.page_width_m * 1000.0},
+                  {"page_height_mm", layout.page_height_m * 1000.0},
                   {"marker_size_mm", f.size_mm},
                   {"markers", ms}};
     if (!f.json)
       std::cout << "Wrote " << layout.markers.size() << " " << setup.dictionary << " markers of "
-                << formatNumber(f.size_mm) << " mm to " << f.output
-                << " (A4; print at 100 %, check the 100 mm bar)\n";
+                << formatNumber(f.size_mm) << " mm to " << f.output << " (" << toLabel(layout.page)
+                << "; print at 100 %, check the 100 mm bar)\n";
   }
   imaging::SyntheticScene scene;
   scene.setup = setup;
@@ -112,9 +122,11 @@ void registerMarkers(CLI::App& app) {
   static MarkersFlags flags;
   auto* cmd = app.add_subcommand(
       "markers",
-      "Printable ArUco marker sheet (PDF/PNG, A4, exact size) and demo inputs for measure");
+      "Printable ArUco marker sheet (PDF/SVG/PNG, A4 or Letter, exact size) and demo inputs for "
+      "measure");
   cmd->add_option("-o,--output", flags.output,
-                  "Marker sheet to write: FILE.pdf or FILE.png (300 dpi)");
+                  "Marker sheet to write: FILE.pdf, FILE.svg or FILE.png (300 dpi)");
+  cmd->add_option("--page", flags.page, "Paper of the marker sheet: a4 (default) or letter");
   addNumberOption(cmd, "--size-mm", flags.size_mm, rangeOf(imaging::markerSizeParam()),
                   "Marker size: edge of the black square (mm)");
   addIntegerListOption(cmd, "--ids", flags.ids, markerIdRange("Marker id"),

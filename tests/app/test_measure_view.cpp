@@ -337,7 +337,8 @@ class TestMeasureView : public QObject {
     // The size editor's range is the core's: 10-180 mm.
     QCOMPARE(form->sizeEditor()->minimum(), 10.0);
     QCOMPARE(form->sizeEditor()->maximum(), 180.0);
-    QVERIFY(!panel.saveMarkerSheet(dir.filePath("sheet.svg")).isEmpty());  // PDF or PNG only
+    QCOMPARE(panel.saveMarkerSheet(dir.filePath("sheet.svg")), QString());  // Qt's, for free
+    QVERIFY(!panel.saveMarkerSheet(dir.filePath("sheet.txt")).isEmpty());   // PDF, SVG or PNG
   }
 
   void theMainWindowHasTheMeasureTab() {

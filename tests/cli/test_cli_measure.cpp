@@ -153,12 +153,28 @@ TEST(CliMarkers, SheetAsPdfAndPng) {
   EXPECT_EQ(j["sheet"]["marker_size_mm"], 60.0);
   EXPECT_EQ(j["sheet"]["markers"].size(), 2u);
   EXPECT_EQ(j["sheet"]["markers"][0]["id"], 3);
-  EXPECT_EQ(exo::readFile(d.path + "/s.pdf").rfind("%PDF-1.4", 0), 0u);
+  EXPECT_EQ(exo::readFile(d.path + "/s.pdf").rfind("%PDF-", 0), 0u);
+  EXPECT_EQ(j["sheet"]["page"], "A4");
   const CliResult p = runCli({"markers", "-o", d.path + "/s.png"});
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_NE(p.out.find("Wrote 3 DICT_4X4_50 markers of 50 mm"), std::string::npos) << p.out;
+  EXPECT_EQ(exo::readFile(d.path + "/s.png").rfind("\x89PNG", 0), 0u);
+  // Letter, as SVG (Qt's SVG generator, the same drawing; issue 10).
+  const CliResult l = runCli({"markers", "-o", d.path + "/s.svg", "--page", "Letter", "--json"});
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  EXPECT_EQ(l.json()["sheet"]["page"], "Letter");
+  EXPECT_NEAR(l.json()["sheet"]["page_width_mm"].get<double>(), 215.9, 1e-9);
+  EXPECT_NE(exo::readFile(d.path + "/s.svg").find("width=\"215.9mm\" height=\"279.4mm\""),
+            std::string::npos);
+  const CliResult a5 = runCli({"markers", "-o", d.path + "/s.pdf", "--page", "a5"});
+  EXPECT_EQ(a5.exit_code, 2);
+  EXPECT_NE(a5.err.find("\"a5\" is not accepted: expected \"a4\" or \"letter\""), std::string::npos)
+      << a5.err;
   EXPECT_EQ(runCli({"markers"}).exit_code, 2);
-  EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.svg"}).exit_code, 2);
+  const CliResult txt = runCli({"markers", "-o", d.path + "/s.txt"});
+  EXPECT_EQ(txt.exit_code, 2);
+  EXPECT_NE(txt.err.find("expected a name ending in .pdf, .svg or .png"), std::string::npos)
+      << txt.err;
   EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.pdf", "--size-mm", "500"}).exit_code, 2);
   EXPECT_EQ(runCli({"markers", "-o", d.path + "/s.pdf", "--ids", "0,1,2,3,4,5,6,7,8,9,10,11,12"})
                 .exit_code,

@@ -27,6 +27,7 @@
 #include "exo/rom/reference.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/marker_setup_form.hpp"
+#include "exo/widgets/marker_sheet_page.hpp"
 #include "exo/widgets/measure_image_view.hpp"
 #include "measure_overlay.hpp"
 
@@ -155,7 +156,7 @@ MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   });
   connect(sheet, &QPushButton::clicked, this, [this] {
     QString path = QFileDialog::getSaveFileName(this, tr("Save marker sheet"), "markers.pdf",
-                                                tr("Marker sheet (*.pdf *.png)"));
+                                                tr("Marker sheet (*.pdf *.png *.svg)"));
     if (!path.isEmpty()) saveMarkerSheet(path);
   });
   connect(setup_form_, &MarkerSetupForm::changed, this, &MeasurePanel::remeasure);

@@ -35,8 +35,8 @@ class MeasurePanel : public QWidget {
   /// Measures the photo or video at `path` with the current setup. On failure the view shows
   /// the core's message, no result, and this returns false.
   bool openMedia(const QString& path);
-  /// Writes the printable marker sheet (PDF or PNG by extension) for the current dictionary,
-  /// ids and size. Returns the error message, empty on success.
+  /// Writes the printable marker sheet (PDF, SVG or PNG by extension, A4) for the current
+  /// dictionary, ids and size. Returns the error message, empty on success.
   QString saveMarkerSheet(const QString& path);
   /// The design whose simulated sagittal ROM is shown beside a measured one.
   void setDesign(const rom::RomDesign& design);

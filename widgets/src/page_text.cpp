@@ -1,0 +1,39 @@
+#include "exo/widgets/page_text.hpp"
+
+#include <QFont>
+#include <QFontInfo>
+#include <QFontMetricsF>
+
+namespace exo::widgets {
+namespace {
+constexpr double kUnitsPerPoint = 100.0;  // the local unit: 1/100 pt
+constexpr double kMmPerUnit = 25.4 / 72.0 / kUnitsPerPoint;
+
+// The application's font under its real family name. A pixel size is in the painter's units,
+// whatever the device's resolution; no hinting, so the glyphs' advances are the font's design
+// widths, the same on every device.
+QFont pageFont(double points, bool bold) {
+  QFont font;
+  font.setFamily(QFontInfo(font).family());  // "DejaVu Sans", not "Sans Serif", in an SVG
+  font.setPixelSize(qRound(points * kUnitsPerPoint));
+  font.setBold(bold);
+  font.setHintingPreference(QFont::PreferNoHinting);
+  return font;
+}
+}  // namespace
+
+void drawPageText(QPainter& painter, QPointF baseline_mm, const QString& text, double points,
+                  bool bold) {
+  painter.save();
+  painter.translate(baseline_mm);
+  painter.scale(kMmPerUnit, kMmPerUnit);
+  painter.setFont(pageFont(points, bold));
+  painter.drawText(QPointF(0.0, 0.0), text);
+  painter.restore();
+}
+
+double pageTextWidthMm(const QString& text, double points, bool bold) {
+  return QFontMetricsF(pageFont(points, bold)).horizontalAdvance(text) * kMmPerUnit;
+}
+
+}  // namespace exo::widgets
