@@ -78,6 +78,7 @@ double blackAlongColumn(const QImage& img, int x, int y_from, int y_to) {
 void checkMarkerSides(const QImage& img, const MarkerSheetDrawing& d) {
   const double side_px = d.markers.front().side_m * kPxPerM;
   const int pad = static_cast<int>(0.003 * kPxPerM);
+  double lo = 1e9, hi = 0.0;
   for (const auto& m : d.markers) {
     const double x0 = m.x_m * kPxPerM, y0 = m.y_m * kPxPerM, cell = side_px / m.cells;
     const int mid_row = static_cast<int>(y0 + 0.5 * cell),
@@ -92,7 +93,10 @@ void checkMarkerSides(const QImage& img, const MarkerSheetDrawing& d) {
     QVERIFY2(
         std::abs(down - side_px) <= kSideTolPx,
         qPrintable(QString("id %1: %2 px down, expected %3").arg(m.id).arg(down).arg(side_px)));
+    lo = std::min({lo, across, down});
+    hi = std::max({hi, across, down});
   }
+  qInfo("marker sides %.2f to %.2f px for the stated %.2f px", lo, hi, side_px);
 }
 
 // The 100 mm scale bar, measured along its lower half (below the ticks).
@@ -103,19 +107,27 @@ void checkScaleBar(const QImage& img, const MarkerSheetDrawing& d) {
   const int y = static_cast<int>((bar->y0_m + 0.25 * bar->width_m) * kPxPerM);
   const double got = blackAlongRow(img, y, static_cast<int>(bar->x0_m * kPxPerM) - 20,
                                    static_cast<int>(bar->x1_m * kPxPerM) + 20);
+  qInfo("scale bar %.2f px for 100 mm = %.2f px", got, 0.100 * kPxPerM);
   QVERIFY2(std::abs(got - 0.100 * kPxPerM) <= kSideTolPx,
            qPrintable(QString("scale bar %1 px, expected %2").arg(got).arg(0.100 * kPxPerM)));
 }
 
-// The detector finds every marker of the sheet, with its id, at the stated side.
+// The detector finds every marker of the sheet, with its id, at the stated side. Its sub-pixel
+// corners sit up to about 1 px inside the edge (589.5 px for a 590.6 px marker), so it gets
+// 1.5 px; the size itself is pinned by checkMarkerSides.
 void checkDetected(const std::string& png, const MarkerSheetSpec& spec) {
+  constexpr double kDetectorTolPx = 1.5;
   const auto found = exo::testing::findSheetMarkers(png, spec.dictionary);
   std::set<int> ids;
+  double lo = 1e9, hi = 0.0;
   for (const auto& f : found) {
     ids.insert(f.id);
-    QVERIFY2(std::abs(f.side_px - spec.marker_m * kPxPerM) <= kSideTolPx,
+    lo = std::min(lo, f.side_px);
+    hi = std::max(hi, f.side_px);
+    QVERIFY2(std::abs(f.side_px - spec.marker_m * kPxPerM) <= kDetectorTolPx,
              qPrintable(QString("id %1 detected with side %2 px").arg(f.id).arg(f.side_px)));
   }
+  qInfo("%d markers detected, sides %.2f to %.2f px", static_cast<int>(found.size()), lo, hi);
   QCOMPARE(found.size(), spec.ids.size());
   QCOMPARE(ids, std::set<int>(spec.ids.begin(), spec.ids.end()));
 }
