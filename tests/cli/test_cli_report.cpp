@@ -83,7 +83,8 @@ TEST(CliReport, OnePageA4HoldingTheWearerEverySettingAndTheSummary) {
   const nlohmann::json j = r.json();
   const std::string info = capture("pdfinfo '" + pdf + "'");
   EXPECT_EQ(pages(info), 1) << info;
-  EXPECT_NE(info.find("595 x 842 pts (A4)"), std::string::npos) << info;  // 210 x 297 mm
+  EXPECT_NE(info.find("595.276 x 841.89 pts (A4)"), std::string::npos) << info;  // 210 x 297 mm
+  EXPECT_NE(info.find("Fitting report"), std::string::npos) << info;             // the title
   const std::string text = pdfText(pdf);
   for (const char* s : {"Fitting report", "W-017", "175.0 cm", "70.0 kg", "female", "110°",
                         "2.3 kg", "Exo Studio 0.1.0", "not exported"})

@@ -11,6 +11,7 @@
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/page_text.hpp"
 #include "exo/widgets/torque_plot.hpp"
 
 namespace exo::widgets {
@@ -37,32 +38,28 @@ class Flow {
 
   void heading(const QString& text) {
     y_ += 2.5;
-    setPageFont(p_, 10.5, true);
     p_.setPen(kInk);
-    text_(text, x_, w_);
+    text_(text, x_, w_, 10.5, true);
     p_.setPen(QPen(QColor(0xc0, 0xc0, 0xc0), 0.2));
     p_.drawLine(QPointF(x_, y_ + 0.4), QPointF(x_ + w_, y_ + 0.4));
     y_ += 1.5;
   }
 
   void paragraph(const QString& text, double points = 9.0, const QColor& color = kInk) {
-    setPageFont(p_, points);
     p_.setPen(color);
-    text_(text, x_, w_);
+    text_(text, x_, w_, points, false);
   }
 
   // A label in the left column and its value beside it (wrapped within the rest).
   void row(const QString& label, const QString& value) {
     constexpr double kLabel = 48.0;
-    setPageFont(p_, 9.0);
     p_.setPen(kMuted);
     const double top = y_;
-    text_(label, x_, kLabel - 2.0);
+    text_(label, x_, kLabel - 2.0, 9.0, false);
     const double after_label = y_;
     y_ = top;
-    setPageFont(p_, 9.0, true);
     p_.setPen(kInk);
-    text_(value, x_ + kLabel, w_ - kLabel);
+    text_(value, x_ + kLabel, w_ - kLabel, 9.0, true);
     y_ = std::max(y_, after_label);
   }
 
@@ -73,11 +70,8 @@ class Flow {
   }
 
  private:
-  void text_(const QString& text, double x, double w) {
-    QRectF used;
-    p_.drawText(QRectF(x, y_, w, 200.0), Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, text,
-                &used);
-    y_ += used.height() + 0.8;
+  void text_(const QString& text, double x, double w, double points, bool bold) {
+    y_ += drawPageTextBox(p_, QRectF(x, y_, w, 200.0), text, points, bold) + 0.8;
   }
 
   QPainter& p_;
@@ -112,14 +106,13 @@ QString sexWord(Sex s) {
 }
 
 void drawHeader(Flow& flow, QPainter& p, QSizeF page, const FittingReport& r) {
-  setPageFont(p, 16.0, true);
   p.setPen(kInk);
-  p.drawText(QRectF(kMargin, kMargin, page.width() - 2 * kMargin, 10.0),
-             Qt::AlignLeft | Qt::AlignTop, "Fitting report");
-  setPageFont(p, 8.5);
+  drawPageTextBox(p, QRectF(kMargin, kMargin, page.width() - 2 * kMargin, 10.0), "Fitting report",
+                  16.0, true);
   p.setPen(kMuted);
-  p.drawText(QRectF(kMargin, kMargin + 1.5, page.width() - 2 * kMargin, 10.0),
-             Qt::AlignRight | Qt::AlignTop, QString("Exo Studio %1 · %2").arg(kVersion, q(r.date)));
+  drawPageTextBox(p, QRectF(kMargin, kMargin + 1.5, page.width() - 2 * kMargin, 10.0),
+                  QString("Exo Studio %1 · %2").arg(kVersion, q(r.date)), 8.5, false,
+                  Qt::AlignRight | Qt::AlignTop);
   flow.skip(9.0);
 }
 
@@ -187,10 +180,10 @@ void drawFooter(QPainter& p, QSizeF page, const FittingReport& r) {
           ? QString("Device file: not exported with this report.")
           : "Device file SHA-256 " + q(r.device_file_sha256) + "\nSigned with key " +
                 (r.device_file_key_id.empty() ? QString("(unsigned)") : q(r.device_file_key_id));
-  setPageFont(p, 7.5);
   p.setPen(kMuted);
-  p.drawText(QRectF(kMargin, page.height() - kMargin - 9.0, page.width() - 2 * kMargin, 9.0),
-             Qt::AlignLeft | Qt::AlignBottom | Qt::TextWrapAnywhere, file);
+  drawPageTextBox(p,
+                  QRectF(kMargin, page.height() - kMargin - 9.0, page.width() - 2 * kMargin, 9.0),
+                  file, 7.5, false, Qt::AlignLeft | Qt::AlignBottom | Qt::TextWrapAnywhere);
 }
 }  // namespace
 
@@ -216,7 +209,8 @@ void drawFittingReport(QPainter& p, QSizeF page, const FittingReport& r) {
 
 void writeFittingReport(const std::string& path, const FittingReport& report) {
   const QSizeF page = pageSizeMm(report.page);
-  writePage(path, page, [&](QPainter& p) { drawFittingReport(p, page, report); });
+  writePage(
+      path, page, [&](QPainter& p) { drawFittingReport(p, page, report); }, 300, "Fitting report");
 }
 
 }  // namespace exo::widgets
