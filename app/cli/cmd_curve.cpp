@@ -10,9 +10,12 @@
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/metrics.hpp"
+#include "exo/torque/tables.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "plot_flags.hpp"
 #include "preset_flags.hpp"
+#include "torque_view_plot.hpp"
 #include "wearer_flags.hpp"
 
 namespace exo::cli {
@@ -24,15 +27,22 @@ struct CurveFlags {
   double elbow_deg = 0.0;
   double tool_kg = 0.0;
   double step_deg = 1.0;
+  double task_deg = 120.0;
   OutputFlags out;
+  PlotFlags plot;
 };
 
 void runCurve(const CurveFlags& f) {
-  checkFiles(csvOutput(f.out), {{"--preset", f.preset.preset}}, f.out.json);
+  checkFiles(withPlotOutput(csvOutput(f.out), f.plot), {{"--preset", f.preset.preset}}, f.out.json);
+  if (!f.plot.path.empty() && !f.wearer.given())
+    throw InputError("--plot",
+                     "--plot draws the studio's torque view, the assist against the "
+                     "wearer's load: give the wearer too (--height and --weight)");
   std::optional<Wearer> wearer;
   LoadCase load;
   load.elbow_flexion_rad = degToRad(f.elbow_deg);
   load.tool_mass_kg = f.tool_kg;
+  load.task_angle_rad = degToRad(f.task_deg);
   if (f.wearer.given()) {
     wearer = makeWearerFromFlags(f.wearer);
     checkLoadCase(*wearer, load);
@@ -52,13 +62,8 @@ void runCurve(const CurveFlags& f) {
     load_curve = calcLoadCurve(*wearer, load, grid);
     fraction = torque::calcAssistFraction(curve, load_curve);
   }
-  CsvTable table{{"angle_deg", "torque_Nm", "energy_J"},
-                 {grid_deg, curve.torque_Nm, curve.energy_J}};
-  if (wearer) {
-    table.header.push_back("load_Nm");
-    table.columns.push_back(load_curve);
-  }
-  writeCsvIfAsked(f.out, table);
+  writeCsvIfAsked(f.out, torque::makeCurveTable(curve, wearer ? &load_curve : nullptr));
+  if (startPlot(f.plot)) plotTorqueView(f.plot, wearer->spec, load, &c, f.out.json);
 
   const auto& metas = c.mech->params();
   if (f.out.json) {
@@ -69,6 +74,7 @@ void runCurve(const CurveFlags& f) {
     j["inputs"]["wearer"] = wearer ? wearerInputsJson(wearer->spec) : nlohmann::json(nullptr);
     j["inputs"]["elbow_deg"] = f.elbow_deg;
     j["inputs"]["tool_kg"] = f.tool_kg;
+    j["inputs"]["task_deg"] = f.task_deg;
     j["mechanism"] = {{"id", c.mech->id()},
                       {"title", c.mech->title()},
                       {"energy_consistent", c.mech->isEnergyConsistent()}};
@@ -176,7 +182,10 @@ void registerCurve(CLI::App& app) {
                   "Tool mass held in the hand (kg)");
   addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
                   "Angle step of the curve (deg)");
+  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
+                  "Shoulder flexion the task is held at, marked on --plot (deg)");
   addOutputFlags(cmd, flags.out);
+  addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runCurve(flags); });
 }
 

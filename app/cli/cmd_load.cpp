@@ -11,6 +11,8 @@
 #include "exo/common/units.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "plot_flags.hpp"
+#include "torque_view_plot.hpp"
 #include "wearer_flags.hpp"
 
 namespace exo::cli {
@@ -22,16 +24,19 @@ struct LoadFlags {
   double tool_kg = 0.0;
   std::optional<double> tool_m;
   double step_deg = 1.0;
+  double task_deg = 120.0;
   OutputFlags out;
+  PlotFlags plot;
 };
 
 void runLoad(const LoadFlags& f) {
-  checkFiles(csvOutput(f.out), {}, f.out.json);
+  checkFiles(withPlotOutput(csvOutput(f.out), f.plot), {}, f.out.json);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
   LoadCase load;
   load.elbow_flexion_rad = degToRad(f.elbow_deg);
   load.tool_mass_kg = f.tool_kg;
   load.tool_distance_m = f.tool_m;
+  load.task_angle_rad = degToRad(f.task_deg);
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const std::vector<double> tau = calcLoadCurve(wearer, load, grid);
   const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
@@ -39,10 +44,10 @@ void runLoad(const LoadFlags& f) {
   const double inertia = calcArmInertia(wearer, load);
   const auto warnings = findFitWarnings(wearer.spec, fitRangeBowdenCable());
   std::vector<double> grid_deg;
-  for (double t : grid)
-    grid_deg.push_back(std::round(radToDeg(t) * 1e9) / 1e9);  // 11, not 10.999999
+  for (double t : grid) grid_deg.push_back(cleanDeg(t));  // 11, not 10.999999
 
-  writeCsvIfAsked(f.out, {{"angle_deg", "torque_Nm"}, {grid_deg, tau}});
+  writeCsvIfAsked(f.out, makeLoadTable(grid, tau));
+  if (startPlot(f.plot)) plotTorqueView(f.plot, wearer.spec, load, nullptr, f.out.json);
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "load";
@@ -51,6 +56,7 @@ void runLoad(const LoadFlags& f) {
     j["inputs"]["tool_kg"] = f.tool_kg;
     j["inputs"]["tool_m"] = f.tool_m ? nlohmann::json(*f.tool_m) : nlohmann::json(nullptr);
     j["inputs"]["step_deg"] = f.step_deg;
+    j["inputs"]["task_deg"] = f.task_deg;
     nlohmann::json segs = nlohmann::json::array();
     for (int i = 0; i < kSegmentCount; ++i) {
       const SegmentParams& s = wearer.segments[static_cast<std::size_t>(i)];
@@ -110,7 +116,10 @@ void registerLoad(CLI::App& app) {
                   "Tool distance from the shoulder along the arm (m); default the hand COM");
   addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
                   "Angle step of the curve (deg)");
+  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
+                  "Shoulder flexion the task is held at, marked on --plot (deg)");
   addOutputFlags(cmd, flags.out);
+  addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runLoad(flags); });
 }
 

@@ -155,20 +155,8 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
   const VideoMeasurement v = measureVideo(f.file, opt);
   const std::size_t n = v.time_s.size();
   // CSV: the frames with the shoulder measured; elbow_deg only when every such frame has it.
-  bool elbow_everywhere = true;
-  for (std::size_t i = 0; i < n; ++i)
-    if (v.shoulder_rad[i] && !v.elbow_rad[i]) elbow_everywhere = false;
-  CsvTable table{{"time_s", "shoulder_deg"}, {{}, {}}};
-  if (elbow_everywhere) {
-    table.header.push_back("elbow_deg");
-    table.columns.emplace_back();
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!v.shoulder_rad[i]) continue;
-    table.columns[0].push_back(v.time_s[i]);
-    table.columns[1].push_back(radToDeg(*v.shoulder_rad[i]));
-    if (elbow_everywhere) table.columns[2].push_back(radToDeg(*v.elbow_rad[i]));
-  }
+  const CsvTable table = makeVideoAngleTable(v);
+  const bool elbow_everywhere = table.columns.size() == 3;
   writeCsvIfAsked(f.out, table);
   std::string warning;
   for (int i = 0; i < kMarkedSegmentCount; ++i)

@@ -11,7 +11,10 @@
 #include "exo/common/parse_number.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/population.hpp"
+#include "exo/torque/tables.hpp"
+#include "exo/widgets/population_panel.hpp"
 #include "output.hpp"
+#include "plot_flags.hpp"
 #include "preset_flags.hpp"
 #include "wearer_flags.hpp"
 
@@ -30,6 +33,7 @@ struct PopulationFlags {
   double tool_kg = 0.0;
   std::optional<double> fitted_height_m, fitted_mass_kg;
   OutputFlags out;
+  PlotFlags plot;
 };
 
 // LO,HI in per cent, each edge within its metadata (populationParams), LO <= HI.
@@ -47,7 +51,7 @@ std::pair<double, double> parseBand(const std::string& s) {
 }
 
 void runPopulation(const PopulationFlags& f) {
-  checkFiles(csvOutput(f.out), {{"--preset", f.preset.preset}}, f.out.json);
+  checkFiles(withPlotOutput(csvOutput(f.out), f.plot), {{"--preset", f.preset.preset}}, f.out.json);
   // The wearer the setting was fitted for (the motorised low level follows them, as in the
   // studio); the grid's table, and its sex when the grid has one.
   std::optional<Wearer> fitted;
@@ -74,17 +78,12 @@ void runPopulation(const PopulationFlags& f) {
   const torque::PopulationResult r =
       torque::calcPopulation(*c.mech, c.params, degToRad(f.task_deg), grid, lo, hi);
 
-  std::vector<double> h, m, sex, load, frac, inside;
-  for (const auto& cell : r.cells) {
-    h.push_back(cell.height_m);
-    m.push_back(cell.mass_kg);
-    sex.push_back(cell.sex == Sex::Male ? 0.0 : 1.0);
-    load.push_back(cell.load_Nm);
-    frac.push_back(cell.fraction);
-    inside.push_back(cell.inside ? 1.0 : 0.0);
+  writeCsvIfAsked(f.out, torque::makePopulationTable(r));
+  if (startPlot(f.plot)) {  // the "Who it fits" view's map, the fitted wearer circled
+    widgets::PopulationMap map;
+    map.setResult(&r, grid, fitted ? std::optional<WearerSpec>(fitted->spec) : std::nullopt);
+    writePlot(f.plot, map, f.out.json);
   }
-  writeCsvIfAsked(f.out, {{"height_m", "mass_kg", "female", "load_Nm", "assist_fraction", "inside"},
-                          {h, m, sex, load, frac, inside}});
   if (f.out.json) {
     nlohmann::json j;
     j["command"] = "population";
@@ -172,6 +171,7 @@ void registerPopulation(CLI::App& app) {
   addNumberOption(cmd, "--weight", flags.fitted_mass_kg, rangeOf(wp[1]),
                   "Body mass (kg) of the wearer the setting is fitted for");
   addOutputFlags(cmd, flags.out);
+  addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runPopulation(flags); });
 }
 

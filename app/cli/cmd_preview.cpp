@@ -19,8 +19,10 @@
 #include "exo/control/preview_setup.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/preset.hpp"
+#include "exo/widgets/controller_plots.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "plot_flags.hpp"
 #include "wearer_flags.hpp"
 
 namespace exo::cli {
@@ -41,6 +43,7 @@ struct PreviewFlags {
   double output_Hz = 50.0;
   bool list_params = false;
   OutputFlags out;
+  PlotFlags plot;
 };
 
 struct Setup {
@@ -188,63 +191,8 @@ nlohmann::json transitionJson(const Transition& t) {
           {"peak_current_A", t.peak_current_A}};
 }
 
-CsvTable seriesTable(const PreviewSeries& s) {
-  auto deg = [](const std::vector<double>& v) {
-    std::vector<double> o;
-    o.reserve(v.size());
-    for (double x : v) o.push_back(radToDeg(x));
-    return o;
-  };
-  auto mm = [](const std::vector<double>& v) {
-    std::vector<double> o;
-    o.reserve(v.size());
-    for (double x : v) o.push_back(x * 1e3);
-    return o;
-  };
-  return {{"time_s",
-           "arm_deg",
-           "switch_mode",
-           "mode",
-           "pata_deg",
-           "beta_deg",
-           "pata_captured",
-           "motor_target_rad",
-           "motor_actual_rad",
-           "motor_target_counts",
-           "motor_actual_counts",
-           "nut_target_mm",
-           "nut_travel_mm",
-           "spring_force_N",
-           "assist_torque_Nm",
-           "motor_current_A",
-           "motor_voltage_V",
-           "electrical_power_W",
-           "battery_power_W",
-           "battery_energy_J"},
-          {s.time_s,
-           deg(s.arm_rad),
-           s.switch_mode,
-           s.mode,
-           deg(s.pata_rad),
-           deg(s.beta_rad),
-           s.captured,
-           s.motor_target_rad,
-           s.motor_actual_rad,
-           s.motor_target_counts,
-           s.motor_actual_counts,
-           mm(s.nut_target_m),
-           mm(s.nut_travel_m),
-           s.spring_force_N,
-           s.assist_torque_Nm,
-           s.current_A,
-           s.voltage_V,
-           s.electrical_W,
-           s.battery_W,
-           s.battery_J}};
-}
-
 void runPreviewCommand(const PreviewFlags& f) {
-  checkFiles(csvOutput(f.out),
+  checkFiles(withPlotOutput(csvOutput(f.out), f.plot),
              {{"--trajectory", f.trajectory}, {"--script", f.script}, {"--preset", f.preset}},
              f.out.json);
   Setup s = makeSetup(f);
@@ -274,7 +222,12 @@ void runPreviewCommand(const PreviewFlags& f) {
   const PreviewResult& r = *outcome.result;
   const PaperComparison& c = outcome.paper;
   const Seed002Figures& fig = seed002Figures();
-  writeCsvIfAsked(f.out, seriesTable(r.series));
+  writeCsvIfAsked(f.out, makePreviewTable(r.series));
+  if (startPlot(f.plot)) {  // the controller view's four plots
+    widgets::ControllerPlots plots;
+    plots.draw(r);
+    writePlot(f.plot, plots, f.out.json);
+  }
   const DriveParams& d = s.in.drive;
   if (f.out.json) {
     nlohmann::json j;
@@ -461,6 +414,7 @@ void registerPreview(CLI::App& app) {
   cmd->add_flag("--list-params", flags.list_params,
                 "List every parameter with its value, range and source");
   addOutputFlags(cmd, flags.out);
+  addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runPreviewCommand(flags); });
 }
 

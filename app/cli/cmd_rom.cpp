@@ -19,8 +19,11 @@
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
 #include "exo/torque/bench_data.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/rom_plot.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "plot_flags.hpp"
 
 namespace exo::cli {
 namespace {
@@ -48,6 +51,7 @@ struct RomFlags {
   double zero_tol_Nm = 1e-6;
   bool csv_map = false;
   OutputFlags out;
+  PlotFlags plot;
 };
 
 // JSON key of a metadata entry in display units: "phi_rad" -> "phi_deg", "dv_m" -> "dv_mm".
@@ -103,7 +107,8 @@ std::string describe(RomCell c) {
 }
 
 void runRom(const RomFlags& f) {
-  checkFiles(csvOutput(f.out), {{"--torque-csv", f.torque_csv}}, f.out.json);
+  checkFiles(withPlotOutput(csvOutput(f.out), f.plot), {{"--torque-csv", f.torque_csv}},
+             f.out.json);
   std::vector<double> dv = toValues(RomDesign{});
   const auto& dm = romDesignParams();
   for (std::size_t i = 0; i < dm.size(); ++i)
@@ -153,13 +158,13 @@ void runRom(const RomFlags& f) {
       }
     writeCsvIfAsked(f.out, t);
   } else {
-    CsvTable t{{"theta_h_deg", "theta_s_max_deg"}, std::vector<std::vector<double>>(2)};
-    for (std::size_t ih = 0; ih < map.h_rad.size(); ++ih) {
-      if (!map.envelope_valid[ih]) continue;
-      t.columns[0].push_back(roundDeg(map.h_rad[ih]));
-      t.columns[1].push_back(roundDeg(map.envelope_s_rad[ih]));
-    }
-    writeCsvIfAsked(f.out, t);
+    writeCsvIfAsked(f.out, makeRomEnvelopeTable(map));
+  }
+  if (startPlot(f.plot)) {  // the range-of-motion view's plot
+    widgets::CurvePlot plot;
+    widgets::setupRomPlot(plot);
+    widgets::showRom(plot, map, safety);
+    writePlot(f.plot, plot, f.out.json);
   }
 
   if (f.out.json) {
@@ -336,6 +341,7 @@ void registerRom(CLI::App& app) {
   cmd->add_flag("--csv-map", flags.csv_map,
                 "With --csv: write every map pose instead of the envelope");
   addOutputFlags(cmd, flags.out);
+  addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runRom(flags); });
 }
 

@@ -120,9 +120,4 @@ inline nlohmann::json presetInputsJson(const PresetFlags& flags, const Configure
   return {{"preset", flags.preset}, {"mechanism", c.mech->id()}, {"sets", flags.sets}};
 }
 
-/// Rounds an angle in degrees so that grid values print as 11, not 10.999999999.
-inline double cleanDeg(double rad) {
-  return std::round(radToDeg(rad) * 1e9) / 1e9;
-}
-
 }  // namespace exo::cli

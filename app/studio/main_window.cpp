@@ -29,6 +29,7 @@
 #include "exo/widgets/file_problem.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/torque_plot.hpp"
@@ -64,6 +65,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90°"));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
+  new widgets::PlotExporter(plot_, [this] {
+    return widgets::torqueViewTable(doc_->loadResult(), doc_->mechanismResult());
+  });
   summary_ = new QLabel;
   summary_->setObjectName("summary");
   summary_->setTextFormat(Qt::RichText);
@@ -173,6 +177,14 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("&Export device configuration…"), this,
                   [this] { exporter_->exportInteractively(); });
+  auto* view_export = file->addMenu(tr("Export this &view"));  // each view's plot and its data
+  view_export->setObjectName("export_view_menu");
+  view_export->addAction(tr("Plot as PNG/SVG/PDF…"), this, [this] {
+    if (auto* e = widgets::PlotExporter::find(tabs_->currentWidget())) e->exportPlotInteractively();
+  });
+  view_export->addAction(tr("Data as CSV…"), this, [this] {
+    if (auto* e = widgets::PlotExporter::find(tabs_->currentWidget())) e->exportDataInteractively();
+  });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

@@ -14,3 +14,5 @@ add_dependencies(test_one_rule exostudio-cli)
 exo_add_qtest(test_studio_bad_input SOURCES test_studio_bad_input.cpp LIBS exo_studio)
 target_compile_definitions(test_studio_bad_input PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
 add_dependencies(test_studio_bad_input exostudio)
+# Issue 10: every view's plot and data exported, read back with each format's reader.
+exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)

@@ -5,20 +5,13 @@
 
 #include "exo/widgets/controller_panel.hpp"
 
-#include <QChart>
-#include <QFont>
-#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLegend>
-#include <QLegendMarker>
-#include <QLineSeries>
 #include <QScrollArea>
 #include <QTabWidget>
 #include <QThread>
 #include <QVBoxLayout>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -31,23 +24,16 @@
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
 #include "exo/torque/motorised.hpp"
+#include "exo/widgets/controller_plots.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
 
 using namespace exo::control;
 
 namespace {
-
-const QColor kBlue(0x1f, 0x77, 0xb4), kOrange(0xff, 0x7f, 0x0e), kGreen(0x2c, 0xa0, 0x2c),
-    kRed(0xd6, 0x27, 0x28), kPurple(0x94, 0x67, 0xbd), kGrey(0x7f, 0x7f, 0x7f);
-
-std::vector<double> scaled(const std::vector<double>& v, double k) {
-  std::vector<double> o(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) o[i] = k * v[i];
-  return o;
-}
 
 template <class T>
 T fromForm(const ParamForm* form, bool (*set)(T&, const std::string&, double)) {
@@ -72,28 +58,6 @@ QWidget* scrolled(QWidget* w) {
   area->setWidgetResizable(true);
   area->setFrameShape(QFrame::NoFrame);
   return area;
-}
-
-CurvePlot* makePlot(const char* name, const QString& title, const QString& y_title) {
-  auto* p = new CurvePlot;
-  p->setObjectName(name);
-  p->setMinimumSize(300, 220);
-  p->setAxes(title, QObject::tr("Time (s)"), 0.0, 1.0, y_title);
-  QFont small = p->chart()->legend()->font();
-  small.setPointSizeF(small.pointSizeF() * 0.85);
-  p->chart()->legend()->setFont(small);
-  p->axisX()->setTickType(QValueAxis::TicksDynamic);
-  p->axisX()->setTickAnchor(0.0);
-  return p;
-}
-
-// A time-axis tick interval of 1, 2 or 5 x 10^n giving at most about 5 labels over `range`.
-double niceInterval(double range) {
-  const double raw = std::max(range, 1e-6) / 5.0;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double k : {1.0, 2.0, 5.0})
-    if (k * mag >= raw) return k * mag;
-  return 10.0 * mag;
 }
 
 }  // namespace
@@ -149,20 +113,15 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
-  arm_plot_ = makePlot("controller_arm_plot", tr("Arm angle and captured PATA"), tr("Angle (deg)"));
-  nut_plot_ = makePlot("controller_nut_plot", tr("Nut travel: motor target and actual"),
-                       tr("Nut travel (mm)"));
-  torque_plot_ =
-      makePlot("controller_torque_plot", tr("Assist torque at the shoulder"), tr("Torque (N·m)"));
-  power_plot_ = makePlot("controller_power_plot", tr("Motor current and battery power"),
-                         tr("Current (A) / power (W)"));
-  plots_ = new QWidget;
-  auto* grid = new QGridLayout(plots_);
-  grid->setContentsMargins(0, 0, 0, 0);
-  grid->addWidget(arm_plot_, 0, 0);
-  grid->addWidget(nut_plot_, 0, 1);
-  grid->addWidget(torque_plot_, 1, 0);
-  grid->addWidget(power_plot_, 1, 1);
+  plots_ = new ControllerPlots;
+  arm_plot_ = plots_->armPlot();
+  nut_plot_ = plots_->nutPlot();
+  torque_plot_ = plots_->torquePlot();
+  power_plot_ = plots_->powerPlot();
+  new PlotExporter(plots_, [this]() -> std::optional<CsvTable> {
+    if (!shown_ || !shown_->result) return std::nullopt;
+    return makePreviewTable(shown_->result->series);
+  });
 
   auto* settings_box = new QGroupBox(tr("Controller of the motorised device"));
   settings_box_ = settings_box;
@@ -297,15 +256,7 @@ void ControllerPanel::onRunFinished() {
 }
 
 void ControllerPanel::clearPlots() {
-  arm_plot_->removeCurve("arm");
-  arm_plot_->removeCurve("pata");
-  nut_plot_->removeCurve("target");
-  nut_plot_->removeCurve("actual");
-  for (int i = 1; i <= 3; ++i) nut_plot_->removeCurve(QString("level%1").arg(i));
-  torque_plot_->removeCurve("assist");
-  torque_plot_->removeCurve("tau_d");
-  power_plot_->removeCurve("current");
-  power_plot_->removeCurve("power");
+  plots_->clearCurves();
 }
 
 void ControllerPanel::present(const ControllerOutcome& o) {
@@ -320,38 +271,7 @@ void ControllerPanel::present(const ControllerOutcome& o) {
     return;
   }
   const PreviewResult& r = *o.result;
-  const PreviewSeries& s = r.series;
-  const double t_end = s.time_s.empty() ? 1.0 : s.time_s.back();
-  for (CurvePlot* p : {arm_plot_, nut_plot_, torque_plot_, power_plot_}) {
-    p->axisX()->setRange(0.0, t_end);
-    p->axisX()->setTickInterval(niceInterval(t_end));
-  }
-  arm_plot_->setCurve("arm", tr("Arm"), s.time_s, scaled(s.arm_rad, 180.0 / kPi), QPen(kBlue, 1.5));
-  if (r.captured_pata_rad && r.capture_time_s)
-    arm_plot_->setCurve("pata", tr("PATA %1°").arg(radToDeg(*r.captured_pata_rad), 0, 'f', 1),
-                        {*r.capture_time_s, t_end},
-                        {radToDeg(*r.captured_pata_rad), radToDeg(*r.captured_pata_rad)},
-                        QPen(kRed, 2.0, Qt::DashLine));
-  else
-    arm_plot_->removeCurve("pata");
-  nut_plot_->setCurve("target", tr("Target"), s.time_s, scaled(s.nut_target_m, 1e3),
-                      QPen(kGrey, 2.0, Qt::DashLine));
-  nut_plot_->setCurve("actual", tr("Actual"), s.time_s, scaled(s.nut_travel_m, 1e3),
-                      QPen(kOrange, 1.5));
-  const ModeTravelTable& L = r.task_levels ? *r.task_levels : r.levels;
-  for (std::size_t i = 0; i < 3; ++i)
-    nut_plot_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels") : QString(),
-                        {0.0, t_end}, {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3},
-                        QPen(kGreen, 1.0, Qt::DotLine));
-  torque_plot_->setCurve("assist", tr("Assist"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
-  torque_plot_->setCurve("tau_d", tr("τd %1").arg(r.target_torque_Nm, 0, 'f', 2), {0.0, t_end},
-                         {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
-  power_plot_->setCurve("current", tr("Current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));
-  power_plot_->setCurve("power", tr("Battery (W)"), s.time_s, s.battery_W, QPen(kOrange, 1.5));
-  // Only the first level line carries a legend entry.
-  for (int i = 2; i <= 3; ++i)
-    if (auto* c = nut_plot_->curve(QString("level%1").arg(i)))
-      for (QLegendMarker* m : nut_plot_->chart()->legend()->markers(c)) m->setVisible(false);
+  plots_->draw(r);
   QString msg =
       tr("<p><b>%1</b> — seed 002's sequence: free mode; −1 with the arm raised and held (PATA "
          "capture); levels 1 → 2 → 3 → 1; −1 (reset); 0 (free).</p>")

@@ -28,6 +28,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/marker_setup_form.hpp"
 #include "exo/widgets/measure_image_view.hpp"
+#include "exo/widgets/plot_export.hpp"
 #include "measure_overlay.hpp"
 
 namespace exo::widgets {
@@ -123,6 +124,7 @@ MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   image_->setObjectName("measure_image");
   plot_ = new CurvePlot;
   plot_->setObjectName("measure_plot");
+  new PlotExporter(plot_, [this] { return angles_; });
   placeholder_ = new QLabel(
       tr("Open a side-view photo or video of the wearer with ArUco markers on the trunk, the "
          "upper arm and the forearm, each with its printed top toward the shoulder (print them "
@@ -191,6 +193,7 @@ QString MeasurePanel::message() const {
 
 void MeasurePanel::clearResults() {
   has_error_ = false;
+  angles_.reset();
   const QString none = tr("—");
   shoulder_->setText(tr("Shoulder flexion: %1").arg(none));
   elbow_->setText(tr("Elbow flexion: %1").arg(none));
@@ -312,6 +315,7 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
   file_label_->setText(
       tr("%1 — video, %2 frames at %3 fps").arg(path_).arg(n).arg(v.fps, 0, 'g', 4));
   stack_->setCurrentWidget(plot_);
+  angles_ = imaging::makeVideoAngleTable(v);
   const double t_end = n > 0 ? std::max(v.time_s.back(), 1.0) : 1.0;
   plot_->setAxes(tr("Joint angles over time"), tr("Time t (s)"), 0.0, std::ceil(t_end),
                  tr("Flexion (deg)"));

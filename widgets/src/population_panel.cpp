@@ -11,7 +11,9 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/tables.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
 
@@ -171,6 +173,10 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   form_ = new ParamForm(torque::populationParams());
   form_->setObjectName("population_form");
   map_ = new PopulationMap;
+  new PlotExporter(map_, [this]() -> std::optional<CsvTable> {
+    if (!result_) return std::nullopt;
+    return torque::makePopulationTable(*result_);
+  });
   summary_ = new QLabel;
   summary_->setObjectName("population_summary");
   summary_->setTextFormat(Qt::RichText);

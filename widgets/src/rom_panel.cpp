@@ -12,6 +12,8 @@
 #include "exo/torque/metrics.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/plot_export.hpp"
+#include "exo/widgets/rom_plot.hpp"
 
 namespace exo::widgets {
 
@@ -21,9 +23,8 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   plot_ = new CurvePlot;
   plot_->setObjectName("rom_plot");
   plot_->setMinimumSize(360, 300);
-  plot_->setAxes(tr("Simulated range of motion (area below the curve)"),
-                 tr("Horizontal flexion/extension θh (deg)"), -90.0, 90.0,
-                 tr("Highest sagittal flexion θs (deg)"));
+  setupRomPlot(*plot_);
+  new PlotExporter(plot_, [this] { return envelope_; });
   summary_ = new QLabel;
   summary_->setObjectName("rom_summary");
   summary_->setTextFormat(Qt::RichText);
@@ -60,24 +61,13 @@ void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges
   safety_ = safety;
   free_fraction_ = map.free_fraction;
   if (!error.empty()) {
-    plot_->removeCurve("envelope");
-    plot_->removeCurve("safety");
+    clearRom(*plot_);
+    envelope_.reset();
     updateSummary();
     return;
   }
-  std::vector<double> x, y;
-  for (std::size_t i = 0; i < map.h_rad.size(); ++i)
-    if (map.envelope_valid[i]) {
-      x.push_back(radToDeg(map.h_rad[i]));
-      y.push_back(radToDeg(map.envelope_s_rad[i]));
-    }
-  plot_->setCurve("envelope", tr("Simulated"), x, y, QPen(QColor(0x2c, 0xa0, 0x2c), 2.5));
-  const double sagittal_with = radToDeg(rom::measuredRomHitPose().rows.at(0).with_rad);
-  plot_->setCurve("measured", tr("Measured"), {-90.0, 90.0}, {sagittal_with, sagittal_with},
-                  QPen(Qt::darkGray, 1.5, Qt::DashLine));
-  const double limit_deg = radToDeg(safety.wearer_limit_rad);
-  plot_->setCurve("safety", tr("Safety limit"), {-90.0, 90.0}, {limit_deg, limit_deg},
-                  QPen(QColor(0xd6, 0x27, 0x28), 1.0, Qt::DotLine));
+  showRom(*plot_, map, safety);
+  envelope_ = rom::makeRomEnvelopeTable(map);
   updateSummary();
 }
 

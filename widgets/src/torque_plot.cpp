@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exo/common/units.hpp"
+#include "exo/torque/tables.hpp"
 
 namespace exo::widgets {
 namespace {
@@ -47,6 +48,15 @@ void showAssist(CurvePlot& plot, const project::MechanismResult& mech) {
                 QPen(kOrange, 2.5));
   plot.setMarker("pata", QObject::tr("PATA"), radToDeg(mech.metrics.peak.angle_rad),
                  mech.metrics.peak.torque_Nm, kOrange);
+}
+
+std::optional<CsvTable> torqueViewTable(const project::LoadResult& load,
+                                        const project::MechanismResult& mech) {
+  if (!load.error.empty() || load.torque_Nm.empty()) return std::nullopt;
+  if (!mech.error.empty() || mech.torque_Nm.size() != load.torque_Nm.size())
+    return makeLoadTable(load.theta_rad, load.torque_Nm);
+  const torque::Curve curve{mech.theta_rad, mech.torque_Nm, mech.energy_J, {}};
+  return torque::makeCurveTable(curve, &load.torque_Nm);
 }
 
 }  // namespace exo::widgets

@@ -1,11 +1,22 @@
 #include "exo/common/csv.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include "exo/common/atomic_file.hpp"
-#include "exo/common/format.hpp"
 
 namespace exo {
+namespace {
+// The shortest text that reads back as `v` (std::to_chars: locale-independent); "" for NaN.
+std::string cell(double v) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
 
 std::string formatCsv(const CsvTable& table) {
   if (table.header.size() != table.columns.size())
@@ -20,7 +31,7 @@ std::string formatCsv(const CsvTable& table) {
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       if (c) out += ',';
-      out += formatNumber(table.columns[c][r], 9);
+      out += cell(table.columns[c][r]);
     }
     out += '\n';
   }

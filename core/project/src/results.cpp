@@ -106,6 +106,7 @@ void Results::recomputeMechanism() {
     }
     mech_.metrics = torque::calcMetrics(*mech, values_);
     mech_.torque_Nm = curve.torque_Nm;
+    mech_.energy_J = curve.energy_J;
     mech_.theta_rad = plotGrid();
     // Two curves per parameter: only when the values themselves changed (a wearer edit changes
     // the motorised tau_low, and so the values, but not e.g. the pulley's).

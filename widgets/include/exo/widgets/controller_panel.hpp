@@ -32,6 +32,7 @@ class QThread;
 
 namespace exo::widgets {
 
+class ControllerPlots;
 class CurvePlot;
 class ParamForm;
 
@@ -111,7 +112,7 @@ class ControllerPanel : public QWidget {
   CurvePlot* nut_plot_;
   CurvePlot* torque_plot_;
   CurvePlot* power_plot_;
-  QWidget* plots_;
+  ControllerPlots* plots_;
   QWidget* settings_box_;
   QWidget* summary_area_;
   QLabel* message_;

@@ -93,6 +93,7 @@ class MeasurePanel : public QWidget {
   MeasureImageView* image_;
   CurvePlot* plot_;
   QAreaSeries* task_window_ = nullptr;
+  std::optional<CsvTable> angles_;  ///< the video's angles as `measure --csv` writes them
 };
 
 }  // namespace exo::widgets

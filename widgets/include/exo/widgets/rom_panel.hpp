@@ -14,6 +14,7 @@
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
 
+#include "exo/common/csv.hpp"
 #include "exo/rom/design.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
@@ -67,6 +68,7 @@ class RomPanel : public QWidget {
   QString torque_name_;
   std::vector<rom::ZeroTorqueZone> torque_zones_;
   bool torque_valid_ = false;
+  std::optional<CsvTable> envelope_;  ///< the plot's data as `rom --csv` writes it
 };
 
 }  // namespace exo::widgets

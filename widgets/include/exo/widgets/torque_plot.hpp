@@ -4,6 +4,9 @@
 // for the studio's torque view, the fitting report and `exostudio-cli curve --plot`, so the
 // three show the same plot.
 
+#include <optional>
+
+#include "exo/common/csv.hpp"
 #include "exo/project/results.hpp"
 #include "exo/widgets/curve_plot.hpp"
 
@@ -15,5 +18,11 @@ void showLoad(CurvePlot& plot, const project::LoadResult& load, double task_rad)
 
 /// Draws the assist curve and its PATA, or removes them when `mech` has no curve (an error).
 void showAssist(CurvePlot& plot, const project::MechanismResult& mech);
+
+/// The torque view's data as a table: `exostudio-cli curve --csv`'s columns with the wearer
+/// (torque::makeCurveTable), or `load --csv`'s when there is no valid generator; nullopt when the
+/// load is invalid too.
+std::optional<CsvTable> torqueViewTable(const project::LoadResult& load,
+                                        const project::MechanismResult& mech);
 
 }  // namespace exo::widgets

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/common/csv.hpp"
 #include "exo/common/param.hpp"
 
 namespace exo {
@@ -110,5 +111,9 @@ double calcTargetTorque(const Wearer& wearer, double fraction = 0.5);
 
 /// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
 std::vector<double> makeAngleGrid(double step_rad, double max_rad);
+
+/// The load curve as `exostudio-cli load --csv` writes it and the torque view exports it
+/// without a torque generator: angle_deg (cleanDeg), torque_Nm.
+CsvTable makeLoadTable(const std::vector<double>& theta_rad, const std::vector<double>& torque_Nm);
 
 }  // namespace exo

@@ -1,6 +1,8 @@
 #pragma once
 // Tables as CSV: a header row of column names (units in the names, e.g. "angle_deg"), then one
-// row per sample. Numbers are written with 9 significant digits, '.' as decimal point.
+// row per sample. Numbers are written in the shortest form that reads back as the same double
+// ('.' as decimal point), so a CSV round-trips to the core's numbers exactly; NaN is an empty
+// cell (undefined, as null in --json: docs/decisions.md D-PLOT-4).
 
 #include <string>
 #include <vector>

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/common/csv.hpp"
 #include "exo/control/arm_script.hpp"
 #include "exo/control/assist_model.hpp"
 #include "exo/control/drive.hpp"
@@ -114,5 +115,9 @@ struct PaperComparison {
       0.0;  ///< pack / (motors x mean_step_power_W), as the paper does (34 h)
 };
 PaperComparison comparePaper(const PreviewInputs& in, const PreviewResult& r);
+
+/// The series as `exostudio-cli preview --csv` writes it and the controller view exports it:
+/// one row per sample, angles in degrees, nut travel in mm, the rest SI (names carry units).
+CsvTable makePreviewTable(const PreviewSeries& series);
 
 }  // namespace exo::control

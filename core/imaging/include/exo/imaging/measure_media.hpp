@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/common/csv.hpp"
 #include "exo/imaging/frame_measurement.hpp"
 #include "exo/imaging/marker_setup.hpp"
 #include "exo/imaging/trajectory.hpp"
@@ -69,5 +70,10 @@ struct VideoMeasurement {
 /// (field "markers") naming what is missing when no frame shows the trunk and upper-arm
 /// markers together.
 VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& options);
+
+/// A video's angles as `exostudio-cli measure VIDEO --csv` writes them and the Measure view
+/// exports them: the frames with the shoulder measured, time_s, shoulder_deg, and elbow_deg
+/// only when every such frame has the elbow too.
+CsvTable makeVideoAngleTable(const VideoMeasurement& video);
 
 }  // namespace exo::imaging

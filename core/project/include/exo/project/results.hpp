@@ -56,6 +56,7 @@ struct LoadResult {
 struct MechanismResult {
   std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
   std::vector<double> torque_Nm;
+  std::vector<double> energy_J;  ///< stored spring energy on the same grid
   torque::Metrics metrics;
   std::optional<double> assist_at_pata;  ///< tau / tau_load at the PATA (fraction)
   std::vector<torque::Sensitivity> sensitivities;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "exo/common/csv.hpp"
 #include "exo/common/units.hpp"
 #include "exo/rom/coupling.hpp"
 
@@ -55,5 +56,9 @@ RomMap calcRomMap(const RomDesign& design, const ExoJointLimits& limits, const R
 /// grid size (for recomputing while a design slider moves).
 void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid,
                     RomMap& out);
+
+/// The envelope as `exostudio-cli rom --csv` writes it and the ROM view exports it:
+/// theta_h_deg, theta_s_max_deg (degrees rounded to 1e-6), the columns with a free pose only.
+CsvTable makeRomEnvelopeTable(const RomMap& map);
 
 }  // namespace exo::rom

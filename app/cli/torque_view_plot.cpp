@@ -1,0 +1,34 @@
+#include "torque_view_plot.hpp"
+
+#include "exo/common/check.hpp"
+#include "exo/project/results.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/torque_plot.hpp"
+
+namespace exo::cli {
+
+void plotTorqueView(const PlotFlags& flags, const WearerSpec& wearer, const LoadCase& task,
+                    const Configured* device, bool json) {
+  config::Project project;
+  project.wearer = wearer;
+  project.task = task;
+  std::vector<torque::Preset> presets;
+  if (device) {
+    presets.push_back(device->preset);
+    config::ProjectMechanism m{device->mech->id(), device->preset.name, {}};
+    const auto& metas = device->mech->params();
+    for (std::size_t i = 0; i < metas.size(); ++i) m.params[metas[i].key] = device->params[i];
+    project.mechanism = m;
+  }
+  project::Results results(&presets);
+  results.update(project);
+  if (!results.load().error.empty()) throw InputError("wearer", results.load().error);
+  if (device && !results.mechanism().error.empty())
+    throw InputError("params", results.mechanism().error);
+  widgets::CurvePlot plot;
+  widgets::showLoad(plot, results.load(), task.task_angle_rad);
+  widgets::showAssist(plot, results.mechanism());
+  writePlot(flags, plot, json);
+}
+
+}  // namespace exo::cli
