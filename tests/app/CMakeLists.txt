@@ -18,3 +18,5 @@ add_dependencies(test_studio_bad_input exostudio)
 exo_add_qtest(test_fit_page SOURCES test_fit_page.cpp LIBS exo_studio exo::test_support)
 target_compile_definitions(test_fit_page PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
 add_dependencies(test_fit_page exostudio-cli)
+# Issue 10: every view's plot and data exported, read back with each format's reader.
+exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)

@@ -18,6 +18,7 @@
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/torque_plot.hpp"
 #include "fit_text_html.hpp"
 
@@ -91,6 +92,11 @@ FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
   plot_ = new CurvePlot;
   plot_->setObjectName("fit_plot");
   plot_->setMinimumHeight(250);
+  // The torque view's export (the compare view's three curves have no one table: nothing).
+  new PlotExporter(plot_, [this]() -> std::optional<CsvTable> {
+    if (fits_.size() != 1 || !fits_[0].refusal.empty()) return std::nullopt;
+    return torqueViewTable(fits_[0].load, fits_[0].assist);
+  });
   assist_ = textLabel("fit_assist");
   summary_ = textLabel("fit_summary");
   warnings_ = textLabel("fit_warnings");

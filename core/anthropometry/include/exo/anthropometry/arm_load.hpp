@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/common/csv.hpp"
 #include "exo/common/param.hpp"
 
 namespace exo {
@@ -126,5 +127,9 @@ double calcAssistTarget(const Wearer& wearer, const AssistTarget& target);
 
 /// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
 std::vector<double> makeAngleGrid(double step_rad, double max_rad);
+
+/// The load curve as `exostudio-cli load --csv` writes it and the torque view exports it
+/// without a torque generator: angle_deg (cleanDeg), torque_Nm.
+CsvTable makeLoadTable(const std::vector<double>& theta_rad, const std::vector<double>& torque_Nm);
 
 }  // namespace exo
