@@ -67,7 +67,8 @@ TEST(CliCurve, TextAndCsv) {
   EXPECT_NE(r.out.find("Peak torque 9.8"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("alpha_0"), std::string::npos);
   const std::string csv = exo::readFile(path);
-  EXPECT_EQ(csv.rfind("angle_deg,torque_Nm,energy_J,load_Nm\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("angle_deg,torque_Nm,energy_J,load_Nm,assist_fraction\n", 0),
+            0u);  // D-PLOT-3
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 181);
   std::filesystem::remove_all(dir);
 }
