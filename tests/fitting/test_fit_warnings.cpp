@@ -89,6 +89,17 @@ TEST(FitWarnings, ATaskAboveTheSafetyLimitIsRefusedForTheRopeDevices) {
   EXPECT_TRUE(fitDevice(rq, preset("pulley_hit_pose")).refusal.empty());
 }
 
+TEST(FitWarnings, ATaskBeyondTheArmsReachInTheDeviceIsNamed) {
+  // The default shoulder structure lets the arm up to 168.9 deg (its clearance ends it, below
+  // the 173.6 deg the safety limit allows): a 170 deg task is out of reach; 165 deg is not.
+  const DeviceFit f = fitDevice(request(1.75, 70.0, 170.0), preset("spring_cam"));
+  const FitWarning* w = find(f, "task_beyond_rom");
+  ASSERT_NE(w, nullptr) << codes(f);
+  EXPECT_NE(w->text.find("168.9°"), std::string::npos) << w->text;
+  EXPECT_EQ(find(fitDevice(request(1.75, 70.0, 165.0), preset("spring_cam")), "task_beyond_rom"),
+            nullptr);
+}
+
 TEST(FitWarnings, ATaskOutOfTheRailsReachLeavesBetaAtItsEnd) {
   // HIT-POSE's PATA reaches about 90-150 deg (seed 001): 60 deg is below it.
   const DeviceFit f = fitDevice(request(1.75, 70.0, 60.0), preset("pulley_hit_pose"));

@@ -120,6 +120,15 @@ void addWarnings(const FitRequest& rq, DeviceFit& f) {
                                 ", the device gives no torque (" + deg(z.from_rad) + " to " +
                                 deg(z.to_rad) + ").",
                             false});
+  // The arm's own reach in the exoskeleton (the ROM view's figure, the safety limit included).
+  if (f.rom.valid && rq.task_rad > f.safety.sagittal_max_within_rad)
+    f.warnings.push_back({"task_beyond_rom",
+                          "The task angle, " + deg(rq.task_rad) +
+                              ", is beyond the arm's reach in the device (up to " +
+                              deg(f.safety.sagittal_max_within_rad, 1) +
+                              "): the wearer cannot "
+                              "raise the arm that far with it on.",
+                          false});
   addTooMuch(rq, f);
   if (f.assist_fraction && *f.assist_fraction > kHigh && *f.assist_fraction <= kTooMuch)
     f.warnings.push_back({"assist_high",
