@@ -4,12 +4,14 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QChart>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLegend>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScreen>
@@ -56,6 +58,8 @@ QScrollArea* scrolled(QWidget* w, bool dock = false) {
   return area;
 }
 
+constexpr int kGhosts = 4;  ///< earlier shapes the torque plot keeps of a curve
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -67,6 +71,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90°"));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
+  plot_->setObjectName("torque_plot");
+  plot_->setInteractive(true);  // readout, zoom and pan (D-LIVE-2, D-LIVE-3)
+  plot_->setReadout(widgets::torqueReadout(*plot_));
+  plot_->setGhosts("assist", kGhosts);       // the last shapes, fading (D-LIVE-1)
+  plot_->setGhosts("load", kGhosts, false);  // one legend entry for the ghosts is enough
+  // Up to a dozen entries (the motorised levels): a column beside the plot keeps every name
+  // whole, where a row under it elided them all.
+  plot_->chart()->legend()->setAlignment(Qt::AlignRight);
   new widgets::PlotExporter(plot_, [this] {
     return widgets::torqueViewTable(doc_->loadResult(), doc_->mechanismResult());
   });
@@ -126,6 +138,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     next.task = panel_->loadCase();  // the shown fields over the project's task: nothing else lost
     doc_->edit(next, label);
   });
+  connect(mech_panel_, &widgets::MechanismPanel::dragStarted, doc_, &StudioDocument::beginGesture);
+  connect(mech_panel_, &widgets::MechanismPanel::dragFinished, doc_, &StudioDocument::endGesture);
   connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
     if (mech_panel_->presets().empty()) return;
     doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
@@ -296,11 +310,20 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::showMechanism() {
   const MechanismResult& m = doc_->mechanismResult();
+  // Ghosts compare shapes of one device: another preset (or project) starts afresh.
+  const torque::Preset* shown = doc_->currentPreset();
+  const QString device = shown ? QString::fromStdString(shown->name) : QString();
+  const bool new_device = device != ghosts_of_;
+  ghosts_of_ = device;
+  auto draw = [&] {
+    widgets::showAssist(*plot_, m);
+    if (new_device) plot_->clearGhosts();  // after drawing: no ghost of the other device
+  };
   if (const torque::Preset* preset = doc_->currentPreset())
     mech_panel_->select(preset->name, doc_->mechanismValues());
   mech_panel_->setMessage(QString::fromStdString(m.error));
   if (!m.error.empty() || m.torque_Nm.empty()) {
-    widgets::showAssist(*plot_, m);
+    draw();
     rom_panel_->setTorqueLimits({}, {}, false);
     population_panel_->setInputs(doc_->wearer(), doc_->loadCase(), {}, {}, {});
     mech_panel_->setSensitivities({});
@@ -315,7 +338,7 @@ void MainWindow::showMechanism() {
   rom_panel_->setTorqueLimits(
       preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
       doc_->torqueLimits(), true);
-  widgets::showAssist(*plot_, m);
+  draw();
 }
 
 QString MainWindow::summaryHtml() const {

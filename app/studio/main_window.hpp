@@ -88,6 +88,7 @@ class MainWindow : public QMainWindow {
                                  ///< document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
+  QString ghosts_of_;  ///< the preset whose earlier shapes the plot's ghosts are
   QLabel* summary_;
 };
 

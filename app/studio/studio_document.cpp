@@ -12,18 +12,23 @@ namespace exo::studio {
 namespace {
 
 // One undoable change of the project. Consecutive edits of the same field (same `what`) merge
-// into one step, so holding an arrow key on a spin box undoes in one go.
+// into one step, so holding an arrow key on a spin box undoes in one go; the edits of one
+// gesture (a slider's drag) merge with each other and with nothing else.
 class EditCommand : public QUndoCommand {
  public:
   EditCommand(StudioDocument* doc, config::Project before, config::Project after,
-              const QString& what)
-      : doc_(doc), before_(std::move(before)), after_(std::move(after)), what_(what) {
+              const QString& what, int gesture)
+      : doc_(doc),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        what_(what),
+        gesture_(gesture) {
     setText(what);
   }
   int id() const override { return 1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = static_cast<const EditCommand*>(other);
-    if (o->what_ != what_) return false;
+    if (o->gesture_ != gesture_ || (gesture_ == 0 && o->what_ != what_)) return false;
     after_ = o->after_;
     return true;
   }
@@ -34,6 +39,7 @@ class EditCommand : public QUndoCommand {
   StudioDocument* doc_;
   config::Project before_, after_;
   QString what_;
+  int gesture_;  ///< 0: not part of a gesture
 };
 
 }  // namespace
@@ -54,7 +60,15 @@ StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUn
 
 void StudioDocument::edit(const config::Project& next, const QString& what) {
   if (next == project_) return;
-  undo_->push(new EditCommand(this, project_, next, what));  // push() calls redo()
+  undo_->push(new EditCommand(this, project_, next, what, gesture_));  // push() calls redo()
+}
+
+void StudioDocument::beginGesture() {
+  gesture_ = ++last_gesture_;
+}
+
+void StudioDocument::endGesture() {
+  gesture_ = 0;
 }
 
 void StudioDocument::setProject(const config::Project& project) {

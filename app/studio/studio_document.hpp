@@ -55,8 +55,13 @@ class StudioDocument : public QObject {
   config::Project defaultProject() const;
   QUndoStack* undoStack() const { return undo_; }
 
-  /// A user's edit: becomes one undoable step (consecutive edits of the same field merge).
+  /// A user's edit: becomes one undoable step (consecutive edits of the same field merge, as
+  /// holding a spin box's arrow does; inside a gesture every edit merges into one step).
   void edit(const config::Project& next, const QString& what);
+  /// A drag of a slider begins and ends: the edits in between are one undo step, and the step
+  /// does not merge with edits before or after it (D-LIVE-1).
+  void beginGesture();
+  void endGesture();
 
   /// Replaces the project without an undo step (used by undo/redo and by open()).
   void setProject(const config::Project& project);
@@ -87,6 +92,8 @@ class StudioDocument : public QObject {
   QUndoStack* undo_;
   QString file_path_;
   QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
+  int gesture_ = 0;            ///< the current gesture's id, 0 outside a gesture
+  int last_gesture_ = 0;
 };
 
 }  // namespace exo::studio

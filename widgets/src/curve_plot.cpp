@@ -1,11 +1,14 @@
 #include "exo/widgets/curve_plot.hpp"
 
 #include <QChart>
+#include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace exo::widgets {
 
@@ -15,6 +18,10 @@ CurvePlot::CurvePlot(QWidget* parent) : QChartView(new QChart, parent) {
   QChart* chart = this->chart();
   chart->setTitle(tr("Shoulder torque"));
   chart->legend()->setAlignment(Qt::AlignBottom);
+  // Each legend entry is drawn as its series is: a line with its pen (solid, dashed, dotted), a
+  // marker with its shape, so curves and points of one colour stay apart (D-LIVE-4).
+  chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
+  cursor_x_ = std::numeric_limits<double>::quiet_NaN();
   axis_x_ = new QValueAxis;
   axis_x_->setTitleText(tr("Shoulder flexion θ (deg)"));
   axis_x_->setRange(0.0, 180.0);
@@ -42,17 +49,69 @@ void CurvePlot::setCurve(const QString& id, const QString& label, const std::vec
     curves_.insert(id, s);
   }
   s->setName(label);
-  s->setPen(pen);
   QList<QPointF> points;
   const std::size_t n = std::min(x_deg.size(), y_Nm.size());
   points.reserve(static_cast<qsizetype>(n));
   for (std::size_t i = 0; i < n; ++i) points.append(QPointF(x_deg[i], y_Nm[i]));
+  // A ghost only of a shape that really changed (a wearer edit re-sends the same assist).
+  if (ghosts_.value(id).count > 0 && s->count() > 0 && s->points() != points) pushGhost(id, *s);
+  s->setPen(pen);
   s->replace(points);  // one signal, not one per point
   rescaleY();
+  placeReadout();
+}
+
+void CurvePlot::setGhosts(const QString& id, int count, bool in_legend) {
+  Ghosts& g = ghosts_[id];
+  g.count = std::max(0, count);
+  g.in_legend = in_legend;
+  while (g.series.size() > g.count) {
+    QLineSeries* old = g.series.takeLast();
+    chart()->removeSeries(old);
+    delete old;
+  }
+  if (g.count == 0) ghosts_.remove(id);
+}
+
+void CurvePlot::clearGhosts() {
+  for (Ghosts& g : ghosts_) {
+    for (QLineSeries* s : g.series) {
+      chart()->removeSeries(s);
+      delete s;
+    }
+    g.series.clear();
+  }
+}
+
+void CurvePlot::pushGhost(const QString& id, const QLineSeries& now) {
+  if (now.count() == 0) return;
+  Ghosts& g = ghosts_[id];
+  auto* ghost = new QLineSeries;
+  ghost->setObjectName(id + "_ghost");
+  chart()->addSeries(ghost);
+  ghost->attachAxis(axis_x_);
+  ghost->attachAxis(axis_y_);
+  ghost->replace(now.points());
+  g.series.prepend(ghost);
+  while (g.series.size() > g.count) {
+    QLineSeries* old = g.series.takeLast();
+    chart()->removeSeries(old);
+    delete old;
+  }
+  // Newest darkest; the legend has one entry for all of them (the newest).
+  const QPen base = now.pen();
+  for (qsizetype i = 0; i < g.series.size(); ++i) {
+    QColor c = base.color();
+    c.setAlphaF(static_cast<float>(0.45 * (1.0 - static_cast<double>(i) / g.count)));
+    g.series[i]->setPen(QPen(c, std::max(1.0, base.widthF() * 0.6)));
+    const bool entry = i == 0 && g.in_legend;
+    g.series[i]->setName(entry ? tr("%1, last %2 states").arg(now.name()).arg(g.count) : QString());
+    for (QLegendMarker* m : chart()->legend()->markers(g.series[i])) m->setVisible(entry);
+  }
 }
 
 void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
-                          const QColor& color) {
+                          const QColor& color, QScatterSeries::MarkerShape shape) {
   QScatterSeries* s = markers_.value(id, nullptr);
   if (!s) {
     s = new QScatterSeries;
@@ -64,6 +123,7 @@ void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg,
     markers_.insert(id, s);
   }
   s->setName(label);
+  s->setMarkerShape(shape);
   s->setColor(color);
   s->setBorderColor(color.darker());
   s->replace(QList<QPointF>{QPointF(x_deg, y_Nm)});
@@ -79,6 +139,13 @@ void CurvePlot::removeCurve(const QString& id) {
     chart()->removeSeries(m);
     delete m;
   }
+  if (ghosts_.contains(id)) {
+    for (QLineSeries* g : ghosts_[id].series) {
+      chart()->removeSeries(g);
+      delete g;
+    }
+    ghosts_[id].series.clear();
+  }
   rescaleY();
 }
 
@@ -86,7 +153,9 @@ void CurvePlot::setAxes(const QString& title, const QString& x_title, double x_m
                         const QString& y_title) {
   chart()->setTitle(title);
   axis_x_->setTitleText(x_title);
-  axis_x_->setRange(x_min, x_max);
+  x_min_ = x_min;
+  x_max_ = x_max;
+  if (!zoomed_) axis_x_->setRange(x_min, x_max);
   axis_y_->setTitleText(y_title);
 }
 
@@ -98,6 +167,7 @@ QScatterSeries* CurvePlot::marker(const QString& id) const {
 }
 
 void CurvePlot::rescaleY() {
+  if (zoomed_) return;  // the user's zoom stays while curves change
   double lo = 0.0, hi = 1.0;
   auto widen = [&](const QList<QPointF>& pts) {
     for (const QPointF& p : pts) {

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -185,7 +186,7 @@ void MechanismPanel::setMessage(const QString& text) {
 
 void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
   delete form_;
-  form_ = new ParamForm(mechanism_->params());
+  form_ = new ParamForm(mechanism_->params(), nullptr, ParamForm::Sliders::Under);
   form_->setObjectName("mechanism_form");
   form_->setValues(values);
   form_holder_->addWidget(form_);
@@ -194,11 +195,14 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
       e->setReadOnly(true);
       e->setButtonSymbols(QAbstractSpinBox::NoButtons);
       e->setToolTip(derived_why_);
+      if (QSlider* slider = form_->slider(key)) slider->setEnabled(false);
     }
   task_row_->setVisible(form_->editor("beta") != nullptr);
   description_->setText(QString::fromStdString(preset().title));
   description_->setToolTip(
       QString::fromStdString(preset().description + "\n\nSource: " + preset().source));
+  connect(form_, &ParamForm::dragStarted, this, &MechanismPanel::dragStarted);
+  connect(form_, &ParamForm::dragFinished, this, &MechanismPanel::dragFinished);
   connect(form_, &ParamForm::changed, this, [this](int index) {
     emit changed(tr("Change %1")
                      .arg(QString::fromStdString(

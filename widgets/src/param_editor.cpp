@@ -216,11 +216,12 @@ void ParamEditor::showRefusal(bool refused) {
   lineEdit()->setPalette(red);
 }
 
-void addParamRow(QFormLayout* form, QWidget* label, ParamEditor* editor) {
+void addParamRow(QFormLayout* form, QWidget* label, ParamEditor* editor, QWidget* below) {
   auto* column = new QVBoxLayout;
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(2);
   column->addWidget(editor);
+  if (below) column->addWidget(below);
   column->addWidget(editor->messageLabel());
   form->addRow(label, column);
 }

@@ -13,6 +13,36 @@ const std::vector<double>& plotGrid() {
   static const std::vector<double> grid = makeAngleGrid(degToRad(0.5), kPi);
   return grid;
 }
+// Each level's curve; the chosen level's is the curve already computed.
+std::vector<LevelCurve> calcLevelCurves(const torque::Mechanism& mech,
+                                        const torque::ParamValues& values,
+                                        const torque::Curve& chosen) {
+  std::vector<LevelCurve> out;
+  const auto& metas = mech.params();
+  const ParamMeta* meta = findParam(metas, "level");
+  if (!meta) return out;
+  const auto index = static_cast<std::size_t>(meta - metas.data());
+  for (int level = static_cast<int>(meta->min_value); level <= static_cast<int>(meta->max_value);
+       ++level) {
+    LevelCurve lc;
+    lc.level = level;
+    lc.chosen = static_cast<double>(level) == values[index];
+    if (lc.chosen) {
+      lc.torque_Nm = chosen.torque_Nm;
+    } else {
+      torque::ParamValues v = values;
+      v[index] = level;
+      const torque::Curve c = mech.calcCurve(v, plotGrid());  // an invalid set says why
+      if (c.valid())
+        lc.torque_Nm = c.torque_Nm;
+      else
+        lc.error = c.invalid_reason;
+    }
+    out.push_back(std::move(lc));
+  }
+  return out;
+}
+
 }  // namespace
 
 torque::ParamValues mechanismValuesOf(const config::Project& project,
@@ -112,6 +142,7 @@ void Results::recomputeMechanism() {
     mech_.torque_Nm = curve.torque_Nm;
     mech_.energy_J = curve.energy_J;
     mech_.theta_rad = plotGrid();
+    mech_.levels = calcLevelCurves(*mech, values_, curve);
     // Two curves per parameter: only when the values themselves changed (a wearer edit changes
     // the motorised tau_low, and so the values, but not e.g. the pulley's).
     if (options_.sensitivities &&

@@ -54,6 +54,9 @@ class MechanismPanel : public QWidget {
  signals:
   /// The preset or any value changed (once per real change); `what` names it for undo.
   void changed(const QString& what);
+  /// A parameter's slider is being dragged (the changes in between are one gesture).
+  void dragStarted();
+  void dragFinished();
 
  private:
   void rebuildForm(const torque::ParamValues& values);

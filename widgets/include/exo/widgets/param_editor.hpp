@@ -74,8 +74,9 @@ class ParamEditor : public QDoubleSpinBox {
   QPalette good_palette_;  ///< the line edit's own palette (refused text is drawn red)
 };
 
-/// Adds a row to `form`: `label`, then `editor` with its message line under it.
+/// Adds a row to `form`: `label`, then `editor` with `below` (a slider, optional) and its
+/// message line under it.
 void addParamRow(QFormLayout* form, const QString& label, ParamEditor* editor);
-void addParamRow(QFormLayout* form, QWidget* label, ParamEditor* editor);
+void addParamRow(QFormLayout* form, QWidget* label, ParamEditor* editor, QWidget* below = nullptr);
 
 }  // namespace exo::widgets

@@ -4,6 +4,7 @@
 // for the studio's torque view, the fitting report and `exostudio-cli curve --plot`, so the
 // three show the same plot.
 
+#include <functional>
 #include <optional>
 
 #include "exo/common/csv.hpp"
@@ -16,8 +17,14 @@ namespace exo::widgets {
 /// flexion the task is held at). Leaves the plot as it was when `load.error` is set.
 void showLoad(CurvePlot& plot, const project::LoadResult& load, double task_rad);
 
-/// Draws the assist curve and its PATA, or removes them when `mech` has no curve (an error).
+/// Draws the assist curve and its PATA, or removes them when `mech` has no curve (an error). A
+/// mechanism with levels (the motorised device) also shows every other level and the free mode
+/// as thinner curves ("level_0" ... ), the chosen level being the thick "assist" curve.
 void showAssist(CurvePlot& plot, const project::MechanismResult& mech);
+
+/// The torque view's readout at x degrees: the angle, the load, the assist and the assist as a
+/// per cent of the load, read off the plot's own curves.
+std::function<QString(double)> torqueReadout(const CurvePlot& plot);
 
 /// The torque view's data as a table: `exostudio-cli curve --csv`'s columns with the wearer
 /// (torque::makeCurveTable), or `load --csv`'s when there is no valid generator; nullopt when the

@@ -53,6 +53,15 @@ struct LoadResult {
 
 /// The chosen generator's curve and metrics against the wearer's load. When `error` is set the
 /// parameter set is invalid (the reason) and nothing else is filled.
+/// One assistance level's curve of a mechanism with a "level" parameter (the motorised device:
+/// 0 free mode, 1-3), on the result's grid. Empty torque: that level's set is invalid (`error`).
+struct LevelCurve {
+  int level = 0;
+  bool chosen = false;  ///< the project's level: the same curve as MechanismResult::torque_Nm
+  std::vector<double> torque_Nm;
+  std::string error;
+};
+
 struct MechanismResult {
   std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
   std::vector<double> torque_Nm;
@@ -60,6 +69,10 @@ struct MechanismResult {
   torque::Metrics metrics;
   std::optional<double> assist_at_pata;  ///< tau / tau_load at the PATA (fraction)
   std::vector<torque::Sensitivity> sensitivities;
+  /// Every level from the "level" parameter's minimum to its maximum, the other values as set
+  /// (the torque view draws them all, the chosen one highlighted); empty for a mechanism without
+  /// levels.
+  std::vector<LevelCurve> levels;
   std::string error;
 };
 
