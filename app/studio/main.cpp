@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!measure.empty() &&
-      !window.measurePanel()->openMedia(QString::fromLocal8Bit(measure.c_str())))
+      !window.measurePanel()->measureNow(QString::fromLocal8Bit(measure.c_str())))
     std::fprintf(stderr, "error: %s\n", window.measurePanel()->message().toStdString().c_str());
   // Waits for the controller view's run (a worker thread) so its plots are in the picture.
   std::function<void()> shoot = [&] {

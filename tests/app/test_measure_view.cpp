@@ -17,10 +17,16 @@
 #include <QValueAxis>
 #include <cmath>
 
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+
 #include "exo/common/units.hpp"
 #include "exo/imaging/synthetic_view.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/marker_setup_form.hpp"
 #include "exo/widgets/measure_image_view.hpp"
 #include "exo/widgets/measure_panel.hpp"
@@ -82,7 +88,7 @@ class TestMeasureView : public QObject {
       scene.setup.facing = c.facing;
       const QString path = writePhoto(dir, "p.png", scene, c.shoulder, c.elbow);
       panel.setupForm()->facingBox()->setCurrentIndex(c.facing == Facing::Right ? 0 : 1);
-      QVERIFY2(panel.openMedia(path), qPrintable(panel.message()));
+      QVERIFY2(panel.measureNow(path), qPrintable(panel.message()));
       // Issue 4: within 1 deg on clean images (the label rounds to 0.1 deg).
       QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") -
                        c.shoulder) < 1.0);
@@ -125,6 +131,45 @@ class TestMeasureView : public QObject {
     }
   }
 
+  void cancelStopsALongVideoMeasurementWithinAFrame() {
+    // The demo clip at the demo scene's size (6 s, 151 frames of 1280 x 960): about 2.5 s of
+    // work, which the view does on a worker thread while the UI stays live.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("long.avi");
+    const double fps = 25.0;
+    const auto motion = makeDemoMotion(fps, degToRad(160.0), degToRad(95.0));
+    writeSyntheticVideo(path.toStdString(), SyntheticScene{}, motion, fps);
+    MeasurePanel panel;
+    panel.resize(1200, 800);
+    panel.show();
+    QSignalSpy measured(&panel, &MeasurePanel::measured);
+    QVERIFY(panel.openMedia(path));
+    QVERIFY(panel.busy());
+    QVERIFY(panel.task()->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(panel.task()->fraction() > 0.1, 60000);
+    QVERIFY(measured.isEmpty());  // the event loop ran while the worker measured
+    // Cancel: the worker stops at its next frame; nothing of the clip lands in the view.
+    const double at_click = panel.task()->fraction();
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(panel.task()->cancelButton(), Qt::LeftButton);
+    QVERIFY(measured.wait(30000));
+    const qint64 took_ms = clock.elapsed();
+    const double frames_after =
+        (panel.task()->fraction() - at_click) * static_cast<double>(motion.size());
+    qInfo("Cancel: the worker stopped after %.1f more frames, %lld ms after the click",
+          frames_after, static_cast<long long>(took_ms));
+    QVERIFY2(frames_after <= 1.0 + 1e-9, qPrintable(QString::number(frames_after)));
+    QVERIFY(!panel.busy());
+    QVERIFY(!panel.task()->isVisible());
+    QVERIFY(!panel.plot()->curve("shoulder"));
+    QVERIFY(!panel.taskAngle());
+    QVERIFY2(panel.message().contains("cancelled"), qPrintable(panel.message()));
+    // And the same file measures in full when asked again.
+    QVERIFY2(panel.measureNow(path), qPrintable(panel.message()));
+    QCOMPARE(panel.plot()->curve("shoulder")->count(), static_cast<int>(motion.size()));
+  }
+
   void aVideoGivesTheTrajectoryItsMaximumAndTheHeldTaskAngle() {
     QTemporaryDir dir;
     const QString path = dir.filePath("motion.avi");
@@ -134,7 +179,7 @@ class TestMeasureView : public QObject {
     MeasurePanel panel;
     panel.resize(1200, 800);
     panel.show();
-    QVERIFY2(panel.openMedia(path), qPrintable(panel.message()));
+    QVERIFY2(panel.measureNow(path), qPrintable(panel.message()));
     const QLineSeries* shoulder = panel.plot()->curve("shoulder");
     QVERIFY(shoulder);
     QCOMPARE(shoulder->count(), static_cast<int>(motion.size()));  // 6 s at 25 fps, every frame
@@ -187,7 +232,7 @@ class TestMeasureView : public QObject {
     MeasurePanel panel;
     panel.resize(1200, 800);
     panel.show();
-    QVERIFY(panel.openMedia(writePhoto(dir, "good.png", smallScene(), 120.0, 20.0)));
+    QVERIFY(panel.measureNow(writePhoto(dir, "good.png", smallScene(), 120.0, 20.0)));
     QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - 120.0) <
             1.0);
 
@@ -196,7 +241,7 @@ class TestMeasureView : public QObject {
     blank.fill(QColor(200, 200, 200));
     const QString empty = dir.filePath("empty.png");
     QVERIFY(blank.save(empty));
-    QVERIFY(!panel.openMedia(empty));
+    QVERIFY(!panel.measureNow(empty));
     QVERIFY(panel.hasError());
     QVERIFY2(panel.message().contains("not found"), qPrintable(panel.message()));
     QVERIFY(panel.message().contains("no marker of the setup"));
@@ -214,26 +259,27 @@ class TestMeasureView : public QObject {
       QVERIFY(f.open(QIODevice::WriteOnly));
       f.write("this is not an image");
     }
-    QVERIFY(panel.openMedia(writePhoto(dir, "good.png", smallScene(), 120.0, 20.0)));
-    QVERIFY(!panel.openMedia(junk));
+    QVERIFY(panel.measureNow(writePhoto(dir, "good.png", smallScene(), 120.0, 20.0)));
+    QVERIFY(!panel.measureNow(junk));
     QVERIFY2(panel.message().contains("junk.png"), qPrintable(panel.message()));
     QVERIFY(panel.imageView()->image().isNull());
     QVERIFY(std::isnan(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion")));
     QVERIFY(!panel.pickButton()->isEnabled());
-    QVERIFY(!panel.openMedia(dir.filePath("missing.png")));
+    QVERIFY(!panel.measureNow(dir.filePath("missing.png")));
     QVERIFY(!panel.message().isEmpty());
 
     // One marker missing (the forearm wears id 7): the shoulder is measured, the elbow is not,
     // and the message names the marker; setting the forearm id to 7 measures both.
     SyntheticScene other = smallScene();
     other.setup.ids = {0, 1, 7};
-    QVERIFY(panel.openMedia(writePhoto(dir, "id7.png", other, 80.0, 45.0)));
+    QVERIFY(panel.measureNow(writePhoto(dir, "id7.png", other, 80.0, 45.0)));
     QVERIFY(std::abs(degreesAfter(panel.shoulderLabel()->text(), "Shoulder flexion") - 80.0) < 1.0);
     QVERIFY(panel.elbowLabel()->text().contains("not measured"));
     QVERIFY2(panel.message().contains("forearm marker (DICT_4X4_50 id 2) not found"),
              qPrintable(panel.message()));
     QVERIFY(panel.message().contains("other ids seen: 7"));
     panel.setupForm()->idBox(MarkedSegment::Forearm)->setValue(7);  // re-measures at once
+    QVERIFY(panel.task()->wait());                                  // (on the worker thread)
     QVERIFY(std::abs(degreesAfter(panel.elbowLabel()->text(), "Elbow flexion") - 45.0) < 1.0);
     QVERIFY(panel.message().isEmpty());
     // A repeated id is the core's setup error, and no result is left showing.
@@ -250,7 +296,7 @@ class TestMeasureView : public QObject {
     MeasurePanel panel;
     panel.resize(1200, 800);
     panel.show();
-    QVERIFY(panel.openMedia(writePhoto(dir, "p.png", scene, shoulder_deg, elbow_deg)));
+    QVERIFY(panel.measureNow(writePhoto(dir, "p.png", scene, shoulder_deg, elbow_deg)));
     widgets::MeasureImageView* view = panel.imageView();
     const double s = view->scale();
     QVERIFY(s > 0.3 && s < 1.0);  // the photo is shown scaled down

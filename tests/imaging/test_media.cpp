@@ -5,6 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -81,6 +82,27 @@ TEST(Media, VideoOfAKnownMotionGivesItsMaximumAndTaskAngle) {
   EXPECT_EQ(v.held->last, truth->last);
   EXPECT_NEAR(radToDeg(v.held->mean_rad), task_deg, 0.5);  // mean of 25 frames: 0.5 deg
   std::filesystem::remove_all(dir);
+}
+
+TEST(Media, AVideoReportsItsProgressAndStopsWhenCancelled) {
+  const std::string path = tempDir("cancel") + "/motion.avi";
+  const double fps = 25.0;
+  const auto motion = makeDemoMotion(fps, degToRad(150.0), degToRad(100.0));
+  writeSyntheticVideo(path, smallScene(), motion, fps);
+  std::atomic<double> fraction{-1.0};
+  std::atomic<bool> cancel{false};
+  // In full: the fraction reaches the last frame's index / frame count, capped at 0.99 (the
+  // container's count may be wrong, so "done" is the result, not the bar).
+  measureVideo(path, {}, Progress(&fraction, &cancel));
+  const double n = static_cast<double>(motion.size());
+  EXPECT_NEAR(fraction.load(), std::min(0.99, (n - 1.0) / n), 1e-12);
+  // Asked to stop before it starts: it throws Cancelled and measures nothing.
+  cancel = true;
+  fraction = -1.0;
+  EXPECT_THROW(measureVideo(path, {}, Progress(&fraction, &cancel)), Cancelled);
+  EXPECT_EQ(fraction.load(), 0.0);  // the first step, before any frame
+  // Without a Progress nothing can stop it (the CLI).
+  EXPECT_EQ(measureVideo(path, {}).time_s.size(), motion.size());
 }
 
 TEST(Media, PhotoThroughAFileAndItsFps) {

@@ -18,6 +18,7 @@
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
@@ -26,6 +27,7 @@
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/reference.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/marker_setup_form.hpp"
 #include "exo/widgets/marker_sheet_page.hpp"
 #include "exo/widgets/measure_image_view.hpp"
@@ -144,6 +146,9 @@ MeasurePanel::MeasurePanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(open_button);
   top->addWidget(file_label_, 1);
   right->addLayout(top);
+  long_task_ = new LongTask;
+  long_task_->setObjectName("measure_task");
+  right->addWidget(long_task_);
   right->addWidget(stack_, 1);
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(left);
@@ -185,7 +190,7 @@ bool MeasurePanel::openMedia(const QString& path) {
   path_ = path;
   remeasure();
   if (path_.isEmpty()) showError(tr("No file given: choose a photo or video"));
-  return !has_error_;
+  return !has_error_;  // the file's own problems come with measured()
 }
 
 QString MeasurePanel::message() const {
@@ -233,27 +238,66 @@ void MeasurePanel::showWarning(const QString& text) {
 
 void MeasurePanel::remeasure() {
   clearResults();  // docs/decisions.md D-STUDIO-MEASURE-1
-  if (path_.isEmpty()) return;
-  const bool gui =
-      QGuiApplication::platformName() != "offscreen";  // synchronous: D-STUDIO-MEASURE-7
-  if (gui) QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+  if (path_.isEmpty()) {
+    long_task_->cancel();
+    return;
+  }
+  // The setup and the file's kind are checked here, at once; the measuring runs on a worker
+  // thread with a progress bar and Cancel (D-TASK-2, which replaced D-STUDIO-MEASURE-7).
+  MeasureOptions opt;
+  std::string file;
+  bool photo = false;
   try {
-    MeasureOptions opt;
     opt.setup = setup_form_->setup();
     checkMarkerSetup(opt.setup);
     opt.rectify = rectify_->isChecked();
-    const std::string file = localPath(path_);
-    if (probeMedia(file) == MediaKind::Photo)
-      showPhoto(measurePhoto(file, opt), opt.setup);
-    else
-      showVideo(measureVideo(file, opt));
+    file = localPath(path_);
+    photo = probeMedia(file) == MediaKind::Photo;
   } catch (const InputError& e) {
+    long_task_->cancel();
     showError(QString::fromStdString(e.what()));
-  } catch (const std::exception& e) {
-    showError(tr("Could not measure %1: %2").arg(path_, QString::fromStdString(e.what())));
+    emit measured();
+    return;
   }
-  if (gui) QGuiApplication::restoreOverrideCursor();
-  emit measured();
+  auto photo_result = std::make_shared<PhotoMeasurement>();
+  auto video_result = std::make_shared<VideoMeasurement>();
+  const QString name = QFileInfo(path_).fileName();
+  long_task_->start(
+      photo ? tr("Measuring the photo %1…").arg(name) : tr("Measuring the video %1…").arg(name),
+      [file, opt, photo, photo_result, video_result](const Progress& progress) {
+        if (photo)
+          *photo_result = measurePhoto(file, opt);
+        else
+          *video_result = measureVideo(file, opt, progress);
+      },
+      [this, photo, photo_result, video_result, setup = opt.setup](std::exception_ptr error) {
+        try {
+          if (error) std::rethrow_exception(error);
+          if (photo)
+            showPhoto(*photo_result, setup);
+          else
+            showVideo(*video_result);
+        } catch (const Cancelled&) {
+          showWarning(
+              tr("Measurement cancelled: nothing was measured. Open the file again to "
+                 "measure it."));
+        } catch (const InputError& e) {
+          showError(QString::fromStdString(e.what()));
+        } catch (const std::exception& e) {
+          showError(tr("Could not measure %1: %2").arg(path_, QString::fromStdString(e.what())));
+        }
+        emit measured();
+      });
+}
+
+bool MeasurePanel::busy() const {
+  return long_task_->busy();
+}
+
+bool MeasurePanel::measureNow(const QString& path) {
+  if (!openMedia(path)) return false;
+  long_task_->wait();
+  return !has_error_;
 }
 
 void MeasurePanel::showPhoto(const PhotoMeasurement& m, const MarkerSetup& setup) {

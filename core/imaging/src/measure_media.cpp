@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cv_imaging.hpp"
@@ -106,7 +107,8 @@ PhotoMeasurement measurePhoto(const std::string& path, const MeasureOptions& opt
   return m;
 }
 
-VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& options) {
+VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& options,
+                              const Progress& progress) {
   quietOpenCv();
   checkMarkerSetup(options.setup);
   requireFile(path);
@@ -120,7 +122,11 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
                                 "\" is not usable: expected 0.1 to 1000; give it with --fps");
   cv::Mat frame;
   std::size_t index = 0;
+  // The container's count may be missing or wrong: the fraction is capped below 1 until done.
+  const double frames = std::max(1.0, cap.get(cv::CAP_PROP_FRAME_COUNT));
+  progress.step(0.0);
   while (cap.read(frame) && !frame.empty()) {
+    progress.step(std::min(0.99, static_cast<double>(index) / frames));
     v.width_px = frame.cols;
     v.height_px = frame.rows;
     const double t = static_cast<double>(index) / v.fps;

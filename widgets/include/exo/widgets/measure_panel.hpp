@@ -24,6 +24,7 @@ class QStackedWidget;
 namespace exo::widgets {
 
 class CurvePlot;
+class LongTask;
 class MarkerSetupForm;
 class MeasureImageView;
 
@@ -32,9 +33,17 @@ class MeasurePanel : public QWidget {
  public:
   explicit MeasurePanel(QWidget* parent = nullptr);
 
-  /// Measures the photo or video at `path` with the current setup. On failure the view shows
-  /// the core's message, no result, and this returns false.
+  /// Measures the photo or video at `path` with the current setup, on a worker thread (the view
+  /// shows a progress bar with Cancel; measured() tells when it ended). Returns false at once
+  /// when the file is missing or not a photo or video (the view shows why); the file's other
+  /// problems (no markers) come with measured().
   bool openMedia(const QString& path);
+  /// openMedia, then waits for the measurement: true when it measured without an error (tests,
+  /// `exostudio --measure`).
+  bool measureNow(const QString& path);
+  /// A measurement is running.
+  bool busy() const;
+  LongTask* task() const { return long_task_; }
   /// Writes the printable marker sheet (PDF, SVG or PNG by extension, A4) for the current
   /// dictionary, ids and size. Returns the error message, empty on success.
   QString saveMarkerSheet(const QString& path);
@@ -97,6 +106,7 @@ class MeasurePanel : public QWidget {
   QLabel* placeholder_;
   MeasureImageView* image_;
   CurvePlot* plot_;
+  LongTask* long_task_;
   QAreaSeries* task_window_ = nullptr;
   std::optional<CsvTable> angles_;  ///< the video's angles as `measure --csv` writes them
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "exo/common/csv.hpp"
+#include "exo/common/progress.hpp"
 #include "exo/imaging/frame_measurement.hpp"
 #include "exo/imaging/marker_setup.hpp"
 #include "exo/imaging/trajectory.hpp"
@@ -68,8 +69,10 @@ struct VideoMeasurement {
 /// Measures every frame of a video. InputError (field "file") when unreadable or without
 /// frames, (field "fps") when the file has no usable frame rate and options.fps is 0, and
 /// (field "markers") naming what is missing when no frame shows the trunk and upper-arm
-/// markers together.
-VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& options);
+/// markers together. `progress` is stepped before each frame (the fraction of the file's frame
+/// count): a cancel throws exo::Cancelled within one frame's work.
+VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& options,
+                              const Progress& progress = {});
 
 /// A video's angles as `exostudio-cli measure VIDEO --csv` writes them and the Measure view
 /// exports them: the frames with the shoulder measured, time_s, shoulder_deg, and elbow_deg
