@@ -1,0 +1,100 @@
+// Two projects compared by meaning, and a value taken from one into the other (the Compare
+// view's core, issue 11).
+
+#include <gtest/gtest.h>
+
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/config/project_diff.hpp"
+
+using namespace exo;
+using namespace exo::config;
+
+namespace {
+Project base() {
+  Project p;
+  p.wearer = {1.75, 70.0, Sex::Male, SegmentTableId::Winter2009};
+  p.mechanism = ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.0}, {"k", 12000.0}}};
+  return p;
+}
+const ProjectChange* find(const std::vector<ProjectChange>& d, const std::string& path) {
+  for (const auto& c : d)
+    if (c.change.path == path) return &c;
+  return nullptr;
+}
+}  // namespace
+
+TEST(ProjectDiff, TheSameProjectHasNoDifference) {
+  EXPECT_TRUE(diffProjects(base(), base()).empty());
+}
+
+TEST(ProjectDiff, FieldsAreNamedWithTheirLabelsAndDisplayUnits) {
+  Project b = base();
+  b.wearer.height_m = 1.80;
+  b.mechanism->params["beta"] = degToRad(5.0);
+  b.wearer.table = SegmentTableId::DeLeva1996;
+  const auto d = diffProjects(base(), b);
+  ASSERT_EQ(d.size(), 3u);
+  const ProjectChange* h = find(d, "wearer.height_m");
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->label, "Stature (H)");
+  EXPECT_EQ(h->change.kind, FieldChange::Kind::Changed);
+  EXPECT_EQ(h->change.unit, "m");
+  EXPECT_DOUBLE_EQ(h->change.old_value.get<double>(), 1.75);
+  EXPECT_DOUBLE_EQ(h->change.new_value.get<double>(), 1.80);
+  EXPECT_NE(h->change.text.find("1.75"), std::string::npos) << h->change.text;
+  EXPECT_NE(h->change.text.find("+0.05"), std::string::npos) << h->change.text;
+  const ProjectChange* beta = find(d, "mechanism.params.beta");
+  ASSERT_TRUE(beta);
+  EXPECT_EQ(beta->label, "Pulley 3 angle (beta)");
+  EXPECT_NE(beta->change.text.find("deg"), std::string::npos) << beta->change.text;  // display
+  EXPECT_NE(beta->change.text.find("+5.0"), std::string::npos) << beta->change.text;
+  const ProjectChange* table = find(d, "wearer.table");
+  ASSERT_TRUE(table);
+  EXPECT_EQ(table->label, "Segment table");
+}
+
+TEST(ProjectDiff, DifferentMechanismsAreOneChange) {
+  Project b = base();
+  b.mechanism = ProjectMechanism{"spring_cam", "spring_cam", {}};
+  const auto d = diffProjects(base(), b);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].change.path, "mechanism");
+  EXPECT_EQ(d[0].label, "Torque generator");
+  EXPECT_NE(d[0].change.text.find("pulley_hit_pose → spring_cam"), std::string::npos)
+      << d[0].change.text;
+  // Taking it brings the whole generator across.
+  const Project taken = takeFromOther(base(), b, "mechanism");
+  EXPECT_EQ(taken.mechanism, b.mechanism);
+  EXPECT_TRUE(diffProjects(taken, b).empty());
+}
+
+TEST(ProjectDiff, OneValueIsTakenAcrossAndNothingElse) {
+  Project b = base();
+  b.wearer.height_m = 1.62;
+  b.wearer.mass_kg = 58.0;
+  b.controller["kp"] = 2.5;  // only on b's side: an added field
+  const Project taken = takeFromOther(base(), b, "wearer.height_m");
+  EXPECT_DOUBLE_EQ(taken.wearer.height_m, 1.62);
+  EXPECT_DOUBLE_EQ(taken.wearer.mass_kg, 70.0);
+  const auto left = diffProjects(taken, b);
+  EXPECT_FALSE(find(left, "wearer.height_m"));
+  EXPECT_TRUE(find(left, "wearer.mass_kg"));
+  const ProjectChange* kp = find(left, "controller.kp");
+  ASSERT_TRUE(kp);
+  EXPECT_EQ(kp->change.kind, FieldChange::Kind::Added);
+  // Taking a field the other side lacks removes it.
+  EXPECT_TRUE(takeFromOther(b, base(), "controller.kp").controller.empty());
+}
+
+TEST(ProjectDiff, ANonDifferenceOrAnInvalidResultIsRefused) {
+  Project b = base();
+  b.wearer.height_m = 1.62;
+  try {
+    takeFromOther(base(), b, "wearer.mass_kg");
+    FAIL() << "taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "path");
+    EXPECT_NE(std::string(e.what()).find("wearer.mass_kg"), std::string::npos);
+  }
+}
