@@ -17,15 +17,17 @@
 namespace {
 void printHelp() {
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view fit|torque|rom|measure|fits|controller] "
+      "Usage: exostudio [--version] [--help] [--view "
+      "fit|torque|rom|measure|fits|controller|compare] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
       "  --view NAME         start on the fitting page (fit), the torque view, the "
       "range-of-motion\n"
-      "                      view, the measurement view, the population view (fits) or the\n"
-      "                      controller view; default: the view used last (fit the first time)\n"
+      "                      view, the measurement view, the population view (fits), the\n"
+      "                      controller view or the comparison of two configurations (compare);\n"
+      "                      default: the view used last (fit the first time)\n"
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"

@@ -27,6 +27,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "exo/widgets/compare_panel.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/file_problem.hpp"
@@ -99,22 +100,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->setObjectName("views");
   fit_page_ = new FitPage(this, doc_);
   tabs_->addTab(scrolled(fit_page_->panel()), tr("Fit a wearer"));
-  tabs_->addTab(torque_page, tr("Torque against the arm load"));
+  tabs_->addTab(torque_page, tr("Torque vs arm load"));  // short: seven tabs fit 1366 px
   tabs_->addTab(scrolled(rom_panel_), tr("Range of motion"));
   measure_panel_ = new widgets::MeasurePanel;  // its ROM design follows the project: showResult()
   tabs_->addTab(scrolled(measure_panel_), tr("Measure"));
   population_panel_ = new widgets::PopulationPanel;
   tabs_->addTab(scrolled(population_panel_), tr("Who it fits"));
   controller_panel_ = new widgets::ControllerPanel;
-  tabs_->addTab(scrolled(controller_panel_), tr("Controller (semi-active)"));
+  tabs_->addTab(scrolled(controller_panel_), tr("Controller"));
+  compare_panel_ = new widgets::ComparePanel(&doc_->presets());
+  tabs_->addTab(scrolled(compare_panel_), tr("Compare"));
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
     QSettings().setValue("studio/view", viewNames().value(i));
-    // The fitting page has its own fields: the engineer's docks give it their room.
-    for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(i != 0);
+    // The fitting and compare pages have their own fields: the docks give them their room.
+    const QString view = viewNames().value(i);
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+      d->setVisible(view != "fit" && view != "compare");
     fit_page_->setActive(i == 0);
   });
 
@@ -151,6 +156,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
   });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
+  connect(doc_, &StudioDocument::changed, compare_panel_,
+          [this] { compare_panel_->setProject(doc_->project()); });
+  connect(compare_panel_, &widgets::ComparePanel::takeRequested, doc_, &StudioDocument::edit);
+  compare_panel_->setProject(doc_->project());
   connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
   connect(measure_panel_, &widgets::MeasurePanel::measured, this,
           [this] { fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle()); });
@@ -170,6 +179,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   showResult();
   updateTitle();
   for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
+  tabs_->setTabToolTip(1, tr("Torque against the arm load: the generator's assist over the "
+                             "wearer's load"));
+  tabs_->setTabToolTip(5, tr("Controller (semi-active): the motorised device's modes and loop"));
   // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
   // views and docks scroll when there is less room than they would like).
   const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
@@ -177,7 +189,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 QStringList MainWindow::viewNames() {
-  return {"fit", "torque", "rom", "measure", "fits", "controller"};
+  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare"};
 }
 
 QString MainWindow::lastView() {

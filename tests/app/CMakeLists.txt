@@ -22,3 +22,5 @@ add_dependencies(test_fit_page exostudio-cli)
 exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)
 # Issue 11: the torque view while an engineer works in it (drag, ghosts, readout, zoom, levels).
 exo_add_qtest(test_torque_live SOURCES test_torque_live.cpp LIBS exo_studio)
+# Issue 11: compare this project with another project, a preset or a device file.
+exo_add_qtest(test_compare_view SOURCES test_compare_view.cpp LIBS exo_studio)

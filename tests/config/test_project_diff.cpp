@@ -5,6 +5,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/config/device_project.hpp"
 #include "exo/config/project_diff.hpp"
 
 using namespace exo;
@@ -97,4 +98,38 @@ TEST(ProjectDiff, ANonDifferenceOrAnInvalidResultIsRefused) {
     EXPECT_EQ(e.field(), "path");
     EXPECT_NE(std::string(e.what()).find("wearer.mass_kg"), std::string::npos);
   }
+}
+
+TEST(ProjectDiff, ADeviceFileComparesByTheFieldsItStores) {
+  DeviceConfig d;
+  d.device.kind = DeviceKind::PassivePulley;
+  d.wearer.spec = {1.62, 58.0, Sex::Female, SegmentTableId::Winter2009};
+  PassiveSettings s;
+  s.spring_stiffness_N_per_m = 12000.0;
+  s.pretension_m = 0.030;
+  s.pulley_hole_angle_rad = degToRad(40.0);
+  s.beta_rad = degToRad(6.0);
+  d.settings = s;
+  Project b = base();
+  b.task.elbow_flexion_rad = 0.3;  // a device file holds no elbow: the base's stays
+  const Project p = projectFromDevice(d, b);
+  EXPECT_EQ(p.wearer, d.wearer.spec);
+  EXPECT_DOUBLE_EQ(p.task.elbow_flexion_rad, 0.3);
+  EXPECT_EQ(p.mechanism->preset, "pulley_hit_pose");
+  EXPECT_DOUBLE_EQ(p.mechanism->params.at("beta"), degToRad(6.0));
+  EXPECT_DOUBLE_EQ(p.mechanism->params.at("li"), 0.030);
+  const auto diff = diffProjects(b, p);
+  EXPECT_TRUE(find(diff, "wearer.height_m"));
+  EXPECT_TRUE(find(diff, "mechanism.params.beta"));
+  EXPECT_FALSE(find(diff, "task.elbow_flexion_rad"));
+  // A semi-active file brings its generator kind: one change of the whole generator.
+  DeviceConfig semi;
+  semi.wearer.spec = d.wearer.spec;
+  semi.pata = PataRecord{degToRad(110.0), degToRad(110.0), degToRad(6.39)};
+  semi.mechanism = MechanismRecord{};
+  const Project q = projectFromDevice(semi, b);
+  EXPECT_EQ(q.mechanism->id, "motorised");
+  EXPECT_DOUBLE_EQ(q.task.task_angle_rad, degToRad(110.0));
+  EXPECT_DOUBLE_EQ(q.mechanism->params.at("beta"), degToRad(6.39));
+  EXPECT_TRUE(find(diffProjects(b, q), "mechanism"));
 }

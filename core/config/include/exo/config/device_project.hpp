@@ -1,0 +1,18 @@
+#pragma once
+// What a device file holds, as a project (issue 11: the Compare view compares a project with a
+// device file by the project's own fields). The file's wearer, its target rule, its task angle
+// and the generator settings it stores (stiffness, pretension, alpha, beta, alpha_0) replace
+// those of `base`; what a device file does not store (the task's elbow, the ROM design, the
+// generator's geometry beyond those settings) stays `base`'s, so the diff shows only what the
+// file can say (docs/decisions.md D-COMPARE-3).
+
+#include "exo/config/device_config.hpp"
+#include "exo/config/project_file.hpp"
+
+namespace exo::config {
+
+/// `base` with the device's stored values. The generator is the kind's default preset
+/// (defaultPresetName) when `base`'s mechanism is of another kind.
+Project projectFromDevice(const DeviceConfig& device, const Project& base);
+
+}  // namespace exo::config

@@ -1,0 +1,42 @@
+#include "exo/config/device_project.hpp"
+
+#include "exo/config/device_export.hpp"
+
+namespace exo::config {
+
+Project projectFromDevice(const DeviceConfig& device, const Project& base) {
+  Project p = base;
+  p.wearer = device.wearer.spec;
+  p.target_with_tool = device.wearer.target_tool_mass_kg.has_value();
+  if (device.wearer.target_tool_mass_kg) p.task.tool_mass_kg = *device.wearer.target_tool_mass_kg;
+  const DeviceKind kind = device.device.kind;
+  const std::string mechanism = kind == DeviceKind::SemiActive      ? "motorised"
+                                : kind == DeviceKind::PassivePulley ? "pulley"
+                                                                    : "spring_cam";
+  if (!p.mechanism || p.mechanism->id != mechanism)
+    p.mechanism = ProjectMechanism{mechanism, defaultPresetName(kind), {}};
+  auto& params = p.mechanism->params;
+  if (kind == DeviceKind::SemiActive) {
+    if (device.mechanism) {
+      params["k"] = device.mechanism->spring_stiffness_N_per_m;
+      params["l0"] = device.mechanism->wire_preload_m;
+    }
+    if (device.pata) {
+      params["beta"] = device.pata->beta_rad;
+      if (device.pata->task_angle_rad) p.task.task_angle_rad = *device.pata->task_angle_rad;
+    }
+  } else if (device.settings) {
+    const PassiveSettings& s = *device.settings;
+    params["k"] = s.spring_stiffness_N_per_m;
+    if (kind == DeviceKind::PassivePulley) {
+      params["li"] = s.pretension_m;
+      if (s.pulley_hole_angle_rad) params["alpha"] = *s.pulley_hole_angle_rad;
+      if (s.beta_rad) params["beta"] = *s.beta_rad;
+    } else if (s.hinge_start_angle_rad) {
+      params["alpha_0"] = *s.hinge_start_angle_rad;
+    }
+  }
+  return p;
+}
+
+}  // namespace exo::config

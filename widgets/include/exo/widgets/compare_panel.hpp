@@ -1,0 +1,79 @@
+#pragma once
+// The Compare view (issue 11): this project beside another configuration — a preset on this
+// wearer, another project file, or a device file read as the project fields it stores. The
+// two sides' loads and assists overlaid, their metrics in two columns, and their differences by
+// meaning (config::diffProjects), each with a button that takes the other side's value into
+// this project (one undo step, made by the window from takeRequested()).
+
+#include <QString>
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "exo/config/project_diff.hpp"
+#include "exo/project/results.hpp"
+#include "exo/torque/preset.hpp"
+
+class QComboBox;
+class QLabel;
+class QTableWidget;
+
+namespace exo::widgets {
+
+class CurvePlot;
+
+class ComparePanel : public QWidget {
+  Q_OBJECT
+ public:
+  /// `presets`: the installed presets (kept by pointer: must outlive the panel).
+  explicit ComparePanel(const std::vector<torque::Preset>* presets, QWidget* parent = nullptr);
+  ~ComparePanel() override;
+
+  /// This project (the document's), refreshed after every edit.
+  void setProject(const config::Project& project);
+  /// The other side: `project` named `name` ("preset spring_cam", "other.exoproj"; the
+  /// metrics column's heading), `detail` said after it in the view's heading.
+  void setOther(const config::Project& project, const QString& name,
+                const QString& detail = QString());
+  /// The other side from a preset: this project with that preset's generator.
+  bool compareWithPreset(const std::string& name);
+  /// The other side from a file: a project (.exoproj) or a device file (anything else that
+  /// reads as one). False, with the reason in message(), when it is neither.
+  bool openOther(const QString& path);
+
+  const std::vector<config::ProjectChange>& changes() const { return changes_; }
+  /// Takes change `row` of changes() across: emits takeRequested with the resulting project.
+  void takeChange(int row);
+  QString message() const;
+  CurvePlot* plot() const { return plot_; }
+  QTableWidget* diffTable() const { return diff_; }
+  QTableWidget* metricsTable() const { return metrics_; }
+  QString otherName() const { return other_name_; }
+
+ signals:
+  /// The project with one value from the other side; `what` names it for undo.
+  void takeRequested(const config::Project& next, const QString& what);
+
+ private:
+  void refresh();
+  void showMessage(const QString& text, bool error);
+  void fillMetrics();
+  void fillDiff();
+
+  const std::vector<torque::Preset>* presets_;
+  config::Project mine_;
+  std::optional<config::Project> other_;
+  QString other_name_;
+  QString other_detail_;
+  std::unique_ptr<project::Results> mine_results_, other_results_;
+  std::vector<config::ProjectChange> changes_;
+  QComboBox* preset_box_;
+  QLabel* message_;
+  QLabel* heading_;
+  CurvePlot* plot_;
+  QTableWidget* metrics_;
+  QTableWidget* diff_;
+};
+
+}  // namespace exo::widgets
