@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/table_comparison.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 
@@ -200,4 +201,28 @@ TEST(AngleGrid, CoversTheRangeInclusiveAndRejectsBadSteps) {
   EXPECT_THROW(makeAngleGrid(0.0, kPi), InputError);
   EXPECT_THROW(makeAngleGrid(-0.1, kPi), InputError);
   EXPECT_THROW(makeAngleGrid(std::nan(""), kPi), InputError);
+}
+
+TEST(ArmLoad, TheTwoSegmentTablesSideBySideAreEachTablesOwnLoad) {
+  const WearerSpec spec{1.75, 70.0, Sex::Male, SegmentTableId::DeLeva1996};
+  LoadCase load;
+  load.tool_mass_kg = 1.0;
+  const auto both = compareSegmentTables(spec, load);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].table, SegmentTableId::Winter2009);  // Winter first, whatever spec says
+  EXPECT_EQ(both[1].table, SegmentTableId::DeLeva1996);
+  for (const TableLoad& t : both) {
+    WearerSpec s = spec;
+    s.table = t.table;
+    const Wearer w = makeWearer(s);
+    EXPECT_NEAR(t.load_90_Nm, calcLoadTorque(w, load, degToRad(90.0)), 1e-12);
+    EXPECT_NEAR(t.peak.torque_Nm, calcLoadTorque(w, load, t.peak.angle_rad), 1e-12);
+    EXPECT_NEAR(t.peak.angle_rad, degToRad(90.0), 1e-9);  // straight arm, tool at the hand
+  }
+  // Without the tool Winter's 1.75 m, 70 kg man is SPEC's 10.30 N m; the tables differ.
+  const auto bare = compareSegmentTables(spec, LoadCase{});
+  EXPECT_NEAR(bare[0].load_90_Nm, 10.30, 0.005);
+  EXPECT_GT(std::abs(bare[0].load_90_Nm - bare[1].load_90_Nm), 0.05);
+  EXPECT_THROW(compareSegmentTables({0.5, 70.0, Sex::Male, SegmentTableId::Winter2009}, {}),
+               InputError);
 }

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/table_comparison.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/motorised.hpp"
@@ -25,6 +26,7 @@
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/wearer_panel.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
 #include "studio_document.hpp"
@@ -216,6 +218,24 @@ class TestTorqueLive : public QObject {
     // A device without levels leaves none behind.
     QVERIFY(selectPreset(w, "pulley_hit_pose"));
     for (int level = 0; level <= 3; ++level) QVERIFY(!plot->curve(QString("level_%1").arg(level)));
+  }
+
+  void theWearerPanelShowsWhatTheOtherSegmentTableWouldGive() {
+    studio::MainWindow w;
+    w.selectView("torque");
+    const QString text = w.wearerPanel()->tableComparison()->text();
+    const auto both = compareSegmentTables(w.document()->wearer(), w.document()->loadCase());
+    for (const TableLoad& t : both)
+      QVERIFY2(text.contains(QString("%1 N·m").arg(t.load_90_Nm, 0, 'f', 2)), qPrintable(text));
+    QVERIFY2(text.contains("<b>Winter</b>"), qPrintable(text));  // the project's table
+    QVERIFY(text.contains("<b>10.30 N·m</b>"));
+    // Choosing de Leva moves the bold, and the numbers stay.
+    auto* table = w.wearerPanel()->findChild<QComboBox*>("table");
+    table->setCurrentIndex(table->findData("deleva"));
+    const QString after = w.wearerPanel()->tableComparison()->text();
+    QVERIFY2(after.contains("<b>de Leva</b>") && !after.contains("<b>Winter</b>"),
+             qPrintable(after));
+    QVERIFY(after.contains("10.30 N·m"));
   }
 
   void theLegendTellsEveryCurveAndMarkerApart() {

@@ -7,6 +7,11 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <cmath>
+
+#include "exo/anthropometry/table_comparison.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
 
 #include "exo/common/format.hpp"
 #include "exo/widgets/param_editor.hpp"
@@ -76,16 +81,27 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   message_->setWordWrap(true);
   message_->hide();
 
+  // Winter against de Leva for this wearer and task (issue 11): how much the choice matters.
+  tables_ = new QLabel;
+  tables_->setObjectName("table_comparison");
+  tables_->setTextFormat(Qt::RichText);
+  tables_->setWordWrap(true);
+  auto* tables_box = new QGroupBox(tr("Segment tables for this wearer"));
+  auto* tl = new QVBoxLayout(tables_box);
+  tl->addWidget(tables_);
+
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(wearer_box);
   layout->addWidget(task_box);
   layout->addWidget(device_box);
   layout->addWidget(message_);
+  layout->addWidget(tables_box);
   layout->addStretch(1);
 
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
   showDeviceParts();
+  showTableComparison();
   for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_,
                          device_mass_, device_distance_}) {
     const QString label = labelFor(e->meta());
@@ -150,6 +166,39 @@ void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
   showDeviceParts();
+  showTableComparison();
+}
+
+void WearerPanel::showTableComparison() {
+  std::vector<TableLoad> both;
+  try {
+    both = compareSegmentTables(wearerSpec(), loadCase());
+  } catch (const InputError& e) {
+    tables_->setText(tr("Not shown: %1").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+    return;
+  }
+  const WearerSpec chosen = wearerSpec();
+  auto cell = [&](const TableLoad& t, const QString& text) {
+    return t.table == chosen.table ? "<b>" + text + "</b>" : text;
+  };
+  QString head = "<tr><th></th>", at90 = tr("<tr><td>Load at 90°</td>"),
+          peak = tr("<tr><td>Peak load</td>"), where = tr("<tr><td>Peak at</td>");
+  for (const TableLoad& t : both) {
+    const QString name = t.table == SegmentTableId::Winter2009 ? tr("Winter") : tr("de Leva");
+    head += "<th align='right'>" + cell(t, name) + "</th>";
+    at90 += "<td align='right'>" + cell(t, tr("%1 N·m").arg(t.load_90_Nm, 0, 'f', 2)) + "</td>";
+    peak += "<td align='right'>" + cell(t, tr("%1 N·m").arg(t.peak.torque_Nm, 0, 'f', 2)) + "</td>";
+    where += "<td align='right'>" + cell(t, tr("%1°").arg(radToDeg(t.peak.angle_rad), 0, 'f', 0)) +
+             "</td>";
+  }
+  const double d = both[1].load_90_Nm - both[0].load_90_Nm;
+  const QString diff = tr("de Leva gives %1%2 N·m (%3%4 %) at 90°; the chosen table is in bold.")
+                           .arg(d >= 0.0 ? "+" : "−")
+                           .arg(std::abs(d), 0, 'f', 2)
+                           .arg(d >= 0.0 ? "+" : "−")
+                           .arg(100.0 * std::abs(d) / both[0].load_90_Nm, 0, 'f', 1);
+  tables_->setText("<table cellspacing='3'>" + head + "</tr>" + at90 + "</tr>" + peak + "</tr>" +
+                   where + "</tr></table>" + diff);
 }
 
 void WearerPanel::setMessage(const QString& text, bool is_error) {

@@ -32,6 +32,8 @@ class WearerPanel : public QWidget {
   void setValues(const WearerSpec& wearer, const LoadCase& load);
   /// A line under the form: a fit warning (amber) or an input error (red); empty hides it.
   void setMessage(const QString& text, bool is_error);
+  /// Winter against de Leva for the shown wearer and task: the load at 90° and the peak.
+  QLabel* tableComparison() const { return tables_; }
 
  signals:
   /// Emitted once per real change of any field, with the undo step's label ("Change Stature").
@@ -40,6 +42,7 @@ class WearerPanel : public QWidget {
  private:
   void emitIfChanged(const QString& field_label);
   void showDeviceParts();
+  void showTableComparison();
 
   ParamEditor* height_;
   ParamEditor* mass_;
@@ -53,6 +56,7 @@ class WearerPanel : public QWidget {
   ParamEditor* device_mass_;
   ParamEditor* device_distance_;
   QLabel* device_parts_;
+  QLabel* tables_;
   QLabel* message_;
   WearerSpec last_wearer_;
   LoadCase base_load_;  ///< what setValues() gave: the fields the panel does not show
