@@ -27,6 +27,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "exo/widgets/bench_fit_panel.hpp"
 #include "exo/widgets/compare_panel.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -110,6 +111,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(scrolled(controller_panel_), tr("Controller"));
   compare_panel_ = new widgets::ComparePanel(&doc_->presets());
   tabs_->addTab(scrolled(compare_panel_), tr("Compare"));
+  bench_panel_ = new widgets::BenchFitPanel;
+  tabs_->addTab(scrolled(bench_panel_), tr("Bench fit"));
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
@@ -160,6 +163,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this] { compare_panel_->setProject(doc_->project()); });
   connect(compare_panel_, &widgets::ComparePanel::takeRequested, doc_, &StudioDocument::edit);
   compare_panel_->setProject(doc_->project());
+  auto benchInputs = [this] {
+    if (const torque::Preset* p = doc_->currentPreset())
+      bench_panel_->setMechanism(*p, doc_->mechanismValues());
+  };
+  connect(doc_, &StudioDocument::changed, bench_panel_, benchInputs);
+  connect(bench_panel_, &widgets::BenchFitPanel::takeRequested, this,
+          [this](const torque::ParamValues& values, const QString& what) {
+            if (const torque::Preset* p = doc_->currentPreset())
+              doc_->edit(doc_->withMechanism(*p, values), what);
+          });
+  benchInputs();
   connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
   connect(measure_panel_, &widgets::MeasurePanel::measured, this,
           [this] { fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle()); });
@@ -189,7 +203,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 QStringList MainWindow::viewNames() {
-  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare"};
+  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare", "bench"};
 }
 
 QString MainWindow::lastView() {

@@ -14,6 +14,7 @@ class QLabel;
 class QTabWidget;
 
 namespace exo::widgets {
+class BenchFitPanel;
 class ComparePanel;
 class ControllerPanel;
 class CurvePlot;
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   widgets::ControllerPanel* controllerPanel() const { return controller_panel_; }
   FitPage* fitPage() const { return fit_page_; }
   widgets::ComparePanel* comparePanel() const { return compare_panel_; }
+  widgets::BenchFitPanel* benchFitPanel() const { return bench_panel_; }
   DeviceExporter* deviceExporter() const { return exporter_; }
   QTabWidget* views() const { return tabs_; }
   /// The names of the views, for `exostudio --view NAME` (no QApplication needed).
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   widgets::ControllerPanel* controller_panel_;
   FitPage* fit_page_;
   widgets::ComparePanel* compare_panel_;
+  widgets::BenchFitPanel* bench_panel_;
   DeviceExporter* exporter_;
   std::uint64_t shown_rom_version_ = 0;
   bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the

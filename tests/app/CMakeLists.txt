@@ -24,3 +24,7 @@ exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)
 exo_add_qtest(test_torque_live SOURCES test_torque_live.cpp LIBS exo_studio)
 # Issue 11: compare this project with another project, a preset or a device file.
 exo_add_qtest(test_compare_view SOURCES test_compare_view.cpp LIBS exo_studio)
+# Issue 11: a bench curve fitted from the studio, against the CLI's fit.
+exo_add_qtest(test_bench_fit SOURCES test_bench_fit.cpp LIBS exo_studio exo::test_support)
+target_compile_definitions(test_bench_fit PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
+add_dependencies(test_bench_fit exostudio-cli)

@@ -112,6 +112,12 @@ void CurvePlot::pushGhost(const QString& id, const QLineSeries& now) {
 
 void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
                           const QColor& color, QScatterSeries::MarkerShape shape) {
+  setPoints(id, label, {x_deg}, {y_Nm}, color, shape);
+}
+
+void CurvePlot::setPoints(const QString& id, const QString& label, const std::vector<double>& x,
+                          const std::vector<double>& y, const QColor& color,
+                          QScatterSeries::MarkerShape shape) {
   QScatterSeries* s = markers_.value(id, nullptr);
   if (!s) {
     s = new QScatterSeries;
@@ -126,7 +132,11 @@ void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg,
   s->setMarkerShape(shape);
   s->setColor(color);
   s->setBorderColor(color.darker());
-  s->replace(QList<QPointF>{QPointF(x_deg, y_Nm)});
+  QList<QPointF> points;
+  const std::size_t n = std::min(x.size(), y.size());
+  points.reserve(static_cast<qsizetype>(n));
+  for (std::size_t i = 0; i < n; ++i) points.append(QPointF(x[i], y[i]));
+  s->replace(points);
   rescaleY();
 }
 

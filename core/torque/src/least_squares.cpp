@@ -58,6 +58,7 @@ LsqResult solveBoundedLeastSquares(const ResidualFn& fn, const Eigen::VectorXd& 
   res.status = LsqStatus::MaxIterations;
   bool need_jacobian = true;
   for (res.iterations = 0; res.iterations < opt.max_iterations; ++res.iterations) {
+    opt.progress.step(static_cast<double>(res.iterations) / opt.max_iterations);
     if (need_jacobian) {
       bool ok = true;
       for (Eigen::Index j = 0; j < n && ok; ++j) {

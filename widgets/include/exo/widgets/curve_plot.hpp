@@ -38,6 +38,10 @@ class CurvePlot : public QChartView {
   void setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
                  const QColor& color,
                  QScatterSeries::MarkerShape shape = QScatterSeries::MarkerShapeCircle);
+  /// Adds or replaces a set of unconnected points (bench measurements), drawn as `shape`.
+  void setPoints(const QString& id, const QString& label, const std::vector<double>& x,
+                 const std::vector<double>& y, const QColor& color,
+                 QScatterSeries::MarkerShape shape = QScatterSeries::MarkerShapeCircle);
   void removeCurve(const QString& id);
   /// Retitles the plot and its axes and sets the x range (the torque plot's defaults are
   /// "Shoulder flexion θ (deg)", 0-180, "Torque (N·m)"). The y range follows the curves.

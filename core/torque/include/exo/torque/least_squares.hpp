@@ -11,6 +11,8 @@
 #include <functional>
 #include <string>
 
+#include "exo/common/progress.hpp"
+
 namespace exo::torque {
 
 /// Residuals at x; return false when x is not a valid point of the model.
@@ -32,6 +34,9 @@ struct LsqOptions {
   double step_tol = 1e-10;      ///< on the scaled step norm
   double cost_tol = 1e-14;      ///< relative cost reduction of an accepted step
   double fd_step = 1e-6;        ///< central-difference step in scaled variables (fraction of range)
+  /// Stepped before each iteration (iterations / max_iterations): a cancel throws exo::Cancelled
+  /// (the studio's bench fit runs on a worker thread with Cancel).
+  Progress progress;
 };
 
 struct LsqResult {
