@@ -119,10 +119,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(tabs_);
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
     QSettings().setValue("studio/view", viewNames().value(i));
-    // The fitting and compare pages have their own fields: the docks give them their room.
+    // The fitting, compare and bench pages have their own fields: the docks give them room.
     const QString view = viewNames().value(i);
     for (QDockWidget* d : findChildren<QDockWidget*>())
-      d->setVisible(view != "fit" && view != "compare");
+      d->setVisible(view != "fit" && view != "compare" && view != "bench");
     fit_page_->setActive(i == 0);
   });
 

@@ -61,10 +61,11 @@ BenchFitPanel::BenchFitPanel(QWidget* parent) : QWidget(parent) {
                     "line, then one measured point per line)."));
   file_label_->setObjectName("bench_file");
   file_label_->setWordWrap(true);
+  file_label_->setMaximumWidth(300);
   keys_ = new QListWidget;
   keys_->setObjectName("bench_keys");
   keys_->setToolTip(tr("The parameters the fit may change; the others keep their values"));
-  keys_->setMaximumWidth(260);
+  keys_->setFixedWidth(300);
   fit_button_ = new QPushButton(tr("Fit the ticked parameters"));
   fit_button_->setObjectName("bench_fit");
   take_button_ = new QPushButton(tr("Take the fitted values"));
@@ -80,6 +81,7 @@ BenchFitPanel::BenchFitPanel(QWidget* parent) : QWidget(parent) {
   result_->setObjectName("bench_result");
   result_->setTextFormat(Qt::RichText);
   result_->setWordWrap(true);
+  result_->setMaximumWidth(300);
   plot_ = new CurvePlot;
   plot_->setObjectName("bench_plot");
   plot_->setAxes(tr("Bench measurement and the model"), tr("Shoulder flexion θ (deg)"), 0.0, 180.0,
