@@ -238,6 +238,29 @@ class TestTorqueLive : public QObject {
     QVERIFY(after.contains("10.30 N·m"));
   }
 
+  void theWindowFitsA1366By768ScreenOnEveryViewAndDevice() {
+    // The report: the motorised preset and the Controller view widened the window to
+    // 1732 px. Every view with every device must fit a 1366 x 768 laptop (its panels scroll).
+    studio::MainWindow w;
+    w.resize(1366, 768);
+    w.show();
+    for (const QString preset :
+         {QString("pulley_hit_pose"), QString("motorised_hit_sase"), QString("spring_cam")}) {
+      QVERIFY(selectPreset(w, preset));
+      for (const QString& view : studio::MainWindow::viewNames()) {
+        QVERIFY(w.selectView(view));
+        QApplication::processEvents();
+        const QSize min = w.minimumSizeHint().expandedTo(w.minimumSize());
+        QVERIFY2(
+            min.width() <= 1366 && min.height() <= 768,
+            qPrintable(
+                QString("%1 on %2: %3 x %4").arg(preset, view).arg(min.width()).arg(min.height())));
+        QVERIFY2(w.width() <= 1366,
+                 qPrintable(QString("%1 on %2: %3").arg(preset, view).arg(w.width())));
+      }
+    }
+  }
+
   void theLegendTellsEveryCurveAndMarkerApart() {
     studio::MainWindow w;
     w.selectView("torque");
