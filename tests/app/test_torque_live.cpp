@@ -244,8 +244,8 @@ class TestTorqueLive : public QObject {
     studio::MainWindow w;
     w.resize(1366, 768);
     w.show();
-    for (const QString preset :
-         {QString("pulley_hit_pose"), QString("motorised_hit_sase"), QString("spring_cam")}) {
+    const QStringList presets{"pulley_hit_pose", "motorised_hit_sase", "spring_cam"};
+    for (const QString& preset : presets) {
       QVERIFY(selectPreset(w, preset));
       for (const QString& view : studio::MainWindow::viewNames()) {
         QVERIFY(w.selectView(view));
