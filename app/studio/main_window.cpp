@@ -16,6 +16,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -30,6 +31,7 @@
 #include "exo/widgets/file_problem.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/mechanism_view.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
@@ -78,9 +80,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // Its width follows the view (resizeEvent folds three columns into two), never the reverse.
   summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
+  // The torque page: the plot and, beside it, the mechanism drawn at an angle (the plot keeps
+  // most of the width); the numbers below both.
+  mech_view_ = new widgets::MechanismView;
+  mech_view_->setAngle(doc_->loadCase().task_angle_rad);  // starts at the task's angle
+  auto* torque_split = new QSplitter(Qt::Horizontal);
+  torque_split->setObjectName("torque_splitter");
+  torque_split->setChildrenCollapsible(false);
+  plot_->setMinimumWidth(320);  // the chart's own minimum would leave the drawing no room
+  torque_split->addWidget(plot_);
+  torque_split->addWidget(mech_view_);
+  torque_split->setStretchFactor(0, 3);
+  torque_split->setStretchFactor(1, 2);
+  torque_split->setSizes({680, 320});
   auto* torque_page = new QWidget;
   auto* layout = new QVBoxLayout(torque_page);
-  layout->addWidget(plot_, 1);
+  layout->addWidget(torque_split, 1);
   layout->addWidget(summary_);
   rom_panel_ = new widgets::RomPanel;
   tabs_ = new QTabWidget;
@@ -299,6 +314,11 @@ void MainWindow::showMechanism() {
   if (const torque::Preset* preset = doc_->currentPreset())
     mech_panel_->select(preset->name, doc_->mechanismValues());
   mech_panel_->setMessage(QString::fromStdString(m.error));
+  if (const torque::Preset* preset = doc_->currentPreset(); preset && m.error.empty())
+    mech_view_->setMechanism(*preset, doc_->mechanismValues());
+  else
+    mech_view_->clearMechanism(m.error.empty() ? tr("No torque generator chosen")
+                                               : QString::fromStdString(m.error));
   if (!m.error.empty() || m.torque_Nm.empty()) {
     widgets::showAssist(*plot_, m);
     rom_panel_->setTorqueLimits({}, {}, false);

@@ -18,6 +18,7 @@ class ControllerPanel;
 class CurvePlot;
 class MeasurePanel;
 class MechanismPanel;
+class MechanismView;
 class PopulationPanel;
 class RomPanel;
 class WearerPanel;
@@ -52,6 +53,8 @@ class MainWindow : public QMainWindow {
   /// Shows view `name` (one of viewNames()); false for an unknown name.
   bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
+  /// The mechanism drawn beside the torque plot.
+  widgets::MechanismView* mechanismView() const { return mech_view_; }
   QLabel* summary() const { return summary_; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
@@ -88,6 +91,7 @@ class MainWindow : public QMainWindow {
                                  ///< document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
+  widgets::MechanismView* mech_view_;
   QLabel* summary_;
 };
 

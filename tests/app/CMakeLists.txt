@@ -1,4 +1,5 @@
 exo_add_qtest(test_studio SOURCES test_main_window.cpp LIBS exo_studio)
+exo_add_qtest(test_mechanism_in_window SOURCES test_mechanism_in_window.cpp LIBS exo_studio)
 exo_add_qtest(test_measure_view SOURCES test_measure_view.cpp LIBS exo_studio exo::imaging)
 exo_add_qtest(test_controller_view SOURCES test_controller_view.cpp LIBS exo_studio)
 if(TARGET exostudio-device-check)

@@ -8,3 +8,4 @@ exo_add_qtest(test_marker_sheet_page SOURCES test_marker_sheet_page.cpp sheet_de
               LIBS exo::widgets exo::test_support ${OpenCV_LIBS})
 target_include_directories(test_marker_sheet_page SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_include_directories(test_marker_sheet_page PRIVATE ${PROJECT_SOURCE_DIR}/core/imaging/src)
+exo_add_qtest(test_mechanism_view SOURCES test_mechanism_view.cpp LIBS exo::widgets)

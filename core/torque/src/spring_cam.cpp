@@ -113,6 +113,8 @@ CamCable exactCable(const CamFrame& f, double gamma) {
   c.wrap_rad = gamma - ang_v;
   c.free_m = l3;
   c.travel_m = g.r * c.wrap_rad + l3 - g.r3 * ang_v;
+  c.cam_touch = {bx, by};
+  c.roller_touch = {g.w - g.r3 * vx, -g.h - g.r3 * vy};
   return c;
 }
 

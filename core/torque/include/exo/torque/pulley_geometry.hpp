@@ -12,14 +12,9 @@
 #include <vector>
 
 #include "exo/common/param.hpp"
+#include "exo/torque/vec2.hpp"
 
 namespace exo::torque {
-
-/// A point or direction in the torso frame (m).
-struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
-};
 
 /// Where the rope goes after pulley 3 (it ends at B' on pulley 4 in both cases).
 enum class RopeExit {

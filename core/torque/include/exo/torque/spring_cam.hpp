@@ -10,6 +10,7 @@
 //   alpha_0 hinge angle at cam angle 0, spring relaxed, arm up (rad)
 
 #include "exo/torque/mechanism.hpp"
+#include "exo/torque/vec2.hpp"
 
 namespace exo::torque {
 
@@ -43,6 +44,10 @@ struct CamCable {
   double arm_m = 0.0;     ///< r_1: moment arm of the cable force about O_1 (m)
   double wrap_rad = 0.0;  ///< angle of cable wrapped on the cam from the fixed point A (rad)
   double free_m = 0.0;    ///< l_3: free tangent length from cam to roller (m); negative = none
+  // Where the free length touches (frame of O_1: x right, y up; calcCamCableExact only, the
+  // paper's formulas give no points). The mechanism drawing shows them (mechanism_drawing.hpp).
+  Vec2 cam_touch;     ///< B: where cable A leaves the cam (m)
+  Vec2 roller_touch;  ///< D: where it reaches the roller O_2 (m)
 };
 
 /// The energy-consistent model: exact tangent geometry by vector algebra; travel includes the
@@ -52,6 +57,29 @@ CamCable calcCamCableExact(const CamGeometry& g, double gamma_rad);
 /// The appendix formulas taken literally: x_1 = l_3 + arc AB (no roller wrap) and
 /// r_1 = l_1 sin(beta_2 +- beta_4) - r_3. free_m < 0 when the square root of A-2 is negative.
 CamCable calcCamCablePaper(const CamGeometry& g, double gamma_rad);
+
+/// The spring-cam at one shoulder angle (spring_cam_pose.cpp): the cam angle that puts the hinge
+/// at theta, both cables there and the spring. What the mechanism drawing shows.
+struct CamPose {
+  double gamma_rad = 0.0;  ///< cam rotation from the initial position (rad)
+  CamCable cable_a;        ///< cable A at gamma, exact tangent geometry (with its points)
+  /// Cable A's state at pi - gamma: mirrored about the vertical through O_1 it is cable B
+  /// (eq. A-5), so r_2 = cable_b.arm_m and cable B's points are cable_b's with x negated.
+  CamCable cable_b;
+  double arm_a_m = 0.0;        ///< r_1 as the variant computes it (m)
+  double arm_b_m = 0.0;        ///< r_2 as the variant computes it (m)
+  double pull_m = 0.0;         ///< x_1 - x_10: cable A drawn in since the rest position (m)
+  double compression_m = 0.0;  ///< spring compression max(0, pull - l_0) (m)
+  bool at_rest = false;        ///< theta >= alpha_0: the cam rests at gamma = 0, cable B slack
+  std::string invalid_reason;  ///< empty when the cam reaches theta; otherwise why
+  bool valid() const { return invalid_reason.empty(); }
+};
+
+/// The pose at shoulder flexion `theta_rad` for parameters `p` (a spring-cam set): gamma solves
+/// alpha_0 - |x_2(gamma) - x_20| / r_0 = theta (D-TORQUE-1) by bisection to 1e-13 rad on the
+/// variant's own x_2 (`paper`: the appendix formulas; the drawn points are always the exact
+/// tangent geometry, docs/decisions.md D-MECHVIEW-3).
+CamPose calcCamPose(const ParamValues& p, double theta_rad, bool paper = false);
 
 class SpringCam final : public Mechanism {
  public:
