@@ -78,7 +78,7 @@ void registerMechanismSvg(CLI::App& app) {
       "SVG drawing of a torque generator at one arm angle: pulleys and rope, or cam and cables; "
       "the spring's extension and the force arm labelled");
   addPresetFlags(cmd, flags.preset);
-  // The one preset command with a default preset (the drawing the docs show).
+  // The one preset command with a default preset, the drawing the docs show (D-MECHVIEW-4).
   cmd->get_option("--preset")->required(false)->capture_default_str();
   addWearerFlags(cmd, flags.wearer, false);
   addNumberOption(cmd, "--angle-deg", flags.angle_deg, flexionRange("Arm angle"),

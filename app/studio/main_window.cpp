@@ -81,7 +81,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
   // The torque page: the plot and, beside it, the mechanism drawn at an angle (the plot keeps
-  // most of the width); the numbers below both.
+  // most of the width); the numbers below both (docs/decisions.md D-MECHVIEW-5).
   mech_view_ = new widgets::MechanismView;
   mech_view_->setAngle(doc_->loadCase().task_angle_rad);  // starts at the task's angle
   auto* torque_split = new QSplitter(Qt::Horizontal);

@@ -13,9 +13,14 @@ using torque::Shape;
 using torque::ShapeKind;
 
 constexpr double kPad = 8.0;  // px around the drawing and its labels
-/// Below this many px per mm the detail labels (angles, radii, pulley numbers, A', B') are left
-/// out: the caption and the panel give those values.
+/// Below this many px per mm (D-MECHVIEW-1) the detail labels (angles, radii, pulley numbers, A',
+/// B') are left out: the caption and the panel give those values.
 constexpr double kDetailPxPerMm = 3.2;
+/// Below this the part names (Ink::Note: "pulley 2", "hinge", ...) are left out too.
+constexpr double kNotePxPerMm = 1.6;
+/// The labels may shrink the drawing to this fraction of the scale that fits the frame alone;
+/// beyond it they may reach past the edge (text does not shrink with the drawing).
+constexpr double kLeastShrink = 0.8;
 
 struct InkStyle {
   QPen pen;
@@ -107,28 +112,39 @@ void MechanismCanvas::paintEvent(QPaintEvent*) {
   const double fw = d.frame_max.x - d.frame_min.x, fh = d.frame_max.y - d.frame_min.y;
   const double avail_w = width() - 2 * kPad, avail_h = height() - 2 * kPad;
   double px = std::max(1e-9, std::min(avail_w / fw, avail_h / fh));
-  bool details = false;
+  const double fit = px;
+  bool details = false, notes = false;
+  const auto shown = [&](const Shape& sh) {
+    return sh.kind == ShapeKind::Text && (!sh.detail || details) && (sh.ink != Ink::Note || notes);
+  };
   QRectF content;
   for (int pass = 0; pass < 4; ++pass) {
     details = px / 1000.0 >= kDetailPxPerMm;
+    notes = px / 1000.0 >= kNotePxPerMm;
     content = QRectF(0.0, 0.0, fw * px, fh * px);  // px, origin at the frame's top left
     for (const Shape& sh : d.shapes) {
-      if (sh.kind != ShapeKind::Text || (sh.detail && !details)) continue;
+      if (!shown(sh)) continue;
       const double w = fm.horizontalAdvance(QString::fromStdString(sh.text));
       const double x = (sh.points[0].x - d.frame_min.x) * px;
-      const double y = (d.frame_max.y - sh.points[0].y) * px;
+      const double y = (d.frame_max.y - sh.points[0].y) * px + fm.lineSpacing() * sh.line_offset;
       const double left = sh.anchor == torque::TextAnchor::Start ? x
                           : sh.anchor == torque::TextAnchor::End ? x - w
                                                                  : x - 0.5 * w;
       content |= QRectF(left, y - fm.ascent(), w, fm.height());
     }
     const double shrink = std::min(avail_w / content.width(), avail_h / content.height());
-    if (shrink >= 0.999) break;
-    px *= shrink;
+    if (shrink >= 0.999 || px <= kLeastShrink * fit) break;
+    px = std::max(kLeastShrink * fit, px * shrink);
   }
   scale_ = px;
-  const double ox = kPad + 0.5 * (avail_w - content.width()) - content.left();
-  const double oy = kPad + 0.5 * (avail_h - content.height()) - content.top();
+  // Centre the drawing with its labels; when the labels cannot fit, centre the drawing itself
+  // (the labels reach past the edge, the mechanism never does).
+  const double ox = content.width() <= avail_w + 0.5
+                        ? kPad + 0.5 * (avail_w - content.width()) - content.left()
+                        : kPad + 0.5 * (avail_w - fw * px);
+  const double oy = content.height() <= avail_h + 0.5
+                        ? kPad + 0.5 * (avail_h - content.height()) - content.top()
+                        : kPad + 0.5 * (avail_h - fh * px);
   const auto at = [&](torque::Vec2 q) {
     return QPointF(ox + (q.x - d.frame_min.x) * scale_, oy + (d.frame_max.y - q.y) * scale_);
   };
@@ -156,9 +172,9 @@ void MechanismCanvas::paintEvent(QPaintEvent*) {
         break;
       }
       case ShapeKind::Text: {
-        if (s.detail && !details) break;
+        if (!shown(s)) break;
         const QString text = QString::fromStdString(s.text);
-        const QPointF q = at(s.points[0]);
+        const QPointF q = at(s.points[0]) + QPointF(0.0, fm.lineSpacing() * s.line_offset);
         const double w = fm.horizontalAdvance(text);
         const double x = s.anchor == torque::TextAnchor::Start ? q.x()
                          : s.anchor == torque::TextAnchor::End ? q.x() - w

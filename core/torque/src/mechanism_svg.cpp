@@ -167,7 +167,8 @@ std::string renderDrawingSvg(const MechanismDrawing& d) {
         break;
       }
       case ShapeKind::Text: {
-        const Px q = at(s.points[0]);
+        Px q = at(s.points[0]);
+        q.y += 18.0 * s.line_offset;  // px per text line at 15 px
         const char* anchor = s.anchor == TextAnchor::Start ? "start"
                              : s.anchor == TextAnchor::End ? "end"
                                                            : "middle";

@@ -24,8 +24,8 @@
 namespace exo::torque::drawing {
 namespace {
 
-constexpr double kArmReach = 0.020;                // m, drawn arm link beyond the hinge's rim
-constexpr double kHingeDrop = 0.050;               // m, roller centres to the top of the hinge
+constexpr double kArmReach = 0.014;                // m, drawn arm link beyond the hinge's rim
+constexpr double kHingeDrop = 0.036;               // m, roller centres to the top of the hinge
 constexpr double kHingeRestWrap = degToRad(45.0);  // cable B on the hinge at theta = alpha_0
 constexpr double kHousingHalf = 0.007;             // m, half width of the spring housing
 
@@ -74,14 +74,13 @@ void buildSpringCamDrawing(MechanismDrawing& d, const ParamValues& p, bool paper
               {x_s + kHousingHalf, y_wall},
               {x_s + kHousingHalf, y_tube}},
              Ink::Shell, "housing");
-  b.text({x_s + kHousingHalf + 0.002, y_wall + 0.002}, "spring housing", TextAnchor::Start,
-         Ink::Note);
+  b.text({x_s + kHousingHalf + 0.002, y_wall + 0.002}, "housing", TextAnchor::Start, Ink::Note);
 
   // Hinge below O_3: cable B arrives on its right side running down.
   const Vec2 hinge{exit_b.x - r0, -h - kHingeDrop - r0};
   const Vec2 hinge_in = hinge + Vec2{r0, 0.0};
   b.line(exit_b + Vec2{0.0, -r3 - 0.004}, hinge_in + Vec2{0.0, 0.006}, Ink::Bowden, "bowden");
-  b.text(exit_b + Vec2{-0.003, -0.5 * kHingeDrop}, "Bowden cable", TextAnchor::End, Ink::Note);
+  b.text(exit_b + Vec2{-0.003, -0.5 * kHingeDrop}, "Bowden", TextAnchor::End, Ink::Note);
   b.circle(hinge, r0, Ink::Pulley, "hinge");
   b.circle(hinge, 0.0012, Ink::Centre);
   const double arm_dir = theta - kPi / 2.0;
@@ -91,7 +90,7 @@ void buildSpringCamDrawing(MechanismDrawing& d, const ParamValues& p, bool paper
   b.angleMark(hinge, r0 + 0.005, -kPi / 2.0, arm_dir, "", 0.0, "theta");
   b.text(hinge + polar(r0 + 0.013, 0.5 * (arm_dir - kPi / 2.0)), "\u03b8 = " + degText(theta),
          TextAnchor::Middle, Ink::Label, true);
-  b.text(hinge + Vec2{0.0, -r0 - 0.006}, "shoulder hinge", TextAnchor::Middle, Ink::Note);
+  b.text(hinge + Vec2{0.0, -r0 - 0.006}, "hinge", TextAnchor::Middle, Ink::Note);
 
   // The cam: crank O_1 -> O, the disc, its axis; the rollers.
   b.circle(oc, r, Ink::Bar, "cam");
@@ -123,8 +122,9 @@ void buildSpringCamDrawing(MechanismDrawing& d, const ParamValues& p, bool paper
          "spring_rest");
   const double x_dim = x_s + kHousingHalf + 0.003;
   b.dimension({x_dim, y_rest}, {x_dim, y_spring}, Ink::Dimension, "spring_extension");
-  b.text({x_dim + 0.0015, y_rest + 0.5 * pose.compression_m - 0.0015},
-         "compression " + mmText(pose.compression_m), TextAnchor::Start);
+  // Its label under the housing, where the drawing has room at any scale.
+  b.text({x_s + kHousingHalf, y_tube - 0.005}, "compression " + mmText(pose.compression_m),
+         TextAnchor::End);
   if (y_plate < y_spring - 1e-9) {  // the plate has not reached the spring: the free cavity
     b.dimension({x_dim, y_plate}, {x_dim, y_rest}, Ink::Dimension, "cavity");
     b.text({x_dim + 0.0015, 0.5 * (y_plate + y_rest) - 0.0045},
@@ -158,11 +158,13 @@ void buildSpringCamDrawing(MechanismDrawing& d, const ParamValues& p, bool paper
   const Vec2 foot_a = footOnLine(o1, ca.cam_touch, ca.roller_touch - ca.cam_touch);
   const Vec2 foot_b = footOnLine(o1, b_cam, b_roller - b_cam);
   b.dimension(o1, foot_a, Ink::ForceArm, "force_arm");
-  b.text(foot_a + Vec2{0.002, -0.004}, "r\u2081 = " + mmText(pose.arm_a_m), TextAnchor::Start,
+  // The arms' labels stacked below the rollers' line, between the Bowden cable and the housing.
+  b.text({0.15 * w, -h - 0.008}, "r\u2081 = " + mmText(pose.arm_a_m), TextAnchor::Middle,
          Ink::ForceArm);
   b.dimension(o1, foot_b, Ink::ForceArm, "force_arm_b");
-  b.text(foot_b + Vec2{-0.002, -0.004}, "r\u2082 = " + mmText(pose.arm_b_m), TextAnchor::End,
-         Ink::ForceArm);
+  b.text({0.15 * w, -h - 0.008}, "r\u2082 = " + mmText(pose.arm_b_m), TextAnchor::Middle,
+         Ink::ForceArm)
+      .line_offset = 1;
   b.dimension(hinge, hinge_in, Ink::ForceArm, "hinge_arm");
   b.text(hinge + Vec2{0.5 * r0, 0.003}, "r\u2080 = " + mmText(r0), TextAnchor::Middle,
          Ink::ForceArm, true);

@@ -54,6 +54,8 @@ struct Shape {
   double radius_m = 0.0;     ///< Circle only
   std::string text;          ///< Text only (UTF-8)
   TextAnchor anchor = TextAnchor::Middle;
+  /// Text only: drawn this many text lines below its point (labels stacked at any scale).
+  int line_offset = 0;
   /// What it is, e.g. "rope", "pulley2", "force_arm", "spring", "spring_extension"; tests find
   /// shapes by it and the SVG writes it as the element's id. Empty for decorations.
   std::string role;
