@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <QAction>
 #include <QApplication>
@@ -18,6 +19,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -34,6 +36,7 @@
 #include "exo/widgets/file_problem.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/mechanism_view.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
@@ -92,9 +95,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // Its width follows the view (resizeEvent folds three columns into two), never the reverse.
   summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
+  // The torque page: the plot and, beside it, the mechanism drawn at an angle (the plot keeps
+  // most of the width); the numbers below both (docs/decisions.md D-MECHVIEW-5).
+  mech_view_ = new widgets::MechanismView;
+  mech_view_->setAngle(doc_->loadCase().task_angle_rad);  // starts at the task's angle
+  auto* torque_split = new QSplitter(Qt::Horizontal);
+  torque_split->setObjectName("torque_splitter");
+  torque_split->setChildrenCollapsible(false);
+  plot_->setMinimumWidth(320);  // the chart's own minimum would leave the drawing no room
+  torque_split->addWidget(plot_);
+  torque_split->addWidget(mech_view_);
+  torque_split->setStretchFactor(0, 3);
+  torque_split->setStretchFactor(1, 2);
+  torque_split->setSizes({680, 320});
+  // The drawing follows the plot's readout, and the scrubber moves the readout (D-LIVE-2).
+  connect(plot_, &widgets::CurvePlot::cursorMoved, mech_view_, [this](double x_deg) {
+    if (!std::isnan(x_deg)) mech_view_->setAngle(degToRad(x_deg));
+  });
+  connect(mech_view_, &widgets::MechanismView::angleChanged, plot_,
+          [this](double theta_rad) { plot_->setCursorX(radToDeg(theta_rad)); });
   auto* torque_page = new QWidget;
   auto* layout = new QVBoxLayout(torque_page);
-  layout->addWidget(plot_, 1);
+  layout->addWidget(torque_split, 1);
   layout->addWidget(summary_);
   rom_panel_ = new widgets::RomPanel;
   tabs_ = new QTabWidget;
@@ -348,6 +370,11 @@ void MainWindow::showMechanism() {
   if (const torque::Preset* preset = doc_->currentPreset())
     mech_panel_->select(preset->name, doc_->mechanismValues());
   mech_panel_->setMessage(QString::fromStdString(m.error));
+  if (const torque::Preset* preset = doc_->currentPreset(); preset && m.error.empty())
+    mech_view_->setMechanism(*preset, doc_->mechanismValues());
+  else
+    mech_view_->clearMechanism(m.error.empty() ? tr("No torque generator chosen")
+                                               : QString::fromStdString(m.error));
   if (!m.error.empty() || m.torque_Nm.empty()) {
     draw();
     rom_panel_->setTorqueLimits({}, {}, false);

@@ -20,6 +20,7 @@ class ControllerPanel;
 class CurvePlot;
 class MeasurePanel;
 class MechanismPanel;
+class MechanismView;
 class PopulationPanel;
 class RomPanel;
 class WearerPanel;
@@ -56,6 +57,8 @@ class MainWindow : public QMainWindow {
   /// Shows view `name` (one of viewNames()); false for an unknown name.
   bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
+  /// The mechanism drawn beside the torque plot.
+  widgets::MechanismView* mechanismView() const { return mech_view_; }
   QLabel* summary() const { return summary_; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
@@ -95,6 +98,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QString ghosts_of_;  ///< the preset whose earlier shapes the plot's ghosts are
+  widgets::MechanismView* mech_view_;
   QLabel* summary_;
 };
 
