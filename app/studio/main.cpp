@@ -8,17 +8,21 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "exo/common/version.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "main_window.hpp"
+#include "scripted_edit.hpp"
+#include "studio_document.hpp"
 
 namespace {
 void printHelp() {
   std::printf(
       "Usage: exostudio [--version] [--help] [--view fit|torque|rom|measure|fits|controller] "
-      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
+      "[PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
@@ -29,6 +33,11 @@ void printHelp() {
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
+      "  --edit KEY=VALUE    after opening, make an unsaved edit as if typed (for scripted\n"
+      "                      checks): KEY is a project file key (wearer.mass_kg,\n"
+      "                      mechanism.params.beta), VALUE in SI; repeatable\n"
+      "Unsaved work is autosaved every minute (EXOSTUDIO_AUTOSAVE_SECONDS changes it) under\n"
+      "the user's data directory and offered back after a crash.\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
 }
@@ -39,6 +48,7 @@ int main(int argc, char** argv) {
   std::string project;
   std::string view;  // empty: the view used last (the fitting page on a first start)
   std::string measure;
+  std::vector<std::string> edits;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -57,6 +67,8 @@ int main(int argc, char** argv) {
                      exo::studio::MainWindow::viewNames().join(", ").toStdString().c_str());
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--edit") == 0 && i + 1 < argc) {
+      edits.push_back(argv[++i]);
     } else if (std::strcmp(argv[i], "--measure") == 0 && i + 1 < argc) {
       measure = argv[++i];
       view = "measure";
@@ -79,11 +91,25 @@ int main(int argc, char** argv) {
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
   if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
   window.show();
+  // After a crash: offer the autosaved work first (never in a screenshot); a recovered project
+  // takes the place of the one named on the command line.
+  if (screenshot.empty() && window.offerRecovery() && !project.empty()) {
+    std::fprintf(stderr, "note: recovered unsaved work; %s was not opened\n", project.c_str());
+    project.clear();
+  }
   if (!project.empty() && !window.openFile(QString::fromStdString(project))) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
     if (!screenshot.empty()) {  // no picture of a project that is not there (D-BAD-UI-4)
       std::fprintf(stderr, "error: no screenshot written: the project did not open\n");
       return 1;
+    }
+  }
+  for (const std::string& e : edits) {
+    const QString error =
+        exo::studio::applyScriptedEdit(*window.document(), QString::fromStdString(e));
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "error: %s\n", error.toStdString().c_str());
+      return 2;
     }
   }
   if (!measure.empty() &&

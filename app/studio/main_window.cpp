@@ -21,6 +21,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "autosave.hpp"
 #include "device_export.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
@@ -36,6 +37,7 @@
 #include "exo/widgets/torque_plot.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "fit_page.hpp"
+#include "recovery_prompt.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
@@ -160,6 +162,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // views and docks scroll when there is less room than they would like).
   const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
   resize(std::min(1360, avail.width()), std::min(800, avail.height()));
+  autosave_ = new Autosaver(doc_, this);
+}
+
+bool MainWindow::offerRecovery() {
+  return studio::offerRecovery(this, *autosave_, *doc_, statusBar());
 }
 
 QStringList MainWindow::viewNames() {
@@ -288,10 +295,12 @@ bool MainWindow::confirmDiscard() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (confirmDiscard())
-    event->accept();
-  else
+  if (!confirmDiscard()) {
     event->ignore();
+    return;
+  }
+  autosave_->removeOwn();  // a clean exit leaves nothing to recover
+  event->accept();
 }
 
 void MainWindow::showMechanism() {

@@ -25,6 +25,7 @@ class WearerPanel;
 
 namespace exo::studio {
 
+class Autosaver;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
@@ -59,6 +60,12 @@ class MainWindow : public QMainWindow {
   /// Why the last openFile() failed (empty after a success).
   QString lastError() const { return lastError_; }
 
+  /// This window's autosave (autosave.hpp).
+  Autosaver* autosaver() const { return autosave_; }
+  /// Offers the autosaves of studios that did not close normally (recovery_prompt.hpp); true
+  /// when one was recovered.
+  bool offerRecovery();
+
  protected:
   void closeEvent(QCloseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
@@ -83,6 +90,7 @@ class MainWindow : public QMainWindow {
   widgets::ControllerPanel* controller_panel_;
   FitPage* fit_page_;
   DeviceExporter* exporter_;
+  Autosaver* autosave_;
   std::uint64_t shown_rom_version_ = 0;
   bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
                                  ///< document's ROM design version the ROM view shows

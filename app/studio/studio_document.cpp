@@ -79,6 +79,7 @@ bool StudioDocument::open(const QString& path, QString* error) {
     undo_->clear();
     file_path_ = path;
     open_problems_ = problems;
+    recovered_ = false;
     emit fileChanged();
     return true;
   } catch (const std::exception& e) {
@@ -106,6 +107,7 @@ bool StudioDocument::save(const QString& path, QString* error) {
     config::writeProject(path.toStdString(), project_);
     file_path_ = path;
     open_problems_.clear();
+    recovered_ = false;
     undo_->setClean();
     emit fileChanged();
     return true;
@@ -120,11 +122,22 @@ void StudioDocument::reset() {
   undo_->clear();
   file_path_.clear();
   open_problems_.clear();
+  recovered_ = false;
+  emit fileChanged();
+}
+
+void StudioDocument::recover(const config::Project& project, const QString& original_path,
+                             const QStringList& problems) {
+  setProject(project);
+  undo_->clear();
+  file_path_ = original_path;
+  open_problems_ = problems;
+  recovered_ = true;
   emit fileChanged();
 }
 
 bool StudioDocument::isModified() const {
-  return !undo_->isClean() || !open_problems_.isEmpty();
+  return !undo_->isClean() || !open_problems_.isEmpty() || recovered_;
 }
 
 const torque::Preset* StudioDocument::currentPreset() const {

@@ -72,6 +72,11 @@ class StudioDocument : public QObject {
   bool save(const QString& path, QString* error);
   /// Back to the built-in default wearer, with a fresh undo history and no file.
   void reset();
+  /// Takes a project recovered from an autosave: a fresh undo history, `original_path` as the
+  /// file (not written until the user saves), and modified until saved; `problems` are the
+  /// values the reader could not take (as openProblems()).
+  void recover(const config::Project& project, const QString& original_path,
+               const QStringList& problems);
 
   QString filePath() const { return file_path_; }
   bool isModified() const;
@@ -87,6 +92,7 @@ class StudioDocument : public QObject {
   QUndoStack* undo_;
   QString file_path_;
   QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
+  bool recovered_ = false;     ///< from an autosave: differs from its file until saved
 };
 
 }  // namespace exo::studio

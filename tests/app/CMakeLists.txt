@@ -20,3 +20,7 @@ target_compile_definitions(test_fit_page PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:ex
 add_dependencies(test_fit_page exostudio-cli)
 # Issue 10: every view's plot and data exported, read back with each format's reader.
 exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)
+# Issue 11: autosave, a killed child studio and the recovery of its unsaved edits.
+exo_add_qtest(test_autosave SOURCES test_autosave.cpp LIBS exo_studio)
+target_compile_definitions(test_autosave PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
+add_dependencies(test_autosave exostudio)
