@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
   exo::studio::MainWindow window;
   // A screenshot is of the default start, whatever view this user left open last.
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
+  if (screenshot.empty()) window.restoreLayout();  // D-SAFE-5
   if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
   window.show();
   // After a crash: offer the autosaved work first (never in a screenshot); a recovered project

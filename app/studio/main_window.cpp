@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScreen>
@@ -37,6 +38,7 @@
 #include "exo/widgets/torque_plot.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "fit_page.hpp"
+#include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
 
@@ -165,6 +167,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   autosave_ = new Autosaver(doc_, this);
 }
 
+void MainWindow::restoreLayout() {
+  const QSettings settings;
+  restoreGeometry(settings.value("studio/geometry").toByteArray());
+  restoreState(settings.value("studio/windowState").toByteArray());
+  // The fitting page hides the docks whatever they were when the window was left.
+  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
+}
+
 bool MainWindow::offerRecovery() {
   return studio::offerRecovery(this, *autosave_, *doc_, statusBar());
 }
@@ -197,6 +207,23 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
                                                       tr("Exo Studio projects (*.exoproj)"));
     if (!path.isEmpty()) openFile(path);
+  });
+  auto* recent = file->addMenu(tr("Open &Recent"));
+  recent->setObjectName("recent_menu");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    recent->clear();
+    const QStringList paths = RecentFiles::list();
+    for (int i = 0; i < paths.size(); ++i) {
+      QAction* a = recent->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(paths[i]).fileName()),
+                                     this, [this, path = paths[i]] { openRecent(path); });
+      a->setData(paths[i]);
+      a->setToolTip(paths[i]);
+      a->setStatusTip(paths[i]);
+    }
+    if (paths.isEmpty()) recent->addAction(tr("No recent projects"))->setEnabled(false);
+    recent->addSeparator();
+    recent->addAction(tr("Clear the list"), this, [] { RecentFiles::clear(); })
+        ->setEnabled(!paths.isEmpty());
   });
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
@@ -231,11 +258,30 @@ void MainWindow::buildMenus() {
   });
 }
 
+bool MainWindow::openRecent(const QString& path) {
+  if (!QFileInfo::exists(path)) {  // gone since: off the list, said inline (D-SAFE-5)
+    RecentFiles::remove(path);
+    statusBar()->showMessage(
+        tr("%1 is no longer there; it was taken off the recent projects").arg(path));
+    return false;
+  }
+  return confirmDiscard() && openFile(path);
+}
+
 bool MainWindow::openFile(const QString& path) {
   QString error;
   if (doc_->open(path, &error)) {
     lastError_.clear();
+    RecentFiles::add(path);
     const QStringList& problems = doc_->openProblems();
+    if (problems.isEmpty() && !doc_->openMigrations().isEmpty()) {
+      // An older layout: said in the status bar, not in a box; saving writes today's (D-SAFE-4).
+      statusBar()->showMessage(
+          tr("Opened %1, written by an older Exo Studio and updated: %2. Save to keep it in "
+             "the current format.")
+              .arg(QFileInfo(path).fileName(), doc_->openMigrations().join("; ")));
+      return true;
+    }
     if (problems.isEmpty()) {
       statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
       return true;
@@ -267,6 +313,7 @@ bool MainWindow::save() {
   if (doc_->filePath().isEmpty()) return saveAs();
   QString error;
   if (doc_->save(doc_->filePath(), &error)) {
+    RecentFiles::add(doc_->filePath());
     statusBar()->showMessage(tr("Saved %1").arg(doc_->filePath()), 5000);
     return true;
   }
@@ -280,17 +327,28 @@ bool MainWindow::saveAs() {
   if (path.isEmpty()) return false;
   if (!path.endsWith(".exoproj")) path += ".exoproj";
   QString error;
-  if (doc_->save(path, &error)) return true;
+  if (doc_->save(path, &error)) {
+    RecentFiles::add(path);
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    return true;
+  }
   QMessageBox::warning(this, tr("Could not save the project"), error);
   return false;
 }
 
 bool MainWindow::confirmDiscard() {
   if (!doc_->isModified()) return true;
-  const auto answer = QMessageBox::question(
-      this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them first?"),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Save) return save();
+  const QString name =
+      doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                  tr("%1 has changes that are not saved. Save them first?").arg(name),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsaved_changes");
+  box.setInformativeText(tr("Discard loses them; Cancel goes back to the project."));
+  box.setDefaultButton(QMessageBox::Save);
+  box.setEscapeButton(QMessageBox::Cancel);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Save) return save();  // false when Save As was cancelled
   return answer == QMessageBox::Discard;
 }
 
@@ -300,6 +358,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   autosave_->removeOwn();  // a clean exit leaves nothing to recover
+  QSettings settings;
+  settings.setValue("studio/geometry", saveGeometry());
+  settings.setValue("studio/windowState", saveState());
   event->accept();
 }
 

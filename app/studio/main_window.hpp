@@ -50,6 +50,9 @@ class MainWindow : public QMainWindow {
   static QStringList viewNames();
   /// The view the user had open when the studio last changed view (QSettings), or empty.
   static QString lastView();
+  /// The window's size, place and dock layout as the user left it (QSettings, written when the
+  /// window closes); main() calls it, except for a screenshot of the default start.
+  void restoreLayout();
   /// Shows view `name` (one of viewNames()); false for an unknown name.
   bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
@@ -57,6 +60,9 @@ class MainWindow : public QMainWindow {
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
+  /// File > Open Recent's entry `path`: asks before losing unsaved changes; a file that is
+  /// gone is taken off the list (said in the status bar). True when it was opened.
+  bool openRecent(const QString& path);
   /// Why the last openFile() failed (empty after a success).
   QString lastError() const { return lastError_; }
 

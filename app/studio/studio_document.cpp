@@ -69,6 +69,8 @@ bool StudioDocument::open(const QString& path, QString* error) {
     config::ProjectRead r = config::readProjectSalvaged(path.toStdString(), &presets_);
     QStringList problems;
     for (const auto& problem : r.problems) problems << QString::fromStdString(problem.message);
+    QStringList migrations;
+    for (const auto& m : r.migrated) migrations << QString::fromStdString(m.message);
     if (!r.project.mechanism) {  // no device could be read: the studio's default one is shown
       r.project.mechanism = defaultProject().mechanism;
       if (r.project.mechanism && !problems.isEmpty())
@@ -79,6 +81,7 @@ bool StudioDocument::open(const QString& path, QString* error) {
     undo_->clear();
     file_path_ = path;
     open_problems_ = problems;
+    migrations_ = migrations;
     recovered_ = false;
     emit fileChanged();
     return true;
@@ -107,6 +110,7 @@ bool StudioDocument::save(const QString& path, QString* error) {
     config::writeProject(path.toStdString(), project_);
     file_path_ = path;
     open_problems_.clear();
+    migrations_.clear();
     recovered_ = false;
     undo_->setClean();
     emit fileChanged();
@@ -122,6 +126,7 @@ void StudioDocument::reset() {
   undo_->clear();
   file_path_.clear();
   open_problems_.clear();
+  migrations_.clear();
   recovered_ = false;
   emit fileChanged();
 }
@@ -132,12 +137,13 @@ void StudioDocument::recover(const config::Project& project, const QString& orig
   undo_->clear();
   file_path_ = original_path;
   open_problems_ = problems;
+  migrations_.clear();
   recovered_ = true;
   emit fileChanged();
 }
 
 bool StudioDocument::isModified() const {
-  return !undo_->isClean() || !open_problems_.isEmpty() || recovered_;
+  return !undo_->isClean() || !open_problems_.isEmpty() || recovered_ || !migrations_.isEmpty();
 }
 
 const torque::Preset* StudioDocument::currentPreset() const {

@@ -68,6 +68,9 @@ class StudioDocument : public QObject {
   bool open(const QString& path, QString* error);
   /// What the last open() could not take from its file, one sentence each (empty: all of it).
   const QStringList& openProblems() const { return open_problems_; }
+  /// What the last open() filled in because the file is of an older layout (config::ProjectRead
+  /// ::migrated), one sentence each; non-empty: modified until saved in the current layout.
+  const QStringList& openMigrations() const { return migrations_; }
   /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
   bool save(const QString& path, QString* error);
   /// Back to the built-in default wearer, with a fresh undo history and no file.
@@ -93,6 +96,7 @@ class StudioDocument : public QObject {
   QString file_path_;
   QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
   bool recovered_ = false;     ///< from an autosave: differs from its file until saved
+  QStringList migrations_;     ///< non-empty: an older file, rewritten in the current layout
 };
 
 }  // namespace exo::studio

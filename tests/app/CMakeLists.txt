@@ -24,3 +24,5 @@ exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)
 exo_add_qtest(test_autosave SOURCES test_autosave.cpp LIBS exo_studio)
 target_compile_definitions(test_autosave PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
 add_dependencies(test_autosave exostudio)
+# Issue 11: unsaved-changes prompt, recent files, window layout, older projects migrated.
+exo_add_qtest(test_keep_work SOURCES test_keep_work.cpp LIBS exo_studio)

@@ -181,3 +181,18 @@ TEST(ProjectSalvage, EveryPartIsReadOnItsOwn) {
   EXPECT_NE(joined(r).find("1.75 m is used instead"), std::string::npos) << joined(r);
   EXPECT_EQ(r.project.mechanism->params.at("beta"), 0.2);  // the good parts are read
 }
+
+TEST(ProjectSalvage, AFileOfTheOlderLayoutIsMigratedAndSaysSo) {    // issue 11
+  EXPECT_TRUE(salvageProject(goodFile().dump()).migrated.empty());  // today's layout
+  json old = goodFile();
+  old["task"].erase("task_angle_rad");
+  old.erase("rom_design");
+  const ProjectRead r = salvageProject(old.dump());
+  EXPECT_TRUE(r.problems.empty()) << joined(r);  // an older file is not a broken one
+  ASSERT_EQ(r.migrated.size(), 2u);
+  EXPECT_EQ(r.migrated[0].key, "task.task_angle_rad");
+  EXPECT_NE(r.migrated[0].message.find("120 deg"), std::string::npos) << r.migrated[0].message;
+  EXPECT_EQ(r.migrated[1].key, "rom_design");
+  EXPECT_EQ(r.project.task.task_angle_rad, LoadCase{}.task_angle_rad);
+  EXPECT_EQ(r.project.rom_design, rom::RomDesign{});
+}

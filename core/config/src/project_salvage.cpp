@@ -33,6 +33,11 @@ class Salvage {
     out_.problems.push_back({key, "'" + key + "' " + sentence});
   }
 
+  /// A part that files written before it lack, filled with its default (not a problem).
+  void migrated(const std::string& key, const std::string& sentence) {
+    out_.migrated.push_back({key, sentence});
+  }
+
   /// Names every member of `obj` not in `known` (they are left out).
   void unknownKeys(const json& obj, const std::string& path, std::vector<std::string> known) {
     for (const auto& item : obj.items())
@@ -205,6 +210,10 @@ class Salvage {
                                         "the tool is placed at the hand's centre of mass");
     }
     // Optional on reading: projects from before it get the default task angle (120 deg).
+    if (!o->contains(p[kTaskAngle].key))
+      migrated(join("task", p[kTaskAngle].key), "it had no task angle: the default, " +
+                                                    shown(p[kTaskAngle], fallback.task_angle_rad) +
+                                                    ", is used");
     t.task_angle_rad = number(*o, p[kTaskAngle], "task", fallback.task_angle_rad, true);
     double upper_arm_m = 0.0;
     try {
@@ -289,6 +298,8 @@ class Salvage {
 
   void romDesign(const json& file) {
     const json* o = object(file, "rom_design", "", true, "the default design is used");
+    if (!file.contains("rom_design"))
+      migrated("rom_design", "it had no range-of-motion design: the default design is used");
     if (!o) return;  // optional: files from before it get the default design
     std::vector<std::string> keys;
     std::vector<double> values;

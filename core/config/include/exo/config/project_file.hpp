@@ -76,6 +76,10 @@ struct ProjectProblem {
 struct ProjectRead {
   Project project;
   std::vector<ProjectProblem> problems;
+  /// Parts the file lacks because it was written before they existed (the task angle, the
+  /// range-of-motion design), filled with their defaults: the file is of an older layout and
+  /// saving writes the current one (docs/decisions.md D-SAFE-4). A sentence each, not problems.
+  std::vector<ProjectProblem> migrated;
 };
 
 /// Reads project JSON, replacing every missing, mistyped or out-of-range value by its default
