@@ -41,6 +41,7 @@
 #include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
+#include "user_presets.hpp"
 
 namespace exo::studio {
 
@@ -165,6 +166,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
   resize(std::min(1360, avail.width()), std::min(800, avail.height()));
   autosave_ = new Autosaver(doc_, this);
+  user_presets_ = new UserPresets(this, doc_, mech_panel_, statusBar());
 }
 
 void MainWindow::restoreLayout() {
@@ -379,11 +381,12 @@ void MainWindow::showMechanism() {
   mech_panel_->setSensitivities(
       m.sensitivities);  // computed by the document when the values changed
   const torque::Preset* preset = doc_->currentPreset();
+  // People read the preset's title; its name is for the command line (issue 11).
   population_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
-                               preset ? QString::fromStdString(preset->name) : QString(),
+                               preset ? QString::fromStdString(preset->title) : QString(),
                                preset ? preset->mechanism : std::string(), doc_->mechanismValues());
   rom_panel_->setTorqueLimits(
-      preset ? QString::fromStdString(preset->name) : tr("the torque generator"),
+      preset ? QString::fromStdString(preset->title) : tr("the torque generator"),
       doc_->torqueLimits(), true);
   widgets::showAssist(*plot_, m);
 }

@@ -26,6 +26,7 @@ class WearerPanel;
 namespace exo::studio {
 
 class Autosaver;
+class UserPresets;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
@@ -66,6 +67,8 @@ class MainWindow : public QMainWindow {
   /// Why the last openFile() failed (empty after a success).
   QString lastError() const { return lastError_; }
 
+  /// The user's presets behind the mechanism panel's Presets menu (user_presets.hpp).
+  UserPresets* userPresets() const { return user_presets_; }
   /// This window's autosave (autosave.hpp).
   Autosaver* autosaver() const { return autosave_; }
   /// Offers the autosaves of studios that did not close normally (recovery_prompt.hpp); true
@@ -97,6 +100,7 @@ class MainWindow : public QMainWindow {
   FitPage* fit_page_;
   DeviceExporter* exporter_;
   Autosaver* autosave_;
+  UserPresets* user_presets_;
   std::uint64_t shown_rom_version_ = 0;
   bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
                                  ///< document's ROM design version the ROM view shows

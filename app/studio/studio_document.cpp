@@ -38,18 +38,33 @@ class EditCommand : public QUndoCommand {
 
 }  // namespace
 
-StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
-  const auto dirs = defaultAssetSearchPath();
+namespace {
+std::vector<torque::Preset> readPresets() {
+  std::vector<torque::Preset> out;
+  const auto dirs = defaultAssetSearchPath();  // the seeds, then the user's (D-PRESET-1)
   for (const std::string& name : torque::listPresetNames(dirs)) {
     try {
-      presets_.push_back(torque::findPreset(name, dirs));
+      out.push_back(torque::findPreset(name, dirs));
     } catch (const InputError&) {
       // A broken preset file is left out of the list; `exostudio-cli curve --preset` names why.
     }
   }
+  return out;
+}
+}  // namespace
+
+StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
+  presets_ = readPresets();
   project_ = defaultProject();
   results_.update(project_);
   connect(undo_, &QUndoStack::cleanChanged, this, &StudioDocument::fileChanged);
+}
+
+void StudioDocument::reloadPresets() {
+  presets_ = readPresets();
+  results_ = project::Results(&presets_);  // its preset pointer was into the old list
+  results_.update(project_);
+  emit changed();
 }
 
 void StudioDocument::edit(const config::Project& next, const QString& what) {

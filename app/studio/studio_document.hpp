@@ -43,6 +43,8 @@ class StudioDocument : public QObject {
   const project::RecomputeCounts& recomputeCounts() const { return results_.counts(); }
   /// The presets found in the asset directories (may be empty on a broken install).
   const std::vector<torque::Preset>& presets() const { return presets_; }
+  /// Reads the presets again (the user saved, renamed or deleted one); the results follow.
+  void reloadPresets();
   /// The preset the project's mechanism started from, or nullptr.
   const torque::Preset* currentPreset() const;
   /// The project's mechanism values in params() order (empty without a mechanism).

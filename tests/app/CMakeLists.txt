@@ -26,3 +26,7 @@ target_compile_definitions(test_autosave PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:ex
 add_dependencies(test_autosave exostudio)
 # Issue 11: unsaved-changes prompt, recent files, window layout, older projects migrated.
 exo_add_qtest(test_keep_work SOURCES test_keep_work.cpp LIBS exo_studio)
+# Issue 11: a preset saved in the studio, found by the real CLI's --preset.
+exo_add_qtest(test_user_presets SOURCES test_user_presets.cpp LIBS exo_studio exo::test_support)
+target_compile_definitions(test_user_presets PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
+add_dependencies(test_user_presets exostudio-cli)

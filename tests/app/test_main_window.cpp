@@ -408,7 +408,7 @@ class TestStudio : public QObject {
     widgets::RomPanel* rom = w.romPanel();
     // The default pulley assists everywhere; the safety line sits at the wearer's elevation for
     // the exoskeleton's 170 deg.
-    QVERIFY2(rom->summary()->text().contains("No torque from pulley_hit_pose"),
+    QVERIFY2(rom->summary()->text().contains("No torque from HIT-POSE pulley/wire generator"),
              qPrintable(rom->summary()->text()));
     QVERIFY(rom->summary()->text().contains("nowhere"));
     const rom::SafetyCheck safety =
@@ -432,7 +432,8 @@ class TestStudio : public QObject {
     const QString expected = QString("%1–%2°")
                                  .arg(radToDeg(at_wearer.wearer_from_rad), 0, 'f', 1)
                                  .arg(radToDeg(at_wearer.wearer_to_rad), 0, 'f', 1);
-    QVERIFY2(rom->summary()->text().contains("No torque from spring_cam"),
+    QVERIFY2(rom->summary()->text().contains(
+                 "No torque from Passive Bowden-cable exoskeleton, spring-cam"),
              qPrintable(rom->summary()->text()));
     QVERIFY2(rom->summary()->text().contains(expected),
              qPrintable(expected + " in " + rom->summary()->text()));

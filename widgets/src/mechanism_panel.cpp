@@ -5,8 +5,10 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -21,8 +23,20 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
     : QWidget(parent), presets_(std::move(presets)) {
   preset_box_ = new QComboBox;
   preset_box_->setObjectName("preset");
-  for (const auto& p : presets_)
-    preset_box_->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+  // Titles are long: the dock keeps its width, the list shows them whole.
+  preset_box_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  preset_box_->setMinimumContentsLength(22);
+  fillPresetBox();
+  preset_menu_ = new QMenu(this);
+  preset_menu_->setObjectName("preset_menu");
+  preset_actions_ = new QToolButton;
+  preset_actions_->setObjectName("preset_actions");
+  preset_actions_->setText(tr("Presets"));
+  preset_actions_->setToolTip(
+      tr("Save the current device as your own preset, rename or delete "
+         "your presets"));
+  preset_actions_->setMenu(preset_menu_);
+  preset_actions_->setPopupMode(QToolButton::InstantPopup);
   description_ = new QLabel;
   description_->setObjectName("preset_description");
   description_->setWordWrap(true);
@@ -52,7 +66,10 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   auto* box = new QGroupBox(tr("Torque generator"));
   auto* layout = new QVBoxLayout(box);
   auto* top = new QFormLayout;
-  top->addRow(tr("Preset"), preset_box_);
+  auto* preset_row = new QHBoxLayout;
+  preset_row->addWidget(preset_box_, 1);
+  preset_row->addWidget(preset_actions_);
+  top->addRow(tr("Preset"), preset_row);
   layout->addLayout(top);
   layout->addWidget(description_);
   form_holder_ = new QVBoxLayout;
@@ -81,7 +98,7 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
     current_ = static_cast<std::size_t>(index);
     mechanism_ = torque::makeMechanism(preset().mechanism);
     rebuildForm(preset().params);
-    emit changed(tr("Choose preset %1").arg(QString::fromStdString(preset().name)));
+    emit changed(tr("Choose preset %1").arg(QString::fromStdString(preset().title)));
   });
   connect(solve_beta_, &QPushButton::clicked, this, [this] {
     try {
@@ -101,6 +118,38 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
     form_->setValues(preset().params);
     emit changed(tr("Reset to preset"));
   });
+}
+
+void MechanismPanel::fillPresetBox() {
+  const QSignalBlocker block(preset_box_);
+  preset_box_->clear();
+  for (const auto& p : presets_) {
+    // The title for people, the name for the command line (issue 11).
+    preset_box_->addItem(QString::fromStdString(p.title.empty() ? p.name : p.title),
+                         QString::fromStdString(p.name));
+    preset_box_->setItemData(
+        preset_box_->count() - 1,
+        tr("%1\nOn the command line: --preset %2")
+            .arg(QString::fromStdString(p.title), QString::fromStdString(p.name)),
+        Qt::ToolTipRole);
+  }
+}
+
+void MechanismPanel::setPresets(std::vector<torque::Preset> presets) {
+  const std::string name = presets_.empty() ? std::string() : preset().name;
+  const torque::ParamValues keep = values();
+  presets_ = std::move(presets);
+  fillPresetBox();
+  current_ = 0;
+  if (presets_.empty()) return;
+  if (!select(name, keep)) {
+    mechanism_ = torque::makeMechanism(presets_.front().mechanism);
+    {
+      const QSignalBlocker block(preset_box_);
+      preset_box_->setCurrentIndex(0);
+    }
+    rebuildForm(presets_.front().params);
+  }
 }
 
 const torque::Preset& MechanismPanel::preset() const {
@@ -196,7 +245,8 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
       e->setToolTip(derived_why_);
     }
   task_row_->setVisible(form_->editor("beta") != nullptr);
-  description_->setText(QString::fromStdString(preset().title));
+  description_->setText(
+      tr("On the command line: --preset %1").arg(QString::fromStdString(preset().name)));
   description_->setToolTip(
       QString::fromStdString(preset().description + "\n\nSource: " + preset().source));
   connect(form_, &ParamForm::changed, this, [this](int index) {

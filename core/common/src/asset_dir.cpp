@@ -6,6 +6,19 @@
 
 namespace exo {
 
+std::string userDataDir() {
+  if (const char* env = std::getenv("EXOSTUDIO_USER_DATA"); env && *env) return env;
+  std::string base;
+  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && xdg[0] == '/') {
+    base = xdg;
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    base = std::string(home) + "/.local/share";
+  } else {
+    return {};
+  }
+  return base + "/ExoStudio/Exo Studio";
+}
+
 std::vector<std::string> assetSearchPath(const std::string& compiled_dir) {
   namespace fs = std::filesystem;
   std::vector<std::string> dirs;
@@ -23,6 +36,7 @@ std::vector<std::string> assetSearchPath(const std::string& compiled_dir) {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) add(exe.parent_path() / ".." / "share" / "exostudio");
   add(compiled_dir);
+  add(userDataDir());
   return dirs;
 }
 

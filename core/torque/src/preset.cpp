@@ -151,6 +151,28 @@ Preset findPreset(const std::string& name_or_path, const std::vector<std::string
                                  (dirs.empty() ? std::string("no asset directory") : dirs) + ")");
 }
 
+void checkUserPresetName(const std::string& name) {
+  constexpr std::size_t kMaxLength = 40;
+  auto word = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  const char* accepted = "1 to 40 letters, digits, '_' or '-', starting with a letter or a digit";
+  if (name.empty())
+    throw InputError("name", "preset name is empty: expected " + std::string(accepted));
+  if (name.size() > kMaxLength)
+    throw InputError("name", "preset name " + quoteExcerpt(name) + " has " +
+                                 std::to_string(name.size()) + " characters: expected " + accepted);
+  if (!word(name.front()))
+    throw InputError("name", "preset name " + quoteExcerpt(name) +
+                                 " does not start with a letter "
+                                 "or a digit: expected " +
+                                 accepted);
+  for (char c : name)
+    if (!word(c) && c != '_' && c != '-')
+      throw InputError("name", "preset name " + quoteExcerpt(name) + " has " +
+                                   quoteExcerpt(std::string(1, c)) + ": expected " + accepted);
+}
+
 std::string formatPreset(const Preset& preset) {
   const auto mech = makeMechanism(preset.mechanism);
   nlohmann::ordered_json j;

@@ -14,7 +14,9 @@
 class QComboBox;
 class QGroupBox;
 class QLabel;
+class QMenu;
 class QPushButton;
+class QToolButton;
 class QVBoxLayout;
 
 namespace exo::widgets {
@@ -28,6 +30,12 @@ class MechanismPanel : public QWidget {
   explicit MechanismPanel(std::vector<torque::Preset> presets, QWidget* parent = nullptr);
 
   const std::vector<torque::Preset>& presets() const { return presets_; }
+  /// Replaces the list (the user saved, renamed or deleted a preset) without emitting
+  /// changed(): the chosen preset and its values stay when it is still in the list.
+  void setPresets(std::vector<torque::Preset> presets);
+  /// The menu of the "Presets" button beside the list; the studio fills it (save as, rename,
+  /// delete: files are the app's business).
+  QMenu* presetMenu() const { return preset_menu_; }
   /// The chosen preset (its name, mechanism id and original values).
   const torque::Preset& preset() const;
   const torque::Mechanism& mechanism() const { return *mechanism_; }
@@ -57,11 +65,14 @@ class MechanismPanel : public QWidget {
 
  private:
   void rebuildForm(const torque::ParamValues& values);
+  void fillPresetBox();
 
   std::vector<torque::Preset> presets_;
   std::size_t current_ = 0;
   std::unique_ptr<torque::Mechanism> mechanism_;
   QComboBox* preset_box_;
+  QMenu* preset_menu_;
+  QToolButton* preset_actions_;
   QLabel* description_;
   QVBoxLayout* form_holder_;
   ParamForm* form_ = nullptr;

@@ -43,6 +43,11 @@ Preset findPreset(const std::string& name_or_path, const std::vector<std::string
 /// Names of the presets in the search directories (sorted, first occurrence wins).
 std::vector<std::string> listPresetNames(const std::vector<std::string>& search_dirs);
 
+/// Throws InputError("name") unless `name` can name a preset the user saves: 1 to 40
+/// characters, letters (A-Z, a-z), digits, '_' and '-', starting with a letter or a digit (so
+/// it is a file name everywhere and a word on a command line).
+void checkUserPresetName(const std::string& name);
+
 /// The preset as JSON text in the format above (params in metadata order), ending in a newline.
 std::string formatPreset(const Preset& preset);
 
