@@ -5,7 +5,7 @@ add_library(exo_studio STATIC studio_document.cpp studio_document.hpp main_windo
             device_export.cpp device_export.hpp
             autosave.cpp autosave.hpp recovery_prompt.cpp recovery_prompt.hpp
             scripted_edit.cpp scripted_edit.hpp recent_files.cpp recent_files.hpp
-            user_presets.cpp user_presets.hpp)
+            user_presets.cpp user_presets.hpp undo_keys.cpp undo_keys.hpp)
 target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exo_studio PUBLIC exo::widgets exo::project exo::config)
 target_compile_definitions(exo_studio PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_ASSET_DIR}")

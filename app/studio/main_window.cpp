@@ -41,6 +41,7 @@
 #include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
+#include "undo_keys.hpp"
 #include "user_presets.hpp"
 
 namespace exo::studio {
@@ -167,6 +168,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(std::min(1360, avail.width()), std::min(800, avail.height()));
   autosave_ = new Autosaver(doc_, this);
   user_presets_ = new UserPresets(this, doc_, mech_panel_, statusBar());
+  new DocumentUndoKeys(this);  // Ctrl+Z in a focused field undoes the document (D-SAFE-6)
 }
 
 void MainWindow::restoreLayout() {
@@ -245,9 +247,9 @@ void MainWindow::buildMenus() {
 
   auto* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
+  undo->setShortcuts(QKeySequence::Undo);  // every binding: Ctrl+Shift+Z and Ctrl+Y both redo
   QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  redo->setShortcuts(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
 

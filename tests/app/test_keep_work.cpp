@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QFile>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -13,10 +14,15 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/config/project_file.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/param_form.hpp"
+#include "exo/widgets/wearer_panel.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
 #include "recent_files.hpp"
@@ -134,6 +140,62 @@ class TestKeepWork : public QObject {
     QVERIFY(w.findChild<QDockWidget*>("wearer_dock")->isVisible());
     w.selectView("fit");  // the fitting page still hides the docks
     QVERIFY(!w.findChild<QDockWidget*>("wearer_dock")->isVisible());
+  }
+
+  void ctrlZInAFocusedFieldUndoesTheDocument() {  // issue 11: the field's own undo ate it
+    studio::MainWindow w;
+    w.selectView("torque");
+    w.show();
+    QApplication::setActiveWindow(&w);
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    widgets::ParamEditor* beta = w.mechanismPanel()->form()->editor("beta");
+    QVERIFY(beta);
+    beta->setFocus();
+    QTRY_VERIFY(beta->hasFocus());
+    beta->selectAll();
+    QTest::keyClicks(beta, "12");
+    QTest::keyClick(beta, Qt::Key_Return);  // committed: one undoable step
+    QUndoStack* undo = w.document()->undoStack();
+    QCOMPARE(undo->count(), 1);
+    QVERIFY2(undo->undoText().contains("Pulley 3 angle"), qPrintable(undo->undoText()));
+    QVERIFY(qAbs(w.document()->project().mechanism->params.at("beta") - 12 * M_PI / 180) < 1e-9);
+    QVERIFY(beta->hasFocus());
+    QTest::keyClick(beta, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), 0);  // the document's undo, not the field's
+    QCOMPARE(w.document()->project().mechanism->params.at("beta"), 0.0);
+    QCOMPARE(beta->valueSi(), 0.0);  // the field shows the document
+    QTest::keyClick(beta, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(undo->index(), 1);
+    QVERIFY(qAbs(w.document()->project().mechanism->params.at("beta") - 12 * M_PI / 180) < 1e-9);
+    // The same for a field of the other dock.
+    auto* mass = w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg");
+    mass->setFocus();
+    QTRY_VERIFY(mass->hasFocus());
+    QTest::keyClick(mass, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), 0);
+    // Typing not committed yet: the field's own undo takes the typing back, the document stays.
+    beta->setFocus();
+    QTRY_VERIFY(beta->hasFocus());
+    beta->selectAll();
+    QTest::keyClicks(beta, "15");
+    QTest::keyClick(beta, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), 0);
+    QCOMPARE(undo->count(), 1);
+    QVERIFY2(!beta->text().startsWith("15"), qPrintable(beta->text()));
+    // A plain line edit of the window (the report's name on the fitting page) alike.
+    w.selectView("fit");
+    auto* label = w.findChild<QLineEdit*>("fit_label");
+    QVERIFY(label);
+    undo->redo();
+    QCOMPARE(undo->index(), 1);
+    label->setFocus();
+    QTRY_VERIFY(label->hasFocus());
+    QTest::keyClick(label, Qt::Key_Z, Qt::ControlModifier);  // nothing typed: the document's
+    QCOMPARE(undo->index(), 0);
+    QTest::keyClicks(label, "Anna");
+    QTest::keyClick(label, Qt::Key_Z, Qt::ControlModifier);  // the typing first
+    QCOMPARE(label->text(), QString());
+    QCOMPARE(undo->index(), 0);
   }
 
   void anOlderProjectIsMigratedAndSaysSoInline() {  // issue 11

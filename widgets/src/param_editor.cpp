@@ -51,21 +51,6 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
   });
 }
 
-bool ParamEditor::event(QEvent* event) {
-  // The field's own text undo only while something typed is not yet committed; otherwise undo
-  // and redo go to the window's actions (the document's undo stack), which the focused spin
-  // box would take for its line edit.
-  if (event->type() == QEvent::ShortcutOverride) {
-    auto* key = static_cast<QKeyEvent*>(event);
-    const bool history = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo);
-    if (history && cleanText() == textFromValue(value())) {
-      event->ignore();
-      return true;
-    }
-  }
-  return QDoubleSpinBox::event(event);
-}
-
 double ParamEditor::valueSi() const {
   return exact_si_;
 }

@@ -49,7 +49,6 @@ class ParamEditor : public QDoubleSpinBox {
   void valueSiChanged(double value_si);
 
  protected:
-  bool event(QEvent* event) override;
   QValidator::State validate(QString& text, int& pos) const override;
   void fixup(QString& text) const override;
   double valueFromText(const QString& text) const override;
