@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QTabWidget>
 #include <QTimer>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -17,7 +18,41 @@
 #include "scripted_edit.hpp"
 #include "studio_document.hpp"
 
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
 namespace {
+// Whether a local X server answers at `display` (":N" or ":N.S"): its Unix socket, in the
+// file system or the abstract namespace (Xvfb listens on both).
+bool localXServerAnswers(const std::string& display) {
+  const std::string number = display.substr(1, display.find('.') - 1);
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return true;
+  const std::string path = "/tmp/.X11-unix/X" + number;
+  for (const bool abstract : {false, true}) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (fd < 0) return true;  // cannot tell: let Qt try
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    const std::size_t offset = abstract ? 1 : 0;  // abstract: a leading NUL byte
+    std::memcpy(addr.sun_path + offset, path.c_str(), path.size());
+    const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + offset + path.size());
+    const bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&addr), len) == 0;
+    ::close(fd);
+    if (ok) return true;
+  }
+  return false;
+}
+
+// A display Qt can reach: Wayland named, or an X display (a local one must answer; a remote
+// one, host:N, is left to Qt).
+bool displayReachable() {
+  if (!qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) return true;
+  const std::string display = qgetenv("DISPLAY").toStdString();
+  if (display.empty()) return false;
+  return display[0] != ':' || localXServerAnswers(display);
+}
+
 void printHelp() {
   std::printf(
       "Usage: exostudio [--version] [--help] [--view fit|torque|rom|measure|fits|controller] "
@@ -49,6 +84,7 @@ int main(int argc, char** argv) {
   std::string view;  // empty: the view used last (the fitting page on a first start)
   std::string measure;
   std::vector<std::string> edits;
+  bool platform_given = false;  // -platform NAME: Qt's own choice, never replaced
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -74,6 +110,7 @@ int main(int argc, char** argv) {
       view = "measure";
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
       ++i;  // Qt's own option, handled by QApplication
+      platform_given = true;
     } else if (argv[i][0] == '-') {
       std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n",
                    argv[i]);
@@ -81,6 +118,19 @@ int main(int argc, char** argv) {
     } else {
       project = argv[i];
     }
+  }
+  // No display (issue 11: Qt aborted with "could not connect to display", exit 134): a
+  // screenshot is rendered offscreen; a window has nowhere to go and says so (D-SAFE-7).
+  if (!platform_given && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && !displayReachable()) {
+    if (screenshot.empty()) {
+      std::fprintf(stderr,
+                   "error: no display to show the studio on (DISPLAY '%s', WAYLAND_DISPLAY '%s'); "
+                   "use --screenshot FILE.png, -platform offscreen or exostudio-cli\n",
+                   qgetenv("DISPLAY").constData(), qgetenv("WAYLAND_DISPLAY").constData());
+      return 1;
+    }
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::fprintf(stderr, "note: no display reachable: the screenshot is rendered offscreen\n");
   }
   QApplication app(argc, argv);
   QApplication::setApplicationName("Exo Studio");

@@ -30,3 +30,7 @@ exo_add_qtest(test_keep_work SOURCES test_keep_work.cpp LIBS exo_studio)
 exo_add_qtest(test_user_presets SOURCES test_user_presets.cpp LIBS exo_studio exo::test_support)
 target_compile_definitions(test_user_presets PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
 add_dependencies(test_user_presets exostudio-cli)
+# Issue 11: --screenshot with no display falls back to offscreen rendering by itself.
+exo_add_qtest(test_no_display SOURCES test_no_display.cpp LIBS Qt6::Widgets)
+target_compile_definitions(test_no_display PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
+add_dependencies(test_no_display exostudio)
