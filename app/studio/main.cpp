@@ -4,22 +4,61 @@
 #include <QApplication>
 #include <QTabWidget>
 #include <QTimer>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "exo/common/version.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/measure_panel.hpp"
 #include "main_window.hpp"
+#include "scripted_edit.hpp"
+#include "studio_document.hpp"
+
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 namespace {
+// Whether a local X server answers at `display` (":N" or ":N.S"): its Unix socket, in the
+// file system or the abstract namespace (Xvfb listens on both).
+bool localXServerAnswers(const std::string& display) {
+  const std::string number = display.substr(1, display.find('.') - 1);
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return true;
+  const std::string path = "/tmp/.X11-unix/X" + number;
+  for (const bool abstract : {false, true}) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (fd < 0) return true;  // cannot tell: let Qt try
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    const std::size_t offset = abstract ? 1 : 0;  // abstract: a leading NUL byte
+    std::memcpy(addr.sun_path + offset, path.c_str(), path.size());
+    const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + offset + path.size());
+    const bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&addr), len) == 0;
+    ::close(fd);
+    if (ok) return true;
+  }
+  return false;
+}
+
+// A display Qt can reach: Wayland named, or an X display (a local one must answer; a remote
+// one, host:N, is left to Qt).
+bool displayReachable() {
+  if (!qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) return true;
+  const std::string display = qgetenv("DISPLAY").toStdString();
+  if (display.empty()) return false;
+  return display[0] != ':' || localXServerAnswers(display);
+}
+
 void printHelp() {
   std::printf(
       "Usage: exostudio [--version] [--help] [--view "
-      "fit|torque|rom|measure|fits|controller|compare] "
-      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "fit|torque|rom|measure|fits|controller|compare|bench] "
+      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
+      "[PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
@@ -32,6 +71,11 @@ void printHelp() {
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
+      "  --edit KEY=VALUE    after opening, make an unsaved edit as if typed (for scripted\n"
+      "                      checks): KEY is a project file key (wearer.mass_kg,\n"
+      "                      mechanism.params.beta), VALUE in SI; repeatable\n"
+      "Unsaved work is autosaved every minute (EXOSTUDIO_AUTOSAVE_SECONDS changes it) under\n"
+      "the user's data directory and offered back after a crash.\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
 }
@@ -42,6 +86,8 @@ int main(int argc, char** argv) {
   std::string project;
   std::string view;  // empty: the view used last (the fitting page on a first start)
   std::string measure;
+  std::vector<std::string> edits;
+  bool platform_given = false;  // -platform NAME: Qt's own choice, never replaced
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -60,11 +106,14 @@ int main(int argc, char** argv) {
                      exo::studio::MainWindow::viewNames().join(", ").toStdString().c_str());
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--edit") == 0 && i + 1 < argc) {
+      edits.push_back(argv[++i]);
     } else if (std::strcmp(argv[i], "--measure") == 0 && i + 1 < argc) {
       measure = argv[++i];
       view = "measure";
     } else if (std::strcmp(argv[i], "-platform") == 0 && i + 1 < argc) {
       ++i;  // Qt's own option, handled by QApplication
+      platform_given = true;
     } else if (argv[i][0] == '-') {
       std::fprintf(stderr, "error: unknown option '%s'\nRun exostudio --help for usage.\n",
                    argv[i]);
@@ -73,6 +122,19 @@ int main(int argc, char** argv) {
       project = argv[i];
     }
   }
+  // No display (issue 11: Qt aborted with "could not connect to display", exit 134): a
+  // screenshot is rendered offscreen; a window has nowhere to go and says so (D-SAFE-7).
+  if (!platform_given && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && !displayReachable()) {
+    if (screenshot.empty()) {
+      std::fprintf(stderr,
+                   "error: no display to show the studio on (DISPLAY '%s', WAYLAND_DISPLAY '%s'); "
+                   "use --screenshot FILE.png, -platform offscreen or exostudio-cli\n",
+                   qgetenv("DISPLAY").constData(), qgetenv("WAYLAND_DISPLAY").constData());
+      return 1;
+    }
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::fprintf(stderr, "note: no display reachable: the screenshot is rendered offscreen\n");
+  }
   QApplication app(argc, argv);
   QApplication::setApplicationName("Exo Studio");
   QApplication::setApplicationVersion(exo::kVersion);
@@ -80,13 +142,28 @@ int main(int argc, char** argv) {
   exo::studio::MainWindow window;
   // A screenshot is of the default start, whatever view this user left open last.
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
+  if (screenshot.empty()) window.restoreLayout();  // D-SAFE-5
   if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
   window.show();
+  // After a crash: offer the autosaved work first (never in a screenshot); a recovered project
+  // takes the place of the one named on the command line.
+  if (screenshot.empty() && window.offerRecovery() && !project.empty()) {
+    std::fprintf(stderr, "note: recovered unsaved work; %s was not opened\n", project.c_str());
+    project.clear();
+  }
   if (!project.empty() && !window.openFile(QString::fromStdString(project))) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());
     if (!screenshot.empty()) {  // no picture of a project that is not there (D-BAD-UI-4)
       std::fprintf(stderr, "error: no screenshot written: the project did not open\n");
       return 1;
+    }
+  }
+  for (const std::string& e : edits) {
+    const QString error =
+        exo::studio::applyScriptedEdit(*window.document(), QString::fromStdString(e));
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "error: %s\n", error.toStdString().c_str());
+      return 2;
     }
   }
   if (!measure.empty() &&

@@ -28,6 +28,8 @@ class WearerPanel;
 
 namespace exo::studio {
 
+class Autosaver;
+class UserPresets;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
@@ -54,6 +56,9 @@ class MainWindow : public QMainWindow {
   static QStringList viewNames();
   /// The view the user had open when the studio last changed view (QSettings), or empty.
   static QString lastView();
+  /// The window's size, place and dock layout as the user left it (QSettings, written when the
+  /// window closes); main() calls it, except for a screenshot of the default start.
+  void restoreLayout();
   /// Shows view `name` (one of viewNames()); false for an unknown name.
   bool selectView(const QString& name);
   widgets::CurvePlot* plot() const { return plot_; }
@@ -63,8 +68,19 @@ class MainWindow : public QMainWindow {
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
+  /// File > Open Recent's entry `path`: asks before losing unsaved changes; a file that is
+  /// gone is taken off the list (said in the status bar). True when it was opened.
+  bool openRecent(const QString& path);
   /// Why the last openFile() failed (empty after a success).
   QString lastError() const { return lastError_; }
+
+  /// The user's presets behind the mechanism panel's Presets menu (user_presets.hpp).
+  UserPresets* userPresets() const { return user_presets_; }
+  /// This window's autosave (autosave.hpp).
+  Autosaver* autosaver() const { return autosave_; }
+  /// Offers the autosaves of studios that did not close normally (recovery_prompt.hpp); true
+  /// when one was recovered.
+  bool offerRecovery();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -92,6 +108,8 @@ class MainWindow : public QMainWindow {
   widgets::ComparePanel* compare_panel_;
   widgets::BenchFitPanel* bench_panel_;
   DeviceExporter* exporter_;
+  Autosaver* autosave_;
+  UserPresets* user_presets_;
   std::uint64_t shown_rom_version_ = 0;
   bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
                                  ///< document's ROM design version the ROM view shows

@@ -44,18 +44,33 @@ class EditCommand : public QUndoCommand {
 
 }  // namespace
 
-StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
-  const auto dirs = defaultAssetSearchPath();
+namespace {
+std::vector<torque::Preset> readPresets() {
+  std::vector<torque::Preset> out;
+  const auto dirs = defaultAssetSearchPath();  // the seeds, then the user's (D-PRESET-1)
   for (const std::string& name : torque::listPresetNames(dirs)) {
     try {
-      presets_.push_back(torque::findPreset(name, dirs));
+      out.push_back(torque::findPreset(name, dirs));
     } catch (const InputError&) {
       // A broken preset file is left out of the list; `exostudio-cli curve --preset` names why.
     }
   }
+  return out;
+}
+}  // namespace
+
+StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
+  presets_ = readPresets();
   project_ = defaultProject();
   results_.update(project_);
   connect(undo_, &QUndoStack::cleanChanged, this, &StudioDocument::fileChanged);
+}
+
+void StudioDocument::reloadPresets() {
+  presets_ = readPresets();
+  results_ = project::Results(&presets_);  // its preset pointer was into the old list
+  results_.update(project_);
+  emit changed();
 }
 
 void StudioDocument::edit(const config::Project& next, const QString& what) {
@@ -83,6 +98,8 @@ bool StudioDocument::open(const QString& path, QString* error) {
     config::ProjectRead r = config::readProjectSalvaged(path.toStdString(), &presets_);
     QStringList problems;
     for (const auto& problem : r.problems) problems << QString::fromStdString(problem.message);
+    QStringList migrations;
+    for (const auto& m : r.migrated) migrations << QString::fromStdString(m.message);
     if (!r.project.mechanism) {  // no device could be read: the studio's default one is shown
       r.project.mechanism = defaultProject().mechanism;
       if (r.project.mechanism && !problems.isEmpty())
@@ -93,6 +110,8 @@ bool StudioDocument::open(const QString& path, QString* error) {
     undo_->clear();
     file_path_ = path;
     open_problems_ = problems;
+    migrations_ = migrations;
+    recovered_ = false;
     emit fileChanged();
     return true;
   } catch (const std::exception& e) {
@@ -120,6 +139,8 @@ bool StudioDocument::save(const QString& path, QString* error) {
     config::writeProject(path.toStdString(), project_);
     file_path_ = path;
     open_problems_.clear();
+    migrations_.clear();
+    recovered_ = false;
     undo_->setClean();
     emit fileChanged();
     return true;
@@ -134,11 +155,24 @@ void StudioDocument::reset() {
   undo_->clear();
   file_path_.clear();
   open_problems_.clear();
+  migrations_.clear();
+  recovered_ = false;
+  emit fileChanged();
+}
+
+void StudioDocument::recover(const config::Project& project, const QString& original_path,
+                             const QStringList& problems) {
+  setProject(project);
+  undo_->clear();
+  file_path_ = original_path;
+  open_problems_ = problems;
+  migrations_.clear();
+  recovered_ = true;
   emit fileChanged();
 }
 
 bool StudioDocument::isModified() const {
-  return !undo_->isClean() || !open_problems_.isEmpty();
+  return !undo_->isClean() || !open_problems_.isEmpty() || recovered_ || !migrations_.isEmpty();
 }
 
 const torque::Preset* StudioDocument::currentPreset() const {

@@ -43,6 +43,8 @@ class StudioDocument : public QObject {
   const project::RecomputeCounts& recomputeCounts() const { return results_.counts(); }
   /// The presets found in the asset directories (may be empty on a broken install).
   const std::vector<torque::Preset>& presets() const { return presets_; }
+  /// Reads the presets again (the user saved, renamed or deleted one); the results follow.
+  void reloadPresets();
   /// The preset the project's mechanism started from, or nullptr.
   const torque::Preset* currentPreset() const;
   /// The project's mechanism values in params() order (empty without a mechanism).
@@ -73,10 +75,18 @@ class StudioDocument : public QObject {
   bool open(const QString& path, QString* error);
   /// What the last open() could not take from its file, one sentence each (empty: all of it).
   const QStringList& openProblems() const { return open_problems_; }
+  /// What the last open() filled in because the file is of an older layout (config::ProjectRead
+  /// ::migrated), one sentence each; non-empty: modified until saved in the current layout.
+  const QStringList& openMigrations() const { return migrations_; }
   /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
   bool save(const QString& path, QString* error);
   /// Back to the built-in default wearer, with a fresh undo history and no file.
   void reset();
+  /// Takes a project recovered from an autosave: a fresh undo history, `original_path` as the
+  /// file (not written until the user saves), and modified until saved; `problems` are the
+  /// values the reader could not take (as openProblems()).
+  void recover(const config::Project& project, const QString& original_path,
+               const QStringList& problems);
 
   QString filePath() const { return file_path_; }
   bool isModified() const;
@@ -94,6 +104,8 @@ class StudioDocument : public QObject {
   QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
   int gesture_ = 0;            ///< the current gesture's id, 0 outside a gesture
   int last_gesture_ = 0;
+  bool recovered_ = false;     ///< from an autosave: differs from its file until saved
+  QStringList migrations_;     ///< non-empty: an older file, rewritten in the current layout
 };
 
 }  // namespace exo::studio

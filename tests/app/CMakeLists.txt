@@ -29,3 +29,17 @@ exo_add_qtest(test_compare_view SOURCES test_compare_view.cpp LIBS exo_studio)
 exo_add_qtest(test_bench_fit SOURCES test_bench_fit.cpp LIBS exo_studio exo::test_support)
 target_compile_definitions(test_bench_fit PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
 add_dependencies(test_bench_fit exostudio-cli)
+# Issue 11: autosave, a killed child studio and the recovery of its unsaved edits.
+exo_add_qtest(test_autosave SOURCES test_autosave.cpp LIBS exo_studio)
+target_compile_definitions(test_autosave PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
+add_dependencies(test_autosave exostudio)
+# Issue 11: unsaved-changes prompt, recent files, window layout, older projects migrated.
+exo_add_qtest(test_keep_work SOURCES test_keep_work.cpp LIBS exo_studio)
+# Issue 11: a preset saved in the studio, found by the real CLI's --preset.
+exo_add_qtest(test_user_presets SOURCES test_user_presets.cpp LIBS exo_studio exo::test_support)
+target_compile_definitions(test_user_presets PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
+add_dependencies(test_user_presets exostudio-cli)
+# Issue 11: --screenshot with no display falls back to offscreen rendering by itself.
+exo_add_qtest(test_no_display SOURCES test_no_display.cpp LIBS Qt6::Widgets)
+target_compile_definitions(test_no_display PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
+add_dependencies(test_no_display exostudio)

@@ -3,6 +3,7 @@
 
 #include <QComboBox>
 #include <QLabel>
+#include <QLineSeries>
 #include <QSplitter>
 #include <QSlider>
 #include <QUndoStack>
