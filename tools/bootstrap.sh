@@ -16,7 +16,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-svg-dev libqt6opengl6-dev qt6-qpa-plugins
   libeigen3-dev libassimp-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libsodium-dev
-  clang clang-format libclang-rt-14-dev python3-jsonschema locales
+  clang clang-format libclang-rt-14-dev python3-jsonschema python3-numpy locales
   xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core poppler-utils
 )
 

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
@@ -200,4 +202,47 @@ TEST(AngleGrid, CoversTheRangeInclusiveAndRejectsBadSteps) {
   EXPECT_THROW(makeAngleGrid(0.0, kPi), InputError);
   EXPECT_THROW(makeAngleGrid(-0.1, kPi), InputError);
   EXPECT_THROW(makeAngleGrid(std::nan(""), kPi), InputError);
+}
+
+// Issue 11 (D-BENCH-3): the load curve takes its sines from one sincos per block and a step
+// table on uniform grids; every sample stays within 1e-12 N m of the direct formula, for the
+// lightest and the heaviest wearers and tools, on uniform grids of the studio and the CLI and on
+// grids the table must not be used for (uneven steps, a sample off its step, a short grid).
+TEST(LoadCurve, MatchesTheDirectFormulaWithin1e12NmOnEveryGrid) {
+  std::vector<std::vector<double>> grids = {
+      makeAngleGrid(degToRad(0.1), kPi), makeAngleGrid(degToRad(1.0), kPi),
+      makeAngleGrid(degToRad(0.01), kPi), makeAngleGrid(degToRad(0.5), degToRad(170.0))};
+  std::vector<double> offset;  // a uniform grid that does not start at 0
+  for (int i = 0; i < 700; ++i) offset.push_back(0.3 + i * degToRad(0.2));
+  grids.push_back(offset);
+  std::vector<double> uneven;
+  for (int i = 0; i < 600; ++i) uneven.push_back(kPi * (i / 599.0) * (i / 599.0));
+  grids.push_back(uneven);
+  std::vector<double> nudged = makeAngleGrid(degToRad(0.1), kPi);
+  nudged[700] += 1e-9;  // one sample off its step: its block is evaluated directly
+  grids.push_back(nudged);
+  grids.push_back({0.0, 0.5, 1.0});
+  struct Case {
+    WearerSpec wearer;
+    double elbow_deg, tool_kg;
+  };
+  const std::vector<Case> cases = {{{1.75, 70.0}, 30.0, 1.0},
+                                   {{1.20, 30.0, Sex::Female, SegmentTableId::DeLeva1996}, 0, 0},
+                                   {{2.30, 250.0}, 150.0, 25.0},
+                                   {{1.62, 58.0, Sex::Female}, 90.0, 2.3}};
+  for (const Case& c : cases) {
+    const Wearer w = makeWearer(c.wearer);
+    LoadCase load;
+    load.elbow_flexion_rad = degToRad(c.elbow_deg);
+    load.tool_mass_kg = c.tool_kg;
+    const LoadMoments m = calcLoadMoments(w, load);
+    for (const auto& grid : grids) {
+      const std::vector<double> tau = calcLoadCurve(w, load, grid);
+      ASSERT_EQ(tau.size(), grid.size());
+      double worst = 0.0;
+      for (std::size_t i = 0; i < grid.size(); ++i)
+        worst = std::max(worst, std::abs(tau[i] - calcLoadTorque(m, grid[i])));
+      EXPECT_LE(worst, 1e-12) << c.wearer.mass_kg << " kg, " << grid.size() << " samples";
+    }
+  }
 }

@@ -9,3 +9,9 @@ exo_add_gtest(test_cli_plot SOURCES test_cli_plot.cpp cli_runner.cpp LIBS exo::c
 target_include_directories(test_cli_plot PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cli_plot PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:exostudio-cli>")
 add_dependencies(test_cli_plot exostudio-cli)
+# bench/numpy_baseline.py's NumPy curves against the CLI's CSV (issue 11, D-BENCH-1): the numbers
+# only (1e-9 relative), never the timing.
+add_test(NAME bench_numpy_baseline_agrees
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/numpy_baseline.py --check-only
+                 --cli $<TARGET_FILE:exostudio-cli>)
+set_tests_properties(bench_numpy_baseline_agrees PROPERTIES LABELS core)

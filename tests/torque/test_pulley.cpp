@@ -8,6 +8,7 @@
 #include <set>
 
 #include "exo/common/units.hpp"
+#include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
 #include "exo/torque/pulley_beta.hpp"
 
@@ -140,19 +141,53 @@ TEST(Pulley, PhaseOneTorqueIsLowAndPhaseTwoRisesToThePeak) {
 }
 
 TEST(Pulley, SteppedCurveEqualsPointByPointEvaluation) {
-  // calcRopeCurve steps sin/cos and the rope direction along uniform grids; every sample must
-  // equal an independent evaluation at that angle alone (to 1e-12 of the peak: rounding drift).
+  // calcRopeCurve takes sin/cos from the grid's step table and carries the rope direction along
+  // uniform grids (issue 11, D-BENCH-2/3); every sample must equal an independent evaluation at
+  // that angle alone (sincos and atan2 of its own) to 1e-12 of the peak: rounding drift only.
   const PulleyMechanism m;
+  const MotorisedMechanism motorised;
+  const std::vector<const Mechanism*> mechs{&m, &motorised};
   for (double beta : {-30.0, 0.0, 30.0}) {
-    const ParamValues p = withParam(m.defaults(), pp::kBeta, degToRad(beta));
-    const Curve c = m.calcCurve(p, grid1801());
-    ASSERT_TRUE(c.valid());
-    const double peak = findCurvePeak(c).torque_Nm;
-    for (std::size_t i = 0; i < c.theta_rad.size(); i += 7) {
-      const Curve one = m.calcCurve(p, {c.theta_rad[i]});
-      EXPECT_NEAR(c.torque_Nm[i], one.torque_Nm[0], 1e-12 * peak) << i;
-      EXPECT_NEAR(c.energy_J[i], one.energy_J[0], 1e-12 * std::max(1.0, one.energy_J[0])) << i;
+    for (const Mechanism* mech : mechs) {
+      const ParamValues p = withParam(mech->defaults(), pp::kBeta, degToRad(beta));
+      for (const auto& grid : {grid1801(), makeUniformGrid(181)}) {
+        const Curve c = mech->calcCurve(p, grid);
+        ASSERT_TRUE(c.valid()) << c.invalid_reason;
+        const double peak = findCurvePeak(c).torque_Nm;
+        for (std::size_t i = 0; i < c.theta_rad.size(); ++i) {
+          const Curve one = mech->calcCurve(p, {c.theta_rad[i]});
+          EXPECT_NEAR(c.torque_Nm[i], one.torque_Nm[0], 1e-12 * peak) << mech->id() << " " << i;
+          EXPECT_NEAR(c.energy_J[i], one.energy_J[0], 1e-12 * std::max(1.0, one.energy_J[0]))
+              << mech->id() << " " << i;
+        }
+      }
     }
+  }
+}
+
+TEST(Pulley, CurveSpansEqualTheFullRopeState) {
+  // RopeSolver::spans (the curve's path) and at() (drawings, tests) are one construction: the
+  // same length, arm and phase at every angle, the direction carried or not (D-BENCH-2).
+  const PulleyGeometry g = pulleyGeometryOf(PulleyMechanism().defaults());
+  const RopeSolver solver(g);
+  const std::vector<double> grid = grid1801();
+  std::vector<double> c, s;
+  for (double t : grid) {
+    c.push_back(std::cos(calcPulley2Angle(g, t)));
+    s.push_back(std::sin(calcPulley2Angle(g, t)));
+  }
+  std::vector<RopeSpan> plain(grid.size()), carried(grid.size());
+  solver.spans(grid.data(), c.data(), s.data(), grid.size(), nullptr, plain.data());
+  RopeDirection dir;
+  solver.spans(grid.data(), c.data(), s.data(), grid.size(), &dir, carried.data());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const RopeState st = solver.at(grid[i]);
+    ASSERT_TRUE(st.valid() && plain[i].valid() && carried[i].valid()) << i;
+    EXPECT_EQ(plain[i].length_m, st.length_m) << i;
+    EXPECT_EQ(plain[i].moment_arm_m, st.moment_arm_m) << i;
+    EXPECT_EQ(plain[i].on_bar, st.on_bar) << i;
+    EXPECT_NEAR(carried[i].length_m, st.length_m, 1e-14) << i;  // no atan2 after phase I
+    EXPECT_EQ(carried[i].moment_arm_m, st.moment_arm_m) << i;
   }
 }
 

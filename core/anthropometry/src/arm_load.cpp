@@ -1,9 +1,11 @@
 #include "exo/anthropometry/arm_load.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/grid_trig.hpp"
 #include "exo/common/units.hpp"
 
 namespace exo {
@@ -87,10 +89,30 @@ double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_r
 
 std::vector<double> calcLoadCurve(const Wearer& wearer, const LoadCase& load,
                                   const std::vector<double>& theta_rad) {
+  // g (A sin t + B sin(t + phi)) = P sin t + Q cos t with P = g (A + B cos phi), Q = g B sin phi.
+  // On a uniform grid, in a block starting at angle a, t = a + k h and
+  //     tau = U cos kh + V sin kh,   U = P sin a + Q cos a,  V = P cos a - Q sin a
+  // (U and V are tau and its slope at a): one sincos per block, none per sample (grid_trig.hpp;
+  // within 1e-12 N m of calcLoadTorque, pinned by LoadCurve.MatchesTheDirectFormula, D-BENCH-3).
   const LoadMoments m = calcLoadMoments(wearer, load);
-  std::vector<double> tau;
-  tau.reserve(theta_rad.size());
-  for (double t : theta_rad) tau.push_back(calcLoadTorque(m, t));
+  const double p = kGravity * (m.upper_kgm + m.distal_kgm * std::cos(m.phi_rad));
+  const double q = kGravity * m.distal_kgm * std::sin(m.phi_rad);
+  const std::size_t n = theta_rad.size();
+  std::vector<double> tau(n);
+  const double h = findGridStep(theta_rad);
+  const TrigSteps* steps = h > 0.0 ? &getTrigSteps(h) : nullptr;
+  for (std::size_t b = 0; b < n; b += kTrigBlock) {
+    const std::size_t count = std::min(kTrigBlock, n - b);
+    const double* t = theta_rad.data() + b;
+    double* out = tau.data() + b;
+    if (steps != nullptr && isBlockOnSteps(t, count, *steps)) {
+      const double sa = std::sin(t[0]), ca = std::cos(t[0]);
+      const double u = p * sa + q * ca, v = p * ca - q * sa;
+      for (std::size_t k = 0; k < count; ++k) out[k] = u * steps->cos_kh[k] + v * steps->sin_kh[k];
+    } else {
+      for (std::size_t k = 0; k < count; ++k) out[k] = calcLoadTorque(m, t[k]);
+    }
+  }
   return tau;
 }
 

@@ -25,9 +25,11 @@
 #include "exo/torque/pulley.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "exo/common/format.hpp"
+#include "exo/common/grid_trig.hpp"
 
 namespace exo::torque {
 namespace {
@@ -73,41 +75,58 @@ Curve calcRopeCurve(const PulleyGeometry& g, const RopeSpring& s,
   c.torque_Nm.resize(theta_rad.size());
   c.energy_J.resize(theta_rad.size());
   const RopeSolver solver(g);
-  // On a uniform grid cos and sin of pulley 2's angle are stepped by rotation, re-anchored on a
-  // true sincos every 64 samples (drift below 64 x 2 eps = 3e-14).
+  // On a uniform grid, cos and sin of pulley 2's angle come from one sincos per block of
+  // kTrigBlock samples and the grid's step table (grid_trig.hpp), and the rope's direction angle
+  // is carried from sample to sample (RopeDirection), taken from atan2 again every 64 samples
+  // (drift below 64 half-ulps of 2 pi, 3e-14 rad). docs/decisions.md D-BENCH-2, D-BENCH-3.
   const std::size_t n = theta_rad.size();
-  bool uniform = n >= 3;
-  const double step = n >= 2 ? theta_rad[1] - theta_rad[0] : 0.0;
-  for (std::size_t i = 2; uniform && i < n; ++i)
-    uniform = std::abs((theta_rad[i] - theta_rad[i - 1]) - step) <= 1e-12;
-  const double cs = std::cos(step), sn = std::sin(step);
-  double c_psi = 1.0, s_psi = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!uniform || i % 64 == 0) {
-      const double psi = calcPulley2Angle(g, theta_rad[i]);
-      c_psi = std::cos(psi);
-      s_psi = std::sin(psi);
-    } else {
-      const double c_next = c_psi * cs - s_psi * sn;
-      s_psi = s_psi * cs + c_psi * sn;
-      c_psi = c_next;
+  const double h = findGridStep(theta_rad);
+  const TrigSteps* steps = h > 0.0 ? &getTrigSteps(h) : nullptr;
+  RopeDirection dir;
+  constexpr std::size_t kChunk = 64;  // samples per RopeSolver::spans call and per atan2
+  std::array<double, kChunk> cos_psi, sin_psi;
+  std::array<RopeSpan, kChunk> spans;
+  for (std::size_t b = 0; b < n && c.valid(); b += kTrigBlock) {
+    const std::size_t count = std::min(kTrigBlock, n - b);
+    const bool table = steps != nullptr && isBlockOnSteps(theta_rad.data() + b, count, *steps);
+    const double psi_a = calcPulley2Angle(g, theta_rad[b]);
+    const double ca = std::cos(psi_a), sa = std::sin(psi_a);
+    for (std::size_t first = 0; first < count && c.valid(); first += kChunk) {
+      const std::size_t m = std::min(kChunk, count - first);
+      for (std::size_t k = 0; k < m; ++k) {
+        if (table) {
+          const double ck = steps->cos_kh[first + k], sk = steps->sin_kh[first + k];
+          cos_psi[k] = ca * ck - sa * sk;
+          sin_psi[k] = sa * ck + ca * sk;
+        } else {
+          const double psi = calcPulley2Angle(g, theta_rad[b + first + k]);
+          cos_psi[k] = std::cos(psi);
+          sin_psi[k] = std::sin(psi);
+        }
+      }
+      dir.have = false;
+      solver.spans(theta_rad.data() + b + first, cos_psi.data(), sin_psi.data(), m,
+                   table ? &dir : nullptr, spans.data());
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t i = b + first + k;
+        const RopeSpan& st = spans[k];
+        if (!st.valid()) {
+          c.invalid_reason = "at theta = " + degText(theta_rad[i]) + ": " + st.invalid_reason;
+          break;
+        }
+        const double ext = std::max(0.0, st.length_m - s.length_ref_m + s.offset_m);
+        if (ext > s.travel_max_m) {
+          c.invalid_reason = "at theta = " + degText(theta_rad[i]) +
+                             ": the spring group would pass its travel (extension " +
+                             formatNumber(ext * 1000.0, 4) + " mm > travel_max " +
+                             formatNumber(s.travel_max_m * 1000.0, 4) + " mm)";
+          break;
+        }
+        const double force = s.stiffness_N_per_m * ext;
+        c.torque_Nm[i] = force * st.moment_arm_m;
+        c.energy_J[i] = 0.5 * s.stiffness_N_per_m * ext * ext;
+      }
     }
-    const RopeState st = solver.at(theta_rad[i], c_psi, s_psi);
-    if (!st.valid()) {
-      c.invalid_reason = "at theta = " + degText(theta_rad[i]) + ": " + st.invalid_reason;
-      break;
-    }
-    const double ext = std::max(0.0, st.length_m - s.length_ref_m + s.offset_m);
-    if (ext > s.travel_max_m) {
-      c.invalid_reason = "at theta = " + degText(theta_rad[i]) +
-                         ": the spring group would pass its travel (extension " +
-                         formatNumber(ext * 1000.0, 4) + " mm > travel_max " +
-                         formatNumber(s.travel_max_m * 1000.0, 4) + " mm)";
-      break;
-    }
-    const double force = s.stiffness_N_per_m * ext;
-    c.torque_Nm[i] = force * st.moment_arm_m;
-    c.energy_J[i] = 0.5 * s.stiffness_N_per_m * ext * ext;
   }
   if (!c.valid()) {
     c.torque_Nm.clear();

@@ -51,7 +51,9 @@
 #include "exo/torque/pulley_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
@@ -163,12 +165,6 @@ double dirAngle(Vec2 w) {
   return std::atan2(w.y, w.x);
 }
 
-/// Marks `st` invalid with `reason` and returns it.
-RopeState fail(RopeState st, const char* reason) {
-  st.invalid_reason = reason;
-  return st;
-}
-
 std::string mm(double m) {
   return formatNumber(m * 1000.0, 4) + " mm";
 }
@@ -239,78 +235,158 @@ RopeSolver::RopeSolver(const PulleyGeometry& g) : g_(g) {
   anchor_s_ = std::sin(kAnchorOffset);
 }
 
-RopeState RopeSolver::at(double theta_rad) const {
-  const double psi2 = calcPulley2Angle(g_, theta_rad);
-  return at(theta_rad, std::cos(psi2), std::sin(psi2));
+namespace {
+
+/// Direction angle of the unit vector w. With the previous sample's direction in `dir`: that
+/// angle plus the turn between the two, asin(w_prev x w) by its odd series to x^7 (for
+/// |x| <= 0.01 the first term left out, 35 x^9 / 1152, is below 1e-19 rad; a 0.1 deg grid turns
+/// the rope by about 2e-3 rad a sample). The sum drifts by at most half an ulp of 2 pi a sample;
+/// calcRopeCurve starts again from atan2 every 64 samples (D-BENCH-2). Otherwise atan2.
+double directionAngle(Vec2 w, RopeDirection* dir) {
+  double angle = 0.0;
+  bool stepped = false;
+  if (dir != nullptr && dir->have) {
+    const double x = dir->wx * w.y - dir->wy * w.x;
+    if (std::abs(x) <= 0.01 && dir->wx * w.x + dir->wy * w.y > 0.0) {
+      const double x2 = x * x;
+      angle = dir->angle_rad + x * (1.0 + x2 * (1.0 / 6 + x2 * (3.0 / 40 + x2 * (5.0 / 112))));
+      stepped = true;
+    }
+  }
+  if (!stepped) angle = dirAngle(w);
+  if (dir != nullptr) *dir = {w.x, w.y, angle, true};
+  return angle;
 }
 
-RopeState RopeSolver::at(double theta_rad, double c, double s) const {
+}  // namespace
+
+// The construction, once for both outputs: RopeState (every point, for drawing and tests) and
+// RopeSpan (length and moment arm, for curves), which skips the points. Returns the reason the
+// path does not exist, or null.
+template <class Out, class Line>
+const char* RopeSolver::solve(double theta_rad, double c, double s, RopeDirection* dir,
+                              const Line* direct_given, Out& out) const {
   // Wrap angles come from the directions of the straight pieces, not from atan2 of points: on a
   // circle wound counter-clockwise the touching point sits at (direction - 90 deg), on one wound
   // clockwise at (direction + 90 deg), so each wrap is a difference of direction angles. Phase I
   // needs no inverse trigonometry at all (its directions turn rigidly with the arm); phase II one
-  // atan2. This keeps a 1801-sample curve well under 100 us (bench/bench_pulley.cpp).
+  // atan2, or none when `dir` carries the previous sample's direction. This keeps a 1801-sample
+  // curve well under 60 us (bench/bench_pulley.cpp).
+  constexpr bool kFull = std::is_same_v<Out, RopeState>;
   const PulleyGeometry& g = g_;
-  RopeState st;
   const double R = g.radius;
   const double psi2 = calcPulley2Angle(g, theta_rad);
   const auto turn = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
-  st.pulley2 = g.r1 * Vec2{c, s};
-  st.pulley3 = pulley3_;
-  st.pulley4 = pulley4_;
-  st.anchor = st.pulley2 + R * Vec2{c * anchor_c_ - s * anchor_s_, s * anchor_c_ + c * anchor_s_};
-  if (!to_bar_ok_ || !from_bar_ok_) return fail(st, "pulley 2 or 3 overlaps the joint bar");
-  if (!exit_ok_) return fail(st, "pulleys 3 and 4 overlap");
+  const Vec2 pulley2 = g.r1 * Vec2{c, s};
+  if constexpr (kFull) {
+    out.pulley2 = pulley2;
+    out.pulley3 = pulley3_;
+    out.pulley4 = pulley4_;
+    out.anchor = pulley2 + R * Vec2{c * anchor_c_ - s * anchor_s_, s * anchor_c_ + c * anchor_s_};
+  }
+  if (!to_bar_ok_ || !from_bar_ok_) return "pulley 2 or 3 overlaps the joint bar";
+  if (!exit_ok_) return "pulleys 3 and 4 overlap";
 
   // Signed radii: pulley 2 clockwise (-R), bar and pulley 3 counter-clockwise (+).
   const double dir_to_bar = psi2 + bar_local_dir_;
   const double bar_wrap = wrapPi(from_bar_dir_ - dir_to_bar);
   double dir_leave2 = 0.0;  // direction of the rope leaving pulley 2
   double dir_enter3 = 0.0;  // direction of the rope reaching pulley 3
-  if (bar_wrap > 0.0) {     // phase I: the rope lies on the bar
-    st.on_bar = true;
+  double length = 0.0;
+  if (bar_wrap > 0.0) {  // phase I: the rope lies on the bar
+    out.on_bar = true;
     const Vec2 w = turn(bar_local_w_);
-    st.leave2 = turn(bar_local_p1_);
-    st.bar_in = turn(bar_local_p2_);
-    st.bar_out = from_bar_p1_;
-    st.wrap_bar_rad = bar_wrap;
-    st.enter3 = from_bar_p2_;
-    st.moment_arm_m = cross(st.leave2, w);  // = r3: tangent to the bar
-    st.length_m = to_bar_length_ + g.r3 * bar_wrap + from_bar_length_;
+    const Vec2 leave2 = turn(bar_local_p1_);
+    out.moment_arm_m = cross(leave2, w);  // = r3: tangent to the bar
+    if constexpr (kFull) {
+      out.leave2 = leave2;
+      out.bar_in = turn(bar_local_p2_);
+      out.bar_out = from_bar_p1_;
+      out.wrap_bar_rad = bar_wrap;
+      out.enter3 = from_bar_p2_;
+    }
+    length = to_bar_length_ + g.r3 * bar_wrap + from_bar_length_;
     dir_leave2 = dir_to_bar;
     dir_enter3 = from_bar_dir_;
-    if (from_bar_hits_pulley4_) return fail(st, "the rope to pulley 3 would cross pulley 4");
+    if (dir != nullptr) dir->have = false;  // phase II starts again from atan2
+    if (from_bar_hits_pulley4_) {
+      out.length_m = length;
+      return "the rope to pulley 3 would cross pulley 4";
+    }
   } else {  // phase II: straight from pulley 2 to pulley 3
-    const Tangent direct = calcTangent(st.pulley2, -R, pulley3_, R);
-    if (!direct.ok) return fail(st, "pulley 2 would run into pulley 3 (no rope path between them)");
-    st.leave2 = direct.p1;
-    st.bar_in = st.bar_out = direct.p1;
-    st.enter3 = direct.p2;
-    st.moment_arm_m = cross(direct.p1, direct.w);
-    st.length_m = direct.length;
-    dir_leave2 = dir_enter3 = dirAngle(direct.w);
-    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, Vec2{0.0, 0.0}, g.r3))
-      return fail(st, "the rope would cross the joint bar on the extension side");
-    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, pulley4_, R))
-      return fail(st, "the rope to pulley 3 would cross pulley 4");
+    const Tangent direct =
+        direct_given != nullptr ? *direct_given : calcTangent(pulley2, -R, pulley3_, R);
+    if (!direct.ok) return "pulley 2 would run into pulley 3 (no rope path between them)";
+    if constexpr (kFull) {
+      out.leave2 = direct.p1;
+      out.bar_in = out.bar_out = direct.p1;
+      out.enter3 = direct.p2;
+    }
+    out.moment_arm_m = cross(direct.p1, direct.w);
+    length = direct.length;
+    dir_leave2 = dir_enter3 = directionAngle(direct.w, dir);
+    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, Vec2{0.0, 0.0}, g.r3)) {
+      out.length_m = length;
+      return "the rope would cross the joint bar on the extension side";
+    }
+    if (segmentCrossesCircleFast(direct.p1, direct.p2, direct.w, pulley4_, R)) {
+      out.length_m = length;
+      return "the rope to pulley 3 would cross pulley 4";
+    }
   }
 
   // Wrap on pulley 2, clockwise from A' (at psi2 + anchor offset) to the leaving point (at the
   // leaving direction + 90 deg).
-  st.wrap2_rad = wrapTwoPi(psi2 + kAnchorOffset - dir_leave2 - 0.5 * kPi);
-  if (st.wrap2_rad > kMaxWrap2)
-    return fail(st, "the rope would unwind past its anchor A' on pulley 2");
-  st.length_m += R * st.wrap2_rad;
+  const double wrap2 = wrapTwoPi(psi2 + kAnchorOffset - dir_leave2 - 0.5 * kPi);
+  if constexpr (kFull) out.wrap2_rad = wrap2;
+  if (wrap2 > kMaxWrap2) {
+    out.length_m = length;
+    return "the rope would unwind past its anchor A' on pulley 2";
+  }
+  length += R * wrap2;
 
-  st.leave3 = leave3_fixed_;
-  st.enter4 = enter4_;
-  st.exit_length_m = exit_length_;
+  if constexpr (kFull) {
+    out.leave3 = leave3_fixed_;
+    out.enter4 = enter4_;
+    out.exit_length_m = exit_length_;
+  }
   // Wrap on pulley 3, counter-clockwise from the arriving point (direction - 90 deg) to leave3.
-  st.wrap3_rad = wrapTwoPi(leave3_angle_ - (dir_enter3 - 0.5 * kPi));
-  st.length_m += R * st.wrap3_rad + exit_length_;
-  if (segmentCrossesCircleFast(st.leave3, st.enter4, exit_dir_, st.pulley2, R))
-    return fail(st, "the rope from pulley 3 to pulley 4 would cross pulley 2");
+  const double wrap3 = wrapTwoPi(leave3_angle_ - (dir_enter3 - 0.5 * kPi));
+  if constexpr (kFull) out.wrap3_rad = wrap3;
+  out.length_m = length + R * wrap3 + exit_length_;
+  if (segmentCrossesCircleFast(leave3_fixed_, enter4_, exit_dir_, pulley2, R))
+    return "the rope from pulley 3 to pulley 4 would cross pulley 2";
+  return nullptr;
+}
+
+RopeState RopeSolver::at(double theta_rad) const {
+  const double psi2 = calcPulley2Angle(g_, theta_rad);
+  return at(theta_rad, std::cos(psi2), std::sin(psi2));
+}
+
+RopeState RopeSolver::at(double theta_rad, double c, double s) const {
+  RopeState st;
+  if (const char* why = solve(theta_rad, c, s, nullptr, static_cast<const Tangent*>(nullptr), st))
+    st.invalid_reason = why;
   return st;
+}
+
+void RopeSolver::spans(const double* theta_rad, const double* c, const double* s, std::size_t count,
+                       RopeDirection* dir, RopeSpan* out) const {
+  constexpr std::size_t kBatch = 64;
+  std::array<Tangent, kBatch> direct;
+  for (std::size_t first = 0; first < count; first += kBatch) {
+    const std::size_t n = std::min(kBatch, count - first);
+    for (std::size_t k = 0; k < n; ++k)  // phase II's tangent, whether or not it is needed
+      direct[k] =
+          calcTangent(g_.r1 * Vec2{c[first + k], s[first + k]}, -g_.radius, pulley3_, g_.radius);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first + k;
+      RopeSpan& sp = out[i];
+      sp = RopeSpan{};
+      sp.invalid_reason = solve(theta_rad[i], c[i], s[i], dir, &direct[k], sp);
+    }
+  }
 }
 
 RopeState calcRopeState(const PulleyGeometry& g, double theta_rad) {

@@ -277,16 +277,12 @@ std::string buildTable(const SetValues& s, double theta_min, bool paper, Table& 
   }
 }
 
-// Cubic Hermite on [0, 1] with end values x0, x1 and end slopes s0, s1 (per unit t).
+// Cubic Hermite on [0, 1] with end values x0, x1 and end slopes s0, s1 (per unit t); the
+// curve loop evaluates the same cubics in power form.
 double hermite(double t, double x0, double s0, double x1, double s1) {
   const double t2 = t * t, t3 = t2 * t;
   return (2 * t3 - 3 * t2 + 1) * x0 + (t3 - 2 * t2 + t) * s0 + (-2 * t3 + 3 * t2) * x1 +
          (t3 - t2) * s1;
-}
-double hermiteSlope(double t, double x0, double s0, double x1, double s1) {
-  const double t2 = t * t;
-  return (6 * t2 - 6 * t) * x0 + (3 * t2 - 4 * t + 1) * s0 + (-6 * t2 + 6 * t) * x1 +
-         (3 * t2 - 2 * t) * s1;
 }
 
 }  // namespace
@@ -371,13 +367,17 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
     const double dx = xb1 - xb0;
     const double X = std::clamp((target - xb0) / dx, 0.0, 1.0);
     double u = std::clamp(hermite(X, 0.0, dx / sb0, 1.0, dx / sb1), 0.0, 1.0);
+    // The cubic in power form, x_2(u) - target = f0 + u (sb0 + u (c2 + u c3)): a Horner step per
+    // evaluation instead of four basis polynomials (D-BENCH-4).
+    const double f0 = xb0 - target;
+    const double c2 = 3.0 * dx - 2.0 * sb0 - sb1, c3 = sb0 + sb1 - 2.0 * dx;
     for (int iter = 0; iter < 60; ++iter) {
-      const double fval = hermite(u, xb0, sb0, xb1, sb1) - target;
+      const double fval = f0 + u * (sb0 + u * (c2 + u * c3));
       if (fval > 0.0)
         lo = u;
       else
         hi = u;  // x_2 decreases with u
-      const double d = hermiteSlope(u, xb0, sb0, xb1, sb1);
+      const double d = sb0 + u * (2.0 * c2 + 3.0 * c3 * u);
       const double step = d < 0.0 ? -fval / d : INFINITY;
       // Newton converges quadratically (error after a step ~ step^2 for this smooth cubic), so
       // a step below 1e-6 leaves an error below ~1e-12 of a 0.75 deg node interval: far below
@@ -392,9 +392,11 @@ Curve SpringCam::calcCurve(const ParamValues& p, const std::vector<double>& thet
     double x1 = 0.0, r1 = 0.0, r2 = 0.0;
     if (!paper) {
       const double sa0 = t.ma[i] * dg, sa1 = t.ma[i + 1] * dg;
-      x1 = hermite(u, t.xa[i], sa0, t.xa[i + 1], sa1);
-      r1 = hermiteSlope(u, t.xa[i], sa0, t.xa[i + 1], sa1) / dg;
-      r2 = -hermiteSlope(u, xb0, sb0, xb1, sb1) / dg;
+      const double da = t.xa[i + 1] - t.xa[i];
+      const double a2 = 3.0 * da - 2.0 * sa0 - sa1, a3 = sa0 + sa1 - 2.0 * da;
+      x1 = t.xa[i] + u * (sa0 + u * (a2 + u * a3));
+      r1 = (sa0 + u * (2.0 * a2 + 3.0 * a3 * u)) / dg;
+      r2 = -(sb0 + u * (2.0 * c2 + 3.0 * c3 * u)) / dg;
     } else {
       const double gamma = (static_cast<double>(i) + u) * dg;
       const CamCable a = paperCable(s.frame, gamma);

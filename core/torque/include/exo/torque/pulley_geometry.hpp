@@ -87,6 +87,26 @@ PulleyGeometry ropeGeometryOf(const std::vector<double>& values, RopeExit exit);
 /// when fine, otherwise the reason naming the parameters.
 std::string findPulleyLayoutProblem(const PulleyGeometry& g);
 
+/// What a torque curve needs of the rope at one angle (RopeSolver::span): no drawing points and
+/// no message, so the curve's inner loop builds no string (docs/decisions.md D-BENCH-2).
+struct RopeSpan {
+  double length_m = 0.0;      ///< L_A'B'
+  double moment_arm_m = 0.0;  ///< L_exo
+  bool on_bar = false;
+  const char* invalid_reason = nullptr;  ///< null when the path exists; else RopeState's text
+  bool valid() const { return invalid_reason == nullptr; }
+};
+
+/// The direction of the rope leaving pulley 2 at the previous sample of a curve, so that the
+/// next sample's direction angle is that angle plus the small turn between the two directions
+/// (an odd series, no atan2). RopeSolver::span reads and updates it; a caller resets it
+/// (`have = false`) wherever it wants the angle from atan2 again.
+struct RopeDirection {
+  double wx = 0.0, wy = 0.0;  ///< unit direction of the straight piece from pulley 2 (phase II)
+  double angle_rad = 0.0;     ///< its direction angle
+  bool have = false;
+};
+
 /// Evaluates the rope path at many angles for one geometry: everything that does not move with
 /// the arm (pulleys 3 and 4, the bar-to-pulley-3 tangent, the exit segment) is computed once.
 class RopeSolver {
@@ -97,8 +117,19 @@ class RopeSolver {
   /// The same with cos and sin of calcPulley2Angle(theta_rad) given by a caller that steps them
   /// along a uniform grid (calcRopeCurve), saving the one sincos per sample.
   RopeState at(double theta_rad, double cos_psi2, double sin_psi2) const;
+  /// Length, moment arm and validity only, at `count` angles given with cos and sin of their
+  /// calcPulley2Angle: the same construction as at() (one implementation), for a curve. The
+  /// straight piece from pulley 2 to pulley 3 is solved first for every angle, in one short loop
+  /// whose square roots the processor overlaps, then the rest angle by angle. `dir`, when given,
+  /// carries the rope direction from each angle to the next (consecutive samples of a fine grid).
+  void spans(const double* theta_rad, const double* cos_psi2, const double* sin_psi2,
+             std::size_t count, RopeDirection* dir, RopeSpan* out) const;
 
  private:
+  template <class Out, class Line>
+  const char* solve(double theta_rad, double c, double s, RopeDirection* dir, const Line* direct,
+                    Out& out) const;
+
   PulleyGeometry g_;
   Vec2 pulley3_, pulley4_;
   Vec2 from_bar_p1_, from_bar_p2_;  ///< bar -> pulley 3 tangent points
