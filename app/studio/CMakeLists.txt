@@ -2,7 +2,8 @@
 set(CMAKE_AUTOMOC ON)
 add_library(exo_studio STATIC studio_document.cpp studio_document.hpp main_window.cpp main_window.hpp
             fit_page.cpp fit_page.hpp
-            device_export.cpp device_export.hpp)
+            device_export.cpp device_export.hpp
+            latency_probe.cpp latency_probe.hpp coalesced_call.cpp coalesced_call.hpp)
 target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exo_studio PUBLIC exo::widgets exo::project exo::config)
 target_compile_definitions(exo_studio PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_ASSET_DIR}")

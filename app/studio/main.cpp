@@ -4,7 +4,9 @@
 #include <QApplication>
 #include <QTabWidget>
 #include <QTimer>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -12,13 +14,14 @@
 #include "exo/common/version.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/measure_panel.hpp"
+#include "latency_probe.hpp"
 #include "main_window.hpp"
 
 namespace {
 void printHelp() {
   std::printf(
       "Usage: exostudio [--version] [--help] [--view fit|torque|rom|measure|fits|controller] "
-      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [PROJECT.exoproj]\n\n"
+      "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--measure-latency N] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
@@ -29,12 +32,15 @@ void printHelp() {
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
       "  --screenshot FILE   render the main window to FILE (PNG) and exit\n"
+      "  --measure-latency N time start-up and N edits to the torque plot's repaint, print, exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();  // --measure-latency's start-up time
+  int latency_edits = 0;
   std::string screenshot;
   std::string project;
   std::string view;  // empty: the view used last (the fitting page on a first start)
@@ -55,6 +61,12 @@ int main(int argc, char** argv) {
       if (!exo::studio::MainWindow::viewNames().contains(QString::fromStdString(view))) {
         std::fprintf(stderr, "error: --view '%s': expected one of %s\n", view.c_str(),
                      exo::studio::MainWindow::viewNames().join(", ").toStdString().c_str());
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "--measure-latency") == 0 && i + 1 < argc) {
+      latency_edits = std::atoi(argv[++i]);
+      if (latency_edits < 1 || latency_edits > 10000) {
+        std::fprintf(stderr, "error: --measure-latency '%s': expected 1 to 10000 edits\n", argv[i]);
         return 2;
       }
     } else if (std::strcmp(argv[i], "--measure") == 0 && i + 1 < argc) {
@@ -78,6 +90,11 @@ int main(int argc, char** argv) {
   // A screenshot is of the default start, whatever view this user left open last.
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
   if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
+  if (latency_edits > 0) {  // D-BENCH-5
+    auto* probe = new exo::studio::LatencyProbe(&window, latency_edits, started);
+    QObject::connect(probe, &exo::studio::LatencyProbe::finished,
+                     [](bool ok) { QApplication::exit(ok ? 0 : 1); });
+  }
   window.show();
   if (!project.empty() && !window.openFile(QString::fromStdString(project))) {
     std::fprintf(stderr, "error: %s\n", window.lastError().toStdString().c_str());

@@ -21,6 +21,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "coalesced_call.hpp"
 #include "device_export.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
@@ -71,6 +72,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     return widgets::torqueViewTable(doc_->loadResult(), doc_->mechanismResult());
   });
   summary_ = new QLabel;
+  summary_update_ = new CoalescedCall(
+      100, [this] { summary_->setText(summaryHtml()); }, this);
   summary_->setObjectName("summary");
   summary_->setTextFormat(Qt::RichText);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
@@ -154,6 +157,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   controllerInputs();
   showResult();
+  summary_update_->forget();
   updateTitle();
   for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
   // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
@@ -425,9 +429,12 @@ void MainWindow::showResult() {
   }
   panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
                      false);
-  widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
+  if (doc_->recomputeCounts().load != shown_load_count_) {  // unchanged by a device edit
+    shown_load_count_ = doc_->recomputeCounts().load;       // (D-BENCH-5)
+    widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
+  }
   showMechanism();
-  summary_->setText(summaryHtml());
+  summary_update_->request();  // at once, or after a burst of edits (D-BENCH-5)
   statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
                                .arg(r.wearer.spec.height_m, 0, 'f', 2)
                                .arg(r.wearer.spec.mass_kg, 0, 'f', 1));

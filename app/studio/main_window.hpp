@@ -25,6 +25,7 @@ class WearerPanel;
 
 namespace exo::studio {
 
+class CoalescedCall;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
@@ -84,8 +85,10 @@ class MainWindow : public QMainWindow {
   FitPage* fit_page_;
   DeviceExporter* exporter_;
   std::uint64_t shown_rom_version_ = 0;
-  bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
-                                 ///< document's ROM design version the ROM view shows
+  int shown_load_count_ = -1;      ///< the document's load recompute the plot shows
+  CoalescedCall* summary_update_;  ///< the summary's text, out of the way of fast edits
+  bool summary_narrow_ = false;    ///< the summary in two columns (a narrow window)  ///< the
+                                   ///< document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QLabel* summary_;

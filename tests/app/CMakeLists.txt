@@ -20,3 +20,5 @@ target_compile_definitions(test_fit_page PRIVATE EXOSTUDIO_CLI="$<TARGET_FILE:ex
 add_dependencies(test_fit_page exostudio-cli)
 # Issue 10: every view's plot and data exported, read back with each format's reader.
 exo_add_qtest(test_plot_export SOURCES test_plot_export.cpp LIBS exo_studio)
+# Issue 11: the edit-to-repaint timer (exostudio --measure-latency) and the coalesced summary.
+exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)

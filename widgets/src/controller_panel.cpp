@@ -179,7 +179,13 @@ void ControllerPanel::setSettings(const ControllerSettings& s) {
 
 void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
                                 const torque::ParamValues& values) {
+  const bool applied = applies_;
   applies_ = mechanism_id == "motorised";
+  if (!applies_ && !applied && mechanism_id == shown_mechanism_id_) {
+    emit shown();  // the same message as now: nothing to redraw on every edit (D-BENCH-5)
+    return;
+  }
+  shown_mechanism_id_ = mechanism_id;
   if (!applies_) {
     wanted_.reset();
     shown_.reset();

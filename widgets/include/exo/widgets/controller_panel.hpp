@@ -119,6 +119,7 @@ class ControllerPanel : public QWidget {
   QLabel* summary_;
 
   bool applies_ = false;
+  std::string shown_mechanism_id_;          ///< the generator setInputs last saw
   std::optional<ControllerInputs> wanted_;  ///< latest inputs (when the preview applies)
   std::optional<ControllerInputs> shown_for_;
   std::optional<ControllerOutcome> shown_;
