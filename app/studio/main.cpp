@@ -5,7 +5,9 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <cstddef>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -14,6 +16,7 @@
 #include "exo/common/version.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/measure_panel.hpp"
+#include "latency_probe.hpp"
 #include "main_window.hpp"
 #include "scripted_edit.hpp"
 #include "studio_document.hpp"
@@ -58,7 +61,7 @@ void printHelp() {
       "Usage: exostudio [--version] [--help] [--view "
       "fit|torque|rom|measure|fits|controller|compare|bench] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
-      "[PROJECT.exoproj]\n\n"
+      "[--measure-latency N] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
@@ -76,12 +79,15 @@ void printHelp() {
       "                      mechanism.params.beta), VALUE in SI; repeatable\n"
       "Unsaved work is autosaved every minute (EXOSTUDIO_AUTOSAVE_SECONDS changes it) under\n"
       "the user's data directory and offered back after a crash.\n"
+      "  --measure-latency N time start-up and N edits to the torque plot's repaint, print, exit\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();  // --measure-latency's start-up time
+  int latency_edits = 0;
   std::string screenshot;
   std::string project;
   std::string view;  // empty: the view used last (the fitting page on a first start)
@@ -108,6 +114,12 @@ int main(int argc, char** argv) {
       }
     } else if (std::strcmp(argv[i], "--edit") == 0 && i + 1 < argc) {
       edits.push_back(argv[++i]);
+    } else if (std::strcmp(argv[i], "--measure-latency") == 0 && i + 1 < argc) {
+      latency_edits = std::atoi(argv[++i]);
+      if (latency_edits < 1 || latency_edits > 10000) {
+        std::fprintf(stderr, "error: --measure-latency '%s': expected 1 to 10000 edits\n", argv[i]);
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--measure") == 0 && i + 1 < argc) {
       measure = argv[++i];
       view = "measure";
@@ -144,6 +156,11 @@ int main(int argc, char** argv) {
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();
   if (screenshot.empty()) window.restoreLayout();  // D-SAFE-5
   if (view.empty() || !window.selectView(QString::fromStdString(view))) window.selectView("fit");
+  if (latency_edits > 0) {  // D-BENCH-5
+    auto* probe = new exo::studio::LatencyProbe(&window, latency_edits, started);
+    QObject::connect(probe, &exo::studio::LatencyProbe::finished,
+                     [](bool ok) { QApplication::exit(ok ? 0 : 1); });
+  }
   window.show();
   // After a crash: offer the autosaved work first (never in a screenshot); a recovered project
   // takes the place of the one named on the command line.

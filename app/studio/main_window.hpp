@@ -30,6 +30,7 @@ namespace exo::studio {
 
 class Autosaver;
 class UserPresets;
+class CoalescedCall;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
@@ -111,8 +112,10 @@ class MainWindow : public QMainWindow {
   Autosaver* autosave_;
   UserPresets* user_presets_;
   std::uint64_t shown_rom_version_ = 0;
-  bool summary_narrow_ = false;  ///< the summary in two columns (a narrow window)  ///< the
-                                 ///< document's ROM design version the ROM view shows
+  int shown_load_count_ = -1;      ///< the document's load recompute the plot shows
+  CoalescedCall* summary_update_;  ///< the summary's text, out of the way of fast edits
+  bool summary_narrow_ = false;    ///< the summary in two columns (a narrow window)  ///< the
+                                   ///< document's ROM design version the ROM view shows
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QString ghosts_of_;  ///< the preset whose earlier shapes the plot's ghosts are

@@ -43,3 +43,5 @@ add_dependencies(test_user_presets exostudio-cli)
 exo_add_qtest(test_no_display SOURCES test_no_display.cpp LIBS Qt6::Widgets)
 target_compile_definitions(test_no_display PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:exostudio>")
 add_dependencies(test_no_display exostudio)
+# Issue 11: the edit-to-repaint timer (exostudio --measure-latency) and the coalesced summary.
+exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)
