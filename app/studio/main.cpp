@@ -4,8 +4,8 @@
 #include <QApplication>
 #include <QTabWidget>
 #include <QTimer>
-#include <cstddef>
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>

@@ -104,8 +104,8 @@ class StudioDocument : public QObject {
   QStringList open_problems_;  ///< non-empty: the project differs from its file until saved
   int gesture_ = 0;            ///< the current gesture's id, 0 outside a gesture
   int last_gesture_ = 0;
-  bool recovered_ = false;     ///< from an autosave: differs from its file until saved
-  QStringList migrations_;     ///< non-empty: an older file, rewritten in the current layout
+  bool recovered_ = false;  ///< from an autosave: differs from its file until saved
+  QStringList migrations_;  ///< non-empty: an older file, rewritten in the current layout
 };
 
 }  // namespace exo::studio

@@ -4,8 +4,8 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QLineSeries>
-#include <QSplitter>
 #include <QSlider>
+#include <QSplitter>
 #include <QUndoStack>
 #include <cmath>
 
@@ -69,7 +69,7 @@ class TestMechanismInWindow : public QObject {
     // The real mouse over the plot at 60 deg: the drawing is at the readout's angle.
     const QPointF at = plot->chart()->mapToPosition(QPointF(60.0, 2.0), plot->curve("load"));
     QTest::mouseMove(plot->viewport(), plot->mapFromScene(plot->chart()->mapToScene(at)));
-    QVERIFY(std::abs(plot->cursorX() - 60.0) < 0.5);
+    QVERIFY(std::abs(plot->cursorX() - 60.0) <= 180.0 / plot->chart()->plotArea().width());
     QCOMPARE(view->angle(), degToRad(plot->cursorX()));
     const torque::RopeState st = torque::calcRopeState(
         torque::pulleyGeometryOf(w.document()->mechanismValues()), view->angle());

@@ -130,7 +130,10 @@ class TestTorqueLive : public QObject {
     QSignalSpy moved(plot, &widgets::CurvePlot::cursorMoved);
     QTest::mouseMove(plot->viewport(), pointOf(*plot, 90.0, 5.0));
     QVERIFY(!moved.isEmpty());
-    QVERIFY2(std::abs(plot->cursorX() - 90.0) < 0.5, qPrintable(QString::number(plot->cursorX())));
+    // Within a pixel of the plot area (the readout is where the mouse is).
+    const double px_deg = 180.0 / plot->chart()->plotArea().width();
+    QVERIFY2(std::abs(plot->cursorX() - 90.0) <= px_deg,
+             qPrintable(QString::number(plot->cursorX())));
     // What it says is the core's load and the assist at that angle.
     plot->setCursorX(90.0);
     const double load = calcLoadTorque(makeWearer(w.document()->wearer()), w.document()->loadCase(),

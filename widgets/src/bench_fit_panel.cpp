@@ -15,6 +15,7 @@
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/long_task.hpp"
+#include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
 
@@ -86,6 +87,23 @@ BenchFitPanel::BenchFitPanel(QWidget* parent) : QWidget(parent) {
   plot_->setObjectName("bench_plot");
   plot_->setAxes(tr("Bench measurement and the model"), tr("Shoulder flexion θ (deg)"), 0.0, 180.0,
                  tr("Torque (N·m)"));
+  // Its data: the measured points with the model now, the fit and the residual at each.
+  new PlotExporter(plot_, [this]() -> std::optional<CsvTable> {
+    if (!data_ || !mech_) return std::nullopt;
+    CsvTable t{{"angle_deg", "measured_Nm"}, {degrees(data_->theta_rad), data_->torque_Nm}};
+    auto add = [&](const std::string& name, const torque::ParamValues& v) {
+      const torque::Curve c = mech_->calcCurve(v, data_->theta_rad);
+      if (!c.valid()) return;
+      std::vector<double> r(c.torque_Nm.size());
+      for (std::size_t i = 0; i < r.size(); ++i) r[i] = c.torque_Nm[i] - data_->torque_Nm[i];
+      t.header.insert(t.header.end(), {name + "_Nm", name + "_residual_Nm"});
+      t.columns.push_back(c.torque_Nm);
+      t.columns.push_back(r);
+    };
+    add("model", values_);
+    if (fit_) add("fitted", fit_->params);
+    return t;
+  });
   residuals_ = new CurvePlot;
   residuals_->setObjectName("bench_residuals");
   residuals_->setAxes(tr("Residuals: model − measured"), tr("Shoulder flexion θ (deg)"), 0.0, 180.0,

@@ -16,6 +16,7 @@
 #include "exo/config/config_file.hpp"
 #include "exo/config/device_project.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
 
@@ -83,6 +84,26 @@ ComparePanel::ComparePanel(const std::vector<torque::Preset>* presets, QWidget* 
   plot_ = new CurvePlot;
   plot_->setObjectName("compare_plot");
   plot_->setMinimumSize(420, 280);
+  // Its data: both sides on the one 0.5 deg grid, as far as each has a curve.
+  new PlotExporter(plot_, [this]() -> std::optional<CsvTable> {
+    if (!mine_results_ || !mine_results_->load().error.empty()) return std::nullopt;
+    CsvTable t;
+    t.header.push_back("theta_deg");
+    t.columns.push_back(degrees(mine_results_->load().theta_rad));
+    const std::size_t n = t.columns[0].size();
+    auto add = [&](const std::string& name, const std::vector<double>& v) {
+      if (v.size() != n) return;
+      t.header.push_back(name);
+      t.columns.push_back(v);
+    };
+    add("load_Nm", mine_results_->load().torque_Nm);
+    add("assist_Nm", mine_results_->mechanism().torque_Nm);
+    if (other_ && other_results_) {
+      add("other_load_Nm", other_results_->load().torque_Nm);
+      add("other_assist_Nm", other_results_->mechanism().torque_Nm);
+    }
+    return t;
+  });
   metrics_ = new QTableWidget(6, 2);
   metrics_->setObjectName("compare_metrics");
   metrics_->setVerticalHeaderLabels({tr("Peak load"), tr("Device target"), tr("Peak assist"),
