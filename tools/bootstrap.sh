@@ -69,11 +69,14 @@ case "${1:-}" in
     # Release pass only; the other CliBadValues cases run here (docs/decisions.md D-BAD-CLI-5).
     # Debug (assertions, Eigen's NaN-initialised matrices) at -O1, as ASan's authors advise: the
     # tests run about twice as fast as at -O0 (docs/decisions.md D-CI-1).
+    # The detector accuracy sweeps and the CLI video case (the same OpenCV calls on hundreds of
+    # frames) run in the Release pass only, to keep CI under 40 minutes (D-CI-2).
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DEXOSTUDIO_SANITIZE=address \
       -DEXOSTUDIO_BUILD_GUI=ON -DEXOSTUDIO_WERROR=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
-      ctest --test-dir build-asan --output-on-failure -j2 -E '^CliBadValues[.]EveryNumericFlag'
+      ctest --test-dir build-asan --output-on-failure -j2 \
+      -E '^CliBadValues[.]EveryNumericFlag|^Accuracy[.]|^CliMeasure[.]Video'  # D-CI-2
     # The threaded code (the controller preview on a shared motorised model) under
     # ThreadSanitizer. Qt is not built with TSan, so the GUI's worker is not run here: the
     # model and the preview it runs are (docs/decisions.md D-STUDIO-CONTROL-6).
