@@ -15,6 +15,8 @@
 #include "exo/common/units.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/long_task.hpp"
+#include "exo/widgets/message_line.hpp"
+#include "exo/widgets/plot_degrees.hpp"
 #include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
@@ -23,12 +25,6 @@ namespace {
 const QColor kOrange(0xff, 0x7f, 0x0e);
 const QColor kGreen(0x2c, 0xa0, 0x2c);
 const QColor kGrey(0x55, 0x55, 0x55);
-
-std::vector<double> degrees(const std::vector<double>& rad) {
-  std::vector<double> d(rad.size());
-  std::transform(rad.begin(), rad.end(), d.begin(), [](double r) { return radToDeg(r); });
-  return d;
-}
 
 /// The generator's curve on 0-180 deg in 0.5 deg steps, empty when the set is invalid.
 torque::Curve curveOf(const torque::Mechanism& mech, const torque::ParamValues& v) {
@@ -90,7 +86,7 @@ BenchFitPanel::BenchFitPanel(QWidget* parent) : QWidget(parent) {
   // Its data: the measured points with the model now, the fit and the residual at each.
   new PlotExporter(plot_, [this]() -> std::optional<CsvTable> {
     if (!data_ || !mech_) return std::nullopt;
-    CsvTable t{{"angle_deg", "measured_Nm"}, {degrees(data_->theta_rad), data_->torque_Nm}};
+    CsvTable t{{"angle_deg", "measured_Nm"}, {toDegrees(data_->theta_rad), data_->torque_Nm}};
     auto add = [&](const std::string& name, const torque::ParamValues& v) {
       const torque::Curve c = mech_->calcCurve(v, data_->theta_rad);
       if (!c.valid()) return;
@@ -243,30 +239,28 @@ void BenchFitPanel::takeFit() {
 }
 
 QString BenchFitPanel::message() const {
-  return message_->isHidden() ? QString() : message_->text();
+  return messageLineText(message_);
 }
 
 void BenchFitPanel::showMessage(const QString& text, bool error) {
-  message_->setStyleSheet(error ? "color: #b00020;" : "color: #8a5a00;");
-  message_->setText(text);
-  message_->setVisible(!text.isEmpty());
+  showMessageLine(message_, text, error);
 }
 
 void BenchFitPanel::redraw() {
   if (!mech_) return;
   const torque::Curve now = curveOf(*mech_, values_);
   if (now.valid())
-    plot_->setCurve("model", tr("Model now"), degrees(now.theta_rad), now.torque_Nm,
+    plot_->setCurve("model", tr("Model now"), toDegrees(now.theta_rad), now.torque_Nm,
                     QPen(kGrey, 1.6, Qt::DashLine));
   else
     plot_->removeCurve("model");
   if (data_)
-    plot_->setPoints("measured", tr("Measured (%1)").arg(data_name_), degrees(data_->theta_rad),
+    plot_->setPoints("measured", tr("Measured (%1)").arg(data_name_), toDegrees(data_->theta_rad),
                      data_->torque_Nm, kGreen, QScatterSeries::MarkerShapeRectangle);
   const torque::ParamValues& shown = fit_ ? fit_->params : values_;
   const torque::Curve fitted = fit_ ? curveOf(*mech_, fit_->params) : torque::Curve{};
   if (fit_ && fitted.valid())
-    plot_->setCurve("fitted", tr("Fitted"), degrees(fitted.theta_rad), fitted.torque_Nm,
+    plot_->setCurve("fitted", tr("Fitted"), toDegrees(fitted.theta_rad), fitted.torque_Nm,
                     QPen(kOrange, 2.5));
   else
     plot_->removeCurve("fitted");
@@ -277,7 +271,7 @@ void BenchFitPanel::redraw() {
       std::vector<double> r(at.torque_Nm.size());
       for (std::size_t i = 0; i < r.size(); ++i) r[i] = at.torque_Nm[i] - data_->torque_Nm[i];
       residuals_->setPoints("residual", fit_ ? tr("Fitted − measured") : tr("Model − measured"),
-                            degrees(data_->theta_rad), r, fit_ ? kOrange : kGrey);
+                            toDegrees(data_->theta_rad), r, fit_ ? kOrange : kGrey);
       residuals_->setCurve("zero", tr("Zero"), {0.0, 180.0}, {0.0, 0.0}, QPen(kGrey, 1.0));
     }
     const torque::MeasuredComparison before = [&] {

@@ -16,6 +16,8 @@
 #include "exo/config/config_file.hpp"
 #include "exo/config/device_project.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/message_line.hpp"
+#include "exo/widgets/plot_degrees.hpp"
 #include "exo/widgets/plot_export.hpp"
 
 namespace exo::widgets {
@@ -23,12 +25,6 @@ namespace exo::widgets {
 namespace {
 const QColor kBlue(0x1f, 0x77, 0xb4);
 const QColor kOrange(0xff, 0x7f, 0x0e);
-
-std::vector<double> degrees(const std::vector<double>& rad) {
-  std::vector<double> d(rad.size());
-  std::transform(rad.begin(), rad.end(), d.begin(), [](double r) { return radToDeg(r); });
-  return d;
-}
 
 // One column of the metrics table: what each side's results say.
 QStringList metricColumn(const project::Results& r) {
@@ -89,7 +85,7 @@ ComparePanel::ComparePanel(const std::vector<torque::Preset>* presets, QWidget* 
     if (!mine_results_ || !mine_results_->load().error.empty()) return std::nullopt;
     CsvTable t;
     t.header.push_back("theta_deg");
-    t.columns.push_back(degrees(mine_results_->load().theta_rad));
+    t.columns.push_back(toDegrees(mine_results_->load().theta_rad));
     const std::size_t n = t.columns[0].size();
     auto add = [&](const std::string& name, const std::vector<double>& v) {
       if (v.size() != n) return;
@@ -241,13 +237,11 @@ void ComparePanel::takeChange(int row) {
 }
 
 QString ComparePanel::message() const {
-  return message_->isHidden() ? QString() : message_->text();
+  return messageLineText(message_);
 }
 
 void ComparePanel::showMessage(const QString& text, bool error) {
-  message_->setStyleSheet(error ? "color: #b00020;" : "color: #8a5a00;");
-  message_->setText(text);
-  message_->setVisible(!text.isEmpty());
+  showMessageLine(message_, text, error);
 }
 
 void ComparePanel::refresh() {
@@ -263,12 +257,12 @@ void ComparePanel::refresh() {
     const project::LoadResult& load = r.load();
     const project::MechanismResult& m = r.mechanism();
     if (load.error.empty())
-      plot_->setCurve("load" + id, tr("Arm load") + suffix, degrees(load.theta_rad), load.torque_Nm,
-                      QPen(kBlue, 2.2, style));
+      plot_->setCurve("load" + id, tr("Arm load") + suffix, toDegrees(load.theta_rad),
+                      load.torque_Nm, QPen(kBlue, 2.2, style));
     else
       plot_->removeCurve("load" + id);
     if (m.error.empty() && !m.torque_Nm.empty())
-      plot_->setCurve("assist" + id, tr("Assist") + suffix, degrees(m.theta_rad), m.torque_Nm,
+      plot_->setCurve("assist" + id, tr("Assist") + suffix, toDegrees(m.theta_rad), m.torque_Nm,
                       QPen(kOrange, 2.2, style));
     else
       plot_->removeCurve("assist" + id);

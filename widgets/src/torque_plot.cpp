@@ -1,5 +1,7 @@
 #include "exo/widgets/torque_plot.hpp"
 
+#include "exo/widgets/plot_degrees.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -30,11 +32,6 @@ QString levelName(int level) {
   }
 }
 
-std::vector<double> toDegrees(const std::vector<double>& rad) {
-  std::vector<double> deg(rad.size());
-  std::transform(rad.begin(), rad.end(), deg.begin(), [](double r) { return radToDeg(r); });
-  return deg;
-}
 }  // namespace
 
 void showLoad(CurvePlot& plot, const project::LoadResult& load, double task_rad) {
