@@ -6,3 +6,6 @@ target_link_libraries(exostudio-cli PRIVATE ${core_libs} exo::widgets CLI11::CLI
 target_compile_definitions(exostudio-cli PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_ASSET_DIR}")
 exo_set_warnings(exostudio-cli)
 install(TARGETS exostudio-cli RUNTIME DESTINATION bin)
+# CLI11 is header-only and costs some 6 s per file to compile: the command files are compiled in
+# batches of 5, so it is compiled 6 times rather than 27 (docs/decisions.md D-CI-3).
+set_target_properties(exostudio-cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)

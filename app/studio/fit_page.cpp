@@ -46,14 +46,16 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
                                                       tr("Device files (*.json)"));
     if (!path.isEmpty()) exportTo(path);
   });
-  connect(panel_, &widgets::FitPanel::printRequested, this, [this] {
-    QString path = QFileDialog::getSaveFileName(window_, tr("Print fitting report"), QString(),
-                                                tr("PDF (*.pdf)"));
-    if (path.isEmpty()) return;
-    if (!path.endsWith(".pdf", Qt::CaseInsensitive)) path += ".pdf";
-    printTo(path, panel_->paper());
-  });
+  connect(panel_, &widgets::FitPanel::printRequested, this, &FitPage::printInteractively);
   showProject();
+}
+
+void FitPage::printInteractively() {
+  QString path = QFileDialog::getSaveFileName(window_, tr("Print fitting report"), QString(),
+                                              tr("PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".pdf", Qt::CaseInsensitive)) path += ".pdf";
+  printTo(path, panel_->paper());
 }
 
 void FitPage::setActive(bool active) {

@@ -36,6 +36,8 @@ class FitPage : public QObject {
   /// Writes the fitting report of the page's device to `path` on `page` (Print uses the page's
   /// paper box, remembered); false (and the reason on the page) when it cannot.
   bool printTo(const QString& path, widgets::PageSize page = widgets::PageSize::A4);
+  /// Asks where to write the report (PDF) and prints it there (File > Print, Ctrl+P).
+  void printInteractively();
 
  private:
   void apply(const QString& undo_label);

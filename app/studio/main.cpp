@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "main_window.hpp"
 #include "scripted_edit.hpp"
 #include "studio_document.hpp"
+#include "view_menu.hpp"
 
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -61,7 +63,7 @@ void printHelp() {
       "Usage: exostudio [--version] [--help] [--view "
       "fit|torque|rom|measure|fits|controller|compare|bench] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
-      "[--measure-latency N] [PROJECT.exoproj]\n\n"
+      "[--measure-latency N] [--theme system|light|dark] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
@@ -80,6 +82,7 @@ void printHelp() {
       "Unsaved work is autosaved every minute (EXOSTUDIO_AUTOSAVE_SECONDS changes it) under\n"
       "the user's data directory and offered back after a crash.\n"
       "  --measure-latency N time start-up and N edits to the torque plot's repaint, print, exit\n"
+      "  --theme NAME        system, light or dark (View > Theme; default: the one chosen last)\n"
       "Command-line models without a window: exostudio-cli --help\n",
       exo::kVersion);
 }
@@ -93,7 +96,8 @@ int main(int argc, char** argv) {
   std::string view;  // empty: the view used last (the fitting page on a first start)
   std::string measure;
   std::vector<std::string> edits;
-  bool platform_given = false;  // -platform NAME: Qt's own choice, never replaced
+  std::optional<exo::widgets::Theme> theme;  // empty: the user's (a screenshot: the system's)
+  bool platform_given = false;               // -platform NAME: Qt's own choice, never replaced
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("exostudio %s\n", exo::kVersion);
@@ -110,6 +114,12 @@ int main(int argc, char** argv) {
       if (!exo::studio::MainWindow::viewNames().contains(QString::fromStdString(view))) {
         std::fprintf(stderr, "error: --view '%s': expected one of %s\n", view.c_str(),
                      exo::studio::MainWindow::viewNames().join(", ").toStdString().c_str());
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "--theme") == 0 && i + 1 < argc) {
+      theme = exo::widgets::themeFromName(QString::fromLocal8Bit(argv[++i]));
+      if (!theme) {
+        std::fprintf(stderr, "error: --theme '%s': expected system, light or dark\n", argv[i]);
         return 2;
       }
     } else if (std::strcmp(argv[i], "--edit") == 0 && i + 1 < argc) {
@@ -151,6 +161,10 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("Exo Studio");
   QApplication::setApplicationVersion(exo::kVersion);
   QApplication::setOrganizationName("ExoStudio");
+  // A screenshot is of the default start unless a theme is asked for (D-THEME-1).
+  const auto chosen =
+      theme.value_or(screenshot.empty() ? exo::studio::savedTheme() : exo::widgets::Theme::kSystem);
+  if (chosen != exo::widgets::Theme::kSystem) exo::widgets::applyTheme(chosen);
   exo::studio::MainWindow window;
   // A screenshot is of the default start, whatever view this user left open last.
   if (view.empty() && screenshot.empty()) view = exo::studio::MainWindow::lastView().toStdString();

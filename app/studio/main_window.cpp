@@ -43,6 +43,7 @@
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/rom_panel.hpp"
+#include "exo/widgets/theme.hpp"
 #include "exo/widgets/torque_plot.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "fit_page.hpp"
@@ -51,6 +52,7 @@
 #include "studio_document.hpp"
 #include "undo_keys.hpp"
 #include "user_presets.hpp"
+#include "view_menu.hpp"
 
 namespace exo::studio {
 
@@ -298,14 +300,20 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
   file->addSeparator();
-  file->addAction(tr("&Export device configuration…"), this,
+  file->addAction(tr("&Export device configuration…"), QKeySequence(tr("Ctrl+E")), this,
                   [this] { exporter_->exportInteractively(); });
+  file->addAction(tr("&Print fitting report…"), QKeySequence::Print, this, [this] {
+    selectView("fit");  // the report is the fitting page's: the user sees what is printed
+    fit_page_->printInteractively();
+  });
   auto* view_export = file->addMenu(tr("Export this &view"));  // each view's plot and its data
   view_export->setObjectName("export_view_menu");
-  view_export->addAction(tr("Plot as PNG/SVG/PDF…"), this, [this] {
-    if (auto* e = widgets::PlotExporter::find(tabs_->currentWidget())) e->exportPlotInteractively();
-  });
-  view_export->addAction(tr("Data as CSV…"), this, [this] {
+  view_export->addAction(tr("Plot as PNG/SVG/PDF…"), QKeySequence(tr("Ctrl+Shift+E")), this,
+                         [this] {
+                           if (auto* e = widgets::PlotExporter::find(tabs_->currentWidget()))
+                             e->exportPlotInteractively();
+                         });
+  view_export->addAction(tr("Data as CSV…"), QKeySequence(tr("Ctrl+Shift+D")), this, [this] {
     if (auto* e = widgets::PlotExporter::find(tabs_->currentWidget())) e->exportDataInteractively();
   });
   file->addSeparator();
@@ -320,6 +328,10 @@ void MainWindow::buildMenus() {
   edit->addAction(redo);
 
   auto* help = menuBar()->addMenu(tr("&Help"));
+  addViewMenu(*this, *tabs_, [this] {  // rich text carries its tones: written again
+    showResult();
+    fit_page_->showProject();
+  });
   help->addAction(tr("&About Exo Studio"), this, [this] {
     QMessageBox::about(this, tr("About Exo Studio"),
                        tr("<b>Exo Studio %1</b><p>Design studio for shoulder exoskeletons that "
@@ -497,7 +509,8 @@ QString MainWindow::summaryHtml() const {
   segments += "</table>";
   QString assist;
   if (!m.error.empty()) {
-    assist = "<p style='color:#b00020'>" + QString::fromStdString(m.error).toHtmlEscaped() + "</p>";
+    assist = "<p style='color:" + widgets::toneCss(widgets::Tone::kError) + "'>" +
+             QString::fromStdString(m.error).toHtmlEscaped() + "</p>";
   } else if (!m.torque_Nm.empty()) {
     const auto& mt = m.metrics;
     QString zeros, negative;

@@ -19,6 +19,7 @@
 #include "exo/common/check.hpp"
 #include "exo/torque/preset.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/theme.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
@@ -192,7 +193,7 @@ bool UserPresets::askName(const QString& heading, QString* name, QString* title,
   auto* message = new QLabel;
   message->setObjectName("preset_message");
   message->setWordWrap(true);
-  message->setStyleSheet("color: #b00020;");
+  widgets::setTone(message, widgets::Tone::kError);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   auto* form = new QFormLayout;
   form->addRow(tr("Name (for exostudio-cli --preset)"), name_edit);

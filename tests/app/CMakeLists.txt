@@ -45,3 +45,5 @@ target_compile_definitions(test_no_display PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:
 add_dependencies(test_no_display exostudio)
 # Issue 11: the edit-to-repaint timer (exostudio --measure-latency) and the coalesced summary.
 exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)
+# Issue 11: light and dark palettes, and the keyboard (Ctrl+N views, export and print).
+exo_add_qtest(test_theme_keys SOURCES test_theme_keys.cpp LIBS exo_studio)

@@ -6,7 +6,7 @@ set(config_tests test_project_file.cpp fixtures.cpp test_canonical.cpp test_cryp
 if(TARGET exostudio-device-check)
   list(APPEND config_tests test_device_check.cpp)
 endif()
-exo_add_gtest(test_config SOURCES ${config_tests} LIBS exo::config)
+exo_add_gtest(test_config UNITY SOURCES ${config_tests} LIBS exo::config)
 if(TARGET exostudio-device-check)
   target_compile_definitions(test_config PRIVATE EXOSTUDIO_DEVICE_CHECK="$<TARGET_FILE:exostudio-device-check>")
   add_dependencies(test_config exostudio-device-check)

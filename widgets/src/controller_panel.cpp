@@ -28,6 +28,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -216,7 +217,7 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
     in.wearer = makeWearer(wearer);
   } catch (const InputError& e) {
     // The wearer panel reports the rejected input; keep what is shown.
-    message_->setText("<p style='color:#b00020'>" +
+    message_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" +
                       QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
     return;
   }
@@ -268,7 +269,7 @@ void ControllerPanel::clearPlots() {
 void ControllerPanel::present(const ControllerOutcome& o) {
   if (!o.error.empty() || !o.result) {
     clearPlots();
-    message_->setText("<p style='color:#b00020'><b>" +
+    message_->setText("<p style='color:" + toneCss(Tone::kError) + "'><b>" +
                       QString::fromStdString(o.error).toHtmlEscaped() + "</b></p><p>" +
                       tr("Change the settings on the left (the default gains place a triple pole "
                          "at 30 Hz).") +
@@ -283,7 +284,8 @@ void ControllerPanel::present(const ControllerOutcome& o) {
          "capture); levels 1 → 2 → 3 → 1; −1 (reset); 0 (free).</p>")
           .arg(tr("Controller preview"));
   for (const auto& w : r.warnings)
-    msg += "<p style='color:#9a6700'>" + QString::fromStdString(w).toHtmlEscaped() + "</p>";
+    msg += "<p style='color:" + toneCss(Tone::kCaution) + "'>" +
+           QString::fromStdString(w).toHtmlEscaped() + "</p>";
   message_->setText(msg);
   summary_->setText(summaryHtml(o));
 }

@@ -1,6 +1,8 @@
 #include "exo/widgets/curve_plot.hpp"
 
 #include <QChart>
+#include <QEvent>
+#include <QFontMetricsF>
 #include <QLabel>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -9,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -23,7 +27,8 @@ CurvePlot::CurvePlot(QWidget* parent) : QChartView(new QChart, parent) {
   chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
   cursor_x_ = std::numeric_limits<double>::quiet_NaN();
   axis_x_ = new QValueAxis;
-  axis_x_->setTitleText(tr("Shoulder flexion θ (deg)"));
+  x_title_ = tr("Shoulder flexion θ (deg)");
+  axis_x_->setTitleText(x_title_);
   axis_x_->setRange(0.0, 180.0);
   axis_x_->setTickCount(10);
   axis_x_->setLabelFormat("%.0f");
@@ -35,6 +40,40 @@ CurvePlot::CurvePlot(QWidget* parent) : QChartView(new QChart, parent) {
   chart->addAxis(axis_y_, Qt::AlignLeft);
   setRenderHint(QPainter::Antialiasing);
   setMinimumSize(480, 320);
+  styleChart(*chart, palette());
+  connect(chart, &QChart::plotAreaChanged, this, &CurvePlot::fitTicks);
+}
+
+void CurvePlot::setAutoTicks(bool on) {
+  auto_ticks_ = on;
+  if (on) fitTicks(chart()->plotArea());
+}
+
+void CurvePlot::fitTicks(const QRectF& plot_area) {
+  if (!auto_ticks_ || plot_area.width() <= 0.0) return;
+  constexpr double kMinPxPerLabel = 40.0;  // "180" and a gap in the default font
+  int ticks = 3;
+  for (int n : {10, 7, 5, 4})
+    if (plot_area.width() / (n - 1) >= kMinPxPerLabel) {
+      ticks = n;
+      break;
+    }
+  if (axis_x_->tickCount() != ticks) axis_x_->setTickCount(ticks);
+  // The title loses words from the front rather than its unit at the end ("θ (deg)").
+  const QFontMetricsF fm(axis_x_->titleFont());
+  QStringList words = x_title_.split(' ');
+  while (words.size() > 2 && fm.horizontalAdvance(words.join(' ')) > plot_area.width())
+    words.removeFirst();
+  const QString title = words.join(' ');
+  if (axis_x_->titleText() != title) axis_x_->setTitleText(title);
+}
+
+void CurvePlot::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::PaletteChange) {
+    styleChart(*chart(), palette());
+    if (cursor_line_) cursor_line_->setPen(cursorPen());
+  }
+  QChartView::changeEvent(event);
 }
 
 void CurvePlot::setCurve(const QString& id, const QString& label, const std::vector<double>& x_deg,
@@ -55,7 +94,10 @@ void CurvePlot::setCurve(const QString& id, const QString& label, const std::vec
   for (std::size_t i = 0; i < n; ++i) points.append(QPointF(x_deg[i], y_Nm[i]));
   // A ghost only of a shape that really changed (a wearer edit re-sends the same assist).
   if (ghosts_.value(id).count > 0 && s->count() > 0 && s->points() != points) pushGhost(id, *s);
-  s->setPen(pen);
+  s->setProperty("exo_colour", pen.color());  // the colour asked for; the theme's is drawn
+  QPen themed = pen;
+  themed.setColor(themedColour(pen.color(), palette()));
+  s->setPen(themed);
   s->replace(points);  // one signal, not one per point
   rescaleY();
   placeReadout();
@@ -130,7 +172,8 @@ void CurvePlot::setPoints(const QString& id, const QString& label, const std::ve
   }
   s->setName(label);
   s->setMarkerShape(shape);
-  s->setColor(color);
+  s->setProperty("exo_colour", color);
+  s->setColor(themedColour(color, palette()));
   s->setBorderColor(color.darker());
   QList<QPointF> points;
   const std::size_t n = std::min(x.size(), y.size());
@@ -162,7 +205,9 @@ void CurvePlot::removeCurve(const QString& id) {
 void CurvePlot::setAxes(const QString& title, const QString& x_title, double x_min, double x_max,
                         const QString& y_title) {
   chart()->setTitle(title);
+  x_title_ = x_title;
   axis_x_->setTitleText(x_title);
+  fitTicks(chart()->plotArea());
   x_min_ = x_min;
   x_max_ = x_max;
   if (!zoomed_) axis_x_->setRange(x_min, x_max);

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -34,7 +35,7 @@ void CurvePlot::setInteractive(bool on) {
     addAction(reset_action_);
     setContextMenuPolicy(Qt::ActionsContextMenu);
     cursor_line_ = new QGraphicsLineItem(chart());
-    cursor_line_->setPen(QPen(QColor(0x55, 0x55, 0x55, 160), 1.0, Qt::DashLine));
+    cursor_line_->setPen(cursorPen());
     cursor_line_->setZValue(20);
     cursor_line_->hide();
     readout_label_ = new QLabel(viewport());
@@ -211,6 +212,10 @@ void CurvePlot::leaveEvent(QEvent* event) {
 void CurvePlot::resizeEvent(QResizeEvent* event) {
   QChartView::resizeEvent(event);
   placeReadout();
+}
+
+QPen CurvePlot::cursorPen() const {
+  return QPen(themedColour(QColor(0x55, 0x55, 0x55, 160), palette()), 1.0, Qt::DashLine);
 }
 
 }  // namespace exo::widgets

@@ -19,6 +19,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/plot_export.hpp"
+#include "exo/widgets/theme.hpp"
 #include "exo/widgets/torque_plot.hpp"
 #include "fit_text_html.hpp"
 
@@ -68,7 +69,7 @@ FitPanel::FitPanel(std::vector<torque::Preset> presets, QWidget* parent)
   form_ = new QFormLayout;
   left->addLayout(form_);
   input_error_ = textLabel("fit_input_error");
-  input_error_->setStyleSheet("color: #b00020");
+  setTone(input_error_, Tone::kError);
   input_error_->hide();
   left->addWidget(input_error_);
   left->addStretch(1);
@@ -278,7 +279,7 @@ void FitPanel::changed(const QString& what) {
 }
 
 void FitPanel::showOutcome(const QString& text, bool ok) {
-  outcome_->setStyleSheet(ok ? QString() : QString("color: #b00020"));
+  setTone(outcome_, ok ? std::nullopt : std::optional<Tone>(Tone::kError));
   outcome_->setText(text);
 }
 QString FitPanel::outcome() const {

@@ -3,6 +3,7 @@
 #include <QObject>
 
 #include "exo/common/units.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 namespace {
@@ -10,8 +11,8 @@ QString esc(const std::string& s) {
   return QString::fromStdString(s).toHtmlEscaped();
 }
 QString row(const QString& label, const QString& value) {
-  return "<tr><td style='color:#555'>" + label + "&nbsp;&nbsp;</td><td><b>" + value +
-         "</b></td></tr>";
+  return "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>" + label +
+         "&nbsp;&nbsp;</td><td><b>" + value + "</b></td></tr>";
 }
 QString percent(const std::optional<double>& fraction) {
   return fraction ? QString::number(100.0 * *fraction, 'f', 0) + " %" : QString("–");
@@ -25,7 +26,8 @@ QString nm(double v) {
 }  // namespace
 
 QString settingsHtml(const fitting::DeviceFit& f) {
-  if (!f.refusal.empty()) return "<p style='color:#b00020'>" + esc(f.refusal) + "</p>";
+  if (!f.refusal.empty())
+    return "<p style='color:" + toneCss(Tone::kError) + "'>" + esc(f.refusal) + "</p>";
   QString html = "<b>" + QObject::tr("Settings to make") + "</b><table cellspacing='2'>";
   for (const fitting::SettingLine& line : fitting::describeSettings(f))
     if (line.label.rfind("Level ", 0) != 0 || line.label == "Level 0")  // levels: the table
@@ -64,19 +66,21 @@ QString warningsHtml(const std::vector<fitting::FitWarning>& warnings) {
   QString html;
   for (const fitting::FitWarning& w : warnings)
     html += QString("<p style='color:%1'>%2 %3</p>")
-                .arg(w.caution ? "#8a5a00" : "#b00020",
+                .arg(toneCss(w.caution ? Tone::kCaution : Tone::kError),
                      w.caution ? QObject::tr("Caution:") : QObject::tr("Warning:"), esc(w.text));
   return html;
 }
 
 QString compareHtml(const fitting::FitRequest& rq, const std::vector<fitting::DeviceFit>& fits) {
-  QString head = "<tr><td></td>",
-          setting = "<tr><td style='color:#555'>" + QObject::tr("Setting") + "</td>";
-  QString assist =
-      "<tr><td style='color:#555'>" + QObject::tr("Assist at %1").arg(deg(rq.task_rad)) + "</td>";
-  QString share = "<tr><td style='color:#555'>" + QObject::tr("Of the load") + "</td>";
-  QString pata = "<tr><td style='color:#555'>PATA</td>";
-  QString warn = "<tr><td style='color:#555'>" + QObject::tr("Warnings") + "</td>";
+  QString head = "<tr><td></td>", setting = "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>" +
+                                            QObject::tr("Setting") + "</td>";
+  QString assist = "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>" +
+                   QObject::tr("Assist at %1").arg(deg(rq.task_rad)) + "</td>";
+  QString share =
+      "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>" + QObject::tr("Of the load") + "</td>";
+  QString pata = "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>PATA</td>";
+  QString warn =
+      "<tr><td style='color:" + toneCss(Tone::kMuted) + "'>" + QObject::tr("Warnings") + "</td>";
   for (const fitting::DeviceFit& f : fits) {
     head += "<th>" + esc(f.title) + "</th>";
     const auto lines = fitting::describeSettings(f);

@@ -12,6 +12,7 @@
 #include "exo/common/version.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/page_text.hpp"
+#include "exo/widgets/theme.hpp"
 #include "exo/widgets/torque_plot.hpp"
 
 namespace exo::widgets {
@@ -83,6 +84,7 @@ class Flow {
 void drawPlot(QPainter& p, const QRectF& target, const fitting::FitRequest& rq,
               const fitting::DeviceFit& f) {
   CurvePlot plot;
+  plot.setPalette(lightPalette());  // paper in every theme (D-THEME-3)
   showLoad(plot, f.load, rq.task_rad);
   showAssist(plot, f.assist);
   const QSizeF px(900.0, 900.0 * target.height() / target.width());

@@ -32,6 +32,7 @@
 #include "exo/widgets/marker_sheet_page.hpp"
 #include "exo/widgets/measure_image_view.hpp"
 #include "exo/widgets/plot_export.hpp"
+#include "exo/widgets/theme.hpp"
 #include "measure_overlay.hpp"
 
 namespace exo::widgets {
@@ -225,13 +226,13 @@ void MeasurePanel::clearResults() {
 
 void MeasurePanel::showError(const QString& text) {
   has_error_ = true;
-  message_->setStyleSheet("color: #b00020;");
+  setTone(message_, Tone::kError);
   message_->setText(text);
   message_->show();
 }
 
 void MeasurePanel::showWarning(const QString& text) {
-  message_->setStyleSheet("color: #8a5a00;");
+  setTone(message_, Tone::kCaution);
   message_->setText(text);
   message_->show();
 }
@@ -366,6 +367,7 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
   const double t_end = n > 0 ? std::max(v.time_s.back(), 1.0) : 1.0;
   plot_->setAxes(tr("Joint angles over time"), tr("Time t (s)"), 0.0, std::ceil(t_end),
                  tr("Flexion (deg)"));
+  plot_->setAutoTicks(false);      // whole seconds, below
   if (std::ceil(t_end) <= 15.0) {  // a tick per whole second, so "%.0f" labels are exact
     plot_->axisX()->setTickCount(static_cast<int>(std::ceil(t_end)) + 1);
   } else {
@@ -493,13 +495,13 @@ QString MeasurePanel::saveMarkerSheet(const QString& path) {
     spec.marker_m = setup_form_->markerSizeM();
     spec.setup = setup;
     writeMarkerSheet(localPath(path), spec);
-    sheet_label_->setStyleSheet({});
+    setTone(sheet_label_, std::nullopt);
     sheet_label_->setText(
         tr("Saved %1 (print at 100 %, check the 100 mm bar)").arg(QFileInfo(path).fileName()));
     return {};
   } catch (const std::exception& e) {
     const QString msg = QString::fromStdString(e.what());
-    sheet_label_->setStyleSheet("color: #b00020;");
+    setTone(sheet_label_, Tone::kError);
     sheet_label_->setText(msg);
     return msg;
   }

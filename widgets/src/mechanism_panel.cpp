@@ -17,6 +17,7 @@
 #include "exo/torque/pulley_beta.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -41,13 +42,13 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   description_ = new QLabel;
   description_->setObjectName("preset_description");
   description_->setWordWrap(true);
-  description_->setStyleSheet("color: #555;");
+  setTone(description_, Tone::kMuted);
   reset_ = new QPushButton(tr("Reset to preset"));
   reset_->setObjectName("reset_preset");
   message_ = new QLabel;
   message_->setObjectName("mechanism_message");
   message_->setWordWrap(true);
-  message_->setStyleSheet("color: #b00020;");
+  setTone(message_, Tone::kError);
   message_->hide();
 
   // Inverse design for the rope generators: beta that puts the PATA at the task's angle (the

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "exo/common/units.hpp"
+#include "exo/widgets/theme.hpp"
 #include "mechanism_canvas.hpp"
 
 namespace exo::widgets {
@@ -99,7 +100,7 @@ void MechanismView::redraw() {
   }
   canvas_->setDrawing(drawing_);
   if (!drawing_.valid()) {
-    caption_->setText("<span style='color:#b00020'>" +
+    caption_->setText("<span style='color:" + toneCss(Tone::kError) + "'>" +
                       QString::fromStdString(drawing_.invalid_reason).toHtmlEscaped() + "</span>");
     caption_->setToolTip({});
     return;

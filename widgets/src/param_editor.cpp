@@ -1,4 +1,5 @@
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/theme.hpp"
 
 #include <QFormLayout>
 #include <QKeyEvent>
@@ -11,9 +12,7 @@
 
 namespace exo::widgets {
 
-namespace {
-constexpr const char* kRefusedColour = "#b00020";  // as the panels' input-error lines
-}  // namespace
+namespace {}  // namespace
 
 ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
     : QDoubleSpinBox(parent), meta_(std::move(meta)) {
@@ -30,12 +29,11 @@ ParamEditor::ParamEditor(ParamMeta meta, QWidget* parent)
   setValue(meta_.unit.toDisplay(meta_.default_value));
   exact_si_ = meta_.default_value;
   last_si_ = exact_si_;
-  good_palette_ = lineEdit()->palette();
   // Owned by the editor until a form places it under the field (addParamRow()).
   message_ = new QLabel(this);
   message_->setObjectName(objectName() + "_message");
   message_->setWordWrap(true);
-  message_->setStyleSheet(QString("color: %1;").arg(kRefusedColour));
+  setTone(message_, Tone::kError);
   message_->hide();
   connect(this, &QDoubleSpinBox::valueChanged, this, [this] {
     if (!setting_) exact_si_ = meta_.unit.fromDisplay(value());  // typed, arrows, wheel
@@ -181,7 +179,7 @@ void ParamEditor::showRefusal(bool refused) {
     message_text_.clear();
     message_->clear();
     message_->hide();
-    lineEdit()->setPalette(good_palette_);
+    lineEdit()->setPalette(QPalette());  // the theme's own again
     return;
   }
   QString text = rejection(lineEdit()->text()) + " " +
@@ -196,8 +194,8 @@ void ParamEditor::showRefusal(bool refused) {
   message_text_ = text;
   message_->setText(text);
   message_->show();
-  QPalette red = good_palette_;
-  red.setColor(QPalette::Text, QColor(kRefusedColour));
+  QPalette red = palette();
+  red.setColor(QPalette::Text, toneColour(Tone::kError, red));
   lineEdit()->setPalette(red);
 }
 

@@ -14,6 +14,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/widgets/page_writer.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 namespace {
@@ -58,6 +59,14 @@ void exportPlot(QWidget& view, const std::string& path, QSize px) {
                      static_cast<int>(std::lround(px.height() * kScreenDpi / dpi)));
   const QSizeF page_mm(px.width() * kMmPerInch / dpi, px.height() * kMmPerInch / dpi);
   const QSize before = view.size();
+  // A file is paper: it takes the light palette whatever the studio's theme (D-THEME-3).
+  const bool own_palette = view.testAttribute(Qt::WA_SetPalette);
+  const QPalette palette_before = view.palette();
+  view.setPalette(lightPalette());
+  auto restore = [&] {
+    view.resize(before);
+    view.setPalette(own_palette ? palette_before : QPalette());
+  };
   view.resize(layout);
   settle();
   try {
@@ -75,10 +84,10 @@ void exportPlot(QWidget& view, const std::string& path, QSize px) {
         },
         dpi);
   } catch (...) {
-    view.resize(before);
+    restore();
     throw;
   }
-  view.resize(before);
+  restore();
   settle();
 }
 

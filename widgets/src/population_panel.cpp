@@ -14,6 +14,7 @@
 #include "exo/torque/tables.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -255,7 +256,7 @@ void PopulationPanel::recompute() {
   try {
     result_ = torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]);
   } catch (const InputError& e) {
-    summary_->setText("<p style='color:#b00020'>" +
+    summary_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" +
                       QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
     map_->setResult(nullptr, grid_, std::nullopt);
     return;

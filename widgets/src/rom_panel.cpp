@@ -14,6 +14,7 @@
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/rom_plot.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -114,7 +115,8 @@ void RomPanel::updateSummary() {
     return;
   }
   if (!rom_error_.isEmpty()) {
-    summary_->setText("<p style='color:#b00020'>" + rom_error_.toHtmlEscaped() + "</p>");
+    summary_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" +
+                      rom_error_.toHtmlEscaped() + "</p>");
     return;
   }
   {

@@ -15,6 +15,7 @@
 
 #include "exo/common/format.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -53,7 +54,7 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   device_parts_ = new QLabel;
   device_parts_->setObjectName("device_parts");
   device_parts_->setWordWrap(true);
-  device_parts_->setStyleSheet("color: #555;");
+  setTone(device_parts_, Tone::kMuted);
 
   auto* wearer_box = new QGroupBox(tr("Wearer"));
   auto* wf = new QFormLayout(wearer_box);
@@ -203,7 +204,7 @@ void WearerPanel::showTableComparison() {
 
 void WearerPanel::setMessage(const QString& text, bool is_error) {
   message_->setText(text);
-  message_->setStyleSheet(is_error ? "color: #b00020;" : "color: #8a5a00;");
+  setTone(message_, is_error ? Tone::kError : Tone::kCaution);
   message_->setVisible(!text.isEmpty());
 }
 

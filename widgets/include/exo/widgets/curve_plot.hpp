@@ -54,6 +54,10 @@ class CurvePlot : public QChartView {
   QStringList curveIds() const { return curves_.keys(); }
   QScatterSeries* marker(const QString& id) const;
   QValueAxis* axisX() const { return axis_x_; }
+  /// By default the x axis keeps at most one label per 40 px of plot (10, 7, 5, 4 or 3 ticks:
+  /// 20, 30, 45, 60 or 90 deg over 0-180), so a narrow plot's labels are never elided; off for
+  /// a plot that sets its own ticks.
+  void setAutoTicks(bool on);
   QValueAxis* axisY() const { return axis_y_; }
 
   /// Curve `id` keeps its last `count` shapes as ghosts (0: none, and the ghosts go). A ghost is
@@ -97,7 +101,12 @@ class CurvePlot : public QChartView {
   void wheelEvent(QWheelEvent* event) override;
   void leaveEvent(QEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;  ///< a new palette: the chart's colours follow
 
+ private:
+  QPen cursorPen() const;  ///< the readout's vertical line, in the theme's ink
+
+ protected:
  private:
   struct Ghosts {
     int count = 0;
@@ -120,6 +129,9 @@ class CurvePlot : public QChartView {
   double cursor_x_;
   std::function<QString(double)> readout_;
   QGraphicsLineItem* cursor_line_ = nullptr;
+  bool auto_ticks_ = true;
+  QString x_title_;  ///< the x axis title in full (a narrow plot shows its last words)
+  void fitTicks(const QRectF& plot_area);
   QLabel* readout_label_ = nullptr;
   QAction* reset_action_ = nullptr;
   QPoint drag_from_;

@@ -69,8 +69,7 @@ class ParamEditor : public QDoubleSpinBox {
   double last_si_;        ///< the value last announced by valueSiChanged
   bool setting_ = false;  ///< inside setValueSi
   QPointer<QLabel> message_;
-  QString message_text_;   ///< what message_ shows (empty: nothing refused)
-  QPalette good_palette_;  ///< the line edit's own palette (refused text is drawn red)
+  QString message_text_;  ///< what message_ shows (empty: nothing refused)
 };
 
 /// Adds a row to `form`: `label`, then `editor` with `below` (a slider, optional) and its
