@@ -4,59 +4,155 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstring>
+#include <exception>
 #include <filesystem>
+#include <fstream>
+#include <unordered_map>
 
 #include "exo/common/check.hpp"
 
 namespace exo::geometry {
 namespace {
 
-void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale,
-                Mesh& out) {
-  const aiMatrix4x4 world = parent * node.mTransformation;
-  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
-    const aiMesh& m = *scene.mMeshes[node.mMeshes[k]];
-    const auto base = static_cast<std::uint32_t>(out.vertices.size());
-    for (unsigned i = 0; i < m.mNumVertices; ++i) {
-      const aiVector3D p = world * m.mVertices[i];
-      out.vertices.emplace_back(scale * p.x, scale * p.y, scale * p.z);
-    }
-    for (unsigned f = 0; f < m.mNumFaces; ++f) {
-      const aiFace& face = m.mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no volume
-      out.triangles.push_back(
-          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-    }
+// Triangulate polygons; drop points and lines into meshes of their own (SortByPType); check the
+// scene's indices and counts before we walk it (ValidateDataStructure). Vertices are welded by
+// position below, not by assimp (JoinIdenticalVertices keeps vertices apart that differ only in
+// their normal, which in an STL file splits every edge).
+constexpr unsigned kImportFlags =
+    aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+
+[[noreturn]] void fail(const std::string& file, const std::string& problem) {
+  throw InputError("mesh", "mesh '" + file + "': " + problem);
+}
+
+// One welded vertex per distinct position (bit pattern, with -0 taken as +0).
+struct PositionKey {
+  double x, y, z;
+  bool operator==(const PositionKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const {
+    auto bits = [](double v) {
+      std::uint64_t b = 0;
+      std::memcpy(&b, &v, sizeof b);
+      return b;
+    };
+    std::uint64_t h = bits(k.x) * 0x9E3779B97F4A7C15ull;
+    h ^= bits(k.y) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= bits(k.z) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c)
-    appendNode(scene, *node.mChildren[c], world, scale, out);
+};
+
+struct SceneWalk {
+  const aiScene& scene;
+  const std::string& file;
+  double scale;
+  Mesh& out;
+  std::unordered_map<PositionKey, std::uint32_t, PositionHash> index_of;
+  std::size_t depth_limit = 1000;  // a cyclic or absurdly deep node graph is refused
+
+  std::uint32_t weld(const aiVector3D& p) {
+    const PositionKey key{scale * p.x + 0.0, scale * p.y + 0.0, scale * p.z + 0.0};
+    const auto [it, inserted] =
+        index_of.emplace(key, static_cast<std::uint32_t>(out.vertices.size()));
+    if (inserted) out.vertices.emplace_back(key.x, key.y, key.z);
+    return it->second;
+  }
+
+  void node(const aiNode& n, const aiMatrix4x4& parent, std::size_t depth) {
+    if (depth > depth_limit) fail(file, "its node tree is deeper than 1000 levels");
+    const aiMatrix4x4 world = parent * n.mTransformation;
+    for (unsigned k = 0; k < n.mNumMeshes; ++k) {
+      if (n.mMeshes[k] >= scene.mNumMeshes) fail(file, "a node refers to a mesh that is not there");
+      const aiMesh& m = *scene.mMeshes[n.mMeshes[k]];
+      std::vector<std::uint32_t> welded(m.mNumVertices);
+      for (unsigned i = 0; i < m.mNumVertices; ++i) {
+        const aiVector3D p = world * m.mVertices[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          fail(file, "vertex " + std::to_string(i) + " of mesh '" + m.mName.C_Str() +
+                         "' has a coordinate that is not a finite number (NaN or infinite)");
+        welded[i] = weld(p);
+      }
+      for (unsigned f = 0; f < m.mNumFaces; ++f) {
+        const aiFace& face = m.mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines carry no volume
+        std::array<std::uint32_t, 3> t{};
+        for (int c = 0; c < 3; ++c) {
+          if (face.mIndices[c] >= m.mNumVertices)
+            fail(file, "face " + std::to_string(f) + " refers to a vertex that is not there");
+          t[static_cast<std::size_t>(c)] = welded[face.mIndices[c]];
+        }
+        out.triangles.push_back(t);
+      }
+    }
+    for (unsigned c = 0; c < n.mNumChildren; ++c)
+      if (n.mChildren[c] != nullptr) node(*n.mChildren[c], world, depth + 1);
+  }
+};
+
+Mesh fromScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& file,
+               const std::string& name, LengthUnit unit) {
+  if (scene == nullptr)
+    fail(file, std::string("assimp cannot read it: ") + importer.GetErrorString());
+  if (scene->mRootNode == nullptr || scene->mNumMeshes == 0)
+    fail(file, "the scene is empty (no meshes)");
+  Mesh mesh;
+  mesh.name = name;
+  SceneWalk walk{*scene, file, metresPer(unit), mesh, {}};
+  walk.node(*scene->mRootNode, aiMatrix4x4(), 0);
+  if (mesh.triangles.empty())
+    fail(file, "the scene holds no triangles (only points or lines, or meshes no node places)");
+  return mesh;
 }
 
 }  // namespace
 
-double metresPer(LengthUnit unit) {
-  switch (unit) {
-    case LengthUnit::kMillimetre:
-      return 1e-3;
-    case LengthUnit::kMetre:
-      return 1.0;
-    case LengthUnit::kInch:
-      return 0.0254;
+Mesh loadMesh(const std::string& path, LengthUnit unit) {
+  (void)defaultUnitFor(path);  // refuses STEP, IGES and unsupported extensions with the reason
+  std::error_code ec;
+  const std::filesystem::path p(path);
+  if (!std::filesystem::exists(p, ec)) fail(path, "the file does not exist");
+  if (!std::filesystem::is_regular_file(p, ec)) fail(path, "it is not a regular file");
+  const auto size = std::filesystem::file_size(p, ec);
+  if (ec) fail(path, "its size cannot be read: " + ec.message());
+  if (size > kMaxMeshFileBytes)
+    fail(path, "the file is " + std::to_string(size / 1'000'000) +
+                   " MB, over the limit of 200 MB (simplify or split the part in the CAD tool)");
+  if (size == 0) fail(path, "the file is empty");
+  if (!std::ifstream(path, std::ios::binary)) fail(path, "the file cannot be opened");
+  Assimp::Importer importer;
+  try {
+    const aiScene* scene = importer.ReadFile(path, kImportFlags);
+    return fromScene(scene, importer, path, p.stem().string(), unit);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // assimp's own exceptions, std::bad_alloc
+    fail(path, std::string("assimp failed reading it: ") + e.what());
   }
-  return 1.0;
 }
 
-Mesh loadMesh(const std::string& path, LengthUnit unit) {
+Mesh loadMeshFromMemory(std::string_view bytes, std::string_view hint_extension, LengthUnit unit) {
+  std::string hint(hint_extension);
+  if (!hint.empty() && hint.front() == '.') hint.erase(0, 1);
+  const std::string file = "<memory>." + hint;
+  (void)defaultUnitFor(file);
+  if (bytes.size() > kMaxMeshFileBytes)
+    fail(file, "the data is " + std::to_string(bytes.size() / 1'000'000) +
+                   " MB, over the limit of 200 MB");
+  if (bytes.empty()) fail(file, "the data is empty");
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    throw InputError("mesh", "cannot read mesh '" + path + "': " + importer.GetErrorString());
-  Mesh mesh;
-  mesh.name = std::filesystem::path(path).stem().string();
-  appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), metresPer(unit), mesh);
-  if (mesh.triangles.empty()) throw InputError("mesh", "mesh '" + path + "' holds no triangles");
-  return mesh;
+  try {
+    const aiScene* scene =
+        importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
+    return fromScene(scene, importer, file, "memory", unit);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(file, std::string("assimp failed reading it: ") + e.what());
+  }
 }
 
 }  // namespace exo::geometry
