@@ -17,7 +17,9 @@ exo_add_fuzzer(fuzz_preset_reader exo::torque)     # preset (torque::parsePreset
 exo_add_fuzzer(fuzz_bench_csv exo::torque)         # fit --data (torque::parseMeasuredCurve)
 exo_add_fuzzer(fuzz_trajectory_csv exo::control)   # preview --trajectory (control::parseTrajectoryCsv)
 exo_add_fuzzer(fuzz_torque_csv exo::torque exo::rom)  # rom --torque-csv (+ rom::findZeroTorqueZones)
-# tools/fuzz.sh builds them all with one target.
+exo_add_fuzzer(fuzz_mesh_loader exo::geometry)     # mass FILE (geometry::loadMeshFromMemory + checkMesh)
+# fuzz_mesh_loader: assimp is Debian's uninstrumented build, so coverage guides through our code
+# only; a crash inside assimp still counts. tools/fuzz.sh builds them all with one target.
 set(fuzzers fuzz_config_reader fuzz_project_reader fuzz_preset_reader fuzz_bench_csv
-            fuzz_trajectory_csv fuzz_torque_csv)
+            fuzz_trajectory_csv fuzz_torque_csv fuzz_mesh_loader)
 add_custom_target(fuzzers DEPENDS ${fuzzers})

@@ -48,9 +48,10 @@ TEST(MeshUnits, APartInMetresReadInMillimetresIsTooSmallAndMetresWouldFit) {
   m.name = "cuff";
   const auto w = findSizeWarnings(m, LengthUnit::kMillimetre);
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_EQ(w[0],
-            "mesh 'cuff' is 0.15 mm across read in mm, implausibly small for an arm-borne part "
-            "(expected 2 mm to 1 m); read in m it would be 150 mm (--unit m)");
+  EXPECT_EQ(
+      w[0],
+      "mesh 'cuff' is 0.15 mm across read in millimetres, implausibly small for an arm-borne part "
+      "(expected 2 mm to 1 m); read in metres it would be 150 mm (--unit m)");
 }
 
 TEST(MeshUnits, APartInMillimetresReadInMetresIsTooLargeAndMillimetresWouldFit) {
@@ -59,8 +60,8 @@ TEST(MeshUnits, APartInMillimetresReadInMetresIsTooLargeAndMillimetresWouldFit) 
   const auto w = findSizeWarnings(m, LengthUnit::kMetre);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0],
-            "mesh 'cuff' is 150 m across read in m, implausibly large for an arm-borne part "
-            "(expected 2 mm to 1 m); read in mm it would be 150 mm (--unit mm)");
+            "mesh 'cuff' is 150 m across read in metres, implausibly large for an arm-borne part "
+            "(expected 2 mm to 1 m); read in millimetres it would be 150 mm (--unit mm)");
 }
 
 TEST(MeshUnits, APartTooLargeInEveryUnitNamesNone) {

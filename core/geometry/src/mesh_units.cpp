@@ -72,6 +72,18 @@ std::string_view toString(LengthUnit unit) {
   return "m";
 }
 
+std::string_view unitName(LengthUnit unit) {
+  switch (unit) {
+    case LengthUnit::kMillimetre:
+      return "millimetres";
+    case LengthUnit::kMetre:
+      return "metres";
+    case LengthUnit::kInch:
+      return "inches";
+  }
+  return "metres";
+}
+
 LengthUnit parseLengthUnit(std::string_view text) {
   for (LengthUnit u : {LengthUnit::kMillimetre, LengthUnit::kMetre, LengthUnit::kInch})
     if (text == toString(u)) return u;
@@ -128,11 +140,11 @@ std::vector<std::string> findSizeWarnings(const Mesh& mesh, LengthUnit unit) {
     }
   }
   std::string w = "mesh '" + mesh.name + "' is " + formatLength(extent) + " across read in " +
-                  std::string(toString(unit)) + ", implausibly " +
+                  std::string(unitName(unit)) + ", implausibly " +
                   (extent < kSmallestPart_m ? "small" : "large") +
                   " for an arm-borne part (expected 2 mm to 1 m)";
   if (!better.empty())
-    w += "; read in " + better + " it would be " +
+    w += "; read in " + std::string(unitName(parseLengthUnit(better))) + " it would be " +
          formatLength(raw * metresPer(parseLengthUnit(better))) + " (--unit " + better + ")";
   return {w};
 }

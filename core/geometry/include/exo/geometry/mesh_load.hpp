@@ -26,6 +26,9 @@ double metresPer(LengthUnit unit);
 /// "mm", "m", "in".
 std::string_view toString(LengthUnit unit);
 
+/// "millimetres", "metres", "inches" (for sentences).
+std::string_view unitName(LengthUnit unit);
+
 /// "mm", "m" or "in" as a unit; InputError (field "unit") naming the text and the choices.
 LengthUnit parseLengthUnit(std::string_view text);
 
