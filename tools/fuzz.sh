@@ -39,6 +39,7 @@ run_one() {
   rm -rf "${art}"  # reproducers of this run only
   mkdir -p "${work}" "${art}"
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
+    LSAN_OPTIONS="suppressions=${root}/tests/fuzz/lsan.supp:print_suppressions=0" \
     "${build}/tests/fuzz/${t}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="${art}/" \
     "${work}" "${root}/tests/fuzz/corpus/${t}" > "${log}" 2>&1 || rc=$?

@@ -109,6 +109,28 @@ TEST(MeshLoadErrors, NanAndInfiniteVertices) {
       << e;
 }
 
+// Found by fuzz_mesh_loader: assimp 5.2.5 loops for ever on a PLY header line it does not know.
+TEST(MeshLoadErrors, APlyHeaderWithAStrayLineIsRefusedBeforeAssimpSeesIt) {
+  const std::string dir = exo::testing::scratchDir("ply");
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "0 0 0\n10 0 0\n0 10 0\n3 0 1 2\n";
+  const std::string stray = header +
+                            "\x9b\x91\x9b\xa0"
+                            "er\nend_header\n" +
+                            body;
+  const std::string e = errorOf(write(dir + "/stray.ply", stray));
+  EXPECT_NE(e.find("header line 9 does not start with a PLY keyword"), std::string::npos) << e;
+  // Whatever the extension: assimp would pick its PLY reader by the content.
+  EXPECT_THROW(loadMeshFromMemory(stray, "obj", LengthUnit::kMillimetre), InputError);
+  EXPECT_NE(errorOf(write(dir + "/open.ply", header)).find("no end_header"), std::string::npos);
+  // The same header with its end line and a comment is read.
+  const Mesh m = loadMesh(write(dir + "/ok.ply", header + "comment fine\r\nend_header\n" + body),
+                          LengthUnit::kMillimetre);
+  EXPECT_EQ(m.triangles.size(), 1u);
+}
+
 TEST(MeshLoadErrors, StepAndIgesSayHowToExportAMesh) {
   for (const char* ext : {".step", ".STP", ".iges", ".igs"}) {
     const std::string path = std::string("/some/where/cuff") + ext;

@@ -3,6 +3,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
@@ -93,6 +94,32 @@ struct SceneWalk {
   }
 };
 
+// Debian's assimp 5.2.5 loops for ever on an ASCII PLY header with a line it does not know (found
+// by fuzz_mesh_loader), so a PLY header is checked here first: every line up to end_header must
+// start with a PLY keyword. Applied to any data that starts with the PLY magic, whatever the
+// extension (assimp picks its reader by content as well). `head` is the data's first bytes.
+constexpr std::size_t kPlyHeaderLimit = 1'000'000;
+void checkPlyHeader(std::string_view head, const std::string& file) {
+  if (head.size() < 3 || (head.substr(0, 3) != "ply" && head.substr(0, 3) != "PLY")) return;
+  std::size_t line_no = 0;
+  for (std::size_t pos = 0; pos < head.size();) {
+    std::size_t end = head.find('\n', pos);
+    if (end == std::string_view::npos) break;
+    std::string_view line = head.substr(pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos = end + 1;
+    ++line_no;
+    const std::string_view word = line.substr(0, line.find_first_of(" \t"));
+    if (word == "end_header") return;
+    if (line_no == 1 ? (word != "ply" && word != "PLY")
+                     : (word != "format" && word != "comment" && word != "obj_info" &&
+                        word != "element" && word != "property" && !word.empty()))
+      fail(file, "it is not a valid PLY file: header line " + std::to_string(line_no) +
+                     " does not start with a PLY keyword (format, comment, element, property)");
+  }
+  fail(file, "it is not a valid PLY file: no end_header line in its first 1 MB");
+}
+
 Mesh fromScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& file,
                const std::string& name, LengthUnit unit) {
   if (scene == nullptr)
@@ -122,7 +149,12 @@ Mesh loadMesh(const std::string& path, LengthUnit unit) {
     fail(path, "the file is " + std::to_string(size / 1'000'000) +
                    " MB, over the limit of 200 MB (simplify or split the part in the CAD tool)");
   if (size == 0) fail(path, "the file is empty");
-  if (!std::ifstream(path, std::ios::binary)) fail(path, "the file cannot be opened");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "the file cannot be opened");
+  std::string head(std::min<std::size_t>(size, kPlyHeaderLimit), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  checkPlyHeader(head, path);
   Assimp::Importer importer;
   try {
     const aiScene* scene = importer.ReadFile(path, kImportFlags);
@@ -143,6 +175,7 @@ Mesh loadMeshFromMemory(std::string_view bytes, std::string_view hint_extension,
     fail(file, "the data is " + std::to_string(bytes.size() / 1'000'000) +
                    " MB, over the limit of 200 MB");
   if (bytes.empty()) fail(file, "the data is empty");
+  checkPlyHeader(bytes.substr(0, kPlyHeaderLimit), file);
   Assimp::Importer importer;
   try {
     const aiScene* scene =
