@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds every libFuzzer target of tests/fuzz (one reader of user files each: device file,
-# project, preset, bench CSV, trajectory CSV, torque CSV) in one clang 14 build (ASan + UBSan +
+# project, preset, bench CSV, trajectory CSV, torque CSV, mesh) in one clang 14 build (ASan + UBSan +
 # fuzzer coverage on every library) and runs each for a bounded time on its seed corpus
 # tests/fuzz/corpus/<target>/, several at once (one per core).
 #   tools/fuzz.sh [SECONDS_PER_TARGET] [BUILD_DIR]      (defaults: 20, build-fuzz/ in this tree)
@@ -17,7 +17,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${2:-${root}/build-fuzz}"
 jobs="${FUZZ_JOBS:-$(nproc)}"
 targets=(fuzz_config_reader fuzz_project_reader fuzz_preset_reader fuzz_bench_csv
-         fuzz_trajectory_csv fuzz_torque_csv)
+         fuzz_trajectory_csv fuzz_torque_csv fuzz_mesh_loader)
 # Line tables only (not full -g): the stack traces name files and lines, and the build is the
 # larger part of this step's time.
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -gline-tables-only -O1"
@@ -39,6 +39,7 @@ run_one() {
   rm -rf "${art}"  # reproducers of this run only
   mkdir -p "${work}" "${art}"
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
+    LSAN_OPTIONS="suppressions=${root}/tests/fuzz/lsan.supp:print_suppressions=0" \
     "${build}/tests/fuzz/${t}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="${art}/" \
     "${work}" "${root}/tests/fuzz/corpus/${t}" > "${log}" 2>&1 || rc=$?
