@@ -95,13 +95,45 @@ TEST(ArmLoad, ToolAtTheHandComEqualsExplicitDistance) {
 }
 
 TEST(ArmLoad, ArmBorneDeviceMassAddsItsOwnMoment) {
-  // Seed 000: 0.08 kg of arm-borne parts cost about 0.1 N m.
+  // Seed 000: the arm link and cuff, 0.08 kg, cost about 0.1 N m. The paper gives no position;
+  // 0.1 N m / (0.08 kg x 9.81) = 0.127 m, so the part sits 0.13 m from the shoulder along the
+  // upper arm (0.40 of this wearer's 0.326 m upper arm): by hand 0.08 x 9.81 x 0.13 = 0.102 N m.
   const Wearer w = defaultWearer();
   LoadCase load;
   load.device_masses.push_back({"cuff", 0.08, 0.13});
   const double extra = calcLoadTorque(w, load, kPi / 2) - calcLoadTorque(w, {}, kPi / 2);
   EXPECT_NEAR(extra, kGravity * 0.08 * 0.13, 1e-12);
-  EXPECT_NEAR(extra, 0.1, 0.01);
+  EXPECT_NEAR(extra, 0.102, 0.001);
+  EXPECT_NEAR(calcArmInertia(w, load) - calcArmInertia(w, {}), 0.08 * 0.13 * 0.13, 1e-12);
+}
+
+TEST(ArmLoad, AForearmPartMovesWithElbowFlexion) {
+  // issue 12: a forearm part goes into both moments, as the forearm's own mass does.
+  const Wearer w = defaultWearer();
+  const double L = w.get(Segment::UpperArm).length_m;
+  for (double elbow_deg : {0.0, 45.0, 90.0, 130.0}) {
+    LoadCase alone, with;
+    alone.elbow_flexion_rad = with.elbow_flexion_rad = degToRad(elbow_deg);
+    with.device_masses.push_back({"wrist cuff", 0.1, 0.2, ArmSegment::kForearm});
+    for (double deg : {30.0, 90.0, 120.0}) {
+      const double t = degToRad(deg), t2 = t + degToRad(elbow_deg);
+      // The part's horizontal distance from the shoulder: L sin(theta) + 0.2 sin(theta + phi).
+      EXPECT_NEAR(calcLoadTorque(w, with, t) - calcLoadTorque(w, alone, t),
+                  0.1 * kGravity * (L * std::sin(t) + 0.2 * std::sin(t2)), 1e-12);
+    }
+    const double c = std::cos(degToRad(elbow_deg));
+    EXPECT_NEAR(calcArmInertia(w, with) - calcArmInertia(w, alone),
+                0.1 * (L * L + 0.04 + 2.0 * L * 0.2 * c), 1e-12);
+  }
+  LoadCase past_wrist;
+  past_wrist.device_masses.push_back({"glove", 0.1, 0.35, ArmSegment::kForearm});
+  try {
+    checkLoadCase(w, past_wrist);
+    FAIL() << "a part past the wrist was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "device_distance_m");
+    EXPECT_NE(std::string(e.what()).find("forearm"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ArmLoad, InertiaOfAStraightArmIsTheParallelAxisSum) {

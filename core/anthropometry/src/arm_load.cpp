@@ -29,6 +29,42 @@ const std::vector<ParamMeta>& loadCaseParams() {
   return params;
 }
 
+namespace {
+double segmentLength(const Wearer& wearer, ArmSegment segment) {
+  return wearer.get(segment == ArmSegment::kForearm ? Segment::Forearm : Segment::UpperArm)
+      .length_m;
+}
+
+std::string segmentWords(ArmSegment segment) {
+  return segment == ArmSegment::kForearm ? "forearm" : "upper arm";
+}
+
+void checkDevicePart(const Wearer& wearer, const DevicePart& d) {
+  using namespace load_case_param;
+  const auto& p = loadCaseParams();
+  checkParam(p[kDeviceMass], d.mass_kg);
+  checkParam(p[kDeviceDistance], d.distance_m);
+  const double len = segmentLength(wearer, d.segment);
+  const std::string on = " on the " + segmentWords(d.segment) + " of this wearer";
+  requireInRange("Device part distance" + on, "device_distance_m", d.distance_m, 0.0, len, "m");
+  if (!d.mesh) return;
+  const PartMesh& m = *d.mesh;
+  requirePositive("Volume of the mesh of part '" + d.name + "'", "volume_m3", m.volume_m3, "m^3");
+  for (double r : m.rotation_rad) checkParam(devicePartParams()[device_part_param::kRotation], r);
+  for (double v : m.com_m)
+    requireInRange("Mesh COM of part '" + d.name + "'", "com_m", v, -1.0, 1.0, "m");
+  for (double v : m.inertia_m5)
+    requireInRange("Mesh inertia per density of part '" + d.name + "'", "inertia_m5", v, -1.0, 1.0,
+                   "m^5");
+  // Where the mesh puts its COM: on the segment, near its axis (a wrong unit or origin shows).
+  const PartLoad r = resolvePart(d);
+  requireInRange("Centre of mass of part '" + d.name + "' along the " + segmentWords(d.segment) +
+                     " of this wearer",
+                 "device_distance_m", r.along_m, 0.0, len, "m");
+  checkParam(devicePartParams()[device_part_param::kNormal], r.normal_m);
+}
+}  // namespace
+
 void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
   using namespace load_case_param;
   const auto& p = loadCaseParams();
@@ -36,17 +72,11 @@ void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
   checkParam(p[kToolMass], load.tool_mass_kg);
   if (load.tool_distance_m) checkParam(p[kToolDistance], *load.tool_distance_m);
   checkParam(p[kTaskAngle], load.task_angle_rad);
-  const double upper_len = wearer.get(Segment::UpperArm).length_m;
   if (load.device_masses.size() > kMaxDeviceParts)
     throw InputError("device_masses", std::to_string(load.device_masses.size()) +
                                           " device parts are not accepted: at most " +
                                           std::to_string(kMaxDeviceParts) + " ride on the arm");
-  for (const auto& d : load.device_masses) {
-    checkParam(p[kDeviceMass], d.mass_kg);
-    checkParam(p[kDeviceDistance], d.distance_m);
-    requireInRange("Device part distance on the upper arm of this wearer", "device_distance_m",
-                   d.distance_m, 0.0, upper_len, "m");
-  }
+  for (const auto& d : load.device_masses) checkDevicePart(wearer, d);
   double total = 0.0;
   for (const auto& d : load.device_masses) total += d.mass_kg;
   if (!(total <= kMaxDeviceMassTotalKg))
@@ -64,7 +94,17 @@ LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load) {
   m.phi_rad = load.elbow_flexion_rad;
   m.upper_kgm = ua.mass_kg * ua.com_m + (fa.mass_kg + hd.mass_kg) * ua.length_m;
   m.distal_kgm = fa.mass_kg * fa.com_m + hd.mass_kg * (fa.length_m + hd.com_m);
-  for (const auto& d : load.device_masses) m.upper_kgm += d.mass_kg * d.distance_m;
+  for (const auto& d : load.device_masses) {
+    const PartLoad r = resolvePart(d);
+    if (r.segment == ArmSegment::kForearm) {  // moves with the elbow, as the forearm does
+      m.upper_kgm += r.mass_kg * ua.length_m;
+      m.distal_kgm += r.mass_kg * r.along_m;
+      m.distal_normal_kgm += r.mass_kg * r.normal_m;
+    } else {
+      m.upper_kgm += r.mass_kg * r.along_m;
+      m.upper_normal_kgm += r.mass_kg * r.normal_m;
+    }
+  }
   if (load.tool_mass_kg > 0.0) {
     // Position along the chain: on the upper arm, or past the elbow in line with the forearm.
     const double s = load.tool_distance_m.value_or(ua.length_m + fa.length_m + hd.com_m);
@@ -79,8 +119,16 @@ LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load) {
 }
 
 double calcLoadTorque(const LoadMoments& m, double theta_rad) {
-  return kGravity *
-         (m.upper_kgm * std::sin(theta_rad) + m.distal_kgm * std::sin(theta_rad + m.phi_rad));
+  const double t2 = theta_rad + m.phi_rad;
+  return kGravity * (m.upper_kgm * std::sin(theta_rad) + m.upper_normal_kgm * std::cos(theta_rad) +
+                     m.distal_kgm * std::sin(t2) + m.distal_normal_kgm * std::cos(t2));
+}
+
+LoadPhasor calcLoadPhasor(const LoadMoments& m) {
+  // A sin t + A' cos t + B sin(t + phi) + B' cos(t + phi) = (P sin t + Q cos t) / g.
+  const double c = std::cos(m.phi_rad), s = std::sin(m.phi_rad);
+  return {kGravity * (m.upper_kgm + m.distal_kgm * c - m.distal_normal_kgm * s),
+          kGravity * (m.upper_normal_kgm + m.distal_kgm * s + m.distal_normal_kgm * c)};
 }
 
 double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_rad) {
@@ -89,14 +137,14 @@ double calcLoadTorque(const Wearer& wearer, const LoadCase& load, double theta_r
 
 std::vector<double> calcLoadCurve(const Wearer& wearer, const LoadCase& load,
                                   const std::vector<double>& theta_rad) {
-  // g (A sin t + B sin(t + phi)) = P sin t + Q cos t with P = g (A + B cos phi), Q = g B sin phi.
+  // tau = P sin t + Q cos t (calcLoadPhasor).
   // On a uniform grid, in a block starting at angle a, t = a + k h and
   //     tau = U cos kh + V sin kh,   U = P sin a + Q cos a,  V = P cos a - Q sin a
   // (U and V are tau and its slope at a): one sincos per block, none per sample (grid_trig.hpp;
   // within 1e-12 N m of calcLoadTorque, pinned by LoadCurve.MatchesTheDirectFormula, D-BENCH-3).
   const LoadMoments m = calcLoadMoments(wearer, load);
-  const double p = kGravity * (m.upper_kgm + m.distal_kgm * std::cos(m.phi_rad));
-  const double q = kGravity * m.distal_kgm * std::sin(m.phi_rad);
+  const LoadPhasor pq = calcLoadPhasor(m);
+  const double p = pq.p_Nm, q = pq.q_Nm;
   const std::size_t n = theta_rad.size();
   std::vector<double> tau(n);
   const double h = findGridStep(theta_rad);
@@ -129,7 +177,18 @@ double calcArmInertia(const Wearer& wearer, const LoadCase& load) {
   double inertia = ua.inertiaCom() + ua.mass_kg * ua.com_m * ua.com_m;
   inertia += fa.inertiaCom() + fa.mass_kg * distal2(fa.com_m);
   inertia += hd.inertiaCom() + hd.mass_kg * distal2(fa.length_m + hd.com_m);
-  for (const auto& d : load.device_masses) inertia += d.mass_kg * d.distance_m * d.distance_m;
+  // A part: its own inertia about its COM plus the parallel-axis term of its COM's squared
+  // distance from the flexion axis; a forearm part's COM sits at L u1 + a u2 + n v2, whose
+  // squared length is L^2 + a^2 + n^2 + 2 L (a cos phi - n sin phi).
+  const double sn = std::sin(load.elbow_flexion_rad);
+  for (const auto& d : load.device_masses) {
+    const PartLoad r = resolvePart(d);
+    const double a = r.along_m, n = r.normal_m;
+    const double d2 = r.segment == ArmSegment::kForearm
+                          ? L * L + a * a + n * n + 2.0 * L * (a * c - n * sn)
+                          : a * a + n * n;
+    inertia += r.inertia_kgm2 + r.mass_kg * d2;
+  }
   if (load.tool_mass_kg > 0.0) {
     const double s = load.tool_distance_m.value_or(L + fa.length_m + hd.com_m);
     inertia += load.tool_mass_kg * (s <= L ? s * s : distal2(s - L));
@@ -138,11 +197,10 @@ double calcArmInertia(const Wearer& wearer, const LoadCase& load) {
 }
 
 LoadPeak calcLoadPeak(const LoadMoments& m) {
-  // A sin(t) + B sin(t + phi) = C sin(t + psi) with C cos(psi) = A + B cos(phi),
-  // C sin(psi) = B sin(phi); the maximum over [0, pi] is at t = pi/2 - psi when that lies
-  // inside, else at an end point.
-  const double cx = m.upper_kgm + m.distal_kgm * std::cos(m.phi_rad);
-  const double cy = m.distal_kgm * std::sin(m.phi_rad);
+  // P sin(t) + Q cos(t) = C sin(t + psi) with C cos(psi) = P, C sin(psi) = Q (calcLoadPhasor);
+  // the maximum over [0, pi] is at t = pi/2 - psi when that lies inside, else at an end point.
+  const LoadPhasor pq = calcLoadPhasor(m);
+  const double cx = pq.p_Nm, cy = pq.q_Nm;
   double t = kPi / 2.0 - std::atan2(cy, cx);
   if (t < 0.0) t = 0.0;
   if (t > kPi) t = kPi;

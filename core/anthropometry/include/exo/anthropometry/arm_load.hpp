@@ -16,32 +16,29 @@
 //
 // A tool is a point mass at the hand's COM, or at `tool_distance_m` measured along the arm chain
 // from the shoulder (upper arm, then forearm and hand in line): docs/decisions.md D3.
-// Arm-borne device parts (cuff, arm link) are point masses on the upper arm.
+// Arm-borne device parts (cuff, arm link; device_part.hpp) ride on the upper arm or the forearm:
+// a forearm part moves with the elbow as the forearm's own mass does, so it adds its mass at the
+// upper-arm length to A and its first moment about the elbow to B. A part's COM off the segment's
+// axis (normal distance n, a mesh part's) adds g m n cos(angle of its segment): the moments A' and
+// B' below (docs/decisions.md D-PART-4).
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/device_part.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/csv.hpp"
 #include "exo/common/param.hpp"
 
 namespace exo {
 
-/// A device part carried by the upper arm.
-struct ArmBorneMass {
-  std::string name;  ///< e.g. "cuff"
-  double mass_kg = 0.0;
-  double distance_m = 0.0;  ///< COM distance from the shoulder along the upper arm (m)
-  bool operator==(const ArmBorneMass&) const = default;
-};
-
 /// The posture and payload of a task. SI units.
 struct LoadCase {
   double elbow_flexion_rad = 0.0;         ///< phi, 0 = straight arm
   double tool_mass_kg = 0.0;              ///< 0 = no tool
   std::optional<double> tool_distance_m;  ///< along the arm chain; empty = at the hand COM
-  std::vector<ArmBorneMass> device_masses;
+  std::vector<DevicePart> device_masses;  ///< the device's parts on the arm
   /// Shoulder flexion at which the task is held (rad): where the fitter wants the peak (the
   /// PATA) and what the device file records. Not part of the load torque itself.
   double task_angle_rad = 2.0943951023931953;  // 120 deg
@@ -58,7 +55,8 @@ inline constexpr double kMaxDeviceMassTotalKg = 5.0;
 /// Metadata, in this order (load_case_param::k...); the keys are the project file's:
 /// "elbow_flexion_rad" (0-150 deg),
 /// "tool_mass_kg" (0-25 kg), "tool_distance_m" (0.05-1.5 m), "device_mass_kg" (0-5 kg),
-/// "device_distance_m" (0-0.5 m, and at most the wearer's upper-arm length), "task_angle_rad"
+/// "device_distance_m" (0-0.5 m, and at most the length of the wearer's segment the part rides
+/// on; a mesh part's COM too), "task_angle_rad"
 /// (60-170 deg; 170 deg is seed 001's safety limit).
 const std::vector<ParamMeta>& loadCaseParams();
 namespace load_case_param {
@@ -72,16 +70,27 @@ enum : std::size_t {
 };
 }
 
-/// Checks every field of `load` against its metadata and against the wearer (a device mass must
-/// sit on the upper arm). Throws InputError.
+/// Checks every field of `load` against its metadata and against the wearer (a device part's
+/// offset and COM must lie on its segment). Throws InputError.
 void checkLoadCase(const Wearer& wearer, const LoadCase& load);
 
-/// First moments of the model above (kg m). Torque = g (upper sin(theta) + distal sin(theta+phi)).
+/// First moments of the model above (kg m). Torque = g (A sin(theta) + A' cos(theta)
+/// + B sin(theta+phi) + B' cos(theta+phi)).
 struct LoadMoments {
-  double upper_kgm = 0.0;   ///< A: about the shoulder, along the upper arm
-  double distal_kgm = 0.0;  ///< B: about the elbow, along forearm and hand
-  double phi_rad = 0.0;     ///< elbow flexion
+  double upper_kgm = 0.0;          ///< A: about the shoulder, along the upper arm
+  double distal_kgm = 0.0;         ///< B: about the elbow, along forearm and hand
+  double phi_rad = 0.0;            ///< elbow flexion
+  double upper_normal_kgm = 0.0;   ///< A': parts' COMs off the upper arm's axis (y)
+  double distal_normal_kgm = 0.0;  ///< B': parts' COMs off the forearm's axis (y)
 };
+
+/// tau_load = P sin(theta) + Q cos(theta) (N m): the one reduction of the moments that the
+/// curve and the peak use.
+struct LoadPhasor {
+  double p_Nm = 0.0;
+  double q_Nm = 0.0;
+};
+LoadPhasor calcLoadPhasor(const LoadMoments& m);
 
 /// Validates and reduces a wearer and load case to the two first moments.
 LoadMoments calcLoadMoments(const Wearer& wearer, const LoadCase& load);

@@ -1,0 +1,1 @@
+exo_add_gtest(test_parts SOURCES test_mesh_part.cpp LIBS exo::parts)
