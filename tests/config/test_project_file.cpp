@@ -21,6 +21,15 @@ Project sample() {
   p.task.tool_mass_kg = 1.2;
   p.task.tool_distance_m = 0.62;
   p.task.device_masses.push_back({"cuff", 0.08, 0.13});
+  DevicePart link("arm link", 0.0612, 0.05, ArmSegment::kForearm);  // from the device's CAD
+  link.mesh = PartMesh{"parts/link.stl",
+                       "mm",
+                       "pa12",
+                       6.58e-5,
+                       {0.04, 0.003, -0.001},
+                       {1e-8, 3e-8, 3.5e-8, -1e-10, 2e-11, 0.0},
+                       {0.1, 0.0, -0.25}};
+  p.task.device_masses.push_back(link);
   p.mechanism = ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.2}, {"alpha", 0.7}}};
   p.rom_design.phi_rad = degToRad(7.5);
   p.rom_design.dv_m = 0.095;

@@ -90,28 +90,68 @@ TEST(ProjectSalvage, DevicePartsAreLimitedInCountAndMass) {
   json j = goodFile();
   std::string parts;
   for (int i = 0; i < 200000; ++i)
-    parts += std::string(i ? "," : "") + R"({"name":"p","mass_kg":0.01,"distance_m":0.1})";
+    parts += std::string(i ? "," : "") +
+             R"({"name":"p","segment":"upper_arm","mass_kg":0.01,"distance_m":0.1})";
   std::string text = j.dump();
-  const std::string empty = "\"device_masses\":[]";
-  text.replace(text.find(empty), empty.size(), "\"device_masses\":[" + parts + "]");
+  const std::string empty = "\"device_parts\":[]";
+  text.replace(text.find(empty), empty.size(), "\"device_parts\":[" + parts + "]");
   ProjectRead r = salvageProject(text, "p");
   ASSERT_EQ(r.problems.size(), 1u) << joined(r);
   EXPECT_NE(r.problems[0].message.find("holds 200000 parts; at most 16 are accepted"),
             std::string::npos);
   EXPECT_EQ(r.project.task.device_masses.size(), kMaxDeviceParts);
   // Heavy parts: those that would bring the total past 5 kg are left out, each named.
-  j["task"]["device_masses"] = json::array();
+  j["task"]["device_parts"] = json::array();
   for (int i = 0; i < 3; ++i)
-    j["task"]["device_masses"].push_back({{"name", "h"}, {"mass_kg", 2.0}, {"distance_m", 0.1}});
+    j["task"]["device_parts"].push_back(
+        {{"name", "h"}, {"segment", "forearm"}, {"mass_kg", 2.0}, {"distance_m", 0.1}});
   r = salvageProject(j.dump(), "p");
   EXPECT_EQ(r.project.task.device_masses.size(), 2u);
   ASSERT_EQ(r.problems.size(), 1u) << joined(r);
-  EXPECT_EQ(r.problems[0].key, "task.device_masses[2]");
+  EXPECT_EQ(r.problems[0].key, "task.device_parts[2]");
   EXPECT_NE(r.problems[0].message.find("6 kg; at most 5 kg"), std::string::npos) << joined(r);
   // The core check agrees, so the CLI and every other caller refuse the same.
   LoadCase many;
   many.device_masses.assign(17, {"p", 0.01, 0.1});
   EXPECT_THROW(checkLoadCase(makeWearer({}), many), InputError);
+}
+
+TEST(ProjectSalvage, AFileWithDeviceMassesReadsThemAsPartsOnTheUpperArm) {  // issue 12
+  // A project saved before the parts list: task.device_masses, point masses on the upper arm.
+  json old = goodFile();
+  old["task"].erase("device_parts");
+  old["task"]["device_masses"] = {{{"name", "cuff"}, {"mass_kg", 0.08}, {"distance_m", 0.13}},
+                                  {{"name", "arm link"}, {"mass_kg", 0.12}, {"distance_m", 0.2}}};
+  const ProjectRead r = salvageProject(old.dump());
+  EXPECT_TRUE(r.problems.empty()) << joined(r);
+  ASSERT_EQ(r.migrated.size(), 1u);
+  EXPECT_EQ(r.migrated[0].key, "task.device_masses");
+  ASSERT_EQ(r.project.task.device_masses.size(), 2u);
+  EXPECT_EQ(r.project.task.device_masses[0], DevicePart("cuff", 0.08, 0.13));
+  EXPECT_EQ(r.project.task.device_masses[1].segment, ArmSegment::kUpperArm);
+  // Saved again, the file holds the current layout only.
+  const json saved = json::parse(formatProject(r.project));
+  EXPECT_FALSE(saved["task"].contains("device_masses"));
+  EXPECT_EQ(saved["task"]["device_parts"][1]["name"], "arm link");
+  EXPECT_EQ(saved["task"]["device_parts"][1]["segment"], "upper_arm");
+  // A bad part is named by its index and left out; the good ones are read.
+  json bad = goodFile();
+  bad["task"]["device_parts"] = {
+      {{"name", "cuff"}, {"segment", "hand"}, {"mass_kg", 0.08}, {"distance_m", 0.13}},
+      {{"name", "link"},
+       {"segment", "forearm"},
+       {"mass_kg", 0.1},
+       {"distance_m", 0.1},
+       {"mesh", {{"file", "l.stl"}, {"unit", "mm"}}}},
+      {{"name", "ok"}, {"segment", "forearm"}, {"mass_kg", 0.1}, {"distance_m", 0.1}}};
+  const ProjectRead b = salvageProject(bad.dump());
+  ASSERT_EQ(b.problems.size(), 2u) << joined(b);
+  EXPECT_EQ(b.problems[0].key, "task.device_parts[0]");
+  EXPECT_NE(b.problems[0].message.find("'hand'"), std::string::npos) << joined(b);
+  EXPECT_EQ(b.problems[1].key, "task.device_parts[1]");
+  EXPECT_NE(b.problems[1].message.find("mesh"), std::string::npos) << joined(b);
+  ASSERT_EQ(b.project.task.device_masses.size(), 1u);
+  EXPECT_EQ(b.project.task.device_masses[0].name, "ok");
 }
 
 TEST(ProjectSalvage, BadMechanismValuesAreNamedAndNotKept) {

@@ -39,6 +39,8 @@ std::string segmentWords(ArmSegment segment) {
   return segment == ArmSegment::kForearm ? "forearm" : "upper arm";
 }
 
+}  // namespace
+
 void checkDevicePart(const Wearer& wearer, const DevicePart& d) {
   using namespace load_case_param;
   const auto& p = loadCaseParams();
@@ -63,7 +65,6 @@ void checkDevicePart(const Wearer& wearer, const DevicePart& d) {
                  "device_distance_m", r.along_m, 0.0, len, "m");
   checkParam(devicePartParams()[device_part_param::kNormal], r.normal_m);
 }
-}  // namespace
 
 void checkLoadCase(const Wearer& wearer, const LoadCase& load) {
   using namespace load_case_param;

@@ -70,10 +70,10 @@ const ParamMeta* metaOf(const std::string& path, const Project& p) {
 std::string labelOf(const std::string& path, const ParamMeta* meta) {
   if (meta) return meta->label + (meta->symbol.empty() ? "" : " (" + meta->symbol + ")");
   static const std::map<std::string, std::string> names = {
-      {"mechanism", "Torque generator"},      {"mechanism.preset", "Preset"},
-      {"mechanism.id", "Mechanism"},          {"wearer.sex", "Sex"},
-      {"wearer.table", "Segment table"},      {"target", "Level 1 follows"},
-      {"task.device_masses", "Device parts"},
+      {"mechanism", "Torque generator"},     {"mechanism.preset", "Preset"},
+      {"mechanism.id", "Mechanism"},         {"wearer.sex", "Sex"},
+      {"wearer.table", "Segment table"},     {"target", "Level 1 follows"},
+      {"task.device_parts", "Device parts"},
   };
   if (auto it = names.find(path); it != names.end()) return it->second;
   if (path.rfind("controller.", 0) == 0) return "Controller " + path.substr(11);

@@ -7,6 +7,7 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/json_text.hpp"
+#include "project_parts.hpp"
 #include "project_salvage.hpp"
 
 namespace exo::config {
@@ -35,8 +36,7 @@ const std::string& taskKey(std::size_t i) {
 std::string formatProject(const Project& p) {
   using namespace load_case_param;
   json devices = json::array();
-  for (const auto& d : p.task.device_masses)
-    devices.push_back({{"name", d.name}, {"mass_kg", d.mass_kg}, {"distance_m", d.distance_m}});
+  for (const auto& d : p.task.device_masses) devices.push_back(partToJson(d));
   json j = {
       {"format", "exostudio-project"},
       {"version", kProjectFormatVersion},
@@ -50,7 +50,7 @@ std::string formatProject(const Project& p) {
         {taskKey(kToolMass), p.task.tool_mass_kg},
         {taskKey(kToolDistance),
          p.task.tool_distance_m ? json(*p.task.tool_distance_m) : json(nullptr)},
-        {"device_masses", devices},
+        {"device_parts", devices},
         {taskKey(kTaskAngle), p.task.task_angle_rad}}},
   };
   if (p.mechanism) {

@@ -8,6 +8,7 @@
 #include "exo/common/parse_number.hpp"
 #include "exo/control/controller_settings.hpp"
 #include "exo/torque/mechanism.hpp"
+#include "project_parts.hpp"
 
 namespace exo::config {
 
@@ -136,59 +137,41 @@ class Salvage {
     }
   }
 
-  void devices(const json& task, LoadCase& t, double upper_arm_m) {
-    using namespace load_case_param;
-    const auto& p = loadCaseParams();
-    const auto it = task.find("device_masses");
-    if (it == task.end()) return problem("task.device_masses", "is missing; no device parts");
+  // task.device_parts; a file before issue 12 holds task.device_masses instead (D-PART-5).
+  void devices(const json& task, LoadCase& t, const std::optional<Wearer>& wearer) {
+    const bool legacy = !task.contains("device_parts") && task.contains("device_masses");
+    const std::string key = legacy ? "task.device_masses" : "task.device_parts";
+    const auto it = task.find(legacy ? "device_masses" : "device_parts");
+    if (it == task.end()) return problem(key, "is missing; no device parts");
     if (!it->is_array())
-      return problem("task.device_masses",
-                     "must be an array, not " + describeJsonValue(*it) + "; no device parts");
+      return problem(key, "must be an array, not " + describeJsonValue(*it) + "; no device parts");
+    if (legacy && !it->empty())
+      migrated(key, "its device parts (device_masses) are read as plain masses on the upper arm");
     if (it->size() > kMaxDeviceParts)
-      problem("task.device_masses",
-              "holds " + std::to_string(it->size()) + " parts; at most " +
-                  std::to_string(kMaxDeviceParts) + " are accepted: the first " +
-                  std::to_string(kMaxDeviceParts) + " were read, the others left out");
+      problem(key, "holds " + std::to_string(it->size()) + " parts; at most " +
+                       std::to_string(kMaxDeviceParts) + " are accepted: the first " +
+                       std::to_string(kMaxDeviceParts) + " were read, the others left out");
     double total = 0.0;
     const std::size_t n = std::min(it->size(), kMaxDeviceParts);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::string path = "task.device_masses[" + std::to_string(i) + "]";
-      const json& d = (*it)[i];
-      if (!d.is_object()) {
-        problem(path, "must be an object, not " + describeJsonValue(d) + ": the part was left out");
-        continue;
-      }
-      const auto name = d.find("name");
-      const auto mass = d.find("mass_kg");
-      const auto distance = d.find("distance_m");
+      const std::string path = key + "[" + std::to_string(i) + "]";
       std::string why;
-      if (name == d.end() || !name->is_string())
-        why = "has no name (a string)";
-      else if (mass == d.end() || !mass->is_number())
-        why = "has no mass_kg (a number)";
-      else if (distance == d.end() || !distance->is_number())
-        why = "has no distance_m (a number)";
-      const double m = why.empty() ? mass->get<double>() : 0.0;
-      const double s = why.empty() ? distance->get<double>() : 0.0;
+      std::optional<DevicePart> part = partFromJson((*it)[i], legacy, why);
       try {
-        if (why.empty()) {
-          checkParam(p[kDeviceMass], m);
-          checkParam(p[kDeviceDistance], s);
-          requireInRange("Device part distance on the upper arm of this wearer",
-                         "device_distance_m", s, 0.0, upper_arm_m, "m");
-        }
+        if (part && wearer) checkDevicePart(*wearer, *part);
+        if (part && !wearer) why = "cannot be placed on the arm of this wearer";
       } catch (const InputError& e) {
         why = std::string("is out of range: ") + e.what();
       }
-      if (why.empty() && !(total + m <= kMaxDeviceMassTotalKg))
-        why = "would bring the parts to " + formatNumber(total + m) + " kg; at most " +
+      if (why.empty() && !(total + part->mass_kg <= kMaxDeviceMassTotalKg))
+        why = "would bring the parts to " + formatNumber(total + part->mass_kg) + " kg; at most " +
               formatNumber(kMaxDeviceMassTotalKg) + " kg are accepted in all";
       if (!why.empty()) {
         problem(path, why + ": the part was left out");
         continue;
       }
-      total += m;
-      t.device_masses.push_back({name->get<std::string>(), m, s});
+      total += part->mass_kg;
+      t.device_masses.push_back(std::move(*part));
     }
   }
 
@@ -200,8 +183,8 @@ class Salvage {
     const json* o = object(file, "task", "", false, "the default task is used");
     if (!o) return;
     unknownKeys(*o, "task",
-                {p[kElbow].key, p[kToolMass].key, p[kToolDistance].key, "device_masses",
-                 p[kTaskAngle].key});
+                {p[kElbow].key, p[kToolMass].key, p[kToolDistance].key, "device_parts",
+                 "device_masses", p[kTaskAngle].key});
     t.elbow_flexion_rad = number(*o, p[kElbow], "task", fallback.elbow_flexion_rad);
     t.tool_mass_kg = number(*o, p[kToolMass], "task", fallback.tool_mass_kg);
     // null (or absent: files before it) = at the hand's centre of mass.
@@ -215,13 +198,13 @@ class Salvage {
                                                     shown(p[kTaskAngle], fallback.task_angle_rad) +
                                                     ", is used");
     t.task_angle_rad = number(*o, p[kTaskAngle], "task", fallback.task_angle_rad, true);
-    double upper_arm_m = 0.0;
+    std::optional<Wearer> wearer;
     try {
-      upper_arm_m = makeWearer(out_.project.wearer).get(Segment::UpperArm).length_m;
+      wearer = makeWearer(out_.project.wearer);
     } catch (const InputError&) {
       // Cannot happen: every wearer field was checked or replaced. No part then fits.
     }
-    devices(*o, t, upper_arm_m);
+    devices(*o, t, wearer);
   }
 
   // The preset the mechanism is read against: the file's when installed, else one of the same

@@ -74,6 +74,10 @@ enum : std::size_t {
 /// offset and COM must lie on its segment). Throws InputError.
 void checkLoadCase(const Wearer& wearer, const LoadCase& load);
 
+/// Checks one part against its metadata and the wearer's segment it rides on (its offset, and a
+/// mesh part's centre of mass, on the segment and near its axis). Throws InputError.
+void checkDevicePart(const Wearer& wearer, const DevicePart& part);
+
 /// First moments of the model above (kg m). Torque = g (A sin(theta) + A' cos(theta)
 /// + B sin(theta+phi) + B' cos(theta+phi)).
 struct LoadMoments {

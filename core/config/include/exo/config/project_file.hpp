@@ -5,12 +5,16 @@
 //   {"format": "exostudio-project", "version": 1,
 //    "wearer": {"height_m": 1.75, "mass_kg": 70, "sex": "m", "table": "winter"},
 //    "task": {"elbow_flexion_rad": 0, "tool_mass_kg": 0, "tool_distance_m": null,
-//             "device_masses": [{"name": "cuff", "mass_kg": 0.08, "distance_m": 0.13}],
+//             "device_parts": [{"name": "cuff", "segment": "upper_arm", "mass_kg": 0.08,
+//                               "distance_m": 0.13, "mesh": null}],
 //             "task_angle_rad": 2.0944},
 //    "mechanism": {"id": "pulley", "preset": "pulley_hit_pose", "params": {"beta": 0.1}},
 //    "rom_design": {"phi_rad": 0.2618, "dv_m": 0.08, "db_m": 0.01, "duser_m": 0.16,
 //                   "dexo_m": 0.16, "arm_clearance_m": 0.045}}
 //
+// "task.device_parts" (issue 12; src/project_parts.hpp for a mesh part's keys) replaced
+// "task.device_masses", which older files hold and which is read as plain parts on the upper
+// arm (docs/decisions.md D-PART-5).
 // "task.task_angle_rad" (the shoulder flexion the task is held at) is optional on reading: older
 // files get 120 deg. "mechanism" is optional; its params are checked by the torque layer that
 // applies them. "rom_design" (the shoulder structure of the range-of-motion view, keys from
