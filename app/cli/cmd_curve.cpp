@@ -13,6 +13,7 @@
 #include "exo/torque/tables.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "part_flags.hpp"
 #include "plot_flags.hpp"
 #include "preset_flags.hpp"
 #include "torque_view_plot.hpp"
@@ -28,6 +29,7 @@ struct CurveFlags {
   double tool_kg = 0.0;
   double step_deg = 1.0;
   double task_deg = 120.0;
+  PartFlags parts;
   OutputFlags out;
   PlotFlags plot;
 };
@@ -43,6 +45,11 @@ void runCurve(const CurveFlags& f) {
   load.elbow_flexion_rad = degToRad(f.elbow_deg);
   load.tool_mass_kg = f.tool_kg;
   load.task_angle_rad = degToRad(f.task_deg);
+  load.device_masses = makePartsFromFlags(f.parts);
+  if (!load.device_masses.empty() && !f.wearer.given())
+    throw InputError("--part",
+                     "--part puts a device part on the wearer's arm: give the wearer "
+                     "too (--height and --weight)");
   if (f.wearer.given()) {
     wearer = makeWearerFromFlags(f.wearer);
     checkLoadCase(*wearer, load);
@@ -115,6 +122,7 @@ void runCurve(const CurveFlags& f) {
       nlohmann::json fr = nlohmann::json::array();
       for (const auto& v : fraction) fr.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
       j["curve"]["assist_fraction"] = fr;
+      j["device_parts"] = partEffectsJson(*wearer, load);
       const double load_at_pata = calcLoadTorque(*wearer, load, metrics.peak.angle_rad);
       j["wearer"] = {{"target_torque_Nm", calcTargetTorque(*wearer)},
                      {"load_at_pata_Nm", load_at_pata},
@@ -184,6 +192,7 @@ void registerCurve(CLI::App& app) {
                   "Angle step of the curve (deg)");
   addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
                   "Shoulder flexion the task is held at, marked on --plot (deg)");
+  addPartFlags(cmd, flags.parts);
   addOutputFlags(cmd, flags.out);
   addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runCurve(flags); });

@@ -6,11 +6,13 @@
 
 #include "command.hpp"
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/part_effect.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "part_flags.hpp"
 #include "plot_flags.hpp"
 #include "torque_view_plot.hpp"
 #include "wearer_flags.hpp"
@@ -25,6 +27,7 @@ struct LoadFlags {
   std::optional<double> tool_m;
   double step_deg = 1.0;
   double task_deg = 120.0;
+  PartFlags parts;
   OutputFlags out;
   PlotFlags plot;
 };
@@ -37,6 +40,7 @@ void runLoad(const LoadFlags& f) {
   load.tool_mass_kg = f.tool_kg;
   load.tool_distance_m = f.tool_m;
   load.task_angle_rad = degToRad(f.task_deg);
+  load.device_masses = makePartsFromFlags(f.parts);
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const std::vector<double> tau = calcLoadCurve(wearer, load, grid);
   const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
@@ -57,6 +61,8 @@ void runLoad(const LoadFlags& f) {
     j["inputs"]["tool_m"] = f.tool_m ? nlohmann::json(*f.tool_m) : nlohmann::json(nullptr);
     j["inputs"]["step_deg"] = f.step_deg;
     j["inputs"]["task_deg"] = f.task_deg;
+    j["inputs"]["part"] = f.parts.specs;
+    j["device_parts"] = partEffectsJson(wearer, load);
     nlohmann::json segs = nlohmann::json::array();
     for (int i = 0; i < kSegmentCount; ++i) {
       const SegmentParams& s = wearer.segments[static_cast<std::size_t>(i)];
@@ -88,6 +94,8 @@ void runLoad(const LoadFlags& f) {
                 s.length_m, s.com_m);
   }
   std::printf("\nElbow flexion %.1f deg, tool %.2f kg\n", f.elbow_deg, f.tool_kg);
+  for (const PartEffect& e : calcPartEffects(wearer, load))
+    std::cout << "Device part " << describePartEffect(e) << '\n';
   std::printf("Arm inertia about the shoulder: %.4f kg m^2\n", inertia);
   std::printf("Peak load torque: %.2f N m at %.1f deg\n", peak.torque_Nm, radToDeg(peak.angle_rad));
   std::printf(
@@ -118,6 +126,7 @@ void registerLoad(CLI::App& app) {
                   "Angle step of the curve (deg)");
   addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
                   "Shoulder flexion the task is held at, marked on --plot (deg)");
+  addPartFlags(cmd, flags.parts);
   addOutputFlags(cmd, flags.out);
   addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runLoad(flags); });

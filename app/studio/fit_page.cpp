@@ -70,6 +70,7 @@ void FitPage::showProject() {
   rq.tool_mass_kg = p.task.tool_mass_kg;
   rq.task_rad = p.task.task_angle_rad;
   rq.target_with_tool = p.target_with_tool;
+  rq.device_parts = p.task.device_masses;
   QString choice = panel_->choice();
   if (choice != "all" && p.mechanism) choice = QString::fromStdString(p.mechanism->preset);
   panel_->setRequest(rq, choice);

@@ -45,3 +45,4 @@ target_compile_definitions(test_no_display PRIVATE EXOSTUDIO_BIN="$<TARGET_FILE:
 add_dependencies(test_no_display exostudio)
 # Issue 11: the edit-to-repaint timer (exostudio --measure-latency) and the coalesced summary.
 exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)
+exo_add_qtest(test_parts_in_window SOURCES test_parts_in_window.cpp LIBS exo_studio)

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QValueAxis>
@@ -127,8 +128,9 @@ class TestWidgets : public QObject {
   }
 
   void panelEditsOnlyTheFieldsItShowsAndNamesTheUndoStep() {
-    // A project's task with two named device parts: the panel shows the first; an edit of
-    // another field keeps both as they are, an edit of the part's mass changes only that.
+    // A project's task with two named device parts: the parts list shows both with the first
+    // selected; an edit of another field keeps both as they are, an edit of the part's mass
+    // changes only that.
     WearerPanel p;
     LoadCase l;
     l.device_masses = {{"cuff", 0.08, 0.13}, {"arm link", 0.12, 0.2}};
@@ -140,11 +142,13 @@ class TestWidgets : public QObject {
     QVERIFY(p.loadCase() == l);
     p.findChild<ParamEditor*>("device_mass_kg")->setValue(0.1);
     QCOMPARE(spy.count(), 2);
-    QCOMPARE(spy.at(1).at(0).toString(), QString("Change Device part mass"));
+    QCOMPARE(spy.at(1).at(0).toString(), QString("Change mass of “cuff”"));
     LoadCase expected = l;
     expected.device_masses[0].mass_kg = 0.1;
     QVERIFY(p.loadCase() == expected);
-    QVERIFY(p.findChild<QLabel*>("device_parts")->text().contains("arm link"));
+    auto* list = p.findChild<QListWidget*>("parts_list");
+    QCOMPARE(list->count(), 2);
+    QVERIFY(list->item(1)->text().contains("arm link 0.12 kg: +"));
     // The task angle is part of the task.
     p.findChild<ParamEditor*>("task_angle_rad")->setValue(110.0);
     QCOMPARE(spy.count(), 3);

@@ -36,7 +36,7 @@ QLabel* textLabel(const char* name) {
 bool sameRequest(const fitting::FitRequest& a, const fitting::FitRequest& b) {
   return a.wearer == b.wearer && a.tool_mass_kg == b.tool_mass_kg && a.task_rad == b.task_rad &&
          a.target_with_tool == b.target_with_tool && a.back_length_m == b.back_length_m &&
-         a.shoulder_width_m == b.shoulder_width_m;
+         a.shoulder_width_m == b.shoulder_width_m && a.device_parts == b.device_parts;
 }
 }  // namespace
 

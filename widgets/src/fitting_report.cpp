@@ -3,9 +3,12 @@
 
 #include "exo/widgets/fitting_report.hpp"
 
+#include "exo/anthropometry/part_effect.hpp"
+
 #include <QChart>
 #include <QGraphicsScene>
 #include <QString>
+#include <QStringList>
 
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
@@ -129,6 +132,12 @@ void drawWho(Flow& flow, const FittingReport& r) {
                (rq.tool_mass_kg > 0.0
                     ? "tool of " + q(fitting::formatMass(rq.tool_mass_kg, r.units)) + " at the hand"
                     : QString("no tool")));
+  if (!rq.device_parts.empty()) {  // what the device's own parts add to the load (issue 12)
+    QStringList parts;
+    for (const PartEffect& e : calcPartEffects(makeWearer(rq.wearer), fitting::loadCaseOf(rq)))
+      parts << q(describePartEffect(e));
+    flow.row("Device parts on the arm", parts.join("; "));
+  }
 }
 
 void drawSettings(Flow& flow, const fitting::DeviceFit& f) {

@@ -15,6 +15,7 @@
 
 #include "exo/common/format.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/parts_editor.hpp"
 
 namespace exo::widgets {
 
@@ -48,12 +49,7 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   tool_distance_ = new ParamEditor(lp[kToolDistance]);
   tool_distance_->setEnabled(false);
   task_angle_ = new ParamEditor(lp[kTaskAngle]);
-  device_mass_ = new ParamEditor(lp[kDeviceMass]);
-  device_distance_ = new ParamEditor(lp[kDeviceDistance]);
-  device_parts_ = new QLabel;
-  device_parts_->setObjectName("device_parts");
-  device_parts_->setWordWrap(true);
-  device_parts_->setStyleSheet("color: #555;");
+  parts_ = new PartsEditor;
 
   auto* wearer_box = new QGroupBox(tr("Wearer"));
   auto* wf = new QFormLayout(wearer_box);
@@ -69,12 +65,6 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   addParamRow(tf, labelFor(lp[kToolMass]), tool_mass_);
   tf->addRow(tr("Tool position"), tool_at_hand_);
   addParamRow(tf, labelFor(lp[kToolDistance]), tool_distance_);
-
-  auto* device_box = new QGroupBox(tr("Arm-borne device part"));
-  auto* df = new QFormLayout(device_box);
-  addParamRow(df, labelFor(lp[kDeviceMass]), device_mass_);
-  addParamRow(df, labelFor(lp[kDeviceDistance]), device_distance_);
-  df->addRow(device_parts_);
 
   message_ = new QLabel;
   message_->setObjectName("message");
@@ -93,17 +83,21 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(wearer_box);
   layout->addWidget(task_box);
-  layout->addWidget(device_box);
+  layout->addWidget(parts_);
   layout->addWidget(message_);
   layout->addWidget(tables_box);
   layout->addStretch(1);
 
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
-  showDeviceParts();
+  showParts();
   showTableComparison();
-  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_,
-                         device_mass_, device_distance_}) {
+  connect(parts_, &PartsEditor::edited, this, [this](const QString& undo_label) {
+    last_load_ = loadCase();
+    showTableComparison();
+    emit edited(undo_label);  // the parts editor names its own step ("Add part “cuff”")
+  });
+  for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_}) {
     const QString label = labelFor(e->meta());
     connect(e, &ParamEditor::valueSiChanged, this, [this, label] { emitIfChanged(label); });
   }
@@ -132,23 +126,16 @@ LoadCase WearerPanel::loadCase() const {
   l.tool_distance_m.reset();
   if (!tool_at_hand_->isChecked()) l.tool_distance_m = tool_distance_->valueSi();
   l.task_angle_rad = task_angle_->valueSi();
-  // The first part is the one shown; its name and every other part stay as they were.
-  if (!l.device_masses.empty()) {
-    l.device_masses.front().mass_kg = device_mass_->valueSi();
-    l.device_masses.front().distance_m = device_distance_->valueSi();
-  } else if (device_mass_->valueSi() > 0.0) {
-    l.device_masses.push_back(
-        {"device part", device_mass_->valueSi(), device_distance_->valueSi()});
-  }
+  l.device_masses = parts_->parts();
   return l;
 }
 
 void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
-  const QSignalBlocker blockers[] = {
-      QSignalBlocker(height_),       QSignalBlocker(mass_),           QSignalBlocker(sex_),
-      QSignalBlocker(table_),        QSignalBlocker(elbow_),          QSignalBlocker(tool_mass_),
-      QSignalBlocker(tool_at_hand_), QSignalBlocker(tool_distance_),  QSignalBlocker(task_angle_),
-      QSignalBlocker(device_mass_),  QSignalBlocker(device_distance_)};
+  const QSignalBlocker blockers[] = {QSignalBlocker(height_),       QSignalBlocker(mass_),
+                                     QSignalBlocker(sex_),          QSignalBlocker(table_),
+                                     QSignalBlocker(elbow_),        QSignalBlocker(tool_mass_),
+                                     QSignalBlocker(tool_at_hand_), QSignalBlocker(tool_distance_),
+                                     QSignalBlocker(task_angle_),   QSignalBlocker(parts_)};
   height_->setValueSi(wearer.height_m);
   mass_->setValueSi(wearer.mass_kg);
   sex_->setCurrentIndex(sex_->findData(QString::fromStdString(toString(wearer.sex))));
@@ -159,13 +146,10 @@ void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
   tool_distance_->setEnabled(load.tool_distance_m.has_value());
   if (load.tool_distance_m) tool_distance_->setValueSi(*load.tool_distance_m);
   task_angle_->setValueSi(load.task_angle_rad);
-  device_mass_->setValueSi(load.device_masses.empty() ? 0.0 : load.device_masses.front().mass_kg);
-  if (!load.device_masses.empty())
-    device_distance_->setValueSi(load.device_masses.front().distance_m);
   base_load_ = load;
   last_wearer_ = wearerSpec();
+  showParts();
   last_load_ = loadCase();
-  showDeviceParts();
   showTableComparison();
 }
 
@@ -207,20 +191,17 @@ void WearerPanel::setMessage(const QString& text, bool is_error) {
   message_->setVisible(!text.isEmpty());
 }
 
-void WearerPanel::showDeviceParts() {
-  // Which part the editors show, and the others the project carries (kept as they are).
-  const auto& parts = base_load_.device_masses;
-  QString text;
-  if (parts.size() > 1 || (parts.size() == 1 && parts.front().name != "device part")) {
-    text = tr("Editing “%1”.").arg(QString::fromStdString(parts.front().name));
-    for (std::size_t i = 1; i < parts.size(); ++i)
-      text += " " + tr("Also carried: %1, %2 kg at %3 m.")
-                        .arg(QString::fromStdString(parts[i].name),
-                             QString::fromStdString(formatNumber(parts[i].mass_kg)),
-                             QString::fromStdString(formatNumber(parts[i].distance_m)));
+void WearerPanel::showParts() {
+  // What each part adds, for the wearer and task shown (none while a field is out of range).
+  std::optional<Wearer> wearer;
+  try {
+    wearer = makeWearer(wearerSpec());
+  } catch (const InputError&) {
   }
-  device_parts_->setText(text);
-  device_parts_->setVisible(!text.isEmpty());
+  LoadCase l = base_load_;
+  l.elbow_flexion_rad = elbow_->valueSi();
+  l.task_angle_rad = task_angle_->valueSi();
+  parts_->setParts(wearer ? &*wearer : nullptr, l);
 }
 
 void WearerPanel::emitIfChanged(const QString& field_label) {

@@ -151,6 +151,7 @@ LoadCase loadCaseOf(const FitRequest& request) {
   LoadCase task;
   task.tool_mass_kg = request.tool_mass_kg;  // at the hand COM, straight arm
   task.task_angle_rad = request.task_rad;
+  task.device_masses = request.device_parts;  // they weigh on the arm the device assists
   return task;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // The wearer panel: stature, body mass, sex and segment table of the wearer, and the task
-// (elbow flexion, tool, the angle the task is held at, the arm-borne device parts). Numeric
-// editors are generated from core metadata (wearerParams(), loadCaseParams()).
+// (elbow flexion, tool, the angle the task is held at) and the device's parts on the arm
+// (PartsEditor). Numeric editors are generated from core metadata (wearerParams(),
+// loadCaseParams()).
 //
 // The panel edits the load case it was given, field by field: a change of one field replaces
-// only that field, so what the panel does not show (the names of the device parts, every part
-// after the first) is kept as it was (the project may come from a file with several).
+// only that field.
 
 #include <QWidget>
 
@@ -19,6 +19,7 @@ class QLabel;
 namespace exo::widgets {
 
 class ParamEditor;
+class PartsEditor;
 
 class WearerPanel : public QWidget {
   Q_OBJECT
@@ -41,7 +42,7 @@ class WearerPanel : public QWidget {
 
  private:
   void emitIfChanged(const QString& field_label);
-  void showDeviceParts();
+  void showParts();
   void showTableComparison();
 
   ParamEditor* height_;
@@ -53,9 +54,7 @@ class WearerPanel : public QWidget {
   QCheckBox* tool_at_hand_;
   ParamEditor* tool_distance_;
   ParamEditor* task_angle_;
-  ParamEditor* device_mass_;
-  ParamEditor* device_distance_;
-  QLabel* device_parts_;
+  PartsEditor* parts_;
   QLabel* tables_;
   QLabel* message_;
   WearerSpec last_wearer_;

@@ -40,7 +40,8 @@ struct FitRequest {
   /// The semi-active device's level 1 follows the load with the tool (the fitter's choice);
   /// false: seed 002's rule, the arm alone (SPEC 9).
   bool target_with_tool = false;
-  std::optional<double> back_length_m;  ///< HIT-SASE's fit measures, when measured
+  std::vector<DevicePart> device_parts;  ///< the device's parts on the arm (the project's)
+  std::optional<double> back_length_m;   ///< HIT-SASE's fit measures, when measured
   std::optional<double> shoulder_width_m;
 };
 
@@ -52,7 +53,8 @@ const std::vector<ParamMeta>& fitMeasureParams();
 /// The presets of the three seed devices, in the order the page lists them.
 const std::vector<std::string>& fittingPresetNames();
 
-/// The load case of the request: straight arm, the tool at the hand, the task angle.
+/// The load case of the request: straight arm, the tool at the hand, the device's parts, the task
+/// angle.
 LoadCase loadCaseOf(const FitRequest& request);
 
 /// One warning: a code for programs and a sentence for people (the page, the report, the CLI's

@@ -1,0 +1,104 @@
+#include "part_flags.hpp"
+
+#include <filesystem>
+
+#include "exo/anthropometry/part_effect.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/parse_number.hpp"
+#include "exo/parts/mesh_part.hpp"
+
+namespace exo::cli {
+
+void addPartFlags(CLI::App* cmd, PartFlags& flags) {
+  cmd->add_option("--part", flags.specs,
+                  "A device part on the arm, FILE:SEGMENT:OFFSET_M[:MATERIAL|:MASS_KG]: a mesh "
+                  "file, upper_arm or forearm, its origin's offset along the segment (m), a "
+                  "material (default pa12) or a typed mass (kg); repeatable")
+      ->type_name("FILE:SEGMENT:OFFSET_M[:MATERIAL]");
+  cmd->add_option("--part-unit", flags.unit,
+                  "Unit of the --part mesh files: mm, m or in (default m for glTF, mm otherwise)")
+      ->type_name("mm|m|in");
+}
+
+namespace {
+std::optional<double> numberOf(const std::string& text) {
+  return parseNumber(text);
+}
+
+DevicePart partFromSpec(const std::string& spec, const std::string& unit_flag) {
+  auto fail = [&](const std::string& why) -> DevicePart {
+    throw InputError("--part", "--part '" + spec + "': " + why +
+                                   "; expected FILE:SEGMENT:OFFSET_M[:MATERIAL|:MASS_KG], e.g. "
+                                   "cuff.stl:upper_arm:0.12:pa12");
+  };
+  // Split from the right, so a file name may hold a colon.
+  std::vector<std::string> fields;
+  std::string rest = spec;
+  for (int k = 0; k < 3; ++k) {
+    const auto at = rest.rfind(':');
+    if (at == std::string::npos) break;
+    fields.insert(fields.begin(), rest.substr(at + 1));
+    rest.erase(at);
+  }
+  fields.insert(fields.begin(), rest);
+  // Three fields, or four when the last is a material or a mass (not an offset after a segment).
+  if (fields.size() == 4 && fields[1] != "upper_arm" && fields[1] != "forearm") {
+    fields[0] += ":" + fields[1];
+    fields.erase(fields.begin() + 1);
+  }
+  if (fields.size() < 3) return fail("it has " + std::to_string(fields.size()) + " field(s)");
+  const std::string& file = fields[0];
+  if (file.empty()) return fail("no mesh file is named");
+  ArmSegment segment = ArmSegment::kUpperArm;
+  try {
+    segment = parseArmSegment(fields[1]);
+  } catch (const InputError& e) {
+    return fail(e.what());
+  }
+  const auto offset = numberOf(fields[2]);
+  if (!offset) return fail("the offset '" + fields[2] + "' is not a number (m)");
+  parts::PartMass mass{"pa12", std::nullopt};  // D-PART-6
+  if (fields.size() == 4) {
+    if (const auto kg = numberOf(fields[3]))
+      mass.mass_kg = *kg;
+    else
+      mass.material = fields[3];
+  }
+  try {
+    const auto unit =
+        unit_flag.empty() ? parts::defaultUnitFor(file) : parts::parseLengthUnit(unit_flag);
+    PartMesh shape = parts::readPartMesh(file, unit);
+    return parts::makeMeshPart(std::filesystem::path(file).stem().string(), std::move(shape),
+                               segment, *offset, mass);
+  } catch (const InputError& e) {
+    return fail(e.what());
+  }
+}
+}  // namespace
+
+std::vector<DevicePart> makePartsFromFlags(const PartFlags& flags) {
+  std::vector<DevicePart> out;
+  for (const auto& spec : flags.specs) out.push_back(partFromSpec(spec, flags.unit));
+  return out;
+}
+
+nlohmann::json partEffectsJson(const Wearer& wearer, const LoadCase& load) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto effects = calcPartEffects(wearer, load);
+  for (std::size_t i = 0; i < effects.size(); ++i) {
+    const DevicePart& p = load.device_masses[i];
+    out.push_back(
+        {{"name", p.name},
+         {"mass_kg", p.mass_kg},
+         {"segment", toString(p.segment)},
+         {"distance_m", p.distance_m},
+         {"mesh", p.mesh ? nlohmann::json(p.mesh->file) : nlohmann::json(nullptr)},
+         {"material", p.mesh ? nlohmann::json(p.mesh->material) : nlohmann::json(nullptr)},
+         {"added_torque_90deg_Nm", effects[i].at_90deg_Nm},
+         {"added_torque_task_Nm", effects[i].at_task_Nm},
+         {"added_inertia_kgm2", effects[i].inertia_kgm2}});
+  }
+  return out;
+}
+
+}  // namespace exo::cli

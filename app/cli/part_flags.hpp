@@ -1,0 +1,33 @@
+#pragma once
+// The device-part flags of the commands that take a load case (load, curve):
+//   --part FILE:SEGMENT:OFFSET_M[:MATERIAL|:MASS_KG]   (repeatable)
+//   --part-unit mm|m|in                                (default: m for glTF, mm otherwise)
+// FILE is a mesh (STL, OBJ, PLY, glTF, 3MF) read through core/parts; SEGMENT upper_arm or
+// forearm; OFFSET_M where the mesh's origin sits along the segment from its proximal joint;
+// MATERIAL a name of the density table (default pa12), or a typed mass in kg (docs/cli.md).
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "exo/anthropometry/arm_load.hpp"
+
+namespace exo::cli {
+
+struct PartFlags {
+  std::vector<std::string> specs;
+  std::string unit;  ///< empty: by the file's extension
+};
+
+void addPartFlags(CLI::App* cmd, PartFlags& flags);
+
+/// The parts the flags name, read and placed (InputError, field "--part", naming the flag's
+/// value and what is wrong with it).
+std::vector<DevicePart> makePartsFromFlags(const PartFlags& flags);
+
+/// What each part adds, as JSON: [{"name", "mass_kg", "segment", "distance_m",
+/// "added_torque_90deg_Nm", "added_torque_task_Nm", "added_inertia_kgm2"}].
+nlohmann::json partEffectsJson(const Wearer& wearer, const LoadCase& load);
+
+}  // namespace exo::cli
