@@ -90,9 +90,9 @@ class TestStudio : public QObject {
     w.show();
     auto* panel = w.wearerPanel();
     panel->findChild<widgets::ParamEditor*>("height_m")->setValue(1.20);
+    panel->findChild<QPushButton*>("add_part")->click();  // issue 12: a part of the list
     const double before = maxY(w.plot()->curve("load"));
     // 0.45 m is past the elbow of a 1.20 m wearer (upper arm 0.22 m): rejected by the core.
-    panel->findChild<QPushButton*>("add_part")->click();  // issue 12: a part of the list
     panel->findChild<widgets::ParamEditor*>("device_distance_m")->setValue(0.45);
     panel->findChild<widgets::ParamEditor*>("device_mass_kg")->setValue(0.5);
     auto* message = panel->findChild<QLabel*>("message");

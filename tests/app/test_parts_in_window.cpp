@@ -54,7 +54,7 @@ class PartsInWindow : public QObject {
     editor->findChild<QPushButton*>("add_part")->click();
     QCOMPARE(undo->count(), steps + 1);
     QCOMPARE(doc->loadCase().device_masses.size(), std::size_t{1});
-    QCOMPARE(doc->loadCase().device_masses[0], DevicePart("part", 0.08, 0.13));
+    QVERIFY(doc->loadCase().device_masses[0] == DevicePart("part", 0.08, 0.13));
     // What it adds, in words: 0.08 kg x 9.81 x 0.13 m = 0.10 N m at 90 deg, x sin 120 deg.
     auto* list = editor->findChild<QListWidget*>("parts_list");
     QVERIFY2(list->item(0)->text().startsWith("part 0.08 kg: +0.10 N m at 90 deg, +0.09 N m at "
@@ -66,9 +66,9 @@ class PartsInWindow : public QObject {
     auto* segment = editor->findChild<QComboBox*>("part_segment");
     segment->setCurrentIndex(segment->findData("forearm"));
     QCOMPARE(undo->count(), steps + 3);
-    QCOMPARE(doc->loadCase().device_masses[0].segment, ArmSegment::kForearm);
+    QVERIFY(doc->loadCase().device_masses[0].segment == ArmSegment::kForearm);
     undo->undo();
-    QCOMPARE(doc->loadCase().device_masses[0].segment, ArmSegment::kUpperArm);
+    QVERIFY(doc->loadCase().device_masses[0].segment == ArmSegment::kUpperArm);
     undo->undo();
     QCOMPARE(doc->loadCase().device_masses[0].mass_kg, 0.08);
     QCOMPARE(editor->findChild<widgets::ParamEditor*>("device_mass_kg")->valueSi(), 0.08);
@@ -100,7 +100,7 @@ class PartsInWindow : public QObject {
     QCOMPARE(doc->undoStack()->undoText(), QString("Import part “link”"));
     const DevicePart& p = doc->loadCase().device_masses.at(0);
     QVERIFY(p.mesh);
-    QCOMPARE(p.mesh->material, std::string("al6061"));
+    QVERIFY(p.mesh->material == "al6061");
     QVERIFY(std::abs(p.mass_kg - 2700.0 * 48e-6) < 1e-9);
     // Origin at the shoulder, COM 30 mm along the upper arm: g m 0.03 at 90 deg.
     QVERIFY(std::abs(doc->loadResult().torque_Nm.at(180) - load_before - 9.81 * p.mass_kg * 0.03) <
