@@ -61,6 +61,12 @@ PartsEditor::PartsEditor(QWidget* parent) : QGroupBox(tr("Device parts on the ar
     import_material_->setItemData(import_material_->count() - 1, q(m.source), Qt::ToolTipRole);
   }
   material_->addItem(tr("typed mass"), QString(kTyped));
+  // The long material titles must not widen the dock past a 1366 px screen; test_torque_live checks
+  // the window fits.
+  for (QComboBox* box : {import_material_, material_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(12);
+  }
   import_material_->setCurrentIndex(import_material_->findData(QString("pa12")));
 
   name_ = new QLineEdit;
