@@ -20,7 +20,7 @@ add_subdirectory(core)
 # widgets/ also draws the CLI's plots, reports and sheets (Qt, offscreen): the command-line
 # programs need it too.
 if(EXOSTUDIO_BUILD_GUI OR EXOSTUDIO_BUILD_APPS)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg OpenGL OpenGLWidgets Test)
   add_subdirectory(widgets)
 endif()
 if(EXOSTUDIO_BUILD_APPS)

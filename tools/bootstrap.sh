@@ -76,7 +76,7 @@ case "${1:-}" in
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
       ctest --test-dir build-asan --output-on-failure -j2 \
-      -E '^CliBadValues[.]EveryNumericFlag|^Accuracy[.]|^CliMeasure[.]Video'  # D-CI-2
+      -E '^CliBadValues[.]EveryNumericFlag|^Accuracy[.]|^CliMeasure[.]Video|^test_arm_view_gl$'  # D-CI-2, D-3D-4
     # The threaded code (the controller preview on a shared motorised model) under
     # ThreadSanitizer. Qt is not built with TSan, so the GUI's worker is not run here: the
     # model and the preview it runs are (docs/decisions.md D-STUDIO-CONTROL-6).

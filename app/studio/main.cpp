@@ -59,7 +59,7 @@ bool displayReachable() {
 void printHelp() {
   std::printf(
       "Usage: exostudio [--version] [--help] [--view "
-      "fit|torque|rom|measure|fits|controller|compare|bench] "
+      "fit|torque|rom|measure|fits|controller|compare|bench|3d] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
       "[--measure-latency N] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
@@ -68,8 +68,9 @@ void printHelp() {
       "  --view NAME         start on the fitting page (fit), the torque view, the "
       "range-of-motion\n"
       "                      view, the measurement view, the population view (fits), the\n"
-      "                      controller view, the comparison of two configurations (compare)\n"
-      "                      or the fit to a bench measurement (bench);\n"
+      "                      controller view, the comparison of two configurations (compare),\n"
+      "                      the fit to a bench measurement (bench) or the wearer and the\n"
+      "                      device in 3D (3d);\n"
       "                      default: the view used last (fit the first time)\n"
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"

@@ -16,6 +16,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScatterSeries>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -29,9 +30,11 @@
 #include "autosave.hpp"
 #include "coalesced_call.hpp"
 #include "device_export.hpp"
+#include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/bench_fit_panel.hpp"
 #include "exo/widgets/compare_panel.hpp"
 #include "exo/widgets/controller_panel.hpp"
@@ -121,6 +124,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(plot_, &widgets::CurvePlot::cursorMoved, mech_view_, [this](double x_deg) {
     if (!std::isnan(x_deg)) mech_view_->setAngle(degToRad(x_deg));
   });
+  // The 3D view's pose follows the torque view's cursor (the arm in the sagittal plane).
+  connect(plot_, &widgets::CurvePlot::cursorMoved, this, [this](double x_deg) {
+    if (!std::isnan(x_deg))
+      arm_panel_->setPose({0.0, degToRad(x_deg)}, tr("the torque view's cursor"));
+  });
   connect(mech_view_, &widgets::MechanismView::angleChanged, plot_,
           [this](double theta_rad) { plot_->setCursorX(radToDeg(theta_rad)); });
   auto* torque_page = new QWidget;
@@ -144,6 +152,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(scrolled(compare_panel_), tr("Compare"));
   bench_panel_ = new widgets::BenchFitPanel;
   tabs_->addTab(scrolled(bench_panel_), tr("Bench fit"));
+  arm_panel_ = new widgets::ArmViewPanel;  // the wearer and the device in pose (issue 12)
+  tabs_->addTab(arm_panel_, tr("3D"));
+  {
+    QString mesh_error = tr("no assets/meshes directory found");
+    widgets::SceneMeshes meshes;
+    for (const std::string& dir : defaultAssetSearchPath()) {
+      const std::string meshes_dir = dir + "/meshes";
+      if (!QFileInfo::exists(QString::fromStdString(meshes_dir))) continue;
+      try {
+        meshes = widgets::loadSceneMeshes(meshes_dir);
+        mesh_error.clear();
+      } catch (const InputError& e) {
+        mesh_error = QString::fromStdString(e.what());
+      }
+      break;
+    }
+    arm_panel_->setMeshes(std::move(meshes), mesh_error);
+  }
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
@@ -206,8 +232,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           });
   benchInputs();
   connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
-  connect(measure_panel_, &widgets::MeasurePanel::measured, this,
-          [this] { fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle()); });
+  connect(measure_panel_, &widgets::MeasurePanel::measured, this, [this] {
+    fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle());
+    if (const auto angle = measure_panel_->taskAngle())  // the 3D view shows the measured pose
+      arm_panel_->setPose({0.0, *angle}, tr("the measured angle"));
+  });
+  // A click on the ROM view's map picks the 3D view's pose (theta_h, theta_s), marked there.
+  connect(rom_panel_->plot(), &widgets::CurvePlot::pointClicked, this, [this](double h, double s) {
+    arm_panel_->setPose({degToRad(h), degToRad(s)},
+                        tr("the pose picked on the range-of-motion map"));
+    rom_panel_->plot()->setMarker("pose_3d", tr("Pose in the 3D view"), h, s, QColor(200, 90, 0),
+                                  QScatterSeries::MarkerShapeRectangle);
+  });
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
@@ -250,7 +286,7 @@ bool MainWindow::offerRecovery() {
 }
 
 QStringList MainWindow::viewNames() {
-  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare", "bench"};
+  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare", "bench", "3d"};
 }
 
 QString MainWindow::lastView() {
@@ -473,6 +509,19 @@ void MainWindow::showMechanism() {
   draw();
 }
 
+void MainWindow::showArmScene() {
+  widgets::SceneInputs in;
+  const LoadResult& r = doc_->loadResult();
+  in.stature_m = r.wearer.spec.height_m;
+  for (std::size_t i = 0; i < 3; ++i) in.segment_length_m[i] = r.wearer.segments[i].length_m;
+  in.elbow_flexion_rad = doc_->loadCase().elbow_flexion_rad;
+  in.design = doc_->project().rom_design;
+  const torque::Preset* preset = doc_->currentPreset();
+  in.mechanism =
+      preset && doc_->mechanismResult().error.empty() ? preset->mechanism : std::string();
+  arm_panel_->setInputs(in, preset ? QString::fromStdString(preset->title) : QString());
+}
+
 QString MainWindow::summaryHtml() const {
   const LoadResult& r = doc_->loadResult();
   const MechanismResult& m = doc_->mechanismResult();
@@ -585,6 +634,7 @@ void MainWindow::showResult() {
     widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
   }
   showMechanism();
+  showArmScene();
   summary_update_->request();  // at once, or after a burst of edits (D-BENCH-5)
   statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
                                .arg(r.wearer.spec.height_m, 0, 'f', 2)

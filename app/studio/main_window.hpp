@@ -14,6 +14,7 @@ class QLabel;
 class QTabWidget;
 
 namespace exo::widgets {
+class ArmViewPanel;
 class BenchFitPanel;
 class ComparePanel;
 class ControllerPanel;
@@ -51,6 +52,8 @@ class MainWindow : public QMainWindow {
   FitPage* fitPage() const { return fit_page_; }
   widgets::ComparePanel* comparePanel() const { return compare_panel_; }
   widgets::BenchFitPanel* benchFitPanel() const { return bench_panel_; }
+  /// The 3D view: wearer and device in pose (view "3d").
+  widgets::ArmViewPanel* armViewPanel() const { return arm_panel_; }
   DeviceExporter* deviceExporter() const { return exporter_; }
   QTabWidget* views() const { return tabs_; }
   /// The names of the views, for `exostudio --view NAME` (no QApplication needed).
@@ -91,6 +94,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void showResult();
   void showMechanism();
+  void showArmScene();
   QString summaryHtml() const;
   void updateTitle();
   bool saveAs();
@@ -108,6 +112,7 @@ class MainWindow : public QMainWindow {
   FitPage* fit_page_;
   widgets::ComparePanel* compare_panel_;
   widgets::BenchFitPanel* bench_panel_;
+  widgets::ArmViewPanel* arm_panel_;
   DeviceExporter* exporter_;
   Autosaver* autosave_;
   UserPresets* user_presets_;

@@ -172,6 +172,13 @@ void CurvePlot::mousePressEvent(QMouseEvent* event) {
     viewport()->setCursor(Qt::ClosedHandCursor);
     return;
   }
+  if (!interactive_ && event->button() == Qt::LeftButton) {  // a point picked on a still plot
+    const QPoint pos = event->position().toPoint();
+    if (chart()->plotArea().contains(chart()->mapFromScene(mapToScene(pos)))) {
+      const QPointF v = valueOf(pos);
+      emit pointClicked(v.x(), v.y());
+    }
+  }
   QChartView::mousePressEvent(event);
 }
 

@@ -88,6 +88,9 @@ class CurvePlot : public QChartView {
  signals:
   /// The readout moved to x (axis units; NaN: the mouse left the plot).
   void cursorMoved(double x);
+  /// A left click on the plot area of a plot that is not interactive, in axis units (the ROM
+  /// view's map picks the 3D view's pose with it).
+  void pointClicked(double x, double y);
 
  protected:
   void mouseMoveEvent(QMouseEvent* event) override;
