@@ -1,8 +1,10 @@
 // The 3D view (issue 12): its camera maths, the pose of the arm and the device, and the software
 // renderer that stands in for OpenGL under the offscreen platform, asserted on its pixels.
+#include <QFile>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 
@@ -11,6 +13,7 @@
 #include "exo/widgets/arm_scene.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/orbit_camera.hpp"
+#include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/scene_painter.hpp"
 #include "exo/widgets/scene_view.hpp"
 #include "qt_test_main.hpp"
@@ -215,6 +218,16 @@ class TestArmView : public QObject {
     QVERIFY(!panel.view()->usesOpenGl());
     QVERIFY(panel.note()->text().contains("offscreen"));
     QVERIFY(!panel.grab().isNull());
+    // Its picture and its points leave the studio like every view's.
+    auto* e = PlotExporter::find(&panel);
+    QVERIFY(e);
+    QTemporaryDir dir;
+    QCOMPARE(e->exportPlotTo(dir.filePath("v.png"), QSize(800, 600)), QString());
+    QCOMPARE(QImage(dir.filePath("v.png")).size(), QSize(800, 600));
+    QCOMPARE(e->exportDataTo(dir.filePath("v.csv")), QString());
+    QFile csv(dir.filePath("v.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QVERIFY(csv.readLine().startsWith("theta_h_deg,theta_s_deg,collides,csu_x_m"));
   }
 
   void theArmsPixelsMoveWithTheAngle() {

@@ -2,8 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <limits>
 
 #include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
 #include "exo/geometry/mesh_load.hpp"
 #include "exo/rom/dh.hpp"
 #include "exo/rom/kinematics.hpp"
@@ -90,6 +92,33 @@ SceneMeshes loadSceneMeshes(const std::string& meshes_dir) {
     out[key] = geometry::loadMesh(path.string(), geometry::LengthUnit::kMillimetre);
   }
   return out;
+}
+
+CsvTable makeArmSceneTable(const ArmScene& scene, rom::ShoulderAngles pose) {
+  CsvTable t;
+  auto add = [&t](const std::string& name, double v) {
+    t.header.push_back(name);
+    t.columns.push_back({v});
+  };
+  add("theta_h_deg", radToDeg(pose.h_rad));
+  add("theta_s_deg", radToDeg(pose.s_rad));
+  add("collides", scene.collides ? 1.0 : 0.0);
+  const std::pair<const char*, Eigen::Vector3d> points[] = {
+      {"csu", Eigen::Vector3d::Zero()},
+      {"cse", scene.markers.size() > 2
+                  ? scene.markers[2].p_m
+                  : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())},
+      {"sleeve_user", scene.markers.size() > 1
+                          ? scene.markers[1].p_m
+                          : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())},
+      {"sleeve_exo", scene.markers.size() > 3
+                         ? scene.markers[3].p_m
+                         : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())},
+      {"elbow", scene.elbow_m},
+      {"wrist", scene.wrist_m}};
+  for (const auto& [name, p] : points)
+    for (int k = 0; k < 3; ++k) add(std::string(name) + "_" + "xyz"[k] + "_m", p[k]);
+  return t;
 }
 
 Eigen::Matrix3d calcUpperArmRotation(rom::ShoulderAngles pose) {

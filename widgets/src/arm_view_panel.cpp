@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "exo/common/units.hpp"
+#include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/scene_painter.hpp"
 #include "exo/widgets/scene_view.hpp"
 
@@ -82,6 +83,10 @@ ArmViewPanel::ArmViewPanel(QWidget* parent) : QWidget(parent) {
   connect(sagittal_, &QSlider::valueChanged, this, fromSliders);
   connect(horizontal_, &QSlider::valueChanged, this, fromSliders);
   connect(reset_, &QPushButton::clicked, view_, &SceneView::resetCamera);
+  // Like every view: the picture as PNG/SVG/PDF, the pose's points as CSV (D-3D-1).
+  new PlotExporter(view_, [this] {
+    return std::optional<CsvTable>(makeArmSceneTable(view_->scene(), inputs_.pose));
+  });
   inputs_.pose = {0.0, degToRad(90.0)};
   source_ = tr("the sliders");
   setPose(inputs_.pose, source_);

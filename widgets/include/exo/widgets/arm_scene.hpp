@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/common/csv.hpp"
 #include "exo/geometry/mesh.hpp"
 #include "exo/rom/coupling.hpp"
 #include "exo/rom/design.hpp"
@@ -91,6 +92,11 @@ inline constexpr Rgb kCollideColour = {220, 40, 40};
 
 /// Builds the scene. Parts whose mesh is missing from `meshes` are left out.
 ArmScene buildArmScene(const SceneMeshes& meshes, const SceneInputs& in);
+
+/// The scene's pose as one CSV row (the 3D view's "Export data as CSV"): theta_h_deg,
+/// theta_s_deg, collides (0/1), then x, y, z in m (frame 0) of the CSU, the CSE, the wearer's and
+/// the exoskeleton's sleeve points, the elbow and the wrist.
+CsvTable makeArmSceneTable(const ArmScene& scene, rom::ShoulderAngles pose);
 
 /// Rotation of the upper arm from hanging to `pose` (seed 001 table I's chain).
 Eigen::Matrix3d calcUpperArmRotation(rom::ShoulderAngles pose);
