@@ -66,7 +66,7 @@ DevicePart partFromSpec(const std::string& spec, const std::string& unit_flag) {
   }
   try {
     const auto unit =
-        unit_flag.empty() ? parts::defaultUnitFor(file) : parts::parseLengthUnit(unit_flag);
+        unit_flag.empty() ? geometry::defaultUnitFor(file) : geometry::parseLengthUnit(unit_flag);
     PartMesh shape = parts::readPartMesh(file, unit);
     return parts::makeMeshPart(std::filesystem::path(file).stem().string(), std::move(shape),
                                segment, *offset, mass);

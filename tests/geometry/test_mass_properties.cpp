@@ -9,24 +9,14 @@
 #include "exo/common/check.hpp"
 #include "exo/geometry/mass_properties.hpp"
 #include "exo/geometry/mesh_load.hpp"
+#include "shapes.hpp"
 
 namespace exo::geometry {
 namespace {
 
-/// An axis-aligned box [0,a] x [0,b] x [0,c], outward triangles.
 Mesh box(double a, double b, double c) {
-  Mesh m;
-  m.name = "box";
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back((i & 1) ? a : 0.0, (i & 2) ? b : 0.0, (i & 4) ? c : 0.0);
-  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.push_back({f[0], f[1], f[2]});
-    m.triangles.push_back({f[0], f[2], f[3]});
-  }
-  return m;
-}
+  return test::makeBox(a, b, c);
+}  // [0,a]x[0,b]x[0,c]
 
 // A polyhedron's integrals are exact: only rounding remains (1e-12 relative).
 TEST(MassProperties, ABoxMatchesItsClosedForm) {

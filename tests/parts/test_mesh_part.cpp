@@ -47,7 +47,7 @@ constexpr double kA = 0.06, kB = 0.04, kC = 0.02;
 
 TEST(MeshPart, ReadsTheBoxsVolumeAndCentreOfMass) {
   const auto path = writeBoxStl("exo_part_box", 0, 60, 10, 50, -10, 10);
-  const PartMesh m = parts::readPartMesh(path, parts::defaultUnitFor(path));  // STL: mm
+  const PartMesh m = parts::readPartMesh(path, geometry::defaultUnitFor(path));  // STL: mm
   EXPECT_EQ(m.unit, "mm");
   EXPECT_NEAR(m.volume_m3, kA * kB * kC, 1e-12);
   EXPECT_NEAR(m.com_m[0], 0.03, 1e-12);
@@ -169,11 +169,11 @@ TEST(MeshPart, AMeshInTheWrongUnitIsRefusedByItsCentreOfMass) {
 }
 
 TEST(MeshPart, UnitsAndSegmentsParseOrNameTheValue) {
-  EXPECT_EQ(parts::parseLengthUnit("in"), geometry::LengthUnit::kInch);
-  EXPECT_EQ(parts::defaultUnitFor("arm.GLB"), geometry::LengthUnit::kMetre);
+  EXPECT_EQ(geometry::parseLengthUnit("in"), geometry::LengthUnit::kInch);
+  EXPECT_EQ(geometry::defaultUnitFor("arm.GLB"), geometry::LengthUnit::kMetre);
   EXPECT_EQ(parseArmSegment("forearm"), ArmSegment::kForearm);
   try {
-    parts::parseLengthUnit("cm");
+    geometry::parseLengthUnit("cm");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "unit");

@@ -13,6 +13,7 @@
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/scene_painter.hpp"
 #include "exo/widgets/scene_view.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -39,7 +40,7 @@ ArmViewPanel::ArmViewPanel(QWidget* parent) : QWidget(parent) {
   note_ = new QLabel;
   note_->setObjectName("arm_view_note");
   note_->setWordWrap(true);
-  note_->setStyleSheet("color: #555");
+  setTone(note_, Tone::kMuted);
   sagittal_ = angleSlider(0, 180, "sagittal_slider");
   horizontal_ = angleSlider(-90, 90, "horizontal_slider");
   sagittal_value_ = new QLabel;
@@ -127,15 +128,15 @@ void ArmViewPanel::rebuild() {
                      .arg(radToDeg(inputs_.pose.h_rad), 0, 'f', 1)
                      .arg(source_.toHtmlEscaped());
   if (!mesh_error_.isEmpty())
-    text += " <span style='color:#b00020'>" +
+    text += " <span style='color:" + toneCss(Tone::kError) + "'>" +
             tr("The 3D meshes could not be read: %1").arg(mesh_error_.toHtmlEscaped()) + "</span>";
   else if (!scene.error.empty())
-    text += " <span style='color:#b00020'>" +
+    text += " <span style='color:" + toneCss(Tone::kError) + "'>" +
             tr("The shoulder design is invalid: %1")
                 .arg(QString::fromStdString(scene.error).toHtmlEscaped()) +
             "</span>";
   else if (scene.collides)
-    text += " <span style='color:#b00020'><b>" + tr("Collides:") + "</b> " +
+    text += " <span style='color:" + toneCss(Tone::kError) + "'><b>" + tr("Collides:") + "</b> " +
             describeCollision(scene).toHtmlEscaped() + ".</span>";
   else
     text +=

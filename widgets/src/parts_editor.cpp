@@ -18,6 +18,7 @@
 #include "exo/geometry/materials.hpp"
 #include "exo/parts/mesh_part.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 
@@ -85,11 +86,11 @@ PartsEditor::PartsEditor(QWidget* parent) : QGroupBox(tr("Device parts on the ar
   source_ = new QLabel;
   source_->setObjectName("part_source");
   source_->setWordWrap(true);
-  source_->setStyleSheet("color: #555;");
+  setTone(source_, Tone::kMuted);
   message_ = new QLabel;
   message_->setObjectName("parts_message");
   message_->setWordWrap(true);
-  message_->setStyleSheet("color: #b00020;");
+  setTone(message_, Tone::kError);
   message_->hide();
 
   auto* buttons = new QHBoxLayout;
@@ -246,7 +247,8 @@ void PartsEditor::addMassPart() {
 
 bool PartsEditor::importMeshFile(const QString& path) {
   try {
-    const auto unit = parts::parseLengthUnit(import_unit_->currentData().toString().toStdString());
+    const auto unit =
+        geometry::parseLengthUnit(import_unit_->currentData().toString().toStdString());
     PartMesh shape = parts::readPartMesh(path.toStdString(), unit);
     const QString name = uniqueName(QFileInfo(path).completeBaseName());
     DevicePart p = parts::makeMeshPart(

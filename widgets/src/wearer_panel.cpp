@@ -15,8 +15,8 @@
 
 #include "exo/common/format.hpp"
 #include "exo/widgets/param_editor.hpp"
-#include "exo/widgets/theme.hpp"
 #include "exo/widgets/parts_editor.hpp"
+#include "exo/widgets/theme.hpp"
 
 namespace exo::widgets {
 

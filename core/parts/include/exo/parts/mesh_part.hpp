@@ -13,13 +13,7 @@
 
 namespace exo::parts {
 
-/// "mm", "m", "in".
-std::string toString(geometry::LengthUnit unit);
-/// Parses "mm", "m" or "in" (InputError, field "unit", otherwise).
-geometry::LengthUnit parseLengthUnit(std::string_view text);
-/// The unit a file is read in when the user names none: metres for glTF (its specification's
-/// unit), millimetres for everything else (STL and the other CAD exports): D-PART-6.
-geometry::LengthUnit defaultUnitFor(const std::string& path);
+// Units: geometry::toString, parseLengthUnit and defaultUnitFor (exo/geometry/mesh_load.hpp).
 
 /// Reads `path` in `unit` and describes its shape (unit-density mass properties). InputError
 /// naming the file when it cannot be read or encloses no volume (an open or inside-out mesh).
