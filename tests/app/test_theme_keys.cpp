@@ -17,6 +17,7 @@
 #include <QValueAxis>
 
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/theme.hpp"
@@ -80,6 +81,12 @@ class TestThemeKeys : public QObject {
     QCOMPARE(load->pen().color(), load_light);                           // a colour stays
     QVERIFY(task->pen().color().lightness() > 160);                      // an ink turns light
     QCOMPARE(task->property("exo_colour").value<QColor>(), task_light);  // and is remembered
+    // A toned line in a dock follows too (the preset's command-line name, muted).
+    auto* description = w.mechanismPanel()->findChild<QLabel*>("preset_description");
+    QVERIFY(description);
+    const QString muted =
+        widgets::toneColour(widgets::Tone::kMuted, QApplication::palette()).name();
+    QTRY_VERIFY2(description->styleSheet().contains(muted), qPrintable(description->styleSheet()));
 
     // An edit in the dark redraws the ink in the dark's colour, not the colour asked for.
     w.wearerPanel()->findChild<widgets::ParamEditor*>("task_angle_rad")->setValue(110.0);

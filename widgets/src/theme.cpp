@@ -3,7 +3,6 @@
 #include <QAbstractAxis>
 #include <QApplication>
 #include <QChart>
-#include <QEvent>
 #include <QLegend>
 #include <QStyle>
 #include <QStyleFactory>
@@ -69,24 +68,6 @@ void applyTone(QWidget* w) {
   if (w->styleSheet() != sheet) w->setStyleSheet(sheet);  // a new sheet sends events of its own
 }
 
-// Re-colours toned labels when the application's palette changes. Qt 6.4 posts the change to
-// shown widgets and tells hidden ones nothing until they are shown: both are caught.
-class ToneKeeper : public QObject {
- public:
-  using QObject::QObject;
-  bool eventFilter(QObject* o, QEvent* e) override {
-    const auto t = e->type();
-    if (t == QEvent::ApplicationPaletteChange || t == QEvent::PaletteChange || t == QEvent::Show)
-      if (auto* w = qobject_cast<QWidget*>(o)) applyTone(w);
-    return false;
-  }
-};
-
-ToneKeeper* toneKeeper() {
-  static auto* keeper = new ToneKeeper(qApp);
-  return keeper;
-}
-
 }  // namespace
 
 QString themeName(Theme theme) {
@@ -124,6 +105,10 @@ void applyTheme(Theme theme) {
     QApplication::setPalette(theme == Theme::kDark ? darkPalette() : lightPalette());
   }
   g_theme = theme;
+  // Toned labels carry a style sheet, which keeps Qt's palette change from reaching a child
+  // widget: they are re-coloured here, hidden ones too.
+  for (QWidget* w : QApplication::allWidgets())
+    if (w->property(kToneProperty).isValid()) applyTone(w);
 }
 
 Theme currentTheme() {
@@ -153,8 +138,6 @@ QString toneCss(Tone tone) {
 
 void setTone(QWidget* label, std::optional<Tone> tone) {
   label->setProperty(kToneProperty, tone ? static_cast<int>(*tone) : -1);
-  label->removeEventFilter(toneKeeper());
-  label->installEventFilter(toneKeeper());
   applyTone(label);
 }
 
