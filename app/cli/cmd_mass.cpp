@@ -1,5 +1,5 @@
 // exostudio-cli mass: the volume, mass, centre of mass and inertia of a part's mesh (STL, OBJ,
-// PLY, glTF, 3MF), from a density, a material of the table or a mass typed by the user, after
+// PLY, glTF), from a density, a material of the table or a mass typed by the user, after
 // checking that the mesh bounds a solid (core/geometry). docs/cli.md.
 
 #include <cstdio>
@@ -147,8 +147,7 @@ void runMass(const MassFlags& f) {
 void registerMass(CLI::App& app) {
   static MassFlags flags;
   auto* cmd = app.add_subcommand(
-      "mass",
-      "Volume, mass, centre of mass and inertia of a part's mesh (STL, OBJ, PLY, glTF, 3MF)");
+      "mass", "Volume, mass, centre of mass and inertia of a part's mesh (STL, OBJ, PLY, glTF)");
   cmd->add_option("FILE", flags.file, "Mesh file: " + supportedMeshExtensions())->required();
   addNumberOption(cmd, "--density", flags.density_kg_m3, {"Density", 1.0, 25000.0, "kg/m^3", ""},
                   "Uniform density of the solid (kg/m^3)");
@@ -159,8 +158,8 @@ void registerMass(CLI::App& app) {
   addNumberOption(cmd, "--mass", flags.mass_kg, {"Part mass", 1e-6, 50.0, "kg", ""},
                   "Total mass of the part, e.g. weighed (overrides any density) (kg)");
   cmd->add_option("--unit", flags.unit,
-                  "Unit of the file's coordinates: mm, m or in (default: mm for STL, OBJ, PLY, "
-                  "3MF; m for glTF)")
+                  "Unit of the file's coordinates: mm, m or in (default: mm for STL, OBJ and PLY; "
+                  "m for glTF)")
       ->type_name("UNIT");
   cmd->add_flag("--json", flags.json, "Print one JSON object");
   cmd->callback([] { runMass(flags); });

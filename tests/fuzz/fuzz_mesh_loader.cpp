@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace exo::geometry;
   using exo::fuzz::require;
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  for (const char* hint : {"stl", "obj", "ply", "gltf", "glb", "3mf"}) {
+  for (const char* hint : {"stl", "obj", "ply", "gltf", "glb"}) {
     Mesh mesh;
     try {
       mesh = loadMeshFromMemory(bytes, hint, defaultUnitFor(std::string("x.") + hint));

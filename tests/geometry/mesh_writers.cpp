@@ -15,7 +15,7 @@ const std::vector<FileFormat>& allFormats() {
       {"stl", ".stl", LengthUnit::kMillimetre},  {"stlb", ".stl", LengthUnit::kMillimetre},
       {"obj", ".obj", LengthUnit::kMillimetre},  {"ply", ".ply", LengthUnit::kMillimetre},
       {"plyb", ".ply", LengthUnit::kMillimetre}, {"gltf2", ".gltf", LengthUnit::kMetre},
-      {"glb2", ".glb", LengthUnit::kMetre},      {"3mf", ".3mf", LengthUnit::kMillimetre}};
+      {"glb2", ".glb", LengthUnit::kMetre}};
   return f;
 }
 

@@ -68,7 +68,7 @@ TEST(MeshLoadErrors, AnEmptyFile) {
 
 TEST(MeshLoadErrors, FilesAssimpCannotRead) {
   const std::string dir = exo::testing::scratchDir("garbage");
-  for (const char* name : {"/junk.stl", "/junk.ply", "/junk.glb", "/junk.gltf", "/junk.3mf"}) {
+  for (const char* name : {"/junk.stl", "/junk.ply", "/junk.glb", "/junk.gltf"}) {
     const std::string e = errorOf(write(dir + name, "this is not a mesh at all \x01\x02\x03"));
     EXPECT_NE(e.find("assimp cannot read it"), std::string::npos) << e;
   }
@@ -149,11 +149,12 @@ TEST(MeshLoadErrors, StepAndIgesSayHowToExportAMesh) {
 TEST(MeshLoadErrors, AnUnsupportedExtensionListsTheSupportedOnes) {
   const std::string dir = exo::testing::scratchDir("ext");
   const std::string e = errorOf(write(dir + "/part.fbx", "x"));
-  EXPECT_NE(e.find("'.fbx' is not a supported mesh format (supported: .stl, .obj, .ply, .3mf, "
+  EXPECT_NE(e.find("'.fbx' is not a supported mesh format (supported: .stl, .obj, .ply, "
                    ".gltf, .glb)"),
             std::string::npos)
       << e;
   EXPECT_NE(errorOf(write(dir + "/noext", "x")).find("is not a supported"), std::string::npos);
+  EXPECT_NE(errorOf(write(dir + "/part.3mf", "PK")).find("3MF is not read"), std::string::npos);
 }
 
 TEST(MeshLoadFromMemory, ReadsWhatAFileHoldsAndRefusesTheSameBadInput) {

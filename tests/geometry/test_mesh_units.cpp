@@ -15,7 +15,7 @@ TEST(MeshUnits, EachFormatHasItsDefaultUnit) {
   EXPECT_EQ(defaultUnitFor("CUFF.STL"), LengthUnit::kMillimetre);
   EXPECT_EQ(defaultUnitFor("cuff.obj"), LengthUnit::kMillimetre);
   EXPECT_EQ(defaultUnitFor("cuff.ply"), LengthUnit::kMillimetre);
-  EXPECT_EQ(defaultUnitFor("cuff.3mf"), LengthUnit::kMillimetre);
+  EXPECT_THROW(defaultUnitFor("cuff.3mf"), InputError);  // D-MESH-10
   EXPECT_EQ(defaultUnitFor("cuff.gltf"), LengthUnit::kMetre);
   EXPECT_EQ(defaultUnitFor("cuff.glb"), LengthUnit::kMetre);
   EXPECT_THROW(defaultUnitFor("cuff.step"), InputError);

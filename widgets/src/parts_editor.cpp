@@ -123,9 +123,9 @@ PartsEditor::PartsEditor(QWidget* parent) : QGroupBox(tr("Device parts on the ar
   connect(add_, &QPushButton::clicked, this, &PartsEditor::addMassPart);
   connect(remove_, &QPushButton::clicked, this, &PartsEditor::removeSelected);
   connect(import_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import a part's mesh"), QString(),
-        tr("Meshes (*.stl *.obj *.ply *.gltf *.glb *.3mf);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import a part's mesh"), QString(),
+                                     tr("Meshes (*.stl *.obj *.ply *.gltf *.glb);;All files (*)"));
     if (!path.isEmpty()) importMeshFile(path);
   });
   connect(list_, &QListWidget::currentRowChanged, this, [this] { showSelected(); });

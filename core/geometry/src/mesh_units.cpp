@@ -17,12 +17,10 @@ struct FormatUnit {
   const char* extension;
   LengthUnit unit;
 };
-// 3MF: Debian's assimp 5.2.5 reads it (a build item's mesh; D-MESH-7). Its "unit" attribute
-// is not passed on by assimp, so the 3MF default (millimetre) applies like STL's.
-constexpr std::array<FormatUnit, 6> kFormats{{{".stl", LengthUnit::kMillimetre},
+// 3MF is refused: Debian's assimp 5.2.5 aborts the program on a damaged one (D-MESH-10).
+constexpr std::array<FormatUnit, 5> kFormats{{{".stl", LengthUnit::kMillimetre},
                                               {".obj", LengthUnit::kMillimetre},
                                               {".ply", LengthUnit::kMillimetre},
-                                              {".3mf", LengthUnit::kMillimetre},
                                               {".gltf", LengthUnit::kMetre},
                                               {".glb", LengthUnit::kMetre}}};
 
@@ -101,6 +99,11 @@ LengthUnit defaultUnitFor(const std::string& path) {
   const std::string ext = lowerExtension(path);
   for (const auto& f : kFormats)
     if (ext == f.extension) return f.unit;
+  if (ext == ".3mf")
+    throw InputError("mesh", "mesh '" + path +
+                                 "': 3MF is not read, because Debian's assimp 5.2.5 stops the "
+                                 "whole program on a damaged 3MF file; export the part as STL or "
+                                 "glTF (.glb) from the CAD or slicer tool instead");
   if (ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs")
     throw InputError("mesh",
                      "mesh '" + path +
