@@ -48,4 +48,4 @@ exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)
 # Issue 11: light and dark palettes, and the keyboard (Ctrl+N views, export and print).
 exo_add_qtest(test_theme_keys SOURCES test_theme_keys.cpp LIBS exo_studio)
 # Issue 12: the parts on the arm edited in the studio, with undo.
-exo_add_qtest(test_parts_in_window SOURCES test_parts_in_window.cpp LIBS exo_studio)
+exo_add_qtest(test_parts_in_window SOURCES test_parts_in_window.cpp LIBS exo_studio exo::test_support)

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/testing/box_stl.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/parts_editor.hpp"
 #include "exo/widgets/wearer_panel.hpp"
@@ -23,20 +24,8 @@ using namespace exo;
 namespace {
 // A 60 x 40 x 20 mm box with its origin at one end, centred on the segment's axis.
 QString writeBox(const QTemporaryDir& dir) {
-  const QString path = dir.filePath("link.stl");
-  const double v[8][3] = {{0, -20, -10}, {60, -20, -10}, {60, 20, -10}, {0, 20, -10},
-                          {0, -20, 10},  {60, -20, 10},  {60, 20, 10},  {0, 20, 10}};
-  const int tri[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                          {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
-  std::ofstream out(path.toStdString());
-  out << "solid box\n";
-  for (const auto& t : tri) {
-    out << "facet normal 0 0 0\nouter loop\n";
-    for (int k : t) out << "vertex " << v[k][0] << ' ' << v[k][1] << ' ' << v[k][2] << '\n';
-    out << "endloop\nendfacet\n";
-  }
-  out << "endsolid box\n";
-  return path;
+  return QString::fromStdString(
+      exo::testing::writeBoxStl(dir.filePath("link.stl").toStdString(), 0, 60, -20, 20, -10, 10));
 }
 }  // namespace
 

@@ -7,24 +7,12 @@
 #include <fstream>
 
 #include "cli_runner.hpp"
+#include "exo/testing/box_stl.hpp"
 
 namespace {
 // A 60 x 40 x 20 mm box centred on the segment's axis at x = 30 mm from its origin.
 std::string writeBox(const std::string& dir) {
-  const std::string path = dir + "/cuff.stl";
-  const double v[8][3] = {{0, -20, -10}, {60, -20, -10}, {60, 20, -10}, {0, 20, -10},
-                          {0, -20, 10},  {60, -20, 10},  {60, 20, 10},  {0, 20, 10}};
-  const int tri[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                          {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
-  std::ofstream out(path);
-  out << "solid box\n";
-  for (const auto& t : tri) {
-    out << "facet normal 0 0 0\nouter loop\n";
-    for (int k : t) out << "vertex " << v[k][0] << ' ' << v[k][1] << ' ' << v[k][2] << '\n';
-    out << "endloop\nendfacet\n";
-  }
-  out << "endsolid box\n";
-  return path;
+  return exo::testing::writeBoxStl(dir + "/cuff.stl", 0, 60, -20, 20, -10, 10);
 }
 }  // namespace
 
