@@ -27,6 +27,7 @@ struct PopulationFlags {
   std::string band = "30,70";
   int heights = 11;
   int masses = 16;
+  std::optional<double> height_step_mm, mass_step_kg;  ///< instead of --heights, --masses
   std::string sex = "both";
   std::string table = "winter";
   double elbow_deg = 0.0;
@@ -68,6 +69,20 @@ void runPopulation(const PopulationFlags& f) {
   torque::PopulationGrid grid;
   grid.height_count = f.heights;
   grid.mass_count = f.masses;
+  if (f.height_step_mm || f.mass_step_kg) {  // the studio's grid steps (populationGridParams)
+    const auto& gp = torque::populationGridParams();
+    const torque::PopulationGrid stepped = torque::makePopulationGrid(
+        f.height_step_mm ? gp[0].unit.fromDisplay(*f.height_step_mm) : gp[0].default_value,
+        f.mass_step_kg ? *f.mass_step_kg : gp[1].default_value);
+    if (f.height_step_mm) {
+      grid.height_count = stepped.height_count;
+      grid.height_max_m = stepped.height_max_m;
+    }
+    if (f.mass_step_kg) {
+      grid.mass_count = stepped.mass_count;
+      grid.mass_max_kg = stepped.mass_max_kg;
+    }
+  }
   if (f.sex == "both")
     grid.sexes = {Sex::Male, Sex::Female};
   else
@@ -92,6 +107,14 @@ void runPopulation(const PopulationFlags& f) {
     j["inputs"]["band_percent"] = {lo * 100.0, hi * 100.0};
     j["inputs"]["heights"] = f.heights;
     j["inputs"]["masses"] = f.masses;
+    j["inputs"]["height_step_mm"] =
+        f.height_step_mm ? nlohmann::json(*f.height_step_mm) : nlohmann::json(nullptr);
+    j["inputs"]["mass_step_kg"] =
+        f.mass_step_kg ? nlohmann::json(*f.mass_step_kg) : nlohmann::json(nullptr);
+    j["grid"] = {{"heights", grid.height_count},
+                 {"masses", grid.mass_count},
+                 {"height_max_m", grid.height_max_m},
+                 {"mass_max_kg", grid.mass_max_kg}};
     j["inputs"]["sex"] = f.sex;
     j["inputs"]["table"] = f.table;
     j["inputs"]["elbow_deg"] = f.elbow_deg;
@@ -151,12 +174,19 @@ void registerPopulation(CLI::App& app) {
   cmd->add_option("--band", flags.band, "Band of the wearer's load, LO,HI in per cent")
       ->capture_default_str();
   // No metadata: the grid sizes are calcPopulation's range (one constant).
-  addIntegerOption(cmd, "--heights", flags.heights,
-                   {"Stature grid size", 1, torque::kPopulationGridMax, "", ""},
-                   "Number of statures from 1.50 to 2.00 m");
-  addIntegerOption(cmd, "--masses", flags.masses,
-                   {"Mass grid size", 1, torque::kPopulationGridMax, "", ""},
-                   "Number of masses from 45 to 120 kg");
+  auto* heights = addIntegerOption(cmd, "--heights", flags.heights,
+                                   {"Stature grid size", 1, torque::kPopulationGridMax, "", ""},
+                                   "Number of statures from 1.50 to 2.00 m");
+  auto* masses = addIntegerOption(cmd, "--masses", flags.masses,
+                                  {"Mass grid size", 1, torque::kPopulationGridMax, "", ""},
+                                  "Number of masses from 45 to 120 kg");
+  const auto& gp = torque::populationGridParams();
+  addNumberOption(cmd, "--height-step-mm", flags.height_step_mm, rangeOf(gp[0]),
+                  "Stature step (mm) from 1.50 m up, instead of --heights")
+      ->excludes(heights);
+  addNumberOption(cmd, "--mass-step-kg", flags.mass_step_kg, rangeOf(gp[1]),
+                  "Mass step (kg) from 45 kg up, instead of --masses")
+      ->excludes(masses);
   cmd->add_option("--sex", flags.sex, "both, m or f")->capture_default_str();
   cmd->add_option("--table", flags.table, "Segment table: winter or deleva")->capture_default_str();
   using namespace load_case_param;

@@ -329,8 +329,7 @@ void registerRom(CLI::App& app) {
     addNumberOption(cmd, kLimitFlags[i].flag, flags.limits_display[i], rangeOf(lm[i]),
                     flagHelp(lm[i]));
   }
-  addNumberOption(cmd, "--step-deg", flags.step_deg,
-                  {"Map step", kRomStepMinDeg, kRomStepMaxDeg, "deg", ""}, "Map step (deg)");
+  addNumberOption(cmd, "--step-deg", flags.step_deg, rangeOf(romMapStepParam()), "Map step (deg)");
   cmd->add_option("--torque-csv", flags.torque_csv,
                   "Torque curve over the exoskeleton's sagittal angle (columns angle_deg, "
                   "torque_Nm) whose zero-torque zones are reported")

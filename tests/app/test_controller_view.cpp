@@ -13,6 +13,7 @@
 #include <QLineSeries>
 #include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -35,6 +36,7 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
@@ -246,6 +248,46 @@ class TestControllerView : public QObject {
     p.task.tool_mass_kg = 0.5;
     w.document()->edit(p, "tool");
     QVERIFY(!c->busy());
+  }
+
+  // Issue 11: the preview is long work with a progress bar and Cancel (D-TASK-5).
+  void thePreviewShowsProgressAndCancelStopsIt() {
+    studio::MainWindow w;
+    w.resize(1366, 768);
+    w.show();
+    QVERIFY(w.selectView("controller"));
+    choosePreset(w, "motorised_hit_sase");
+    auto* c = w.controllerPanel();
+    QVERIFY(c->busy());
+    QVERIFY(c->task()->isVisible());
+    QVERIFY(c->task()->cancelButton()->isEnabled());
+    // The bar moves while it runs (the run reports every 1024 control periods).
+    QVERIFY(QTest::qWaitFor([c] { return c->task()->fraction() > 0.0 || !c->busy(); }, 60000));
+    QVERIFY2(c->busy(), "the run ended before it could be cancelled");
+    QTest::mouseClick(c->task()->cancelButton(), Qt::LeftButton);
+    QVERIFY(waitForRun(c));
+    QVERIFY(!c->outcome());
+    QVERIFY(!c->nutPlot()->curve("actual"));
+    QVERIFY2(c->message()->text().contains("Cancelled"), qPrintable(c->message()->text()));
+    QVERIFY(!c->task()->isVisible());
+    // "Run it again": the same settings run to the end.
+    emit c->message()->linkActivated("run");
+    QVERIFY(c->busy());
+    QVERIFY(waitForRun(c));
+    QVERIFY(c->outcome() && c->outcome()->result);
+    QVERIFY(c->nutPlot()->curve("actual"));
+    // An edit during a run cancels it and shows the new settings' run, not the old one's.
+    auto* kp = c->loopForm()->editor("kp_A_per_rad");
+    const double kp0 = kp->valueSi();
+    kp->setValue(kp0 * 0.9);
+    QVERIFY(c->busy());
+    kp->setValue(kp0 * 0.8);
+    QVERIFY(waitForRun(c));
+    QVERIFY(c->outcome() && c->outcome()->result);
+    QVERIFY(std::abs(c->loop().kp_A_per_rad - kp0) > 0.1 * kp0);
+    // The shown run is of the latest gains: its stability report is theirs.
+    QCOMPARE(QString::fromStdString(c->outcome()->stability.summary),
+             QString::fromStdString(control::calcLoopStability(c->drive(), c->loop()).summary));
   }
 
   void exportWritesAFileTheReaderAndTheDeviceVerify() {

@@ -54,3 +54,26 @@ TEST(CliPopulation, BadInputExitsWithTwo) {
     EXPECT_NE(r.err.find("error: "), std::string::npos);
   }
 }
+
+// The studio's grid steps (populationGridParams): the same grid from the CLI.
+TEST(CliPopulation, GridStepsGiveTheSteppedGrid) {
+  const CliResult r = runCli({"population", "--preset", "spring_cam", "--height-step-mm", "70",
+                              "--mass-step-kg", "2.5", "--sex", "m", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["grid"]["heights"], 8);  // 1.50, 1.57, ..., 1.99 m
+  EXPECT_EQ(j["grid"]["masses"], 31);  // 45, 47.5, ..., 120 kg
+  EXPECT_NEAR(j["grid"]["height_max_m"].get<double>(), 1.99, 1e-12);
+  EXPECT_EQ(j["cells"].size(), 8u * 31u);
+  EXPECT_NEAR(j["cells"][1]["mass_kg"].get<double>(), 47.5, 1e-12);
+  EXPECT_NEAR(j["cells"][31]["height_m"].get<double>(), 1.57, 1e-12);
+  EXPECT_EQ(j["inputs"]["height_step_mm"], 70.0);
+
+  const CliResult bad = runCli({"population", "--preset", "spring_cam", "--height-step-mm", "0.5"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("Stature step (--height-step-mm) = '0.5'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("from 1 to 500 mm"), std::string::npos) << bad.err;
+  const CliResult both =
+      runCli({"population", "--preset", "spring_cam", "--heights", "5", "--height-step-mm", "10"});
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+}

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <thread>
 
 #include "exo/control/preview_policy.hpp"
@@ -77,4 +78,22 @@ TEST(PreviewPolicy, TwoThreadsSharingOneModelGetTheSameRunAsOne) {
   EXPECT_EQ(a.result->series.nut_travel_m, alone.result->series.nut_travel_m);
   EXPECT_EQ(b.result->series.assist_torque_Nm, alone.result->series.assist_torque_Nm);
   EXPECT_EQ(a.result->energy.battery_J, b.result->energy.battery_J);
+}
+
+// Issue 11: the studio runs the preview on a LongTask; the run says how far it is and stops
+// when asked, and a Cancel is not turned into the outcome's error (D-TASK-5).
+TEST(PreviewPolicy, ProgressIsReportedAndCancelPassesThrough) {
+  PreviewInputs in = levelsScript();  // 12 s at 2.5 kHz: 30 001 control periods
+  std::atomic<double> fraction{0.0};
+  std::atomic<bool> cancel{false};
+  in.progress = Progress(&fraction, &cancel);
+  const PreviewOutcome o = runCheckedPreview(in);
+  ASSERT_TRUE(o.result) << o.error;
+  EXPECT_DOUBLE_EQ(fraction.load(), 1.0);
+  // The same run as without a Progress.
+  PreviewInputs plain = levelsScript();
+  EXPECT_EQ(runCheckedPreview(plain).result->series.nut_travel_m, o.result->series.nut_travel_m);
+  cancel = true;
+  EXPECT_THROW(runCheckedPreview(in), Cancelled);
+  EXPECT_DOUBLE_EQ(fraction.load(), 0.0);  // stopped at the first check, before any period
 }

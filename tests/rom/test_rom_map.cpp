@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -135,4 +136,33 @@ TEST(RomMap, NoNanAnywhereOverRandomDesigns) {
     const RomRanges r = calcRomRanges(d, ExoJointLimits{});
     EXPECT_TRUE(std::isfinite(r.sagittal_max.angle_rad) && std::isfinite(r.horizontalRange()));
   }
+}
+
+// Issue 11: the ROM view's "Map step" and the CLI's --step-deg take their range from one
+// metadata, which is what makeRomGrid accepts; a fine map reports progress and can be cancelled.
+TEST(RomMap, StepMetadataIsTheGridsRange) {
+  const ParamMeta& m = romMapStepParam();
+  EXPECT_DOUBLE_EQ(m.default_value, RomGrid{}.step_rad);
+  EXPECT_NO_THROW(makeRomGrid(m.min_value));
+  EXPECT_NO_THROW(makeRomGrid(m.max_value));
+  EXPECT_THROW(makeRomGrid(m.min_value * (1.0 - 1e-9)), InputError);
+  EXPECT_THROW(makeRomGrid(m.max_value * (1.0 + 1e-9)), InputError);
+}
+
+TEST(RomMap, ProgressReachesOneAndCancelStopsTheMap) {
+  std::atomic<double> fraction{0.0};
+  std::atomic<bool> cancel{false};
+  const RomGrid fine = makeRomGrid(degToRad(0.25));  // 721 x 721
+  const RomMap m = calcRomMap(RomDesign{}, ExoJointLimits{}, fine, Progress(&fraction, &cancel));
+  EXPECT_EQ(m.cells.size(), 721u * 721u);
+  EXPECT_DOUBLE_EQ(fraction.load(), 1.0);
+  // Every fourth pose of the fine map is the 1 deg map's pose: the same check.
+  const RomMap coarse = calcRomMap(RomDesign{}, ExoJointLimits{}, RomGrid{});
+  for (int ih = 0; ih < 181; ih += 9)
+    for (int is = 0; is < 181; is += 3)
+      ASSERT_EQ(m.cells[m.index(4 * ih, 4 * is)], coarse.cells[coarse.index(ih, is)]);
+  cancel = true;
+  EXPECT_THROW(calcRomMap(RomDesign{}, ExoJointLimits{}, fine, Progress(&fraction, &cancel)),
+               Cancelled);
+  EXPECT_DOUBLE_EQ(fraction.load(), 1.0 / 721.0);  // after the first column
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
+
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/population.hpp"
@@ -65,4 +68,78 @@ TEST(Population, MetadataRangesAreWhatTheCalculationAccepts) {
   EXPECT_NO_THROW(calcPopulation(*m, p, task.default_value, g, lo.default_value, hi.default_value));
   EXPECT_DOUBLE_EQ(lo.default_value, 0.3);  // the CLI's default band, 30-70 %
   EXPECT_DOUBLE_EQ(hi.default_value, 0.7);
+}
+
+TEST(PopulationGridSteps, DefaultStepsAreTheDefaultGrid) {
+  const auto& gp = populationGridParams();
+  ASSERT_EQ(gp.size(), 2u);
+  const PopulationGrid g = makePopulationGrid(gp[0].default_value, gp[1].default_value);
+  const PopulationGrid d;
+  EXPECT_EQ(g.height_count, d.height_count);  // 11 statures, 16 masses
+  EXPECT_EQ(g.mass_count, d.mass_count);
+  EXPECT_DOUBLE_EQ(g.height_max_m, d.height_max_m);
+  EXPECT_DOUBLE_EQ(g.mass_max_kg, d.mass_max_kg);
+}
+
+TEST(PopulationGridSteps, FineAndUnevenStepsStayInsideTheSpan) {
+  // 1 mm and 0.1 kg, the finest steps: 501 statures, 751 masses, the span's edges included.
+  const PopulationGrid fine = makePopulationGrid(0.001, 0.1);
+  EXPECT_EQ(fine.height_count, 501);
+  EXPECT_EQ(fine.mass_count, 751);
+  EXPECT_LE(fine.height_max_m, 2.0);
+  EXPECT_NEAR(fine.height_max_m, 2.0, 1e-12);
+  EXPECT_LE(fine.mass_max_kg, 120.0);
+  EXPECT_NEAR(fine.mass_max_kg, 120.0, 1e-9);
+  // 0.07 m does not divide 0.50 m: 1.50, 1.57, ..., 1.99 (8 statures); 40 kg: 45 and 85 kg.
+  const PopulationGrid uneven = makePopulationGrid(0.07, 40.0);
+  EXPECT_EQ(uneven.height_count, 8);
+  EXPECT_NEAR(uneven.height_max_m, 1.99, 1e-12);
+  EXPECT_EQ(uneven.mass_count, 2);
+  EXPECT_DOUBLE_EQ(uneven.mass_max_kg, 85.0);
+  // The largest steps are the span itself: its two edges.
+  const PopulationGrid edges = makePopulationGrid(0.5, 75.0);
+  EXPECT_EQ(edges.height_count, 2);
+  const auto m = makeMechanism("spring_cam");
+  const PopulationResult r = calcPopulation(*m, m->defaults(), degToRad(110.0), uneven);
+  ASSERT_EQ(r.cells.size(), 2u * 8u * 2u);
+  EXPECT_NEAR(r.cells[2].height_m, 1.57, 1e-12);  // the second stature row
+  EXPECT_DOUBLE_EQ(r.cells[1].mass_kg, 85.0);
+  EXPECT_EQ(edges.mass_count, 2);
+}
+
+TEST(PopulationGridSteps, StepsOutsideTheirRangeNameTheField) {
+  try {
+    makePopulationGrid(0.0005, 5.0);
+    FAIL() << "a 0.5 mm step was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Stature step"), std::string::npos) << e.what();
+  }
+  try {
+    makePopulationGrid(0.05, 0.0);
+    FAIL() << "a 0 kg step was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Mass step"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(makePopulationGrid(std::nan(""), 5.0), InputError);
+}
+
+TEST(PopulationProgress, ReportsEveryRowAndStopsWhenCancelled) {
+  const auto m = makeMechanism("spring_cam");
+  const PopulationGrid g = makePopulationGrid(0.01, 1.0);  // 51 x 76 x 2
+  std::atomic<double> fraction{0.0};
+  std::atomic<bool> cancel{false};
+  const PopulationResult r =
+      calcPopulation(*m, m->defaults(), degToRad(110.0), g, 0.3, 0.7, Progress(&fraction, &cancel));
+  EXPECT_EQ(r.cells.size(), 2u * 51u * 76u);
+  EXPECT_DOUBLE_EQ(fraction.load(), 1.0);
+  // The same result as without a Progress: reporting changes nothing.
+  const PopulationResult plain = calcPopulation(*m, m->defaults(), degToRad(110.0), g);
+  EXPECT_EQ(plain.inside_count, r.inside_count);
+  EXPECT_DOUBLE_EQ(plain.cells.back().fraction, r.cells.back().fraction);
+  cancel = true;
+  fraction = 0.0;
+  EXPECT_THROW(
+      calcPopulation(*m, m->defaults(), degToRad(110.0), g, 0.3, 0.7, Progress(&fraction, &cancel)),
+      Cancelled);
+  EXPECT_DOUBLE_EQ(fraction.load(), 1.0 / (2.0 * 51.0));  // stopped after the first row
 }

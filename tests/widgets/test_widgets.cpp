@@ -8,15 +8,20 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QValueAxis>
 
 #include "exo/common/units.hpp"
+#include "exo/rom/ranges.hpp"
+#include "exo/rom/rom_map.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/file_problem.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/population_panel.hpp"
+#include "exo/widgets/rom_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "qt_test_main.hpp"
 
@@ -226,6 +231,84 @@ class TestWidgets : public QObject {
     panel.setDevice({}, {}, {});
     QVERIFY(!panel.result());
     QVERIFY(panel.summary()->text().contains("No torque generator"));
+  }
+  // Issue 11: population grids on fine steps run on a LongTask, with progress and Cancel.
+  void populationFineGridRunsOffTheUiThreadAndCancels() {
+    PopulationPanel panel;
+    panel.resize(1000, 700);
+    const auto mech = torque::makeMechanism("pulley");
+    const torque::ParamValues values = mech->defaults();
+    panel.setWearer({1.75, 70.0, Sex::Male, SegmentTableId::Winter2009}, {});
+    panel.setDevice("pulley_hit_pose", "pulley", values);
+    QVERIFY(panel.result());  // the default 352 wearers: inline, no task
+    QVERIFY(!panel.task()->busy());
+    // The finest steps, 1 mm by 0.1 kg: 752 502 wearers, computed off the UI thread.
+    panel.gridForm()->editor("height_step_m")->setValue(1.0);  // mm
+    panel.gridForm()->editor("mass_step_kg")->setValue(0.1);
+    QVERIFY(panel.task()->busy());
+    QVERIFY(!panel.result());  // never the map of the old grid
+    QVERIFY2(panel.summary()->text().contains(QLocale().toString(752502) + " wearers"),
+             qPrintable(panel.summary()->text()));
+    QVERIFY(panel.task()->isVisible() || !panel.isVisible());
+    QTest::mouseClick(panel.task()->cancelButton(), Qt::LeftButton);
+    QVERIFY(panel.task()->wait(30000));
+    QVERIFY(!panel.result());
+    QVERIFY2(panel.summary()->text().contains("Cancelled"), qPrintable(panel.summary()->text()));
+    // 5 mm by 0.5 kg (30 502 wearers) runs to the end: the core's numbers, drawn cell by cell.
+    panel.gridForm()->editor("height_step_m")->setValue(5.0);
+    panel.gridForm()->editor("mass_step_kg")->setValue(0.5);
+    QVERIFY(panel.task()->busy());
+    QVERIFY(panel.task()->wait(60000));
+    const torque::PopulationResult* r = panel.result();
+    QVERIFY(r);
+    const torque::PopulationResult expected = torque::calcPopulation(
+        *mech, values, degToRad(110.0), torque::makePopulationGrid(0.005, 0.5));
+    QCOMPARE(r->cells.size(), std::size_t(2 * 101 * 151));
+    QCOMPARE(r->inside_count, expected.inside_count);
+    const QImage shot = panel.map()->grab().toImage();
+    for (std::size_t i = 0; i < r->cells.size(); i += 997) {
+      const QPoint at = panel.map()->cellRect(i).center();
+      QCOMPARE(panel.map()->cellAt(at), long(i));
+      QCOMPARE(shot.pixelColor(at), PopulationMap::cellColor(r->cells[i], r->band_lo, r->band_hi));
+    }
+  }
+  // Issue 11: a fine ROM map is computed on the panel's LongTask; the 1 deg map shows meanwhile.
+  void aFineRomMapRunsOffTheUiThread() {
+    RomPanel panel;
+    const rom::RomDesign d;
+    panel.setDesign(d);
+    const rom::RomRanges ranges = rom::calcRomRanges(d, {});
+    const rom::SafetyCheck safety = rom::calcSafetyCheck(d, ranges);
+    panel.setRomResult(rom::calcRomMap(d, {}, rom::RomGrid{}), ranges, safety, "");
+    QCOMPARE(panel.shownStepRad(), degToRad(1.0));
+    QVERIFY(!panel.task()->busy());
+    panel.stepForm()->editor("step_rad")->setValue(0.25);  // deg
+    QVERIFY(panel.task()->busy());
+    QCOMPARE(panel.shownStepRad(), degToRad(1.0));  // the coarse map of the same design stays
+    QVERIFY(panel.task()->wait(60000));
+    QCOMPARE(panel.shownStepRad(), degToRad(0.25));
+    const rom::RomMap fine = rom::calcRomMap(d, {}, rom::makeRomGrid(degToRad(0.25)));
+    const QString says = panel.summary()->text();
+    QVERIFY2(says.contains("0.25° map"), qPrintable(says));
+    QVERIFY2(says.contains(QString::number(100.0 * fine.free_fraction, 'f', 1) + " %"),
+             qPrintable(says));
+    // Cancelled: the last finished map stays and says its step.
+    panel.stepForm()->editor("step_rad")->setValue(0.5);
+    QVERIFY(panel.task()->busy());
+    QTest::mouseClick(panel.task()->cancelButton(), Qt::LeftButton);
+    QVERIFY(panel.task()->wait(60000));
+    QCOMPARE(panel.shownStepRad(), degToRad(0.25));
+    // A new design: its 1 deg map at once, then the finer one; an invalid design stops it.
+    rom::RomDesign other = d;
+    other.db_m = 0.02;
+    panel.setDesign(other);
+    panel.setRomResult(rom::calcRomMap(other, {}, rom::RomGrid{}), ranges, safety, "");
+    QCOMPARE(panel.shownStepRad(), degToRad(1.0));
+    QVERIFY(panel.task()->busy());
+    panel.setRomResult({}, {}, {}, "phi is out of range");
+    QVERIFY(panel.task()->wait(60000));
+    QCOMPARE(panel.shownStepRad(), 0.0);
+    QVERIFY(panel.summary()->text().contains("phi is out of range"));
   }
   // Issue 9: typed into Stature, 2.5 m was silently accepted as 2.00 m and 0 reverted to 1.75.
   void aStatureOutOfRangeStaysTypedAndSaysWhy() {

@@ -10,7 +10,6 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QTabWidget>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -26,6 +25,7 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_plots.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/theme.hpp"
@@ -70,7 +70,7 @@ bool ControllerInputs::operator==(const ControllerInputs& o) const {
          modeParamValues(modes) == modeParamValues(o.modes) && output_Hz == o.output_Hz;
 }
 
-ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
+ControllerOutcome calcControllerOutcome(const ControllerInputs& in, const Progress& progress) {
   // The policy (checks, the unstable-loop refusal, the paper comparison) is core/control's,
   // the CLI's too; this view only hides a run whose simulated loop failed.
   try {
@@ -82,10 +82,13 @@ ControllerOutcome calcControllerOutcome(const ControllerInputs& in) {
     p.modes = in.modes;
     p.mechanism = &mechanism;
     p.output_Hz = in.output_Hz;
+    p.progress = progress;
     applyScript(makeScript(kDefaultScript), p);
     ControllerOutcome o = runCheckedPreview(p);
     if (!o.error.empty()) o.result.reset();
     return o;
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {
     ControllerOutcome o;
     o.error = e.what();
@@ -113,6 +116,12 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   summary_->setWordWrap(true);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  connect(message_, &QLabel::linkActivated, this, [this](const QString&) {
+    shown_for_.reset();  // run the same inputs again after a Cancel
+    schedule();
+  });
+  task_ = new LongTask;
+  task_->setObjectName("controller_task");
 
   plots_ = new ControllerPlots;
   arm_plot_ = plots_->armPlot();
@@ -135,6 +144,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   message_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   auto* right = new QVBoxLayout;
   right->addWidget(message_);
+  right->addWidget(task_);
   right->addWidget(plots_, 1);
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 0);
@@ -150,11 +160,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   setInputs(WearerSpec{}, "", {});
 }
 
-ControllerPanel::~ControllerPanel() {
-  if (running_) {
-    running_->wait();
-    delete running_;
-  }
+ControllerPanel::~ControllerPanel() = default;  // the LongTask child stops its run and waits
+
+bool ControllerPanel::busy() const {
+  return task_->busy();
 }
 
 DriveParams ControllerPanel::drive() const {
@@ -188,6 +197,7 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
   }
   shown_mechanism_id_ = mechanism_id;
   if (!applies_) {
+    task_->cancel();
     wanted_.reset();
     shown_.reset();
     shown_for_.reset();
@@ -231,35 +241,41 @@ void ControllerPanel::schedule() {
   wanted_->drive = drive();
   wanted_->loop = loop();
   wanted_->modes = modes();
-  if (shown_for_ && *shown_for_ == *wanted_ && !running_) return;  // nothing changed
-  if (running_) return;  // onRunFinished starts the latest inputs
-  startRun();
+  if (task_->busy() ? running_for_ && *running_for_ == *wanted_
+                    : shown_for_ && *shown_for_ == *wanted_)
+    return;    // nothing changed (the window calls this on every edit of the project)
+  startRun();  // a run in progress is outdated: the LongTask cancels it and runs this one
 }
 
 void ControllerPanel::startRun() {
-  run_in_ = *wanted_;
-  run_out_ = std::make_shared<ControllerOutcome>();
+  const ControllerInputs in = *wanted_;
+  running_for_ = in;
+  auto out = std::make_shared<ControllerOutcome>();
   message_->setText(tr("<p>Running the controller preview (%1 s of seed 002's sequence)…</p>")
                         .arg(makeScript(kDefaultScript).duration_s, 0, 'f', 0));
-  const ControllerInputs in = run_in_;
-  const std::shared_ptr<ControllerOutcome> out = run_out_;
-  running_ = QThread::create([in, out] { *out = calcControllerOutcome(in); });
-  connect(running_, &QThread::finished, this, &ControllerPanel::onRunFinished);
-  running_->start();
-}
-
-void ControllerPanel::onRunFinished() {
-  running_->deleteLater();
-  running_ = nullptr;
-  if (!wanted_) return;  // the preview stopped applying meanwhile
-  if (!(run_in_ == *wanted_)) {
-    startRun();  // the inputs changed during the run: this result is outdated
-    return;
-  }
-  shown_for_ = run_in_;
-  shown_ = *run_out_;
-  present(*shown_);
-  emit shown();
+  task_->start(
+      tr("Controller preview"),
+      [in, out](const Progress& progress) { *out = calcControllerOutcome(in, progress); },
+      [this, in, out](std::exception_ptr error) {
+        running_for_.reset();
+        if (!wanted_) return;  // the preview stopped applying meanwhile
+        if (LongTask::isCancel(error)) {
+          message_->setText(
+              tr("<p>Cancelled: the preview of these settings was not finished, and the plots "
+                 "show nothing. <a href='run'>Run it again</a>, or change a setting.</p>"));
+          clearPlots();
+          summary_->clear();
+          shown_for_.reset();
+          shown_.reset();
+          emit shown();
+          return;
+        }
+        // calcControllerOutcome turns every other failure into the outcome's error.
+        shown_for_ = in;
+        shown_ = std::move(*out);
+        present(*shown_);
+        emit shown();
+      });
 }
 
 void ControllerPanel::clearPlots() {

@@ -12,6 +12,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/tables.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/theme.hpp"
@@ -22,6 +23,9 @@ namespace {
 // Pixels around the blocks (stacked: men above women): stature labels on the left, each
 // block's title above it, mass labels below the last one.
 constexpr int kLeft = 60, kTitle = 22, kBottom = 40, kGap = 8, kRight = 8;
+// Grids of up to this many cells are painted a rectangle per cell (an exported SVG or PDF keeps
+// them as vectors); larger ones as one image per sex (D-TASK-4).
+constexpr std::size_t kVectorCells = 4000;
 
 QString sexName(Sex s) {
   return s == Sex::Male ? QObject::tr("Men") : QObject::tr("Women");
@@ -39,7 +43,43 @@ void PopulationMap::setResult(const torque::PopulationResult* result,
   result_ = result;
   grid_ = grid;
   wearer_ = wearer;
+  images_.clear();
+  // One pixel per cell, tallest row on top, drawn scaled into its block when the grid is too
+  // fine for a rectangle each: a repaint of the 751 x 501 grid is two images (D-TASK-4).
+  if (result_ && result_->cells.size() == grid_.sexes.size() * perSex()) {
+    for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
+      QImage img(grid_.mass_count, grid_.height_count, QImage::Format_RGB32);
+      for (int ih = 0; ih < grid_.height_count; ++ih) {
+        auto* line = reinterpret_cast<QRgb*>(img.scanLine(grid_.height_count - 1 - ih));
+        for (int im = 0; im < grid_.mass_count; ++im)
+          line[im] =
+              cellColor(result_->cells[s * perSex() + std::size_t(ih * grid_.mass_count + im)],
+                        result_->band_lo, result_->band_hi)
+                  .rgb();
+      }
+      images_.push_back(std::move(img));
+    }
+  }
   update();
+}
+
+std::size_t PopulationMap::perSex() const {
+  return static_cast<std::size_t>(grid_.height_count) * static_cast<std::size_t>(grid_.mass_count);
+}
+
+long PopulationMap::cellAt(QPoint at) const {
+  if (!result_ || images_.empty()) return -1;
+  for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
+    const QRect b = blockRect(s);
+    if (!b.contains(at)) continue;
+    const int im = std::min(grid_.mass_count - 1,
+                            int(double(at.x() - b.left()) * grid_.mass_count / b.width()));
+    const int row = std::min(grid_.height_count - 1,
+                             int(double(at.y() - b.top()) * grid_.height_count / b.height()));
+    const int ih = grid_.height_count - 1 - row;
+    return long(s * perSex()) + long(ih) * grid_.mass_count + im;
+  }
+  return -1;
 }
 
 QRect PopulationMap::blockRect(std::size_t sex_index) const {
@@ -52,10 +92,10 @@ QRect PopulationMap::blockRect(std::size_t sex_index) const {
 
 bool PopulationMap::event(QEvent* e) {
   if (e->type() == QEvent::ToolTip && result_) {
-    const QPoint at = static_cast<QHelpEvent*>(e)->pos();
-    for (std::size_t i = 0; i < result_->cells.size(); ++i)
-      if (cellRect(i).contains(at)) {
-        const torque::PopulationCell& c = result_->cells[i];
+    const long i = cellAt(static_cast<QHelpEvent*>(e)->pos());
+    if (i >= 0) {
+      {
+        const torque::PopulationCell& c = result_->cells[std::size_t(i)];
         QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(),
                            tr("%1, %2 m, %3 kg: load %4 N·m, assist %5 % of it")
                                .arg(sexName(c.sex))
@@ -63,9 +103,10 @@ bool PopulationMap::event(QEvent* e) {
                                .arg(c.mass_kg, 0, 'f', 0)
                                .arg(c.load_Nm, 0, 'f', 2)
                                .arg(100.0 * c.fraction, 0, 'f', 0),
-                           this, cellRect(i));
+                           this, cellRect(std::size_t(i)));
         return true;
       }
+    }
     QToolTip::hideText();
     return true;
   }
@@ -73,7 +114,7 @@ bool PopulationMap::event(QEvent* e) {
 }
 
 QRect PopulationMap::cellRect(std::size_t index) const {
-  const std::size_t per_sex = static_cast<std::size_t>(grid_.height_count * grid_.mass_count);
+  const std::size_t per_sex = perSex();
   const std::size_t sex = index / per_sex, in_sex = index % per_sex;
   const int ih = static_cast<int>(in_sex) / grid_.mass_count,
             im = static_cast<int>(in_sex) % grid_.mass_count;
@@ -102,41 +143,55 @@ QColor PopulationMap::cellColor(const torque::PopulationCell& c, double band_lo,
 void PopulationMap::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().base());
-  if (!result_ || result_->cells.empty()) return;
+  if (!result_ || images_.empty()) return;
   const QFontMetrics fm(font());
-  for (std::size_t i = 0; i < result_->cells.size(); ++i) {
-    const torque::PopulationCell& c = result_->cells[i];
-    const QRect r = cellRect(i);
-    const QColor fill = cellColor(c, result_->band_lo, result_->band_hi);
-    p.fillRect(r, fill);
-    const QString pct = QString::number(100.0 * c.fraction, 'f', 0);
-    if (fm.horizontalAdvance(pct) + 4 <= r.width() && fm.height() <= r.height()) {
+  if (result_->cells.size() <= kVectorCells) {  // a rectangle per cell: vector in SVG and PDF
+    for (std::size_t i = 0; i < result_->cells.size(); ++i)
+      p.fillRect(cellRect(i), cellColor(result_->cells[i], result_->band_lo, result_->band_hi));
+  } else {
+    for (std::size_t s = 0; s < images_.size(); ++s) p.drawImage(blockRect(s), images_[s]);
+  }
+  // The per cent in each cell where it fits: the coarse grids only.
+  const QRect first = cellRect(0);
+  if (result_->cells.size() <= kVectorCells && fm.height() <= first.height()) {
+    for (std::size_t i = 0; i < result_->cells.size(); ++i) {
+      const torque::PopulationCell& c = result_->cells[i];
+      const QRect r = cellRect(i);
+      const QString pct = QString::number(100.0 * c.fraction, 'f', 0);
+      if (fm.horizontalAdvance(pct) + 4 > r.width()) continue;
+      const QColor fill = cellColor(c, result_->band_lo, result_->band_hi);
       p.setPen(fill.lightness() < 110 ? Qt::white : Qt::black);
       p.drawText(r, Qt::AlignCenter, pct);
     }
   }
   p.setPen(palette().text().color());
+  // A stature label every `label_every` rows, at least a line and a half apart.
+  const int label_every =
+      std::max(1, int(std::ceil(fm.height() * 1.5 / std::max(1, first.height()))));
   for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
     const QRect b = blockRect(s);
     p.drawRect(b.adjusted(0, 0, -1, -1));
     p.drawText(QRect(b.left(), b.top() - kTitle, b.width(), kTitle - 3),
                Qt::AlignHCenter | Qt::AlignBottom, sexName(grid_.sexes[s]));
     // Stature labels on the left of every block, mass labels below.
-    for (int ih = 0; ih < grid_.height_count; ih += (grid_.height_count > 12 ? 2 : 1)) {
+    for (int ih = 0; ih < grid_.height_count; ih += label_every) {
       const QRect cr = cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) +
                                 std::size_t(ih * grid_.mass_count));
       const double h = result_->cells[std::size_t(ih * grid_.mass_count)].height_m;
-      p.drawText(QRect(b.left() - kLeft + 2, cr.top(), kLeft - 6, cr.height()),
-                 Qt::AlignRight | Qt::AlignVCenter, QString::number(h, 'f', 2));
+      p.drawText(
+          QRect(b.left() - kLeft + 2, cr.center().y() - fm.height() / 2, kLeft - 6, fm.height()),
+          Qt::AlignRight | Qt::AlignVCenter, QString::number(h, 'f', 2));
     }
     const int every = std::max(1, int(std::ceil(fm.horizontalAdvance("120") * 1.6 /
                                                 (double(b.width()) / grid_.mass_count))));
     for (int im = 0; s + 1 == grid_.sexes.size() && im < grid_.mass_count; im += every) {
       const QRect cr =
           cellRect(s * std::size_t(grid_.height_count * grid_.mass_count) + std::size_t(im));
-      p.drawText(QRect(cr.center().x() - 20, b.bottom() + 2, 40, fm.height()),
-                 Qt::AlignHCenter | Qt::AlignTop,
-                 QString::number(result_->cells[std::size_t(im)].mass_kg, 'f', 0));
+      // Kept inside the widget: the last label sits at the right edge on a fine grid.
+      p.drawText(
+          QRect(std::min(cr.center().x() - 20, width() - 41), b.bottom() + 2, 40, fm.height()),
+          Qt::AlignHCenter | Qt::AlignTop,
+          QString::number(result_->cells[std::size_t(im)].mass_kg, 'f', 0));
     }
     if (s + 1 == grid_.sexes.size())
       p.drawText(QRect(b.left(), b.bottom() + 2 + fm.height(), b.width(), fm.height() + 2),
@@ -157,7 +212,8 @@ void PopulationMap::paintEvent(QPaintEvent*) {
         p.setRenderHint(QPainter::Antialiasing);
         p.setPen(QPen(Qt::black, 2.5));
         p.setBrush(Qt::NoBrush);
-        p.drawEllipse(at, std::min(cw, ch) * 0.45, std::min(cw, ch) * 0.45);
+        const double radius = std::max(6.0, std::min(cw, ch) * 0.45);  // seen on a fine grid
+        p.drawEllipse(at, radius, radius);
         p.setRenderHint(QPainter::Antialiasing, false);
         p.setPen(palette().text().color());
       }
@@ -173,6 +229,10 @@ void PopulationMap::paintEvent(QPaintEvent*) {
 PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   form_ = new ParamForm(torque::populationParams());
   form_->setObjectName("population_form");
+  grid_form_ = new ParamForm(torque::populationGridParams());
+  grid_form_->setObjectName("population_grid_form");
+  task_ = new LongTask;
+  task_->setObjectName("population_task");
   map_ = new PopulationMap;
   new PlotExporter(map_, [this]() -> std::optional<CsvTable> {
     if (!result_) return std::nullopt;
@@ -183,6 +243,7 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   summary_->setTextFormat(Qt::RichText);
   summary_->setWordWrap(true);
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  connect(summary_, &QLabel::linkActivated, this, [this](const QString&) { recompute(); });
   auto* legend =
       new QLabel(tr("<p>Each cell: assist at the task angle as a per cent of that wearer's "
                     "arm load. <span style='color:#2ca02c'>■</span> inside the band, "
@@ -194,6 +255,10 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   auto* box = new QGroupBox(tr("Who this setting fits"));
   auto* bl = new QVBoxLayout(box);
   bl->addWidget(form_);
+  auto* grid_label = new QLabel(tr("<b>Grid</b> (1.50–2.00 m by 45–120 kg, both sexes)"));
+  bl->addWidget(grid_label);
+  bl->addWidget(grid_form_);
+  bl->addWidget(task_);
   bl->addWidget(summary_);
   bl->addWidget(legend);
   bl->addStretch(1);
@@ -203,6 +268,7 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(box);
   layout->addWidget(map_, 1);
   connect(form_, &ParamForm::changed, this, [this](int) { recompute(); });
+  connect(grid_form_, &ParamForm::changed, this, [this](int) { recompute(); });
   recompute();
 }
 
@@ -242,25 +308,73 @@ void PopulationPanel::setWearer(const WearerSpec& wearer, const LoadCase& load) 
   recompute();
 }
 
+void PopulationPanel::showError(const QString& text) {
+  summary_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" + text.toHtmlEscaped() +
+                    "</p>");
+  map_->setResult(nullptr, grid_, std::nullopt);
+}
+
 void PopulationPanel::recompute() {
+  ++generation_;  // whatever a running grid reports after this is stale
   result_.reset();
-  grid_ = torque::PopulationGrid{};
-  grid_.table = wearer_.table;  // the project's segment table for everyone
-  grid_.load = load_;
+  map_->setResult(nullptr, grid_, std::nullopt);  // never a map of other inputs
   if (!mechanism_) {
+    task_->cancel();
     summary_->setText(tr("<p>No torque generator is chosen.</p>"));
-    map_->setResult(nullptr, grid_, std::nullopt);
     return;
   }
   const std::vector<double> v = form_->values();  // populationParams() order
+  const std::vector<double> steps = grid_form_->values();
   try {
-    result_ = torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]);
+    grid_ = torque::makePopulationGrid(steps[0], steps[1]);
   } catch (const InputError& e) {
-    summary_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" +
-                      QString::fromStdString(e.what()).toHtmlEscaped() + "</p>");
-    map_->setResult(nullptr, grid_, std::nullopt);
+    task_->cancel();
+    showError(QString::fromStdString(e.what()));
     return;
   }
+  grid_.table = wearer_.table;  // the project's segment table for everyone
+  grid_.load = load_;
+  const std::size_t cells =
+      grid_.sexes.size() * std::size_t(grid_.height_count) * std::size_t(grid_.mass_count);
+  if (cells <= kPopulationInlineCells) {
+    task_->cancel();  // a large grid still running is stale now
+    try {
+      present(torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]));
+    } catch (const InputError& e) {
+      showError(QString::fromStdString(e.what()));
+    }
+    return;
+  }
+  // The worker has its own model and copies of the inputs: the panel may change them meanwhile.
+  auto out = std::make_shared<torque::PopulationResult>();
+  const std::string id = mechanism_id_;
+  const torque::ParamValues values = values_;
+  const torque::PopulationGrid grid = grid_;
+  summary_->setText(tr("<p>Computing %L1 wearers…</p>").arg(cells));
+  task_->start(
+      tr("%L1 wearers").arg(cells),
+      [out, id, values, grid, v](const Progress& progress) {
+        *out = torque::calcPopulation(*torque::makeMechanism(id), values, v[0], grid, v[1], v[2],
+                                      progress);
+      },
+      [this, out, cells, generation = generation_](std::exception_ptr error) {
+        if (generation != generation_) return;  // newer inputs were shown meanwhile
+        if (!error) return present(std::move(*out));
+        if (LongTask::isCancel(error))
+          return summary_->setText(
+              tr("<p>Cancelled: the %L1 wearers were not all computed, so no map is shown. "
+                 "Choose coarser steps, or <a href='run'>compute them again</a>.</p>")
+                  .arg(cells));
+        try {
+          std::rethrow_exception(error);
+        } catch (const std::exception& e) {
+          showError(QString::fromStdString(e.what()));
+        }
+      });
+}
+
+void PopulationPanel::present(torque::PopulationResult result) {
+  result_ = std::move(result);
   const torque::PopulationResult& r = *result_;
   const std::size_t n = r.cells.size();
   summary_->setText(

@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "exo/common/check.hpp"
 #include "exo/rom/ranges.hpp"
@@ -11,6 +12,7 @@
 #include "exo/rom/torque_limits.hpp"
 #include "exo/torque/metrics.hpp"
 #include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/long_task.hpp"
 #include "exo/widgets/param_form.hpp"
 #include "exo/widgets/plot_export.hpp"
 #include "exo/widgets/rom_plot.hpp"
@@ -21,6 +23,10 @@ namespace exo::widgets {
 RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   form_ = new ParamForm(rom::romDesignParams());
   form_->setObjectName("rom_form");
+  step_form_ = new ParamForm({rom::romMapStepParam()});
+  step_form_->setObjectName("rom_step_form");
+  task_ = new LongTask;
+  task_->setObjectName("rom_task");
   plot_ = new CurvePlot;
   plot_->setObjectName("rom_plot");
   plot_->setMinimumSize(360, 300);
@@ -35,6 +41,8 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   auto* design_box = new QGroupBox(tr("Shoulder structure of the exoskeleton"));
   auto* dl = new QVBoxLayout(design_box);
   dl->addWidget(form_);
+  dl->addWidget(step_form_);
+  dl->addWidget(task_);
   dl->addWidget(summary_);
   dl->addStretch(1);
   design_box->setSizePolicy(QSizePolicy::Maximum,
@@ -43,6 +51,7 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
   connect(form_, &ParamForm::changed, this, [this](int index) { emit edited(index); });
+  connect(step_form_, &ParamForm::changed, this, [this](int) { refine(); });
   updateSummary();
 }
 
@@ -56,20 +65,51 @@ void RomPanel::setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZ
 
 void RomPanel::setRomResult(const rom::RomMap& map, const rom::RomRanges& ranges,
                             const rom::SafetyCheck& safety, const std::string& error) {
+  ++generation_;  // a finer map still running is of the old design
   have_result_ = true;
   rom_error_ = QString::fromStdString(error);
   ranges_ = ranges;
   safety_ = safety;
-  free_fraction_ = map.free_fraction;
   if (!error.empty()) {
+    task_->cancel();
     clearRom(*plot_);
     envelope_.reset();
+    shown_step_rad_ = doc_step_rad_ = 0.0;
     updateSummary();
     return;
   }
-  showRom(*plot_, map, safety);
+  doc_step_rad_ = map.grid.step_rad;
+  showMap(map);
+  refine();
+}
+
+void RomPanel::showMap(const rom::RomMap& map) {
+  free_fraction_ = map.free_fraction;
+  shown_step_rad_ = map.grid.step_rad;
+  showRom(*plot_, map, safety_);
   envelope_ = rom::makeRomEnvelopeTable(map);
   updateSummary();
+}
+
+void RomPanel::refine() {
+  const double step = step_form_->values()[0];
+  if (!have_result_ || !rom_error_.isEmpty() || std::abs(step - doc_step_rad_) < 1e-12) {
+    task_->cancel();  // the document's own map is the one wanted
+    return;
+  }
+  // The worker has its own copy of the design; the result lands only if no newer one came.
+  const rom::RomDesign d = design();
+  auto out = std::make_shared<rom::RomMap>();
+  task_->start(
+      tr("Map at %1°").arg(radToDeg(step), 0, 'f', 2),
+      [d, step, out](const Progress& progress) {
+        *out = rom::calcRomMap(d, rom::ExoJointLimits{}, rom::makeRomGrid(step), progress);
+      },
+      [this, out, generation = generation_](std::exception_ptr error) {
+        if (generation != generation_) return;
+        if (!error) return showMap(*out);
+        updateSummary();  // cancelled or refused: the 1 deg map stays, and says its step
+      });
 }
 
 QString RomPanel::torqueLimitsHtml(const rom::SafetyCheck& safety) const {
@@ -132,12 +172,13 @@ void RomPanel::updateSummary() {
         tr("<h3>Simulated</h3><table cellspacing='3'>"
            "<tr><td>Sagittal flexion</td><td align='right'><b>%1°</b></td></tr>"
            "<tr><td>Horizontal span</td><td align='right'><b>%2°</b></td></tr>"
-           "<tr><td>Free poses</td><td align='right'>%3 %</td></tr></table>"
+           "<tr><td>Free poses (%6° map)</td><td align='right'>%3 %</td></tr></table>"
            "<h3>Measured with HIT-POSE (seed 001)</h3><table cellspacing='3'>%4</table>%5")
             .arg(radToDeg(ranges.sagittal_max.angle_rad), 0, 'f', 1)
             .arg(radToDeg(ranges.horizontalRange()), 0, 'f', 1)
             .arg(100.0 * free_fraction_, 0, 'f', 1)
-            .arg(rows, torqueLimitsHtml(safety)));
+            .arg(rows, torqueLimitsHtml(safety))
+            .arg(radToDeg(shown_step_rad_), 0, 'f', 2));
   }
 }
 

@@ -148,7 +148,11 @@ PreviewResult runPreview(const PreviewInputs& in) {
   // Battery energy at each transition's start.
   std::vector<double> start_energy;
 
+  // Progress every 1024 control periods (0.4 s simulated at 2.5 kHz, about a millisecond of
+  // computing): nothing beside the drive's RK4 steps, and Cancel lands at once (D-TASK-5).
+  constexpr long long kProgressEvery = 1024;
   for (long long k = 0; k <= steps; ++k) {
+    if (k % kProgressEvery == 0) in.progress.step(static_cast<double>(k) / (steps + 1));
     const double t = static_cast<double>(k) * T;
     while (next_event < events.size() && events[next_event].time_s <= t) {
       // The paper's 74 ms is this latency, not the move (D-CONTROL-9).
@@ -259,6 +263,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
       tr.energy_J = e.battery_J - start_energy[open];
     }
   }
+  in.progress.step(1.0);
   for (std::size_t n = 0; n < r.transitions.size(); ++n) {
     Transition& tr = r.transitions[n];
     if (tr.ended.empty()) tr.ended = r.loop_failure.failed ? "loop failure" : "run ended";

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "exo/common/check.hpp"
+#include "exo/common/progress.hpp"
 
 namespace exo::control {
 
@@ -32,6 +33,8 @@ PreviewOutcome runCheckedPreview(const PreviewInputs& in) {
   } catch (const InputError& e) {
     o.result.reset();
     o.error = e.what();
+  } catch (const Cancelled&) {
+    throw;  // not a failure of the preview: the caller asked it to stop
   } catch (const std::exception& e) {
     o.result.reset();
     o.error = std::string("The preview could not run: ") + e.what();

@@ -26,6 +26,20 @@ int RomGrid::countS() const {
   return countSamples(s_min_rad, s_max_rad, step_rad);
 }
 
+const ParamMeta& romMapStepParam() {
+  static const ParamMeta meta{"step_rad",
+                              "Map step",
+                              "",
+                              units::degree(),
+                              degToRad(1.0),
+                              degToRad(kRomStepMinDeg),
+                              degToRad(kRomStepMaxDeg),
+                              degToRad(0.25),
+                              2,
+                              "Distance between two poses of the map, in both angles"};
+  return meta;
+}
+
 RomGrid makeRomGrid(double step_rad) {
   requireInRange("Map step", "step_deg", radToDeg(step_rad), kRomStepMinDeg, kRomStepMaxDeg, "deg");
   RomGrid g;
@@ -37,14 +51,15 @@ std::size_t RomMap::index(int ih, int is) const {
   return static_cast<std::size_t>(ih) * s_rad.size() + static_cast<std::size_t>(is);
 }
 
-RomMap calcRomMap(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid) {
+RomMap calcRomMap(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid,
+                  const Progress& progress) {
   RomMap m;
-  calcRomMapInto(design, limits, grid, m);
+  calcRomMapInto(design, limits, grid, m, progress);
   return m;
 }
 
 void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid,
-                    RomMap& m) {
+                    RomMap& m, const Progress& progress) {
   checkRomDesign(design);
   checkExoJointLimits(limits);
   requireInRange("Map step", "step_deg", radToDeg(grid.step_rad), kRomStepMinDeg, kRomStepMaxDeg,
@@ -91,6 +106,7 @@ void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const
     // docs/decisions.md D-ROM-8: top of the free run from the lowest free pose.
     m.envelope_valid[ih] = first_free < nss ? 1 : 0;
     m.envelope_s_rad[ih] = first_free < nss ? m.s_rad[top] : grid.s_min_rad;
+    progress.step(static_cast<double>(ih + 1) / static_cast<double>(nhs));
   }
   m.free_fraction = static_cast<double>(free_count) / static_cast<double>(nhs * nss);
   m.max_abs_slip_free_m = max_slip;

@@ -8,8 +8,9 @@
 // core/control's metadata; they are part of the project (its "controller" map, one undo step
 // per edit through the window) and the device file's controller section comes from them.
 //
-// A run of the 420 s default scenario takes about a second, so it runs on a worker thread; the
-// result of an outdated input set is dropped and the latest inputs run next. The policy is
+// A run of the 420 s default scenario takes about a second, so it runs on a LongTask with a
+// progress bar and Cancel; an edit during a run cancels it and runs the latest inputs
+// (docs/decisions.md D-TASK-5). The policy is
 // core/control's runCheckedPreview, the CLI's too: an unstable gain set (the linearised sampled
 // loop, calcLoopStability) is not simulated, and the view shows the core's reason and no series.
 
@@ -28,12 +29,12 @@
 #include "exo/torque/mechanism.hpp"
 
 class QLabel;
-class QThread;
 
 namespace exo::widgets {
 
 class ControllerPlots;
 class CurvePlot;
+class LongTask;
 class ParamForm;
 
 /// What one preview run produced. `error` set: nothing to plot (the reason).
@@ -51,8 +52,9 @@ struct ControllerInputs {
   bool operator==(const ControllerInputs& o) const;
 };
 
-/// One preview run of the default scenario (pure; used by the worker thread).
-ControllerOutcome calcControllerOutcome(const ControllerInputs& in);
+/// One preview run of the default scenario (pure; used by the worker thread). `progress` hears
+/// how far it is and may cancel it (exo::Cancelled).
+ControllerOutcome calcControllerOutcome(const ControllerInputs& in, const Progress& progress = {});
 
 class ControllerPanel : public QWidget {
   Q_OBJECT
@@ -77,7 +79,9 @@ class ControllerPanel : public QWidget {
   /// True when the project's mechanism is the motorised generator.
   bool applies() const { return applies_; }
   /// True while a run is in progress or queued.
-  bool busy() const { return running_ != nullptr; }
+  bool busy() const;
+  /// Runs the preview, with its progress bar and Cancel.
+  LongTask* task() const { return task_; }
   /// The outcome shown now (nullptr before the first run or when the preview does not apply).
   const ControllerOutcome* outcome() const { return shown_ ? &*shown_ : nullptr; }
 
@@ -100,7 +104,6 @@ class ControllerPanel : public QWidget {
  private:
   void schedule();
   void startRun();
-  void onRunFinished();
   void present(const ControllerOutcome& o);
   void clearPlots();
   QString summaryHtml(const ControllerOutcome& o) const;
@@ -117,15 +120,14 @@ class ControllerPanel : public QWidget {
   QWidget* summary_area_;
   QLabel* message_;
   QLabel* summary_;
+  LongTask* task_;
 
   bool applies_ = false;
   std::string shown_mechanism_id_;          ///< the generator setInputs last saw
   std::optional<ControllerInputs> wanted_;  ///< latest inputs (when the preview applies)
   std::optional<ControllerInputs> shown_for_;
+  std::optional<ControllerInputs> running_for_;  ///< the inputs of the run on task_
   std::optional<ControllerOutcome> shown_;
-  QThread* running_ = nullptr;
-  std::shared_ptr<ControllerOutcome> run_out_;
-  ControllerInputs run_in_;
 };
 
 }  // namespace exo::widgets

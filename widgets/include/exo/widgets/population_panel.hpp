@@ -3,8 +3,12 @@
 // task angle as a fraction of each wearer's load over a grid of wearers (stature 1.50-2.00 m by
 // body mass 45-120 kg, both sexes), the cells inside the chosen band marked, the project's own
 // wearer circled (core/torque population, SPEC 4 and issue 3). The task angle and the band are
-// editors generated from torque::populationParams().
+// editors generated from torque::populationParams(), the grid's steps from
+// torque::populationGridParams() (down to 1 mm by 0.1 kg: 752 502 wearers). A grid of more than
+// kPopulationInlineCells wearers is computed on a LongTask, with progress and Cancel
+// (docs/decisions.md D-TASK-4).
 
+#include <QImage>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -19,7 +23,11 @@ class QLabel;
 
 namespace exo::widgets {
 
+class LongTask;
 class ParamForm;
+
+/// Most wearers computed on the UI thread (about 5 ms in a Release build; D-TASK-4).
+inline constexpr std::size_t kPopulationInlineCells = 20000;
 
 /// The grid itself: one block per sex, rows of stature (tallest on top), columns of mass.
 class PopulationMap : public QWidget {
@@ -31,9 +39,13 @@ class PopulationMap : public QWidget {
                  std::optional<WearerSpec> wearer);
   /// Where cell `index` of the result (its order) is drawn, in widget pixels.
   QRect cellRect(std::size_t index) const;
+  /// The cell under `at` (widget pixels), or -1.
+  long cellAt(QPoint at) const;
   /// The fill of a cell: green inside the band, blue below it, orange above it.
   static QColor cellColor(const torque::PopulationCell& cell, double band_lo, double band_hi);
-  QSize minimumSizeHint() const override { return {420, 420}; }
+  QSize minimumSizeHint() const override {
+    return {260, 360};
+  }  ///< fits beside the form at 1366 px
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -41,8 +53,10 @@ class PopulationMap : public QWidget {
 
  private:
   QRect blockRect(std::size_t sex_index) const;
+  std::size_t perSex() const;
 
   const torque::PopulationResult* result_ = nullptr;
+  std::vector<QImage> images_;  ///< one pixel per cell and sex, made once per result
   torque::PopulationGrid grid_;
   std::optional<WearerSpec> wearer_;
 };
@@ -53,9 +67,14 @@ class PopulationPanel : public QWidget {
   explicit PopulationPanel(QWidget* parent = nullptr);
 
   ParamForm* form() const { return form_; }
+  /// The grid's steps (populationGridParams() order).
+  ParamForm* gridForm() const { return grid_form_; }
   PopulationMap* map() const { return map_; }
+  /// Runs a grid of more than kPopulationInlineCells wearers.
+  LongTask* task() const { return task_; }
   QLabel* summary() const { return summary_; }
-  /// The last result, or nullptr when the inputs were rejected (summary() says why).
+  /// The last result, or nullptr when the inputs were rejected (summary() says why), while a
+  /// large grid is being computed and after it was cancelled.
   const torque::PopulationResult* result() const { return result_ ? &*result_ : nullptr; }
 
   /// The setting to judge: a makeMechanism id (empty: none) and its values (SI); `name` is shown.
@@ -68,8 +87,12 @@ class PopulationPanel : public QWidget {
 
  private:
   void recompute();
+  void present(torque::PopulationResult result);
+  void showError(const QString& text);
 
   ParamForm* form_;
+  ParamForm* grid_form_;
+  LongTask* task_;
   PopulationMap* map_;
   QLabel* summary_;
   QString device_name_;
@@ -80,6 +103,7 @@ class PopulationPanel : public QWidget {
   LoadCase load_;
   torque::PopulationGrid grid_;
   std::optional<torque::PopulationResult> result_;
+  unsigned generation_ = 0;  ///< counts recompute(): a large grid's result lands only if current
 };
 
 }  // namespace exo::widgets

@@ -17,6 +17,7 @@
 
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/csv.hpp"
+#include "exo/common/progress.hpp"
 #include "exo/control/arm_script.hpp"
 #include "exo/control/assist_model.hpp"
 #include "exo/control/drive.hpp"
@@ -39,6 +40,9 @@ struct PreviewInputs {
   int initial_mode = 0;               ///< 0..3: the nut starts at rest there
   double duration_s = 0.0;            ///< 0 = the trajectory's duration
   double output_Hz = 50.0;            ///< time-series rate
+  /// Hears how far the run is every 1024 control periods, and may cancel it
+  /// (exo::Cancelled; D-TASK-5). The default reports nothing.
+  Progress progress;
 };
 
 /// One row per output sample (SI; angles in rad).

@@ -34,7 +34,7 @@ struct PreviewOutcome {
 /// The preview's policy: check the drive, loop and mode tables (InputError text naming the
 /// field), refuse an unstable sampled loop without simulating it (D-STUDIO-CONTROL-1: its time
 /// series would only show divergence), run `in`, compare with the paper. Never throws for bad
-/// input. `in.mechanism` must be set.
+/// input; throws exo::Cancelled when `in.progress` was cancelled. `in.mechanism` must be set.
 PreviewOutcome runCheckedPreview(const PreviewInputs& in);
 
 }  // namespace exo::control

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "exo/common/csv.hpp"
+#include "exo/common/param.hpp"
+#include "exo/common/progress.hpp"
 #include "exo/common/units.hpp"
 #include "exo/rom/coupling.hpp"
 
@@ -26,6 +28,10 @@ struct RomGrid {
 
 /// The map steps makeRomGrid and calcRomMap accept (deg).
 inline constexpr double kRomStepMinDeg = 0.25, kRomStepMaxDeg = 10.0;
+
+/// Metadata of the map step (key "step_rad", 0.25-10 deg, default 1 deg): the ROM view's "Map
+/// step" editor and the CLI's `rom --step-deg` (D-ROM-13).
+const ParamMeta& romMapStepParam();
 
 /// The default grid with `step_rad`; throws InputError ("step_deg") unless 0.25-10 deg.
 RomGrid makeRomGrid(double step_rad);
@@ -50,12 +56,14 @@ struct RomMap {
 };
 
 /// The map on `grid`. Validates design and limits (InputError).
-RomMap calcRomMap(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid);
+/// `progress` hears after each theta_h column and may cancel (exo::Cancelled).
+RomMap calcRomMap(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid,
+                  const Progress& progress = {});
 
 /// The same into `out`, reusing its storage: no allocation once `out` has held a map of this
 /// grid size (for recomputing while a design slider moves).
 void calcRomMapInto(const RomDesign& design, const ExoJointLimits& limits, const RomGrid& grid,
-                    RomMap& out);
+                    RomMap& out, const Progress& progress = {});
 
 /// The envelope as `exostudio-cli rom --csv` writes it and the ROM view exports it:
 /// theta_h_deg, theta_s_max_deg (degrees rounded to 1e-6), the columns with a free pose only.

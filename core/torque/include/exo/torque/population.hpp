@@ -8,6 +8,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/param.hpp"
+#include "exo/common/progress.hpp"
 #include "exo/torque/mechanism.hpp"
 
 namespace exo::torque {
@@ -47,10 +48,22 @@ struct PopulationResult {
 /// (pinned by a test), for the studio's editors.
 const std::vector<ParamMeta>& populationParams();
 
+/// Metadata of the grid's steps, keys "height_step_m" (stature step, 1-500 mm, default 50 mm:
+/// the 11 statures of the default grid) and "mass_step_kg" (0.1-75 kg, default 5 kg: its 16
+/// masses). The studio's "Grid" editors and the CLI's --height-step and --mass-step read it.
+const std::vector<ParamMeta>& populationGridParams();
+
+/// The default span (1.50-2.00 m by 45-120 kg) sampled every `height_step_m` and
+/// `mass_step_kg`, from the low edge up; a step that does not divide the span stops at the last
+/// sample inside it (height_max_m and mass_max_kg are set to that sample). InputError naming
+/// the step unless it is within populationGridParams(). D-TORQUE-11.
+PopulationGrid makePopulationGrid(double height_step_m, double mass_step_kg);
+
 /// InputError for an invalid parameter set, a task angle outside (0, 180) deg, a band outside
-/// [0, 10] or with lo > hi, or a grid outside the wearer model's input ranges.
+/// [0, 10] or with lo > hi, or a grid outside the wearer model's input ranges. `progress`
+/// hears after each stature row and may cancel (exo::Cancelled; no partial result leaves).
 PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
                                 const PopulationGrid& grid, double band_lo = 0.3,
-                                double band_hi = 0.7);
+                                double band_hi = 0.7, const Progress& progress = {});
 
 }  // namespace exo::torque
