@@ -8,6 +8,7 @@ include(ExoWarnings)
 include(ExoSanitizers)
 include(ExoTesting)
 include(ExoCoreArea)
+include(ExoPch)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)

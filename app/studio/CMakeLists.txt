@@ -12,6 +12,7 @@ target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exo_studio PUBLIC exo::widgets exo::project exo::config)
 target_compile_definitions(exo_studio PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_ASSET_DIR}")
 exo_set_warnings(exo_studio)
+exo_use_qt_pch(exo_studio)
 
 add_executable(exostudio main.cpp)
 target_link_libraries(exostudio PRIVATE exo_studio)
