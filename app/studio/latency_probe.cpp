@@ -131,6 +131,18 @@ QString formatLatencyReport(double startup_ms, const std::vector<double>& edit_m
              .arg(verdict(worst <= 33.0));
   out += QString("  of which the edit itself (document and views, before painting): median %1 ms\n")
              .arg(medianOf(sync_ms), 0, 'f', 2);
+  // Which edits were slow, and whether the edit call or the paint was (where to look next).
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return edit_ms[a] > edit_ms[b]; });
+  QString slowest;
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, n); ++k) {
+    const std::size_t i = order[k];
+    slowest += QString(" #%1 %2 ms").arg(i + 1).arg(edit_ms[i], 0, 'f', 1);
+    if (i < sync_ms.size()) slowest += QString(" (edit %1)").arg(sync_ms[i], 0, 'f', 1);
+  }
+  if (n > 0) out += "  slowest:" + slowest + "\n";
   if (have_load)
     out += QString("load average: %1 %2 %3\n")
                .arg(load[0], 0, 'f', 2)

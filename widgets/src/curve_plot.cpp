@@ -33,6 +33,7 @@ CurvePlot::CurvePlot(QWidget* parent) : QChartView(new QChart, parent) {
   axis_x_->setTickCount(10);
   axis_x_->setLabelFormat("%.0f");
   axis_y_ = new QValueAxis;
+  nice_y_ = new QValueAxis(this);
   axis_y_->setTitleText(tr("Torque (N·m)"));
   axis_y_->setRange(0.0, 1.0);
   axis_y_->setLabelFormat("%.1f");
@@ -98,6 +99,8 @@ void CurvePlot::setCurve(const QString& id, const QString& label, const std::vec
   QPen themed = pen;
   themed.setColor(themedColour(pen.color(), palette()));
   s->setPen(themed);
+  makeGhostRing(id);  // with the curve and styled from it, not at its first edit
+  styleGhostRing(id, *s);
   s->replace(points);  // one signal, not one per point
   rescaleY();
   placeReadout();
@@ -105,51 +108,86 @@ void CurvePlot::setCurve(const QString& id, const QString& label, const std::vec
 
 void CurvePlot::setGhosts(const QString& id, int count, bool in_legend) {
   Ghosts& g = ghosts_[id];
+  deleteGhostRing(g);
   g.count = std::max(0, count);
   g.in_legend = in_legend;
-  while (g.series.size() > g.count) {
-    QLineSeries* old = g.series.takeLast();
-    chart()->removeSeries(old);
-    delete old;
+  if (g.count == 0) {
+    ghosts_.remove(id);
+    return;
   }
-  if (g.count == 0) ghosts_.remove(id);
+  if (curves_.contains(id)) makeGhostRing(id);
+}
+
+QList<QLineSeries*> CurvePlot::ghosts(const QString& id) const {
+  const auto it = ghosts_.find(id);
+  return it == ghosts_.end() ? QList<QLineSeries*>() : it->series.mid(0, it->filled);
+}
+
+void CurvePlot::makeGhostRing(const QString& id) {
+  const auto it = ghosts_.find(id);
+  if (it == ghosts_.end() || !it->series.isEmpty()) return;
+  for (int i = 0; i < it->count; ++i) {
+    auto* ghost = new QLineSeries;
+    ghost->setObjectName(id + "_ghost");
+    chart()->addSeries(ghost);
+    ghost->attachAxis(axis_x_);
+    ghost->attachAxis(axis_y_);
+    for (QLegendMarker* m : chart()->legend()->markers(ghost)) m->setVisible(false);
+    it->series.append(ghost);
+  }
+}
+
+void CurvePlot::deleteGhostRing(Ghosts& g) {
+  for (QLineSeries* s : g.series) {
+    chart()->removeSeries(s);
+    delete s;
+  }
+  g.series.clear();
+  g.filled = 0;
 }
 
 void CurvePlot::clearGhosts() {
   for (Ghosts& g : ghosts_) {
     for (QLineSeries* s : g.series) {
-      chart()->removeSeries(s);
-      delete s;
+      s->clear();
+      for (QLegendMarker* m : chart()->legend()->markers(s)) m->setVisible(false);
     }
-    g.series.clear();
+    g.filled = 0;
+  }
+}
+
+void CurvePlot::styleGhostRing(const QString& id, const QLineSeries& curve) {
+  const auto it = ghosts_.find(id);
+  if (it == ghosts_.end()) return;
+  // Newest darkest. Set only what differs: a pen or a name set again re-lays out the legend and
+  // the chart, hidden markers too (the first edit's repaint took 100-200 ms: D-BENCH-6).
+  const QPen base = curve.pen();
+  for (qsizetype i = 0; i < it->series.size(); ++i) {
+    QColor c = base.color();
+    c.setAlphaF(static_cast<float>(0.45 * (1.0 - static_cast<double>(i) / it->count)));
+    const QPen pen(c, std::max(1.0, base.widthF() * 0.6));
+    if (it->series[i]->pen() != pen) it->series[i]->setPen(pen);
+  }
+  // One legend entry for all of them, the newest's, from the first ghost on. (Shown from the
+  // start, with the ring still empty, it made every edit re-lay out the chart in Qt 6.4: each
+  // repaint took 95 ms instead of 8; D-BENCH-6.)
+  if (it->in_legend && it->filled > 0) {
+    const QString name = tr("%1, last %2 states").arg(curve.name()).arg(it->count);
+    if (it->series[0]->name() != name) it->series[0]->setName(name);
+    for (QLegendMarker* m : chart()->legend()->markers(it->series[0]))
+      if (!m->isVisible()) m->setVisible(true);
   }
 }
 
 void CurvePlot::pushGhost(const QString& id, const QLineSeries& now) {
   if (now.count() == 0) return;
   Ghosts& g = ghosts_[id];
-  auto* ghost = new QLineSeries;
-  ghost->setObjectName(id + "_ghost");
-  chart()->addSeries(ghost);
-  ghost->attachAxis(axis_x_);
-  ghost->attachAxis(axis_y_);
-  ghost->replace(now.points());
-  g.series.prepend(ghost);
-  while (g.series.size() > g.count) {
-    QLineSeries* old = g.series.takeLast();
-    chart()->removeSeries(old);
-    delete old;
-  }
-  // Newest darkest; the legend has one entry for all of them (the newest).
-  const QPen base = now.pen();
-  for (qsizetype i = 0; i < g.series.size(); ++i) {
-    QColor c = base.color();
-    c.setAlphaF(static_cast<float>(0.45 * (1.0 - static_cast<double>(i) / g.count)));
-    g.series[i]->setPen(QPen(c, std::max(1.0, base.widthF() * 0.6)));
-    const bool entry = i == 0 && g.in_legend;
-    g.series[i]->setName(entry ? tr("%1, last %2 states").arg(now.name()).arg(g.count) : QString());
-    for (QLegendMarker* m : chart()->legend()->markers(g.series[i])) m->setVisible(entry);
-  }
+  makeGhostRing(id);
+  if (g.series.isEmpty()) return;
+  g.filled = std::min(g.filled + 1, g.count);
+  for (int i = g.filled - 1; i > 0; --i) g.series[i]->replace(g.series[i - 1]->points());
+  g.series[0]->replace(now.points());
+  styleGhostRing(id, now);
 }
 
 void CurvePlot::setMarker(const QString& id, const QString& label, double x_deg, double y_Nm,
@@ -184,22 +222,22 @@ void CurvePlot::setPoints(const QString& id, const QString& label, const std::ve
 }
 
 void CurvePlot::removeCurve(const QString& id) {
+  bool removed = false;
   if (QLineSeries* s = curves_.take(id)) {
     chart()->removeSeries(s);
     delete s;
+    removed = true;
   }
   if (QScatterSeries* m = markers_.take(id)) {
     chart()->removeSeries(m);
     delete m;
+    removed = true;
   }
   if (ghosts_.contains(id)) {
-    for (QLineSeries* g : ghosts_[id].series) {
-      chart()->removeSeries(g);
-      delete g;
-    }
-    ghosts_[id].series.clear();
+    removed = removed || ghosts_[id].filled > 0;
+    deleteGhostRing(ghosts_[id]);  // made again with the curve
   }
-  rescaleY();
+  if (removed) rescaleY();  // showAssist removes the levels a pulley does not have, every edit
 }
 
 void CurvePlot::setAxes(const QString& title, const QString& x_title, double x_min, double x_max,
@@ -233,9 +271,15 @@ void CurvePlot::rescaleY() {
   for (QLineSeries* s : curves_) widen(s->points());
   for (QScatterSeries* s : markers_) widen(s->points());
   // A little headroom, then round to nice tick values (1, 2, 2.5, 5 x 10^n) so the axis does
-  // not jump for small changes while a value is being dragged, and 0 stays a grid line.
-  axis_y_->setRange(lo < 0.0 ? lo * 1.1 : 0.0, hi * 1.1);
-  axis_y_->applyNiceNumbers();
+  // not jump for small changes while a value is being dragged, and 0 stays a grid line. Worked
+  // out on an axis outside the chart, and set only when it differs: every change of the
+  // chart's range re-lays out every series (half of an edit's time, D-BENCH-6).
+  nice_y_->setTickCount(axis_y_->tickCount());
+  nice_y_->setRange(lo < 0.0 ? lo * 1.1 : 0.0, hi * 1.1);
+  nice_y_->applyNiceNumbers();
+  if (nice_y_->tickCount() != axis_y_->tickCount()) axis_y_->setTickCount(nice_y_->tickCount());
+  if (nice_y_->min() != axis_y_->min() || nice_y_->max() != axis_y_->max())
+    axis_y_->setRange(nice_y_->min(), nice_y_->max());
 }
 
 }  // namespace exo::widgets

@@ -62,12 +62,12 @@ class CurvePlot : public QChartView {
 
   /// Curve `id` keeps its last `count` shapes as ghosts (0: none, and the ghosts go). A ghost is
   /// added when setCurve() replaces the curve's points with different ones. `in_legend`: the
-  /// newest ghost has a legend entry ("Assist, last 4 states").
+  /// newest ghost has a legend entry ("Assist, last 4 states"), shown with the curve.
   void setGhosts(const QString& id, int count, bool in_legend = true);
   /// Removes the ghosts of every curve (a new preset: the old shapes mean nothing).
   void clearGhosts();
-  /// Curve `id`'s ghosts, newest first (for tests and exports).
-  QList<QLineSeries*> ghosts(const QString& id) const { return ghosts_.value(id).series; }
+  /// Curve `id`'s ghosts that hold a shape, newest first (for tests and exports).
+  QList<QLineSeries*> ghosts(const QString& id) const;
 
   /// Readout, zoom and pan (off by default: a plot in a scrolled page leaves the wheel alone).
   void setInteractive(bool on);
@@ -111,18 +111,25 @@ class CurvePlot : public QChartView {
 
  protected:
  private:
+  /// A ring of `count` series made with the curve and kept: a new shape moves the points along
+  /// it, so an edit adds and removes no series (each was a re-layout of the chart: D-BENCH-6).
   struct Ghosts {
     int count = 0;
     bool in_legend = true;
-    QList<QLineSeries*> series;  ///< newest first
+    QList<QLineSeries*> series;  ///< newest first; the first `filled` hold a shape
+    int filled = 0;
   };
   void rescaleY();
+  void makeGhostRing(const QString& id);
+  void deleteGhostRing(Ghosts& g);
+  void styleGhostRing(const QString& id, const QLineSeries& curve);
   void pushGhost(const QString& id, const QLineSeries& now);
   QPointF valueOf(const QPoint& viewport_pos) const;
   void placeReadout();
 
   QValueAxis* axis_x_;
   QValueAxis* axis_y_;
+  QValueAxis* nice_y_;  ///< outside the chart: works out rescaleY's nice range (D-BENCH-6)
   QMap<QString, QLineSeries*> curves_;
   QMap<QString, QScatterSeries*> markers_;
   QMap<QString, Ghosts> ghosts_;
