@@ -152,7 +152,8 @@ PreviewResult runPreview(const PreviewInputs& in) {
   // computing): nothing beside the drive's RK4 steps, and Cancel lands at once (D-TASK-5).
   constexpr long long kProgressEvery = 1024;
   for (long long k = 0; k <= steps; ++k) {
-    if (k % kProgressEvery == 0) in.progress.step(static_cast<double>(k) / (steps + 1));
+    if (k % kProgressEvery == 0)
+      in.progress.step(static_cast<double>(k) / static_cast<double>(steps + 1));
     const double t = static_cast<double>(k) * T;
     while (next_event < events.size() && events[next_event].time_s <= t) {
       // The paper's 74 ms is this latency, not the move (D-CONTROL-9).
