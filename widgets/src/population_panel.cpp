@@ -46,7 +46,9 @@ void PopulationMap::setResult(const torque::PopulationResult* result,
   images_.clear();
   // One pixel per cell, tallest row on top, drawn scaled into its block when the grid is too
   // fine for a rectangle each: a repaint of the 751 x 501 grid is two images (D-TASK-4).
-  if (result_ && result_->cells.size() == grid_.sexes.size() * perSex()) {
+  // A coarse grid is painted a rectangle per cell and needs no image (every edit lands here).
+  if (result_ && result_->cells.size() == grid_.sexes.size() * perSex() &&
+      result_->cells.size() > kVectorCells) {
     for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
       QImage img(grid_.mass_count, grid_.height_count, QImage::Format_RGB32);
       for (int ih = 0; ih < grid_.height_count; ++ih) {
@@ -68,7 +70,7 @@ std::size_t PopulationMap::perSex() const {
 }
 
 long PopulationMap::cellAt(QPoint at) const {
-  if (!result_ || images_.empty()) return -1;
+  if (!result_ || result_->cells.size() != grid_.sexes.size() * perSex()) return -1;
   for (std::size_t s = 0; s < grid_.sexes.size(); ++s) {
     const QRect b = blockRect(s);
     if (!b.contains(at)) continue;
@@ -143,7 +145,8 @@ QColor PopulationMap::cellColor(const torque::PopulationCell& c, double band_lo,
 void PopulationMap::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().base());
-  if (!result_ || images_.empty()) return;
+  if (!result_ || result_->cells.empty() || result_->cells.size() != grid_.sexes.size() * perSex())
+    return;
   const QFontMetrics fm(font());
   if (result_->cells.size() <= kVectorCells) {  // a rectangle per cell: vector in SVG and PDF
     for (std::size_t i = 0; i < result_->cells.size(); ++i)
