@@ -25,11 +25,9 @@ namespace {
 struct CurveFlags {
   PresetFlags preset;
   WearerFlags wearer;
-  double elbow_deg = 0.0;
-  double tool_kg = 0.0;
+  ArmLoadFlags arm;
   double step_deg = 1.0;
   double task_deg = 120.0;
-  PartFlags parts;
   OutputFlags out;
   PlotFlags plot;
 };
@@ -41,11 +39,8 @@ void runCurve(const CurveFlags& f) {
                      "--plot draws the studio's torque view, the assist against the "
                      "wearer's load: give the wearer too (--height and --weight)");
   std::optional<Wearer> wearer;
-  LoadCase load;
-  load.elbow_flexion_rad = degToRad(f.elbow_deg);
-  load.tool_mass_kg = f.tool_kg;
+  LoadCase load = makeArmLoad(f.arm);
   load.task_angle_rad = degToRad(f.task_deg);
-  load.device_masses = makePartsFromFlags(f.parts);
   if (!load.device_masses.empty() && !f.wearer.given())
     throw InputError("--part",
                      "--part puts a device part on the wearer's arm: give the wearer "
@@ -55,7 +50,8 @@ void runCurve(const CurveFlags& f) {
     checkLoadCase(*wearer, load);
   }
   const Configured c =
-      configure(f.preset, wearer ? &*wearer : nullptr);  // tau_low follows the wearer
+      configure(f.preset, wearer ? &*wearer : nullptr,  // tau_low follows the wearer and the parts
+                AssistTarget{false, 0.0, load.device_masses});
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const torque::Curve curve = c.mech->calcCurve(c.params, grid);
   if (!curve.valid()) throw InputError("params", curve.invalid_reason);
@@ -79,8 +75,8 @@ void runCurve(const CurveFlags& f) {
     j["inputs"] = presetInputsJson(f.preset, c);
     j["inputs"]["step_deg"] = f.step_deg;
     j["inputs"]["wearer"] = wearer ? wearerInputsJson(wearer->spec) : nlohmann::json(nullptr);
-    j["inputs"]["elbow_deg"] = f.elbow_deg;
-    j["inputs"]["tool_kg"] = f.tool_kg;
+    j["inputs"]["elbow_deg"] = f.arm.elbow_deg;
+    j["inputs"]["tool_kg"] = f.arm.tool_kg;
     j["inputs"]["task_deg"] = f.task_deg;
     j["mechanism"] = {{"id", c.mech->id()},
                       {"title", c.mech->title()},
@@ -124,11 +120,12 @@ void runCurve(const CurveFlags& f) {
       j["curve"]["assist_fraction"] = fr;
       j["device_parts"] = partEffectsJson(*wearer, load);
       const double load_at_pata = calcLoadTorque(*wearer, load, metrics.peak.angle_rad);
-      j["wearer"] = {{"target_torque_Nm", calcTargetTorque(*wearer)},
-                     {"load_at_pata_Nm", load_at_pata},
-                     {"assist_fraction_at_pata",
-                      load_at_pata > 0.0 ? nlohmann::json(metrics.peak.torque_Nm / load_at_pata)
-                                         : nlohmann::json(nullptr)}};
+      j["wearer"] = {
+          {"target_torque_Nm", calcAssistTarget(*wearer, {false, 0.0, load.device_masses})},
+          {"load_at_pata_Nm", load_at_pata},
+          {"assist_fraction_at_pata", load_at_pata > 0.0
+                                          ? nlohmann::json(metrics.peak.torque_Nm / load_at_pata)
+                                          : nlohmann::json(nullptr)}};
     }
     j["warnings"] = c.preset.warnings;
     printJson(j);
@@ -182,17 +179,12 @@ void registerCurve(CLI::App& app) {
       "also the arm load and the assist fraction");
   addPresetFlags(cmd, flags.preset);
   addWearerFlags(cmd, flags.wearer, false);
-  using namespace load_case_param;
-  const auto& lp = loadCaseParams();
-  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]),
-                  "Elbow flexion for the load (deg)");
-  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
-                  "Tool mass held in the hand (kg)");
+  addArmLoadFlags(cmd, flags.arm, "Elbow flexion for the load (deg)");
   addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
                   "Angle step of the curve (deg)");
-  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
+  addNumberOption(cmd, "--task-deg", flags.task_deg,
+                  rangeOf(loadCaseParams()[load_case_param::kTaskAngle]),
                   "Shoulder flexion the task is held at, marked on --plot (deg)");
-  addPartFlags(cmd, flags.parts);
   addOutputFlags(cmd, flags.out);
   addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runCurve(flags); });

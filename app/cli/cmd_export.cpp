@@ -31,6 +31,7 @@
 #include "exo/torque/preset.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "part_flags.hpp"
 #include "wearer_flags.hpp"
 
 namespace exo::cli {
@@ -44,6 +45,7 @@ struct ExportFlags {
   std::optional<std::string> preset;
   std::optional<double> task_deg, beta_deg;
   std::optional<double> target_tool_kg;  ///< the tool-inclusive target (D-FIT-10)
+  PartFlags parts;                       ///< the device's parts on the arm (D-PART-8)
   std::optional<std::string> serial, model, firmware_min, firmware_max;
   std::vector<std::string> sets;
   std::string key_dir;
@@ -194,6 +196,13 @@ void runExport(const ExportFlags& f) {
                        "--target-tool-kg applies to the semi-active device only (its level 1)");
     t.semi.target = {true, *f.target_tool_kg};
   }
+  if (!f.parts.specs.empty()) {
+    if (kind != DeviceKind::SemiActive)
+      throw InputError("--part",
+                       "--part applies to the semi-active device only (level 1 carries the parts)");
+    t.semi.target.device_parts = makePartsFromFlags(f.parts);
+    for (const DevicePart& part : t.semi.target.device_parts) checkDevicePart(wearer, part);
+  }
   RailSetting rail;
   if (f.task_deg) rail.task_rad = degToRad(*f.task_deg);
   if (f.beta_deg) rail.beta_rad = degToRad(*f.beta_deg);
@@ -317,6 +326,7 @@ void registerExport(CLI::App& app) {
                   rangeOf(loadCaseParams()[load_case_param::kToolMass]),
                   "Semi-active: level 1 is 50 % of the load at 90 deg with a tool of this mass at "
                   "the hand, instead of the arm alone (recorded in the file)");
+  addPartFlags(cmd, flags.parts);
   cmd->add_option("--serial", flags.serial, "Device serial number");
   cmd->add_option("--model", flags.model, "Device model name");
   cmd->add_option("--firmware-min", flags.firmware_min,

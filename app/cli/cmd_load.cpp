@@ -22,12 +22,10 @@ namespace {
 
 struct LoadFlags {
   WearerFlags wearer;
-  double elbow_deg = 0.0;
-  double tool_kg = 0.0;
+  ArmLoadFlags arm;
   std::optional<double> tool_m;
   double step_deg = 1.0;
   double task_deg = 120.0;
-  PartFlags parts;
   OutputFlags out;
   PlotFlags plot;
 };
@@ -35,16 +33,13 @@ struct LoadFlags {
 void runLoad(const LoadFlags& f) {
   checkFiles(withPlotOutput(csvOutput(f.out), f.plot), {}, f.out.json);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
-  LoadCase load;
-  load.elbow_flexion_rad = degToRad(f.elbow_deg);
-  load.tool_mass_kg = f.tool_kg;
+  LoadCase load = makeArmLoad(f.arm);
   load.tool_distance_m = f.tool_m;
   load.task_angle_rad = degToRad(f.task_deg);
-  load.device_masses = makePartsFromFlags(f.parts);
   const std::vector<double> grid = makeAngleGrid(degToRad(f.step_deg), kPi);
   const std::vector<double> tau = calcLoadCurve(wearer, load, grid);
   const LoadPeak peak = calcLoadPeak(calcLoadMoments(wearer, load));
-  const double target = calcTargetTorque(wearer);
+  const double target = calcAssistTarget(wearer, {false, 0.0, load.device_masses});  // D-PART-8
   const double inertia = calcArmInertia(wearer, load);
   const auto warnings = findFitWarnings(wearer.spec, fitRangeBowdenCable());
   std::vector<double> grid_deg;
@@ -56,12 +51,12 @@ void runLoad(const LoadFlags& f) {
     nlohmann::json j;
     j["command"] = "load";
     j["inputs"] = wearerInputsJson(wearer.spec);
-    j["inputs"]["elbow_deg"] = f.elbow_deg;
-    j["inputs"]["tool_kg"] = f.tool_kg;
+    j["inputs"]["elbow_deg"] = f.arm.elbow_deg;
+    j["inputs"]["tool_kg"] = f.arm.tool_kg;
     j["inputs"]["tool_m"] = f.tool_m ? nlohmann::json(*f.tool_m) : nlohmann::json(nullptr);
     j["inputs"]["step_deg"] = f.step_deg;
     j["inputs"]["task_deg"] = f.task_deg;
-    j["inputs"]["part"] = f.parts.specs;
+    j["inputs"]["part"] = f.arm.parts.specs;
     j["device_parts"] = partEffectsJson(wearer, load);
     nlohmann::json segs = nlohmann::json::array();
     for (int i = 0; i < kSegmentCount; ++i) {
@@ -77,7 +72,10 @@ void runLoad(const LoadFlags& f) {
     j["peak_torque_Nm"] = peak.torque_Nm;
     j["peak_angle_deg"] = radToDeg(peak.angle_rad);
     j["target_torque_Nm"] = target;
-    j["target_rule"] = "0.5 * tau_load(90 deg), straight arm, no tool (seed 002)";
+    j["target_rule"] = load.device_masses.empty()
+                           ? "0.5 * tau_load(90 deg), straight arm, no tool (seed 002)"
+                           : "0.5 * tau_load(90 deg), straight arm, no tool, with the device's "
+                             "parts (seed 002; D-PART-8)";
     j["warnings"] = warnings;
     j["curve"] = {{"angle_deg", toJsonArray(grid_deg)}, {"torque_Nm", toJsonArray(tau)}};
     printJson(j);
@@ -93,15 +91,15 @@ void runLoad(const LoadFlags& f) {
     std::printf("%-10s %10.3f %11.3f %9.3f\n", toString(static_cast<Segment>(i)).c_str(), s.mass_kg,
                 s.length_m, s.com_m);
   }
-  std::printf("\nElbow flexion %.1f deg, tool %.2f kg\n", f.elbow_deg, f.tool_kg);
+  std::printf("\nElbow flexion %.1f deg, tool %.2f kg\n", f.arm.elbow_deg, f.arm.tool_kg);
   for (const PartEffect& e : calcPartEffects(wearer, load))
     std::cout << "Device part " << describePartEffect(e) << '\n';
   std::printf("Arm inertia about the shoulder: %.4f kg m^2\n", inertia);
   std::printf("Peak load torque: %.2f N m at %.1f deg\n", peak.torque_Nm, radToDeg(peak.angle_rad));
   std::printf(
       "Target torque for the semi-active device (50 %% of tau_load(90 deg), straight arm, "
-      "no tool): %.2f N m\n\n",
-      target);
+      "no tool%s): %.2f N m\n\n",
+      load.device_masses.empty() ? "" : ", with the device's parts", target);
   std::printf("%10s %11s\n", "angle_deg", "torque_Nm");
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (std::fmod(grid_deg[i] + 1e-9, 15.0) < 1e-6 || i + 1 == grid.size())
@@ -116,17 +114,13 @@ void registerLoad(CLI::App& app) {
   addWearerFlags(cmd, flags.wearer, true);
   using namespace load_case_param;
   const auto& lp = loadCaseParams();
-  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]),
-                  "Elbow flexion (deg), 0 = straight");
-  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
-                  "Tool mass held in the hand (kg)");
+  addArmLoadFlags(cmd, flags.arm, "Elbow flexion (deg), 0 = straight");
   addNumberOption(cmd, "--tool-m", flags.tool_m, rangeOf(lp[kToolDistance]),
                   "Tool distance from the shoulder along the arm (m); default the hand COM");
   addNumberOption(cmd, "--step-deg", flags.step_deg, curveStepRange(),
                   "Angle step of the curve (deg)");
   addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(lp[kTaskAngle]),
                   "Shoulder flexion the task is held at, marked on --plot (deg)");
-  addPartFlags(cmd, flags.parts);
   addOutputFlags(cmd, flags.out);
   addPlotFlags(cmd, flags.plot);
   cmd->callback([] { runLoad(flags); });

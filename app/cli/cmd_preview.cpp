@@ -22,6 +22,7 @@
 #include "exo/widgets/controller_plots.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
+#include "part_flags.hpp"
 #include "plot_flags.hpp"
 #include "wearer_flags.hpp"
 
@@ -32,6 +33,7 @@ using namespace exo::control;
 
 struct PreviewFlags {
   WearerFlags wearer;
+  ArmLoadFlags arm;
   std::string trajectory;
   std::string script;
   std::string preset = kDefaultMotorisedPreset;
@@ -129,12 +131,14 @@ nlohmann::json paramsJson(const Setup& s) {
 Setup makeSetup(const PreviewFlags& f) {
   Setup s;
   s.in.wearer = f.wearer.given() ? makeWearerFromFlags(f.wearer) : makeWearer({1.75, 70.0});
+  s.in.load = makeArmLoad(f.arm);                      // checked against the wearer by runPreview
+  s.in.target.device_parts = s.in.load.device_masses;  // level 1 carries them too (D-PART-8)
   const torque::Preset preset = torque::findPreset(f.preset, defaultAssetSearchPath());
   if (preset.mechanism != "motorised")
     throw InputError("preset", "preset '" + f.preset + "' is a " + preset.mechanism +
                                    " mechanism; the controller preview needs a motorised one");
   s.mech_params = preset.params;
-  s.mech_params = torque::motorisedSetForWearer(s.in.wearer, s.mech_params);
+  s.mech_params = torque::motorisedSetForWearer(s.in.wearer, s.mech_params, s.in.target);
   s.preset_origin = preset.origin;
   if (!f.trajectory.empty() && !f.script.empty())
     throw InputError("trajectory", "give either --trajectory FILE or --script NAME, not both");
@@ -196,7 +200,7 @@ void runPreviewCommand(const PreviewFlags& f) {
              {{"--trajectory", f.trajectory}, {"--script", f.script}, {"--preset", f.preset}},
              f.out.json);
   Setup s = makeSetup(f);
-  const MotorisedAssistModel mechanism(s.mech_params, s.in.wearer);  // D-CONTROL-1
+  const MotorisedAssistModel mechanism(s.mech_params, s.in.wearer, s.in.target);  // D-CONTROL-1
   s.in.mechanism = &mechanism;
   if (f.list_params) {
     const nlohmann::json p = paramsJson(s);
@@ -242,6 +246,9 @@ void runPreviewCommand(const PreviewFlags& f) {
     j["inputs"]["switches"] = sw;
     j["inputs"]["set"] = f.sets;
     j["inputs"]["preset"] = f.preset;
+    j["inputs"]["elbow_deg"] = f.arm.elbow_deg;
+    j["inputs"]["tool_kg"] = f.arm.tool_kg;
+    j["inputs"]["part"] = f.arm.parts.specs;
     j["mechanism"] = {
         {"id", mechanism.id()}, {"title", mechanism.title()}, {"preset", s.preset_origin}};
     j["parameters"] = paramsJson(s);
@@ -288,6 +295,15 @@ void runPreviewCommand(const PreviewFlags& f) {
                    {"wire_work_J", e.wire_work_J},
                    {"kinetic_J", r.kinetic_J},
                    {"balance_residual_J", r.balance_residual_J}};
+    const ShoulderEffort& ef = r.effort;
+    j["shoulder_effort"] = {{"arm_inertia_kgm2", ef.arm_inertia_kgm2},
+                            {"acceleration_window_s", 2.0 * kArmAccelerationWindow_s},
+                            {"rms_Nm", ef.rms_Nm},
+                            {"peak_Nm", ef.peak_Nm},
+                            {"unassisted_rms_Nm", ef.unassisted_rms_Nm},
+                            {"unassisted_peak_Nm", ef.unassisted_peak_Nm},
+                            {"peak_inertial_Nm", ef.peak_inertial_Nm},
+                            {"relief", ef.relief()}};
     j["peak_current_A"] = r.peak_current_A;
     j["mean_battery_power_W"] = r.mean_battery_W;
     j["battery_life_h"] = r.battery_life_h;
@@ -322,6 +338,12 @@ void runPreviewCommand(const PreviewFlags& f) {
               r.target_torque_Nm);
   std::printf("Mechanism: %s (%s)\n", mechanism.title().c_str(), s.preset_origin.c_str());
   std::printf("Position loop %.0f Hz: %s\n", s.in.loop.rate_Hz, r.stability.summary.c_str());
+  const ShoulderEffort& ef = r.effort;
+  std::printf(
+      "Shoulder effort (load + inertia %.4f kg m^2 x acceleration - assist): rms %.2f N m, peak "
+      "%.2f N m; without the device rms %.2f N m, peak %.2f N m (the device takes %.0f %%)\n",
+      ef.arm_inertia_kgm2, ef.rms_Nm, ef.peak_Nm, ef.unassisted_rms_Nm, ef.unassisted_peak_Nm,
+      100.0 * ef.relief());
   if (r.captured_pata_rad)
     std::printf("Captured PATA: %.1f deg at %.2f s\n", radToDeg(*r.captured_pata_rad),
                 *r.capture_time_s);
@@ -384,6 +406,7 @@ void registerPreview(CLI::App& app) {
       "preview",
       "Semi-active controller preview: mode switch, PATA capture, motor loop, energy (seed 002)");
   addWearerFlags(cmd, flags.wearer, false);
+  addArmLoadFlags(cmd, flags.arm, "Elbow flexion of the arm in the shoulder effort (deg)");
   cmd->add_option("--trajectory", flags.trajectory,
                   "Arm angle CSV with columns time_s, shoulder_deg")
       ->type_name("FILE.csv");

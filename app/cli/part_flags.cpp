@@ -5,7 +5,9 @@
 #include "exo/anthropometry/part_effect.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/parse_number.hpp"
+#include "exo/common/units.hpp"
 #include "exo/parts/mesh_part.hpp"
+#include "number_flags.hpp"
 
 namespace exo::cli {
 
@@ -18,6 +20,23 @@ void addPartFlags(CLI::App* cmd, PartFlags& flags) {
   cmd->add_option("--part-unit", flags.unit,
                   "Unit of the --part mesh files: mm, m or in (default m for glTF, mm otherwise)")
       ->type_name("mm|m|in");
+}
+
+void addArmLoadFlags(CLI::App* cmd, ArmLoadFlags& flags, const std::string& elbow_help) {
+  using namespace load_case_param;
+  const auto& lp = loadCaseParams();
+  addNumberOption(cmd, "--elbow-deg", flags.elbow_deg, rangeOf(lp[kElbow]), elbow_help);
+  addNumberOption(cmd, "--tool-kg", flags.tool_kg, rangeOf(lp[kToolMass]),
+                  "Tool mass held in the hand (kg)");
+  addPartFlags(cmd, flags.parts);
+}
+
+LoadCase makeArmLoad(const ArmLoadFlags& flags) {
+  LoadCase load;
+  load.elbow_flexion_rad = degToRad(flags.elbow_deg);
+  load.tool_mass_kg = flags.tool_kg;
+  load.device_masses = makePartsFromFlags(flags.parts);
+  return load;
 }
 
 namespace {

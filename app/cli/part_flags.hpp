@@ -22,6 +22,21 @@ struct PartFlags {
 
 void addPartFlags(CLI::App* cmd, PartFlags& flags);
 
+/// What the arm carries, for the commands that take a load case (load, curve, preview):
+///   --elbow-deg DEG  --tool-kg KG  and the part flags above.
+struct ArmLoadFlags {
+  double elbow_deg = 0.0;
+  double tool_kg = 0.0;
+  PartFlags parts;
+};
+
+/// Adds --elbow-deg (described by `elbow_help`), --tool-kg and the part flags.
+void addArmLoadFlags(CLI::App* cmd, ArmLoadFlags& flags, const std::string& elbow_help);
+
+/// The load case of the flags (elbow flexion, tool at the hand, the parts); the task angle is
+/// LoadCase's default. Not checked against a wearer (checkLoadCase does).
+LoadCase makeArmLoad(const ArmLoadFlags& flags);
+
 /// The parts the flags name, read and placed (InputError, field "--part", naming the flag's
 /// value and what is wrong with it).
 std::vector<DevicePart> makePartsFromFlags(const PartFlags& flags);

@@ -46,8 +46,10 @@ inline void addPresetFlags(CLI::App* cmd, PresetFlags& flags) {
 }
 
 /// With a wearer, the parameters the mechanism takes from the wearer (torque::setForWearer: the
-/// motorised tau_low) follow it, as in the studio; --set of such a key is then refused.
-inline void applyWearer(Configured& c, const std::vector<std::string>& sets, const Wearer* wearer) {
+/// motorised tau_low, under `target`: the device's parts) follow it, as in the studio; --set of
+/// such a key is then refused.
+inline void applyWearer(Configured& c, const std::vector<std::string>& sets, const Wearer* wearer,
+                        const AssistTarget& target = {}) {
   if (!wearer) return;
   for (const std::string& key : torque::wearerDerivedKeys(c.mech->id()))
     for (const auto& s : sets)
@@ -57,11 +59,12 @@ inline void applyWearer(Configured& c, const std::vector<std::string>& sets, con
                              " is not accepted with a wearer: it follows the wearer "
                              "(50 % of the arm load at 90 deg, seed 002); leave out --height and "
                              "--weight to set it by hand");
-  c.params = torque::setForWearer(c.mech->id(), *wearer, c.params);
+  c.params = torque::setForWearer(c.mech->id(), *wearer, c.params, target);
 }
 
 /// The preset with --set applied, then the wearer's part (applyWearer) when `wearer` is given.
-inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nullptr) {
+inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nullptr,
+                            const AssistTarget& target = {}) {
   Configured c;
   c.preset = torque::findPreset(flags.preset, defaultAssetSearchPath());
   c.mech = torque::makeMechanism(c.preset.mechanism);
@@ -76,7 +79,7 @@ inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nul
     const double display = parseNumberIn("--set " + key, s.substr(eq + 1), rangeOf(meta));
     c.params = torque::setParam(*c.mech, c.params, key, meta.unit.fromDisplay(display));
   }
-  applyWearer(c, flags.sets, wearer);
+  applyWearer(c, flags.sets, wearer, target);
   const std::string problem = c.mech->findParamsProblem(c.params);
   if (!problem.empty())
     throw InputError("params", "the parameter set is outside the mechanism's geometry: " + problem);

@@ -34,6 +34,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
+#include "exo/config/project_file.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/bench_fit_panel.hpp"
 #include "exo/widgets/compare_panel.hpp"
@@ -85,7 +86,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_ = new widgets::WearerPanel;
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
-  mech_panel_->setDerived({"tau_low"}, tr("Follows the wearer: 50 % of the arm load at 90°"));
+  mech_panel_->setDerived(
+      {"tau_low"},
+      tr("Follows the wearer: 50 % of the load at 90° of the arm and the device's parts"));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
   plot_ = new widgets::CurvePlot;
   plot_->setObjectName("torque_plot");
@@ -249,8 +252,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
-    controller_panel_->setInputs(doc_->wearer(), p ? p->mechanism : std::string(),
-                                 doc_->mechanismValues());
+    controller_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
+                                 config::assistTargetOf(doc_->project()),
+                                 p ? p->mechanism : std::string(), doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
   connect(controller_panel_, &widgets::ControllerPanel::edited, this, [this](const QString& label) {

@@ -243,10 +243,19 @@ class TestControllerView : public QObject {
     QVERIFY(c->busy());
     QVERIFY(waitForRun(c));
     QVERIFY(c->outcome()->result->series.nut_travel_m != before);
-    // An unrelated edit (the tool of the load case) does not rerun the preview.
+    // The tool of the load case reaches it: the wearer's shoulder effort carries the tool
+    // (D-CONTROL-16).
+    const double effort_before = c->outcome()->result->effort.unassisted_rms_Nm;
     p = w.document()->project();
     p.task.tool_mass_kg = 0.5;
     w.document()->edit(p, "tool");
+    QVERIFY(c->busy());
+    QVERIFY(waitForRun(c));
+    QVERIFY(c->outcome()->result->effort.unassisted_rms_Nm > effort_before);
+    // An unrelated edit (the task angle, which the preview does not use) does not rerun it.
+    p = w.document()->project();
+    p.task.task_angle_rad = degToRad(115.0);
+    w.document()->edit(p, "task");
     QVERIFY(!c->busy());
   }
 

@@ -176,7 +176,7 @@ class TestPlotExport : public QObject {
     QCOMPARE(e->exportDataTo(dir.filePath("c.csv")), QString());
     const plot_files::Csv cc = plot_files::readCsv(dir.filePath("c.csv").toStdString());
     QCOMPARE(cc.header.front(), std::string("time_s"));
-    QCOMPARE(cc.header.size(), std::size_t(20));  // preview --csv's columns
+    QCOMPARE(cc.header.size(), std::size_t(23));  // preview --csv's columns
     compareColumn(cc, "assist_torque_Nm", c->outcome()->result->series.assist_torque_Nm);
 
     // The measure view before any video: an (empty) plot, and no data to export.

@@ -8,6 +8,7 @@
 
 #include "cli_runner.hpp"
 #include "exo/common/atomic_file.hpp"
+#include "exo/testing/box_stl.hpp"
 
 namespace {
 std::string keyDir(const std::string& base) {
@@ -74,6 +75,47 @@ TEST(CliExport, WritesASignedFileWhoseLevelsAreTheMotorisedModels) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   const CliResult v = runCli({"verify", out, "--pubkey", keys + "/device-signing.pub"});
   EXPECT_EQ(v.exit_code, 0) << v.err;
+  std::filesystem::remove_all(base);
+}
+
+TEST(CliExport, PartsJoinLevelOne) {
+  // Seed 000's arm link, 0.08 kg at 0.13 m on the upper arm (a typed mass on a box mesh whose COM
+  // is 30 mm beyond its origin at 0.1 m): level 1 carries half its 0.102 N m at 90 deg, the file
+  // records it, and the file verifies (D-PART-8).
+  const std::string base = makeTempDir("export_parts");
+  const std::string keys = keyDir(base);
+  const std::string box = exo::testing::writeBoxStl(base + "/link.stl", 0, 60, -20, 20, -10, 10);
+  const std::vector<std::string> common{"export", "--height",   "1.75", "--weight",
+                                        "70",     "--task-deg", "110",  "--key-dir",
+                                        keys,     "--json"};
+  auto bare_args = common;
+  bare_args.insert(bare_args.end(), {"-o", base + "/bare.json"});
+  auto part_args = common;
+  part_args.insert(part_args.end(),
+                   {"-o", base + "/parts.json", "--part", box + ":upper_arm:0.1:0.08"});
+  const CliResult bare = runCli(bare_args), parts = runCli(part_args);
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  const auto a = bare.json()["body"];
+  const auto b = parts.json()["body"];
+  // Level 1 is solved to tau_low within 1e-6 relative (the validator's tolerance) each time.
+  const double added = b["levels"][0]["peak_torque_Nm"].get<double>() -
+                       a["levels"][0]["peak_torque_Nm"].get<double>();
+  EXPECT_NEAR(added, 0.5 * 9.81 * 0.08 * 0.13, 2e-5);
+  ASSERT_EQ(b["wearer"]["target_device_parts"].size(), 1u);
+  EXPECT_EQ(b["wearer"]["target_device_parts"][0]["segment"], "upper_arm");
+  EXPECT_NEAR(b["wearer"]["target_device_parts"][0]["com_m"].get<double>(), 0.13, 1e-9);
+  EXPECT_FALSE(a["wearer"].contains("target_device_parts"));
+  const CliResult v =
+      runCli({"verify", base + "/parts.json", "--pubkey", keys + "/device-signing.pub"});
+  EXPECT_EQ(v.exit_code, 0) << v.err << v.out;
+  // A passive device has no level 1 to carry them.
+  const CliResult passive =
+      runCli({"export", "--device", "pulley", "--height", "1.75", "--weight", "70", "--key-dir",
+              keys, "-o", base + "/p.json", "--part", box + ":upper_arm:0.1:0.08"});
+  EXPECT_EQ(passive.exit_code, 2);
+  EXPECT_NE(passive.err.find("--part"), std::string::npos) << passive.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/p.json"));
   std::filesystem::remove_all(base);
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli_runner.hpp"
 #include "exo/common/atomic_file.hpp"
+#include "exo/testing/box_stl.hpp"
 
 TEST(CliPreview, LevelsScriptJsonGivesTransitionsBesideThePaper) {
   const CliResult r =
@@ -129,6 +130,36 @@ TEST(CliPreview, ParametersAreListedAndEditable) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_LT(b.json()["levels"]["table"][0]["nut_travel_mm"].get<double>(),
             a.json()["levels"]["table"][0]["nut_travel_mm"].get<double>());
+}
+
+TEST(CliPreview, APartJoinsTheShoulderEffortAndLevelOne) {
+  // A 0.08 kg part at 0.13 m (seed 000's arm link) on the levels script: the arm inertia grows
+  // by m d^2, level 1 by half its 0.102 N m at 90 deg, and the CSV carries the wearer's side
+  // (D-CONTROL-16, D-PART-8).
+  const std::string dir = makeTempDir("cli_preview_part");
+  const std::string box = exo::testing::writeBoxStl(dir + "/link.stl", 0, 60, -20, 20, -10, 10);
+  const std::vector<std::string> args{"preview", "--script", "levels", "--duration", "2", "--json"};
+  auto with_part = args;
+  with_part.insert(with_part.end(),
+                   {"--part", box + ":upper_arm:0.1:0.08", "--csv", dir + "/series.csv"});
+  const CliResult bare = runCli(args), part = runCli(with_part);
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  const auto a = bare.json(), b = part.json();
+  // The box's own inertia (60 x 40 mm) and m d^2 about the shoulder.
+  const double inertia = 0.08 * (0.06 * 0.06 + 0.04 * 0.04) / 12.0 + 0.08 * 0.13 * 0.13;
+  EXPECT_NEAR(b["shoulder_effort"]["arm_inertia_kgm2"].get<double>() -
+                  a["shoulder_effort"]["arm_inertia_kgm2"].get<double>(),
+              inertia, 1e-12);
+  EXPECT_NEAR(b["target_torque_Nm"].get<double>() - a["target_torque_Nm"].get<double>(),
+              0.5 * 9.81 * 0.08 * 0.13, 1e-9);
+  EXPECT_GT(b["shoulder_effort"]["unassisted_rms_Nm"].get<double>(),
+            a["shoulder_effort"]["unassisted_rms_Nm"].get<double>());
+  EXPECT_EQ(b["inputs"]["part"].size(), 1u);
+  const std::string csv = exo::readFile(dir + "/series.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",load_torque_Nm,inertial_torque_Nm,shoulder_torque_Nm"), std::string::npos)
+      << header;
 }
 
 TEST(CliPreview, BadInputExitsWithTwo) {

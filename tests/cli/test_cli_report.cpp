@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -134,10 +135,11 @@ TEST(CliReport, CarriesTheDeviceFilesHashAndKey) {
   const CliResult r = runCli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = pdfText(pdf);
-  // The page may break the 64 hex digits: compare without spaces.
+  // The page may break the 64 hex digits and the key id across lines: compare without spaces
+  // and line breaks (a key id that broke at a line end failed here now and then).
   std::string compact;
   for (char c : text)
-    if (c != ' ') compact += c;
+    if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
   EXPECT_NE(compact.find(sha), std::string::npos) << sha << " in " << text;
   EXPECT_NE(compact.find(key), std::string::npos) << key;
 }

@@ -60,6 +60,7 @@ TEST(Schema, CommittedSchemaFileEqualsTheOneGeneratedFromTheMetadata) {
 TEST(Schema, BodiesTheCodeWritesHaveExactlyTheMetadataKeysForEachKind) {
   DeviceConfig with_tool = fixture::sampleSemiActive();  // every optional key written
   with_tool.wearer.target_tool_mass_kg = 2.3;
+  with_tool.wearer.target_device_parts = {{exo::ArmSegment::kUpperArm, 0.08, 0.13}};
   const std::pair<DeviceConfig, unsigned> cases[] = {
       {with_tool, kSemiActive},
       {fixture::samplePulley(), kPassivePulley},

@@ -64,8 +64,8 @@ QWidget* scrolled(QWidget* w) {
 }  // namespace
 
 bool ControllerInputs::operator==(const ControllerInputs& o) const {
-  return wearer.spec == o.wearer.spec && mechanism == o.mechanism &&
-         driveParamValues(drive) == driveParamValues(o.drive) &&
+  return wearer.spec == o.wearer.spec && load == o.load && target == o.target &&
+         mechanism == o.mechanism && driveParamValues(drive) == driveParamValues(o.drive) &&
          loopParamValues(loop) == loopParamValues(o.loop) &&
          modeParamValues(modes) == modeParamValues(o.modes) && output_Hz == o.output_Hz;
 }
@@ -74,9 +74,11 @@ ControllerOutcome calcControllerOutcome(const ControllerInputs& in, const Progre
   // The policy (checks, the unstable-loop refusal, the paper comparison) is core/control's,
   // the CLI's too; this view only hides a run whose simulated loop failed.
   try {
-    const MotorisedAssistModel mechanism(in.mechanism, in.wearer);  // tau_low from the wearer
+    const MotorisedAssistModel mechanism(in.mechanism, in.wearer, in.target);  // tau_low: D-PART-8
     PreviewInputs p;
     p.wearer = in.wearer;
+    p.load = in.load;
+    p.target = in.target;
     p.drive = in.drive;
     p.loop = in.loop;
     p.modes = in.modes;
@@ -157,7 +159,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       schedule();
       emit edited(QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label));
     });
-  setInputs(WearerSpec{}, "", {});
+  setInputs(WearerSpec{}, LoadCase{}, AssistTarget{}, "", {});
 }
 
 ControllerPanel::~ControllerPanel() = default;  // the LongTask child stops its run and waits
@@ -187,7 +189,8 @@ void ControllerPanel::setSettings(const ControllerSettings& s) {
   schedule();
 }
 
-void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
+void ControllerPanel::setInputs(const WearerSpec& wearer, const LoadCase& load,
+                                const AssistTarget& target, const std::string& mechanism_id,
                                 const torque::ParamValues& values) {
   const bool applied = applies_;
   applies_ = mechanism_id == "motorised";
@@ -225,6 +228,10 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const std::string& mec
   ControllerInputs in;
   try {
     in.wearer = makeWearer(wearer);
+    checkLoadCase(in.wearer, load);
+    in.load = load;
+    in.load.task_angle_rad = LoadCase{}.task_angle_rad;  // not the preview's: no rerun for it
+    in.target = target;
   } catch (const InputError& e) {
     // The wearer panel reports the rejected input; keep what is shown.
     message_->setText("<p style='color:" + toneCss(Tone::kError) + "'>" +

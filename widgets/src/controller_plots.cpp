@@ -57,8 +57,8 @@ ControllerPlots::ControllerPlots(QWidget* parent) : QWidget(parent) {
   arm_ = makePlot("controller_arm_plot", tr("Arm angle and captured PATA"), tr("Angle (deg)"));
   nut_ = makePlot("controller_nut_plot", tr("Nut travel: motor target and actual"),
                   tr("Nut travel (mm)"));
-  torque_ =
-      makePlot("controller_torque_plot", tr("Assist torque at the shoulder"), tr("Torque (N·m)"));
+  torque_ = makePlot("controller_torque_plot", tr("Torque at the shoulder: load, assist, wearer"),
+                     tr("Torque (N·m)"));
   power_ = makePlot("controller_power_plot", tr("Motor current and battery power"),
                     tr("Current (A) / power (W)"));
   auto* grid = new QGridLayout(this);
@@ -77,6 +77,8 @@ void ControllerPlots::clearCurves() {
   for (int i = 1; i <= 3; ++i) nut_->removeCurve(QString("level%1").arg(i));
   torque_->removeCurve("assist");
   torque_->removeCurve("tau_d");
+  torque_->removeCurve("load");
+  torque_->removeCurve("shoulder");
   power_->removeCurve("current");
   power_->removeCurve("power");
 }
@@ -104,7 +106,15 @@ void ControllerPlots::draw(const PreviewResult& result) {
   for (std::size_t i = 0; i < 3; ++i)
     nut_->setCurve(QString("level%1").arg(i + 1), i == 0 ? tr("Levels") : QString(), {0.0, t_end},
                    {L.travel_m[i] * 1e3, L.travel_m[i] * 1e3}, QPen(kGreen, 1.0, Qt::DotLine));
+  // The wearer's side (D-CONTROL-16): the arm's load with its inertia, and what is left to the
+  // wearer's own muscles once the device assists.
+  std::vector<double> load(s.load_torque_Nm.size());
+  for (std::size_t i = 0; i < load.size(); ++i)
+    load[i] = s.load_torque_Nm[i] + s.inertial_torque_Nm[i];
+  torque_->setCurve("load", tr("Arm load + inertia"), s.time_s, load,
+                    QPen(kBlue, 1.0, Qt::DashLine));
   torque_->setCurve("assist", tr("Assist"), s.time_s, s.assist_torque_Nm, QPen(kGreen, 1.5));
+  torque_->setCurve("shoulder", tr("Wearer"), s.time_s, s.shoulder_torque_Nm, QPen(kPurple, 1.5));
   torque_->setCurve("tau_d", tr("τd %1").arg(r.target_torque_Nm, 0, 'f', 2), {0.0, t_end},
                     {r.target_torque_Nm, r.target_torque_Nm}, QPen(kRed, 1.0, Qt::DashLine));
   power_->setCurve("current", tr("Current (A)"), s.time_s, s.current_A, QPen(kPurple, 1.5));

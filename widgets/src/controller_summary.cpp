@@ -65,6 +65,15 @@ QString controllerSummaryHtml(const control::PreviewOutcome& o, const control::D
            tr("%1 Wh pack, %2 motors")
                .arg(d.battery_energy_J / 3600.0, 0, 'f', 1)
                .arg(d.motors, 0, 'f', 0));
+  const ShoulderEffort& ef = r.effort;
+  t += row(tr("Shoulder effort, rms (peak)"),
+           tr("%1 N·m (%2)").arg(ef.rms_Nm, 0, 'f', 2).arg(ef.peak_Nm, 0, 'f', 2),
+           tr("without the device %1 N·m (%2): %3 % taken")
+               .arg(ef.unassisted_rms_Nm, 0, 'f', 2)
+               .arg(ef.unassisted_peak_Nm, 0, 'f', 2)
+               .arg(100.0 * ef.relief(), 0, 'f', 0));
+  t += row(tr("Arm inertia about the shoulder"), tr("%1 kg·m²").arg(ef.arm_inertia_kgm2, 0, 'f', 4),
+           tr("peak inertial torque %1 N·m").arg(ef.peak_inertial_Nm, 0, 'f', 2));
   t += row(tr("Mean battery power per motor"), tr("%1 W").arg(r.mean_battery_W, 0, 'f', 3));
   t += row(tr("Peak motor current"), tr("%1 A").arg(r.peak_current_A, 0, 'f', 3));
   t += row(tr("Energy balance residual"), tr("%1 J").arg(r.balance_residual_J, 0, 'g', 2));

@@ -170,8 +170,8 @@ void FitPanel::buildInputs() {
   target_tool_ = new QCheckBox(tr("Level 1 follows the load with the tool"));
   target_tool_->setObjectName("fit_target_tool");
   target_tool_->setToolTip(
-      tr("HIT-SASE's usual rule is half of the arm alone at 90°; this "
-         "takes half of the arm and the tool instead"));
+      tr("HIT-SASE's usual rule is half of the arm (with the device's parts on it) at 90°; "
+         "this takes half of the arm and the tool instead"));
   target_tool_->setChecked(request_.target_with_tool);
   form_->addRow(QString(), target_tool_);
   connect(target_tool_, &QCheckBox::toggled, this,

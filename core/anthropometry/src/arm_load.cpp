@@ -224,8 +224,14 @@ double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double
 }
 
 double calcAssistTarget(const Wearer& wearer, const AssistTarget& target) {
-  return target.with_tool ? calcToolInclusiveTarget(wearer, target.tool_mass_kg)
-                          : calcTargetTorque(wearer);
+  LoadCase at90;  // straight arm (seed 002 eq. 6-7); the tool at the hand COM; the parts (D-PART-8)
+  if (target.with_tool) at90.tool_mass_kg = target.tool_mass_kg;
+  at90.device_masses = target.device_parts;
+  return 0.5 * calcLoadTorque(wearer, at90, kPi / 2.0);
+}
+
+bool isArmOnlyTarget(const AssistTarget& target) {
+  return !target.with_tool && target.device_parts.empty();
 }
 
 std::vector<double> makeAngleGrid(double step_rad, double max_rad) {

@@ -85,6 +85,13 @@ json toBody(const DeviceConfig& c) {
                  {"load_torque_90deg_Nm", c.wearer.load_torque_90deg_Nm}};
   if (c.wearer.target_tool_mass_kg)  // only for the tool-inclusive target (D-FIT-10)
     b["wearer"]["target_tool_mass_kg"] = *c.wearer.target_tool_mass_kg;
+  if (!c.wearer.target_device_parts.empty()) {  // only when the device has parts (D-PART-8)
+    json parts = json::array();
+    for (const PartRecord& r : c.wearer.target_device_parts)
+      parts.push_back(
+          {{"segment", exo::toString(r.segment)}, {"mass_kg", r.mass_kg}, {"com_m", r.com_m}});
+    b["wearer"]["target_device_parts"] = parts;
+  }
   const HardLimits& L = c.limits;
   b["limits"] = {{"max_assist_torque_Nm", L.max_assist_torque_Nm},
                  {"max_load_fraction", L.max_load_fraction},
@@ -164,6 +171,11 @@ DeviceConfig fromBody(const json& b) {
   c.wearer.load_torque_90deg_Nm = w.at("load_torque_90deg_Nm").get<double>();
   if (w.contains("target_tool_mass_kg"))
     c.wearer.target_tool_mass_kg = w.at("target_tool_mass_kg").get<double>();
+  if (w.contains("target_device_parts"))
+    for (const json& r : w.at("target_device_parts"))
+      c.wearer.target_device_parts.push_back({parseArmSegment(r.at("segment").get<std::string>()),
+                                              r.at("mass_kg").get<double>(),
+                                              r.at("com_m").get<double>()});
   const json& L = b.at("limits");
   c.limits.max_assist_torque_Nm = L.at("max_assist_torque_Nm").get<double>();
   c.limits.max_load_fraction = L.at("max_load_fraction").get<double>();

@@ -1,14 +1,33 @@
 #include "exo/config/device_project.hpp"
 
+#include <cmath>
+
 #include "exo/config/device_export.hpp"
 
 namespace exo::config {
+namespace {
+// Equal up to the file's 9 significant digits (D-CONFIG-2).
+bool sameParts(const std::vector<PartRecord>& a, const std::vector<PartRecord>& b) {
+  if (a.size() != b.size()) return false;
+  const auto near = [](double x, double y) { return std::fabs(x - y) <= 1e-8 * std::fabs(y); };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].segment != b[i].segment || !near(a[i].mass_kg, b[i].mass_kg) ||
+        !near(a[i].com_m, b[i].com_m))
+      return false;
+  return true;
+}
+}  // namespace
 
 Project projectFromDevice(const DeviceConfig& device, const Project& base) {
   Project p = base;
   p.wearer = device.wearer.spec;
   p.target_with_tool = device.wearer.target_tool_mass_kg.has_value();
   if (device.wearer.target_tool_mass_kg) p.task.tool_mass_kg = *device.wearer.target_tool_mass_kg;
+  // The file's parts as point masses, unless the project's own parts are the same ones (a mesh
+  // part keeps its mesh): the same target either way (D-PART-8).
+  if (device.device.kind == DeviceKind::SemiActive &&
+      !sameParts(partRecordsOf(base.task.device_masses), device.wearer.target_device_parts))
+    p.task.device_masses = devicePartsOf(device.wearer.target_device_parts);
   const DeviceKind kind = device.device.kind;
   const std::string mechanism = kind == DeviceKind::SemiActive      ? "motorised"
                                 : kind == DeviceKind::PassivePulley ? "pulley"

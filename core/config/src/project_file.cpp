@@ -73,7 +73,8 @@ std::string formatProject(const Project& p) {
 }
 
 AssistTarget assistTargetOf(const Project& project) {
-  return {project.target_with_tool, project.target_with_tool ? project.task.tool_mass_kg : 0.0};
+  return {project.target_with_tool, project.target_with_tool ? project.task.tool_mass_kg : 0.0,
+          project.task.device_masses};
 }
 
 ProjectRead salvageProject(const std::string& body, const std::string& source,

@@ -115,6 +115,30 @@ FieldNode optional(FieldNode n) {
   return n;
 }
 
+// Only when the device has parts on the arm: the target carries them too (D-PART-8).
+FieldNode targetPartsField() {
+  using namespace load_case_param;
+  const auto& lp = loadCaseParams();
+  FieldNode parts;
+  parts.key = "target_device_parts";
+  parts.type = FieldType::Array;
+  parts.kinds = kSemiActive;
+  parts.optional = true;
+  parts.description = "the device's parts on the arm, which level 1's target carries too";
+  parts.min_items = 1;
+  parts.max_items = kMaxDeviceParts;
+  parts.children.push_back(
+      object("", "one part, as a point mass at its centre of mass",
+             {
+                 text("segment", StringRule::Enum, "the segment it rides on",
+                      {toString(ArmSegment::kUpperArm), toString(ArmSegment::kForearm)}),
+                 realOf(lp[kDeviceMass], "mass_kg", "mass of the part (kg)"),
+                 realOf(lp[kDeviceDistance], "com_m",
+                        "centre of mass along the segment from its proximal joint (m)"),
+             }));
+  return parts;
+}
+
 std::vector<FieldNode> levelFields(bool free_mode) {
   const DisplayUnit mm = units::millimetre();
   std::vector<FieldNode> f;
@@ -168,6 +192,7 @@ FieldNode makeBody() {
           // Only when level 1 follows the tool-inclusive target (D-FIT-10).
           optional(realOf(loadCaseParams()[load_case_param::kToolMass], "target_tool_mass_kg",
                           "the target includes a tool of this mass at the hand (kg)", kSemiActive)),
+          targetPartsField(),
       }));
   body.push_back(object(
       "limits", "hard limits the device enforces",

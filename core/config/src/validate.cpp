@@ -119,11 +119,16 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     const Wearer wearer = makeWearer(c.wearer.spec);
     load90 = calcTargetTorque(wearer, 1.0);
     const AssistTarget target{c.wearer.target_tool_mass_kg.has_value(),
-                              c.wearer.target_tool_mass_kg.value_or(0.0)};
+                              c.wearer.target_tool_mass_kg.value_or(0.0),
+                              devicePartsOf(c.wearer.target_device_parts)};  // D-PART-8
     tau_low = torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0),
                                             target)[mp::kTauLow];
-    load_ref = target.with_tool ? 2.0 * tau_low : load90;
-    if (target.with_tool) load_words = "the load of the wearer's arm and tool";
+    load_ref = isArmOnlyTarget(target) ? load90 : 2.0 * tau_low;
+    if (target.with_tool || !target.device_parts.empty())
+      load_words =
+          std::string("the load of the wearer's arm") +
+          (target.with_tool ? (target.device_parts.empty() ? " and tool" : ", tool") : "") +
+          (target.device_parts.empty() ? "" : " and the device's parts");
     if (std::fabs(load90 - c.wearer.load_torque_90deg_Nm) > 1e-6 * load90)
       out.push_back("wearer.load_torque_90deg_Nm = " + nm(c.wearer.load_torque_90deg_Nm) +
                     " does not match the wearer model (" + nm(load90) +

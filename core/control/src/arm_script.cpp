@@ -24,6 +24,12 @@ double ArmTrajectory::at(double t) const {
   return theta_rad[i - 1] + u * (theta_rad[i] - theta_rad[i - 1]);
 }
 
+double calcArmAcceleration(const ArmTrajectory& arm, double t_s, double half_width_s) {
+  requireInRange("Acceleration window", "half_width_s", half_width_s, 1e-3, 1.0, "s");
+  const double h = half_width_s;
+  return (arm.at(t_s + h) - 2.0 * arm.at(t_s) + arm.at(t_s - h)) / (h * h);
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {

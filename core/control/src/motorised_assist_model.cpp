@@ -59,8 +59,9 @@ struct RopeMemo {
 thread_local RopeMemo t_memo;
 }  // namespace
 
-MotorisedAssistModel::MotorisedAssistModel(const torque::ParamValues& base, const Wearer& wearer)
-    : p_(torque::motorisedSetForWearer(wearer, base)), wearer_(wearer) {
+MotorisedAssistModel::MotorisedAssistModel(const torque::ParamValues& base, const Wearer& wearer,
+                                           const AssistTarget& target)
+    : p_(torque::motorisedSetForWearer(wearer, base, target)), wearer_(wearer), target_(target) {
   p_[mp::kLevel] = 1.0;
   if (const std::string why = torque::findRangeProblem(mech_, p_); !why.empty())
     throw InputError("params", "motorised set is invalid: " + why);
@@ -101,8 +102,9 @@ std::shared_ptr<const MotorisedAssistModel::Setting> MotorisedAssistModel::setti
   }
   // One source of truth: the level table of core/torque for this wearer (D-CONTROL-1).
   const torque::ParamValues p = paramsAt(beta_rad, 1);
-  auto s = std::make_shared<Setting>(beta_rad, torque::calcLevelTable(wearer_, beta_rad, p_),
-                                     torque::motorisedGeometryOf(p));
+  auto s =
+      std::make_shared<Setting>(beta_rad, torque::calcLevelTable(wearer_, beta_rad, p_, target_),
+                                torque::motorisedGeometryOf(p));
   const torque::RopeState ref = s->solver.at(s->table.force_arm_angle_rad);
   if (!ref.valid()) throw InputError("params", "motorised set is invalid: " + ref.invalid_reason);
   s->length_ref_m = ref.length_m;
@@ -177,12 +179,12 @@ double MotorisedAssistModel::calcSpringEnergy(const AssistState& s) const {
 }
 
 std::unique_ptr<MotorisedAssistModel> makeDefaultAssistModel(
-    const Wearer& wearer, const std::vector<std::string>& search_dirs) {
+    const Wearer& wearer, const std::vector<std::string>& search_dirs, const AssistTarget& target) {
   const torque::Preset preset = torque::findPreset(kDefaultMotorisedPreset, search_dirs);
   if (preset.mechanism != "motorised")
     throw InputError("preset", preset.origin + ": mechanism is \"" + preset.mechanism +
                                    "\", the controller preview needs \"motorised\"");
-  return std::make_unique<MotorisedAssistModel>(preset.params, wearer);
+  return std::make_unique<MotorisedAssistModel>(preset.params, wearer, target);
 }
 
 }  // namespace exo::control

@@ -25,7 +25,8 @@ constexpr int kSubsteps = 4;  // RK4 steps per control period (D-CONTROL-8)
 
 void push(PreviewSeries& s, double t, double arm, double sw, double mode, double pata, double beta,
           double captured, double tgt, double act, double cpr, double kx, double force,
-          double torque, double i, const DrivePowers& pw, double ebat) {
+          double torque, double i, const DrivePowers& pw, double ebat, double load,
+          double inertial) {
   s.time_s.push_back(t);
   s.arm_rad.push_back(arm);
   s.switch_mode.push_back(sw);
@@ -46,7 +47,30 @@ void push(PreviewSeries& s, double t, double arm, double sw, double mode, double
   s.electrical_W.push_back(pw.electrical_W);
   s.battery_W.push_back(pw.battery_W);
   s.battery_J.push_back(ebat);
+  s.load_torque_Nm.push_back(load);
+  s.inertial_torque_Nm.push_back(inertial);
+  s.shoulder_torque_Nm.push_back(load + inertial - torque);
 }
+
+// Sums of the shoulder effort over the control periods (ShoulderEffort).
+struct EffortSums {
+  double sq = 0.0, sq_unassisted = 0.0;
+  long long n = 0;
+  void add(ShoulderEffort& e, double load, double inertial, double assist) {
+    const double with = load + inertial - assist, without = load + inertial;
+    sq += with * with;
+    sq_unassisted += without * without;
+    ++n;
+    e.peak_Nm = std::max(e.peak_Nm, std::abs(with));
+    e.unassisted_peak_Nm = std::max(e.unassisted_peak_Nm, std::abs(without));
+    e.peak_inertial_Nm = std::max(e.peak_inertial_Nm, std::abs(inertial));
+  }
+  void finish(ShoulderEffort& e) const {
+    if (n == 0) return;
+    e.rms_Nm = std::sqrt(sq / static_cast<double>(n));
+    e.unassisted_rms_Nm = std::sqrt(sq_unassisted / static_cast<double>(n));
+  }
+};
 
 }  // namespace
 
@@ -99,13 +123,18 @@ PreviewResult runPreview(const PreviewInputs& in) {
 
   PreviewResult r;
   r.target_torque_Nm = in.mechanism->targetTorque();
-  // The mechanism's levels are built for one wearer (seed 002 eq. 7): it must be this one.
-  const double tau_wearer = calcTargetTorque(in.wearer);
+  // The mechanism's levels are built for one wearer and target (seed 002 eq. 7, D-PART-8): it
+  // must be this one.
+  const double tau_wearer = calcAssistTarget(in.wearer, in.target);
   if (std::abs(r.target_torque_Nm - tau_wearer) > 1e-9 * tau_wearer)
     throw InputError(
         "mechanism",
         "the mechanism's levels are built for tau_d = " + formatNumber(r.target_torque_Nm) +
             " N m, but this wearer's is " + formatNumber(tau_wearer) + " N m");
+  // The arm's side (D-CONTROL-16): the load case is checked against this wearer here.
+  const LoadMoments arm_moments = calcLoadMoments(in.wearer, in.load);
+  r.effort.arm_inertia_kgm2 = calcArmInertia(in.wearer, in.load);
+  EffortSums effort;
   r.stability = calcLoopStability(dp, lp);
   ModeMachine mm(*in.mechanism, in.modes);
   if (in.initial_mode > 0) mm.command(in.initial_mode, 0.0);
@@ -247,10 +276,14 @@ PreviewResult runPreview(const PreviewInputs& in) {
 
     const PlantContext ctx{&dp, in.mechanism, mm.beta(), arm};
     const AssistState as{s.theta_rad * kx, mm.beta(), arm};
+    const double assist = in.mechanism->calcAssistTorque(as);
+    const double load = calcLoadTorque(arm_moments, arm);
+    const double inertial = r.effort.arm_inertia_kgm2 * calcArmAcceleration(in.arm, t);
+    effort.add(r.effort, load, inertial, assist);
     if (k % out_every == 0) {
       push(r.series, t, arm, switch_mode, mm.mode(), mm.pata(), mm.beta(), mm.capture() ? 1.0 : 0.0,
-           ref.position, s.theta_rad, cpr, kx, in.mechanism->calcSpringForce(as),
-           in.mechanism->calcAssistTorque(as), i, calcDrivePowers(dp, s, i), e.battery_J);
+           ref.position, s.theta_rad, cpr, kx, in.mechanism->calcSpringForce(as), assist, i,
+           calcDrivePowers(dp, s, i), e.battery_J, load, inertial);
     }
     if (k == steps) break;
     for (int j = 0; j < kSubsteps; ++j) stepDrive(ctx, i, T / kSubsteps, s, e);
@@ -265,6 +298,7 @@ PreviewResult runPreview(const PreviewInputs& in) {
     }
   }
   in.progress.step(1.0);
+  effort.finish(r.effort);
   for (std::size_t n = 0; n < r.transitions.size(); ++n) {
     Transition& tr = r.transitions[n];
     if (tr.ended.empty()) tr.ended = r.loop_failure.failed ? "loop failure" : "run ended";

@@ -35,7 +35,10 @@ CsvTable makePreviewTable(const PreviewSeries& s) {
            "motor_voltage_V",
            "electrical_power_W",
            "battery_power_W",
-           "battery_energy_J"},
+           "battery_energy_J",
+           "load_torque_Nm",
+           "inertial_torque_Nm",
+           "shoulder_torque_Nm"},
           {s.time_s,
            deg(s.arm_rad),
            s.switch_mode,
@@ -55,7 +58,10 @@ CsvTable makePreviewTable(const PreviewSeries& s) {
            s.voltage_V,
            s.electrical_W,
            s.battery_W,
-           s.battery_J}};
+           s.battery_J,
+           s.load_torque_Nm,
+           s.inertial_torque_Nm,
+           s.shoulder_torque_Nm}};
 }
 
 }  // namespace exo::control

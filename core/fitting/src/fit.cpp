@@ -21,7 +21,7 @@ namespace {
 constexpr double kBetaLimitRad = degToRad(30.0);  // the rail's ends (SPEC 4.2)
 
 AssistTarget targetOf(const FitRequest& rq) {
-  return {rq.target_with_tool, rq.target_with_tool ? rq.tool_mass_kg : 0.0};
+  return {rq.target_with_tool, rq.target_with_tool ? rq.tool_mass_kg : 0.0, rq.device_parts};
 }
 
 bool isRope(const std::string& mechanism) {
@@ -171,8 +171,9 @@ DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
   f.title = preset.title;
   f.mechanism = preset.mechanism;
   f.kind = *kind;
-  f.target_arm_Nm = calcTargetTorque(wearer);
-  f.target_with_tool_Nm = calcToolInclusiveTarget(wearer, rq.tool_mass_kg);
+  // Both with the device's parts on the arm, which the generator always carries (D-PART-8).
+  f.target_arm_Nm = calcAssistTarget(wearer, {false, 0.0, rq.device_parts});
+  f.target_with_tool_Nm = calcAssistTarget(wearer, {true, rq.tool_mass_kg, rq.device_parts});
   const auto mech = torque::makeMechanism(preset.mechanism);
   f.target_with_tool = rq.target_with_tool;
   f.values = torque::setForWearer(preset.mechanism, wearer, preset.params, targetOf(rq));

@@ -157,11 +157,13 @@ void addWarnings(const FitRequest& rq, DeviceFit& f) {
 }
 
 std::string describeTarget(const FitRequest& rq, const DeviceFit& f) {
+  const std::string arm =
+      rq.device_parts.empty() ? "the arm alone" : "the arm and the device's parts";
+  const std::string parts = rq.device_parts.empty() ? "" : " and the device's parts";
   if (f.target_with_tool)
-    return nm(f.target_with_tool_Nm) + ": half of " + loadWords(rq) +
-           " at 90°, chosen instead of the usual half of the arm alone (" + nm(f.target_arm_Nm) +
-           ")";
-  std::string s = nm(f.target_arm_Nm) + ": half of the arm alone at 90° (the usual rule)";
+    return nm(f.target_with_tool_Nm) + ": half of " + loadWords(rq) + parts +
+           " at 90°, chosen instead of the usual half of " + arm + " (" + nm(f.target_arm_Nm) + ")";
+  std::string s = nm(f.target_arm_Nm) + ": half of " + arm + " at 90° (the usual rule)";
   if (rq.tool_mass_kg > 0.0) s += "; with the tool it would be " + nm(f.target_with_tool_Nm);
   return s;
 }

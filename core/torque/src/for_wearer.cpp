@@ -15,7 +15,8 @@ ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values,
     throw InputError("params", "the motorised model takes " + std::to_string(kCount) +
                                    " parameter values, got " + std::to_string(values.size()));
   // seed 002 eq. 7: 50 % of tau_load(90 deg); with the tool when the fitter chose it (D-FIT-4)
-  if (!target.with_tool) {
+  // and the device's parts on the arm (D-PART-8)
+  if (isArmOnlyTarget(target)) {
     values[kTauLow] = calcTargetTorque(wearer);
     return values;
   }

@@ -44,7 +44,9 @@ using ControllerOutcome = control::PreviewOutcome;
 struct ControllerInputs {
   Wearer wearer = makeWearer({});
   torque::ParamValues
-      mechanism;  ///< a MotorisedMechanism set (tau_low is replaced from the wearer)
+      mechanism;        ///< a MotorisedMechanism set (tau_low is replaced from the wearer)
+  LoadCase load;        ///< the arm's posture, tool and parts: the shoulder effort (D-CONTROL-16)
+  AssistTarget target;  ///< what level 1 follows (the project's: tool when chosen, parts)
   control::DriveParams drive;
   control::LoopParams loop = control::defaultLoopParams();
   control::ModeParams modes;
@@ -65,8 +67,8 @@ class ControllerPanel : public QWidget {
   /// The project's wearer and mechanism: `mechanism_id` a torque::makeMechanism id (empty =
   /// none) with its values (SI, params() order). Recomputes when anything changed. A mechanism
   /// other than "motorised" shows how to select the motorised generator instead.
-  void setInputs(const WearerSpec& wearer, const std::string& mechanism_id,
-                 const torque::ParamValues& values);
+  void setInputs(const WearerSpec& wearer, const LoadCase& load, const AssistTarget& target,
+                 const std::string& mechanism_id, const torque::ParamValues& values);
 
   /// The controller settings as edited (SI).
   control::DriveParams drive() const;

@@ -129,14 +129,22 @@ double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double
 /// What the semi-active device's target follows (SPEC 9): seed 002's rule (the arm alone,
 /// the default), or the fitter's choice of the same rule with the task's tool at the hand. Kept
 /// in the project and, when it is the tool's, in the device file (docs/decisions.md D-FIT-4).
+/// The device's own parts on the arm always count: the generator carries them whatever the
+/// task (D-PART-8); the device file records them when there are any.
 struct AssistTarget {
   bool with_tool = false;
-  double tool_mass_kg = 0.0;  ///< the tool at the hand, when with_tool
+  double tool_mass_kg = 0.0;                  ///< the tool at the hand, when with_tool
+  std::vector<DevicePart> device_parts = {};  ///< the device's parts on the arm
   bool operator==(const AssistTarget&) const = default;
 };
 
-/// 50 % of the load at 90 deg under `target`: calcTargetTorque, or calcToolInclusiveTarget.
+/// 50 % of the load at 90 deg, straight arm, under `target`: the arm, the tool at the hand when
+/// chosen, and the device's parts. With neither, calcTargetTorque. InputError for a part that
+/// does not fit the wearer (checkDevicePart).
 double calcAssistTarget(const Wearer& wearer, const AssistTarget& target);
+
+/// Whether `target` is seed 002's rule as published: the arm alone, no tool and no parts.
+bool isArmOnlyTarget(const AssistTarget& target);
 
 /// Angle grid from 0 to `max_rad` inclusive with `step_rad` spacing (last point clamped).
 std::vector<double> makeAngleGrid(double step_rad, double max_rad);

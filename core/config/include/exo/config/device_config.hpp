@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/device_part.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/config/level_table.hpp"
 
@@ -32,12 +33,30 @@ struct DeviceIdentity {
   bool operator==(const DeviceIdentity&) const = default;
 };
 
+/// A device part on the arm as the file records it for level 1's target (D-PART-8): its mass
+/// as a point at its centre of mass along the segment, which is all the target's straight arm
+/// at 90 deg sees of it.
+struct PartRecord {
+  ArmSegment segment = ArmSegment::kUpperArm;
+  double mass_kg = 0.0;
+  double com_m = 0.0;  ///< COM along the segment from its proximal joint (m)
+  bool operator==(const PartRecord&) const = default;
+};
+
+/// The records of `parts` (resolvePart's COM along the segment), and the point-mass parts of
+/// `records` ("part 1", "part 2", ...): the same target torque either way.
+std::vector<PartRecord> partRecordsOf(const std::vector<DevicePart>& parts);
+std::vector<DevicePart> devicePartsOf(const std::vector<PartRecord>& records);
+
 struct WearerRecord {
   WearerSpec spec;
   double load_torque_90deg_Nm = 0.0;  ///< tau_load(90 deg), straight arm, no tool (N m)
   /// Present when the fitter chose the tool-inclusive target: level 1 is 50 % of the load at
   /// 90 deg with a tool of this mass at the hand (kg). Absent: seed 002's rule, the arm alone.
   std::optional<double> target_tool_mass_kg;
+  /// The device's parts on the arm that level 1's target carries too (semi-active; empty: none,
+  /// and the key is absent).
+  std::vector<PartRecord> target_device_parts;
   bool operator==(const WearerRecord&) const = default;
 };
 

@@ -18,6 +18,19 @@ struct ArmTrajectory {
   double duration() const { return time_s.empty() ? 0.0 : time_s.back(); }
 };
 
+/// Half-width of the window over which the preview takes the arm's angular acceleration (s):
+/// a trajectory's kink becomes a push spread over 0.2 s (docs/decisions.md D-CONTROL-16).
+inline constexpr double kArmAccelerationWindow_s = 0.1;
+
+/// Angular acceleration of `arm` at `t_s` (rad/s^2), as the centred second difference
+/// (theta(t + h) - 2 theta(t) + theta(t - h)) / h^2 with h = `half_width_s` (held beyond the
+/// ends). That is the trajectory's own acceleration averaged with a triangular weight of
+/// half-width h: a kink from omega_1 to omega_2 (the corner of a piecewise-linear script)
+/// becomes a triangle of area omega_2 - omega_1, and a smooth motion's acceleration is kept to
+/// (1 - (w h)^2 / 12) at angular frequency w. InputError unless 1 ms <= h <= 1 s.
+double calcArmAcceleration(const ArmTrajectory& arm, double t_s,
+                           double half_width_s = kArmAccelerationWindow_s);
+
 /// Parses CSV text. Never crashes: InputError naming `name`, the line and the problem for a
 /// missing column, a non-number, a non-finite value, an angle outside -90..200 deg, time not
 /// increasing, fewer than 2 rows or a negative start time. What may be a file cut short (a row

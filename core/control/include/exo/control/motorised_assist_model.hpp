@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/control/assist_model.hpp"
 #include "exo/torque/motorised.hpp"
@@ -23,9 +24,11 @@ inline constexpr const char* kDefaultMotorisedPreset = "motorised_hit_sase";
 class MotorisedAssistModel final : public AssistModel {
  public:
   /// `base`: a MotorisedMechanism parameter set (SI, in its params() order). Its tau_low is
-  /// replaced by 0.5 tau_load(90 deg) of `wearer` (seed 002 eq. 7); beta and level are set by
-  /// the controller. InputError when the set is invalid for this wearer at beta = -30 deg.
-  MotorisedAssistModel(const torque::ParamValues& base, const Wearer& wearer);
+  /// replaced by 0.5 tau_load(90 deg) of `wearer` under `target` (seed 002 eq. 7; with the
+  /// tool when chosen and the device's parts, D-PART-8); beta and level are set by the
+  /// controller. InputError when the set is invalid for this wearer at beta = -30 deg.
+  MotorisedAssistModel(const torque::ParamValues& base, const Wearer& wearer,
+                       const AssistTarget& target = {});
 
   std::string id() const override { return "motorised"; }
   std::string title() const override;
@@ -55,6 +58,7 @@ class MotorisedAssistModel final : public AssistModel {
   torque::MotorisedMechanism mech_;
   torque::ParamValues p_;
   Wearer wearer_;
+  AssistTarget target_;
   mutable std::mutex mutex_;
   mutable std::vector<std::shared_ptr<const Setting>> cache_;  ///< most recent first
 };
@@ -62,6 +66,7 @@ class MotorisedAssistModel final : public AssistModel {
 /// The preview's default mechanism: preset kDefaultMotorisedPreset found in `search_dirs`
 /// (exo::defaultAssetSearchPath() in programs), for `wearer`.
 std::unique_ptr<MotorisedAssistModel> makeDefaultAssistModel(
-    const Wearer& wearer, const std::vector<std::string>& search_dirs);
+    const Wearer& wearer, const std::vector<std::string>& search_dirs,
+    const AssistTarget& target = {});
 
 }  // namespace exo::control

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/csv.hpp"
 #include "exo/common/progress.hpp"
@@ -31,6 +32,14 @@ inline constexpr double kPreviewDurationMin_s = 0.01, kPreviewDurationMax_s = 36
 
 struct PreviewInputs {
   Wearer wearer = makeWearer({});  ///< must be the wearer the mechanism was built for
+  /// What the arm carries and how it is held: elbow flexion, tool and the device's parts on the
+  /// arm (the project's load case; the task angle is not used). With the wearer it gives the
+  /// shoulder effort: gravity load plus inertia times acceleration, less the assist
+  /// (D-CONTROL-16). The default is seed 002's straight arm without tool or parts.
+  LoadCase load;
+  /// What level 1 follows: the mechanism must have been built for this wearer and this target
+  /// (the tool when the fitter chose it, the device's parts: normally load.device_masses).
+  AssistTarget target;
   DriveParams drive;
   LoopParams loop = defaultLoopParams();
   ModeParams modes;
@@ -51,6 +60,23 @@ struct PreviewSeries {
   std::vector<double> motor_target_rad, motor_actual_rad, motor_target_counts, motor_actual_counts;
   std::vector<double> nut_target_m, nut_travel_m, spring_force_N, assist_torque_Nm;
   std::vector<double> current_A, voltage_V, electrical_W, battery_W, battery_J;
+  /// The shoulder's side (N m, positive lifts the arm): the gravity load of arm, tool and parts,
+  /// the arm's inertia times its acceleration (calcArmAcceleration), and what the wearer's own
+  /// muscles supply, load + inertial - assist.
+  std::vector<double> load_torque_Nm, inertial_torque_Nm, shoulder_torque_Nm;
+};
+
+/// The wearer's shoulder effort over the run, with the device and without it (load + inertial),
+/// over every control period.
+struct ShoulderEffort {
+  double arm_inertia_kgm2 = 0.0;   ///< arm, tool and parts about the shoulder (calcArmInertia)
+  double rms_Nm = 0.0;             ///< root mean square of load + inertial - assist
+  double peak_Nm = 0.0;            ///< largest |load + inertial - assist|
+  double unassisted_rms_Nm = 0.0;  ///< the same without the device's assist
+  double unassisted_peak_Nm = 0.0;
+  double peak_inertial_Nm = 0.0;  ///< largest |inertia x acceleration|
+  /// 1 - rms / unassisted_rms: the share of the effort the device takes (0 when no effort).
+  double relief() const { return unassisted_rms_Nm > 0.0 ? 1.0 - rms_Nm / unassisted_rms_Nm : 0.0; }
 };
 
 struct Transition {
@@ -89,6 +115,7 @@ struct PreviewResult {
   StabilityReport stability;  ///< linearised sampled loop
   LoopFailure loop_failure;   ///< from the simulation (divergence / no settling)
   EnergyLedger energy;
+  ShoulderEffort effort;
   double kinetic_J = 0.0;           ///< rotor kinetic energy at the end
   double balance_residual_J = 0.0;  ///< battery - (losses + dKE + wire work)
   double peak_current_A = 0.0;
