@@ -8,6 +8,11 @@ endif()
 if(EXOSTUDIO_FUZZ)
   exo_add_present_subdirs(fuzz)
 endif()
+# The widgets are built for the CLI's plots too, and so are their tests: the sanitizer pass
+# builds them without the studio (docs/decisions.md D-CI-5).
+if(EXOSTUDIO_BUILD_GUI OR EXOSTUDIO_BUILD_APPS)
+  exo_add_present_subdirs(widgets)
+endif()
 if(EXOSTUDIO_BUILD_GUI)
-  exo_add_present_subdirs(widgets app)
+  exo_add_present_subdirs(app)
 endif()

@@ -4,7 +4,8 @@
 #
 #   tools/bootstrap.sh studio   install, build, start the studio on the default wearer
 #   tools/bootstrap.sh test     install, build, check the formatting, run the whole test suite
-#                               (ctest), then every test again under ASan+UBSan (build-asan/)
+#                               (ctest), then the core, CLI and widget tests again under
+#                               ASan+UBSan (build-asan/)
 #                               and the threaded preview under TSan (build-tsan/)
 #   tools/bootstrap.sh build    install and build only
 set -euo pipefail
@@ -63,8 +64,9 @@ case "${1:-}" in
     tools/format-check.sh
     build build -DEXOSTUDIO_WERROR=ON
     ctest --test-dir build --output-on-failure -j2
-    # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, the GUI tests too
-    # (offscreen): any report fails. tools/lsan.supp lists the leaks of system libraries. The
+    # Every core, CLI and widget test again under AddressSanitizer + UndefinedBehaviorSanitizer
+    # (the widgets offscreen): any report fails. The studio program and its window tests run in
+    # the Release pass only: under ASan they were a third of CI's time (D-CI-5). tools/lsan.supp lists the leaks of system libraries. The
     # table of 262 bad flag values (4.5 min under ASan, the same parser each time) runs in the
     # Release pass only; the other CliBadValues cases run here (docs/decisions.md D-BAD-CLI-5).
     # Debug (assertions, Eigen's NaN-initialised matrices) at -O1, as ASan's authors advise: the
@@ -72,7 +74,7 @@ case "${1:-}" in
     # The detector accuracy sweeps and the CLI video case (the same OpenCV calls on hundreds of
     # frames) run in the Release pass only, to keep CI under 40 minutes (D-CI-2).
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DEXOSTUDIO_SANITIZE=address \
-      -DEXOSTUDIO_BUILD_GUI=ON -DEXOSTUDIO_WERROR=ON
+      -DEXOSTUDIO_BUILD_GUI=OFF -DEXOSTUDIO_WERROR=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       LSAN_OPTIONS=suppressions=$here/tools/lsan.supp:print_suppressions=0 \
       ctest --test-dir build-asan --output-on-failure -j2 \
@@ -92,7 +94,7 @@ case "${1:-}" in
     build build
     ;;
   *)
-    sed -n '2,10p' "$0"
+    sed -n '2,11p' "$0"
     exit 2
     ;;
 esac
