@@ -135,23 +135,31 @@ void CurvePlot::makeGhostRing(const QString& id) {
     for (QLegendMarker* m : chart()->legend()->markers(ghost)) m->setVisible(false);
     it->series.append(ghost);
   }
+  // The entry is a series of its own that never holds points: the ring's series change on
+  // every edit and keep their markers hidden, this one is laid out once (D-BENCH-7).
+  if (it->in_legend) {
+    it->legend = new QLineSeries;
+    it->legend->setObjectName(id + "_ghost");
+    chart()->addSeries(it->legend);
+    it->legend->attachAxis(axis_x_);
+    it->legend->attachAxis(axis_y_);
+  }
 }
 
 void CurvePlot::deleteGhostRing(Ghosts& g) {
+  if (g.legend) g.series.append(g.legend);
   for (QLineSeries* s : g.series) {
     chart()->removeSeries(s);
     delete s;
   }
   g.series.clear();
+  g.legend = nullptr;
   g.filled = 0;
 }
 
 void CurvePlot::clearGhosts() {
   for (Ghosts& g : ghosts_) {
-    for (QLineSeries* s : g.series) {
-      s->clear();
-      for (QLegendMarker* m : chart()->legend()->markers(s)) m->setVisible(false);
-    }
+    for (QLineSeries* s : g.series) s->clear();
     g.filled = 0;
   }
 }
@@ -168,14 +176,12 @@ void CurvePlot::styleGhostRing(const QString& id, const QLineSeries& curve) {
     const QPen pen(c, std::max(1.0, base.widthF() * 0.6));
     if (it->series[i]->pen() != pen) it->series[i]->setPen(pen);
   }
-  // One legend entry for all of them, the newest's, from the first ghost on. (Shown from the
-  // start, with the ring still empty, it made every edit re-lay out the chart in Qt 6.4: each
-  // repaint took 95 ms instead of 8; D-BENCH-6.)
-  if (it->in_legend && it->filled > 0) {
+  // One legend entry for all of them, in the newest's pen, from the start (D-BENCH-7).
+  if (it->legend) {
     const QString name = tr("%1, last %2 states").arg(curve.name()).arg(it->count);
-    if (it->series[0]->name() != name) it->series[0]->setName(name);
-    for (QLegendMarker* m : chart()->legend()->markers(it->series[0]))
-      if (!m->isVisible()) m->setVisible(true);
+    if (it->legend->name() != name) it->legend->setName(name);
+    if (!it->series.isEmpty() && it->legend->pen() != it->series[0]->pen())
+      it->legend->setPen(it->series[0]->pen());
   }
 }
 

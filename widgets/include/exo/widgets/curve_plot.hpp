@@ -61,8 +61,9 @@ class CurvePlot : public QChartView {
   QValueAxis* axisY() const { return axis_y_; }
 
   /// Curve `id` keeps its last `count` shapes as ghosts (0: none, and the ghosts go). A ghost is
-  /// added when setCurve() replaces the curve's points with different ones. `in_legend`: the
-  /// newest ghost has a legend entry ("Assist, last 4 states"), shown with the curve.
+  /// added when setCurve() replaces the curve's points with different ones. `in_legend`: one
+  /// legend entry ("Assist, last 4 states", the newest ghost's pen), shown with the curve from
+  /// the start, so that the first ghost changes no layout (D-BENCH-7).
   void setGhosts(const QString& id, int count, bool in_legend = true);
   /// Removes the ghosts of every curve (a new preset: the old shapes mean nothing).
   void clearGhosts();
@@ -118,6 +119,7 @@ class CurvePlot : public QChartView {
     bool in_legend = true;
     QList<QLineSeries*> series;  ///< newest first; the first `filled` hold a shape
     int filled = 0;
+    QLineSeries* legend = nullptr;  ///< empty, its legend entry only (when in_legend)
   };
   void rescaleY();
   void makeGhostRing(const QString& id);
