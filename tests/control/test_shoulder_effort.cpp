@@ -92,8 +92,7 @@ TEST(ShoulderEffort, IsLoadPlusInertiaTimesAccelerationLessAssistAtEverySample) 
   for (std::size_t i = 0; i < s.time_s.size(); i += 7) {
     // The same functions on the same numbers: equal to rounding (1e-12 N m of ~10 N m).
     EXPECT_NEAR(s.load_torque_Nm[i], calcLoadTorque(in.wearer, in.load, s.arm_rad[i]), 1e-12);
-    EXPECT_NEAR(s.inertial_torque_Nm[i], inertia * calcArmAcceleration(in.arm, s.time_s[i]),
-                1e-12);
+    EXPECT_NEAR(s.inertial_torque_Nm[i], inertia * calcArmAcceleration(in.arm, s.time_s[i]), 1e-12);
     EXPECT_NEAR(s.shoulder_torque_Nm[i],
                 s.load_torque_Nm[i] + s.inertial_torque_Nm[i] - s.assist_torque_Nm[i], 1e-12);
   }

@@ -1,5 +1,6 @@
 // The 3D view's OpenGL renderer under Xvfb (Mesa llvmpipe): it is chosen where OpenGL works,
 // draws the arm where the software renderer does, and follows the angle (issue 12).
+#include <QOpenGLWidget>
 #include <QTest>
 #include <cmath>
 
@@ -52,6 +53,24 @@ class TestArmViewGl : public QObject {
     SceneView view;
     QVERIFY(view.usesOpenGl());
     QVERIFY(view.fallbackReason().isEmpty());
+  }
+
+  // D-3D-5: the QOpenGLWidget is made when the view is first shown, so a window whose 3D view
+  // was never opened keeps raster composition; the labels then cover the whole picture.
+  void theGlWidgetIsMadeWhenTheViewIsFirstShown() {
+    SceneView view;
+    QVERIFY(view.usesOpenGl());
+    QVERIFY(view.findChild<QOpenGLWidget*>() == nullptr);
+    view.resize(600, 450);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    auto* gl = view.findChild<QOpenGLWidget*>();
+    QVERIFY(gl != nullptr);
+    QTRY_COMPARE(gl->size(), view.size());
+    auto* overlay = view.findChild<QWidget*>("scene_overlay");
+    QVERIFY(overlay != nullptr);
+    QCOMPARE(overlay->parentWidget(), gl);
+    QTRY_COMPARE(overlay->geometry(), gl->rect());
   }
 
   void theGlPictureShowsTheArmAndFollowsTheAngle() {

@@ -87,18 +87,34 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  if (openGlAvailable(&fallback_reason_)) {
-    auto* gl = new SceneGlWidget(&scene_, &camera_, this);
-    gl_ = gl;
-    canvas_ = gl;
-  } else {
-    canvas_ = new SoftwareCanvas(&scene_, &camera_, this);
-  }
+  use_gl_ = openGlAvailable(&fallback_reason_);
+  // With OpenGL, a blank stands in until the view is first shown (showEvent, D-3D-5).
+  canvas_ = use_gl_ ? new QWidget(this) : new SoftwareCanvas(&scene_, &camera_, this);
   canvas_->setObjectName("scene_canvas");
   canvas_->setAttribute(Qt::WA_TransparentForMouseEvents);  // this widget takes the mouse
   layout->addWidget(canvas_);
   overlay_ = new Overlay(&scene_, &camera_, canvas_);
   overlay_->setObjectName("scene_overlay");
+}
+
+bool SceneView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == canvas_ && event->type() == QEvent::Resize) overlay_->setGeometry(canvas_->rect());
+  return QWidget::eventFilter(watched, event);
+}
+
+void SceneView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (!use_gl_ || gl_) return;
+  auto* gl = new SceneGlWidget(&scene_, &camera_, this);
+  gl->setObjectName("scene_canvas");
+  gl->setAttribute(Qt::WA_TransparentForMouseEvents);
+  overlay_->setParent(gl);
+  delete layout()->replaceWidget(canvas_, gl);
+  delete canvas_;
+  gl_ = canvas_ = gl;
+  gl->installEventFilter(this);  // the labels follow the canvas's size
+  overlay_->show();
+  redraw();
 }
 
 void SceneView::resizeEvent(QResizeEvent* event) {

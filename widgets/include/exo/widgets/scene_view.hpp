@@ -22,7 +22,11 @@ class SceneView : public QWidget {
   /// Whether this platform gets the OpenGL renderer, and if not why (for the note under the view).
   static bool openGlAvailable(QString* why = nullptr);
 
-  bool usesOpenGl() const { return gl_ != nullptr; }
+  /// Whether the view draws through OpenGL. The QOpenGLWidget itself is made when the view is
+  /// first shown: once a window holds one, Qt composes every repaint of that window through
+  /// OpenGL, which on Mesa's llvmpipe made every edit of the torque view wait for a frame
+  /// (docs/decisions.md D-3D-5).
+  bool usesOpenGl() const { return use_gl_; }
   /// Empty with OpenGL; otherwise why the picture is software-rendered.
   QString fallbackReason() const { return fallback_reason_; }
 
@@ -51,14 +55,17 @@ class SceneView : public QWidget {
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void redraw();
 
   ArmScene scene_;
   OrbitCamera camera_;
-  QWidget* canvas_ = nullptr;  ///< the renderer: gl_ or the software canvas
+  QWidget* canvas_ = nullptr;  ///< the renderer: gl_, the software canvas, or a blank until shown
   QWidget* gl_ = nullptr;
+  bool use_gl_ = false;
   QWidget* overlay_ = nullptr;  ///< the labels, over the canvas
   QString fallback_reason_;
   QPoint last_;
