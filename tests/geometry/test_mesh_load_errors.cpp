@@ -80,6 +80,24 @@ TEST(MeshLoadErrors, FilesAssimpCannotRead) {
             std::string::npos);
 }
 
+// tools/fuzz.sh found it (2026-12-23): a PLY whose face lines are garbage left assimp's
+// Triangulate asserting (numOut != mNumFaces) and the process aborted. Read or refused now, in
+// every format the fuzzer offers it as (D-MESH-11).
+TEST(MeshLoadErrors, ADamagedPlyDoesNotAbortThePostProcessing) {
+  const std::string ply =
+      "ply\nformat ascii 1\xac"
+      "0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n10 0 0\n0 10 0\n0 0 10\n3at x\nproperty float y\nprop 2 3\n";
+  for (const char* hint : {"ply", "stl", "obj"}) {
+    try {
+      (void)exo::geometry::loadMeshFromMemory(ply, hint, exo::geometry::LengthUnit::kMillimetre);
+    } catch (const exo::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mesh '<memory>."), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(MeshLoadErrors, AnEmptyScene) {
   const std::string dir = exo::testing::scratchDir("scene");
   const std::string e = errorOf(write(dir + "/points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"));

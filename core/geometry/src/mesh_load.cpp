@@ -17,12 +17,40 @@
 namespace exo::geometry {
 namespace {
 
-// Triangulate polygons; drop points and lines into meshes of their own (SortByPType); check the
-// scene's indices and counts before we walk it (ValidateDataStructure). Vertices are welded by
-// position below, not by assimp (JoinIdenticalVertices keeps vertices apart that differ only in
-// their normal, which in an STL file splits every edge).
-constexpr unsigned kImportFlags =
-    aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+// Read and check the scene's indices and counts (ValidateDataStructure); then, once each mesh's
+// primitive types say what its faces really are (D-MESH-11), triangulate polygons and drop
+// points and lines into meshes of their own (SortByPType). Vertices are welded by position
+// below, not by assimp (JoinIdenticalVertices keeps vertices apart that differ only in their
+// normal, which in an STL file splits every edge).
+constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure;
+constexpr unsigned kPostFlags = aiProcess_Triangulate | aiProcess_SortByPType;
+
+[[noreturn]] void fail(const std::string& file, const std::string& problem);
+
+// A damaged PLY can leave faces without a vertex, or a mesh marked as holding polygons whose
+// faces are all triangles or less; assimp's Triangulate then aborts the process on an
+// assertion (D-MESH-11). A face without vertices is refused; the marks are set again from the
+// faces; only then is the scene post-processed.
+const aiScene* postProcess(Assimp::Importer& importer, const aiScene* read,
+                           const std::string& file) {
+  if (read == nullptr) return nullptr;
+  for (unsigned m = 0; m < read->mNumMeshes; ++m) {
+    aiMesh* mesh = read->mMeshes[m];  // the importer's own scene, which post-processing edits
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const unsigned n = mesh->mFaces[f].mNumIndices;
+      if (n == 0 || mesh->mFaces[f].mIndices == nullptr)
+        fail(file, "face " + std::to_string(f + 1) + " of mesh " + std::to_string(m + 1) +
+                       " has no vertices (a damaged file)");
+      types |= n == 1   ? aiPrimitiveType_POINT
+               : n == 2 ? aiPrimitiveType_LINE
+               : n == 3 ? aiPrimitiveType_TRIANGLE
+                        : aiPrimitiveType_POLYGON;
+    }
+    mesh->mPrimitiveTypes = types;
+  }
+  return importer.ApplyPostProcessing(kPostFlags);
+}
 
 [[noreturn]] void fail(const std::string& file, const std::string& problem) {
   throw InputError("mesh", "mesh '" + file + "': " + problem);
@@ -157,7 +185,7 @@ Mesh loadMesh(const std::string& path, LengthUnit unit) {
   checkPlyHeader(head, path);
   Assimp::Importer importer;
   try {
-    const aiScene* scene = importer.ReadFile(path, kImportFlags);
+    const aiScene* scene = postProcess(importer, importer.ReadFile(path, kReadFlags), path);
     return fromScene(scene, importer, path, p.stem().string(), unit);
   } catch (const InputError&) {
     throw;
@@ -178,8 +206,9 @@ Mesh loadMeshFromMemory(std::string_view bytes, std::string_view hint_extension,
   checkPlyHeader(bytes.substr(0, kPlyHeaderLimit), file);
   Assimp::Importer importer;
   try {
-    const aiScene* scene =
-        importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
+    const aiScene* scene = postProcess(
+        importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, hint.c_str()),
+        file);
     return fromScene(scene, importer, file, "memory", unit);
   } catch (const InputError&) {
     throw;
