@@ -26,6 +26,7 @@
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
+#include "exo/widgets/population_panel.hpp"
 #include "exo/widgets/wearer_panel.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
@@ -239,6 +240,28 @@ class TestTorqueLive : public QObject {
     QVERIFY2(after.contains("<b>de Leva</b>") && !after.contains("<b>Winter</b>"),
              qPrintable(after));
     QVERIFY(after.contains("10.30 N·m"));
+  }
+
+  // In the population view at 1366 x 768 the refusal under a grid step was one line short, cut
+  // at the top and the bottom: the message gets the height of its text at the field's width.
+  void aRefusalInTheNarrowPopulationFormShowsAllItsLines() {
+    studio::MainWindow w;
+    w.resize(1366, 768);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.selectView("fits"));
+    auto* step = w.populationPanel()->findChild<widgets::ParamEditor*>("height_step_m");
+    QVERIFY(step);
+    step->setFocus();
+    step->selectAll();
+    QTest::keyClicks(step, "0.3");
+    QTest::keyClick(step, Qt::Key_Return);
+    QLabel* message = step->messageLabel();
+    QTRY_VERIFY(message->isVisible());
+    QTRY_VERIFY2(message->height() >= message->heightForWidth(message->width()),
+                 qPrintable(QString("%1 px for %2 px of text")
+                                .arg(message->height())
+                                .arg(message->heightForWidth(message->width()))));
   }
 
   void theWindowFitsA1366By768ScreenOnEveryViewAndDevice() {

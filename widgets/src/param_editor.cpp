@@ -173,11 +173,23 @@ void ParamEditor::keepRefused(const QString& typed) {
   showRefusal(true);
 }
 
+void ParamEditor::fitMessageHeight() {
+  if (!message_ || message_->isHidden() || width() <= 0) return;
+  // The label sits in the field's column, as wide as the field.
+  message_->setMinimumHeight(message_->heightForWidth(width()));
+}
+
+void ParamEditor::resizeEvent(QResizeEvent* event) {
+  QDoubleSpinBox::resizeEvent(event);
+  fitMessageHeight();
+}
+
 void ParamEditor::showRefusal(bool refused) {
   if (!message_) return;
   if (!refused) {
     message_text_.clear();
     message_->clear();
+    message_->setMinimumHeight(0);
     message_->hide();
     lineEdit()->setPalette(QPalette());  // the theme's own again
     return;
@@ -194,6 +206,7 @@ void ParamEditor::showRefusal(bool refused) {
   message_text_ = text;
   message_->setText(text);
   message_->show();
+  fitMessageHeight();
   QPalette red = palette();
   red.setColor(QPalette::Text, toneColour(Tone::kError, red));
   lineEdit()->setPalette(red);

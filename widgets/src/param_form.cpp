@@ -42,6 +42,24 @@ ParamForm::ParamForm(std::vector<ParamMeta> metas, QWidget* parent, Sliders slid
   }
 }
 
+namespace {
+// The label column of a form's rows.
+QList<QWidget*> rowLabels(const QWidget& form) {
+  QList<QWidget*> out;
+  if (auto* fl = qobject_cast<QFormLayout*>(form.layout()))
+    for (int r = 0; r < fl->rowCount(); ++r)
+      if (QLayoutItem* item = fl->itemAt(r, QFormLayout::LabelRole); item && item->widget())
+        out.append(item->widget());
+  return out;
+}
+}  // namespace
+
+void ParamForm::alignLabelsWith(const ParamForm& other) {
+  int width = 0;
+  for (const QWidget* l : rowLabels(other)) width = std::max(width, l->sizeHint().width());
+  for (QWidget* l : rowLabels(*this)) l->setMinimumWidth(std::max(width, l->minimumWidth()));
+}
+
 QSlider* ParamForm::makeSlider(std::size_t i) {
   const ParamMeta& m = metas_[i];
   auto* s = new QSlider(Qt::Horizontal);

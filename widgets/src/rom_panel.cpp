@@ -25,6 +25,7 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   form_->setObjectName("rom_form");
   step_form_ = new ParamForm({rom::romMapStepParam()});
   step_form_->setObjectName("rom_step_form");
+  step_form_->alignLabelsWith(*form_);  // its field under the design's fields
   task_ = new LongTask;
   task_->setObjectName("rom_task");
   plot_ = new CurvePlot;

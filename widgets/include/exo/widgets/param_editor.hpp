@@ -55,8 +55,12 @@ class ParamEditor : public QDoubleSpinBox {
   void keyPressEvent(QKeyEvent* event) override;
   void focusOutEvent(QFocusEvent* event) override;
   void hideEvent(QHideEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The message's height for the field's width: a form in a narrow box gave it one line too
+  /// few, cut at the top and the bottom (seen in the population view at 1366 px).
+  void fitMessageHeight();
   /// Why `text` (prefix and suffix included) is not a value of this field; empty when it is.
   QString rejection(const QString& text) const;
   /// After the spin box interpreted `typed` (Enter, leaving, hiding): refused text is put

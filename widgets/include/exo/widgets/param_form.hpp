@@ -33,6 +33,9 @@ class ParamForm : public QWidget {
   ParamEditor* editor(const std::string& key) const;
   /// The slider of `key`, or nullptr (a form without sliders).
   QSlider* slider(const std::string& key) const;
+  /// Gives this form's labels at least the width of `other`'s widest, so that two forms stacked
+  /// in one box line their fields up.
+  void alignLabelsWith(const ParamForm& other);
 
  signals:
   /// Emitted once per real change of any value; `index` is the parameter that changed.
