@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "exo/common/asset_dir.hpp"
+#include "exo/common/units.hpp"
 #include "exo/config/build_config.hpp"
 #include "exo/config/motorised_levels.hpp"
 #include "exo/testing/scratch_dir.hpp"
@@ -21,6 +22,15 @@ const torque::Preset& motorisedPreset() {
   static const torque::Preset p = preset(kSemiActivePreset);
   return p;
 }
+BuiltConfig exportSemiActive(const AssistTarget& target, double mass_kg) {
+  const Wearer w = makeWearer({1.75, mass_kg});
+  ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, motorisedPreset());
+  in.semi.target = target;
+  RailSetting rail;
+  rail.task_rad = degToRad(110.0);
+  return buildDeviceConfig(in, w, rail, false, "0.1.0");
+}
+
 const torque::Preset& pulleyPreset() {
   static const torque::Preset p = preset("pulley_hit_pose");
   return p;

@@ -6,6 +6,7 @@
 
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
+#include "exo/config/device_export.hpp"
 #include "exo/torque/preset.hpp"
 
 namespace exo::config::fixture {
@@ -19,6 +20,9 @@ const torque::Preset& springCamPreset();  ///< spring_cam
 DeviceConfig sampleSemiActive(double task_deg = 120.0, double height_m = 1.75,
                               double mass_kg = 85.0);
 DeviceConfig samplePulley();
+/// The semi-active export of a 1.75 m male of `mass_kg` with level 1 following `target`, the
+/// model's PATA at 110 deg (the export path the studio and the CLI take).
+BuiltConfig exportSemiActive(const AssistTarget& target, double mass_kg = 70.0);
 DeviceConfig sampleSpringCam();
 
 /// A key pair made once per process.

@@ -28,19 +28,10 @@ std::vector<DevicePart> seedParts() {
           DevicePart("forearm cuff", 0.1, 0.1, ArmSegment::kForearm)};
 }
 
-BuiltConfig exportTarget(const AssistTarget& target) {
-  const Wearer w = makeWearer({1.75, 70.0});
-  ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
-  in.semi.target = target;
-  RailSetting rail;
-  rail.task_rad = degToRad(110.0);
-  return buildDeviceConfig(in, w, rail, false, "0.1.0");
-}
-
 TEST(TargetParts, LevelOneCarriesHalfTheLoadOfThePartsAt90Deg) {
   const Wearer w = makeWearer({1.75, 70.0});
-  const BuiltConfig arm = exportTarget({});
-  const BuiltConfig parts = exportTarget({false, 0.0, seedParts()});
+  const BuiltConfig arm = fixture::exportSemiActive({});
+  const BuiltConfig parts = fixture::exportSemiActive({false, 0.0, seedParts()});
   // By hand: at 90 deg with a straight arm an upper-arm part weighs g m d, a forearm part
   // g m (L_upper + d).
   const double upper = w.segments[0].length_m;
@@ -64,7 +55,7 @@ TEST(TargetParts, LevelOneCarriesHalfTheLoadOfThePartsAt90Deg) {
 }
 
 TEST(TargetParts, TheFileRoundTripsAndTheDeviceChecksThePartsItNames) {
-  const DeviceConfig parts = exportTarget({false, 0.0, seedParts()}).config;
+  const DeviceConfig parts = fixture::exportSemiActive({false, 0.0, seedParts()}).config;
   const std::string path = fixture::freshDir("target_parts") + "/device.json";
   const ReadResult r = exportAndVerify(path, parts, fixture::testKeys().secret_key);
   ASSERT_TRUE(r.ok()) << (r.messages.empty() ? "" : r.messages.front());
@@ -99,7 +90,7 @@ TEST(TargetParts, AMeshPartIsRecordedAtItsCentreOfMass) {
 }
 
 TEST(TargetParts, TheSchemaBoundsThePartsAndNamesTheField) {
-  const DeviceConfig parts = exportTarget({false, 0.0, seedParts()}).config;
+  const DeviceConfig parts = fixture::exportSemiActive({false, 0.0, seedParts()}).config;
   nlohmann::json body = toBody(parts);
   body["wearer"]["target_device_parts"][1]["segment"] = "hand";
   body["wearer"]["target_device_parts"][0]["mass_kg"] = 9.0;
@@ -120,7 +111,7 @@ TEST(TargetParts, TheProjectsPartsAreTheTargetsAndAnImportKeepsThem) {
   Project p;
   p.task.device_masses = seedParts();
   EXPECT_EQ(assistTargetOf(p).device_parts, seedParts());
-  const DeviceConfig parts = exportTarget({false, 0.0, seedParts()}).config;
+  const DeviceConfig parts = fixture::exportSemiActive({false, 0.0, seedParts()}).config;
   // Into the same project: its own parts (names and all) stay.
   EXPECT_EQ(projectFromDevice(parts, p).task.device_masses, seedParts());
   // Into an empty project: the file's parts as point masses, the same target.

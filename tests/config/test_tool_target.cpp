@@ -21,19 +21,10 @@
 namespace exo::config {
 namespace {
 
-BuiltConfig exportWith(const AssistTarget& target, double mass_kg = 70.0) {
-  const Wearer w = makeWearer({1.75, mass_kg});
-  ExportInputs in = exportInputsFromPreset(DeviceKind::SemiActive, fixture::motorisedPreset());
-  in.semi.target = target;
-  RailSetting rail;
-  rail.task_rad = degToRad(110.0);
-  return buildDeviceConfig(in, w, rail, false, "0.1.0");
-}
-
 TEST(ToolTarget, LevelOneIsHalfTheLoadWithTheTool) {
   const Wearer w = makeWearer({1.75, 70.0});
-  const BuiltConfig arm = exportWith({});
-  const BuiltConfig tool = exportWith({true, 1.0});
+  const BuiltConfig arm = fixture::exportSemiActive({});
+  const BuiltConfig tool = fixture::exportSemiActive({true, 1.0});
   // Level 1's peak is tau_low (the nut travel is solved for it; 1e-6 relative as the validator).
   EXPECT_NEAR(arm.config.levels[0].peak_torque_Nm, calcTargetTorque(w), 1e-6 * calcTargetTorque(w));
   const double with_tool = calcToolInclusiveTarget(w, 1.0);
@@ -50,7 +41,7 @@ TEST(ToolTarget, LevelOneIsHalfTheLoadWithTheTool) {
 }
 
 TEST(ToolTarget, TheFileRoundTripsAndTheDeviceChecksTheRuleItNames) {
-  const DeviceConfig tool = exportWith({true, 1.0}).config;
+  const DeviceConfig tool = fixture::exportSemiActive({true, 1.0}).config;
   const std::string path = fixture::freshDir("tool_target") + "/device.json";
   const ReadResult r = exportAndVerify(path, tool, fixture::testKeys().secret_key);
   ASSERT_TRUE(r.ok()) << (r.messages.empty() ? "" : r.messages.front());
@@ -69,10 +60,10 @@ TEST(ToolTarget, TheLoadFractionLimitIsAgainstTheLoadWithTheTool) {
   // 1.5 kg with a 1.75 m, 70 kg wearer: levels 2 and 3 (11.1 and 12.0 N m) are above the arm's
   // own load at 90 deg (10.3 N m) but below the load with the tool (20.3 N m), which is what
   // the target follows. (2 kg would need more spring travel than HIT-SASE has: refused.)
-  const DeviceConfig tool = exportWith({true, 1.5}).config;
+  const DeviceConfig tool = fixture::exportSemiActive({true, 1.5}).config;
   const double arm_load = tool.wearer.load_torque_90deg_Nm;
   EXPECT_GT(tool.levels[2].peak_torque_Nm, arm_load);
-  EXPECT_THROW(exportWith({true, 2.0}), InputError);
+  EXPECT_THROW(fixture::exportSemiActive({true, 2.0}), InputError);
   const auto reasons = validateConfig(tool);
   for (const std::string& s : reasons)
     EXPECT_EQ(s.find("max_load_fraction"), std::string::npos) << s;
