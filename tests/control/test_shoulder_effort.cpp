@@ -164,8 +164,9 @@ TEST(ShoulderEffort, ALoadCaseThatDoesNotFitTheWearerIsRejected) {
     runPreview(in);
     FAIL() << "a part beyond the upper arm was accepted";
   } catch (const InputError& e) {
-    // The field, the value and the wearer's own limit (his upper arm: 0.186 x 1.75 m).
+    // The part, the field, the value and the wearer's own limit (his upper arm: 0.186 x 1.75 m).
     const std::string what = e.what();
+    EXPECT_NE(what.find("part 'cuff'"), std::string::npos) << what;
     EXPECT_NE(what.find("device_distance_m"), std::string::npos) << what;
     EXPECT_NE(what.find("0.45"), std::string::npos) << what;
     EXPECT_NE(what.find("0.3255"), std::string::npos) << what;

@@ -48,7 +48,8 @@ void checkDevicePart(const Wearer& wearer, const DevicePart& d) {
   checkParam(p[kDeviceDistance], d.distance_m);
   const double len = segmentLength(wearer, d.segment);
   const std::string on = " on the " + segmentWords(d.segment) + " of this wearer";
-  requireInRange("Device part distance" + on, "device_distance_m", d.distance_m, 0.0, len, "m");
+  requireInRange("Offset of part '" + d.name + "'" + on, "device_distance_m", d.distance_m, 0.0,
+                 len, "m");
   if (!d.mesh) return;
   const PartMesh& m = *d.mesh;
   requirePositive("Volume of the mesh of part '" + d.name + "'", "volume_m3", m.volume_m3, "m^3");
