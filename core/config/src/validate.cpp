@@ -124,11 +124,10 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
     tau_low = torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0),
                                             target)[mp::kTauLow];
     load_ref = isArmOnlyTarget(target) ? load90 : 2.0 * tau_low;
-    if (target.with_tool || !target.device_parts.empty())
-      load_words =
-          std::string("the load of the wearer's arm") +
-          (target.with_tool ? (target.device_parts.empty() ? " and tool" : ", tool") : "") +
-          (target.device_parts.empty() ? "" : " and the device's parts");
+    const bool tool = target.with_tool, parts = !target.device_parts.empty();
+    if (tool && parts) load_words = "the load of the wearer's arm, tool and the device's parts";
+    if (tool && !parts) load_words = "the load of the wearer's arm and tool";
+    if (!tool && parts) load_words = "the load of the wearer's arm and the device's parts";
     if (std::fabs(load90 - c.wearer.load_torque_90deg_Nm) > 1e-6 * load90)
       out.push_back("wearer.load_torque_90deg_Nm = " + nm(c.wearer.load_torque_90deg_Nm) +
                     " does not match the wearer model (" + nm(load90) +
