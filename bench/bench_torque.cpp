@@ -50,7 +50,8 @@ void BM_TorquePopulation50x50(benchmark::State& state) {
   PopulationGrid g;
   g.height_count = 50;
   g.mass_count = 50;
-  for (auto _ : state) benchmark::DoNotOptimize(calcPopulation(*m, p, degToRad(110.0), g));
+  g.load.task_angle_rad = degToRad(110.0);
+  for (auto _ : state) benchmark::DoNotOptimize(calcPopulation(*m, p, g));
 }
 BENCHMARK(BM_TorquePopulation50x50)->Unit(benchmark::kMillisecond);
 }  // namespace

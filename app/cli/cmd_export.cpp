@@ -315,7 +315,8 @@ void registerExport(CLI::App& app) {
   cmd->add_option("--preset", flags.preset,
                   "Mechanism preset (name or .json path); default motorised_hit_sase, "
                   "pulley_hit_pose or spring_cam for the device");
-  addNumberOption(cmd, "--task-deg", flags.task_deg, flexionRange("Task angle"),
+  addNumberOption(cmd, "--task-deg", flags.task_deg,
+                  rangeOf(loadCaseParams()[load_case_param::kTaskAngle]),
                   "Semi-active: task angle (deg); sets beta so the PATA is there unless "
                   "--beta-deg is given too, then it is recorded as the task");
   static const torque::MotorisedMechanism motorised;

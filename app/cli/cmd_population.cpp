@@ -23,7 +23,7 @@ namespace {
 
 struct PopulationFlags {
   PresetFlags preset;
-  double task_deg = 110.0;
+  double task_deg = cleanDeg(loadCaseParams()[load_case_param::kTaskAngle].default_value);
   std::string band = "30,70";
   int heights = 11;
   int masses = 16;
@@ -39,15 +39,16 @@ struct PopulationFlags {
 
 // LO,HI in per cent, each edge within its metadata (populationParams), LO <= HI.
 std::pair<double, double> parseBand(const std::string& s) {
+  using namespace torque::population_param;
   const auto& pp = torque::populationParams();
   const auto comma = s.find(',');
   if (comma == std::string::npos)
     throw InputError("band", "Band (--band) = " + quoteExcerpt(s) +
                                  " is not accepted: expected LO,HI in per cent, each " +
-                                 rangeText(rangeOf(pp[1])) + ", e.g. 30,70");
-  const double lo = parseNumberIn("--band", s.substr(0, comma), rangeOf(pp[1]));
-  const double hi = parseNumberIn("--band", s.substr(comma + 1), rangeOf(pp[2]));
-  requireInRange("Band upper edge", "band_hi_percent", hi, lo, rangeOf(pp[2]).hi, "%");
+                                 rangeText(rangeOf(pp[kBandLo])) + ", e.g. 30,70");
+  const double lo = parseNumberIn("--band", s.substr(0, comma), rangeOf(pp[kBandLo]));
+  const double hi = parseNumberIn("--band", s.substr(comma + 1), rangeOf(pp[kBandHi]));
+  requireInRange("Band upper edge", "band_hi_percent", hi, lo, rangeOf(pp[kBandHi]).hi, "%");
   return {lo / 100.0, hi / 100.0};
 }
 
@@ -90,8 +91,8 @@ void runPopulation(const PopulationFlags& f) {
   grid.table = parseSegmentTableId(f.table);
   grid.load.elbow_flexion_rad = degToRad(f.elbow_deg);
   grid.load.tool_mass_kg = f.tool_kg;
-  const torque::PopulationResult r =
-      torque::calcPopulation(*c.mech, c.params, degToRad(f.task_deg), grid, lo, hi);
+  grid.load.task_angle_rad = degToRad(f.task_deg);
+  const torque::PopulationResult r = torque::calcPopulation(*c.mech, c.params, grid, lo, hi);
 
   writeCsvIfAsked(f.out, torque::makePopulationTable(r));
   if (startPlot(f.plot)) {  // the "Who it fits" view's map, the fitted wearer circled
@@ -168,8 +169,8 @@ void registerPopulation(CLI::App& app) {
       "Assist fraction at the task angle over a grid of wearers (stature 1.50-2.00 m "
       "x mass 45-120 kg, both sexes) and who falls inside a band of their load");
   addPresetFlags(cmd, flags.preset);
-  const auto& pp = torque::populationParams();
-  addNumberOption(cmd, "--task-deg", flags.task_deg, rangeOf(pp[0]),
+  addNumberOption(cmd, "--task-deg", flags.task_deg,
+                  rangeOf(loadCaseParams()[load_case_param::kTaskAngle]),
                   "Task shoulder flexion angle (deg)");
   cmd->add_option("--band", flags.band, "Band of the wearer's load, LO,HI in per cent")
       ->capture_default_str();

@@ -21,7 +21,7 @@ namespace exo::cli {
 namespace {
 struct ReportFlags {
   WearerFlags wearer;
-  double task_deg = 110.0;
+  double task_deg = cleanDeg(loadCaseParams()[load_case_param::kTaskAngle].default_value);
   double tool_kg = 0.0;
   std::string preset = "motorised_hit_sase";
   std::string name;

@@ -77,7 +77,8 @@ void runSolveBeta(const SolveBetaFlags& f) {
 void registerSolveBeta(CLI::App& app) {
   static SolveBetaFlags flags;
   auto* cmd = app.add_subcommand("solve-beta", "Pulley angle beta for a target PATA (task angle)");
-  addNumberOption(cmd, "--task-deg", flags.task_deg, flexionRange("Task angle"),
+  addNumberOption(cmd, "--task-deg", flags.task_deg,
+                  rangeOf(loadCaseParams()[load_case_param::kTaskAngle]),
                   "Task angle = target PATA (deg)")
       ->required();
   cmd->add_option("--preset", flags.preset,

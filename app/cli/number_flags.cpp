@@ -32,8 +32,7 @@ std::string helpWithRange(const std::string& help, const NumberRange& range) {
 }  // namespace
 
 NumberRange rangeOf(const ParamMeta& meta) {
-  return {meta.label, meta.unit.toDisplay(meta.min_value), meta.unit.toDisplay(meta.max_value),
-          meta.unit.symbol, ""};
+  return {meta.label, displayMin(meta), displayMax(meta), meta.unit.symbol, ""};
 }
 
 NumberRange siRangeOf(const ParamMeta& meta) {

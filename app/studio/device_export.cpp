@@ -21,6 +21,7 @@
 #include "exo/config/validate.hpp"
 #include "exo/control/controller_settings.hpp"
 #include "exo/torque/motorised.hpp"
+#include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
@@ -130,6 +131,10 @@ DeviceExporter::DeviceExporter(QWidget* window, StudioDocument* doc, QStatusBar*
     : QObject(window), window_(window), doc_(doc), status_(status) {}
 
 void DeviceExporter::exportInteractively() {
+  if (const QStringList refused = widgets::refusedFields(window_); !refused.isEmpty()) {
+    exportTo(QString());  // says why, writes nothing
+    return;
+  }
   QString path = QFileDialog::getSaveFileName(window_, tr("Export device configuration"), QString(),
                                               tr("Device configuration (*.exodev.json *.json)"));
   if (path.isEmpty()) return;
@@ -138,19 +143,28 @@ void DeviceExporter::exportInteractively() {
 }
 
 DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& key_dir) {
-  const DeviceExportResult r =
-      exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  // A field showing text it does not take: the project is not what the screen says (issue 21).
+  DeviceExportResult r;
+  r.path = path;
+  r.reasons = widgets::refusedFields(window_);
+  r.fields_refused = !r.reasons.isEmpty();
+  if (!r.fields_refused)
+    r = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
   status_->showMessage(r.written
                            ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
                            : tr("Device configuration refused: %n reason(s)", "",
                                 static_cast<int>(r.reasons.size())));
   if (dialog_) dialog_->deleteLater();
-  dialog_ = new QMessageBox(
-      r.written ? QMessageBox::Information : QMessageBox::Warning,
-      r.written ? tr("Device configuration written") : tr("Unsafe device configuration refused"),
-      r.written ? tr("The device configuration was written and verified.")
-                : tr("The configuration was refused; nothing was written."),
-      QMessageBox::Ok, window_);
+  dialog_ = new QMessageBox(r.written ? QMessageBox::Information : QMessageBox::Warning,
+                            r.written          ? tr("Device configuration written")
+                            : r.fields_refused ? tr("A field is not taken")
+                                               : tr("Unsafe device configuration refused"),
+                            r.written ? tr("The device configuration was written and verified.")
+                            : r.fields_refused
+                                ? tr("A field shows a value the project does not have; nothing was "
+                                     "written.")
+                                : tr("The configuration was refused; nothing was written."),
+                            QMessageBox::Ok, window_);
   dialog_->setObjectName("device_export_dialog");
   dialog_->setInformativeText(r.message());
   dialog_->setWindowModality(Qt::NonModal);

@@ -35,6 +35,8 @@ struct DeviceExportResult {
   QString public_key_path;   ///< the file to install on the device
   bool key_created = false;  ///< this export created the studio's key pair
   QStringList reasons;  ///< why nothing was written: every validation reason, or the input error
+  /// Nothing was built: a field of the window shows text it does not take (reasons name them).
+  bool fields_refused = false;
   /// When the export replaced a file: where its bytes were kept (path + ".previous"), and what
   /// changed by meaning (config::diffConfigs from the old file to the new one; empty when the
   /// old file was no readable configuration, see replaced_unreadable).

@@ -7,6 +7,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/widgets/fitting_report.hpp"
+#include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
 
 namespace exo::studio {
@@ -42,6 +43,7 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
   });
   connect(panel_, &widgets::FitPanel::edited, this, &FitPage::apply);
   connect(panel_, &widgets::FitPanel::exportRequested, this, [this] {
+    if (refusesFields(tr("Nothing was exported"))) return;
     const QString path = QFileDialog::getSaveFileName(window_, tr("Export device file"), QString(),
                                                       tr("Device files (*.json)"));
     if (!path.isEmpty()) exportTo(path);
@@ -50,7 +52,17 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
   showProject();
 }
 
+bool FitPage::refusesFields(const QString& what) {
+  const QStringList refused = widgets::refusedFields(window_);
+  if (refused.isEmpty()) return false;
+  panel_->showOutcome(tr("%1: a field shows a value that is not taken.").arg(what) + "<br>" +
+                          refused.join(" ").toHtmlEscaped(),
+                      false);
+  return true;
+}
+
 void FitPage::printInteractively() {
+  if (refusesFields(tr("Nothing was printed"))) return;
   QString path = QFileDialog::getSaveFileName(window_, tr("Print fitting report"), QString(),
                                               tr("PDF (*.pdf)"));
   if (path.isEmpty()) return;
@@ -102,6 +114,14 @@ void FitPage::apply(const QString& undo_label) {
 }
 
 DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir) {
+  if (const QStringList refused = widgets::refusedFields(window_); !refused.isEmpty()) {
+    DeviceExportResult r;  // nothing written: the page says why
+    r.path = path;
+    r.reasons = refused;
+    r.fields_refused = true;
+    refusesFields(tr("Nothing was exported"));
+    return r;
+  }
   last_export_ = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
   exported_ = doc_->project();
   // The export's own paragraph (every refusal reason on its own line), as rich text.
@@ -112,6 +132,7 @@ DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir
 }
 
 bool FitPage::printTo(const QString& path, widgets::PageSize page) {
+  if (refusesFields(tr("Nothing was printed"))) return false;
   const auto& fits = panel_->fits();
   if (fits.size() != 1) {
     panel_->showOutcome(tr("Choose one device to print its report."), false);

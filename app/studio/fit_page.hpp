@@ -41,6 +41,9 @@ class FitPage : public QObject {
 
  private:
   void apply(const QString& undo_label);
+  /// True (and the page says `what` and why) while a field of the window shows text it does
+  /// not take: print and export never use a value other than the one on screen (issue 21).
+  bool refusesFields(const QString& what);
 
   QWidget* window_;
   StudioDocument* doc_;

@@ -25,6 +25,7 @@
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/fit_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
+#include "exo/widgets/population_panel.hpp"
 #include "fit_page.hpp"
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
@@ -267,6 +268,118 @@ class TestFitPage : public QObject {
     w.selectView("fit");
     QVERIFY(std::abs(page(w)->heightEditor()->valueSi() - 1.90) < 1e-9);
     QCOMPARE(page(w)->fits().front().load.wearer.spec.height_m, 1.90);
+  }
+
+  // Issue 21: a unit switch converts what is on screen and changes nothing else; choosing a
+  // device, the report and the device file then take the wearer typed, not an older one.
+  void aUnitSwitchConvertsWhatIsOnScreenAndChangesNothingElse() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->unitsBox(), "metric");
+    choose(p->deviceBox(), "motorised_hit_sase");
+    config::Project older = w.document()->project();
+    older.wearer.height_m = 1.90;  // a wearer the page showed once
+    w.document()->edit(older, "Change Stature");
+    type(p->heightEditor(), "168");
+    type(p->taskEditor(), "95");
+    const config::Project typed = w.document()->project();
+    QCOMPARE(typed.wearer.height_m, 1.68);
+    QVERIFY(std::abs(typed.task.task_angle_rad - degToRad(95.0)) < 1e-12);
+    const int steps = w.document()->undoStack()->count();
+    choose(p->unitsBox(), "imperial");
+    QCOMPARE(p->heightEditor()->value(), 66.1);  // 1.68 m is 66.14 in
+    QVERIFY(std::abs(p->heightEditor()->valueSi() - 1.68) < 1e-12);
+    QVERIFY(std::abs(p->taskEditor()->valueSi() - degToRad(95.0)) < 1e-12);
+    QVERIFY(w.document()->project() == typed);
+    QCOMPARE(w.document()->undoStack()->count(), steps);
+    QCOMPARE(p->fits().front().load.wearer.spec.height_m, 1.68);
+    choose(p->deviceBox(), "pulley_hit_pose");  // one step, with the page's wearer and task
+    QCOMPARE(w.document()->project().wearer.height_m, 1.68);
+    QVERIFY(std::abs(w.document()->project().task.task_angle_rad - degToRad(95.0)) < 1e-12);
+    choose(p->deviceBox(), "motorised_hit_sase");
+    QTemporaryDir dir;
+    const QString device = dir.filePath("device.json");
+    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
+    QVERIFY2(r.written, qPrintable(r.reasons.join("; ")));
+    std::ifstream in(device.toStdString());
+    const nlohmann::json file = nlohmann::json::parse(in);
+    QCOMPARE(file["body"]["wearer"]["height_m"].get<double>(), 1.68);
+    // The file keeps 9 significant digits (D-CONFIG-3).
+    QVERIFY2(std::abs(file["body"]["pata"]["task_angle_rad"].get<double>() - degToRad(95.0)) < 1e-8,
+             file["body"]["pata"].dump().c_str());
+    const QString pdf = dir.filePath("report.pdf");
+    QVERIFY(w.fitPage()->printTo(pdf));
+    if (QFile::exists("/usr/bin/pdftotext")) {
+      QString text = QString::fromStdString(
+          testing::runProgram("/usr/bin/pdftotext", {pdf.toStdString(), "-"}).out);
+      text.remove(QRegularExpression("\\s"));
+      QVERIFY2(text.contains("5ft6.1in"), qPrintable(text));   // 1.68 m
+      QVERIFY2(!text.contains("6ft2.8in"), qPrintable(text));  // 1.90 m
+    }
+    choose(p->unitsBox(), "metric");
+  }
+
+  // Issue 21: while a field shows a value it does not take, print and export say so and use
+  // nothing (the project still has the value before it).
+  void aRefusedFieldStopsPrintAndExport() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->unitsBox(), "metric");
+    choose(p->deviceBox(), "motorised_hit_sase");
+    type(p->heightEditor(), "1.62");  // cm: refused, the project keeps 175 cm
+    QVERIFY(!p->heightEditor()->message().isEmpty());
+    QCOMPARE(w.document()->project().wearer.height_m, 1.75);
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    QVERIFY(!w.fitPage()->printTo(pdf));
+    QVERIFY(!QFile::exists(pdf));
+    QVERIFY2(p->outcome().contains("Nothing was printed"), qPrintable(p->outcome()));
+    QVERIFY2(p->outcome().contains("1.62"), qPrintable(p->outcome()));
+    QVERIFY2(p->outcome().contains("Stature"), qPrintable(p->outcome()));
+    const QString device = dir.filePath("device.json");
+    studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
+    QVERIFY(!r.written);
+    QVERIFY(r.fields_refused);
+    QVERIFY(!QFile::exists(device));
+    QVERIFY2(p->outcome().contains("Nothing was exported"), qPrintable(p->outcome()));
+    // File > Export device configuration (Ctrl+E) says the same and writes nothing.
+    r = w.deviceExporter()->exportTo(device, dir.filePath("keys"));
+    QVERIFY(!r.written);
+    QVERIFY2(r.message().contains("1.62"), qPrintable(r.message()));
+    QVERIFY(!QFile::exists(device));
+    // Typed but not yet entered, then Ctrl+P: what is typed is what is printed.
+    p->heightEditor()->setFocus();
+    p->heightEditor()->selectAll();
+    QTest::keyClicks(p->heightEditor(), "168");
+    QVERIFY2(w.fitPage()->printTo(pdf), qPrintable(p->outcome()));
+    QCOMPARE(w.document()->project().wearer.height_m, 1.68);
+  }
+
+  // Issue 21: "Who it fits" reads the project's task angle: the project's wearer reads the same
+  // share of their load there as on the fitting page.
+  void whoItFitsReadsTheProjectsTask() {
+    studio::MainWindow w;
+    widgets::FitPanel* p = page(w);
+    choose(p->deviceBox(), "pulley_hit_pose");
+    type(p->taskEditor(), "100");
+    w.selectView("population");
+    const torque::PopulationResult* r = w.populationPanel()->result();
+    QVERIFY(r);
+    QVERIFY(std::abs(r->task_rad - degToRad(100.0)) < 1e-12);
+    const fitting::DeviceFit& f = p->fits().front();
+    QVERIFY(f.assist_fraction);
+    const WearerSpec& me = w.document()->project().wearer;
+    bool found = false;
+    for (const torque::PopulationCell& c : r->cells)
+      if (c.sex == me.sex && std::abs(c.height_m - me.height_m) < 1e-9 &&
+          std::abs(c.mass_kg - me.mass_kg) < 1e-9) {
+        QVERIFY2(std::abs(c.fraction - *f.assist_fraction) < 1e-9,
+                 qPrintable(QString("%1 vs %2").arg(c.fraction).arg(*f.assist_fraction)));
+        found = true;
+      }
+    QVERIFY(found);
+    QVERIFY2(w.populationPanel()->summary()->text().contains("100°"),
+             qPrintable(w.populationPanel()->summary()->text()));
   }
 
   void takesTheTaskAngleFromTheMeasureView() {

@@ -58,6 +58,44 @@ class TestMechanismInWindow : public QObject {
     QVERIFY(view->drawing().find("cam"));
   }
 
+  // Issue 21: every stated bound of every parameter of every preset, typed into its field as
+  // the metadata states it, is taken by the project (beta = +-30 deg and alpha = 60 deg were
+  // refused by the core's check after the field took them, D-ONE-9).
+  void everyStatedBoundIsTakenByTheProject() {
+    studio::MainWindow w;
+    w.selectView("torque");
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* box = w.mechanismPanel()->findChild<QComboBox*>("preset");
+    int bounds = 0;
+    for (int i = 0; i < box->count(); ++i) {
+      box->setCurrentIndex(i);
+      const QString preset = box->itemData(i).toString();
+      for (const ParamMeta& m : w.mechanismPanel()->mechanism().params()) {
+        widgets::ParamEditor* e = w.mechanismPanel()->form()->editor(m.key);
+        if (!e || !e->isEnabled() || e->isReadOnly()) continue;  // the wearer sets tau_low
+        const int before = w.document()->undoStack()->index();
+        for (const double shown : {displayMin(m), displayMax(m)}) {
+          const QString text = QString::number(shown, 'f', m.decimals);
+          e->setFocus();
+          e->selectAll();
+          QTest::keyClicks(e, text);
+          QTest::keyClick(e, Qt::Key_Return);
+          QVERIFY2(e->message().isEmpty(), qPrintable(preset + " " + text + ": " + e->message()));
+          const auto& stored = w.document()->project().mechanism->params;
+          QVERIFY2(
+              stored.count(m.key) && std::abs(m.unit.toDisplay(stored.at(m.key)) - shown) < 1e-9,
+              qPrintable(preset + " " + QString::fromStdString(m.key) + " " + text));
+          const QString why = QString::fromStdString(w.document()->mechanismResult().error);
+          QVERIFY2(!why.contains("not accepted"), qPrintable(preset + " " + text + ": " + why));
+          ++bounds;
+        }
+        w.document()->undoStack()->setIndex(before);  // the preset's own values again
+      }
+    }
+    QVERIFY(bounds >= 40);
+  }
+
   void theDrawingFollowsTheCursorAngleAndTheScrubberMovesTheReadout() {
     studio::MainWindow w;
     w.selectView("torque");

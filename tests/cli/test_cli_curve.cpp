@@ -6,7 +6,12 @@
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "exo/common/asset_dir.hpp"
 #include "exo/common/atomic_file.hpp"
+#include "exo/common/format.hpp"
+#include "exo/common/param.hpp"
+#include "exo/torque/mechanism.hpp"
+#include "exo/torque/preset.hpp"
 
 TEST(CliCurve, JsonHasCurveMetricsAndSensitivitiesWithUnitsInKeys) {
   const CliResult r = runCli({"curve", "--preset", "spring_cam", "--json"});
@@ -102,4 +107,28 @@ TEST(CliCurve, HelpNamesTheDisplayUnitRule) {
   const CliResult h = runCli({"curve", "--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("display unit"), std::string::npos) << h.out;
+}
+
+// Issue 21: every stated bound of every parameter of every shipped preset is accepted by
+// --set, typed as the metadata states it (beta = -30 and 30 deg, alpha = 60 deg were refused:
+// their display -> SI -> display round trip is a rounding off the bound, D-ONE-9). A bound may
+// make a set the mechanism cannot build; it is never refused as out of its range.
+TEST(CliCurve, EveryStatedBoundOfEveryPresetParameterIsAccepted) {
+  const auto dirs = exo::assetSearchPath(EXOSTUDIO_ASSET_DIR);
+  int bounds = 0;
+  for (const std::string& name : exo::torque::listPresetNames(dirs)) {
+    const exo::torque::Preset preset = exo::torque::findPreset(name, dirs);
+    for (const exo::ParamMeta& m : exo::torque::makeMechanism(preset.mechanism)->params())
+      for (const double shown : {exo::displayMin(m), exo::displayMax(m)}) {
+        const std::string set = m.key + "=" + exo::formatNumber(shown, 12);
+        const CliResult r = runCli({"curve", "--preset", name, "--set", set});
+        EXPECT_EQ(r.err.find("is not accepted"), std::string::npos)
+            << name << " " << set << ": " << r.err;
+        EXPECT_TRUE(r.exit_code == 0 ||
+                    r.err.find("outside the mechanism's geometry") != std::string::npos)
+            << name << " " << set << ": " << r.err;
+        ++bounds;
+      }
+  }
+  EXPECT_GE(bounds, 60);  // the three seed presets alone state 60 bounds
 }

@@ -19,13 +19,14 @@ TEST(Population, FractionIsAssistOverLoadForEveryCell) {
   PopulationGrid g;
   g.height_count = 6;
   g.mass_count = 4;
-  const PopulationResult r = calcPopulation(*m, p, task, g, 0.3, 0.7);
+  g.load.task_angle_rad = task;
+  const PopulationResult r = calcPopulation(*m, p, g, 0.3, 0.7);
   ASSERT_EQ(r.cells.size(), 2u * 6u * 4u);
   EXPECT_DOUBLE_EQ(r.assist_Nm, m->calcCurve(p, {task}).torque_Nm[0]);
   std::size_t inside = 0;
   for (const auto& c : r.cells) {
     const Wearer w = makeWearer({c.height_m, c.mass_kg, c.sex, SegmentTableId::Winter2009});
-    const double load = calcLoadTorque(w, LoadCase{}, task);
+    const double load = calcLoadTorque(w, g.load, task);
     EXPECT_DOUBLE_EQ(c.load_Nm, load);
     EXPECT_DOUBLE_EQ(c.fraction, r.assist_Nm / load);
     EXPECT_EQ(c.inside, c.fraction >= 0.3 && c.fraction <= 0.7);
@@ -41,10 +42,12 @@ TEST(Population, FractionIsAssistOverLoadForEveryCell) {
 TEST(Population, BadInputsAreInputErrors) {
   const auto m = makeMechanism("spring_cam");
   PopulationGrid g;
-  EXPECT_THROW(calcPopulation(*m, m->defaults(), degToRad(200.0), g), InputError);
-  EXPECT_THROW(calcPopulation(*m, m->defaults(), 1.0, g, 0.7, 0.3), InputError);
+  g.load.task_angle_rad = degToRad(200.0);
+  EXPECT_THROW(calcPopulation(*m, m->defaults(), g), InputError);
+  g.load.task_angle_rad = degToRad(110.0);
+  EXPECT_THROW(calcPopulation(*m, m->defaults(), g, 0.7, 0.3), InputError);
   g.height_min_m = 1.0;  // below the wearer model's 1.20 m
-  EXPECT_THROW(calcPopulation(*m, m->defaults(), 1.0, g), InputError);
+  EXPECT_THROW(calcPopulation(*m, m->defaults(), g), InputError);
 }
 
 TEST(Population, MetadataRangesAreWhatTheCalculationAccepts) {
@@ -53,19 +56,28 @@ TEST(Population, MetadataRangesAreWhatTheCalculationAccepts) {
   PopulationGrid g;
   g.height_count = g.mass_count = 1;
   const auto& metas = populationParams();
-  ASSERT_EQ(metas.size(), 3u);
-  const ParamMeta& task = *findParam(metas, "task_rad");
+  ASSERT_EQ(metas.size(), 2u);
+  EXPECT_EQ(findParam(metas, "task_rad"), nullptr);  // the task is the project's (D-ONE-10)
+  const ParamMeta& task = loadCaseParams()[load_case_param::kTaskAngle];
   const ParamMeta& lo = *findParam(metas, "band_lo");
   const ParamMeta& hi = *findParam(metas, "band_hi");
+  const auto at = [&](double task_rad) {
+    PopulationGrid t = g;
+    t.load.task_angle_rad = task_rad;
+    return t;
+  };
   // 1e-9 inside or outside an edge: far below an editor's step, far above rounding of deg/rad.
-  EXPECT_NO_THROW(calcPopulation(*m, p, task.min_value + 1e-12, g));
-  EXPECT_NO_THROW(calcPopulation(*m, p, task.max_value - 1e-12, g));
-  EXPECT_THROW(calcPopulation(*m, p, task.min_value - 1e-9, g), InputError);
-  EXPECT_THROW(calcPopulation(*m, p, task.max_value + 1e-9, g), InputError);
-  EXPECT_NO_THROW(calcPopulation(*m, p, task.default_value, g, lo.min_value, hi.max_value));
-  EXPECT_THROW(calcPopulation(*m, p, task.default_value, g, lo.min_value - 1e-9, 0.5), InputError);
-  EXPECT_THROW(calcPopulation(*m, p, task.default_value, g, 0.5, hi.max_value + 1e-9), InputError);
-  EXPECT_NO_THROW(calcPopulation(*m, p, task.default_value, g, lo.default_value, hi.default_value));
+  EXPECT_NO_THROW(calcPopulation(*m, p, at(task.min_value + 1e-12)));
+  EXPECT_NO_THROW(calcPopulation(*m, p, at(task.max_value - 1e-12)));
+  EXPECT_THROW(calcPopulation(*m, p, at(task.min_value - 1e-9)), InputError);
+  EXPECT_THROW(calcPopulation(*m, p, at(task.max_value + 1e-9)), InputError);
+  // The stated ends themselves, as a person types them (deg -> rad).
+  EXPECT_NO_THROW(calcPopulation(*m, p, at(task.unit.fromDisplay(displayMin(task)))));
+  EXPECT_NO_THROW(calcPopulation(*m, p, at(task.unit.fromDisplay(displayMax(task)))));
+  EXPECT_NO_THROW(calcPopulation(*m, p, g, lo.min_value, hi.max_value));
+  EXPECT_THROW(calcPopulation(*m, p, g, lo.min_value - 1e-9, 0.5), InputError);
+  EXPECT_THROW(calcPopulation(*m, p, g, 0.5, hi.max_value + 1e-9), InputError);
+  EXPECT_NO_THROW(calcPopulation(*m, p, g, lo.default_value, hi.default_value));
   EXPECT_DOUBLE_EQ(lo.default_value, 0.3);  // the CLI's default band, 30-70 %
   EXPECT_DOUBLE_EQ(hi.default_value, 0.7);
 }
@@ -100,7 +112,7 @@ TEST(PopulationGridSteps, FineAndUnevenStepsStayInsideTheSpan) {
   const PopulationGrid edges = makePopulationGrid(0.5, 75.0);
   EXPECT_EQ(edges.height_count, 2);
   const auto m = makeMechanism("spring_cam");
-  const PopulationResult r = calcPopulation(*m, m->defaults(), degToRad(110.0), uneven);
+  const PopulationResult r = calcPopulation(*m, m->defaults(), uneven);
   ASSERT_EQ(r.cells.size(), 2u * 8u * 2u);
   EXPECT_NEAR(r.cells[2].height_m, 1.57, 1e-12);  // the second stature row
   EXPECT_DOUBLE_EQ(r.cells[1].mass_kg, 85.0);
@@ -129,17 +141,16 @@ TEST(PopulationProgress, ReportsEveryRowAndStopsWhenCancelled) {
   std::atomic<double> fraction{0.0};
   std::atomic<bool> cancel{false};
   const PopulationResult r =
-      calcPopulation(*m, m->defaults(), degToRad(110.0), g, 0.3, 0.7, Progress(&fraction, &cancel));
+      calcPopulation(*m, m->defaults(), g, 0.3, 0.7, Progress(&fraction, &cancel));
   EXPECT_EQ(r.cells.size(), 2u * 51u * 76u);
   EXPECT_DOUBLE_EQ(fraction.load(), 1.0);
   // The same result as without a Progress: reporting changes nothing.
-  const PopulationResult plain = calcPopulation(*m, m->defaults(), degToRad(110.0), g);
+  const PopulationResult plain = calcPopulation(*m, m->defaults(), g);
   EXPECT_EQ(plain.inside_count, r.inside_count);
   EXPECT_DOUBLE_EQ(plain.cells.back().fraction, r.cells.back().fraction);
   cancel = true;
   fraction = 0.0;
-  EXPECT_THROW(
-      calcPopulation(*m, m->defaults(), degToRad(110.0), g, 0.3, 0.7, Progress(&fraction, &cancel)),
-      Cancelled);
+  EXPECT_THROW(calcPopulation(*m, m->defaults(), g, 0.3, 0.7, Progress(&fraction, &cancel)),
+               Cancelled);
   EXPECT_DOUBLE_EQ(fraction.load(), 1.0 / (2.0 * 51.0));  // stopped after the first row
 }

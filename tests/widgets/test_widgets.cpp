@@ -199,9 +199,9 @@ class TestWidgets : public QObject {
     panel.setDevice("pulley_hit_pose", "pulley", values);
     const torque::PopulationResult* r = panel.result();
     QVERIFY(r);
-    // The same numbers as the core for the same inputs (task 110 deg, band 30-70 %).
+    // The same numbers as the core for the same inputs (the load case's task, band 30-70 %).
     const torque::PopulationResult expected =
-        torque::calcPopulation(*mech, values, degToRad(110.0), torque::PopulationGrid{}, 0.3, 0.7);
+        torque::calcPopulation(*mech, values, torque::PopulationGrid{}, 0.3, 0.7);
     QCOMPARE(r->cells.size(), expected.cells.size());
     QCOMPARE(r->inside_count, expected.inside_count);
     QVERIFY2(panel.summary()->text().contains(
@@ -261,8 +261,8 @@ class TestWidgets : public QObject {
     QVERIFY(panel.task()->wait(60000));
     const torque::PopulationResult* r = panel.result();
     QVERIFY(r);
-    const torque::PopulationResult expected = torque::calcPopulation(
-        *mech, values, degToRad(110.0), torque::makePopulationGrid(0.005, 0.5));
+    const torque::PopulationResult expected =
+        torque::calcPopulation(*mech, values, torque::makePopulationGrid(0.005, 0.5));
     QCOMPARE(r->cells.size(), std::size_t(2 * 101 * 151));
     QCOMPARE(r->inside_count, expected.inside_count);
     const QImage shot = panel.map()->grab().toImage();

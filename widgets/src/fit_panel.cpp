@@ -207,6 +207,9 @@ void FitPanel::buildInputs() {
 
 void FitPanel::setUnits(fitting::UnitSystem units) {
   if (units == units_) return;
+  // The fields are made again in the new units with the values they hold now (not those of
+  // the last setRequest): a unit switch converts what is on screen and changes nothing else.
+  request_ = request();
   units_ = units;
   const QSignalBlocker block(units_box_);
   units_box_->setCurrentIndex(units == fitting::UnitSystem::Metric ? 0 : 1);
@@ -248,8 +251,12 @@ QString FitPanel::wearerLabel() const {
 }
 
 void FitPanel::setRequest(const fitting::FitRequest& request, const QString& choice) {
-  // The document's echo of the page's own edit: the fits shown are already these (D-FIT-9).
-  if (!fits_.empty() && choice == this->choice() && sameRequest(request, this->request())) return;
+  // The document's echo of the page's own edit: the fits shown are already these (D-FIT-9);
+  // the request is still the page's own from now on (a later unit switch rebuilds from it).
+  if (!fits_.empty() && choice == this->choice() && sameRequest(request, this->request())) {
+    request_ = request;
+    return;
+  }
   setting_ = true;
   request_ = request;
   const int i = device_->findData(choice);

@@ -162,6 +162,21 @@ void ParamEditor::hideEvent(QHideEvent* event) {
   keepRefused(typed);
 }
 
+QString ParamEditor::commitTyped() {
+  const QString typed = lineEdit()->text();
+  if (rejection(typed).isEmpty()) interpretText();  // emits valueSiChanged when it changed
+  keepRefused(typed);
+  return message();
+}
+
+QStringList refusedFields(QWidget* root) {
+  QStringList out;
+  if (!root) return out;
+  for (ParamEditor* e : root->findChildren<ParamEditor*>())
+    if (const QString why = e->commitTyped(); !why.isEmpty()) out << why;
+  return out;
+}
+
 void ParamEditor::keepRefused(const QString& typed) {
   // The spin box has put its value's text back; refused text is shown again as typed, and
   // the project keeps the value (D-BAD-UI-1).

@@ -326,6 +326,7 @@ void PopulationPanel::recompute() {
     summary_->setText(tr("<p>No torque generator is chosen.</p>"));
     return;
   }
+  using namespace torque::population_param;
   const std::vector<double> v = form_->values();  // populationParams() order
   const std::vector<double> steps = grid_form_->values();
   try {
@@ -342,7 +343,7 @@ void PopulationPanel::recompute() {
   if (cells <= kPopulationInlineCells) {
     task_->cancel();  // a large grid still running is stale now
     try {
-      present(torque::calcPopulation(*mechanism_, values_, v[0], grid_, v[1], v[2]));
+      present(torque::calcPopulation(*mechanism_, values_, grid_, v[kBandLo], v[kBandHi]));
     } catch (const InputError& e) {
       showError(QString::fromStdString(e.what()));
     }
@@ -357,8 +358,8 @@ void PopulationPanel::recompute() {
   task_->start(
       tr("%L1 wearers").arg(cells),
       [out, id, values, grid, v](const Progress& progress) {
-        *out = torque::calcPopulation(*torque::makeMechanism(id), values, v[0], grid, v[1], v[2],
-                                      progress);
+        *out = torque::calcPopulation(*torque::makeMechanism(id), values, grid, v[kBandLo],
+                                      v[kBandHi], progress);
       },
       [this, out, cells, generation = generation_](std::exception_ptr error) {
         if (generation != generation_) return;  // newer inputs were shown meanwhile

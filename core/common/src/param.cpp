@@ -3,6 +3,8 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 
+#include <cmath>
+
 namespace exo {
 
 namespace units {
@@ -44,10 +46,32 @@ DisplayUnit pound() {
 }
 }  // namespace units
 
+namespace {
+// A display number without the rounding of its SI round trip: 12 significant digits.
+double stated(double display) {
+  if (!std::isfinite(display) || display == 0.0) return display;
+  const double scale = std::pow(10.0, 11 - std::floor(std::log10(std::abs(display))));
+  return std::round(display * scale) / scale;
+}
+}  // namespace
+
+double displayMin(const ParamMeta& meta) {
+  return stated(meta.unit.toDisplay(meta.min_value));
+}
+double displayMax(const ParamMeta& meta) {
+  return stated(meta.unit.toDisplay(meta.max_value));
+}
+
 void checkParam(const ParamMeta& meta, double value_si) {
-  requireInRange(meta.label, meta.key, meta.unit.toDisplay(value_si),
-                 meta.unit.toDisplay(meta.min_value), meta.unit.toDisplay(meta.max_value),
-                 meta.unit.symbol);
+  checkParam(meta, value_si, meta.label, meta.key);
+}
+
+void checkParam(const ParamMeta& meta, double value_si, const std::string& label,
+                const std::string& field) {
+  // The value as a person states it too: beta = -30 deg typed, converted to SI and back, is
+  // -30.000000000000004 (D-ONE-9).
+  requireInRange(label, field, stated(meta.unit.toDisplay(value_si)), displayMin(meta),
+                 displayMax(meta), meta.unit.symbol);
 }
 
 const ParamMeta* findParam(const std::vector<ParamMeta>& metas, const std::string& key) {

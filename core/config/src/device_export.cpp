@@ -8,11 +8,14 @@
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/motorised_levels.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/control/position_loop.hpp"
+#include "exo/torque/motorised.hpp"
+#include "exo/torque/pulley.hpp"
 
 namespace exo::config {
 
@@ -80,10 +83,16 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
                               bool spring_limit_given, const std::string& studio_version) {
   BuiltConfig out;
   if (in.kind == DeviceKind::SemiActive) {
-    if (!rail.task_rad && !rail.beta_rad)
-      throw InputError("task_deg",
-                       "the semi-active device needs --task-deg (the task angle, 90-150 deg) or "
-                       "--beta-deg (-30 to 30 deg)");
+    if (!rail.task_rad && !rail.beta_rad) {
+      const ParamMeta& task = loadCaseParams()[load_case_param::kTaskAngle];
+      const ParamMeta& beta = torque::MotorisedMechanism().params()[torque::motorised_param::kBeta];
+      const auto range = [](const ParamMeta& m) {
+        return formatNumber(displayMin(m)) + " to " + formatNumber(displayMax(m)) + " " +
+               m.unit.symbol;
+      };
+      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, " +
+                                       range(task) + ") or --beta-deg (" + range(beta) + ")");
+    }
     in.semi.wearer = wearer.spec;
     in.semi.mechanism = mechanismRecordOf(in.model);
     // An unstable sampled loop is refused, as the preview refuses to run it (D-STUDIO-CONTROL-1).
@@ -98,13 +107,15 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
       in.semi.limits.max_spring_extension_m = semiActiveLimitsOf(in.model).max_spring_extension_m;
     double beta = 0.0;
     if (rail.task_rad) {
-      requireInRange("Task angle", "task_deg", radToDeg(*rail.task_rad), 0.0, 180.0, "deg");
+      checkParam(loadCaseParams()[load_case_param::kTaskAngle], *rail.task_rad, "Task angle",
+                 "task_deg");
       in.semi.task_angle_rad = *rail.task_rad;
     }
     if (rail.task_rad && !rail.beta_rad) {
       beta = calcBetaForTask(wearer, *rail.task_rad, in.model, in.semi.target).beta_rad;
     } else {
-      requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
+      checkParam(torque::MotorisedMechanism().params()[torque::motorised_param::kBeta],
+                 *rail.beta_rad, "Rail angle", "beta_deg");
       beta = *rail.beta_rad;
     }
     out.levels = calcMotorisedLevelTable(wearer, beta, in.model, in.semi.target);
@@ -116,7 +127,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
   if (rail.beta_rad) {
     if (in.kind != DeviceKind::PassivePulley)
       throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
-    requireInRange("Rail angle", "beta_deg", radToDeg(*rail.beta_rad), -30.0, 30.0, "deg");
+    checkParam(torque::PulleyMechanism().params()[torque::pulley_param::kBeta], *rail.beta_rad,
+               "Rail angle", "beta_deg");
     in.passive.settings.beta_rad = *rail.beta_rad;
     in.passive.settings.beta_slot = betaSlotForBeta(*rail.beta_rad);  // D-CONFIG-7
   }

@@ -29,7 +29,8 @@ void requireMotorisedSize(const torque::ParamValues& base) {
 torque::ParamValues motorisedSetFor(const Wearer& wearer, double beta_rad,
                                     const torque::ParamValues& base, const AssistTarget& target) {
   requireMotorisedSize(base);
-  requireInRange("Moving pulley angle", "beta_deg", radToDeg(beta_rad), -30.0, 30.0, "deg");
+  checkParam(torque::MotorisedMechanism().params()[mp::kBeta], beta_rad, "Moving pulley angle",
+             "beta_deg");
   torque::ParamValues p = base;
   p[mp::kBeta] = beta_rad;
   p = torque::motorisedSetForWearer(wearer, p, target);

@@ -89,7 +89,7 @@ MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const Para
                                const AssistTarget& target) {
   using namespace motorised_param;
   const MotorisedMechanism mech;
-  requireInRange("Moving pulley angle", "beta", radToDeg(beta_rad), -30.0, 30.0, "deg");
+  checkParam(mech.params()[kBeta], beta_rad);
   ParamValues p = base;
   if (p.size() != kCount)
     throw InputError("params", "the level table needs " + std::to_string(kCount) +

@@ -10,8 +10,6 @@ namespace exo::torque {
 
 const std::vector<ParamMeta>& populationParams() {
   static const std::vector<ParamMeta> metas = {
-      {"task_rad", "Task angle", "theta_task", units::degree(), degToRad(110.0), degToRad(1.0),
-       degToRad(179.0), degToRad(1.0), 0, "Shoulder flexion held during the task"},
       {"band_lo", "Band from", "f_lo", units::percent(), 0.30, 0.0, 10.0, 0.05, 0,
        "Least assist, as a fraction of each wearer's load at the task angle, that fits"},
       {"band_hi", "Band to", "f_hi", units::percent(), 0.70, 0.0, 10.0, 0.05, 0,
@@ -48,10 +46,12 @@ PopulationGrid makePopulationGrid(double height_step_m, double mass_step_kg) {
   return g;
 }
 
-PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
+PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p,
                                 const PopulationGrid& grid, double band_lo, double band_hi,
                                 const Progress& progress) {
-  requireInRange("Task angle", "task_deg", radToDeg(task_rad), 1.0, 179.0, "deg");
+  // The task angle is the project's, with its one metadata (D-ONE-10).
+  checkParam(loadCaseParams()[load_case_param::kTaskAngle], grid.load.task_angle_rad);
+  const double task_rad = grid.load.task_angle_rad;
   requireInRange("Band lower edge", "band_lo_percent", band_lo * 100.0, 0.0, 1000.0, "%");
   requireInRange("Band upper edge", "band_hi_percent", band_hi * 100.0, band_lo * 100.0, 1000.0,
                  "%");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
@@ -24,7 +25,7 @@ double calcPata(const Mechanism& mech, const ParamValues& p) {
 }
 
 BetaSolution solveBetaForPata(const Mechanism& mech, const ParamValues& p, double task_rad) {
-  requireInRange("Task angle", "task_deg", radToDeg(task_rad), 0.0, 180.0, "deg");
+  checkParam(loadCaseParams()[load_case_param::kTaskAngle], task_rad);  // the one task metadata
   const std::size_t ib = mech.indexOf("beta");
   const double lo_beta = mech.params()[ib].min_value;  // -30 deg: highest PATA
   const double hi_beta = mech.params()[ib].max_value;  // +30 deg: lowest PATA

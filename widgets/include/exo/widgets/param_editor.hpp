@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QPalette>
 #include <QPointer>
+#include <QStringList>
 
 #include "exo/common/param.hpp"
 
@@ -43,6 +44,10 @@ class ParamEditor : public QDoubleSpinBox {
   QString message() const;
   /// The message line; a form puts it under the field (addParamRow()). Hidden when empty.
   QLabel* messageLabel() const { return message_; }
+  /// Takes the field's text as Enter does (a shortcut pressed while typing must not act on
+  /// the value from before): a value of the field is committed, other text stays, explained.
+  /// Returns message(): empty when the field's text is its value.
+  QString commitTyped();
 
  signals:
   /// Emitted only when the SI value really changes.
@@ -75,6 +80,11 @@ class ParamEditor : public QDoubleSpinBox {
   QPointer<QLabel> message_;
   QString message_text_;  ///< what message_ shows (empty: nothing refused)
 };
+
+/// Every editor under `root` committed (commitTyped), and the messages of those whose text is
+/// refused, each naming the field, what it shows, the range and the value the project keeps.
+/// An action that uses the project (export, print) runs only when this is empty (issue 21).
+QStringList refusedFields(QWidget* root);
 
 /// Adds a row to `form`: `label`, then `editor` with `below` (a slider, optional) and its
 /// message line under it.

@@ -2,8 +2,9 @@
 // "Who this setting fits": for the project's torque generator as it is set, the assist at the
 // task angle as a fraction of each wearer's load over a grid of wearers (stature 1.50-2.00 m by
 // body mass 45-120 kg, both sexes), the cells inside the chosen band marked, the project's own
-// wearer circled (core/torque population, SPEC 4 and issue 3). The task angle and the band are
-// editors generated from torque::populationParams(), the grid's steps from
+// wearer circled (core/torque population, SPEC 4 and issue 3). The task angle, the posture and
+// the tool are the project's load case (setInputs: one task for every page, D-ONE-10); the band
+// is edited by editors generated from torque::populationParams(), the grid's steps from
 // torque::populationGridParams() (down to 1 mm by 0.1 kg: 752 502 wearers). A grid of more than
 // kPopulationInlineCells wearers is computed on a LongTask, with progress and Cancel
 // (docs/decisions.md D-TASK-4).

@@ -48,9 +48,20 @@ struct ParamMeta {
   std::string description;  ///< one line for tooltips and --help
 };
 
-/// Throws InputError unless `value_si` is finite and within [min, max]; the message names the
-/// field, the value and the range in display units.
+/// The range as the metadata states it in display units. toDisplay(min_value) carries the
+/// rounding of two conversions (60 deg is stored as 1.0471975511965976 rad and shown as
+/// 59.999999999999993): these give the stated number, to 12 significant digits (D-ONE-9).
+double displayMin(const ParamMeta& meta);
+double displayMax(const ParamMeta& meta);
+
+/// Throws InputError unless `value_si` is finite and within [min, max] as stated (a bound typed
+/// in display units is accepted, whatever the rounding of its conversion to SI); the message
+/// names the field, the value and the range in display units.
 void checkParam(const ParamMeta& meta, double value_si);
+/// As checkParam, the message naming the input as `label` (`field`): the device file's "Rail
+/// angle" (beta_deg) is the rope's beta under another name.
+void checkParam(const ParamMeta& meta, double value_si, const std::string& label,
+                const std::string& field);
 
 /// The metadata with `key`, or nullptr.
 const ParamMeta* findParam(const std::vector<ParamMeta>& metas, const std::string& key);

@@ -23,7 +23,7 @@ struct PopulationGrid {
   int mass_count = 16;
   std::vector<Sex> sexes{Sex::Male, Sex::Female};
   SegmentTableId table = SegmentTableId::Winter2009;
-  LoadCase load;  ///< posture and tool, the same for every wearer
+  LoadCase load;  ///< posture, tool and task angle, the same for every wearer (the project's)
 };
 
 struct PopulationCell {
@@ -43,10 +43,14 @@ struct PopulationResult {
   std::size_t inside_count = 0;
 };
 
-/// Metadata of the view's own inputs, keys "task_rad" (task angle, 1-179 deg), "band_lo" and
-/// "band_hi" (fractions of the load, shown in %, 0-1000 %): the ranges calcPopulation accepts
-/// (pinned by a test), for the studio's editors.
+/// Metadata of the view's own inputs, keys "band_lo" and "band_hi" (fractions of the load,
+/// shown in %, 0-1000 %): the ranges calcPopulation accepts (pinned by a test), for the
+/// studio's editors. The task angle is not one of them: it is the load case's, the project's
+/// (loadCaseParams(), D-ONE-10).
 const std::vector<ParamMeta>& populationParams();
+namespace population_param {
+enum : std::size_t { kBandLo, kBandHi, kCount };
+}
 
 /// Metadata of the grid's steps, keys "height_step_m" (stature step, 1-500 mm, default 50 mm:
 /// the 11 statures of the default grid) and "mass_step_kg" (0.1-75 kg, default 5 kg: its 16
@@ -59,10 +63,11 @@ const std::vector<ParamMeta>& populationGridParams();
 /// the step unless it is within populationGridParams(). D-TORQUE-11.
 PopulationGrid makePopulationGrid(double height_step_m, double mass_step_kg);
 
-/// InputError for an invalid parameter set, a task angle outside (0, 180) deg, a band outside
-/// [0, 10] or with lo > hi, or a grid outside the wearer model's input ranges. `progress`
-/// hears after each stature row and may cancel (exo::Cancelled; no partial result leaves).
-PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p, double task_rad,
+/// At the grid's task angle (grid.load.task_angle_rad). InputError for an invalid parameter
+/// set, a load case outside loadCaseParams(), a band outside [0, 10] or with lo > hi, or a grid
+/// outside the wearer model's input ranges. `progress` hears after each stature row and may
+/// cancel (exo::Cancelled; no partial result leaves).
+PopulationResult calcPopulation(const Mechanism& mech, const ParamValues& p,
                                 const PopulationGrid& grid, double band_lo = 0.3,
                                 double band_hi = 0.7, const Progress& progress = {});
 
