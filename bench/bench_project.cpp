@@ -21,11 +21,11 @@ const std::vector<exo::torque::Preset>& presets() {
   return p;
 }
 
-exo::config::Project projectWith(const std::string& preset_name) {
-  exo::config::Project p;
+exo::project::Project projectWith(const std::string& preset_name) {
+  exo::project::Project p;
   for (const auto& preset : presets())
     if (preset.name == preset_name)
-      p.mechanism = exo::config::ProjectMechanism{preset.mechanism, preset.name, {}};
+      p.mechanism = exo::project::ProjectMechanism{preset.mechanism, preset.name, {}};
   return p;
 }
 
@@ -33,7 +33,7 @@ exo::config::Project projectWith(const std::string& preset_name) {
 template <class Edit>
 void runEdits(benchmark::State& state, const std::string& preset, Edit edit) {
   exo::project::Results r(&presets());
-  exo::config::Project p = projectWith(preset);
+  exo::project::Project p = projectWith(preset);
   r.update(p);
   std::int64_t i = 0;
   for (auto _ : state) {
@@ -43,16 +43,16 @@ void runEdits(benchmark::State& state, const std::string& preset, Edit edit) {
   }
 }
 
-void stature(exo::config::Project& p, std::int64_t i) {
+void stature(exo::project::Project& p, std::int64_t i) {
   p.wearer.height_m = i % 2 ? 1.80 : 1.75;
 }
-void beta(exo::config::Project& p, std::int64_t i) {
+void beta(exo::project::Project& p, std::int64_t i) {
   p.mechanism->params["beta"] = exo::degToRad(i % 2 ? 5.0 : 6.0);
 }
-void romPitch(exo::config::Project& p, std::int64_t i) {
+void romPitch(exo::project::Project& p, std::int64_t i) {
   p.rom_design.phi_rad = exo::degToRad(i % 2 ? 15.0 : 14.5);
 }
-void gain(exo::config::Project& p, std::int64_t i) {
+void gain(exo::project::Project& p, std::int64_t i) {
   p.controller["kp_A_per_rad"] = i % 2 ? 1.0 : 1.1;
 }
 

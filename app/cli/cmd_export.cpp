@@ -21,12 +21,12 @@
 #include "exo/config/build_config.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/device_export.hpp"
 #include "exo/config/key_files.hpp"
 #include "exo/config/motorised_levels.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/control/controller_settings.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
 #include "number_flags.hpp"
@@ -38,6 +38,7 @@ namespace exo::cli {
 namespace {
 
 using namespace exo::config;
+using namespace exo::project;
 
 struct ExportFlags {
   WearerFlags wearer;

@@ -9,13 +9,13 @@ namespace exo::cli {
 
 void plotTorqueView(const PlotFlags& flags, const WearerSpec& wearer, const LoadCase& task,
                     const Configured* device, bool json) {
-  config::Project project;
+  project::Project project;
   project.wearer = wearer;
   project.task = task;
   std::vector<torque::Preset> presets;
   if (device) {
     presets.push_back(device->preset);
-    config::ProjectMechanism m{device->mech->id(), device->preset.name, {}};
+    project::ProjectMechanism m{device->mech->id(), device->preset.name, {}};
     const auto& metas = device->mech->params();
     for (std::size_t i = 0; i < metas.size(); ++i) m.params[metas[i].key] = device->params[i];
     project.mechanism = m;

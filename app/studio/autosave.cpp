@@ -49,8 +49,8 @@ AutosaveEntry readEntry(const QString& file, const std::vector<torque::Preset>* 
     if (when.isValid()) e.written = when.toUTC();
     e.original_path = QString::fromStdString(j.value("original_path", std::string()));
     if (!j.contains("project")) throw std::runtime_error("it holds no project");
-    config::ProjectRead r =
-        config::salvageProject(j["project"].dump(), file.toStdString(), presets);
+    project::ProjectRead r =
+        project::salvageProject(j["project"].dump(), file.toStdString(), presets);
     e.project = std::move(r.project);
     for (const auto& p : r.problems) e.problems << QString::fromStdString(p.message);
   } catch (const std::exception& ex) {
@@ -129,7 +129,7 @@ bool Autosaver::writeAlways(QString* error) {
   j["written_utc"] = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
   j["original_path"] = doc_->filePath().toStdString();
   j["pid"] = QCoreApplication::applicationPid();
-  j["project"] = nlohmann::ordered_json::parse(config::formatProject(doc_->project()));
+  j["project"] = nlohmann::ordered_json::parse(project::formatProject(doc_->project()));
   try {
     writeFileAtomic(own_file_.toStdString(), j.dump(2) + "\n");
   } catch (const std::exception& e) {

@@ -25,7 +25,7 @@
 #include <memory>
 #include <vector>
 
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
 class QLockFile;
 class QTimer;
@@ -39,7 +39,7 @@ struct AutosaveEntry {
   QString file;           ///< the autosave file
   QDateTime written;      ///< when it was written (UTC)
   QString original_path;  ///< the project file it was opened from or saved to; empty: untitled
-  config::Project project;
+  project::Project project;
   QStringList problems;  ///< values the project reader could not take (replaced, named)
   QString error;         ///< non-empty: the file could not be read at all (why)
 };

@@ -1,5 +1,5 @@
 // File > Export device configuration (device_export.hpp). The building, validation, signing,
-// atomic write and read-back are core/config's (exo/config/device_export.hpp), shared with
+// atomic write and read-back are core/config's (exo/project/device_export.hpp), shared with
 // `exostudio-cli export`; this file maps the project onto it and shows the outcome.
 
 #include "device_export.hpp"
@@ -15,11 +15,11 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/version.hpp"
-#include "exo/config/device_export.hpp"
 #include "exo/config/diff.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/control/controller_settings.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
@@ -66,13 +66,13 @@ QString studioKeyDir() {
 }
 
 ProjectExport exportInputsOf(const StudioDocument& doc) {
-  const config::Project& project = doc.project();
+  const project::Project& project = doc.project();
   const torque::Preset* preset = doc.currentPreset();
   if (!project.mechanism || !preset)
     throw InputError("mechanism",
                      "the project has no installed torque generator; choose a preset in the "
                      "Torque generator panel");
-  const auto kind = config::deviceKindForMechanism(preset->mechanism);
+  const auto kind = project::deviceKindForMechanism(preset->mechanism);
   if (!kind)
     throw InputError("mechanism",
                      "the " + preset->mechanism +
@@ -81,14 +81,14 @@ ProjectExport exportInputsOf(const StudioDocument& doc) {
   torque::Preset edited = *preset;
   edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
   edited.origin = "project mechanism (" + preset->name + ")";
-  ProjectExport out{config::exportInputsFromPreset(*kind, edited), {}, makeWearer(project.wearer)};
+  ProjectExport out{project::exportInputsFromPreset(*kind, edited), {}, makeWearer(project.wearer)};
   if (*kind == config::DeviceKind::SemiActive) {
     // The project's controller settings (D-STUDIO-CONTROL-2), its beta (D-STUDIO-CONTROL-4) and
     // its task angle, recorded as the task the rod was set for.
     out.inputs.controller = control::controllerSettingsFrom(project.controller);
     out.rail.beta_rad = edited.params[torque::motorised_param::kBeta];
     out.rail.task_rad = project.task.task_angle_rad;
-    out.inputs.semi.target = config::assistTargetOf(project);  // and what level 1 follows
+    out.inputs.semi.target = project::assistTargetOf(project);  // and what level 1 follows
   }
   return out;
 }
@@ -99,18 +99,18 @@ DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& 
   out.path = path;
   try {
     const ProjectExport e = exportInputsOf(doc);
-    const config::BuiltConfig built =
-        config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
+    const project::BuiltConfig built =
+        project::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     out.device_kind = q(config::toString(built.config.device.kind));
     const std::vector<std::string> reasons = config::validateConfig(built.config);
     if (!reasons.empty()) {  // before a key is made or a file touched
       for (const auto& r : reasons) out.reasons << q(r);
       return out;
     }
-    const config::StudioKey key =
-        config::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
-    const config::ExportOutcome done =
-        config::exportReplacing(path.toStdString(), built.config, key.secret);
+    const project::StudioKey key =
+        project::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
+    const project::ExportOutcome done =
+        project::exportReplacing(path.toStdString(), built.config, key.secret);
     if (done.previous_path) out.previous_path = q(*done.previous_path);
     out.replaced_unreadable = done.replaced_unreadable;
     for (const config::FieldChange& c : done.changes) out.changes << q(c.path + ": " + c.text);

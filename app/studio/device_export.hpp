@@ -16,7 +16,7 @@
 #include <optional>
 
 #include "exo/config/device_config.hpp"
-#include "exo/config/device_export.hpp"
+#include "exo/project/device_export.hpp"
 
 class QMessageBox;
 class QStatusBar;
@@ -54,8 +54,8 @@ QString studioKeyDir();
 /// builds from its flags): the device kind's inputs, the rail setting and the wearer.
 /// InputError when the project has no exportable mechanism.
 struct ProjectExport {
-  config::ExportInputs inputs;
-  config::RailSetting rail;
+  project::ExportInputs inputs;
+  project::RailSetting rail;
   Wearer wearer;
 };
 ProjectExport exportInputsOf(const StudioDocument& doc);

@@ -78,7 +78,7 @@ void FitPage::setActive(bool active) {
 void FitPage::showProject() {
   pending_ = !active_;
   if (pending_) return;
-  const config::Project& p = doc_->project();
+  const project::Project& p = doc_->project();
   fitting::FitRequest rq = panel_->request();  // keeps the fit measures the project lacks
   rq.wearer = p.wearer;
   rq.tool_mass_kg = p.task.tool_mass_kg;
@@ -92,7 +92,7 @@ void FitPage::showProject() {
 
 void FitPage::apply(const QString& undo_label) {
   const fitting::FitRequest rq = panel_->request();
-  config::Project next = doc_->project();
+  project::Project next = doc_->project();
   next.wearer.height_m = rq.wearer.height_m;
   next.wearer.mass_kg = rq.wearer.mass_kg;
   next.wearer.sex = rq.wearer.sex;
@@ -106,7 +106,7 @@ void FitPage::apply(const QString& undo_label) {
     const auto it = std::find_if(presets.begin(), presets.end(),
                                  [&](const torque::Preset& p) { return p.name == fits[0].preset; });
     if (it != presets.end()) {
-      config::Project with = doc_->withMechanism(*it, fits[0].values);
+      project::Project with = doc_->withMechanism(*it, fits[0].values);
       next.mechanism = with.mechanism;
     }
   }

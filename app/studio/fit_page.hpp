@@ -51,7 +51,7 @@ class FitPage : public QObject {
   bool active_ = true;
   bool pending_ = false;
   DeviceExportResult last_export_;
-  config::Project exported_;  ///< the project last_export_ was made from
+  project::Project exported_;  ///< the project last_export_ was made from
 };
 
 }  // namespace exo::studio

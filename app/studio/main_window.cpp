@@ -34,7 +34,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/bench_fit_panel.hpp"
 #include "exo/widgets/compare_panel.hpp"
@@ -203,7 +203,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   exporter_ = new DeviceExporter(this, doc_, statusBar());
   buildMenus();
   connect(panel_, &widgets::WearerPanel::edited, this, [this](const QString& label) {
-    config::Project next = doc_->project();
+    project::Project next = doc_->project();
     next.wearer = panel_->wearerSpec();
     next.task = panel_->loadCase();  // the shown fields over the project's task: nothing else lost
     doc_->edit(next, label);
@@ -215,7 +215,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
   });
   connect(rom_panel_, &widgets::RomPanel::edited, this, [this](int index) {
-    config::Project next = doc_->project();
+    project::Project next = doc_->project();
     next.rom_design = rom_panel_->design();
     doc_->edit(next,
                tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
@@ -253,12 +253,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
     controller_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
-                                 config::assistTargetOf(doc_->project()),
+                                 project::assistTargetOf(doc_->project()),
                                  p ? p->mechanism : std::string(), doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
   connect(controller_panel_, &widgets::ControllerPanel::edited, this, [this](const QString& label) {
-    config::Project next = doc_->project();
+    project::Project next = doc_->project();
     next.controller = control::toMap(controller_panel_->settings());
     doc_->edit(next, tr("Change %1").arg(label));
   });

@@ -16,7 +16,7 @@ QString applyScriptedEdit(StudioDocument& doc, const QString& key_eq_value) {
   if (!value)
     return QObject::tr("--edit %1 = '%2' is not accepted: expected a finite decimal number (SI)")
         .arg(key, text);
-  nlohmann::json j = nlohmann::json::parse(config::formatProject(doc.project()));
+  nlohmann::json j = nlohmann::json::parse(project::formatProject(doc.project()));
   nlohmann::json* node = &j;
   for (const QString& part : key.split('.')) {
     const std::string k = part.toStdString();
@@ -30,7 +30,7 @@ QString applyScriptedEdit(StudioDocument& doc, const QString& key_eq_value) {
   if (!node->is_number() && !node->is_null())
     return QObject::tr("--edit %1: that key does not hold a number").arg(key);
   *node = *value;
-  const config::ProjectRead r = config::salvageProject(j.dump(), "--edit", &doc.presets());
+  const project::ProjectRead r = project::salvageProject(j.dump(), "--edit", &doc.presets());
   if (!r.problems.empty())
     return QObject::tr("--edit %1 = %2: %3")
         .arg(key, text, QString::fromStdString(r.problems.front().message));

@@ -16,7 +16,7 @@ namespace {
 // gesture (a slider's drag) merge with each other and with nothing else.
 class EditCommand : public QUndoCommand {
  public:
-  EditCommand(StudioDocument* doc, config::Project before, config::Project after,
+  EditCommand(StudioDocument* doc, project::Project before, project::Project after,
               const QString& what, int gesture)
       : doc_(doc),
         before_(std::move(before)),
@@ -37,7 +37,7 @@ class EditCommand : public QUndoCommand {
 
  private:
   StudioDocument* doc_;
-  config::Project before_, after_;
+  project::Project before_, after_;
   QString what_;
   int gesture_;  ///< 0: not part of a gesture
 };
@@ -73,7 +73,7 @@ void StudioDocument::reloadPresets() {
   emit changed();
 }
 
-void StudioDocument::edit(const config::Project& next, const QString& what) {
+void StudioDocument::edit(const project::Project& next, const QString& what) {
   if (next == project_) return;
   undo_->push(new EditCommand(this, project_, next, what, gesture_));  // push() calls redo()
 }
@@ -86,7 +86,7 @@ void StudioDocument::endGesture() {
   gesture_ = 0;
 }
 
-void StudioDocument::setProject(const config::Project& project) {
+void StudioDocument::setProject(const project::Project& project) {
   if (project == project_) return;
   project_ = project;
   results_.update(project_);  // only what depends on the parts that changed
@@ -95,7 +95,7 @@ void StudioDocument::setProject(const config::Project& project) {
 
 bool StudioDocument::open(const QString& path, QString* error) {
   try {
-    config::ProjectRead r = config::readProjectSalvaged(path.toStdString(), &presets_);
+    project::ProjectRead r = project::readProjectSalvaged(path.toStdString(), &presets_);
     QStringList problems;
     for (const auto& problem : r.problems) problems << QString::fromStdString(problem.message);
     QStringList migrations;
@@ -136,7 +136,7 @@ bool StudioDocument::save(const QString& path, QString* error) {
     return false;
   }
   try {
-    config::writeProject(path.toStdString(), project_);
+    project::writeProject(path.toStdString(), project_);
     file_path_ = path;
     open_problems_.clear();
     migrations_.clear();
@@ -160,7 +160,7 @@ void StudioDocument::reset() {
   emit fileChanged();
 }
 
-void StudioDocument::recover(const config::Project& project, const QString& original_path,
+void StudioDocument::recover(const project::Project& project, const QString& original_path,
                              const QStringList& problems) {
   setProject(project);
   undo_->clear();
@@ -185,9 +185,9 @@ torque::ParamValues StudioDocument::mechanismValues() const {
 
 namespace {
 // `base` with its mechanism set to `preset` and `values` (SI, params() order), keyed by name.
-config::Project setMechanism(config::Project base, const torque::Preset& preset,
-                             const torque::ParamValues& values) {
-  config::ProjectMechanism m;
+project::Project setMechanism(project::Project base, const torque::Preset& preset,
+                              const torque::ParamValues& values) {
+  project::ProjectMechanism m;
   m.id = preset.mechanism;
   m.preset = preset.name;
   const auto mech = torque::makeMechanism(preset.mechanism);
@@ -199,17 +199,17 @@ config::Project setMechanism(config::Project base, const torque::Preset& preset,
 }
 }  // namespace
 
-config::Project StudioDocument::withMechanism(const torque::Preset& preset,
-                                              const torque::ParamValues& values) const {
+project::Project StudioDocument::withMechanism(const torque::Preset& preset,
+                                               const torque::ParamValues& values) const {
   return setMechanism(project_, preset, values);
 }
 
-config::Project StudioDocument::defaultProject() const {
+project::Project StudioDocument::defaultProject() const {
   if (presets_.empty()) return {};
   const torque::Preset* chosen = &presets_.front();
   for (const auto& preset : presets_)
     if (preset.name == "pulley_hit_pose") chosen = &preset;
-  return setMechanism(config::Project{}, *chosen, chosen->params);
+  return setMechanism(project::Project{}, *chosen, chosen->params);
 }
 
 }  // namespace exo::studio

@@ -1,5 +1,5 @@
 #pragma once
-// The studio's document: the one owner of what the user is designing (a config::Project: the
+// The studio's document: the one owner of what the user is designing (a project::Project: the
 // wearer, the task, the mechanism, the ROM design, the controller settings) and of the results
 // derived from it. Panels change it through edit(), which goes through the undo stack; views
 // listen to changed(). Each input part has a version that grows when that part changes, and
@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/project/results.hpp"
 #include "exo/torque/preset.hpp"
 
@@ -31,7 +31,7 @@ class StudioDocument : public QObject {
  public:
   explicit StudioDocument(QObject* parent = nullptr);
 
-  const config::Project& project() const { return project_; }
+  const project::Project& project() const { return project_; }
   const WearerSpec& wearer() const { return project_.wearer; }
   const LoadCase& loadCase() const { return project_.task; }
   const LoadResult& loadResult() const { return results_.load(); }
@@ -50,32 +50,32 @@ class StudioDocument : public QObject {
   /// The project's mechanism values in params() order (empty without a mechanism).
   torque::ParamValues mechanismValues() const;
   /// The project with the mechanism set to `preset` and `values` (SI, params() order).
-  config::Project withMechanism(const torque::Preset& preset,
-                                const torque::ParamValues& values) const;
+  project::Project withMechanism(const torque::Preset& preset,
+                                 const torque::ParamValues& values) const;
   /// The built-in default project: default wearer, default device (the HIT-POSE pulley preset
   /// when present, else the first preset).
-  config::Project defaultProject() const;
+  project::Project defaultProject() const;
   QUndoStack* undoStack() const { return undo_; }
 
   /// A user's edit: becomes one undoable step (consecutive edits of the same field merge, as
   /// holding a spin box's arrow does; inside a gesture every edit merges into one step).
-  void edit(const config::Project& next, const QString& what);
+  void edit(const project::Project& next, const QString& what);
   /// A drag of a slider begins and ends: the edits in between are one undo step, and the step
   /// does not merge with edits before or after it (D-LIVE-1).
   void beginGesture();
   void endGesture();
 
   /// Replaces the project without an undo step (used by undo/redo and by open()).
-  void setProject(const config::Project& project);
+  void setProject(const project::Project& project);
 
-  /// Opens a project file, as much of it as can be read (config::salvageProject): each value
+  /// Opens a project file, as much of it as can be read (project::salvageProject): each value
   /// not taken from the file is replaced and named in openProblems(), and the document counts
   /// as modified until saved. On failure (not a project at all) the document is unchanged and
   /// `error` says why.
   bool open(const QString& path, QString* error);
   /// What the last open() could not take from its file, one sentence each (empty: all of it).
   const QStringList& openProblems() const { return open_problems_; }
-  /// What the last open() filled in because the file is of an older layout (config::ProjectRead
+  /// What the last open() filled in because the file is of an older layout (project::ProjectRead
   /// ::migrated), one sentence each; non-empty: modified until saved in the current layout.
   const QStringList& openMigrations() const { return migrations_; }
   /// Saves to `path` atomically. On failure `error` says why and nothing on disk changed.
@@ -85,7 +85,7 @@ class StudioDocument : public QObject {
   /// Takes a project recovered from an autosave: a fresh undo history, `original_path` as the
   /// file (not written until the user saves), and modified until saved; `problems` are the
   /// values the reader could not take (as openProblems()).
-  void recover(const config::Project& project, const QString& original_path,
+  void recover(const project::Project& project, const QString& original_path,
                const QStringList& problems);
 
   QString filePath() const { return file_path_; }
@@ -97,7 +97,7 @@ class StudioDocument : public QObject {
 
  private:
   std::vector<torque::Preset> presets_;
-  config::Project project_;
+  project::Project project_;
   project::Results results_{&presets_};
   QUndoStack* undo_;
   QString file_path_;

@@ -143,7 +143,7 @@ class TestAutosave : public QObject {
     QVERIFY2(w.document()->save(user_file, &error), qPrintable(error));
     QVERIFY(!QFile::exists(w.autosaver()->ownFile()));
     QVERIFY(readFile(user_file.toStdString()) != on_disk);
-    QCOMPARE(config::readProject(user_file.toStdString()).wearer.mass_kg, 83.0);
+    QCOMPARE(project::readProject(user_file.toStdString()).wearer.mass_kg, 83.0);
   }
 
   void keepForLaterOffersItAgainAndDiscardDeletesIt() {  // issue 11
@@ -156,7 +156,7 @@ class TestAutosave : public QObject {
       studio::Autosaver a(&doc);
       QVERIFY(!a.writeNow());  // nothing changed: nothing written
       QVERIFY(!QFile::exists(a.ownFile()));
-      config::Project next = doc.project();
+      project::Project next = doc.project();
       next.wearer.height_m = 1.62;
       doc.edit(next, "Change Stature");
       QVERIFY(a.writeNow());

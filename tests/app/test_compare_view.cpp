@@ -11,7 +11,7 @@
 #include "device_export.hpp"
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/units.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/widgets/compare_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
@@ -44,10 +44,10 @@ class TestCompareView : public QObject {
     w.show();
     QString error;
     QVERIFY2(w.document()->save(a, &error), qPrintable(error));
-    config::Project other = w.document()->project();
+    project::Project other = w.document()->project();
     other.wearer.height_m = 1.62;
     other.mechanism->params["beta"] = degToRad(5.0);
-    writeFileAtomic(b.toStdString(), config::formatProject(other));
+    writeFileAtomic(b.toStdString(), project::formatProject(other));
 
     widgets::ComparePanel* panel = w.comparePanel();
     QVERIFY2(panel->openOther(b), qPrintable(panel->message()));

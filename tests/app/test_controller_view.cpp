@@ -29,10 +29,10 @@
 #include "exo/common/version.hpp"
 #include "exo/config/build_config.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/device_export.hpp"
 #include "exo/config/key_files.hpp"
 #include "exo/config/validate.hpp"
 #include "exo/control/position_loop.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -226,7 +226,7 @@ class TestControllerView : public QObject {
     const double tau70 = c->outcome()->result->target_torque_Nm;
     QVERIFY(std::abs(tau70 - calcTargetTorque(makeWearer({1.75, 70.0}))) < 1e-12);
     // A heavier wearer: the low level follows 0.5 tau_load(90 deg) of the new wearer.
-    config::Project p = w.document()->project();
+    project::Project p = w.document()->project();
     p.wearer.mass_kg = 85.0;
     w.document()->edit(p, "mass");
     QVERIFY(c->busy());
@@ -459,13 +459,13 @@ class TestControllerView : public QObject {
     // A small wearer (1.20 m, 30 kg: tau_load(90) = 3.03 N m): the high level adds two 6 mm
     // steps to tau_d = 1.51 N m and gives 3.10 N m, more than the arm's own load, which
     // core/config refuses (limits.max_load_fraction = 100 %: it would push the arm up).
-    config::Project p = w.document()->project();
+    project::Project p = w.document()->project();
     p.wearer.mass_kg = 30.0;
     p.wearer.height_m = 1.2;
     w.document()->edit(p, "heavy wearer");
     // What core/config refuses for this project, computed the same way as the export.
     const studio::ProjectExport e = studio::exportInputsOf(*w.document());
-    const auto built = config::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
+    const auto built = project::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     const std::vector<std::string> reasons = config::validateConfig(built.config);
     QVERIFY(!reasons.empty());
     QVERIFY(reasons.front().find("max_load_fraction") != std::string::npos);

@@ -117,7 +117,7 @@ class TestFitPage : public QObject {
   void eachEditIsOneUndoStepOnTheProject() {
     studio::MainWindow w;
     typeTheWearer(w);
-    const config::Project& pr = w.document()->project();
+    const project::Project& pr = w.document()->project();
     QCOMPARE(pr.wearer.height_m, 1.62);
     QCOMPARE(pr.wearer.mass_kg, 58.0);
     QVERIFY(std::abs(pr.task.task_angle_rad - degToRad(110.0)) < 1e-12);
@@ -261,7 +261,7 @@ class TestFitPage : public QObject {
   void catchesUpWhenItBecomesTheCurrentView() {
     studio::MainWindow w;
     w.selectView("torque");
-    config::Project next = w.document()->project();
+    project::Project next = w.document()->project();
     next.wearer.height_m = 1.90;  // an edit made on the engineer's side
     w.document()->edit(next, "Change Stature");
     QVERIFY(std::abs(page(w)->heightEditor()->valueSi() - 1.90) > 1e-6);  // not fitted yet
@@ -277,12 +277,12 @@ class TestFitPage : public QObject {
     widgets::FitPanel* p = page(w);
     choose(p->unitsBox(), "metric");
     choose(p->deviceBox(), "motorised_hit_sase");
-    config::Project older = w.document()->project();
+    project::Project older = w.document()->project();
     older.wearer.height_m = 1.90;  // a wearer the page showed once
     w.document()->edit(older, "Change Stature");
     type(p->heightEditor(), "168");
     type(p->taskEditor(), "95");
-    const config::Project typed = w.document()->project();
+    const project::Project typed = w.document()->project();
     QCOMPARE(typed.wearer.height_m, 1.68);
     QVERIFY(std::abs(typed.task.task_angle_rad - degToRad(95.0)) < 1e-12);
     const int steps = w.document()->undoStack()->count();

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exo/common/atomic_file.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"
@@ -49,7 +49,7 @@ void answerBox(const QString& name, QMessageBox::StandardButton button, int* see
 }
 
 void changeMass(studio::StudioDocument* doc, double kg) {
-  config::Project next = doc->project();
+  project::Project next = doc->project();
   next.wearer.mass_kg = kg;
   doc->edit(next, "Change Body mass");
 }
@@ -201,7 +201,7 @@ class TestKeepWork : public QObject {
   void anOlderProjectIsMigratedAndSaysSoInline() {  // issue 11
     QTemporaryDir dir;
     const QString path = dir.filePath("old.exoproj");
-    nlohmann::json j = nlohmann::json::parse(config::formatProject(config::Project{}));
+    nlohmann::json j = nlohmann::json::parse(project::formatProject(project::Project{}));
     j["task"].erase("task_angle_rad");  // as the first studios wrote it
     j.erase("rom_design");
     writeFileAtomic(path.toStdString(), j.dump(2));
@@ -220,7 +220,7 @@ class TestKeepWork : public QObject {
     QString error;
     QVERIFY(w.document()->save(path, &error));
     QVERIFY(!w.document()->isModified());
-    QVERIFY(config::readProjectSalvaged(path.toStdString()).migrated.empty());
+    QVERIFY(project::readProjectSalvaged(path.toStdString()).migrated.empty());
   }
 };
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/rom/design.hpp"
 
 #include <QTabWidget>
@@ -183,9 +183,9 @@ class TestStudio : public QObject {
     // spin boxes showed clamped values, and Save wrote the bad values back.
     QTemporaryDir dir;
     const QString path = dir.filePath("odd.exoproj");
-    config::Project p;
-    p.mechanism = config::ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.1}}};
-    nlohmann::json j = nlohmann::json::parse(config::formatProject(p));
+    project::Project p;
+    p.mechanism = project::ProjectMechanism{"pulley", "pulley_hit_pose", {{"beta", 0.1}}};
+    nlohmann::json j = nlohmann::json::parse(project::formatProject(p));
     j["wearer"]["height_m"] = 17.5;
     j["mechanism"]["params"]["beta"] = 100.0;
     j["mechanism"]["params"]["r1"] = 1e9;
@@ -208,7 +208,7 @@ class TestStudio : public QObject {
     const std::string saved = exo::readFile(path.toStdString());
     QVERIFY(saved.find("17.5") == std::string::npos);
     QVERIFY(saved.find("1000000000") == std::string::npos);
-    QVERIFY(config::readProjectSalvaged(path.toStdString()).problems.empty());
+    QVERIFY(project::readProjectSalvaged(path.toStdString()).problems.empty());
   }
 
   void aProjectWithAnInputErrorIsNotSaved() {

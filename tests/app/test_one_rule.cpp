@@ -16,7 +16,7 @@
 #include "device_export.hpp"
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/units.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/testing/run_program.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/mechanism_panel.hpp"
@@ -163,16 +163,16 @@ class TestOneRule : public QObject {
   void editingTheWearerKeepsTheProjectsNamedDeviceParts() {
     QTemporaryDir dir;
     const QString path = dir.filePath("parts.exoproj");
-    config::Project p;
+    project::Project p;
     p.task.device_masses = {{"cuff", 0.08, 0.13}, {"arm link", 0.12, 0.2}};
-    config::writeProject(path.toStdString(), p);
+    project::writeProject(path.toStdString(), p);
     studio::MainWindow w;
     QVERIFY(w.openFile(path));
     setField(w, "height_m", 1.80);
     QCOMPARE(w.document()->undoStack()->undoText(), QString("Change Stature"));
     QString error;
     QVERIFY2(w.document()->save(path, &error), qPrintable(error));
-    const config::Project back = config::readProject(path.toStdString());
+    const project::Project back = project::readProject(path.toStdString());
     QCOMPARE(back.wearer.height_m, 1.80);
     QVERIFY(back.task.device_masses == p.task.device_masses);  // names and the second part kept
   }

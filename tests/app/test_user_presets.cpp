@@ -61,7 +61,7 @@ class TestUserPresets : public QObject {
     studio::MainWindow w;
     w.selectView("torque");
     w.show();
-    config::Project next = w.document()->project();
+    project::Project next = w.document()->project();
     next.mechanism->params["beta"] = 0.25;  // a device of the user's own
     next.mechanism->params["k"] = 10000.0;
     w.document()->edit(next, "Change Pulley angle");

@@ -6,10 +6,11 @@
 
 #include "exo/config/crypto.hpp"
 #include "exo/config/device_config.hpp"
-#include "exo/config/device_export.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/torque/preset.hpp"
 
 namespace exo::config::fixture {
+using namespace exo::project;
 
 /// The shipped presets (assets/presets) through the shared reader.
 const torque::Preset& motorisedPreset();  ///< motorised_hit_sase

@@ -18,6 +18,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 
 TEST(AtomicExport, KillingTheWriterLeavesTheOldOrTheNewFileNeverAHalfOne) {
   const std::string dir = fixture::freshDir("atomic");

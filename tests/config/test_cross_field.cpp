@@ -8,8 +8,8 @@
 
 #include "exo/common/units.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/device_export.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/project/device_export.hpp"
 #include "fixtures.hpp"
 
 namespace exo::config {

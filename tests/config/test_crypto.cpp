@@ -12,6 +12,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 
 TEST(Crypto, Sha256MatchesTheFips180TestVector) {
   EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");

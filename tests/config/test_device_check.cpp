@@ -16,6 +16,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 using nlohmann::json;
 
 namespace {

@@ -1,4 +1,4 @@
-// The export path shared by the CLI and the studio (exo/config/device_export.hpp).
+// The export path shared by the CLI and the studio (exo/project/device_export.hpp).
 
 #include <gtest/gtest.h>
 
@@ -7,14 +7,15 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
-#include "exo/config/device_export.hpp"
 #include "exo/config/motorised_levels.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/torque/motorised.hpp"
 #include "fixtures.hpp"
 
 namespace exo::config {
 namespace {
+using namespace exo::project;
 
 namespace fs = std::filesystem;
 

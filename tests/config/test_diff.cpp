@@ -8,6 +8,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 using nlohmann::json;
 
 namespace {

@@ -14,6 +14,7 @@
 
 using namespace exo;
 using namespace exo::config;
+using namespace exo::project;
 namespace mp = exo::torque::motorised_param;
 
 namespace {

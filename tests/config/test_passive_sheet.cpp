@@ -13,6 +13,7 @@
 
 using namespace exo;
 using namespace exo::config;
+using namespace exo::project;
 
 TEST(PassiveSheet, PulleySheetIsThePulleyPreset) {
   const torque::Preset& pre = fixture::pulleyPreset();

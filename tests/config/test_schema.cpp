@@ -15,6 +15,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 using nlohmann::json;
 
 namespace {

@@ -11,11 +11,11 @@
 #include "exo/common/units.hpp"
 #include "exo/config/codec.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/device_export.hpp"
-#include "exo/config/device_project.hpp"
-#include "exo/config/project_file.hpp"
 #include "exo/config/schema.hpp"
 #include "exo/config/validate.hpp"
+#include "exo/project/device_export.hpp"
+#include "exo/project/device_project.hpp"
+#include "exo/project/project_file.hpp"
 #include "fixtures.hpp"
 
 namespace exo::config {

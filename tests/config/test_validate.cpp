@@ -6,6 +6,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 
 namespace {
 bool contains(const std::vector<std::string>& v, const std::string& s) {

@@ -11,6 +11,7 @@
 #include "fixtures.hpp"
 
 using namespace exo::config;
+using namespace exo::project;
 
 namespace {
 std::string problemOf(const std::string& text) {

@@ -22,11 +22,11 @@ const std::vector<torque::Preset>& presets() {
   return p;
 }
 
-config::Project projectWith(const std::string& preset_name) {
-  config::Project p;
+project::Project projectWith(const std::string& preset_name) {
+  project::Project p;
   for (const auto& preset : presets())
     if (preset.name == preset_name) {
-      config::ProjectMechanism m;
+      project::ProjectMechanism m;
       m.id = preset.mechanism;
       m.preset = preset.name;
       p.mechanism = m;
@@ -55,7 +55,7 @@ TEST(ProjectResults, TheFirstUpdateComputesEverythingOnce) {
 
 TEST(ProjectResults, ATorqueEditDoesNotRecomputeTheRomMap) {
   Results r(&presets());
-  config::Project p = projectWith("pulley_hit_pose");
+  project::Project p = projectWith("pulley_hit_pose");
   r.update(p);
   p.mechanism->params["beta"] = degToRad(10.0);
   r.update(p);
@@ -79,14 +79,14 @@ TEST(ProjectResults, ATorqueEditDoesNotRecomputeTheRomMap) {
 
 TEST(ProjectResults, AStatureEditKeepsThePulleysSensitivitiesButNotTheMotorisedOnes) {
   Results pulley(&presets());
-  config::Project p = projectWith("pulley_hit_pose");
+  project::Project p = projectWith("pulley_hit_pose");
   pulley.update(p);
   p.wearer.height_m = 1.8;
   pulley.update(p);
   EXPECT_EQ(pulley.counts().load, 2);
   EXPECT_EQ(pulley.counts().sensitivities, 1);  // the pulley's values do not depend on the wearer
   Results motorised(&presets());
-  config::Project m = projectWith("motorised_hit_sase");
+  project::Project m = projectWith("motorised_hit_sase");
   motorised.update(m);
   m.wearer.mass_kg = 85.0;
   motorised.update(m);
@@ -104,12 +104,12 @@ TEST(ProjectResults, TorqueLimitsAreTheTorqueZonesAtTheWearersElevation) {
   const torque::Zone& tz = r.mechanism().metrics.zones.back();
   EXPECT_DOUBLE_EQ(z.exo_from_rad, tz.from_rad);
   EXPECT_DOUBLE_EQ(z.wearer_from_rad,
-                   rom::calcWearerElevationAtExo(config::Project{}.rom_design, tz.from_rad));
+                   rom::calcWearerElevationAtExo(project::Project{}.rom_design, tz.from_rad));
 }
 
 TEST(ProjectResults, BadInputIsAResultNotAThrow) {
   Results r(&presets());
-  config::Project p = projectWith("pulley_hit_pose");
+  project::Project p = projectWith("pulley_hit_pose");
   r.update(p);
   const double last_peak = r.load().peak.torque_Nm;
   p.wearer.height_m = 9.0;
@@ -120,7 +120,7 @@ TEST(ProjectResults, BadInputIsAResultNotAThrow) {
   p.rom_design.dv_m = -5.0;
   EXPECT_NO_THROW(r.update(p));
   EXPECT_FALSE(r.rom().error.empty());
-  config::Project missing = projectWith("pulley_hit_pose");
+  project::Project missing = projectWith("pulley_hit_pose");
   missing.mechanism->preset = "nope";
   r.update(missing);
   EXPECT_NE(r.mechanism().error.find("nope"), std::string::npos);

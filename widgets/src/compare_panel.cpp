@@ -14,7 +14,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/config_file.hpp"
-#include "exo/config/device_project.hpp"
+#include "exo/project/device_project.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/message_line.hpp"
 #include "exo/widgets/plot_degrees.hpp"
@@ -152,7 +152,7 @@ ComparePanel::ComparePanel(const std::vector<torque::Preset>* presets, QWidget* 
 
 ComparePanel::~ComparePanel() = default;
 
-void ComparePanel::setProject(const config::Project& project) {
+void ComparePanel::setProject(const project::Project& project) {
   if (mine_results_ && project == mine_) return;
   mine_ = project;
   if (!mine_results_)
@@ -162,7 +162,7 @@ void ComparePanel::setProject(const config::Project& project) {
   refresh();
 }
 
-void ComparePanel::setOther(const config::Project& project, const QString& name,
+void ComparePanel::setOther(const project::Project& project, const QString& name,
                             const QString& detail) {
   other_ = project;
   other_name_ = name;
@@ -182,8 +182,8 @@ bool ComparePanel::compareWithPreset(const std::string& name) {
     showMessage(tr("No preset named %1 is installed.").arg(QString::fromStdString(name)), true);
     return false;
   }
-  config::Project p = mine_;  // the same wearer and task, the preset's generator as shipped
-  p.mechanism = config::ProjectMechanism{it->mechanism, it->name, {}};
+  project::Project p = mine_;  // the same wearer and task, the preset's generator as shipped
+  p.mechanism = project::ProjectMechanism{it->mechanism, it->name, {}};
   const int i = preset_box_->findData(QString::fromStdString(name));
   if (i >= 0) preset_box_->setCurrentIndex(i);
   setOther(p, tr("preset %1").arg(QString::fromStdString(it->name)),
@@ -196,7 +196,7 @@ bool ComparePanel::openOther(const QString& path) {
   const QString name = QFileInfo(path).fileName();
   std::string project_error;
   try {  // a project first: the salvaging reader names what it replaced
-    config::ProjectRead r = config::readProjectSalvaged(file, presets_);
+    project::ProjectRead r = project::readProjectSalvaged(file, presets_);
     setOther(r.project, name);
     if (!r.problems.empty())
       showMessage(tr("%1 was read with %2 value(s) replaced: %3")
@@ -212,7 +212,7 @@ bool ComparePanel::openOther(const QString& path) {
   opt.validate = false;
   const config::ReadResult device = config::readConfigFile(file, opt);
   if (device.config) {
-    setOther(config::projectFromDevice(*device.config, mine_), tr("device file %1").arg(name));
+    setOther(project::projectFromDevice(*device.config, mine_), tr("device file %1").arg(name));
     return true;
   }
   showMessage(
@@ -227,9 +227,9 @@ bool ComparePanel::openOther(const QString& path) {
 
 void ComparePanel::takeChange(int row) {
   if (!other_ || row < 0 || row >= static_cast<int>(changes_.size())) return;
-  const config::ProjectChange& c = changes_[static_cast<std::size_t>(row)];
+  const project::ProjectChange& c = changes_[static_cast<std::size_t>(row)];
   try {
-    emit takeRequested(config::takeFromOther(mine_, *other_, c.change.path),
+    emit takeRequested(project::takeFromOther(mine_, *other_, c.change.path),
                        tr("Take %1 from %2").arg(QString::fromStdString(c.label), other_name_));
   } catch (const InputError& e) {
     showMessage(QString::fromStdString(e.what()), true);
@@ -246,7 +246,7 @@ void ComparePanel::showMessage(const QString& text, bool error) {
 
 void ComparePanel::refresh() {
   if (!mine_results_) return;
-  changes_ = other_ ? config::diffProjects(mine_, *other_) : std::vector<config::ProjectChange>{};
+  changes_ = other_ ? project::diffProjects(mine_, *other_) : std::vector<project::ProjectChange>{};
   const QString other =
       other_detail_.isEmpty() ? other_name_ : QString("%1 (%2)").arg(other_name_, other_detail_);
   heading_->setText(
@@ -291,7 +291,7 @@ void ComparePanel::fillMetrics() {
 void ComparePanel::fillDiff() {
   diff_->setRowCount(static_cast<int>(changes_.size()));
   for (int r = 0; r < diff_->rowCount(); ++r) {
-    const config::ProjectChange& c = changes_[static_cast<std::size_t>(r)];
+    const project::ProjectChange& c = changes_[static_cast<std::size_t>(r)];
     diff_->setItem(r, 0, new QTableWidgetItem(QString::fromStdString(c.label)));
     diff_->item(r, 0)->setToolTip(QString::fromStdString(c.change.path + ": " + c.change.text));
     diff_->setItem(r, 1, new QTableWidgetItem(shown(c.change.old_value, c.change, true)));

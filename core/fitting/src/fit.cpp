@@ -9,7 +9,7 @@
 #include "exo/common/param.hpp"
 #include "exo/common/units.hpp"
 #include "exo/config/build_config.hpp"
-#include "exo/config/device_export.hpp"
+#include "exo/project/device_export.hpp"
 #include "exo/project/results.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/motorised.hpp"
@@ -101,12 +101,12 @@ void fillSettings(const Wearer& wearer, const torque::Preset& preset, const torq
 // zones and the range of motion, from the engineer's own results.
 void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::RomDesign& design,
                  DeviceFit& f) {
-  config::Project project;
+  project::Project project;
   project.wearer = rq.wearer;
   project.task = loadCaseOf(rq);
   project.rom_design = design;
   project.target_with_tool = rq.target_with_tool;
-  config::ProjectMechanism m{preset.mechanism, preset.name, {}};
+  project::ProjectMechanism m{preset.mechanism, preset.name, {}};
   const auto mech = torque::makeMechanism(preset.mechanism);
   for (std::size_t i = 0; i < f.values.size(); ++i) m.params[mech->params()[i].key] = f.values[i];
   project.mechanism = m;
@@ -161,7 +161,7 @@ DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
   checkLoadCase(wearer, loadCaseOf(rq));  // the tool's mass and the task angle, with ranges
   if (rq.back_length_m) checkParam(fitMeasureParams()[0], *rq.back_length_m);
   if (rq.shoulder_width_m) checkParam(fitMeasureParams()[1], *rq.shoulder_width_m);
-  const auto kind = config::deviceKindForMechanism(preset.mechanism);
+  const auto kind = project::deviceKindForMechanism(preset.mechanism);
   if (!kind)
     throw InputError("preset", preset.name + " is a " + preset.mechanism +
                                    " mechanism: the fitting page fits the spring-cam, pulley "

@@ -45,7 +45,7 @@ std::vector<LevelCurve> calcLevelCurves(const torque::Mechanism& mech,
 
 }  // namespace
 
-torque::ParamValues mechanismValuesOf(const config::Project& project,
+torque::ParamValues mechanismValuesOf(const project::Project& project,
                                       const torque::Preset& preset) {
   const auto mech = torque::makeMechanism(preset.mechanism);
   torque::ParamValues v = preset.params;
@@ -57,7 +57,7 @@ torque::ParamValues mechanismValuesOf(const config::Project& project,
         v[i] = it->second;
   try {
     v = torque::setForWearer(preset.mechanism, makeWearer(project.wearer), v,
-                             config::assistTargetOf(project));  // the one tau_low rule
+                             project::assistTargetOf(project));  // the one tau_low rule
   } catch (const InputError&) {
     // An invalid wearer is reported by the load result; keep the stored value meanwhile.
   }
@@ -67,9 +67,9 @@ torque::ParamValues mechanismValuesOf(const config::Project& project,
 Results::Results(const std::vector<torque::Preset>* presets, ResultsOptions options)
     : presets_(presets), options_(options) {}
 
-void Results::update(const config::Project& p) {
+void Results::update(const project::Project& p) {
   const PartVersions before = versions_;
-  auto deviceOf = [](const config::Project& x) {
+  auto deviceOf = [](const project::Project& x) {
     return x.mechanism ? x.mechanism->id : std::string();
   };
   const bool device = first_ || deviceOf(p) != deviceOf(project_);  // another kind of device
@@ -110,7 +110,7 @@ void Results::recomputeLoad() {
     r.theta_rad = plotGrid();
     r.torque_Nm = calcLoadCurve(r.wearer, project_.task, r.theta_rad);
     r.peak = calcLoadPeak(m);
-    r.target_torque_Nm = calcAssistTarget(r.wearer, config::assistTargetOf(project_));
+    r.target_torque_Nm = calcAssistTarget(r.wearer, project::assistTargetOf(project_));
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);
     r.warnings = torque::findWearerWarnings(project_.wearer,
                                             project_.mechanism ? project_.mechanism->id : "");

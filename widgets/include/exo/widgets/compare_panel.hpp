@@ -2,7 +2,7 @@
 // The Compare view (issue 11): this project beside another configuration — a preset on this
 // wearer, another project file, or a device file read as the project fields it stores. The
 // two sides' loads and assists overlaid, their metrics in two columns, and their differences by
-// meaning (config::diffProjects), each with a button that takes the other side's value into
+// meaning (project::diffProjects), each with a button that takes the other side's value into
 // this project (one undo step, made by the window from takeRequested()).
 
 #include <QString>
@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "exo/config/project_diff.hpp"
+#include "exo/project/project_diff.hpp"
 #include "exo/project/results.hpp"
 #include "exo/torque/preset.hpp"
 
@@ -31,10 +31,10 @@ class ComparePanel : public QWidget {
   ~ComparePanel() override;
 
   /// This project (the document's), refreshed after every edit.
-  void setProject(const config::Project& project);
+  void setProject(const project::Project& project);
   /// The other side: `project` named `name` ("preset spring_cam", "other.exoproj"; the
   /// metrics column's heading), `detail` said after it in the view's heading.
-  void setOther(const config::Project& project, const QString& name,
+  void setOther(const project::Project& project, const QString& name,
                 const QString& detail = QString());
   /// The other side from a preset: this project with that preset's generator.
   bool compareWithPreset(const std::string& name);
@@ -42,7 +42,7 @@ class ComparePanel : public QWidget {
   /// reads as one). False, with the reason in message(), when it is neither.
   bool openOther(const QString& path);
 
-  const std::vector<config::ProjectChange>& changes() const { return changes_; }
+  const std::vector<project::ProjectChange>& changes() const { return changes_; }
   /// Takes change `row` of changes() across: emits takeRequested with the resulting project.
   void takeChange(int row);
   QString message() const;
@@ -53,7 +53,7 @@ class ComparePanel : public QWidget {
 
  signals:
   /// The project with one value from the other side; `what` names it for undo.
-  void takeRequested(const config::Project& next, const QString& what);
+  void takeRequested(const project::Project& next, const QString& what);
 
  private:
   void refresh();
@@ -62,12 +62,12 @@ class ComparePanel : public QWidget {
   void fillDiff();
 
   const std::vector<torque::Preset>* presets_;
-  config::Project mine_;
-  std::optional<config::Project> other_;
+  project::Project mine_;
+  std::optional<project::Project> other_;
   QString other_name_;
   QString other_detail_;
   std::unique_ptr<project::Results> mine_results_, other_results_;
-  std::vector<config::ProjectChange> changes_;
+  std::vector<project::ProjectChange> changes_;
   QComboBox* preset_box_;
   QLabel* message_;
   QLabel* heading_;

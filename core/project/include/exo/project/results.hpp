@@ -21,7 +21,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
@@ -93,7 +93,8 @@ struct RecomputeCounts {
 /// The project's mechanism values in the mechanism's params() order: the preset's with the
 /// project's edits and the wearer's part (torque::setForWearer). Empty without an installed
 /// preset. An invalid wearer leaves the stored values.
-torque::ParamValues mechanismValuesOf(const config::Project& project, const torque::Preset& preset);
+torque::ParamValues mechanismValuesOf(const project::Project& project,
+                                      const torque::Preset& preset);
 
 /// What a Results computes beyond the curves: the views need everything; the fitting page
 /// (core/fitting) needs neither the sensitivities nor the pose map, only the ranges.
@@ -110,7 +111,7 @@ class Results {
 
   /// Brings every result up to date with `project`, recomputing only what depends on a part
   /// that changed since the last call (everything on the first call).
-  void update(const config::Project& project);
+  void update(const project::Project& project);
 
   const PartVersions& versions() const { return versions_; }
   const RecomputeCounts& counts() const { return counts_; }
@@ -134,7 +135,7 @@ class Results {
   const std::vector<torque::Preset>* presets_;
   ResultsOptions options_;
   bool first_ = true;
-  config::Project project_;
+  project::Project project_;
   PartVersions versions_;
   RecomputeCounts counts_;
   const torque::Preset* preset_ = nullptr;

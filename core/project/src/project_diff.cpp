@@ -1,4 +1,4 @@
-#include "exo/config/project_diff.hpp"
+#include "exo/project/project_diff.hpp"
 
 #include <cmath>
 #include <map>
@@ -11,7 +11,7 @@
 #include "exo/rom/design.hpp"
 #include "exo/torque/mechanism.hpp"
 
-namespace exo::config {
+namespace exo::project {
 namespace {
 
 using nlohmann::json;
@@ -123,9 +123,9 @@ std::vector<ProjectChange> diffProjects(const Project& a, const Project& b) {
     ProjectChange c;
     const ParamMeta* meta = metaOf(path, ia != la.end() ? a : b);
     c.label = labelOf(path, meta);
-    c.change.kind = ia == la.end()   ? FieldChange::Kind::Added
-                    : ib == lb.end() ? FieldChange::Kind::Removed
-                                     : FieldChange::Kind::Changed;
+    c.change.kind = ia == la.end()   ? config::FieldChange::Kind::Added
+                    : ib == lb.end() ? config::FieldChange::Kind::Removed
+                                     : config::FieldChange::Kind::Changed;
     c.change.path = path;
     c.change.old_value = va;
     c.change.new_value = vb;
@@ -157,4 +157,4 @@ Project takeFromOther(const Project& into, const Project& from, const std::strin
   return parseProject(target.dump(), "the project with " + path + " taken across");
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

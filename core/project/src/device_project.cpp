@@ -1,13 +1,13 @@
-#include "exo/config/device_project.hpp"
+#include "exo/project/device_project.hpp"
 
 #include <cmath>
 
-#include "exo/config/device_export.hpp"
+#include "exo/project/device_export.hpp"
 
-namespace exo::config {
+namespace exo::project {
 namespace {
 // Equal up to the file's 9 significant digits (D-CONFIG-2).
-bool sameParts(const std::vector<PartRecord>& a, const std::vector<PartRecord>& b) {
+bool sameParts(const std::vector<config::PartRecord>& a, const std::vector<config::PartRecord>& b) {
   if (a.size() != b.size()) return false;
   const auto near = [](double x, double y) { return std::fabs(x - y) <= 1e-8 * std::fabs(y); };
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -18,24 +18,24 @@ bool sameParts(const std::vector<PartRecord>& a, const std::vector<PartRecord>& 
 }
 }  // namespace
 
-Project projectFromDevice(const DeviceConfig& device, const Project& base) {
+Project projectFromDevice(const config::DeviceConfig& device, const Project& base) {
   Project p = base;
   p.wearer = device.wearer.spec;
   p.target_with_tool = device.wearer.target_tool_mass_kg.has_value();
   if (device.wearer.target_tool_mass_kg) p.task.tool_mass_kg = *device.wearer.target_tool_mass_kg;
   // The file's parts as point masses, unless the project's own parts are the same ones (a mesh
   // part keeps its mesh): the same target either way (D-PART-8).
-  if (device.device.kind == DeviceKind::SemiActive &&
-      !sameParts(partRecordsOf(base.task.device_masses), device.wearer.target_device_parts))
-    p.task.device_masses = devicePartsOf(device.wearer.target_device_parts);
-  const DeviceKind kind = device.device.kind;
-  const std::string mechanism = kind == DeviceKind::SemiActive      ? "motorised"
-                                : kind == DeviceKind::PassivePulley ? "pulley"
-                                                                    : "spring_cam";
+  if (device.device.kind == config::DeviceKind::SemiActive &&
+      !sameParts(config::partRecordsOf(base.task.device_masses), device.wearer.target_device_parts))
+    p.task.device_masses = config::devicePartsOf(device.wearer.target_device_parts);
+  const config::DeviceKind kind = device.device.kind;
+  const std::string mechanism = kind == config::DeviceKind::SemiActive      ? "motorised"
+                                : kind == config::DeviceKind::PassivePulley ? "pulley"
+                                                                            : "spring_cam";
   if (!p.mechanism || p.mechanism->id != mechanism)
     p.mechanism = ProjectMechanism{mechanism, defaultPresetName(kind), {}};
   auto& params = p.mechanism->params;
-  if (kind == DeviceKind::SemiActive) {
+  if (kind == config::DeviceKind::SemiActive) {
     if (device.mechanism) {
       params["k"] = device.mechanism->spring_stiffness_N_per_m;
       params["l0"] = device.mechanism->wire_preload_m;
@@ -45,9 +45,9 @@ Project projectFromDevice(const DeviceConfig& device, const Project& base) {
       if (device.pata->task_angle_rad) p.task.task_angle_rad = *device.pata->task_angle_rad;
     }
   } else if (device.settings) {
-    const PassiveSettings& s = *device.settings;
+    const config::PassiveSettings& s = *device.settings;
     params["k"] = s.spring_stiffness_N_per_m;
-    if (kind == DeviceKind::PassivePulley) {
+    if (kind == config::DeviceKind::PassivePulley) {
       params["li"] = s.pretension_m;
       if (s.pulley_hole_angle_rad) params["alpha"] = *s.pulley_hole_angle_rad;
       if (s.beta_rad) params["beta"] = *s.beta_rad;
@@ -58,4 +58,4 @@ Project projectFromDevice(const DeviceConfig& device, const Project& base) {
   return p;
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

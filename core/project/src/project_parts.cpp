@@ -3,7 +3,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/json_text.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 using nlohmann::json;
 
@@ -106,4 +106,4 @@ std::optional<DevicePart> partFromJson(const json& d, bool legacy, std::string& 
   return p;
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

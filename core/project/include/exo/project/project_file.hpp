@@ -39,7 +39,7 @@
 #include "exo/rom/design.hpp"
 #include "exo/torque/preset.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 inline constexpr int kProjectFormatVersion = 1;
 
@@ -109,4 +109,4 @@ ProjectRead readProjectSalvaged(const std::string& path,
 /// Writes a project file atomically: a crash never leaves a half-written project.
 void writeProject(const std::string& path, const Project& project);
 
-}  // namespace exo::config
+}  // namespace exo::project

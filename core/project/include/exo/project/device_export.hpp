@@ -28,21 +28,23 @@
 #include "exo/control/controller_settings.hpp"
 #include "exo/torque/preset.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 /// What an export starts from. Only the part of `kind` is used.
 struct ExportInputs {
-  DeviceKind kind = DeviceKind::SemiActive;
-  SemiActiveInputs semi;      ///< semi-active: identity, gains, limits from the model
-  torque::ParamValues model;  ///< semi-active: the motorised set (SI, params() order)
+  config::DeviceKind kind = config::DeviceKind::SemiActive;
+  config::SemiActiveInputs semi;  ///< semi-active: identity, gains, limits from the model
+  torque::ParamValues model;      ///< semi-active: the motorised set (SI, params() order)
   /// Semi-active: the controller the file's controller section carries (the preview's settings;
   /// the studio's project keeps them). An unstable loop is refused (D-STUDIO-CONTROL-1/2).
   control::ControllerSettings controller;
-  PassiveInputs passive;  ///< passive: identity, settings sheet, limits
-  DeviceIdentity& identity() {
-    return kind == DeviceKind::SemiActive ? semi.device : passive.device;
+  config::PassiveInputs passive;  ///< passive: identity, settings sheet, limits
+  config::DeviceIdentity& identity() {
+    return kind == config::DeviceKind::SemiActive ? semi.device : passive.device;
   }
-  HardLimits& limits() { return kind == DeviceKind::SemiActive ? semi.limits : passive.limits; }
+  config::HardLimits& limits() {
+    return kind == config::DeviceKind::SemiActive ? semi.limits : passive.limits;
+  }
 };
 
 /// One controller gain of the device file: its key under "controller." and the preview setting
@@ -50,25 +52,25 @@ struct ExportInputs {
 struct ControllerGainKey {
   const char* file_key;      ///< e.g. "kp_A_per_rad"
   const char* settings_key;  ///< e.g. "kp_A_per_rad" (loop) or "max_current_A" (drive)
-  double ControllerGains::*member;
+  double config::ControllerGains::*member;
 };
 const std::vector<ControllerGainKey>& controllerGainKeys();
 
 /// The motor loop settings the semi-active file carries, from the controller settings. Each
 /// value is checked against the file format's range (InputError naming "controller.<key>").
-ControllerGains controllerGainsOf(const control::ControllerSettings& settings);
+config::ControllerGains controllerGainsOf(const control::ControllerSettings& settings);
 
 /// The default preset of a kind: kSemiActivePreset, "pulley_hit_pose" or "spring_cam".
-std::string defaultPresetName(DeviceKind kind);
+std::string defaultPresetName(config::DeviceKind kind);
 
 /// The device kind a mechanism id exports as: "motorised" -> semi-active, "pulley" -> passive
 /// pulley, "spring_cam" -> passive spring-cam; nullopt for any other id.
-std::optional<DeviceKind> deviceKindForMechanism(const std::string& mechanism_id);
+std::optional<config::DeviceKind> deviceKindForMechanism(const std::string& mechanism_id);
 
 /// The inputs of `kind` from `preset` (its params as given, so a studio passes the project's
 /// edited values). Semi-active: limits from the model (semiActiveLimitsOf). Passive:
 /// passiveInputsFromPreset. InputError (field "preset") when the preset does not fit the kind.
-ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& preset);
+ExportInputs exportInputsFromPreset(config::DeviceKind kind, const torque::Preset& preset);
 
 /// Where the semi-active rod is set: the task angle the PATA must match, or beta directly (rad),
 /// or both: beta sets the rod and the task angle is recorded (pata.task_angle_rad) as the task
@@ -80,8 +82,9 @@ struct RailSetting {
 };
 
 struct BuiltConfig {
-  DeviceConfig config;
-  std::optional<DeviceLevelTable> levels;  ///< semi-active: the model's table the file stores
+  config::DeviceConfig config;
+  std::optional<config::DeviceLevelTable>
+      levels;  ///< semi-active: the model's table the file stores
 };
 
 /// The configuration of `in` for `wearer`. Semi-active: needs the task angle or beta
@@ -97,29 +100,29 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
 /// `secret`, writes it to `path` atomically and reads it back as the device does (signature with
 /// the secret's own public key, checksum, validation). Returns the read-back result (ok; sha256,
 /// key_id). std::runtime_error when it cannot be written or does not read back.
-ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config,
-                           const SecretKey& secret);
+config::ReadResult exportAndVerify(const std::string& path, const config::DeviceConfig& config,
+                                   const config::SecretKey& secret);
 
 /// What exportReplacing did.
 struct ExportOutcome {
-  ReadResult back;                           ///< the written file as the device reads it
+  config::ReadResult back;                   ///< the written file as the device reads it
   std::optional<std::string> previous_path;  ///< path + ".previous" when a file was replaced
   bool replaced_unreadable = false;          ///< the replaced file was no readable configuration
-  std::vector<FieldChange> changes;          ///< old -> new by meaning (diffConfigs)
+  std::vector<config::FieldChange> changes;  ///< old -> new by meaning (diffConfigs)
 };
 
 /// exportAndVerify; a file already at `path` is first copied atomically to `path.previous`
 /// (only after validation passed, so a refused export touches nothing) and the outcome lists
 /// what changed by meaning: what an engineer checks before the file goes on the device
 /// (D-STUDIO-CONTROL-5; both front ends).
-ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config,
-                              const SecretKey& secret);
+ExportOutcome exportReplacing(const std::string& path, const config::DeviceConfig& config,
+                              const config::SecretKey& secret);
 
 /// The studio's key pair in `paths`.
 struct StudioKey {
-  KeyPaths paths;
-  SecretKey secret;
-  PublicKey public_key;
+  config::KeyPaths paths;
+  config::SecretKey secret;
+  config::PublicKey public_key;
   bool created = false;  ///< true when this call generated and wrote the pair
 };
 
@@ -127,6 +130,6 @@ struct StudioKey {
 /// secret key mode 0600) when neither file exists. InputError when only one of the two files
 /// exists or the secret key file is readable by others; std::runtime_error when it cannot be
 /// read or written.
-StudioKey loadOrCreateKeyPair(const KeyPaths& paths);
+StudioKey loadOrCreateKeyPair(const config::KeyPaths& paths);
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -1,4 +1,4 @@
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include "project_parts.hpp"
 #include "project_salvage.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 using nlohmann::json;
 
@@ -131,4 +131,4 @@ void writeProject(const std::string& path, const Project& project) {
   writeFileAtomic(path, formatProject(project));
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

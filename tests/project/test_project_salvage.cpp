@@ -1,5 +1,5 @@
 // Opening what can be opened: every value a project file cannot give is replaced and named
-// (config::salvageProject), and nothing nobody entered is written back.
+// (project::salvageProject), and nothing nobody entered is written back.
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
 using namespace exo;
-using namespace exo::config;
+using namespace exo::project;
 using nlohmann::json;
 
 namespace {

@@ -5,11 +5,12 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
-#include "exo/config/device_project.hpp"
-#include "exo/config/project_diff.hpp"
+#include "exo/project/device_project.hpp"
+#include "exo/project/project_diff.hpp"
 
 using namespace exo;
 using namespace exo::config;
+using namespace exo::project;
 
 namespace {
 Project base() {

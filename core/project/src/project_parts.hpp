@@ -15,7 +15,7 @@
 
 #include "exo/anthropometry/device_part.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 nlohmann::json partToJson(const DevicePart& part);
 
@@ -23,4 +23,4 @@ nlohmann::json partToJson(const DevicePart& part);
 /// checkDevicePart's). `legacy`: a "device_masses" entry (no segment, no mesh).
 std::optional<DevicePart> partFromJson(const nlohmann::json& j, bool legacy, std::string& why);
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -2,7 +2,7 @@
 // app/cli/cmd_export.cpp unchanged in behaviour so the studio builds exactly the file the CLI
 // builds (docs/decisions.md D-STUDIO-CONTROL-3).
 
-#include "exo/config/device_export.hpp"
+#include "exo/project/device_export.hpp"
 
 #include <filesystem>
 
@@ -17,10 +17,10 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 const std::vector<ControllerGainKey>& controllerGainKeys() {
-  using G = ControllerGains;
+  using G = config::ControllerGains;
   static const std::vector<ControllerGainKey> keys = {
       {"control_rate_Hz", "rate_Hz", &G::control_rate_Hz},
       {"kp_A_per_rad", "kp_A_per_rad", &G::kp_A_per_rad},
@@ -36,12 +36,13 @@ const std::vector<ControllerGainKey>& controllerGainKeys() {
 }
 
 // D-STUDIO-CONTROL-2: the semi-active file carries the gains the controller preview runs.
-ControllerGains controllerGainsOf(const control::ControllerSettings& settings) {
+config::ControllerGains controllerGainsOf(const control::ControllerSettings& settings) {
   const std::map<std::string, double> values = control::toMap(settings);
-  ControllerGains g;
+  config::ControllerGains g;
   for (const ControllerGainKey& k : controllerGainKeys()) {
     const double v = values.at(k.settings_key);
-    if (const FieldNode* f = findBodyField(std::string("controller.") + k.file_key)) {
+    if (const config::FieldNode* f =
+            config::findBodyField(std::string("controller.") + k.file_key)) {
       ParamMeta m = f->param;
       m.key = std::string("controller.") + k.file_key;
       checkParam(m, v);
@@ -51,29 +52,30 @@ ControllerGains controllerGainsOf(const control::ControllerSettings& settings) {
   return g;
 }
 
-std::string defaultPresetName(DeviceKind kind) {
-  return kind == DeviceKind::SemiActive ? std::string(kSemiActivePreset) : passivePresetName(kind);
+std::string defaultPresetName(config::DeviceKind kind) {
+  return kind == config::DeviceKind::SemiActive ? std::string(config::kSemiActivePreset)
+                                                : config::passivePresetName(kind);
 }
 
-std::optional<DeviceKind> deviceKindForMechanism(const std::string& mechanism_id) {
-  if (mechanism_id == "motorised") return DeviceKind::SemiActive;
-  if (mechanism_id == "pulley") return DeviceKind::PassivePulley;
-  if (mechanism_id == "spring_cam") return DeviceKind::PassiveSpringCam;
+std::optional<config::DeviceKind> deviceKindForMechanism(const std::string& mechanism_id) {
+  if (mechanism_id == "motorised") return config::DeviceKind::SemiActive;
+  if (mechanism_id == "pulley") return config::DeviceKind::PassivePulley;
+  if (mechanism_id == "spring_cam") return config::DeviceKind::PassiveSpringCam;
   return std::nullopt;
 }
 
-ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& preset) {
+ExportInputs exportInputsFromPreset(config::DeviceKind kind, const torque::Preset& preset) {
   ExportInputs in;
   in.kind = kind;
-  if (kind == DeviceKind::SemiActive) {
+  if (kind == config::DeviceKind::SemiActive) {
     if (preset.mechanism != "motorised")
       throw InputError("preset",
                        preset.origin + ": mechanism '" + preset.mechanism +
                            "' does not fit the semi-active device (expected 'motorised')");
     in.model = preset.params;
-    in.semi.limits = semiActiveLimitsOf(in.model);
+    in.semi.limits = config::semiActiveLimitsOf(in.model);
   } else {
-    in.passive = passiveInputsFromPreset(kind, preset);
+    in.passive = config::passiveInputsFromPreset(kind, preset);
   }
   in.identity().kind = kind;
   return in;
@@ -82,7 +84,7 @@ ExportInputs exportInputsFromPreset(DeviceKind kind, const torque::Preset& prese
 BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailSetting& rail,
                               bool spring_limit_given, const std::string& studio_version) {
   BuiltConfig out;
-  if (in.kind == DeviceKind::SemiActive) {
+  if (in.kind == config::DeviceKind::SemiActive) {
     if (!rail.task_rad && !rail.beta_rad) {
       const ParamMeta& task = loadCaseParams()[load_case_param::kTaskAngle];
       const ParamMeta& beta = torque::MotorisedMechanism().params()[torque::motorised_param::kBeta];
@@ -94,7 +96,7 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
                                        range(task) + ") or --beta-deg (" + range(beta) + ")");
     }
     in.semi.wearer = wearer.spec;
-    in.semi.mechanism = mechanismRecordOf(in.model);
+    in.semi.mechanism = config::mechanismRecordOf(in.model);
     // An unstable sampled loop is refused, as the preview refuses to run it (D-STUDIO-CONTROL-1).
     const control::StabilityReport st =
         control::calcLoopStability(in.controller.drive, in.controller.loop);
@@ -104,7 +106,8 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
     in.semi.controller = controllerGainsOf(in.controller);
     // The spring's safe extension follows model.travel_max unless the limit itself was set.
     if (!spring_limit_given)
-      in.semi.limits.max_spring_extension_m = semiActiveLimitsOf(in.model).max_spring_extension_m;
+      in.semi.limits.max_spring_extension_m =
+          config::semiActiveLimitsOf(in.model).max_spring_extension_m;
     double beta = 0.0;
     if (rail.task_rad) {
       checkParam(loadCaseParams()[load_case_param::kTaskAngle], *rail.task_rad, "Task angle",
@@ -112,39 +115,40 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
       in.semi.task_angle_rad = *rail.task_rad;
     }
     if (rail.task_rad && !rail.beta_rad) {
-      beta = calcBetaForTask(wearer, *rail.task_rad, in.model, in.semi.target).beta_rad;
+      beta = config::calcBetaForTask(wearer, *rail.task_rad, in.model, in.semi.target).beta_rad;
     } else {
       checkParam(torque::MotorisedMechanism().params()[torque::motorised_param::kBeta],
                  *rail.beta_rad, "Rail angle", "beta_deg");
       beta = *rail.beta_rad;
     }
-    out.levels = calcMotorisedLevelTable(wearer, beta, in.model, in.semi.target);
-    out.config = makeSemiActiveConfig(in.semi, *out.levels, studio_version);
+    out.levels = config::calcMotorisedLevelTable(wearer, beta, in.model, in.semi.target);
+    out.config = config::makeSemiActiveConfig(in.semi, *out.levels, studio_version);
     return out;
   }
   if (rail.task_rad)
     throw InputError("task_deg", "--task-deg applies to the semi-active device only");
   if (rail.beta_rad) {
-    if (in.kind != DeviceKind::PassivePulley)
+    if (in.kind != config::DeviceKind::PassivePulley)
       throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
     checkParam(torque::PulleyMechanism().params()[torque::pulley_param::kBeta], *rail.beta_rad,
                "Rail angle", "beta_deg");
     in.passive.settings.beta_rad = *rail.beta_rad;
-    in.passive.settings.beta_slot = betaSlotForBeta(*rail.beta_rad);  // D-CONFIG-7
+    in.passive.settings.beta_slot = config::betaSlotForBeta(*rail.beta_rad);  // D-CONFIG-7
   }
   in.passive.wearer = wearer.spec;
-  out.config = makePassiveConfig(in.passive, studio_version);
+  out.config = config::makePassiveConfig(in.passive, studio_version);
   return out;
 }
 
-ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config,
-                           const SecretKey& secret) {
-  exportConfigFile(path, config, secret);  // validates first: UnsafeConfigError, nothing written
+config::ReadResult exportAndVerify(const std::string& path, const config::DeviceConfig& config,
+                                   const config::SecretKey& secret) {
+  config::exportConfigFile(path, config,
+                           secret);  // validates first: UnsafeConfigError, nothing written
   // Read the file back as the device will (signature with our own public key).
-  const PublicKey own = publicKeyOf(secret);
-  ReadOptions back;
+  const config::PublicKey own = config::publicKeyOf(secret);
+  config::ReadOptions back;
   back.public_key = &own;
-  ReadResult check = readConfigFile(path, back);
+  config::ReadResult check = config::readConfigFile(path, back);
   if (!check.ok())
     throw std::runtime_error(
         "the written file does not read back: " +
@@ -152,26 +156,27 @@ ReadResult exportAndVerify(const std::string& path, const DeviceConfig& config,
   return check;
 }
 
-ExportOutcome exportReplacing(const std::string& path, const DeviceConfig& config,
-                              const SecretKey& secret) {
-  std::vector<std::string> reasons = validateConfig(config);
-  if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));  // before anything is touched
+ExportOutcome exportReplacing(const std::string& path, const config::DeviceConfig& config,
+                              const config::SecretKey& secret) {
+  std::vector<std::string> reasons = config::validateConfig(config);
+  if (!reasons.empty())
+    throw config::UnsafeConfigError(std::move(reasons));  // before anything is touched
   ExportOutcome out;
-  std::optional<ReadResult> old;
+  std::optional<config::ReadResult> old;
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) {
     out.previous_path = path + ".previous";
     writeFileAtomic(*out.previous_path, readFile(path));
-    old = readForDiff(path);
+    old = config::readForDiff(path);
     if (old->body.is_null()) old.reset();
     out.replaced_unreadable = !old;
   }
   out.back = exportAndVerify(path, config, secret);
-  if (old) out.changes = diffConfigs(*old, out.back).changes;
+  if (old) out.changes = config::diffConfigs(*old, out.back).changes;
   return out;
 }
 
-StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {
+StudioKey loadOrCreateKeyPair(const config::KeyPaths& paths) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const bool have_secret = fs::exists(paths.secret_path, ec);
@@ -179,8 +184,8 @@ StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {
   StudioKey k;
   k.paths = paths;
   if (!have_secret && !have_public) {
-    const KeyPair pair = generateKeyPair();
-    writeKeyPair(paths, pair, false);  // secret key created 0600 before any byte is written
+    const config::KeyPair pair = config::generateKeyPair();
+    config::writeKeyPair(paths, pair, false);  // secret key created 0600 before any byte is written
     k.created = true;
   } else if (have_secret != have_public) {
     throw InputError("key",
@@ -188,9 +193,9 @@ StudioKey loadOrCreateKeyPair(const KeyPaths& paths) {
                          (have_secret ? paths.public_path : paths.secret_path) +
                          " is missing); restore it or remove the other file to create a new pair");
   }
-  k.secret = loadSecretKey(paths.secret_path);
-  k.public_key = publicKeyOf(k.secret);
+  k.secret = config::loadSecretKey(paths.secret_path);
+  k.public_key = config::publicKeyOf(k.secret);
   return k;
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -5,12 +5,12 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 /// `file` is a JSON object whose format and version were checked.
 ProjectRead salvageProjectBody(const nlohmann::json& file,
                                const std::vector<torque::Preset>* installed);
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -10,7 +10,7 @@
 #include "exo/torque/mechanism.hpp"
 #include "project_parts.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 using nlohmann::json;
 
@@ -354,4 +354,4 @@ ProjectRead salvageProjectBody(const json& file, const std::vector<torque::Prese
   return r;
 }
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -6,12 +6,12 @@
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
-#include "exo/config/project_file.hpp"
 #include "exo/control/controller_settings.hpp"
+#include "exo/project/project_file.hpp"
 #include "exo/testing/scratch_dir.hpp"
 
 using namespace exo;
-using namespace exo::config;
+using namespace exo::project;
 
 namespace {
 Project sample() {

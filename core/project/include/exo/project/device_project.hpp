@@ -7,12 +7,12 @@
 // file can say (docs/decisions.md D-COMPARE-3).
 
 #include "exo/config/device_config.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 /// `base` with the device's stored values. The generator is the kind's default preset
 /// (defaultPresetName) when `base`'s mechanism is of another kind.
-Project projectFromDevice(const DeviceConfig& device, const Project& base);
+Project projectFromDevice(const config::DeviceConfig& device, const Project& base);
 
-}  // namespace exo::config
+}  // namespace exo::project

@@ -10,14 +10,15 @@
 #include <vector>
 
 #include "exo/config/diff.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/project/project_file.hpp"
 
-namespace exo::config {
+namespace exo::project {
 
 /// One difference from `a` to `b`; `label` names it for people ("Stature (H)",
 /// "Torque generator"), `text` is "1.75 → 1.80 m (+0.05)".
 struct ProjectChange {
-  FieldChange change;  ///< path as in the project file: "wearer.height_m", "mechanism.params.beta"
+  config::FieldChange
+      change;  ///< path as in the project file: "wearer.height_m", "mechanism.params.beta"
   std::string label;
 };
 
@@ -30,4 +31,4 @@ std::vector<ProjectChange> diffProjects(const Project& a, const Project& b);
 /// reader's reason) or `path` is not one of diffProjects' paths.
 Project takeFromOther(const Project& into, const Project& from, const std::string& path);
 
-}  // namespace exo::config
+}  // namespace exo::project
