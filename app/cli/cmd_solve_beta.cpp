@@ -8,6 +8,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
 #include "number_flags.hpp"
@@ -34,7 +35,7 @@ void runSolveBeta(const SolveBetaFlags& f) {
   const torque::Preset& preset = rope.preset;
   const auto& mech = rope.mech;
   const torque::BetaSolution s = torque::solveBetaForPata(*mech, rope.params, degToRad(f.task_deg));
-  const bool motorised = mech->id() == "motorised";
+  const bool motorised = torque::mechanismInfo(mech->id()).has_levels;  // a motor and its nut
   double d = 0.0, x_n = 0.0;
   long long counts = 0;
   if (motorised) {

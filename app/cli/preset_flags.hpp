@@ -17,6 +17,7 @@
 #include "exo/common/format.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/preset.hpp"
 #include "number_flags.hpp"
 
@@ -92,10 +93,10 @@ inline Configured configure(const PresetFlags& flags, const Wearer* wearer = nul
 inline Configured loadRopePreset(const std::string& name, const Wearer* wearer = nullptr) {
   Configured c;
   c.preset = torque::findPreset(name, defaultAssetSearchPath());
-  if (c.preset.mechanism != "pulley" && c.preset.mechanism != "motorised")
-    throw InputError("preset",
-                     "preset " + c.preset.name + " is a " + c.preset.mechanism +
-                         " mechanism: this command needs a rope generator (pulley or motorised)");
+  if (!torque::mechanismInfo(c.preset.mechanism).pata_by_beta)
+    throw InputError("preset", "preset " + c.preset.name + " is a " + c.preset.mechanism +
+                                   " mechanism: this command needs a generator whose beta places "
+                                   "its peak (pulley or motorised)");
   c.mech = torque::makeMechanism(c.preset.mechanism);
   c.params = c.preset.params;
   applyWearer(c, {}, wearer);

@@ -49,3 +49,6 @@ exo_add_qtest(test_latency_probe SOURCES test_latency_probe.cpp LIBS exo_studio)
 exo_add_qtest(test_theme_keys SOURCES test_theme_keys.cpp LIBS exo_studio)
 # Issue 12: the parts on the arm edited in the studio, with undo.
 exo_add_qtest(test_parts_in_window SOURCES test_parts_in_window.cpp LIBS exo_studio exo::test_support)
+# Issue 21: the studio on the test-only fourth torque generator.
+exo_add_qtest(test_every_generator_view SOURCES test_every_generator_view.cpp
+              LIBS exo_studio exo::test_generator)

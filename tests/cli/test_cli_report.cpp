@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -142,6 +144,20 @@ TEST(CliReport, CarriesTheDeviceFilesHashAndKey) {
     if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
   EXPECT_NE(compact.find(sha), std::string::npos) << sha << " in " << text;
   EXPECT_NE(compact.find(key), std::string::npos) << key;
+}
+
+// A key id or a hash with "ff", "fi" or "fl" in it was printed as a ligature ("79\uFB00d..."):
+// neither pdftotext nor a person could read it back, and the check above failed now and then.
+// The page's text has no ligatures (D-ONE-14).
+TEST(CliReport, PrintsHexAndWordsWithoutLigatures) {
+  if (!havePoppler()) GTEST_SKIP() << "poppler-utils not installed";
+  const std::string pdf = makeTempDir("report_ligatures") + "/r.pdf";
+  std::vector<std::string> args = reportArgs(pdf);
+  *std::find(args.begin(), args.end(), "W-017") = "ffd0-fifl-ffi";  // the name printed
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = pdfText(pdf);
+  EXPECT_NE(text.find("ffd0-fifl-ffi"), std::string::npos) << text;
 }
 
 TEST(CliReport, BadFlagsExit2AndWriteNothing) {

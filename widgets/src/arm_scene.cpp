@@ -9,6 +9,7 @@
 #include "exo/geometry/mesh_load.hpp"
 #include "exo/rom/dh.hpp"
 #include "exo/rom/kinematics.hpp"
+#include "exo/torque/mechanism_info.hpp"
 
 namespace exo::widgets {
 
@@ -20,31 +21,6 @@ constexpr double kRefHand_m = 0.108 * kReferenceStature_m;
 constexpr double kRefDuser_m = 0.160;  // the cuff's centre in the meshes (make_meshes.py)
 // Where the spring-cam's cam sits on the back, behind the shoulder (D-3D-2), m.
 const Eigen::Vector3d kCamOnBack_m(0.08, -0.125, 0.15);
-
-/// Which mesh folder holds a mechanism's parts, and whether it has the motor drive.
-struct DeviceParts {
-  std::vector<std::string> on_link;  ///< turn with the exoskeleton's arm link
-  std::vector<std::string> at_cse;   ///< fixed at the CSE (the generator's shell)
-  std::vector<std::string> on_back;  ///< on the back
-};
-
-DeviceParts partsOf(const std::string& mechanism) {
-  if (mechanism == "spring_cam" || mechanism == "spring_cam_paper")
-    return {{"spring_cam/arm_link", "spring_cam/shoulder_hinge"}, {}, {"spring_cam/cam"}};
-  if (mechanism == "pulley")
-    return {{"pulley/arm_link", "pulley/pulley"}, {"pulley/pulley_housing"}, {}};
-  if (mechanism == "motorised")
-    return {{"pulley/arm_link", "pulley/pulley"},
-            {"pulley/pulley_housing", "motorised/drive_housing"},
-            {}};
-  return {};
-}
-
-std::string cuffOf(const std::string& mechanism) {
-  if (mechanism == "spring_cam" || mechanism == "spring_cam_paper") return "spring_cam/cuff";
-  if (mechanism == "pulley" || mechanism == "motorised") return "pulley/cuff";
-  return {};
-}
 
 /// x' = origin + R * (S x), S stretching z by `stretch_z` and everything by `scale`.
 SceneObject posed(const SceneMeshes& meshes, const std::string& key, const Eigen::Matrix3d& R,
@@ -176,8 +152,9 @@ ArmScene buildArmScene(const SceneMeshes& meshes, const SceneInputs& in) {
   const Eigen::Vector3d d = (exo_sleeve - cse).normalized();
   const Eigen::Matrix3d R_link =
       Eigen::Quaterniond::FromTwoVectors(u, d).toRotationMatrix() * R_arm;
-  const DeviceParts parts = partsOf(in.mechanism);
-  if (const std::string cuff = cuffOf(in.mechanism); !cuff.empty())  // on the arm, at D_user
+  const torque::MechanismInfo* info = torque::findMechanismInfo(in.mechanism);
+  const torque::SceneParts parts = info ? info->scene : torque::SceneParts{};
+  if (const std::string& cuff = parts.cuff; !cuff.empty())  // on the arm, at D_user
     scene.objects.push_back(
         posed(meshes, cuff, R_arm, u * (in.design.duser_m - kRefDuser_m), 1.0, 1.0, device, true));
   for (const std::string& key : parts.on_link)

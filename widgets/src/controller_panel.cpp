@@ -22,6 +22,7 @@
 #include "exo/control/motorised_assist_model.hpp"
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_plots.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -193,7 +194,8 @@ void ControllerPanel::setInputs(const WearerSpec& wearer, const LoadCase& load,
                                 const AssistTarget& target, const std::string& mechanism_id,
                                 const torque::ParamValues& values) {
   const bool applied = applies_;
-  applies_ = mechanism_id == "motorised";
+  const torque::MechanismInfo* info = torque::findMechanismInfo(mechanism_id);
+  applies_ = info && info->has_levels;
   if (!applies_ && !applied && mechanism_id == shown_mechanism_id_) {
     emit shown();  // the same message as now: nothing to redraw on every edit (D-BENCH-5)
     return;

@@ -16,6 +16,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/plot_export.hpp"
@@ -307,8 +308,12 @@ void FitPanel::refit() {
     input_error_->show();
   }
   const bool one = fits_.size() == 1;
-  // The choice is the semi-active device's: its level 1 is set to the target.
-  target_tool_->setVisible(choice() == "motorised_hit_sase" || choice() == "all");
+  // A device with levels (the semi-active one) sets its level 1 to the target.
+  bool levels = false;
+  for (const torque::Preset& p : presets_)
+    if (choice() == "all" || choice() == QString::fromStdString(p.name))
+      levels = levels || torque::mechanismInfo(p.mechanism).has_levels;
+  target_tool_->setVisible(levels);
   target_tool_->setEnabled(rq.tool_mass_kg > 0.0);
   levels_->setVisible(one && !fits_[0].levels.empty());
   export_->setEnabled(one && fits_[0].refusal.empty());

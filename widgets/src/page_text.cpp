@@ -18,6 +18,9 @@ QFont pageFont(double points, bool bold) {
   font.setPixelSize(qRound(points * kUnitsPerPoint));
   font.setBold(bold);
   font.setHintingPreference(QFont::PreferNoHinting);
+  // No ligatures: a key id "79fffd..." printed as "79ﬀfd..." cannot be typed or searched back,
+  // nor "ﬂexion" found in the PDF (the report's hash check failed on such keys; D-ONE-14).
+  font.setStyleStrategy(QFont::PreferNoShaping);
   return font;
 }
 }  // namespace

@@ -12,6 +12,7 @@
 #include "exo/project/device_export.hpp"
 #include "exo/project/results.hpp"
 #include "exo/torque/for_wearer.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
 #include "fit_text.hpp"
@@ -22,10 +23,6 @@ constexpr double kBetaLimitRad = degToRad(30.0);  // the rail's ends (SPEC 4.2)
 
 AssistTarget targetOf(const FitRequest& rq) {
   return {rq.target_with_tool, rq.target_with_tool ? rq.tool_mass_kg : 0.0, rq.device_parts};
-}
-
-bool isRope(const std::string& mechanism) {
-  return mechanism == "pulley" || mechanism == "motorised";
 }
 
 // The beta whose PATA is the task angle, or the rail's end nearest to it when the task is out
@@ -78,10 +75,11 @@ void fillLevels(const Wearer& wearer, const torque::Mechanism& mech, const FitRe
 void fillSettings(const Wearer& wearer, const torque::Preset& preset, const torque::Mechanism& mech,
                   const FitRequest& rq, DeviceFit& f) {
   const double task_rad = rq.task_rad;
-  if (isRope(preset.mechanism)) {
+  const torque::MechanismInfo& info = torque::mechanismInfo(preset.mechanism);
+  if (info.pata_by_beta) {
     f.beta_exact_rad = betaForTask(mech, f.values, task_rad, f);
-    f.beta_rad = preset.mechanism == "pulley" ? nearestSlotBeta(*f.beta_exact_rad)
-                                              : *f.beta_exact_rad;  // the motor sets any beta
+    f.beta_rad = info.beta_in_slots ? nearestSlotBeta(*f.beta_exact_rad)
+                                    : *f.beta_exact_rad;  // the motor sets any beta
     f.values = torque::setParam(mech, f.values, "beta", *f.beta_rad);
   }
   if (f.kind == config::DeviceKind::SemiActive) {
@@ -180,7 +178,8 @@ DeviceFit fitDevice(const FitRequest& rq, const torque::Preset& preset,
   // The rope devices stop at 170 deg of the exoskeleton: a task above it, seen from the
   // wearer, is refused (SPEC 9).
   f.safety = rom::calcSafetyCheck(design, rom::calcRomRanges(design, rom::ExoJointLimits{}));
-  if (isRope(preset.mechanism) && rq.task_rad > f.safety.wearer_limit_rad) {
+  if (torque::mechanismInfo(preset.mechanism).safety_stop &&
+      rq.task_rad > f.safety.wearer_limit_rad) {
     f.refusal = safetyLimitRefusal(rq.task_rad, f.safety.wearer_limit_rad);
     f.warnings.push_back({"task_above_safety_limit", f.refusal, false});
     return f;

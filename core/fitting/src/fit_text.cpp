@@ -103,7 +103,7 @@ std::string safetyLimitRefusal(double task_rad, double wearer_limit_rad) {
 void addWarnings(const FitRequest& rq, DeviceFit& f) {
   for (const torque::WearerWarning& w : torque::findWearerWarnings(rq.wearer, f.mechanism))
     f.warnings.push_back({w.code, w.text, false});
-  if (f.mechanism == "motorised") {
+  if (f.kind == config::DeviceKind::SemiActive) {
     if (!rq.back_length_m || !rq.shoulder_width_m)
       f.warnings.push_back({"fit_not_measured",
                             "HIT-SASE is fitted by back length (43.6 to 66.6 cm) and shoulder "
@@ -149,7 +149,7 @@ void addWarnings(const FitRequest& rq, DeviceFit& f) {
                           "The rail is at its end (beta " + deg(*f.beta_exact_rad) +
                               "): a task further that way cannot be matched.",
                           true});
-  if (f.mechanism == "pulley" && std::abs(f.pata_error_rad) > kPataOffRad)
+  if (f.kind == config::DeviceKind::PassivePulley && std::abs(f.pata_error_rad) > kPataOffRad)
     f.warnings.push_back({"pata_off_task",
                           "The nearest rail slot puts the peak at " + deg(f.pata_rad) + ", " +
                               deg(std::abs(f.pata_error_rad)) + " from the task.",
@@ -170,7 +170,7 @@ std::string describeTarget(const FitRequest& rq, const DeviceFit& f) {
 
 std::vector<SettingLine> describeSettings(const DeviceFit& f) {
   std::vector<SettingLine> out;
-  if (f.mechanism == "motorised" && f.beta_rad) {
+  if (f.kind == config::DeviceKind::SemiActive && f.beta_rad) {
     out.push_back({"Rail angle beta",
                    deg(*f.beta_rad, 1) + " (the motor sets it in mode -1: nut " +
                        formatFixed(1000.0 * f.pata_nut_travel_m.value_or(0.0), 2) + " mm, " +
@@ -208,12 +208,12 @@ std::vector<SettingLine> describeSettings(const DeviceFit& f) {
 std::vector<std::string> writeSummary(const FitRequest& rq, const DeviceFit& f) {
   std::vector<std::string> s;
   const std::string task = deg(rq.task_rad);
-  if (f.mechanism == "motorised" && f.beta_rad && f.levels.size() == 3) {
+  if (f.kind == config::DeviceKind::SemiActive && f.beta_rad && f.levels.size() == 3) {
     s.push_back("For a task at " + task + ", the motor sets the rail to beta " +
                 deg(*f.beta_rad, 1) + "; level 1 peaks at " + nm(f.levels[0].peak_torque_Nm) +
                 ", levels 2 and 3 at " + nm(f.levels[1].peak_torque_Nm) + " and " +
                 nm(f.levels[2].peak_torque_Nm) + ".");
-  } else if (f.mechanism == "pulley" && f.beta_slot && f.pulley_hole) {
+  } else if (f.kind == config::DeviceKind::PassivePulley && f.beta_slot && f.pulley_hole) {
     s.push_back("Set the rail to slot " + std::to_string(*f.beta_slot) + " (beta " +
                 deg(*f.beta_rad) + ") and keep pulley 2 in hole " + std::to_string(*f.pulley_hole) +
                 "; the peak then falls at " + deg(f.pata_rad) + ", " +
@@ -227,9 +227,9 @@ std::vector<std::string> writeSummary(const FitRequest& rq, const DeviceFit& f) 
     s.push_back("At " + task + " this setting carries " +
                 percent(std::max(0.0, *f.assist_fraction)) + " of the weight of " + loadWords(rq) +
                 " (" + nm(f.assist_at_task_Nm) + " of " + nm(f.load_at_task_Nm) + ").");
-  s.push_back(
-      (f.mechanism == "motorised" ? "Level 1 is set to " : "For comparison, the target is ") +
-      describeTarget(rq, f) + ".");
+  s.push_back((f.kind == config::DeviceKind::SemiActive ? "Level 1 is set to "
+                                                        : "For comparison, the target is ") +
+              describeTarget(rq, f) + ".");
   for (const torque::Zone& z : f.assist.metrics.zones)
     if (torque::isNoAssistZone(z) && z.from_rad < 1e-9) {
       s.push_back("Below " + deg(z.to_rad) +

@@ -62,9 +62,10 @@ void fitFrame(MechanismDrawing& d, const std::vector<Vec2>& extra, double margin
 
 /// The pulley (HIT-POSE) and motorised (HIT-SASE) generators: d has mechanism, title, theta and
 /// torque set; `extension_m` is the spring extension at theta from the curve's energy and
-/// `extension_max_m` its largest value over 0-180 deg. Sets invalid_reason on failure.
+/// `extension_max_m` its largest value over 0-180 deg; `motorised`: HIT-SASE's parameters and
+/// drive. Sets invalid_reason on failure.
 void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double extension_m,
-                      double extension_max_m);
+                      double extension_max_m, bool motorised);
 
 /// The spring-cam (both variants; `paper` for spring_cam_paper).
 void buildSpringCamDrawing(MechanismDrawing& d, const ParamValues& p, bool paper);

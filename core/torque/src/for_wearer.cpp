@@ -4,6 +4,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 
 namespace exo::torque {
@@ -26,18 +27,19 @@ ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values,
 
 ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values,
                          const AssistTarget& target) {
-  if (mechanism_id == "motorised") return motorisedSetForWearer(wearer, std::move(values), target);
-  return values;
+  // No generator (a project without one, the load alone): nothing follows the wearer.
+  const MechanismInfo* info = findMechanismInfo(mechanism_id);
+  return info && info->for_wearer ? info->for_wearer(wearer, std::move(values), target) : values;
 }
 
 std::vector<std::string> wearerDerivedKeys(const std::string& mechanism_id) {
-  if (mechanism_id == "motorised") return {"tau_low"};
-  return {};
+  const MechanismInfo* info = findMechanismInfo(mechanism_id);
+  return info ? info->wearer_keys : std::vector<std::string>{};
 }
 
 std::optional<FitRange> fitRangeFor(const std::string& mechanism_id) {
-  if (mechanism_id == "spring_cam") return fitRangeBowdenCable();
-  return std::nullopt;
+  const MechanismInfo* info = findMechanismInfo(mechanism_id);
+  return info ? info->fit_range : std::nullopt;
 }
 
 std::vector<WearerWarning> findWearerWarnings(const WearerSpec& spec,

@@ -10,6 +10,7 @@
 #include "drawing_builder.hpp"
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/pulley.hpp"
 
 namespace exo::torque {
@@ -167,18 +168,21 @@ MechanismDrawing buildMechanismDrawing(const Mechanism& mech, const ParamValues&
     d.invalid_reason = c.invalid_reason;
     return d;
   }
+  d.torque_Nm = c.torque_Nm.back();
+  const DrawingKind kind = mechanismInfo(d.mechanism).drawing;
+  if (kind == DrawingKind::None) {
+    d.invalid_reason = "no drawing for mechanism " + d.mechanism;
+    return d;
+  }
   const double k = p[mech.indexOf("k")];
   const auto extension = [k](double energy) { return std::sqrt(2.0 * energy / k); };
-  d.torque_Nm = c.torque_Nm.back();
   double ext_max = 0.0;
   for (double e : c.energy_J) ext_max = std::max(ext_max, extension(e));
-  const std::string& id = d.mechanism;
-  if (id == "pulley" || id == "motorised")
-    drawing::buildRopeDrawing(d, p, extension(c.energy_J.back()), ext_max);
-  else if (id == "spring_cam" || id == "spring_cam_paper")
-    drawing::buildSpringCamDrawing(d, p, id == "spring_cam_paper");
+  if (kind == DrawingKind::Rope || kind == DrawingKind::RopeWithMotor)
+    drawing::buildRopeDrawing(d, p, extension(c.energy_J.back()), ext_max,
+                              kind == DrawingKind::RopeWithMotor);
   else
-    d.invalid_reason = "no drawing for mechanism " + id;
+    drawing::buildSpringCamDrawing(d, p, kind == DrawingKind::SpringCamPaper);
   if (!d.valid()) d.shapes.clear();
   return d;
 }

@@ -33,8 +33,8 @@ double wrapTwoPi(double a) {
 
 }  // namespace
 
-void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, double ext_max) {
-  const bool motorised = d.mechanism == "motorised";
+void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, double ext_max,
+                      bool motorised) {
   const PulleyGeometry g = motorised ? motorisedGeometryOf(p) : pulleyGeometryOf(p);
   const double theta = d.theta_rad;
   const RopeState st = calcRopeState(g, theta);
