@@ -1,6 +1,8 @@
 # exostudio-cli: every subcommand is one cmd_*.cpp file that registers itself (command.hpp).
+# A command's text, JSON and CSV are in its <command>_output.cpp (rom_output.cpp for cmd_rom.cpp).
 file(GLOB cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(exostudio-cli main.cpp number_flags.cpp output.cpp part_flags.cpp plot_flags.cpp torque_view_plot.cpp wearer_flags.cpp ${cmd_sources})
+file(GLOB cmd_output_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_output.cpp)
+add_executable(exostudio-cli main.cpp number_flags.cpp output.cpp part_flags.cpp plot_flags.cpp torque_view_plot.cpp wearer_flags.cpp ${cmd_sources} ${cmd_output_sources})
 get_property(core_libs GLOBAL PROPERTY EXO_CORE_LIBS)
 target_link_libraries(exostudio-cli PRIVATE ${core_libs} exo::widgets CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(exostudio-cli PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_ASSET_DIR}")
