@@ -29,6 +29,7 @@
 #include "exo/control/controller_settings.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
+#include "export_output.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
 #include "part_flags.hpp"
@@ -38,20 +39,6 @@ namespace exo::cli {
 namespace {
 
 using namespace exo::config;
-
-struct ExportFlags {
-  WearerFlags wearer;
-  std::string device = "semi-active";
-  std::optional<std::string> preset;
-  std::optional<double> task_deg, beta_deg;
-  std::optional<double> target_tool_kg;  ///< the tool-inclusive target (D-FIT-10)
-  PartFlags parts;                       ///< the device's parts on the arm (D-PART-8)
-  std::optional<std::string> serial, model, firmware_min, firmware_max;
-  std::vector<std::string> sets;
-  std::string key_dir;
-  std::string output;
-  OutputFlags out;
-};
 
 DeviceKind kindFromFlag(const std::string& s) {
   if (s == "semi-active") return DeviceKind::SemiActive;
@@ -166,7 +153,7 @@ void applySets(const std::vector<std::string>& sets, std::map<std::string, Sette
   }
 }
 
-void runExport(const ExportFlags& f) {
+void checkExportFiles(const ExportFlags& f) {
   if (f.output == "-")
     throw InputError("output",
                      "-o needs a file name: '-' (standard output) is not accepted for a "
@@ -177,9 +164,11 @@ void runExport(const ExportFlags& f) {
       outputs,
       {{"--preset", f.preset.value_or("")}, {"the signing key", keyPathsIn(f.key_dir).secret_path}},
       f.out.json);
-  const DeviceKind kind = kindFromFlag(f.device);
-  const Wearer wearer = makeWearerFromFlags(f.wearer);
-  const std::string preset_name = f.preset ? *f.preset : defaultPresetName(kind);
+}
+
+// The file's inputs: the preset's, then the identity flags, --set, the target and the parts.
+Targets exportTargets(const ExportFlags& f, DeviceKind kind, const Wearer& wearer,
+                      const std::string& preset_name) {
   const torque::Preset preset = torque::findPreset(preset_name, defaultAssetSearchPath());
   Targets t = exportInputsFromPreset(kind, preset);
   DeviceIdentity& id = t.identity();
@@ -203,106 +192,55 @@ void runExport(const ExportFlags& f) {
     t.semi.target.device_parts = makePartsFromFlags(f.parts);
     for (const DevicePart& part : t.semi.target.device_parts) checkDevicePart(wearer, part);
   }
+  return t;
+}
+
+// The configuration for the wearer and the rail, refused with every reason when unsafe.
+BuiltConfig buildSafeConfig(const ExportFlags& f, const Targets& t, const Wearer& wearer) {
   RailSetting rail;
   if (f.task_deg) rail.task_rad = degToRad(*f.task_deg);
   if (f.beta_deg) rail.beta_rad = degToRad(*f.beta_deg);
   const bool limit_set = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
     return x.rfind("limits.max_spring_extension_m=", 0) == 0;
   });
-  const BuiltConfig built = buildDeviceConfig(t, wearer, rail, limit_set, kVersion);
-  const DeviceConfig& config = built.config;
-  const std::optional<DeviceLevelTable>& levels = built.levels;
-  auto reasons = validateConfig(config);
+  BuiltConfig built = buildDeviceConfig(t, wearer, rail, limit_set, kVersion);
+  auto reasons = validateConfig(built.config);
   if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
-  const KeyPaths keys = keyPathsIn(f.key_dir);
-  SecretKey secret;
+  return built;
+}
+
+SecretKey loadSigningKey(const KeyPaths& keys) {
   try {
-    secret = loadSecretKey(keys.secret_path);
+    return loadSecretKey(keys.secret_path);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
     throw InputError("key", std::string(e.what()) +
                                 " (create the studio's key pair with `exostudio-cli keygen`)");
   }
-  const ExportOutcome outcome = exportReplacing(f.output, config, secret);  // keeps F.previous
-  const ReadResult& check = outcome.back;
-  const PublicKey own = publicKeyOf(secret);
+}
 
-  if (config.device.kind == DeviceKind::SemiActive) {
-    CsvTable csv{{"level", "peak_torque_Nm", "nut_travel_m", "spring_extension_m",
-                  "spindle_angle_rad", "motor_target_counts"},
-                 {}};
-    csv.columns.assign(6, {});
-    std::vector<Level> rows{*config.free_mode};
-    rows.insert(rows.end(), config.levels.begin(), config.levels.end());
-    for (const Level& l : rows) {
-      csv.columns[0].push_back(l.level);
-      csv.columns[1].push_back(l.peak_torque_Nm);
-      csv.columns[2].push_back(l.nut_travel_m);
-      csv.columns[3].push_back(l.spring_extension_m);
-      csv.columns[4].push_back(l.spindle_angle_rad);
-      csv.columns[5].push_back(static_cast<double>(l.motor_target_counts));
-    }
-    writeCsvIfAsked(f.out, csv);
-  }
-  const std::string sha = check.sha256;
-  const std::string key_id = keyId(own);
-  if (f.out.json) {
-    nlohmann::json j;
-    j["command"] = "export";
-    j["inputs"] = {{"wearer", wearerInputsJson(wearer.spec)},
-                   {"device", f.device},
-                   {"preset", preset_name},
-                   {"task_deg", f.task_deg ? nlohmann::json(*f.task_deg) : nlohmann::json(nullptr)},
-                   {"beta_deg", f.beta_deg ? nlohmann::json(*f.beta_deg) : nlohmann::json(nullptr)},
-                   {"set", f.sets},
-                   {"output", f.output},
-                   {"key_dir", keys.dir}};
-    j["output_path"] = f.output;
-    j["format_version"] = kFormatVersion;
-    j["sha256"] = sha;
-    j["key_id"] = key_id;
-    j["body"] = toBody(config);
-    if (levels) j["levels_model"] = levels->model;
-    j["previous_path"] =
-        outcome.previous_path ? nlohmann::json(*outcome.previous_path) : nlohmann::json(nullptr);
-    j["replaced_unreadable"] = outcome.replaced_unreadable;
-    nlohmann::json changes = nlohmann::json::array();
-    for (const FieldChange& c : outcome.changes)
-      changes.push_back({{"path", c.path}, {"text", c.text}});
-    j["changes"] = changes;
-    printJson(j);
-    return;
-  }
-  std::cout << "Wrote " << f.output << " (format version " << kFormatVersion << ", sha256 " << sha
-            << ", signed with key " << key_id << ")\n";
-  if (config.device.kind == DeviceKind::SemiActive) {
-    std::printf("PATA %.1f deg, beta %.1f deg; arm load at 90 deg %.3f N m\n",
-                radToDeg(config.pata->pata_rad), radToDeg(config.pata->beta_rad),
-                config.wearer.load_torque_90deg_Nm);
-    std::printf("%-6s %-7s %10s %9s %10s %14s\n", "level", "name", "torque_Nm", "nut_mm",
-                "spring_mm", "motor_counts");
-    std::vector<Level> rows{*config.free_mode};
-    rows.insert(rows.end(), config.levels.begin(), config.levels.end());
-    for (const Level& l : rows)
-      std::printf("%-6d %-7s %10.3f %9.3f %10.3f %14lld\n", l.level, l.name.c_str(),
-                  l.peak_torque_Nm, l.nut_travel_m * 1e3, l.spring_extension_m * 1e3,
-                  static_cast<long long>(l.motor_target_counts));
-  } else {
-    std::cout << "Settings sheet for " << toString(config.device.kind) << " ("
-              << config.device.model << ")\n";
-  }
-  if (outcome.previous_path) {
-    std::cout << "The file it replaced is kept as " << *outcome.previous_path << ".";
-    if (outcome.replaced_unreadable)
-      std::cout << " It was not a readable device configuration.\n";
-    else if (outcome.changes.empty())
-      std::cout << " Nothing changed by meaning.\n";
-    else
-      std::cout << " Changes by meaning:\n";
-    for (const FieldChange& c : outcome.changes)
-      std::cout << "  " << c.path << ": " << c.text << "\n";
-  }
+void runExport(const ExportFlags& f) {
+  checkExportFiles(f);
+  const DeviceKind kind = kindFromFlag(f.device);
+  const Wearer wearer = makeWearerFromFlags(f.wearer);
+  ExportReport r;
+  r.wearer = wearer.spec;
+  r.preset_name = f.preset ? *f.preset : defaultPresetName(kind);
+  const Targets t = exportTargets(f, kind, wearer, r.preset_name);
+  r.built = buildSafeConfig(f, t, wearer);
+  const KeyPaths keys = keyPathsIn(f.key_dir);
+  const SecretKey secret = loadSigningKey(keys);
+  r.outcome = exportReplacing(f.output, r.built.config, secret);  // keeps F.previous
+  r.key_dir = keys.dir;
+  r.key_id = keyId(publicKeyOf(secret));
+
+  if (r.built.config.device.kind == DeviceKind::SemiActive)
+    writeCsvIfAsked(f.out, exportLevelTable(r.built.config));
+  if (f.out.json)
+    printJson(exportJson(f, r));
+  else
+    printExportText(f, r);
 }
 
 void registerExport(CLI::App& app) {
