@@ -159,27 +159,25 @@ std::vector<FieldNode> levelFields(bool free_mode) {
   return f;
 }
 
-FieldNode makeBody() {
-  const DisplayUnit mm = units::millimetre(), deg = units::degree(), nm = units::newtonMetre();
+// The body's sections, in the order makeBody lists them.
+FieldNode deviceSection() {
   const std::string semver = "major.minor.patch";
-  std::vector<FieldNode> body;
-  body.push_back(integer("format_version", "Format version", kFormatVersion, kFormatVersion,
-                         "version of this layout; older files are migrated on reading"));
-  body.push_back(
-      text("studio_version", StringRule::Semver, "Exo Studio version that wrote the file"));
-  body.push_back(
-      object("device", "which device the file is for",
-             {
-                 text("kind", StringRule::Enum, "device kind",
-                      {"semi_active", "passive_pulley", "passive_spring_cam"}),
-                 settable(text("model", StringRule::Identifier, "device model, e.g. HIT-SASE")),
-                 settable(text("serial", StringRule::Identifier, "serial number of the device")),
-                 settable(text("firmware_min_version", StringRule::Semver,
-                               "oldest firmware that may load it (" + semver + ")")),
-                 settable(text("firmware_max_version", StringRule::Semver,
-                               "newest firmware that may load it (" + semver + ")")),
-             }));
-  body.push_back(object(
+  return object("device", "which device the file is for",
+                {
+                    text("kind", StringRule::Enum, "device kind",
+                         {"semi_active", "passive_pulley", "passive_spring_cam"}),
+                    settable(text("model", StringRule::Identifier, "device model, e.g. HIT-SASE")),
+                    settable(text("serial", StringRule::Identifier, "serial number of the device")),
+                    settable(text("firmware_min_version", StringRule::Semver,
+                                  "oldest firmware that may load it (" + semver + ")")),
+                    settable(text("firmware_max_version", StringRule::Semver,
+                                  "newest firmware that may load it (" + semver + ")")),
+                });
+}
+
+FieldNode wearerSection() {
+  const DisplayUnit nm = units::newtonMetre();
+  return object(
       "wearer", "the wearer the assistance is made for",
       {
           realOf(wearerParams()[0], "height_m", "stature H (m)"),
@@ -193,8 +191,12 @@ FieldNode makeBody() {
           optional(realOf(loadCaseParams()[load_case_param::kToolMass], "target_tool_mass_kg",
                           "the target includes a tool of this mass at the hand (kg)", kSemiActive)),
           targetPartsField(),
-      }));
-  body.push_back(object(
+      });
+}
+
+FieldNode limitsSection() {
+  const DisplayUnit mm = units::millimetre(), deg = units::degree(), nm = units::newtonMetre();
+  return object(
       "limits", "hard limits the device enforces",
       {
           settable(real("max_assist_torque_Nm", "Maximum assist torque", nm, 0.0, 50.0,
@@ -209,17 +211,24 @@ FieldNode makeBody() {
                         "highest nut position the screw allows (m)", kSemiActive)),
           settable(real("max_spring_extension_m", "Spring extension maximum", mm, 0.0, 0.5,
                         "longest safe extension of the spring group (m)", kSemiActive)),
-      }));
-  body.push_back(
-      object("pata", "peak assistive torque angle and rail angle",
-             {
-                 optional(real("task_angle_rad", "Task angle", deg, 0.0, kPi,
-                               "task angle the PATA was chosen for (rad)")),
-                 real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
-                 realOf(ropeBeta(torque::RopeExit::FixedPulley), "beta_rad", "rail angle (rad)"),
-             },
-             kSemiActive));
-  body.push_back(object(
+      });
+}
+
+FieldNode pataSection() {
+  const DisplayUnit deg = units::degree();
+  return object("pata", "peak assistive torque angle and rail angle",
+                {
+                    optional(real("task_angle_rad", "Task angle", deg, 0.0, kPi,
+                                  "task angle the PATA was chosen for (rad)")),
+                    real("pata_rad", "PATA", deg, 0.0, kPi, "peak assistive torque angle (rad)"),
+                    realOf(ropeBeta(torque::RopeExit::FixedPulley), "beta_rad", "rail angle (rad)"),
+                },
+                kSemiActive);
+}
+
+FieldNode mechanismSection() {
+  const DisplayUnit mm = units::millimetre();
+  return object(
       "mechanism", "constants the device uses to move between levels (from the torque model)",
       {
           real("spring_stiffness_N_per_m", "Spring stiffness K", units::newtonPerMm(), 1000.0,
@@ -234,9 +243,10 @@ FieldNode makeBody() {
           integer("encoder_counts_per_turn", "Encoder resolution", 1, 65536,
                   "encoder counts per motor turn (quadrature)", kAllKinds, "count"),
       },
-      kSemiActive));
-  body.push_back(text("levels_model", StringRule::Identifier,
-                      "torque model that computed the levels", {}, kSemiActive));
+      kSemiActive);
+}
+
+FieldNode levelsSection() {
   FieldNode levels;
   levels.key = "levels";
   levels.type = FieldType::Array;
@@ -244,10 +254,11 @@ FieldNode makeBody() {
   levels.description = "assistance levels 1..3 in order";
   levels.min_items = levels.max_items = 3;
   levels.children.push_back(object("", "one assistance level", levelFields(false)));
-  body.push_back(levels);
-  body.push_back(
-      object("free_mode", "free mode: wire slack, no assist", levelFields(true), kSemiActive));
-  body.push_back(object(
+  return levels;
+}
+
+FieldNode controllerSection() {
+  return object(
       "controller", "motor position loop (error in rad of the motor shaft, output in A)",
       {
           settable(real("control_rate_Hz", "Control rate", plain("Hz"), 100.0, 20000.0,
@@ -268,8 +279,12 @@ FieldNode makeBody() {
           settable(real("current_limit_A", "Current limit", plain("A"), 0.01, 5.0,
                         "motor current limit (A)")),
       },
-      kSemiActive));
-  body.push_back(object(
+      kSemiActive);
+}
+
+FieldNode settingsSection() {
+  const DisplayUnit mm = units::millimetre(), deg = units::degree();
+  return object(
       "settings", "settings sheet of a passive device",
       {
           settable(text("spring_part", StringRule::Identifier, "spring part number", {}, kPassive)),
@@ -288,7 +303,27 @@ FieldNode makeBody() {
           settable(real("hinge_start_angle_rad", "Hinge start angle alpha_0", deg, 0.0, kPi,
                         "hinge angle with the spring relaxed (rad)", kPassiveSpringCam)),
       },
-      kPassive));
+      kPassive);
+}
+
+FieldNode makeBody() {
+  std::vector<FieldNode> body;
+  body.push_back(integer("format_version", "Format version", kFormatVersion, kFormatVersion,
+                         "version of this layout; older files are migrated on reading"));
+  body.push_back(
+      text("studio_version", StringRule::Semver, "Exo Studio version that wrote the file"));
+  body.push_back(deviceSection());
+  body.push_back(wearerSection());
+  body.push_back(limitsSection());
+  body.push_back(pataSection());
+  body.push_back(mechanismSection());
+  body.push_back(text("levels_model", StringRule::Identifier,
+                      "torque model that computed the levels", {}, kSemiActive));
+  body.push_back(levelsSection());
+  body.push_back(
+      object("free_mode", "free mode: wire slack, no assist", levelFields(true), kSemiActive));
+  body.push_back(controllerSection());
+  body.push_back(settingsSection());
   return object("body", "the signed content", std::move(body));
 }
 
