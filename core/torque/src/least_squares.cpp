@@ -26,6 +26,119 @@ std::string toString(LsqStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The problem in scaled variables z in [0, 1]^n, x = lo + span z; every evaluation is counted.
+struct ScaledProblem {
+  const ResidualFn& fn;
+  const Eigen::VectorXd& lo;
+  const Eigen::VectorXd span;
+  LsqResult& res;
+  Eigen::VectorXd toX(const Eigen::VectorXd& z) const { return lo + span.cwiseProduct(z); }
+  bool eval(const Eigen::VectorXd& zz, Eigen::VectorXd& out) const {
+    ++res.evaluations;
+    if (!fn(toX(zz), out)) return false;
+    return out.allFinite();
+  }
+};
+
+// The iterate and the damping between iterations.
+struct LmState {
+  Eigen::VectorXd z, r;  ///< scaled parameters and their residuals
+  double cost = 0.0;     ///< 0.5 |r|^2
+  double lambda = 1e-3, nu = 2.0;
+  bool need_jacobian = true;
+};
+
+// Central differences inside the box, one-sided where a neighbour does not evaluate; false
+// when neither neighbour of some parameter evaluates.
+bool calcJacobian(const ScaledProblem& p, const LmState& s, double h, Eigen::MatrixXd& jac,
+                  Eigen::VectorXd& rp, Eigen::VectorXd& rm) {
+  const Eigen::VectorXd& z = s.z;
+  const Eigen::VectorXd& r = s.r;
+  bool ok = true;
+  for (Eigen::Index j = 0; j < z.size() && ok; ++j) {
+    Eigen::VectorXd zp = z, zm = z;
+    zp[j] = std::min(1.0, z[j] + h);
+    zm[j] = std::max(0.0, z[j] - h);
+    bool okp = p.eval(zp, rp), okm = p.eval(zm, rm);
+    if (okp && okm) {
+      jac.col(j) = (rp - rm) / (zp[j] - zm[j]);
+    } else if (okp) {
+      jac.col(j) = (rp - r) / (zp[j] - z[j]);
+    } else if (okm) {
+      jac.col(j) = (r - rm) / (z[j] - zm[j]);
+    } else {
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// Active set: 0 where z is at a bound with the descent direction -g pointing outward, else 1.
+Eigen::VectorXd freeMask(const Eigen::VectorXd& z, const Eigen::VectorXd& g) {
+  Eigen::VectorXd free_mask = Eigen::VectorXd::Ones(z.size());
+  for (Eigen::Index j = 0; j < z.size(); ++j)
+    if ((z[j] <= 0.0 && g[j] > 0.0) || (z[j] >= 1.0 && g[j] < 0.0)) free_mask[j] = 0.0;
+  return free_mask;
+}
+
+struct DampedStep {
+  bool accepted = false;
+  bool small_step = false;  ///< the step or the cost reduction fell below the tolerances
+};
+
+// Raises the damping until a step within the box lowers the cost (Nielsen's update), which is
+// then taken; or the step gets too small, or lambda exceeds 1e16.
+DampedStep takeDampedStep(const ScaledProblem& p, const LsqOptions& opt, const Eigen::MatrixXd& a,
+                          const Eigen::VectorXd& g, const Eigen::VectorXd& free_mask, LmState& s) {
+  const Eigen::Index n = s.z.size();
+  const Eigen::VectorXd d = a.diagonal();
+  DampedStep out;
+  while (!out.accepted) {
+    Eigen::MatrixXd lhs = a;
+    for (Eigen::Index j = 0; j < n; ++j) lhs(j, j) += s.lambda * (d[j] + 1e-6);
+    Eigen::VectorXd rhs = -g;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (free_mask[j] == 0.0) {
+        lhs.row(j).setZero();
+        lhs.col(j).setZero();
+        lhs(j, j) = 1.0;
+        rhs[j] = 0.0;
+      }
+    const Eigen::VectorXd step = lhs.ldlt().solve(rhs);
+    const Eigen::VectorXd z_new = (s.z + step).cwiseMax(0.0).cwiseMin(1.0);
+    const Eigen::VectorXd actual_step = z_new - s.z;
+    if (actual_step.norm() < opt.step_tol * (s.z.norm() + opt.step_tol)) {
+      out.small_step = true;
+      break;
+    }
+    Eigen::VectorXd r_new;
+    const bool ok = p.eval(z_new, r_new);
+    const double cost_new = ok ? 0.5 * r_new.squaredNorm() : 0.0;
+    const double predicted = -(g.dot(actual_step) + 0.5 * actual_step.dot(a * actual_step));
+    const double rho = predicted > 0.0 ? (s.cost - cost_new) / predicted : -1.0;
+    if (ok && cost_new < s.cost && rho > 0.0) {
+      const double reduction = (s.cost - cost_new) / s.cost;
+      s.z = z_new;
+      s.r = r_new;
+      s.cost = cost_new;
+      s.lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+      s.nu = 2.0;
+      out.accepted = true;
+      s.need_jacobian = true;
+      if (reduction < opt.cost_tol) out.small_step = true;
+    } else {
+      s.lambda *= s.nu;
+      s.nu *= 2.0;
+      if (s.lambda > 1e16) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 LsqResult solveBoundedLeastSquares(const ResidualFn& fn, const Eigen::VectorXd& x0,
                                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                                    const LsqOptions& opt) {
@@ -35,120 +148,50 @@ LsqResult solveBoundedLeastSquares(const ResidualFn& fn, const Eigen::VectorXd& 
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(lo[i] < hi[i]))
       throw std::invalid_argument("solveBoundedLeastSquares: lower bound not below upper bound");
-  const Eigen::VectorXd span = hi - lo;
-  auto toX = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd { return lo + span.cwiseProduct(z); };
   LsqResult res;
-  Eigen::VectorXd z = ((x0 - lo).cwiseQuotient(span)).cwiseMax(0.0).cwiseMin(1.0);
-  Eigen::VectorXd r;
-  auto eval = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& out) {
-    ++res.evaluations;
-    if (!fn(toX(zz), out)) return false;
-    return out.allFinite();
-  };
-  if (!eval(z, r)) {
-    res.x = toX(z);
+  const ScaledProblem p{fn, lo, hi - lo, res};
+  LmState s;
+  s.z = ((x0 - lo).cwiseQuotient(p.span)).cwiseMax(0.0).cwiseMin(1.0);
+  if (!p.eval(s.z, s.r)) {
+    res.x = p.toX(s.z);
     res.status = LsqStatus::InvalidStart;
     return res;
   }
-  double cost = 0.5 * r.squaredNorm();
-  double lambda = 1e-3, nu = 2.0;
-  const Eigen::Index m = r.size();
-  Eigen::MatrixXd jac(m, n);
+  s.cost = 0.5 * s.r.squaredNorm();
+  Eigen::MatrixXd jac(s.r.size(), n);
   Eigen::VectorXd rp, rm;
   res.status = LsqStatus::MaxIterations;
-  bool need_jacobian = true;
   for (res.iterations = 0; res.iterations < opt.max_iterations; ++res.iterations) {
     opt.progress.step(static_cast<double>(res.iterations) / opt.max_iterations);
-    if (need_jacobian) {
-      bool ok = true;
-      for (Eigen::Index j = 0; j < n && ok; ++j) {
-        const double h = opt.fd_step;
-        Eigen::VectorXd zp = z, zm = z;
-        zp[j] = std::min(1.0, z[j] + h);
-        zm[j] = std::max(0.0, z[j] - h);
-        bool okp = eval(zp, rp), okm = eval(zm, rm);
-        if (okp && okm) {
-          jac.col(j) = (rp - rm) / (zp[j] - zm[j]);
-        } else if (okp) {
-          jac.col(j) = (rp - r) / (zp[j] - z[j]);
-        } else if (okm) {
-          jac.col(j) = (r - rm) / (z[j] - zm[j]);
-        } else {
-          ok = false;
-        }
-      }
-      if (!ok) {
+    if (s.need_jacobian) {
+      if (!calcJacobian(p, s, opt.fd_step, jac, rp, rm)) {
         res.status = LsqStatus::Stalled;
         break;
       }
-      need_jacobian = false;
+      s.need_jacobian = false;
     }
-    const Eigen::VectorXd g = jac.transpose() * r;  // gradient of the cost
-    // Active set: at a bound with the descent direction -g pointing outward.
-    Eigen::VectorXd free_mask = Eigen::VectorXd::Ones(n);
-    for (Eigen::Index j = 0; j < n; ++j)
-      if ((z[j] <= 0.0 && g[j] > 0.0) || (z[j] >= 1.0 && g[j] < 0.0)) free_mask[j] = 0.0;
+    const Eigen::VectorXd g = jac.transpose() * s.r;  // gradient of the cost
+    const Eigen::VectorXd free_mask = freeMask(s.z, g);
     const double pg = g.cwiseProduct(free_mask).lpNorm<Eigen::Infinity>();
-    if (pg < opt.gradient_tol || cost == 0.0) {
+    if (pg < opt.gradient_tol || s.cost == 0.0) {
       res.status = LsqStatus::Converged;
       break;
     }
-    Eigen::MatrixXd a = jac.transpose() * jac;
-    const Eigen::VectorXd d = a.diagonal();
-    bool accepted = false;
-    bool small_step = false;
-    while (!accepted) {
-      Eigen::MatrixXd lhs = a;
-      for (Eigen::Index j = 0; j < n; ++j) lhs(j, j) += lambda * (d[j] + 1e-6);
-      Eigen::VectorXd rhs = -g;
-      for (Eigen::Index j = 0; j < n; ++j)
-        if (free_mask[j] == 0.0) {
-          lhs.row(j).setZero();
-          lhs.col(j).setZero();
-          lhs(j, j) = 1.0;
-          rhs[j] = 0.0;
-        }
-      const Eigen::VectorXd step = lhs.ldlt().solve(rhs);
-      const Eigen::VectorXd z_new = (z + step).cwiseMax(0.0).cwiseMin(1.0);
-      const Eigen::VectorXd actual_step = z_new - z;
-      if (actual_step.norm() < opt.step_tol * (z.norm() + opt.step_tol)) {
-        small_step = true;
-        break;
-      }
-      Eigen::VectorXd r_new;
-      const bool ok = eval(z_new, r_new);
-      const double cost_new = ok ? 0.5 * r_new.squaredNorm() : 0.0;
-      const double predicted = -(g.dot(actual_step) + 0.5 * actual_step.dot(a * actual_step));
-      const double rho = predicted > 0.0 ? (cost - cost_new) / predicted : -1.0;
-      if (ok && cost_new < cost && rho > 0.0) {
-        const double reduction = (cost - cost_new) / cost;
-        z = z_new;
-        r = r_new;
-        cost = cost_new;
-        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
-        nu = 2.0;
-        accepted = true;
-        need_jacobian = true;
-        if (reduction < opt.cost_tol) small_step = true;
-      } else {
-        lambda *= nu;
-        nu *= 2.0;
-        if (lambda > 1e16) break;
-      }
-    }
-    if (small_step) {
+    const Eigen::MatrixXd a = jac.transpose() * jac;
+    const DampedStep step = takeDampedStep(p, opt, a, g, free_mask, s);
+    if (step.small_step) {
       res.status = LsqStatus::Converged;
       ++res.iterations;
       break;
     }
-    if (!accepted) {
+    if (!step.accepted) {
       res.status = LsqStatus::Stalled;
       break;
     }
   }
-  res.x = toX(z);
-  res.residual = r;
-  res.cost = cost;
+  res.x = p.toX(s.z);
+  res.residual = s.r;
+  res.cost = s.cost;
   return res;
 }
 
