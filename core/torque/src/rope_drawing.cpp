@@ -31,18 +31,8 @@ double wrapTwoPi(double a) {
   return a;
 }
 
-}  // namespace
-
-void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, double ext_max) {
-  const bool motorised = d.mechanism == "motorised";
-  const PulleyGeometry g = motorised ? motorisedGeometryOf(p) : pulleyGeometryOf(p);
-  const double theta = d.theta_rad;
-  const RopeState st = calcRopeState(g, theta);
-  if (!st.valid()) {
-    d.invalid_reason = "no rope path at theta = " + degText(theta) + ": " + st.invalid_reason;
-    return;
-  }
-  Builder b(d);
+// The guide rail, the arm, r1, the angles theta and beta, and r2.
+void drawRopeFrame(Builder& b, const PulleyGeometry& g, const RopeState& st, double theta) {
   const Vec2 o{0.0, 0.0};
   const double R = g.radius;
   const double psi2 = calcPulley2Angle(g, theta);
@@ -77,7 +67,13 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
   b.line(o, {0.0, ydim}, Ink::Reference);
   b.dimension({0.0, ydim}, {-g.r2, ydim}, Ink::Dimension, "r2");
   b.text({-0.5 * g.r2, ydim + 0.002}, "r2 = " + mmText(g.r2), TextAnchor::Middle, Ink::Label, true);
+}
 
+// The joint bar, pulleys 2, 3 and 4, and the angle alpha.
+void drawRopePulleys(Builder& b, const PulleyGeometry& g, const RopeState& st, double theta) {
+  const Vec2 o{0.0, 0.0};
+  const double R = g.radius;
+  const double psi2 = calcPulley2Angle(g, theta);
   // Circles: the joint bar and pulleys 2, 3, 4 with their centres.
   b.circle(o, g.r3, Ink::Bar, "bar");
   b.text({0.0035, -0.0075}, "r3", TextAnchor::Start, Ink::Label, true);
@@ -94,7 +90,11 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
   b.angleMark(o, 0.013, psi2, psi2 + g.alpha, "", 0.0, "alpha");
   b.text(polar(0.034, psi2 + 0.5 * g.alpha), "\u03b1 = " + degText(g.alpha), TextAnchor::Middle,
          Ink::Label, true);
+}
 
+void drawRopePath(Builder& b, const PulleyGeometry& g, const RopeState& st) {
+  const Vec2 o{0.0, 0.0};
+  const double R = g.radius;
   // The rope from A' to B': clockwise on pulley 2, counter-clockwise on the bar (phase I) and
   // on pulley 3; every tangent point a vertex as calcRopeState gives it.
   std::vector<Vec2> rope{st.anchor};
@@ -107,7 +107,12 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
   appendArc(rope, st.pulley3, R, angleOf(st.enter3 - st.pulley3), st.wrap3_rad, st.leave3);
   rope.push_back(st.enter4);
   b.polyline(rope, Ink::Rope, "rope");
+}
 
+// The rope beyond B' and the spring group at extension `ext` (fixed end placed for ext_max).
+void drawSpringGroup(Builder& b, const PulleyGeometry& g, const RopeState& st, double ext,
+                     double ext_max) {
+  const double R = g.radius;
   // Beyond B': round pulley 4 until the rope runs down (HIT-POSE: it arrives running down on
   // pulley 4's left side; HIT-SASE: clockwise to its right side), then down to the spring.
   const bool guide = g.exit == RopeExit::GuidePulley;
@@ -136,8 +141,12 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
          ext > 0.0 ? "\u0394L = " + mmText(ext) : std::string("\u0394L = 0 (rope slack)"),
          TextAnchor::Start);
   b.text({exit.x, y_fixed - 0.0055}, "spring group", TextAnchor::Middle, Ink::Note);
-  d.extension_m = ext;
+}
 
+// The tangent points, the labels A' and B', and the force arm L_exo.
+void drawRopePoints(Builder& b, const PulleyGeometry& g, const RopeState& st) {
+  const Vec2 o{0.0, 0.0};
+  const double R = g.radius;
   for (Vec2 q : {st.anchor, st.leave2, st.enter3, st.leave3, st.enter4})
     b.circle(q, 0.00045, Ink::Point);
   if (st.on_bar)
@@ -152,6 +161,13 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
   const Vec2 foot = footOnLine(o, st.leave2, to - st.leave2);
   b.dimension(o, foot, Ink::ForceArm, "force_arm");
   b.text({-0.004, -0.0085}, "L_exo = " + mmText(st.moment_arm_m), TextAnchor::End, Ink::ForceArm);
+}
+
+// The drawing's figures, state, frame and caption.
+void finishRopeDrawing(MechanismDrawing& d, const ParamValues& p, bool motorised,
+                       const PulleyGeometry& g, const RopeState& st, double ext) {
+  const double theta = d.theta_rad;
+  const double R = g.radius;
   d.force_arm_m = st.moment_arm_m;
   d.force_arm_name = "L_exo";
   d.phase = st.on_bar ? 1 : 2;
@@ -171,6 +187,27 @@ void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, dou
                "r1 = " + mmText(g.r1) + ", r2 = " + mmText(g.r2) + ", r3 = " + mmText(g.r3) +
                    ", pulley radius " + mmText(R) + ", \u03b1 = " + degText(g.alpha) +
                    ", \u03b2 = " + degText(g.beta) + ", L_A\u2032B\u2032 = " + mmText(st.length_m)};
+}
+
+}  // namespace
+
+void buildRopeDrawing(MechanismDrawing& d, const ParamValues& p, double ext, double ext_max) {
+  const bool motorised = d.mechanism == "motorised";
+  const PulleyGeometry g = motorised ? motorisedGeometryOf(p) : pulleyGeometryOf(p);
+  const double theta = d.theta_rad;
+  const RopeState st = calcRopeState(g, theta);
+  if (!st.valid()) {
+    d.invalid_reason = "no rope path at theta = " + degText(theta) + ": " + st.invalid_reason;
+    return;
+  }
+  Builder b(d);
+  drawRopeFrame(b, g, st, theta);
+  drawRopePulleys(b, g, st, theta);
+  drawRopePath(b, g, st);
+  drawSpringGroup(b, g, st, ext, ext_max);
+  d.extension_m = ext;
+  drawRopePoints(b, g, st);
+  finishRopeDrawing(d, p, motorised, g, st, ext);
 }
 
 }  // namespace exo::torque::drawing
