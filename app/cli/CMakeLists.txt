@@ -1,9 +1,11 @@
 # exostudio-cli: every subcommand is one cmd_*.cpp file that registers itself (command.hpp).
+# A command's text, JSON and CSV are in its <command>_output.cpp (rom_output.cpp for cmd_rom.cpp).
 # The commands are an object library (every object kept, so every registrar runs), linked by the
 # program and by tests/cli's build of it with the test-only fourth generator (issue 21).
 file(GLOB cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+file(GLOB cmd_output_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_output.cpp)
 add_library(exo_cli_commands OBJECT number_flags.cpp output.cpp part_flags.cpp plot_flags.cpp
-            torque_view_plot.cpp wearer_flags.cpp ${cmd_sources})
+            torque_view_plot.cpp wearer_flags.cpp ${cmd_sources} ${cmd_output_sources})
 get_property(core_libs GLOBAL PROPERTY EXO_CORE_LIBS)
 target_link_libraries(exo_cli_commands PUBLIC ${core_libs} exo::widgets CLI11::CLI11
                       nlohmann_json::nlohmann_json)
