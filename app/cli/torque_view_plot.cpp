@@ -1,6 +1,7 @@
 #include "torque_view_plot.hpp"
 
 #include "exo/common/check.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/project/results.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/torque_plot.hpp"
@@ -15,10 +16,7 @@ void plotTorqueView(const PlotFlags& flags, const WearerSpec& wearer, const Load
   std::vector<torque::Preset> presets;
   if (device) {
     presets.push_back(device->preset);
-    project::ProjectMechanism m{device->mech->id(), device->preset.name, {}};
-    const auto& metas = device->mech->params();
-    for (std::size_t i = 0; i < metas.size(); ++i) m.params[metas[i].key] = device->params[i];
-    project.mechanism = m;
+    project = project::withMechanism(project, device->preset, device->params);
   }
   project::Results results(&presets);
   results.update(project);

@@ -3,9 +3,9 @@
 #include <QDate>
 #include <QFileDialog>
 #include <QSettings>
-#include <algorithm>
 
 #include "exo/common/check.hpp"
+#include "exo/fitting/fit_project.hpp"
 #include "exo/widgets/fitting_report.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
@@ -79,38 +79,21 @@ void FitPage::showProject() {
   pending_ = !active_;
   if (pending_) return;
   const project::Project& p = doc_->project();
-  fitting::FitRequest rq = panel_->request();  // keeps the fit measures the project lacks
-  rq.wearer = p.wearer;
-  rq.tool_mass_kg = p.task.tool_mass_kg;
-  rq.task_rad = p.task.task_angle_rad;
-  rq.target_with_tool = p.target_with_tool;
-  rq.device_parts = p.task.device_masses;
+  // The page keeps the fit measures the project lacks.
+  const fitting::FitRequest rq = fitting::requestOf(p, panel_->request());
   QString choice = panel_->choice();
   if (choice != "all" && p.mechanism) choice = QString::fromStdString(p.mechanism->preset);
   panel_->setRequest(rq, choice);
 }
 
 void FitPage::apply(const QString& undo_label) {
-  const fitting::FitRequest rq = panel_->request();
-  project::Project next = doc_->project();
-  next.wearer.height_m = rq.wearer.height_m;
-  next.wearer.mass_kg = rq.wearer.mass_kg;
-  next.wearer.sex = rq.wearer.sex;
-  next.task.tool_mass_kg = rq.tool_mass_kg;
-  next.task.tool_distance_m.reset();  // the page's tool is held at the hand
-  next.task.task_angle_rad = rq.task_rad;
-  next.target_with_tool = rq.target_with_tool;
   const auto& fits = panel_->fits();
-  if (panel_->choice() != "all" && fits.size() == 1 && fits[0].refusal.empty()) {
-    const auto& presets = doc_->presets();
-    const auto it = std::find_if(presets.begin(), presets.end(),
-                                 [&](const torque::Preset& p) { return p.name == fits[0].preset; });
-    if (it != presets.end()) {
-      project::Project with = doc_->withMechanism(*it, fits[0].values);
-      next.mechanism = with.mechanism;
-    }
-  }
-  doc_->edit(next, undo_label);
+  const fitting::DeviceFit* fit =
+      panel_->choice() != "all" && fits.size() == 1 ? &fits.front() : nullptr;
+  const torque::Preset* preset = nullptr;
+  for (const torque::Preset& p : doc_->presets())
+    if (fit && p.name == fit->preset) preset = &p;
+  doc_->edit(fitting::withFit(doc_->project(), panel_->request(), fit, preset), undo_label);
 }
 
 DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir) {

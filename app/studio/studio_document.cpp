@@ -5,6 +5,7 @@
 #include "exo/common/asset_dir.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/rom/design.hpp"
 
 namespace exo::studio {
@@ -183,25 +184,9 @@ torque::ParamValues StudioDocument::mechanismValues() const {
   return results_.mechanismValues();
 }
 
-namespace {
-// `base` with its mechanism set to `preset` and `values` (SI, params() order), keyed by name.
-project::Project setMechanism(project::Project base, const torque::Preset& preset,
-                              const torque::ParamValues& values) {
-  project::ProjectMechanism m;
-  m.id = preset.mechanism;
-  m.preset = preset.name;
-  const auto mech = torque::makeMechanism(preset.mechanism);
-  const auto& metas = mech->params();
-  for (std::size_t i = 0; i < metas.size() && i < values.size(); ++i)
-    m.params[metas[i].key] = values[i];
-  base.mechanism = std::move(m);
-  return base;
-}
-}  // namespace
-
 project::Project StudioDocument::withMechanism(const torque::Preset& preset,
                                                const torque::ParamValues& values) const {
-  return setMechanism(project_, preset, values);
+  return project::withMechanism(project_, preset, values);
 }
 
 project::Project StudioDocument::defaultProject() const {
@@ -209,7 +194,7 @@ project::Project StudioDocument::defaultProject() const {
   const torque::Preset* chosen = &presets_.front();
   for (const auto& preset : presets_)
     if (preset.name == "pulley_hit_pose") chosen = &preset;
-  return setMechanism(project::Project{}, *chosen, chosen->params);
+  return project::withPreset(project::Project{}, *chosen);
 }
 
 }  // namespace exo::studio

@@ -10,6 +10,7 @@
 #include "exo/common/units.hpp"
 #include "exo/config/build_config.hpp"
 #include "exo/project/device_export.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/project/results.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism_info.hpp"
@@ -104,10 +105,7 @@ void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::
   project.task = loadCaseOf(rq);
   project.rom_design = design;
   project.target_with_tool = rq.target_with_tool;
-  project::ProjectMechanism m{preset.mechanism, preset.name, {}};
-  const auto mech = torque::makeMechanism(preset.mechanism);
-  for (std::size_t i = 0; i < f.values.size(); ++i) m.params[mech->params()[i].key] = f.values[i];
-  project.mechanism = m;
+  project = project::withMechanism(project, preset, f.values);
   const std::vector<torque::Preset> presets{preset};
   project::Results results(&presets, {false, false});  // no sensitivities, no pose map
   results.update(project);
@@ -124,7 +122,8 @@ void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::
   f.zero_zones = results.torqueLimits();
   const Wearer wearer = makeWearer(rq.wearer);
   f.load_at_task_Nm = calcLoadTorque(wearer, project.task, rq.task_rad);
-  f.assist_at_task_Nm = mech->calcCurve(f.values, {rq.task_rad}).torque_Nm.at(0);
+  f.assist_at_task_Nm =
+      torque::makeMechanism(preset.mechanism)->calcCurve(f.values, {rq.task_rad}).torque_Nm.at(0);
   if (f.load_at_task_Nm > 1e-9) f.assist_fraction = f.assist_at_task_Nm / f.load_at_task_Nm;
 }
 }  // namespace

@@ -36,7 +36,8 @@ namespace exo::fitting {
 struct FitRequest {
   WearerSpec wearer;
   double tool_mass_kg = 0.0;             ///< 0 = no tool; held at the hand
-  double task_rad = 1.9198621771937625;  ///< shoulder flexion the task is held at (110 deg)
+  /// Shoulder flexion the task is held at: the load case's default (120 deg, D-ONE-10).
+  double task_rad = LoadCase{}.task_angle_rad;
   /// The semi-active device's level 1 follows the load with the tool (the fitter's choice);
   /// false: seed 002's rule, the arm alone (SPEC 9).
   bool target_with_tool = false;

@@ -1,0 +1,40 @@
+// The document's named edits (edits.hpp).
+
+#include "exo/project/edits.hpp"
+
+namespace exo::project {
+
+Project withWearer(Project project, const WearerSpec& wearer) {
+  project.wearer = wearer;
+  return project;
+}
+
+Project withTask(Project project, const LoadCase& task) {
+  project.task = task;
+  return project;
+}
+
+Project withMechanism(Project project, const torque::Preset& preset,
+                      const torque::ParamValues& values) {
+  ProjectMechanism m;
+  m.id = preset.mechanism;
+  m.preset = preset.name;
+  const auto mech = torque::makeMechanism(preset.mechanism);
+  const auto& metas = mech->params();
+  for (std::size_t i = 0; i < metas.size() && i < values.size(); ++i)
+    m.params[metas[i].key] = values[i];
+  project.mechanism = std::move(m);
+  return project;
+}
+
+Project withRomDesign(Project project, const rom::RomDesign& design) {
+  project.rom_design = design;
+  return project;
+}
+
+Project withController(Project project, std::map<std::string, double> settings) {
+  project.controller = std::move(settings);
+  return project;
+}
+
+}  // namespace exo::project
