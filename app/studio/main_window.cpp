@@ -35,6 +35,7 @@
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/project_file.hpp"
+#include "exo/widgets/arm_scene.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/bench_fit_panel.hpp"
 #include "exo/widgets/compare_panel.hpp"
@@ -159,22 +160,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(scrolled(bench_panel_), tr("Bench fit"));
   arm_panel_ = new widgets::ArmViewPanel;  // the wearer and the device in pose (issue 12)
   tabs_->addTab(arm_panel_, tr("3D"));
-  {
-    QString mesh_error = tr("no assets/meshes directory found");
-    widgets::SceneMeshes meshes;
-    for (const std::string& dir : defaultAssetSearchPath()) {
-      const std::string meshes_dir = dir + "/meshes";
-      if (!QFileInfo::exists(QString::fromStdString(meshes_dir))) continue;
-      try {
-        meshes = widgets::loadSceneMeshes(meshes_dir);
-        mesh_error.clear();
-      } catch (const InputError& e) {
-        mesh_error = QString::fromStdString(e.what());
-      }
-      break;
-    }
-    arm_panel_->setMeshes(std::move(meshes), mesh_error);
-  }
+  widgets::FoundSceneMeshes found = widgets::loadSceneMeshes(defaultAssetSearchPath());
+  arm_panel_->setMeshes(std::move(found.meshes), QString::fromStdString(found.error));
   // Tab i is view viewNames()[i].
   for (int i = 0; i < tabs_->count(); ++i)
     tabs_->widget(i)->setProperty("view", viewNames().value(i));

@@ -94,6 +94,19 @@ SceneMeshes loadSceneMeshes(const std::string& meshes_dir) {
   return out;
 }
 
+FoundSceneMeshes loadSceneMeshes(const std::vector<std::string>& search_path) {
+  for (const std::string& dir : search_path) {
+    const std::string meshes_dir = dir + "/meshes";
+    if (!std::filesystem::exists(meshes_dir)) continue;
+    try {
+      return {loadSceneMeshes(meshes_dir), {}};
+    } catch (const InputError& e) {
+      return {{}, e.what()};
+    }
+  }
+  return {{}, "no assets/meshes directory found"};
+}
+
 CsvTable makeArmSceneTable(const ArmScene& scene, rom::ShoulderAngles pose) {
   CsvTable t;
   auto add = [&t](const std::string& name, double v) {

@@ -35,6 +35,15 @@ using SceneMeshes = std::map<std::string, geometry::Mesh>;
 /// script writes mm). Throws InputError naming the file when one is missing or unreadable.
 SceneMeshes loadSceneMeshes(const std::string& meshes_dir);
 
+/// The scene's meshes from the first directory of `search_path` that has a meshes/ folder (the
+/// asset search path, exo/common/asset_dir.hpp). `error` says why there are none: no such folder,
+/// or what loadSceneMeshes(meshes_dir) threw (the 3D view shows it in place of the scene).
+struct FoundSceneMeshes {
+  SceneMeshes meshes;
+  std::string error;  ///< empty: `meshes` holds every key of sceneMeshKeys()
+};
+FoundSceneMeshes loadSceneMeshes(const std::vector<std::string>& search_path);
+
 /// The keys loadSceneMeshes reads.
 const std::vector<std::string>& sceneMeshKeys();
 
