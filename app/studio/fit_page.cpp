@@ -2,19 +2,16 @@
 
 #include <QDate>
 #include <QFileDialog>
-#include <QSettings>
 #include <algorithm>
 
 #include "exo/common/check.hpp"
 #include "exo/widgets/fitting_report.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
+#include "studio_settings.hpp"
 
 namespace exo::studio {
 namespace {
-constexpr const char* kUnitsKey = "fitting/units";
-constexpr const char* kPaperKey = "fitting/paper";
-
 // The seed devices the page offers, in core/fitting's order, from the installed presets.
 std::vector<torque::Preset> fittingPresets(const std::vector<torque::Preset>& installed) {
   std::vector<torque::Preset> out;
@@ -28,19 +25,12 @@ std::vector<torque::Preset> fittingPresets(const std::vector<torque::Preset>& in
 FitPage::FitPage(QWidget* window, StudioDocument* doc)
     : QObject(window), window_(window), doc_(doc) {
   panel_ = new widgets::FitPanel(fittingPresets(doc->presets()));
-  const QString units = QSettings().value(kUnitsKey, "metric").toString();
-  try {
-    panel_->setUnits(fitting::parseUnitSystem(units.toStdString()));
-  } catch (const InputError&) {  // a settings file edited by hand: the default
-  }
-  connect(panel_, &widgets::FitPanel::unitsChanged, this, [](fitting::UnitSystem u) {
-    QSettings().setValue(kUnitsKey, QString::fromStdString(fitting::toString(u)));
-  });
-  panel_->setPaper(QSettings().value(kPaperKey).toString() == "letter" ? widgets::PageSize::Letter
-                                                                       : widgets::PageSize::A4);
-  connect(panel_, &widgets::FitPanel::paperChanged, this, [](widgets::PageSize p) {
-    QSettings().setValue(kPaperKey, p == widgets::PageSize::Letter ? "letter" : "a4");
-  });
+  panel_->setUnits(settings::fittingUnits.get());  // a hand-edited value: the default
+  connect(panel_, &widgets::FitPanel::unitsChanged, this,
+          [](fitting::UnitSystem u) { settings::fittingUnits.set(u); });
+  panel_->setPaper(settings::fittingPaper.get());
+  connect(panel_, &widgets::FitPanel::paperChanged, this,
+          [](widgets::PageSize p) { settings::fittingPaper.set(p); });
   connect(panel_, &widgets::FitPanel::edited, this, &FitPage::apply);
   connect(panel_, &widgets::FitPanel::exportRequested, this, [this] {
     if (refusesFields(tr("Nothing was exported"))) return;

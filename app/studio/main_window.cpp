@@ -20,7 +20,6 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
-#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -55,6 +54,7 @@
 #include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
+#include "studio_settings.hpp"
 #include "undo_keys.hpp"
 #include "user_presets.hpp"
 #include "view_menu.hpp"
@@ -167,7 +167,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabs_->widget(i)->setProperty("view", viewNames().value(i));
   setCentralWidget(tabs_);
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
-    QSettings().setValue("studio/view", viewNames().value(i));
+    settings::view.set(viewNames().value(i));
     // The fitting, compare and bench pages have their own fields: the docks give them room.
     const QString view = viewNames().value(i);
     for (QDockWidget* d : findChildren<QDockWidget*>())
@@ -267,9 +267,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 void MainWindow::restoreLayout() {
-  const QSettings settings;
-  restoreGeometry(settings.value("studio/geometry").toByteArray());
-  restoreState(settings.value("studio/windowState").toByteArray());
+  restoreGeometry(settings::geometry.get());
+  restoreState(settings::windowState.get());
   // The fitting page hides the docks whatever they were when the window was left.
   for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
 }
@@ -283,7 +282,7 @@ QStringList MainWindow::viewNames() {
 }
 
 QString MainWindow::lastView() {
-  const QString v = QSettings().value("studio/view").toString();
+  const QString v = settings::view.get();
   return viewNames().contains(v) ? v : QString();
 }
 
@@ -467,9 +466,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   autosave_->removeOwn();  // a clean exit leaves nothing to recover
-  QSettings settings;
-  settings.setValue("studio/geometry", saveGeometry());
-  settings.setValue("studio/windowState", saveState());
+  settings::geometry.set(saveGeometry());
+  settings::windowState.set(saveState());
   event->accept();
 }
 

@@ -1,16 +1,13 @@
 #include "recent_files.hpp"
 
 #include <QFileInfo>
-#include <QSettings>
+
+#include "studio_settings.hpp"
 
 namespace exo::studio {
 
-namespace {
-constexpr const char* kKey = "studio/recentFiles";
-}
-
 QStringList RecentFiles::list() {
-  return QSettings().value(kKey).toStringList();
+  return settings::recentFiles.get();
 }
 
 void RecentFiles::add(const QString& path) {
@@ -19,17 +16,17 @@ void RecentFiles::add(const QString& path) {
   l.removeAll(absolute);
   l.prepend(absolute);
   while (l.size() > kMax) l.removeLast();
-  QSettings().setValue(kKey, l);
+  settings::recentFiles.set(l);
 }
 
 void RecentFiles::remove(const QString& path) {
   QStringList l = list();
   l.removeAll(path);
-  QSettings().setValue(kKey, l);
+  settings::recentFiles.set(l);
 }
 
 void RecentFiles::clear() {
-  QSettings().remove(kKey);
+  settings::recentFiles.remove();
 }
 
 }  // namespace exo::studio

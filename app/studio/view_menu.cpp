@@ -3,17 +3,14 @@
 #include <QActionGroup>
 #include <QMainWindow>
 #include <QMenuBar>
-#include <QSettings>
 #include <QTabWidget>
 
+#include "studio_settings.hpp"
+
 namespace exo::studio {
-namespace {
-constexpr const char* kThemeKey = "studio/theme";
-}
 
 widgets::Theme savedTheme() {
-  return widgets::themeFromName(QSettings().value(kThemeKey).toString())
-      .value_or(widgets::Theme::kSystem);
+  return settings::theme.get();
 }
 
 QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()> theme_changed) {
@@ -51,7 +48,7 @@ QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()>
     themes->addAction(a);
     QObject::connect(a, &QAction::triggered, menu, [theme = theme, theme_changed] {
       widgets::applyTheme(theme);
-      QSettings().setValue(kThemeKey, widgets::themeName(theme));
+      settings::theme.set(theme);
       if (theme_changed) theme_changed();
     });
   }
