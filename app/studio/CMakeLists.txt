@@ -14,7 +14,7 @@ target_compile_definitions(exo_studio PRIVATE EXOSTUDIO_ASSET_DIR="${EXOSTUDIO_A
 exo_set_warnings(exo_studio)
 exo_use_qt_pch(exo_studio)
 
-add_executable(exostudio main.cpp)
+add_executable(exostudio main.cpp display_probe.cpp display_probe.hpp)
 target_link_libraries(exostudio PRIVATE exo_studio)
 exo_set_warnings(exostudio)
 install(TARGETS exostudio RUNTIME DESTINATION bin)
