@@ -22,6 +22,7 @@
 #include "scripted_edit.hpp"
 #include "studio_document.hpp"
 #include "view_menu.hpp"
+#include "views.hpp"
 
 namespace {
 // What the command line asks for (printHelp says what each option does).
@@ -36,21 +37,44 @@ struct Options {
   bool platform_given = false;               // -platform NAME: Qt's own choice, never replaced
 };
 
+// --view's paragraph of the help: "start on" and every view as the table names it, wrapped
+// under the option's description column.
+std::string viewHelp() {
+  const auto& views = exo::studio::viewTable();
+  std::string text = "start on";
+  for (std::size_t i = 0; i < views.size(); ++i)
+    text += std::string(i == 0 ? " " : i + 1 == views.size() ? " or " : ", ") + views[i].help;
+  text += ";";
+  const std::string indent(22, ' ');
+  std::string out = "  --view NAME         ";
+  std::size_t line_start = 0;
+  for (std::size_t from = 0; from < text.size();) {
+    std::size_t end = text.find(' ', from);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(from, end - from);
+    const bool first = out.size() == line_start + indent.size();
+    if (!first && out.size() - line_start + 1 + word.size() > 92) {
+      out += "\n";
+      line_start = out.size();
+      out += indent;
+    }
+    out += (out.size() == line_start + indent.size() ? "" : " ") + word;
+    from = end + 1;
+  }
+  return out + "\n";
+}
+
 void printHelp() {
+  QStringList names;
+  for (const exo::studio::View& v : exo::studio::viewTable()) names << v.name;
   std::printf(
-      "Usage: exostudio [--version] [--help] [--view "
-      "fit|torque|rom|measure|fits|controller|compare|bench|3d] "
+      "Usage: exostudio [--version] [--help] [--view %s] "
       "[--measure PHOTO|VIDEO] [--screenshot FILE.png] [--edit KEY=VALUE]... "
       "[--measure-latency N] [--theme system|light|dark] [PROJECT.exoproj]\n\n"
       "Exo Studio %s: design studio for shoulder exoskeletons.\n"
       "Opens PROJECT, or starts on a built-in default wearer (1.75 m, 70 kg, Winter table).\n"
       "  --version           print the version and exit (no display needed)\n"
-      "  --view NAME         start on the fitting page (fit), the torque view, the "
-      "range-of-motion\n"
-      "                      view, the measurement view, the population view (fits), the\n"
-      "                      controller view, the comparison of two configurations (compare),\n"
-      "                      the fit to a bench measurement (bench) or the wearer and the\n"
-      "                      device in 3D (3d);\n"
+      "%s"
       "                      default: the view used last (fit the first time)\n"
       "  --measure FILE      open a photo or video in the measurement view (implies --view "
       "measure)\n"
@@ -63,7 +87,7 @@ void printHelp() {
       "  --measure-latency N time start-up and N edits to the torque plot's repaint, print, exit\n"
       "  --theme NAME        system, light or dark (View > Theme; default: the one chosen last)\n"
       "Command-line models without a window: exostudio-cli --help\n",
-      exo::kVersion);
+      names.join('|').toStdString().c_str(), exo::kVersion, viewHelp().c_str());
 }
 
 // The option as it was typed, for "unknown option '--x'" (the parser keeps the bare name).
@@ -108,7 +132,7 @@ std::optional<int> parseArguments(int argc, char** argv, Options& o) {
     return 2;
   }
   for (const QString& v : parser.values(view))
-    if (!exo::studio::MainWindow::viewNames().contains(v)) {
+    if (!exo::studio::findView(v)) {
       std::fprintf(stderr, "error: --view '%s': expected one of %s\n", qPrintable(v),
                    qPrintable(exo::studio::MainWindow::viewNames().join(", ")));
       return 2;

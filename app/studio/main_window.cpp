@@ -4,13 +4,11 @@
 #include <cmath>
 
 #include <QAction>
-#include <QApplication>
 #include <QChart>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
 #include <QMenu>
@@ -33,7 +31,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/common/version.hpp"
-#include "exo/config/project_file.hpp"
+#include "exo/torque/metrics.hpp"
 #include "exo/widgets/arm_scene.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
 #include "exo/widgets/bench_fit_panel.hpp"
@@ -58,6 +56,7 @@
 #include "undo_keys.hpp"
 #include "user_presets.hpp"
 #include "view_menu.hpp"
+#include "views.hpp"
 
 namespace exo::studio {
 
@@ -84,13 +83,57 @@ constexpr int kGhosts = 4;  ///< earlier shapes the torque plot keeps of a curve
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Exo Studio"));
   doc_ = new StudioDocument(this);
-  panel_ = new widgets::WearerPanel;
-  panel_->setValues(doc_->wearer(), doc_->loadCase());
-  mech_panel_ = new widgets::MechanismPanel(doc_->presets());
-  mech_panel_->setDerived(
-      {"tau_low"},
-      tr("Follows the wearer: 50 % of the load at 90° of the arm and the device's parts"));
-  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
+  buildViews();
+  buildDocks();
+  exporter_ = new DeviceExporter(this, doc_, statusBar());
+  buildMenus();
+  connectDocument();
+  linkViews();
+  showResult();
+  summary_update_->forget();
+  updateTitle();
+  showDocksFor(tabs_->currentIndex());
+  // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
+  // views and docks scroll when there is less room than they would like).
+  const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
+  resize(std::min(1360, avail.width()), std::min(800, avail.height()));
+  autosave_ = new Autosaver(doc_, this);
+  user_presets_ = new UserPresets(this, doc_, mech_panel_, statusBar());
+  new DocumentUndoKeys(this);  // Ctrl+Z in a focused field undoes the document (D-SAFE-6)
+}
+
+void MainWindow::buildViews() {
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName("views");
+  for (const View& v : viewTable()) {  // tab i is view viewTable()[i] (views.hpp)
+    QWidget* page = (this->*v.page)();
+    page->setProperty("view", QString::fromLatin1(v.name));
+    const int i = tabs_->addTab(page, tr(v.title));
+    if (*v.tooltip) tabs_->setTabToolTip(i, tr(v.tooltip));
+  }
+  setCentralWidget(tabs_);
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
+    settings::view.set(viewNames().value(i));
+    showDocksFor(i);
+    fit_page_->setActive(i >= 0 && tabs_->widget(i)->isAncestorOf(fit_page_->panel()));
+  });
+}
+
+void MainWindow::showDocksFor(int index) {
+  // The fitting, compare and bench pages have their own fields: the docks give them room.
+  const bool hide = index >= 0 && index < static_cast<int>(viewTable().size()) &&
+                    viewTable()[static_cast<std::size_t>(index)].hides_docks;
+  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(!hide);
+}
+
+QWidget* MainWindow::makeFitPage() {
+  fit_page_ = new FitPage(this, doc_);
+  return scrolled(fit_page_->panel());
+}
+
+// The torque page: the plot and, beside it, the mechanism drawn at an angle (the plot keeps
+// most of the width); the numbers below both (docs/decisions.md D-MECHVIEW-5).
+QWidget* MainWindow::makeTorquePage() {
   plot_ = new widgets::CurvePlot;
   plot_->setObjectName("torque_plot");
   plot_->setInteractive(true);  // readout, zoom and pan (D-LIVE-2, D-LIVE-3)
@@ -112,9 +155,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   // Its width follows the view (resizeEvent folds three columns into two), never the reverse.
   summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-
-  // The torque page: the plot and, beside it, the mechanism drawn at an angle (the plot keeps
-  // most of the width); the numbers below both (docs/decisions.md D-MECHVIEW-5).
   mech_view_ = new widgets::MechanismView;
   mech_view_->setAngle(doc_->loadCase().task_angle_rad);  // starts at the task's angle
   auto* torque_split = new QSplitter(Qt::Horizontal);
@@ -126,54 +166,58 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   torque_split->setStretchFactor(0, 3);
   torque_split->setStretchFactor(1, 2);
   torque_split->setSizes({680, 320});
-  // The drawing follows the plot's readout, and the scrubber moves the readout (D-LIVE-2).
-  connect(plot_, &widgets::CurvePlot::cursorMoved, mech_view_, [this](double x_deg) {
-    if (!std::isnan(x_deg)) mech_view_->setAngle(degToRad(x_deg));
-  });
-  // The 3D view's pose follows the torque view's cursor (the arm in the sagittal plane).
-  connect(plot_, &widgets::CurvePlot::cursorMoved, this, [this](double x_deg) {
-    if (!std::isnan(x_deg))
-      arm_panel_->setPose({0.0, degToRad(x_deg)}, tr("the torque view's cursor"));
-  });
-  connect(mech_view_, &widgets::MechanismView::angleChanged, plot_,
-          [this](double theta_rad) { plot_->setCursorX(radToDeg(theta_rad)); });
   auto* torque_page = new QWidget;
   auto* layout = new QVBoxLayout(torque_page);
   layout->addWidget(torque_split, 1);
   layout->addWidget(summary_);
+  return torque_page;
+}
+
+QWidget* MainWindow::makeRomPage() {
   rom_panel_ = new widgets::RomPanel;
-  tabs_ = new QTabWidget;
-  tabs_->setObjectName("views");
-  fit_page_ = new FitPage(this, doc_);
-  tabs_->addTab(scrolled(fit_page_->panel()), tr("Fit a wearer"));
-  tabs_->addTab(torque_page, tr("Torque vs arm load"));  // short: seven tabs fit 1366 px
-  tabs_->addTab(scrolled(rom_panel_), tr("Range of motion"));
+  return scrolled(rom_panel_);
+}
+
+QWidget* MainWindow::makeMeasurePage() {
   measure_panel_ = new widgets::MeasurePanel;  // its ROM design follows the project: showResult()
-  tabs_->addTab(scrolled(measure_panel_), tr("Measure"));
+  return scrolled(measure_panel_);
+}
+
+QWidget* MainWindow::makePopulationPage() {
   population_panel_ = new widgets::PopulationPanel;
-  tabs_->addTab(scrolled(population_panel_), tr("Who it fits"));
+  return scrolled(population_panel_);
+}
+
+QWidget* MainWindow::makeControllerPage() {
   controller_panel_ = new widgets::ControllerPanel;
-  tabs_->addTab(scrolled(controller_panel_), tr("Controller"));
+  return scrolled(controller_panel_);
+}
+
+QWidget* MainWindow::makeComparePage() {
   compare_panel_ = new widgets::ComparePanel(&doc_->presets());
-  tabs_->addTab(scrolled(compare_panel_), tr("Compare"));
+  return scrolled(compare_panel_);
+}
+
+QWidget* MainWindow::makeBenchPage() {
   bench_panel_ = new widgets::BenchFitPanel;
-  tabs_->addTab(scrolled(bench_panel_), tr("Bench fit"));
+  return scrolled(bench_panel_);
+}
+
+QWidget* MainWindow::makeArmViewPage() {
   arm_panel_ = new widgets::ArmViewPanel;  // the wearer and the device in pose (issue 12)
-  tabs_->addTab(arm_panel_, tr("3D"));
   widgets::FoundSceneMeshes found = widgets::loadSceneMeshes(defaultAssetSearchPath());
   arm_panel_->setMeshes(std::move(found.meshes), QString::fromStdString(found.error));
-  // Tab i is view viewNames()[i].
-  for (int i = 0; i < tabs_->count(); ++i)
-    tabs_->widget(i)->setProperty("view", viewNames().value(i));
-  setCentralWidget(tabs_);
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
-    settings::view.set(viewNames().value(i));
-    // The fitting, compare and bench pages have their own fields: the docks give them room.
-    const QString view = viewNames().value(i);
-    for (QDockWidget* d : findChildren<QDockWidget*>())
-      d->setVisible(view != "fit" && view != "compare" && view != "bench");
-    fit_page_->setActive(i == 0);
-  });
+  return arm_panel_;
+}
+
+void MainWindow::buildDocks() {
+  panel_ = new widgets::WearerPanel;
+  panel_->setValues(doc_->wearer(), doc_->loadCase());
+  mech_panel_ = new widgets::MechanismPanel(doc_->presets());
+  mech_panel_->setDerived(
+      {"tau_low"},
+      tr("Follows the wearer: 50 % of the load at 90° of the arm and the device's parts"));
+  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));
   mech_dock->setObjectName("mechanism_dock");
@@ -186,9 +230,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setWidget(scrolled(panel_, true));
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
 
-  exporter_ = new DeviceExporter(this, doc_, statusBar());
-  buildMenus();
+// The panels' edits go to the document; the document's changes come back to the views.
+void MainWindow::connectDocument() {
   connect(panel_, &widgets::WearerPanel::edited, this, [this](const QString& label) {
     config::Project next = doc_->project();
     next.wearer = panel_->wearerSpec();
@@ -224,18 +269,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           });
   benchInputs();
   connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
-  connect(measure_panel_, &widgets::MeasurePanel::measured, this, [this] {
-    fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle());
-    if (const auto angle = measure_panel_->taskAngle())  // the 3D view shows the measured pose
-      arm_panel_->setPose({0.0, *angle}, tr("the measured angle"));
-  });
-  // A click on the ROM view's map picks the 3D view's pose (theta_h, theta_s), marked there.
-  connect(rom_panel_->plot(), &widgets::CurvePlot::pointClicked, this, [this](double h, double s) {
-    arm_panel_->setPose({degToRad(h), degToRad(s)},
-                        tr("the pose picked on the range-of-motion map"));
-    rom_panel_->plot()->setMarker("pose_3d", tr("Pose in the 3D view"), h, s, QColor(200, 90, 0),
-                                  QScatterSeries::MarkerShapeRectangle);
-  });
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
   auto controllerInputs = [this] {
     const torque::Preset* p = doc_->currentPreset();
@@ -250,27 +283,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     doc_->edit(next, tr("Change %1").arg(label));
   });
   controllerInputs();
-  showResult();
-  summary_update_->forget();
-  updateTitle();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
-  tabs_->setTabToolTip(1, tr("Torque against the arm load: the generator's assist over the "
-                             "wearer's load"));
-  tabs_->setTabToolTip(5, tr("Controller (semi-active): the motorised device's modes and loop"));
-  // The preferred size, within the screen (a 1366 x 768 laptop shows the whole window; the
-  // views and docks scroll when there is less room than they would like).
-  const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1360, 800);
-  resize(std::min(1360, avail.width()), std::min(800, avail.height()));
-  autosave_ = new Autosaver(doc_, this);
-  user_presets_ = new UserPresets(this, doc_, mech_panel_, statusBar());
-  new DocumentUndoKeys(this);  // Ctrl+Z in a focused field undoes the document (D-SAFE-6)
+}
+
+// View state one view hands to another: the torque plot's cursor, the mechanism drawing's
+// angle, a measurement and a click on the ROM map.
+void MainWindow::linkViews() {
+  // The drawing follows the plot's readout, and the scrubber moves the readout (D-LIVE-2).
+  connect(plot_, &widgets::CurvePlot::cursorMoved, mech_view_, [this](double x_deg) {
+    if (!std::isnan(x_deg)) mech_view_->setAngle(degToRad(x_deg));
+  });
+  // The 3D view's pose follows the torque view's cursor (the arm in the sagittal plane).
+  connect(plot_, &widgets::CurvePlot::cursorMoved, this, [this](double x_deg) {
+    if (!std::isnan(x_deg))
+      arm_panel_->setPose({0.0, degToRad(x_deg)}, tr("the torque view's cursor"));
+  });
+  connect(mech_view_, &widgets::MechanismView::angleChanged, plot_,
+          [this](double theta_rad) { plot_->setCursorX(radToDeg(theta_rad)); });
+  connect(measure_panel_, &widgets::MeasurePanel::measured, this, [this] {
+    fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle());
+    if (const auto angle = measure_panel_->taskAngle())  // the 3D view shows the measured pose
+      arm_panel_->setPose({0.0, *angle}, tr("the measured angle"));
+  });
+  // A click on the ROM view's map picks the 3D view's pose (theta_h, theta_s), marked there.
+  connect(rom_panel_->plot(), &widgets::CurvePlot::pointClicked, this, [this](double h, double s) {
+    arm_panel_->setPose({degToRad(h), degToRad(s)},
+                        tr("the pose picked on the range-of-motion map"));
+    rom_panel_->plot()->setMarker("pose_3d", tr("Pose in the 3D view"), h, s, QColor(200, 90, 0),
+                                  QScatterSeries::MarkerShapeRectangle);
+  });
 }
 
 void MainWindow::restoreLayout() {
   restoreGeometry(settings::geometry.get());
   restoreState(settings::windowState.get());
-  // The fitting page hides the docks whatever they were when the window was left.
-  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setVisible(tabs_->currentIndex() != 0);
+  // The current view decides the docks whatever they were when the window was left.
+  showDocksFor(tabs_->currentIndex());
 }
 
 bool MainWindow::offerRecovery() {
@@ -278,7 +325,9 @@ bool MainWindow::offerRecovery() {
 }
 
 QStringList MainWindow::viewNames() {
-  return {"fit", "torque", "rom", "measure", "fits", "controller", "compare", "bench", "3d"};
+  QStringList names;
+  for (const View& v : viewTable()) names << QString::fromLatin1(v.name);
+  return names;
 }
 
 QString MainWindow::lastView() {
@@ -471,6 +520,62 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // Three summary columns need about 720 px; below that they fold into two.
+  const bool narrow = tabs_->width() < 760;
+  if (narrow == summary_narrow_) return;
+  summary_narrow_ = narrow;
+  summary_->setText(summaryHtml());
+}
+
+void MainWindow::updateTitle() {
+  const QString name =
+      doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
+  setWindowTitle(tr("%1[*] — Exo Studio").arg(name));
+  setWindowModified(doc_->isModified());
+}
+
+void MainWindow::showResult() {
+  panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
+  if (rom_panel_->design() != doc_->project().rom_design)
+    rom_panel_->setDesign(doc_->project().rom_design);
+  if (doc_->versions().rom_design !=
+      shown_rom_version_) {  // the map is redrawn only when it changed
+    shown_rom_version_ = doc_->versions().rom_design;
+    const RomResult& rom = doc_->romResult();
+    rom_panel_->setRomResult(rom.map, rom.ranges, rom.safety, rom.error);
+  }
+  measure_panel_->setDesign(doc_->project().rom_design);
+  try {  // checked when the project was read; the panel follows undo, redo and open
+    const control::ControllerSettings want =
+        control::controllerSettingsFrom(doc_->project().controller);
+    if (control::toMap(controller_panel_->settings()) != control::toMap(want))
+      controller_panel_->setSettings(want);
+  } catch (const InputError&) {
+  }
+  updateTitle();
+  const LoadResult& r = doc_->loadResult();
+  if (!r.error.empty()) {
+    panel_->setMessage(QString::fromStdString(r.error), true);
+    statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
+    return;
+  }
+  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
+                     false);
+  if (doc_->recomputeCounts().load != shown_load_count_) {  // unchanged by a device edit
+    shown_load_count_ = doc_->recomputeCounts().load;       // (D-BENCH-5)
+    widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
+  }
+  showMechanism();
+  showArmScene();
+  summary_update_->request();  // at once, or after a burst of edits (D-BENCH-5)
+  statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
+                               .arg(r.wearer.spec.height_m, 0, 'f', 2)
+                               .arg(r.wearer.spec.mass_kg, 0, 'f', 1));
+}
+
 void MainWindow::showMechanism() {
   const MechanismResult& m = doc_->mechanismResult();
   // Ghosts compare shapes of one device: another preset (or project) starts afresh.
@@ -585,62 +690,6 @@ QString MainWindow::summaryHtml() const {
          "</td>"
          "<td valign='top' width='33%'><h3>Assist</h3>" +
          assist + "</td></tr></table>";
-}
-
-void MainWindow::resizeEvent(QResizeEvent* event) {
-  QMainWindow::resizeEvent(event);
-  // Three summary columns need about 720 px; below that they fold into two.
-  const bool narrow = tabs_->width() < 760;
-  if (narrow == summary_narrow_) return;
-  summary_narrow_ = narrow;
-  summary_->setText(summaryHtml());
-}
-
-void MainWindow::updateTitle() {
-  const QString name =
-      doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
-  setWindowTitle(tr("%1[*] — Exo Studio").arg(name));
-  setWindowModified(doc_->isModified());
-}
-
-void MainWindow::showResult() {
-  panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
-  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
-  if (rom_panel_->design() != doc_->project().rom_design)
-    rom_panel_->setDesign(doc_->project().rom_design);
-  if (doc_->versions().rom_design !=
-      shown_rom_version_) {  // the map is redrawn only when it changed
-    shown_rom_version_ = doc_->versions().rom_design;
-    const RomResult& rom = doc_->romResult();
-    rom_panel_->setRomResult(rom.map, rom.ranges, rom.safety, rom.error);
-  }
-  measure_panel_->setDesign(doc_->project().rom_design);
-  try {  // checked when the project was read; the panel follows undo, redo and open
-    const control::ControllerSettings want =
-        control::controllerSettingsFrom(doc_->project().controller);
-    if (control::toMap(controller_panel_->settings()) != control::toMap(want))
-      controller_panel_->setSettings(want);
-  } catch (const InputError&) {
-  }
-  updateTitle();
-  const LoadResult& r = doc_->loadResult();
-  if (!r.error.empty()) {
-    panel_->setMessage(QString::fromStdString(r.error), true);
-    statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
-    return;
-  }
-  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
-                     false);
-  if (doc_->recomputeCounts().load != shown_load_count_) {  // unchanged by a device edit
-    shown_load_count_ = doc_->recomputeCounts().load;       // (D-BENCH-5)
-    widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
-  }
-  showMechanism();
-  showArmScene();
-  summary_update_->request();  // at once, or after a burst of edits (D-BENCH-5)
-  statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
-                               .arg(r.wearer.spec.height_m, 0, 'f', 2)
-                               .arg(r.wearer.spec.mass_kg, 0, 'f', 1));
 }
 
 }  // namespace exo::studio

@@ -1,8 +1,8 @@
 #pragma once
 // The studio's main window: the wearer and task dock on the left, the torque generator dock on
-// the right, five views of the same project in the middle (torque against the arm load, range
-// of motion, measure, who it fits, controller). It builds the window and the menus and wires
-// panels to the document: panels emit edits, the document computes, the window shows.
+// the right, the views of the same project in the middle (views.hpp lists them). It builds the
+// window and the menus and wires panels to the document: panels emit edits, the document
+// computes, the window shows.
 
 #include <QMainWindow>
 #include <QStringList>
@@ -35,6 +35,7 @@ class CoalescedCall;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
+struct View;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -91,7 +92,25 @@ class MainWindow : public QMainWindow {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  friend const std::vector<View>& viewTable();  // the table names the page members below
+
+  void buildViews();
+  void buildDocks();
   void buildMenus();
+  void connectDocument();
+  void linkViews();
+  /// The docks hide for a view with its own fields (View::hides_docks), show for the others.
+  void showDocksFor(int index);
+  // The pages of the views (views.hpp), one each.
+  QWidget* makeFitPage();
+  QWidget* makeTorquePage();
+  QWidget* makeRomPage();
+  QWidget* makeMeasurePage();
+  QWidget* makePopulationPage();
+  QWidget* makeControllerPage();
+  QWidget* makeComparePage();
+  QWidget* makeBenchPage();
+  QWidget* makeArmViewPage();
   void showResult();
   void showMechanism();
   void showArmScene();
@@ -116,11 +135,10 @@ class MainWindow : public QMainWindow {
   DeviceExporter* exporter_;
   Autosaver* autosave_;
   UserPresets* user_presets_;
-  std::uint64_t shown_rom_version_ = 0;
-  int shown_load_count_ = -1;      ///< the document's load recompute the plot shows
-  CoalescedCall* summary_update_;  ///< the summary's text, out of the way of fast edits
-  bool summary_narrow_ = false;    ///< the summary in two columns (a narrow window)  ///< the
-                                   ///< document's ROM design version the ROM view shows
+  std::uint64_t shown_rom_version_ = 0;  ///< the document's ROM design version the ROM view shows
+  int shown_load_count_ = -1;            ///< the document's load recompute the plot shows
+  CoalescedCall* summary_update_;        ///< the summary's text, out of the way of fast edits
+  bool summary_narrow_ = false;          ///< the summary in two columns (a narrow window)
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QString ghosts_of_;  ///< the preset whose earlier shapes the plot's ghosts are

@@ -6,6 +6,7 @@
 #include <QTabWidget>
 
 #include "studio_settings.hpp"
+#include "views.hpp"
 
 namespace exo::studio {
 
@@ -23,7 +24,7 @@ QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()>
     a->setCheckable(true);
     a->setChecked(i == views.currentIndex());
     // Window-wide: the shortcut works with a spin box or a table focused.
-    if (i < 9) a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    a->setShortcut(viewShortcut(i));
     a->setShortcutContext(Qt::WindowShortcut);
     group->addAction(a);
     QObject::connect(a, &QAction::triggered, &views, [&views, i] { views.setCurrentIndex(i); });

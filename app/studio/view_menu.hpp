@@ -1,7 +1,7 @@
 #pragma once
-// The View menu: every view by name with Ctrl+1..Ctrl+9 in the order of the tabs (so a
-// focused field never stands between the user and a view), and the light/dark theme, kept in
-// QSettings (docs/decisions.md D-THEME-1, D-KEYS-1).
+// The View menu: every view by name with Ctrl+1..Ctrl+9 (a tenth Ctrl+0) in the order of the
+// tabs (so a focused field never stands between the user and a view), and the light/dark theme,
+// kept in QSettings (docs/decisions.md D-THEME-1, D-KEYS-1).
 
 #include <functional>
 

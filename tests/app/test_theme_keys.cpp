@@ -25,6 +25,7 @@
 #include "main_window.hpp"
 #include "qt_test_main.hpp"
 #include "view_menu.hpp"
+#include "views.hpp"
 
 using namespace exo;
 
@@ -171,6 +172,15 @@ class TestThemeKeys : public QObject {
       w.selectView("torque");
     }
     QCOMPARE(field->value(), 70.0);  // the digit went to the shortcut, not into the field
+  }
+
+  void aTenthViewGetsCtrl0() {  // the nine views of today keep Ctrl+1..Ctrl+9 (D-STUDIO-1)
+    QCOMPARE(studio::viewShortcut(0), QKeySequence(Qt::CTRL | Qt::Key_1));
+    QCOMPARE(studio::viewShortcut(8), QKeySequence(Qt::CTRL | Qt::Key_9));
+    QCOMPARE(studio::viewShortcut(9), QKeySequence(Qt::CTRL | Qt::Key_0));
+    QVERIFY(studio::viewShortcut(10).isEmpty());
+    QCOMPARE(studio::MainWindow::viewNames().size(),
+             static_cast<qsizetype>(studio::viewTable().size()));
   }
 
   void theFileMenuHasExportAndPrintShortcuts() {
