@@ -2,7 +2,8 @@
 // The studio's main window: the wearer and task dock on the left, the torque generator dock on
 // the right, the views of the same project in the middle (views.hpp lists them). It builds the
 // window and the menus and wires panels to the document: panels emit edits, the document
-// computes, the window shows.
+// computes, the window shows. Its parts: main_window_pages.cpp (each view's page and the docks),
+// main_window_show.cpp (the document's results pushed to the views), main_window_menus.cpp.
 
 #include <QMainWindow>
 #include <QStringList>
@@ -101,7 +102,7 @@ class MainWindow : public QMainWindow {
   void linkViews();
   /// The docks hide for a view with its own fields (View::hides_docks), show for the others.
   void showDocksFor(int index);
-  // The pages of the views (views.hpp), one each.
+  // The pages of the views (views.hpp), one each; main_window_pages.cpp.
   QWidget* makeFitPage();
   QWidget* makeTorquePage();
   QWidget* makeRomPage();
@@ -114,7 +115,6 @@ class MainWindow : public QMainWindow {
   void showResult();
   void showMechanism();
   void showArmScene();
-  QString summaryHtml() const;
   void updateTitle();
   bool saveAs();
   bool save();

@@ -1,0 +1,118 @@
+// What the main window shows after each change of the document: the project and the results go
+// to the views and docks that show them.
+
+#include <QLabel>
+#include <QStatusBar>
+
+#include "coalesced_call.hpp"
+#include "exo/common/check.hpp"
+#include "exo/common/units.hpp"
+#include "exo/widgets/arm_scene.hpp"
+#include "exo/widgets/arm_view_panel.hpp"
+#include "exo/widgets/controller_panel.hpp"
+#include "exo/widgets/curve_plot.hpp"
+#include "exo/widgets/measure_panel.hpp"
+#include "exo/widgets/mechanism_panel.hpp"
+#include "exo/widgets/mechanism_view.hpp"
+#include "exo/widgets/population_panel.hpp"
+#include "exo/widgets/rom_panel.hpp"
+#include "exo/widgets/torque_plot.hpp"
+#include "exo/widgets/wearer_panel.hpp"
+#include "main_window.hpp"
+#include "studio_document.hpp"
+
+namespace exo::studio {
+
+void MainWindow::showResult() {
+  panel_->setValues(doc_->wearer(), doc_->loadCase());  // after undo/redo/open; silent
+  mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
+  if (rom_panel_->design() != doc_->project().rom_design)
+    rom_panel_->setDesign(doc_->project().rom_design);
+  if (doc_->versions().rom_design !=
+      shown_rom_version_) {  // the map is redrawn only when it changed
+    shown_rom_version_ = doc_->versions().rom_design;
+    const RomResult& rom = doc_->romResult();
+    rom_panel_->setRomResult(rom.map, rom.ranges, rom.safety, rom.error);
+  }
+  measure_panel_->setDesign(doc_->project().rom_design);
+  try {  // checked when the project was read; the panel follows undo, redo and open
+    const control::ControllerSettings want =
+        control::controllerSettingsFrom(doc_->project().controller);
+    if (control::toMap(controller_panel_->settings()) != control::toMap(want))
+      controller_panel_->setSettings(want);
+  } catch (const InputError&) {
+  }
+  updateTitle();
+  const LoadResult& r = doc_->loadResult();
+  if (!r.error.empty()) {
+    panel_->setMessage(QString::fromStdString(r.error), true);
+    statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
+    return;
+  }
+  panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
+                     false);
+  if (doc_->recomputeCounts().load != shown_load_count_) {  // unchanged by a device edit
+    shown_load_count_ = doc_->recomputeCounts().load;       // (D-BENCH-5)
+    widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
+  }
+  showMechanism();
+  showArmScene();
+  summary_update_->request();  // at once, or after a burst of edits (D-BENCH-5)
+  statusBar()->showMessage(tr("Wearer %1 m, %2 kg")
+                               .arg(r.wearer.spec.height_m, 0, 'f', 2)
+                               .arg(r.wearer.spec.mass_kg, 0, 'f', 1));
+}
+
+void MainWindow::showMechanism() {
+  const MechanismResult& m = doc_->mechanismResult();
+  // Ghosts compare shapes of one device: another preset (or project) starts afresh.
+  const torque::Preset* shown = doc_->currentPreset();
+  const QString device = shown ? QString::fromStdString(shown->name) : QString();
+  const bool new_device = device != ghosts_of_;
+  ghosts_of_ = device;
+  auto draw = [&] {
+    widgets::showAssist(*plot_, m);
+    if (new_device) plot_->clearGhosts();  // after drawing: no ghost of the other device
+  };
+  if (const torque::Preset* preset = doc_->currentPreset())
+    mech_panel_->select(preset->name, doc_->mechanismValues());
+  mech_panel_->setMessage(QString::fromStdString(m.error));
+  if (const torque::Preset* preset = doc_->currentPreset(); preset && m.error.empty())
+    mech_view_->setMechanism(*preset, doc_->mechanismValues());
+  else
+    mech_view_->clearMechanism(m.error.empty() ? tr("No torque generator chosen")
+                                               : QString::fromStdString(m.error));
+  if (!m.error.empty() || m.torque_Nm.empty()) {
+    draw();
+    rom_panel_->setTorqueLimits({}, {}, false);
+    population_panel_->setInputs(doc_->wearer(), doc_->loadCase(), {}, {}, {});
+    mech_panel_->setSensitivities({});
+    return;
+  }
+  mech_panel_->setSensitivities(
+      m.sensitivities);  // computed by the document when the values changed
+  const torque::Preset* preset = doc_->currentPreset();
+  // People read the preset's title; its name is for the command line (issue 11).
+  population_panel_->setInputs(doc_->wearer(), doc_->loadCase(),
+                               preset ? QString::fromStdString(preset->title) : QString(),
+                               preset ? preset->mechanism : std::string(), doc_->mechanismValues());
+  rom_panel_->setTorqueLimits(
+      preset ? QString::fromStdString(preset->title) : tr("the torque generator"),
+      doc_->torqueLimits(), true);
+  draw();
+}
+
+void MainWindow::showArmScene() {
+  widgets::SceneInputs in;
+  const LoadResult& r = doc_->loadResult();
+  in.stature_m = r.wearer.spec.height_m;
+  for (std::size_t i = 0; i < 3; ++i) in.segment_length_m[i] = r.wearer.segments[i].length_m;
+  in.elbow_flexion_rad = doc_->loadCase().elbow_flexion_rad;
+  in.design = doc_->project().rom_design;
+  const torque::Preset* preset = doc_->currentPreset();
+  in.mechanism =
+      preset && doc_->mechanismResult().error.empty() ? preset->mechanism : std::string();
+  arm_panel_->setInputs(in, preset ? QString::fromStdString(preset->title) : QString());
+}
+
+}  // namespace exo::studio
