@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,21 +46,18 @@ std::string viewHelp() {
   for (std::size_t i = 0; i < views.size(); ++i)
     text += std::string(i == 0 ? " " : i + 1 == views.size() ? " or " : ", ") + views[i].help;
   text += ";";
-  const std::string indent(22, ' ');
-  std::string out = "  --view NAME         ";
-  std::size_t line_start = 0;
-  for (std::size_t from = 0; from < text.size();) {
-    std::size_t end = text.find(' ', from);
-    if (end == std::string::npos) end = text.size();
-    const std::string word = text.substr(from, end - from);
-    const bool first = out.size() == line_start + indent.size();
-    if (!first && out.size() - line_start + 1 + word.size() > 92) {
-      out += "\n";
-      line_start = out.size();
-      out += indent;
+  std::string out = "  --view NAME         ";  // the descriptions start in column 22
+  std::size_t line = 0;                        // where the last line of `out` starts
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    const bool line_empty = out.size() == line + 22;
+    if (!line_empty && out.size() - line + 1 + word.size() > 92) {  // the help's widest line
+      line = out.size() + 1;
+      out += "\n" + std::string(22, ' ');
+    } else if (!line_empty) {
+      out += ' ';
     }
-    out += (out.size() == line_start + indent.size() ? "" : " ") + word;
-    from = end + 1;
+    out += word;
   }
   return out + "\n";
 }
