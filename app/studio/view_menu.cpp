@@ -3,17 +3,15 @@
 #include <QActionGroup>
 #include <QMainWindow>
 #include <QMenuBar>
-#include <QSettings>
 #include <QTabWidget>
 
+#include "studio_settings.hpp"
+#include "views.hpp"
+
 namespace exo::studio {
-namespace {
-constexpr const char* kThemeKey = "studio/theme";
-}
 
 widgets::Theme savedTheme() {
-  return widgets::themeFromName(QSettings().value(kThemeKey).toString())
-      .value_or(widgets::Theme::kSystem);
+  return settings::theme.get();
 }
 
 QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()> theme_changed) {
@@ -26,7 +24,7 @@ QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()>
     a->setCheckable(true);
     a->setChecked(i == views.currentIndex());
     // Window-wide: the shortcut works with a spin box or a table focused.
-    if (i < 9) a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    a->setShortcut(viewShortcut(i));
     a->setShortcutContext(Qt::WindowShortcut);
     group->addAction(a);
     QObject::connect(a, &QAction::triggered, &views, [&views, i] { views.setCurrentIndex(i); });
@@ -51,7 +49,7 @@ QMenu* addViewMenu(QMainWindow& window, QTabWidget& views, std::function<void()>
     themes->addAction(a);
     QObject::connect(a, &QAction::triggered, menu, [theme = theme, theme_changed] {
       widgets::applyTheme(theme);
-      QSettings().setValue(kThemeKey, widgets::themeName(theme));
+      settings::theme.set(theme);
       if (theme_changed) theme_changed();
     });
   }
