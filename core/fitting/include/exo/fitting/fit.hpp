@@ -35,7 +35,7 @@ namespace exo::fitting {
 /// What the fitter enters.
 struct FitRequest {
   WearerSpec wearer;
-  double tool_mass_kg = 0.0;             ///< 0 = no tool; held at the hand
+  double tool_mass_kg = 0.0;  ///< 0 = no tool; held at the hand
   /// Shoulder flexion the task is held at: the load case's default (120 deg, D-ONE-10).
   double task_rad = LoadCase{}.task_angle_rad;
   /// The semi-active device's level 1 follows the load with the tool (the fitter's choice);
