@@ -31,7 +31,7 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
   panel_->setPaper(settings::fittingPaper.get());
   connect(panel_, &widgets::FitPanel::paperChanged, this,
           [](widgets::PageSize p) { settings::fittingPaper.set(p); });
-  connect(panel_, &widgets::FitPanel::edited, this, &FitPage::apply);
+  connect(panel_, &widgets::FitPanel::edited, this, &FitPage::edited);
   connect(panel_, &widgets::FitPanel::exportRequested, this, [this] {
     if (refusesFields(tr("Nothing was exported"))) return;
     const QString path = QFileDialog::getSaveFileName(window_, tr("Export device file"), QString(),
@@ -76,14 +76,14 @@ void FitPage::showProject() {
   panel_->setRequest(rq, choice);
 }
 
-void FitPage::apply(const QString& undo_label) {
+project::Project FitPage::applyTo(project::Project project) const {
   const auto& fits = panel_->fits();
   const fitting::DeviceFit* fit =
       panel_->choice() != "all" && fits.size() == 1 ? &fits.front() : nullptr;
   const torque::Preset* preset = nullptr;
   for (const torque::Preset& p : doc_->presets())
     if (fit && p.name == fit->preset) preset = &p;
-  doc_->edit(fitting::withFit(doc_->project(), panel_->request(), fit, preset), undo_label);
+  return fitting::withFit(std::move(project), panel_->request(), fit, preset);
 }
 
 DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir) {

@@ -39,8 +39,15 @@ class FitPage : public QObject {
   /// Asks where to write the report (PDF) and prints it there (File > Print, Ctrl+P).
   void printInteractively();
 
+ /// `project` with what the page shows (fitting::withFit: the wearer, tool, task, target
+  /// and, for one device fitted without refusal, its setting).
+  project::Project applyTo(project::Project project) const;
+
+ signals:
+  /// A field changed (one undo step), with the step's label ("Fit: change Stature").
+  void edited(const QString& undo_label);
+
  private:
-  void apply(const QString& undo_label);
   /// True (and the page says `what` and why) while a field of the window shows text it does
   /// not take: print and export never use a value other than the one on screen (issue 21).
   bool refusesFields(const QString& what);

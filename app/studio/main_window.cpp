@@ -90,39 +90,25 @@ void MainWindow::showDocksFor(int index) {
 
 // The panels' edits go to the document; the document's changes come back to the views.
 void MainWindow::connectDocument() {
-  connect(panel_, &widgets::WearerPanel::edited, this, [this](const QString& label) {
-    project::Project next = doc_->project();
-    next.wearer = panel_->wearerSpec();
-    next.task = panel_->loadCase();  // the shown fields over the project's task: nothing else lost
-    doc_->edit(next, label);
-  });
+  // Every editing page the same one way: its fields applied to the document's project.
+  doc_->takeEditsOf(panel_);
+  doc_->takeEditsOf(mech_panel_);
+  doc_->takeEditsOf(rom_panel_);
+  doc_->takeEditsOf(compare_panel_);
+  doc_->takeEditsOf(bench_panel_);
+  doc_->takeEditsOf(controller_panel_);
+  doc_->takeEditsOf(fit_page_);
   connect(mech_panel_, &widgets::MechanismPanel::dragStarted, doc_, &StudioDocument::beginGesture);
   connect(mech_panel_, &widgets::MechanismPanel::dragFinished, doc_, &StudioDocument::endGesture);
-  connect(mech_panel_, &widgets::MechanismPanel::changed, this, [this](const QString& what) {
-    if (mech_panel_->presets().empty()) return;
-    doc_->edit(doc_->withMechanism(mech_panel_->preset(), mech_panel_->values()), what);
-  });
-  connect(rom_panel_, &widgets::RomPanel::edited, this, [this](int index) {
-    project::Project next = doc_->project();
-    next.rom_design = rom_panel_->design();
-    doc_->edit(next,
-               tr("Change %1").arg(QString::fromStdString(rom::romDesignParams()[index].label)));
-  });
   connect(doc_, &StudioDocument::changed, this, &MainWindow::showResult);
   connect(doc_, &StudioDocument::changed, compare_panel_,
           [this] { compare_panel_->setProject(doc_->project()); });
-  connect(compare_panel_, &widgets::ComparePanel::takeRequested, doc_, &StudioDocument::edit);
   compare_panel_->setProject(doc_->project());
   auto benchInputs = [this] {
     if (const torque::Preset* p = doc_->currentPreset())
       bench_panel_->setMechanism(*p, doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, bench_panel_, benchInputs);
-  connect(bench_panel_, &widgets::BenchFitPanel::takeRequested, this,
-          [this](const torque::ParamValues& values, const QString& what) {
-            if (const torque::Preset* p = doc_->currentPreset())
-              doc_->edit(doc_->withMechanism(*p, values), what);
-          });
   benchInputs();
   connect(doc_, &StudioDocument::changed, fit_page_, &FitPage::showProject);
   connect(doc_, &StudioDocument::fileChanged, this, &MainWindow::updateTitle);
@@ -133,11 +119,6 @@ void MainWindow::connectDocument() {
                                  p ? p->mechanism : std::string(), doc_->mechanismValues());
   };
   connect(doc_, &StudioDocument::changed, controller_panel_, controllerInputs);
-  connect(controller_panel_, &widgets::ControllerPanel::edited, this, [this](const QString& label) {
-    project::Project next = doc_->project();
-    next.controller = control::toMap(controller_panel_->settings());
-    doc_->edit(next, tr("Change %1").arg(label));
-  });
   controllerInputs();
 }
 

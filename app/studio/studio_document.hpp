@@ -60,6 +60,15 @@ class StudioDocument : public QObject {
   /// A user's edit: becomes one undoable step (consecutive edits of the same field merge, as
   /// holding a spin box's arrow does; inside a gesture every edit merges into one step).
   void edit(const project::Project& next, const QString& what);
+  /// Takes every edit of `panel` (a page or a panel with `project::Project applyTo(Project)
+  /// const` and a signal `edited(const QString& undo_label)`): the next project is the panel's
+  /// fields applied to this one, one undo step. Every editing page is connected this one way,
+  /// and none keeps a project of its own to write back (issue 21, D-ONE-15).
+  template <class Panel>
+  void takeEditsOf(Panel* panel) {
+    connect(panel, &Panel::edited, this,
+            [this, panel](const QString& label) { edit(panel->applyTo(project()), label); });
+  }
   /// A drag of a slider begins and ends: the edits in between are one undo step, and the step
   /// does not merge with edits before or after it (D-LIVE-1).
   void beginGesture();

@@ -1,4 +1,5 @@
 #include "exo/widgets/bench_fit_panel.hpp"
+#include "exo/project/edits.hpp"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -235,7 +236,7 @@ void BenchFitPanel::takeFit() {
   if (!fit_ || !mech_) return;
   QStringList keys;
   for (const std::string& k : fit_->keys) keys << QString::fromStdString(k);
-  emit takeRequested(fit_->params, tr("Fit %1 to %2").arg(keys.join(", "), data_name_));
+  emit edited(tr("Fit %1 to %2").arg(keys.join(", "), data_name_));
 }
 
 QString BenchFitPanel::message() const {
@@ -294,6 +295,11 @@ void BenchFitPanel::redraw() {
               fittedText(*mech_, values_, *fit_);
     result_->setText(text);
   }
+}
+
+project::Project BenchFitPanel::applyTo(project::Project project) const {
+  if (!fit_ || !preset_) return project;
+  return project::withMechanism(std::move(project), *preset_, fit_->params);
 }
 
 }  // namespace exo::widgets

@@ -229,8 +229,9 @@ void ComparePanel::takeChange(int row) {
   if (!other_ || row < 0 || row >= static_cast<int>(changes_.size())) return;
   const project::ProjectChange& c = changes_[static_cast<std::size_t>(row)];
   try {
-    emit takeRequested(project::takeFromOther(mine_, *other_, c.change.path),
-                       tr("Take %1 from %2").arg(QString::fromStdString(c.label), other_name_));
+    (void)project::takeFromOther(mine_, *other_, c.change.path);  // refused here, not later
+    taken_path_ = c.change.path;
+    emit edited(tr("Take %1 from %2").arg(QString::fromStdString(c.label), other_name_));
   } catch (const InputError& e) {
     showMessage(QString::fromStdString(e.what()), true);
   }
@@ -303,6 +304,11 @@ void ComparePanel::fillDiff() {
     connect(take, &QPushButton::clicked, this, [this, r] { takeChange(r); });
     diff_->setCellWidget(r, 3, take);
   }
+}
+
+project::Project ComparePanel::applyTo(project::Project project) const {
+  if (!other_ || taken_path_.empty()) return project;
+  return project::takeFromOther(project, *other_, taken_path_);
 }
 
 }  // namespace exo::widgets

@@ -4,6 +4,7 @@
 // thread and draws what came back.
 
 #include "exo/widgets/controller_panel.hpp"
+#include "exo/project/edits.hpp"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -158,7 +159,8 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   for (ParamForm* f : {loop_form_, drive_form_, mode_form_})
     connect(f, &ParamForm::changed, this, [this, f](int index) {
       schedule();
-      emit edited(QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label));
+      emit edited(tr("Change %1").arg(
+          QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label)));
     });
   setInputs(WearerSpec{}, LoadCase{}, AssistTarget{}, "", {});
 }
@@ -317,6 +319,10 @@ void ControllerPanel::present(const ControllerOutcome& o) {
 
 QString ControllerPanel::summaryHtml(const ControllerOutcome& o) const {
   return controllerSummaryHtml(o, drive());
+}
+
+project::Project ControllerPanel::applyTo(project::Project project) const {
+  return project::withController(std::move(project), control::toMap(settings()));
 }
 
 }  // namespace exo::widgets

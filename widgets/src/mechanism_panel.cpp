@@ -1,4 +1,5 @@
 #include "exo/widgets/mechanism_panel.hpp"
+#include "exo/project/edits.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -100,7 +101,7 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
     current_ = static_cast<std::size_t>(index);
     mechanism_ = torque::makeMechanism(preset().mechanism);
     rebuildForm(preset().params);
-    emit changed(tr("Choose preset %1").arg(QString::fromStdString(preset().title)));
+    emit edited(tr("Choose preset %1").arg(QString::fromStdString(preset().title)));
   });
   connect(solve_beta_, &QPushButton::clicked, this, [this] {
     try {
@@ -110,7 +111,7 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
       const QSignalBlocker block(form_);
       beta->setValueSi(sol.beta_rad);
       setMessage({});
-      emit changed(tr("Set β for a %1° task").arg(radToDeg(task_angle_rad_), 0, 'f', 0));
+      emit edited(tr("Set β for a %1° task").arg(radToDeg(task_angle_rad_), 0, 'f', 0));
     } catch (const std::exception& e) {
       setMessage(QString::fromStdString(e.what()));
     }
@@ -118,7 +119,7 @@ MechanismPanel::MechanismPanel(std::vector<torque::Preset> presets, QWidget* par
   connect(reset_, &QPushButton::clicked, this, [this] {
     if (values() == preset().params) return;
     form_->setValues(preset().params);
-    emit changed(tr("Reset to preset"));
+    emit edited(tr("Reset to preset"));
   });
 }
 
@@ -255,10 +256,15 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
   connect(form_, &ParamForm::dragStarted, this, &MechanismPanel::dragStarted);
   connect(form_, &ParamForm::dragFinished, this, &MechanismPanel::dragFinished);
   connect(form_, &ParamForm::changed, this, [this](int index) {
-    emit changed(tr("Change %1")
+    emit edited(tr("Change %1")
                      .arg(QString::fromStdString(
                          mechanism_->params()[static_cast<std::size_t>(index)].label)));
   });
+}
+
+project::Project MechanismPanel::applyTo(project::Project project) const {
+  if (presets_.empty()) return project;
+  return project::withMechanism(std::move(project), preset(), values());
 }
 
 }  // namespace exo::widgets

@@ -1,4 +1,5 @@
 #include "exo/widgets/rom_panel.hpp"
+#include "exo/project/edits.hpp"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -51,7 +52,10 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
-  connect(form_, &ParamForm::changed, this, [this](int index) { emit edited(index); });
+  connect(form_, &ParamForm::changed, this, [this](int index) {
+    emit edited(tr("Change %1").arg(
+        QString::fromStdString(rom::romDesignParams()[static_cast<std::size_t>(index)].label)));
+  });
   connect(step_form_, &ParamForm::changed, this, [this](int) { refine(); });
   updateSummary();
 }
@@ -181,6 +185,10 @@ void RomPanel::updateSummary() {
             .arg(rows, torqueLimitsHtml(safety))
             .arg(radToDeg(shown_step_rad_), 0, 'f', 2));
   }
+}
+
+project::Project RomPanel::applyTo(project::Project project) const {
+  return project::withRomDesign(std::move(project), design());
 }
 
 }  // namespace exo::widgets

@@ -1,4 +1,5 @@
 #include "exo/widgets/wearer_panel.hpp"
+#include "exo/project/edits.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -212,6 +213,11 @@ void WearerPanel::emitIfChanged(const QString& field_label) {
   last_wearer_ = w;
   last_load_ = l;
   emit edited(tr("Change %1").arg(field_label));
+}
+
+project::Project WearerPanel::applyTo(project::Project project) const {
+  // The shown fields over the project's task: nothing else lost (D-ONE-3).
+  return project::withTask(project::withWearer(std::move(project), wearerSpec()), loadCase());
 }
 
 }  // namespace exo::widgets

@@ -14,6 +14,7 @@
 #include "exo/torque/bench_data.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
+#include "exo/project/project_file.hpp"
 
 class QLabel;
 class QListWidget;
@@ -41,7 +42,7 @@ class BenchFitPanel : public QWidget {
   bool startFit();
   /// The last finished fit for the current values, if any.
   const std::optional<torque::FitResult>& fit() const { return fit_; }
-  /// Emits takeRequested with the fitted values.
+  /// Emits edited; applyTo then gives the project with the fitted values.
   void takeFit();
 
   QString message() const;
@@ -53,9 +54,12 @@ class BenchFitPanel : public QWidget {
   QPushButton* takeButton() const { return take_button_; }
   QLabel* resultLabel() const { return result_; }
 
+  /// `project` with the generator at the fitted values taken (Take), as they were fitted.
+  project::Project applyTo(project::Project project) const;
+
  signals:
-  /// The fitted values (SI, params() order); `what` names the step for undo.
-  void takeRequested(const torque::ParamValues& values, const QString& what);
+  /// The user took the fit; `what` names the step for undo.
+  void edited(const QString& what);
 
  private:
   void showMessage(const QString& text, bool error);

@@ -3,7 +3,7 @@
 // wearer, another project file, or a device file read as the project fields it stores. The
 // two sides' loads and assists overlaid, their metrics in two columns, and their differences by
 // meaning (project::diffProjects), each with a button that takes the other side's value into
-// this project (one undo step, made by the window from takeRequested()).
+// this project (one undo step: edited(), then the document asks applyTo()).
 
 #include <QString>
 #include <QWidget>
@@ -43,7 +43,7 @@ class ComparePanel : public QWidget {
   bool openOther(const QString& path);
 
   const std::vector<project::ProjectChange>& changes() const { return changes_; }
-  /// Takes change `row` of changes() across: emits takeRequested with the resulting project.
+  /// Takes change `row` of changes() across: emits edited (applyTo gives the project with it).
   void takeChange(int row);
   QString message() const;
   CurvePlot* plot() const { return plot_; }
@@ -51,9 +51,12 @@ class ComparePanel : public QWidget {
   QTableWidget* metricsTable() const { return metrics_; }
   QString otherName() const { return other_name_; }
 
+  /// `project` with the value last taken from the other side (Take).
+  project::Project applyTo(project::Project project) const;
+
  signals:
-  /// The project with one value from the other side; `what` names it for undo.
-  void takeRequested(const project::Project& next, const QString& what);
+  /// The user took one value from the other side; `what` names it for undo.
+  void edited(const QString& what);
 
  private:
   void refresh();
@@ -64,6 +67,7 @@ class ComparePanel : public QWidget {
   const std::vector<torque::Preset>* presets_;
   project::Project mine_;
   std::optional<project::Project> other_;
+  std::string taken_path_;  ///< the change last taken (applyTo)
   QString other_name_;
   QString other_detail_;
   std::unique_ptr<project::Results> mine_results_, other_results_;

@@ -27,6 +27,7 @@
 #include "exo/control/preview.hpp"
 #include "exo/control/preview_policy.hpp"
 #include "exo/torque/mechanism.hpp"
+#include "exo/project/project_file.hpp"
 
 class QLabel;
 
@@ -97,11 +98,14 @@ class ControllerPanel : public QWidget {
   QLabel* message() const { return message_; }
   QLabel* summary() const { return summary_; }
 
+  /// `project` with the controller settings the panel shows.
+  project::Project applyTo(project::Project project) const;
+
  signals:
   /// A run's outcome (or the not-applicable message) is on screen.
   void shown();
-  /// The user changed a setting; `label` names it (for the undo history).
-  void edited(const QString& label);
+  /// The user changed a setting; `undo_label` names it ("Change Proportional gain").
+  void edited(const QString& undo_label);
 
  private:
   void schedule();

@@ -10,6 +10,7 @@
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/metrics.hpp"
 #include "exo/torque/preset.hpp"
+#include "exo/project/project_file.hpp"
 
 class QComboBox;
 class QGroupBox;
@@ -59,9 +60,13 @@ class MechanismPanel : public QWidget {
   void setTaskAngle(double task_rad);
   QPushButton* solveBetaButton() const { return solve_beta_; }
 
+  /// `project` with the panel's generator: its preset at the values shown (unchanged when no
+  /// preset is installed).
+  project::Project applyTo(project::Project project) const;
+
  signals:
   /// The preset or any value changed (once per real change); `what` names it for undo.
-  void changed(const QString& what);
+  void edited(const QString& what);
   /// A parameter's slider is being dragged (the changes in between are one gesture).
   void dragStarted();
   void dragFinished();

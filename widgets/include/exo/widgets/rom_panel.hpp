@@ -17,6 +17,7 @@
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
+#include "exo/project/project_file.hpp"
 
 #include "exo/common/csv.hpp"
 #include "exo/rom/design.hpp"
@@ -59,9 +60,12 @@ class RomPanel : public QWidget {
   /// when there is no valid mechanism. Only the summary changes.
   void setTorqueLimits(const QString& name, std::vector<rom::ZeroTorqueZone> zones, bool valid);
 
+  /// `project` with the shoulder structure the panel shows.
+  project::Project applyTo(project::Project project) const;
+
  signals:
-  /// The user changed design field `index` (romDesignParams() order).
-  void edited(int index);
+  /// The user changed a design field; `undo_label` names it ("Change phi").
+  void edited(const QString& undo_label);
 
  private:
   void updateSummary();

@@ -11,6 +11,7 @@
 
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
+#include "exo/project/project_file.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -35,6 +36,10 @@ class WearerPanel : public QWidget {
   void setMessage(const QString& text, bool is_error);
   /// Winter against de Leva for the shown wearer and task: the load at 90° and the peak.
   QLabel* tableComparison() const { return tables_; }
+
+  /// `project` with the panel's fields: the wearer and the load case it shows (every edit
+  /// panel has applyTo and edited: the document takes them alike, D-ONE-15).
+  project::Project applyTo(project::Project project) const;
 
  signals:
   /// Emitted once per real change of any field, with the undo step's label ("Change Stature").
