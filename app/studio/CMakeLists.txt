@@ -8,7 +8,7 @@ add_library(exo_studio STATIC studio_document.cpp studio_document.hpp main_windo
             user_presets.cpp user_presets.hpp undo_keys.cpp undo_keys.hpp
             latency_probe.cpp latency_probe.hpp coalesced_call.cpp coalesced_call.hpp
             view_menu.cpp view_menu.hpp views.cpp views.hpp
-            studio_settings.cpp studio_settings.hpp
+            studio_settings.cpp studio_settings.hpp view_state.hpp
             main_window_pages.cpp main_window_show.cpp main_window_menus.cpp
             summary_html.cpp summary_html.hpp)
 target_include_directories(exo_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

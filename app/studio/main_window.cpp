@@ -34,6 +34,7 @@
 #include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
+#include "view_state.hpp"
 #include "studio_settings.hpp"
 #include "summary_html.hpp"
 #include "undo_keys.hpp"
@@ -45,6 +46,7 @@ namespace exo::studio {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Exo Studio"));
   doc_ = new StudioDocument(this);
+  view_state_ = new ViewState(this);
   buildViews();
   buildDocks();
   exporter_ = new DeviceExporter(this, doc_, statusBar());
@@ -125,26 +127,27 @@ void MainWindow::connectDocument() {
 // View state one view hands to another: the torque plot's cursor, the mechanism drawing's
 // angle, a measurement and a click on the ROM map.
 void MainWindow::linkViews() {
+  // Views set the shared state and follow it; no view links to another (ViewState).
   // The drawing follows the plot's readout, and the scrubber moves the readout (D-LIVE-2).
-  connect(plot_, &widgets::CurvePlot::cursorMoved, mech_view_, [this](double x_deg) {
-    if (!std::isnan(x_deg)) mech_view_->setAngle(degToRad(x_deg));
+  connect(plot_, &widgets::CurvePlot::cursorMoved, view_state_,
+          [this](double x_deg) { view_state_->setCursorAngle(degToRad(x_deg)); });
+  connect(mech_view_, &widgets::MechanismView::angleChanged, view_state_,
+          &ViewState::setCursorAngle);
+  connect(view_state_, &ViewState::cursorAngleChanged, this, [this](double theta_rad) {
+    mech_view_->setAngle(theta_rad);
+    if (!(std::abs(degToRad(plot_->cursorX()) - theta_rad) < 1e-9))  // none shown (NaN) too
+      plot_->setCursorX(radToDeg(theta_rad));
   });
-  // The 3D view's pose follows the torque view's cursor (the arm in the sagittal plane).
-  connect(plot_, &widgets::CurvePlot::cursorMoved, this, [this](double x_deg) {
-    if (!std::isnan(x_deg))
-      arm_panel_->setPose({0.0, degToRad(x_deg)}, tr("the torque view's cursor"));
-  });
-  connect(mech_view_, &widgets::MechanismView::angleChanged, plot_,
-          [this](double theta_rad) { plot_->setCursorX(radToDeg(theta_rad)); });
+  // The 3D view shows the pose: the cursor's, the measured one, or one picked on the ROM map.
+  connect(view_state_, &ViewState::poseChanged, arm_panel_, &widgets::ArmViewPanel::setPose);
   connect(measure_panel_, &widgets::MeasurePanel::measured, this, [this] {
     fit_page_->panel()->setMeasuredTaskAngle(measure_panel_->taskAngle());
-    if (const auto angle = measure_panel_->taskAngle())  // the 3D view shows the measured pose
-      arm_panel_->setPose({0.0, *angle}, tr("the measured angle"));
+    if (const auto angle = measure_panel_->taskAngle())
+      view_state_->setPose({0.0, *angle}, tr("the measured angle"));
   });
-  // A click on the ROM view's map picks the 3D view's pose (theta_h, theta_s), marked there.
   connect(rom_panel_->plot(), &widgets::CurvePlot::pointClicked, this, [this](double h, double s) {
-    arm_panel_->setPose({degToRad(h), degToRad(s)},
-                        tr("the pose picked on the range-of-motion map"));
+    view_state_->setPose({degToRad(h), degToRad(s)},
+                         tr("the pose picked on the range-of-motion map"));
     rom_panel_->plot()->setMarker("pose_3d", tr("Pose in the 3D view"), h, s, QColor(200, 90, 0),
                                   QScatterSeries::MarkerShapeRectangle);
   });

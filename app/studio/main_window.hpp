@@ -36,6 +36,7 @@ class CoalescedCall;
 class DeviceExporter;
 class FitPage;
 class StudioDocument;
+class ViewState;
 struct View;
 
 class MainWindow : public QMainWindow {
@@ -44,6 +45,8 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
 
   StudioDocument* document() const { return doc_; }
+  /// The view state the views share: the cursor angle, the 3D pose.
+  ViewState* viewState() const { return view_state_; }
   widgets::WearerPanel* wearerPanel() const { return panel_; }
   widgets::MechanismPanel* mechanismPanel() const { return mech_panel_; }
   widgets::RomPanel* romPanel() const { return rom_panel_; }
@@ -122,6 +125,7 @@ class MainWindow : public QMainWindow {
 
   QString lastError_;
   StudioDocument* doc_;
+  ViewState* view_state_;
   widgets::WearerPanel* panel_;
   widgets::MechanismPanel* mech_panel_;
   widgets::RomPanel* rom_panel_;

@@ -53,8 +53,9 @@ RomPanel::RomPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(design_box);
   layout->addWidget(plot_, 1);
   connect(form_, &ParamForm::changed, this, [this](int index) {
-    emit edited(tr("Change %1").arg(
-        QString::fromStdString(rom::romDesignParams()[static_cast<std::size_t>(index)].label)));
+    emit edited(tr("Change %1")
+                    .arg(QString::fromStdString(
+                        rom::romDesignParams()[static_cast<std::size_t>(index)].label)));
   });
   connect(step_form_, &ParamForm::changed, this, [this](int) { refine(); });
   updateSummary();
