@@ -257,8 +257,8 @@ void MechanismPanel::rebuildForm(const torque::ParamValues& values) {
   connect(form_, &ParamForm::dragFinished, this, &MechanismPanel::dragFinished);
   connect(form_, &ParamForm::changed, this, [this](int index) {
     emit edited(tr("Change %1")
-                     .arg(QString::fromStdString(
-                         mechanism_->params()[static_cast<std::size_t>(index)].label)));
+                    .arg(QString::fromStdString(
+                        mechanism_->params()[static_cast<std::size_t>(index)].label)));
   });
 }
 
