@@ -39,7 +39,7 @@ class FitPage : public QObject {
   /// Asks where to write the report (PDF) and prints it there (File > Print, Ctrl+P).
   void printInteractively();
 
- /// `project` with what the page shows (fitting::withFit: the wearer, tool, task, target
+  /// `project` with what the page shows (fitting::withFit: the wearer, tool, task, target
   /// and, for one device fitted without refusal, its setting).
   project::Project applyTo(project::Project project) const;
 

@@ -34,11 +34,11 @@
 #include "recent_files.hpp"
 #include "recovery_prompt.hpp"
 #include "studio_document.hpp"
-#include "view_state.hpp"
 #include "studio_settings.hpp"
 #include "summary_html.hpp"
 #include "undo_keys.hpp"
 #include "user_presets.hpp"
+#include "view_state.hpp"
 #include "views.hpp"
 
 namespace exo::studio {

@@ -159,8 +159,9 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   for (ParamForm* f : {loop_form_, drive_form_, mode_form_})
     connect(f, &ParamForm::changed, this, [this, f](int index) {
       schedule();
-      emit edited(tr("Change %1").arg(
-          QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label)));
+      emit edited(
+          tr("Change %1")
+              .arg(QString::fromStdString(f->metas()[static_cast<std::size_t>(index)].label)));
     });
   setInputs(WearerSpec{}, LoadCase{}, AssistTarget{}, "", {});
 }

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "exo/project/project_file.hpp"
 #include "exo/torque/bench_data.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/preset.hpp"
-#include "exo/project/project_file.hpp"
 
 class QLabel;
 class QListWidget;

@@ -26,8 +26,8 @@
 #include "exo/control/position_loop.hpp"
 #include "exo/control/preview.hpp"
 #include "exo/control/preview_policy.hpp"
-#include "exo/torque/mechanism.hpp"
 #include "exo/project/project_file.hpp"
+#include "exo/torque/mechanism.hpp"
 
 class QLabel;
 

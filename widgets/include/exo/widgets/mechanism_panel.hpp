@@ -7,10 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include "exo/project/project_file.hpp"
 #include "exo/torque/mechanism.hpp"
 #include "exo/torque/metrics.hpp"
 #include "exo/torque/preset.hpp"
-#include "exo/project/project_file.hpp"
 
 class QComboBox;
 class QGroupBox;

@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
+#include "exo/project/project_file.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
 #include "exo/rom/torque_limits.hpp"
-#include "exo/project/project_file.hpp"
 
 #include "exo/common/csv.hpp"
 #include "exo/rom/design.hpp"
