@@ -28,9 +28,15 @@ DocumentUndoKeys::DocumentUndoKeys(QWidget* window) : QObject(window), window_(w
 bool DocumentUndoKeys::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() != QEvent::ShortcutOverride) return false;
   auto* key = static_cast<QKeyEvent*>(event);
-  if (!key->matches(QKeySequence::Undo) && !key->matches(QKeySequence::Redo)) return false;
   auto* widget = qobject_cast<QWidget*>(watched);
-  if (!widget || widget->window() != window_) return false;  // a dialog's field keeps its undo
+  if (!widget || widget->window() != window_) return false;  // a dialog's field keeps its keys
+  // Ctrl+E is a line edit's "end of line" on X11: the window's export takes it (issue 21; the
+  // export first commits what is typed, or says why it cannot).
+  if (key->keyCombination() == QKeyCombination(Qt::ControlModifier, Qt::Key_E)) {
+    key->ignore();
+    return true;
+  }
+  if (!key->matches(QKeySequence::Undo) && !key->matches(QKeySequence::Redo)) return false;
   if (typing(widget)) return false;
   key->ignore();  // not overridden: the window's Undo / Redo shortcut takes the key
   return true;

@@ -4,7 +4,8 @@
 // "Undo Change Pulley 3 angle"). One application-level event filter does it for every editor of
 // the window: a field asks for the key first (QEvent::ShortcutOverride) and this answers no, so
 // the Edit menu's shortcut runs. While a field holds typing not yet committed, its own undo takes
-// that typing back first; dialogs keep their fields' own undo (D-SAFE-6).
+// that typing back first; dialogs keep their fields' own undo (D-SAFE-6). Ctrl+E (a line edit's
+// end of line on X11) is the window's export in the same way.
 
 #include <QObject>
 

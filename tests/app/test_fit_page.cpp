@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -347,6 +348,12 @@ class TestFitPage : public QObject {
     QVERIFY(!r.written);
     QVERIFY2(r.message().contains("1.62"), qPrintable(r.message()));
     QVERIFY(!QFile::exists(device));
+    // Ctrl+E with the field focused is the window's export, not the field's end of line.
+    p->heightEditor()->setFocus();
+    QTest::keyClick(p->heightEditor(), Qt::Key_E, Qt::ControlModifier);
+    QVERIFY(w.deviceExporter()->lastDialog());
+    QCOMPARE(w.deviceExporter()->lastDialog()->text(),
+             QString("A field shows a value the project does not have; nothing was written."));
     // Typed but not yet entered, then Ctrl+P: what is typed is what is printed.
     p->heightEditor()->setFocus();
     p->heightEditor()->selectAll();

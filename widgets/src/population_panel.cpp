@@ -248,7 +248,8 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent) {
   summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   connect(summary_, &QLabel::linkActivated, this, [this](const QString&) { recompute(); });
   auto* legend =
-      new QLabel(tr("<p>Each cell: assist at the task angle as a per cent of that wearer's "
+      new QLabel(tr("<p>Each cell: assist at the project's task angle (Task, on the left) as a per "
+                    "cent of that wearer's "
                     "arm load. <span style='color:#2ca02c'>■</span> inside the band, "
                     "<span style='color:#1f5fb4'>■</span> below it, "
                     "<span style='color:#d95f0e'>■</span> above it; lighter = closer. "
