@@ -2,7 +2,8 @@
 // Semi-active: the level table of core/torque's motorised model (preset motorised_hit_sase) for
 // the wearer and the PATA / beta. Passive: the settings sheet from the mechanism's preset
 // (pulley_hit_pose, spring_cam). An unsafe configuration is refused with every reason (exit 2)
-// and nothing is written.
+// and nothing is written. The export itself is project::exportDevice, the studio's call; this
+// file maps the flags onto its request and its refusal onto the exit code.
 
 #include <algorithm>
 #include <charconv>
@@ -10,6 +11,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 
 #include "command.hpp"
 #include "exo/common/asset_dir.hpp"
@@ -27,6 +29,7 @@
 #include "exo/config/validate.hpp"
 #include "exo/control/controller_settings.hpp"
 #include "exo/project/device_export.hpp"
+#include "exo/project/export_device.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
 #include "export_output.hpp"
@@ -196,28 +199,36 @@ Targets exportTargets(const ExportFlags& f, DeviceKind kind, const Wearer& weare
   return t;
 }
 
-// The configuration for the wearer and the rail, refused with every reason when unsafe.
-BuiltConfig buildSafeConfig(const ExportFlags& f, const Targets& t, const Wearer& wearer) {
-  RailSetting rail;
-  if (f.task_deg) rail.task_rad = degToRad(*f.task_deg);
-  if (f.beta_deg) rail.beta_rad = degToRad(*f.beta_deg);
-  const bool limit_set = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
+// The request of the flags: the inputs, the wearer, the rail; the key must exist (keygen).
+ExportRequest exportRequest(const ExportFlags& f, Targets t, const Wearer& wearer) {
+  ExportRequest rq;
+  rq.inputs = std::move(t);
+  rq.wearer = wearer;
+  if (f.task_deg) rq.rail.task_rad = degToRad(*f.task_deg);
+  if (f.beta_deg) rq.rail.beta_rad = degToRad(*f.beta_deg);
+  rq.spring_limit_given = std::any_of(f.sets.begin(), f.sets.end(), [](const std::string& x) {
     return x.rfind("limits.max_spring_extension_m=", 0) == 0;
   });
-  BuiltConfig built = buildDeviceConfig(t, wearer, rail, limit_set, kVersion);
-  auto reasons = validateConfig(built.config);
-  if (!reasons.empty()) throw UnsafeConfigError(std::move(reasons));
-  return built;
+  rq.studio_version = kVersion;
+  rq.path = f.output;
+  rq.keys = keyPathsIn(f.key_dir);
+  rq.key_use = KeyUse::LoadExisting;
+  return rq;
 }
 
-SecretKey loadSigningKey(const KeyPaths& keys) {
-  try {
-    return loadSecretKey(keys.secret_path);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError("key", std::string(e.what()) +
-                                " (create the studio's key pair with `exostudio-cli keygen`)");
+// A refused export as the command's error (exit 2 for input, 1 when the file failed).
+[[noreturn]] void throwRefusal(const project::ExportReport& r) {
+  const std::string& first = r.reasons.front();
+  switch (r.refusal) {
+    case ExportRefusal::Unsafe:
+      throw UnsafeConfigError(r.reasons);
+    case ExportRefusal::NoKey:
+      throw InputError("key",
+                       first + " (create the studio's key pair with `exostudio-cli keygen`)");
+    case ExportRefusal::Failed:
+      throw std::runtime_error(first);
+    default:
+      throw InputError(r.field, first);
   }
 }
 
@@ -225,19 +236,18 @@ void runExport(const ExportFlags& f) {
   checkExportFiles(f);
   const DeviceKind kind = kindFromFlag(f.device);
   const Wearer wearer = makeWearerFromFlags(f.wearer);
-  ExportReport r;
+  ExportShown r;
   r.wearer = wearer.spec;
   r.preset_name = f.preset ? *f.preset : defaultPresetName(kind);
-  const Targets t = exportTargets(f, kind, wearer, r.preset_name);
-  r.built = buildSafeConfig(f, t, wearer);
-  const KeyPaths keys = keyPathsIn(f.key_dir);
-  const SecretKey secret = loadSigningKey(keys);
-  r.outcome = exportReplacing(f.output, r.built.config, secret);  // keeps F.previous
-  r.key_dir = keys.dir;
-  r.key_id = keyId(publicKeyOf(secret));
+  const ExportRequest request =
+      exportRequest(f, exportTargets(f, kind, wearer, r.preset_name), wearer);
+  r.report = exportDevice(request);  // keeps F.previous
+  if (!r.report.written) throwRefusal(r.report);
+  r.key_dir = request.keys.dir;
 
-  if (r.built.config.device.kind == DeviceKind::SemiActive)
-    writeCsvIfAsked(f.out, exportLevelTable(r.built.config));
+  const DeviceConfig& config = r.report.built->config;
+  if (config.device.kind == DeviceKind::SemiActive)
+    writeCsvIfAsked(f.out, exportLevelTable(config));
   if (f.out.json)
     printJson(exportJson(f, r));
   else

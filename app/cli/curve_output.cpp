@@ -2,12 +2,14 @@
 
 #include "curve_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "exo/common/format.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/assist_fraction.hpp"
 
 namespace exo::cli {
 namespace {
@@ -54,11 +56,14 @@ void addCurveWearerJson(nlohmann::json& j, const CurveOutcome& o) {
   j["curve"]["assist_fraction"] = fr;
   j["device_parts"] = partEffectsJson(wearer, load);
   const double load_at_pata = calcLoadTorque(wearer, load, o.metrics.peak.angle_rad);
-  j["wearer"] = {{"target_torque_Nm", calcAssistTarget(wearer, {false, 0.0, load.device_masses})},
-                 {"load_at_pata_Nm", load_at_pata},
-                 {"assist_fraction_at_pata",
-                  load_at_pata > 0.0 ? nlohmann::json(o.metrics.peak.torque_Nm / load_at_pata)
-                                     : nlohmann::json(nullptr)}};
+  const double peak_load =
+      o.load_curve.empty() ? 0.0 : *std::max_element(o.load_curve.begin(), o.load_curve.end());
+  const std::optional<double> at_pata =
+      torque::calcAssistFractionAt(o.metrics.peak.torque_Nm, load_at_pata, peak_load);
+  j["wearer"] = {
+      {"target_torque_Nm", calcAssistTarget(wearer, {false, 0.0, load.device_masses})},
+      {"load_at_pata_Nm", load_at_pata},
+      {"assist_fraction_at_pata", at_pata ? nlohmann::json(*at_pata) : nlohmann::json(nullptr)}};
 }
 
 // The parameters, the metrics and the sensitivities (per display unit).

@@ -40,8 +40,9 @@ CsvTable exportLevelTable(const DeviceConfig& config) {
   return csv;
 }
 
-nlohmann::json exportJson(const ExportFlags& f, const ExportReport& r) {
-  const ExportOutcome& outcome = r.outcome;
+nlohmann::json exportJson(const ExportFlags& f, const ExportShown& r) {
+  const project::ExportReport& outcome = r.report;
+  const BuiltConfig& built = *outcome.built;
   nlohmann::json j;
   j["command"] = "export";
   j["inputs"] = {{"wearer", wearerInputsJson(r.wearer)},
@@ -54,10 +55,10 @@ nlohmann::json exportJson(const ExportFlags& f, const ExportReport& r) {
                  {"key_dir", r.key_dir}};
   j["output_path"] = f.output;
   j["format_version"] = kFormatVersion;
-  j["sha256"] = outcome.back.sha256;
-  j["key_id"] = r.key_id;
-  j["body"] = toBody(r.built.config);
-  if (r.built.levels) j["levels_model"] = r.built.levels->model;
+  j["sha256"] = outcome.sha256;
+  j["key_id"] = outcome.key_id;
+  j["body"] = toBody(built.config);
+  if (built.levels) j["levels_model"] = built.levels->model;
   j["previous_path"] =
       outcome.previous_path ? nlohmann::json(*outcome.previous_path) : nlohmann::json(nullptr);
   j["replaced_unreadable"] = outcome.replaced_unreadable;
@@ -68,11 +69,11 @@ nlohmann::json exportJson(const ExportFlags& f, const ExportReport& r) {
   return j;
 }
 
-void printExportText(const ExportFlags& f, const ExportReport& r) {
-  const DeviceConfig& config = r.built.config;
-  const ExportOutcome& outcome = r.outcome;
+void printExportText(const ExportFlags& f, const ExportShown& r) {
+  const project::ExportReport& outcome = r.report;
+  const DeviceConfig& config = outcome.built->config;
   std::cout << "Wrote " << f.output << " (format version " << kFormatVersion << ", sha256 "
-            << outcome.back.sha256 << ", signed with key " << r.key_id << ")\n";
+            << outcome.sha256 << ", signed with key " << outcome.key_id << ")\n";
   if (config.device.kind == DeviceKind::SemiActive) {
     std::printf("PATA %.1f deg, beta %.1f deg; arm load at 90 deg %.3f N m\n",
                 radToDeg(config.pata->pata_rad), radToDeg(config.pata->beta_rad),

@@ -10,7 +10,7 @@
 
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/csv.hpp"
-#include "exo/project/device_export.hpp"
+#include "exo/project/export_device.hpp"
 #include "output.hpp"
 #include "part_flags.hpp"
 #include "wearer_flags.hpp"
@@ -31,23 +31,21 @@ struct ExportFlags {
   OutputFlags out;
 };
 
-/// What export wrote, for its report.
-struct ExportReport {
+/// What export wrote, for its output: project::exportDevice's report and the inputs it names.
+struct ExportShown {
   WearerSpec wearer;
-  std::string preset_name;  ///< --preset, or the device's default
-  std::string key_dir;      ///< the directory of the signing key
-  project::BuiltConfig built;
-  project::ExportOutcome outcome;
-  std::string key_id;  ///< of the key that signed the file
+  std::string preset_name;       ///< --preset, or the device's default
+  std::string key_dir;           ///< the directory of the signing key
+  project::ExportReport report;  ///< written (the command throws a refusal before its output)
 };
 
 /// The CSV of a semi-active file: the free mode and the levels, one row each.
 CsvTable exportLevelTable(const config::DeviceConfig& config);
 
 /// The --json object.
-nlohmann::json exportJson(const ExportFlags& f, const ExportReport& r);
+nlohmann::json exportJson(const ExportFlags& f, const ExportShown& r);
 
 /// The text report on stdout.
-void printExportText(const ExportFlags& f, const ExportReport& r);
+void printExportText(const ExportFlags& f, const ExportShown& r);
 
 }  // namespace exo::cli

@@ -4,7 +4,7 @@
 set(config_tests fixtures.cpp test_canonical.cpp test_crypto.cpp test_level_table.cpp test_schema.cpp
     test_validate.cpp test_config_file.cpp test_diff.cpp test_atomic_export.cpp test_passive_sheet.cpp
     test_device_export.cpp test_version.cpp test_cross_field.cpp test_tool_target.cpp
-    test_target_parts.cpp)
+    test_target_parts.cpp test_export_device.cpp)
 if(TARGET exostudio-device-check)
   list(APPEND config_tests test_device_check.cpp)
 endif()

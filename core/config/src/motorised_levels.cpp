@@ -47,8 +47,16 @@ torque::BetaSolution calcBetaForTask(const Wearer& wearer, double task_rad,
 DeviceLevelTable calcMotorisedLevelTable(const Wearer& wearer, double beta_rad,
                                          const torque::ParamValues& base,
                                          const AssistTarget& target) {
-  const torque::ParamValues p = motorisedSetFor(wearer, beta_rad, base, target);
-  const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, p, target);
+  requireMotorisedSize(base);
+  checkParam(torque::MotorisedMechanism().params()[mp::kBeta], beta_rad, "Moving pulley angle",
+             "beta_deg");
+  // torque::calcLevelTable owns the tau_low rule (it sets the wearer's level 1); the set it
+  // used is `base` at beta with its tau_low and level 1 (the PATA of the file's level 1).
+  const torque::MotorisedLevels m = torque::calcLevelTable(wearer, beta_rad, base, target);
+  torque::ParamValues p = base;
+  p[mp::kBeta] = beta_rad;
+  p[mp::kTauLow] = m.target_torque_Nm;
+  p[mp::kLevel] = 1.0;
   const torque::MotorisedMechanism mech;
   DeviceLevelTable t;
   t.model = mech.id();

@@ -12,6 +12,7 @@
 #include "exo/project/device_export.hpp"
 #include "exo/project/edits.hpp"
 #include "exo/project/results.hpp"
+#include "exo/torque/assist_fraction.hpp"
 #include "exo/torque/for_wearer.hpp"
 #include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
@@ -124,7 +125,8 @@ void fillResults(const FitRequest& rq, const torque::Preset& preset, const rom::
   f.load_at_task_Nm = calcLoadTorque(wearer, project.task, rq.task_rad);
   f.assist_at_task_Nm =
       torque::makeMechanism(preset.mechanism)->calcCurve(f.values, {rq.task_rad}).torque_Nm.at(0);
-  if (f.load_at_task_Nm > 1e-9) f.assist_fraction = f.assist_at_task_Nm / f.load_at_task_Nm;
+  f.assist_fraction =
+      torque::calcAssistFractionAt(f.assist_at_task_Nm, f.load_at_task_Nm, f.load.peak.torque_Nm);
 }
 }  // namespace
 

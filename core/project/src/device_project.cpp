@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include "exo/common/check.hpp"
+#include "exo/control/controller_settings.hpp"
 #include "exo/project/device_export.hpp"
+#include "exo/project/results.hpp"
+#include "exo/torque/motorised.hpp"
 
 namespace exo::project {
 namespace {
@@ -56,6 +60,32 @@ Project projectFromDevice(const config::DeviceConfig& device, const Project& bas
     }
   }
   return p;
+}
+
+ExportRequest exportInputsOf(const Project& project, const torque::Preset& preset) {
+  if (!project.mechanism)
+    throw InputError("mechanism",
+                     "the project has no installed torque generator; choose a preset in the "
+                     "Torque generator panel");
+  const auto kind = deviceKindForMechanism(preset.mechanism);
+  if (!kind)
+    throw InputError("mechanism",
+                     "the " + preset.mechanism +
+                         " generator has no device file; choose "
+                         "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
+  torque::Preset edited = preset;
+  edited.params = mechanismValuesOf(project, preset);  // as the torque view shows them
+  edited.origin = "project mechanism (" + preset.name + ")";
+  ExportRequest out;
+  out.inputs = exportInputsFromPreset(*kind, edited);
+  out.wearer = makeWearer(project.wearer);
+  if (*kind == config::DeviceKind::SemiActive) {
+    out.inputs.controller = control::controllerSettingsFrom(project.controller);
+    out.rail.beta_rad = edited.params[torque::motorised_param::kBeta];
+    out.rail.task_rad = project.task.task_angle_rad;
+    out.inputs.semi.target = assistTargetOf(project);
+  }
+  return out;
 }
 
 }  // namespace exo::project

@@ -5,6 +5,7 @@
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
 #include "exo/rom/design.hpp"
+#include "exo/torque/assist_fraction.hpp"
 
 namespace exo::project {
 
@@ -155,7 +156,8 @@ void Results::recomputeMechanism() {
     mech_.sensitivities = std::move(sensitivities);
     const Wearer w = makeWearer(project_.wearer);
     const double load = calcLoadTorque(w, project_.task, mech_.metrics.peak.angle_rad);
-    if (load > 0.01) mech_.assist_at_pata = mech_.metrics.peak.torque_Nm / load;
+    mech_.assist_at_pata =
+        torque::calcAssistFractionAt(mech_.metrics.peak.torque_Nm, load, load_.peak.torque_Nm);
   } catch (const InputError& e) {
     mech_ = MechanismResult{};
     mech_.error = e.what();

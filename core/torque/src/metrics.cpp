@@ -8,6 +8,7 @@
 
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/torque/assist_fraction.hpp"
 
 namespace exo::torque {
 
@@ -156,8 +157,14 @@ std::vector<std::optional<double>> calcAssistFraction(const Curve& curve,
   double max_load = 0.0;
   for (double l : load_Nm) max_load = std::max(max_load, l);
   for (std::size_t i = 0; i < out.size(); ++i)
-    if (load_Nm[i] > 0.01 * max_load && load_Nm[i] > 0.0) out[i] = curve.torque_Nm[i] / load_Nm[i];
+    out[i] = calcAssistFractionAt(curve.torque_Nm[i], load_Nm[i], max_load);
   return out;
+}
+
+std::optional<double> calcAssistFractionAt(double torque_Nm, double load_Nm, double peak_load_Nm) {
+  if (load_Nm > kAssistFractionMinLoadShare * peak_load_Nm && load_Nm > 0.0)
+    return torque_Nm / load_Nm;
+  return std::nullopt;
 }
 
 std::vector<Sensitivity> calcSensitivities(const Mechanism& mech, const ParamValues& p) {
