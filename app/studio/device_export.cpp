@@ -1,6 +1,6 @@
-// File > Export device configuration (device_export.hpp). The building, validation, signing,
-// atomic write and read-back are core/config's (exo/project/device_export.hpp), shared with
-// `exostudio-cli export`; this file maps the project onto it and shows the outcome.
+// File > Export device configuration (device_export.hpp). The export is one core call,
+// project::exportDevice (exo/project/export_device.hpp), the one `exostudio-cli export` makes,
+// from project::exportInputsOf; this file only shows its report.
 
 #include "device_export.hpp"
 
@@ -12,15 +12,12 @@
 #include <QStatusBar>
 #include <exception>
 
-#include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/version.hpp"
 #include "exo/config/diff.hpp"
 #include "exo/config/schema.hpp"
-#include "exo/config/validate.hpp"
-#include "exo/control/controller_settings.hpp"
-#include "exo/project/device_export.hpp"
-#include "exo/torque/motorised.hpp"
+#include "exo/project/device_project.hpp"
+#include "exo/project/export_device.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
 
@@ -65,65 +62,38 @@ QString studioKeyDir() {
   }
 }
 
-ProjectExport exportInputsOf(const StudioDocument& doc) {
-  const project::Project& project = doc.project();
-  const torque::Preset* preset = doc.currentPreset();
-  if (!project.mechanism || !preset)
-    throw InputError("mechanism",
-                     "the project has no installed torque generator; choose a preset in the "
-                     "Torque generator panel");
-  const auto kind = project::deviceKindForMechanism(preset->mechanism);
-  if (!kind)
-    throw InputError("mechanism",
-                     "the " + preset->mechanism +
-                         " generator has no device file; choose "
-                         "motorised_hit_sase (semi-active), pulley_hit_pose or spring_cam");
-  torque::Preset edited = *preset;
-  edited.params = doc.mechanismValues();  // the project's values, as the torque view shows them
-  edited.origin = "project mechanism (" + preset->name + ")";
-  ProjectExport out{project::exportInputsFromPreset(*kind, edited), {}, makeWearer(project.wearer)};
-  if (*kind == config::DeviceKind::SemiActive) {
-    // The project's controller settings (D-STUDIO-CONTROL-2), its beta (D-STUDIO-CONTROL-4) and
-    // its task angle, recorded as the task the rod was set for.
-    out.inputs.controller = control::controllerSettingsFrom(project.controller);
-    out.rail.beta_rad = edited.params[torque::motorised_param::kBeta];
-    out.rail.task_rad = project.task.task_angle_rad;
-    out.inputs.semi.target = project::assistTargetOf(project);  // and what level 1 follows
-  }
-  return out;
-}
-
 DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path,
                                       const QString& key_dir) {
   DeviceExportResult out;
   out.path = path;
+  project::ExportReport r;
   try {
-    const ProjectExport e = exportInputsOf(doc);
-    const project::BuiltConfig built =
-        project::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
-    out.device_kind = q(config::toString(built.config.device.kind));
-    const std::vector<std::string> reasons = config::validateConfig(built.config);
-    if (!reasons.empty()) {  // before a key is made or a file touched
-      for (const auto& r : reasons) out.reasons << q(r);
-      return out;
-    }
-    const project::StudioKey key =
-        project::loadOrCreateKeyPair(config::keyPathsIn(key_dir.toStdString()));
-    const project::ExportOutcome done =
-        project::exportReplacing(path.toStdString(), built.config, key.secret);
-    if (done.previous_path) out.previous_path = q(*done.previous_path);
-    out.replaced_unreadable = done.replaced_unreadable;
-    for (const config::FieldChange& c : done.changes) out.changes << q(c.path + ": " + c.text);
-    out.written = true;
-    out.sha256 = q(done.back.sha256);
-    out.key_id = q(done.back.key_id);
-    out.public_key_path = q(key.paths.public_path);
-    out.key_created = key.created;
-  } catch (const config::UnsafeConfigError& e) {
-    for (const auto& r : e.reasons()) out.reasons << q(r);
+    const torque::Preset* preset = doc.currentPreset();
+    if (!preset)
+      throw InputError("mechanism",
+                       "the project has no installed torque generator; choose a preset in the "
+                       "Torque generator panel");
+    project::ExportRequest request = project::exportInputsOf(doc.project(), *preset);
+    request.studio_version = kVersion;
+    request.path = path.toStdString();
+    request.keys = config::keyPathsIn(key_dir.toStdString());
+    request.key_use = project::KeyUse::LoadOrCreate;  // the studio makes its pair on first use
+    r = project::exportDevice(request);
   } catch (const std::exception& e) {
     out.reasons << q(e.what());
+    return out;
   }
+  if (r.device_kind) out.device_kind = q(config::toString(*r.device_kind));
+  for (const std::string& reason : r.reasons) out.reasons << q(reason);
+  if (!r.written) return out;
+  out.written = true;
+  out.sha256 = q(r.sha256);
+  out.key_id = q(r.key_id);
+  out.public_key_path = q(r.public_key_path);
+  out.key_created = r.key_created;
+  if (r.previous_path) out.previous_path = q(*r.previous_path);
+  out.replaced_unreadable = r.replaced_unreadable;
+  for (const config::FieldChange& c : r.changes) out.changes << q(c.path + ": " + c.text);
   return out;
 }
 

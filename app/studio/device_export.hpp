@@ -50,20 +50,9 @@ struct DeviceExportResult {
 /// The studio's key directory, the CLI's default: config::keyPathsIn("").dir.
 QString studioKeyDir();
 
-/// What core/config's export path builds from the project (the inputs `exostudio-cli export`
-/// builds from its flags): the device kind's inputs, the rail setting and the wearer.
-/// InputError when the project has no exportable mechanism.
-struct ProjectExport {
-  project::ExportInputs inputs;
-  project::RailSetting rail;
-  Wearer wearer;
-};
-ProjectExport exportInputsOf(const StudioDocument& doc);
-
-/// Builds, validates, signs and writes the device file of `doc`'s project to `path` with the key
-/// pair in `key_dir` (created when missing), through core/config's exportReplacing: a file
-/// already at `path` is kept as `path.previous` and the result lists the changes by meaning.
-/// Never throws.
+/// project::exportDevice of `doc`'s project (project::exportInputsOf) to `path` with the key
+/// pair in `key_dir` (created when missing): a file already at `path` is kept as
+/// `path.previous` and the result lists the changes by meaning. Never throws.
 DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& path,
                                       const QString& key_dir);
 

@@ -33,6 +33,7 @@
 #include "exo/config/validate.hpp"
 #include "exo/control/position_loop.hpp"
 #include "exo/project/device_export.hpp"
+#include "exo/project/device_project.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_panel.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -464,7 +465,8 @@ class TestControllerView : public QObject {
     p.wearer.height_m = 1.2;
     w.document()->edit(p, "heavy wearer");
     // What core/config refuses for this project, computed the same way as the export.
-    const studio::ProjectExport e = studio::exportInputsOf(*w.document());
+    const project::ExportRequest e =
+        project::exportInputsOf(w.document()->project(), *w.document()->currentPreset());
     const auto built = project::buildDeviceConfig(e.inputs, e.wearer, e.rail, false, kVersion);
     const std::vector<std::string> reasons = config::validateConfig(built.config);
     QVERIFY(!reasons.empty());
