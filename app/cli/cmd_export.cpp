@@ -30,6 +30,7 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
 #include "export_output.hpp"
+#include "field_flags.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
 #include "part_flags.hpp"
@@ -161,10 +162,10 @@ void checkExportFiles(const ExportFlags& f) {
                      "device file, which keeps the one it replaces as FILE.previous");
   std::vector<NamedFile> outputs = {{"-o", f.output}, {"-o's backup", f.output + ".previous"}};
   for (const NamedFile& c : csvOutput(f.out)) outputs.push_back(c);
-  checkFiles(
-      outputs,
-      {{"--preset", f.preset.value_or("")}, {"the signing key", keyPathsIn(f.key_dir).secret_path}},
-      f.out.json);
+  checkFiles(outputs,
+             {{"--preset", f.preset.value_or("")},
+              {"the signing key", keyPathsForCli(f.key_dir, "--key-dir").secret_path}},
+             f.out.json);
 }
 
 // The file's inputs: the preset's, then the identity flags, --set, the target and the parts.
@@ -230,7 +231,7 @@ void runExport(const ExportFlags& f) {
   r.preset_name = f.preset ? *f.preset : defaultPresetName(kind);
   const Targets t = exportTargets(f, kind, wearer, r.preset_name);
   r.built = buildSafeConfig(f, t, wearer);
-  const KeyPaths keys = keyPathsIn(f.key_dir);
+  const KeyPaths keys = keyPathsForCli(f.key_dir, "--key-dir");
   const SecretKey secret = loadSigningKey(keys);
   r.outcome = exportReplacing(f.output, r.built.config, secret);  // keeps F.previous
   r.key_dir = keys.dir;

@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "exo/config/crypto.hpp"
 #include "exo/config/key_files.hpp"
+#include "field_flags.hpp"
 #include "output.hpp"
 
 namespace exo::cli {
@@ -19,7 +20,7 @@ struct KeygenFlags {
 
 void runKeygen(const KeygenFlags& f) {
   using namespace exo::config;
-  const KeyPaths paths = keyPathsIn(f.dir);
+  const KeyPaths paths = keyPathsForCli(f.dir, "--dir");
   const KeyPair keys = generateKeyPair();
   writeKeyPair(paths, keys, f.force);
   const std::string id = keyId(keys.public_key);

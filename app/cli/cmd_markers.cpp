@@ -60,7 +60,13 @@ void runMarkers(const MarkersFlags& f) {
     spec.marker_m = f.size_mm / 1000.0;
     spec.page = page;
     spec.setup = setup;
-    const auto layout = imaging::calcMarkerSheetLayout(spec);
+    const auto layout = [&spec] {
+      try {
+        return imaging::calcMarkerSheetLayout(spec);
+      } catch (const InputError& e) {  // the core names the fields; the flags that give them
+        throw InputError(e.field(), std::string(e.what()) + " [--ids, --size-mm]");
+      }
+    }();
     widgets::ensureOffscreenApp();
     widgets::writeMarkerSheet(f.output, spec);
     j["inputs"]["output"] = f.output;

@@ -66,6 +66,8 @@ void runMass(const MassFlags& f) {
   const double density = p.mass_kg / p.volume_m3;
   const PrincipalInertia pr = calcPrincipalInertia(p.inertia_com_kgm2);
   std::vector<std::string> warnings = findSizeWarnings(mesh, unit);
+  for (std::string& w : warnings)  // the core names the unit; the CLI gives it with --unit
+    if (const auto at = w.rfind(" (unit "); at != std::string::npos) w.replace(at, 7, " (--unit ");
   for (const auto& n : check.notes()) warnings.push_back("mesh '" + mesh.name + "': " + n);
   printInputWarnings(warnings);
 

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/format.hpp"
+#include "exo/common/hold_window.hpp"
 #include "exo/common/units.hpp"
 #include "exo/imaging/joint_angles.hpp"
 #include "exo/imaging/measure_media.hpp"
@@ -158,13 +159,7 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
   const CsvTable table = makeVideoAngleTable(v);
   const bool elbow_everywhere = table.columns.size() == 3;
   writeCsvIfAsked(f.out, table);
-  std::string warning;
-  for (int i = 0; i < kMarkedSegmentCount; ++i)
-    if (v.frames_missing[static_cast<std::size_t>(i)] > 0)
-      warning += (warning.empty() ? "" : "; ") + toLabel(static_cast<MarkedSegment>(i)) +
-                 " marker (id " + std::to_string(opt.setup.ids[static_cast<std::size_t>(i)]) +
-                 ") missing in " + std::to_string(v.frames_missing[static_cast<std::size_t>(i)]) +
-                 " of " + std::to_string(n) + " frames";
+  const std::string warning = describeMissingMarkers(v, opt.setup);
   if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
   if (!elbow_everywhere && !f.out.csv_path.empty())
     std::cerr << "warning: the CSV has no elbow_deg column: the forearm marker is missing in some "
@@ -221,11 +216,11 @@ void runVideo(const MeasureFlags& f, const MeasureOptions& opt) {
     std::cout << "Maximum elbow flexion: " << formatFixed(radToDeg(v.elbow_max->angle_rad), 1)
               << " deg at " << formatFixed(v.elbow_max->time_s, 2) << " s\n";
   if (v.held)
-    std::cout << "Task angle (first 1 s window held within 10 deg, from "
+    std::cout << "Task angle (first " << describeHoldRule() << ", from "
               << formatFixed(v.held->start_s, 2)
               << " s): " << formatFixed(radToDeg(v.held->mean_rad), 1) << " deg\n";
   else
-    std::cout << "Task angle: none (no 1 s window held within 10 deg)\n";
+    std::cout << "Task angle: none (no " << describeHoldRule() << ")\n";
 }
 
 void runMeasure(const MeasureFlags& f) {

@@ -197,9 +197,9 @@ void registerPopulation(CLI::App& app) {
                   "Tool mass in the hand (kg)");
   const auto& wp = wearerParams();
   addNumberOption(
-      cmd, "--height", flags.fitted_height_m, rangeOf(wp[0]),
+      cmd, "--height", flags.fitted_height_m, rangeOf(wp[wearer_param::kHeight]),
       "Stature (m) of the wearer the setting is fitted for (the motorised low level follows them)");
-  addNumberOption(cmd, "--weight", flags.fitted_mass_kg, rangeOf(wp[1]),
+  addNumberOption(cmd, "--weight", flags.fitted_mass_kg, rangeOf(wp[wearer_param::kMass]),
                   "Body mass (kg) of the wearer the setting is fitted for");
   addOutputFlags(cmd, flags.out);
   addPlotFlags(cmd, flags.plot);

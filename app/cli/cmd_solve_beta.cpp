@@ -11,6 +11,7 @@
 #include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley_beta.hpp"
+#include "exo/torque/pulley_geometry.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
 #include "preset_flags.hpp"
@@ -39,9 +40,8 @@ void runSolveBeta(const SolveBetaFlags& f) {
   double d = 0.0, x_n = 0.0;
   long long counts = 0;
   if (motorised) {
-    using namespace torque::motorised_param;
-    d = torque::calcPulleyTravel(rope.params[kR2], s.beta_rad);
-    x_n = -d / std::tan(rope.params[kDelta]);
+    d = torque::calcPulleyTravel(rope.params[torque::motorised_param::kR2], s.beta_rad);
+    x_n = torque::calcPataNutTravel(rope.params, s.beta_rad);
     counts = static_cast<long long>(torque::calcEncoderCounts(x_n));
   }
   if (f.out.json) {
@@ -54,7 +54,7 @@ void runSolveBeta(const SolveBetaFlags& f) {
     j["beta_deg"] = radToDeg(s.beta_rad);
     j["pata_deg"] = radToDeg(s.pata_rad);
     j["reachable_deg"] = {radToDeg(s.reach_lo_rad), radToDeg(s.reach_hi_rad)};
-    j["rail_position_m"] = rope.params[mech->indexOf("r2")] * std::tan(s.beta_rad);
+    j["rail_position_m"] = torque::calcRailPosition(rope.params[mech->indexOf("r2")], s.beta_rad);
     if (motorised) {
       j["pulley_travel_m"] = d;
       j["pata_nut_travel_m"] = x_n;

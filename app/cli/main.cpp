@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/version.hpp"
+#include "field_flags.hpp"
 
 namespace exo::cli {
 std::vector<Command>& registeredCommands() {
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\nRun with --help for usage.\n";
     return 2;
   } catch (const exo::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << exo::cli::describeForCli(e) << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -24,10 +24,14 @@ std::string keysText(const std::vector<EnumChoice<E>>& choices) {
 
 void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
   const auto& wp = wearerParams();
-  auto* h = addNumberOption(cmd, "--height", flags.height_m, exo::cli::rangeOf(wp[0]),
-                            wp[0].label + " of the wearer (" + wp[0].unit.symbol + ")");
-  auto* w = addNumberOption(cmd, "--weight", flags.mass_kg, exo::cli::rangeOf(wp[1]),
-                            wp[1].label + " of the wearer (" + wp[1].unit.symbol + ")");
+  auto* h =
+      addNumberOption(cmd, "--height", flags.height_m, exo::cli::rangeOf(wp[wearer_param::kHeight]),
+                      wp[wearer_param::kHeight].label + " of the wearer (" +
+                          wp[wearer_param::kHeight].unit.symbol + ")");
+  auto* w =
+      addNumberOption(cmd, "--weight", flags.mass_kg, exo::cli::rangeOf(wp[wearer_param::kMass]),
+                      wp[wearer_param::kMass].label + " of the wearer (" +
+                          wp[wearer_param::kMass].unit.symbol + ")");
   if (required) {
     h->required();
     w->required();
@@ -41,9 +45,11 @@ void addWearerFlags(CLI::App* cmd, WearerFlags& flags, bool required) {
 Wearer makeWearerFromFlags(const WearerFlags& flags) {
   const auto& wp = wearerParams();
   if (!flags.height_m)
-    throw InputError(wp[0].key, "stature (--height) is missing: give the " + rangeText(wp[0]));
+    throw InputError(wp[wearer_param::kHeight].key, "stature (--height) is missing: give the " +
+                                                        rangeText(wp[wearer_param::kHeight]));
   if (!flags.mass_kg)
-    throw InputError(wp[1].key, "body mass (--weight) is missing: give the " + rangeText(wp[1]));
+    throw InputError(wp[wearer_param::kMass].key, "body mass (--weight) is missing: give the " +
+                                                      rangeText(wp[wearer_param::kMass]));
   WearerSpec spec;
   spec.height_m = *flags.height_m;
   spec.mass_kg = *flags.mass_kg;
@@ -54,8 +60,8 @@ Wearer makeWearerFromFlags(const WearerFlags& flags) {
 
 nlohmann::json wearerInputsJson(const WearerSpec& spec) {
   const auto& wp = wearerParams();
-  return {{wp[0].key, spec.height_m},
-          {wp[1].key, spec.mass_kg},
+  return {{wp[wearer_param::kHeight].key, spec.height_m},
+          {wp[wearer_param::kMass].key, spec.mass_kg},
           {"sex", toString(spec.sex)},
           {"table", toString(spec.table)}};
 }

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "coalesced_call.hpp"
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/asset_dir.hpp"
 #include "exo/widgets/arm_scene.hpp"
 #include "exo/widgets/arm_view_panel.hpp"
@@ -147,8 +148,8 @@ void MainWindow::buildDocks() {
   panel_->setValues(doc_->wearer(), doc_->loadCase());
   mech_panel_ = new widgets::MechanismPanel(doc_->presets());
   mech_panel_->setDerived(
-      {"tau_low"},
-      tr("Follows the wearer: 50 % of the load at 90° of the arm and the device's parts"));
+      {"tau_low"}, tr("Follows the wearer: %1 of the load at 90° of the arm and the device's parts")
+                       .arg(QString::fromStdString(describeAssistShare())));
   mech_panel_->setTaskAngle(doc_->loadCase().task_angle_rad);
 
   auto* mech_dock = new QDockWidget(tr("Torque generator"));

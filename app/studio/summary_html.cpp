@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
 #include "exo/torque/metrics.hpp"
 #include "exo/widgets/theme.hpp"
@@ -25,7 +26,8 @@ QString summaryHtml(const project::LoadResult& r, const project::MechanismResult
       row(tr("Peak load"), tr("%1 N·m at %2°")
                                .arg(r.peak.torque_Nm, 0, 'f', 2)
                                .arg(radToDeg(r.peak.angle_rad), 0, 'f', 1)) +
-      row(tr("Device target (50 % at 90°)"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2)) +
+      row(tr("Device target (%1 at 90°)").arg(QString::fromStdString(describeAssistShare())),
+          tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2)) +
       row(tr("Arm inertia"), tr("%1 kg·m²").arg(r.inertia_kgm2, 0, 'f', 3)) + "</table>";
   QString segments = "<table cellspacing='3'><tr><th></th><th>mass</th><th>length</th></tr>";
   const char* names[] = {"Upper arm", "Forearm", "Hand"};

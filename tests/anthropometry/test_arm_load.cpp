@@ -27,7 +27,7 @@ class TableIII : public ::testing::TestWithParam<TableIIIRow> {};
 
 TEST_P(TableIII, TargetTorqueWithinTwoPercent) {
   const TableIIIRow r = GetParam();
-  const double tau = calcTargetTorque(makeWearer({r.height_m, r.mass_kg}));
+  const double tau = calcAssistTarget(makeWearer({r.height_m, r.mass_kg}));
   EXPECT_NEAR(tau, r.tau_d_Nm, 0.02 * r.tau_d_Nm) << "computed " << tau;
 }
 
@@ -302,4 +302,18 @@ TEST(LoadCurve, MatchesTheDirectFormulaWithin1e12NmOnEveryGrid) {
       EXPECT_LE(worst, 1e-12) << c.wearer.mass_kg << " kg, " << grid.size() << " samples";
     }
   }
+}
+
+// D-ONE-15: the 50 % share and the 90 deg reference angle are written once.
+TEST(ArmLoad, TheAssistTargetIsTheShareOfTheLoadAtTheReferenceAngle) {
+  EXPECT_EQ(kAssistShare, 0.5);
+  EXPECT_EQ(kAssistReferenceAngleRad, kPi / 2.0);
+  EXPECT_EQ(describeAssistShare(), "50 %");
+  const Wearer w = makeWearer({1.75, 85.0});
+  EXPECT_EQ(calcReferenceLoad(w), calcLoadTorque(w, LoadCase{}, kPi / 2.0));
+  EXPECT_EQ(calcAssistTarget(w), kAssistShare * calcReferenceLoad(w));
+  LoadCase tool;
+  tool.tool_mass_kg = 1.0;
+  EXPECT_EQ(calcAssistTarget(w, {true, 1.0, {}}), 0.5 * calcLoadTorque(w, tool, kPi / 2.0));
+  EXPECT_EQ(calcAssistTarget(w, {false, 1.0, {}}), calcAssistTarget(w));  // the tool not chosen
 }

@@ -224,14 +224,14 @@ class TestControllerView : public QObject {
     auto* c = w.controllerPanel();
     QVERIFY(waitForRun(c));
     const double tau70 = c->outcome()->result->target_torque_Nm;
-    QVERIFY(std::abs(tau70 - calcTargetTorque(makeWearer({1.75, 70.0}))) < 1e-12);
+    QVERIFY(std::abs(tau70 - calcAssistTarget(makeWearer({1.75, 70.0}))) < 1e-12);
     // A heavier wearer: the low level follows 0.5 tau_load(90 deg) of the new wearer.
     project::Project p = w.document()->project();
     p.wearer.mass_kg = 85.0;
     w.document()->edit(p, "mass");
     QVERIFY(c->busy());
     QVERIFY(waitForRun(c));
-    const double tau85 = calcTargetTorque(makeWearer({1.75, 85.0}));
+    const double tau85 = calcAssistTarget(makeWearer({1.75, 85.0}));
     QVERIFY(std::abs(c->outcome()->result->target_torque_Nm - tau85) < 1e-12);
     QVERIFY(std::abs(c->torquePlot()->curve("tau_d")->at(0).y() - tau85) < 1e-12);
     // A mechanism edit reaches the run too: a stiffer spring group needs other nut travels.

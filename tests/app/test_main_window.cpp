@@ -340,7 +340,7 @@ class TestStudio : public QObject {
     auto* tau = panel->form()->editor("tau_low");
     QVERIFY(tau->isReadOnly());
     w.wearerPanel()->findChild<widgets::ParamEditor*>("mass_kg")->setValue(85.0);
-    const double expected = calcTargetTorque(makeWearer({1.75, 85.0}));  // table III: 6.30
+    const double expected = calcAssistTarget(makeWearer({1.75, 85.0}));  // table III: 6.30
     QVERIFY(qAbs(tau->valueSi() - expected) < 1e-9);
     // Level 1 peaks at tau_d (seed 002 table III), within the 0.5 deg plot grid.
     QVERIFY(qAbs(w.document()->mechanismResult().metrics.peak.torque_Nm - expected) <

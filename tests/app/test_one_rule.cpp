@@ -86,7 +86,7 @@ class TestOneRule : public QObject {
     QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
     // tau_low is this wearer's in both, not the preset's 1.70 m / 70 kg one.
     const double tau_low = w.document()->mechanismValues()[torque::motorised_param::kTauLow];
-    QVERIFY(std::abs(tau_low - calcTargetTorque(makeWearer({1.90, 100.0}))) < 1e-12);
+    QVERIFY(std::abs(tau_low - calcAssistTarget(makeWearer({1.90, 100.0}))) < 1e-12);
     for (const auto& p : j["params"])
       if (p["key"] == "tau_low") QVERIFY(std::abs(p["value_si"].get<double>() - tau_low) < 1e-12);
     // The population of that setting too (the fitted wearer's tau_low).

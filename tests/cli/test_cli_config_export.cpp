@@ -191,7 +191,9 @@ TEST(CliExport, BadInputExitsWithTwoAndNamesTheProblem) {
        "(--set model.k) = '100' is not accepted: expected a value from 1000 to 40000 N/m"},
       {{"--beta-deg", "40"},
        "Rail angle (--beta-deg) = '40' is not accepted: expected a value from -30 to 30 deg"},
-      {{}, "needs --task-deg"},
+      {{},
+       "needs the task angle (60 to 170 deg) or the rail angle beta (-30 to 30 deg) [--task-deg or "
+       "--beta-deg]"},
       {{"--task-deg", "120", "--set", "controller.kp_A_per_rad=50"},
        "make the position loop unstable"},
       {{"--task-deg", "120", "--set", "levels.peak_torque_Nm=3"},

@@ -63,3 +63,11 @@ TEST(HoldWindow, BadTracesAreRejected) {
   EXPECT_THROW(findHeldWindow({0.0}, {0.0}, 0.0), InputError);
   EXPECT_FALSE(findHeldWindow({}, {}));
 }
+
+// D-ONE-15: the rule's words from its numbers, as both front ends show them.
+TEST(HoldWindow, TheRuleInWords) {
+  EXPECT_EQ(describeHoldWindow(), "1 s");
+  EXPECT_EQ(describeHoldRule(), "1 s window held within 10 deg");
+  EXPECT_EQ(describeHoldRule("°"), "1 s window held within 10°");
+  EXPECT_EQ(describeHoldRule(" deg", 0.5, degToRad(5.0)), "0.5 s window held within 5 deg");
+}

@@ -80,7 +80,7 @@ TEST(MotorisedLevels, LowLevelIsTheModelsPeakAndHalfTheArmLoadAt90DegForTableIII
         EXPECT_EQ(t.levels[k].nut_travel_m, m.levels[k].nut_travel_m);
         EXPECT_EQ(t.levels[k].motor_target_counts, m.levels[k].encoder_counts);
       }
-      const double tau_d = calcTargetTorque(w);
+      const double tau_d = calcAssistTarget(w);
       EXPECT_NEAR(t.levels[1].peak_torque_Nm, tau_d, 1e-3 * tau_d)
           << r[0] << " kg " << r[1] << " m";
       EXPECT_NEAR(t.levels[1].peak_torque_Nm, r[2], 0.02 * r[2]) << r[0] << " kg " << r[1] << " m";

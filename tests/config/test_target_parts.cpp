@@ -36,7 +36,7 @@ TEST(TargetParts, LevelOneCarriesHalfTheLoadOfThePartsAt90Deg) {
   // g m (L_upper + d).
   const double upper = w.segments[0].length_m;
   const double added = 0.5 * kGravity * (0.08 * 0.13 + 0.1 * (upper + 0.1));
-  const double expected = calcTargetTorque(w) + added;
+  const double expected = calcAssistTarget(w) + added;
   EXPECT_NEAR(calcAssistTarget(w, {false, 0.0, seedParts()}), expected, 1e-12);
   // Level 1's peak is tau_low (solved to 1e-9; stored to 9 digits): 1e-6 relative, the
   // validator's tolerance.

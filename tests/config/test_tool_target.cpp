@@ -26,10 +26,10 @@ TEST(ToolTarget, LevelOneIsHalfTheLoadWithTheTool) {
   const BuiltConfig arm = fixture::exportSemiActive({});
   const BuiltConfig tool = fixture::exportSemiActive({true, 1.0});
   // Level 1's peak is tau_low (the nut travel is solved for it; 1e-6 relative as the validator).
-  EXPECT_NEAR(arm.config.levels[0].peak_torque_Nm, calcTargetTorque(w), 1e-6 * calcTargetTorque(w));
-  const double with_tool = calcToolInclusiveTarget(w, 1.0);
+  EXPECT_NEAR(arm.config.levels[0].peak_torque_Nm, calcAssistTarget(w), 1e-6 * calcAssistTarget(w));
+  const double with_tool = calcAssistTarget(w, {true, 1.0, {}});
   EXPECT_NEAR(tool.config.levels[0].peak_torque_Nm, with_tool, 1e-6 * with_tool);
-  EXPECT_GT(with_tool, 1.5 * calcTargetTorque(w));
+  EXPECT_GT(with_tool, 1.5 * calcAssistTarget(w));
   // Recorded only when chosen: a file of seed 002's rule is as before.
   EXPECT_FALSE(arm.config.wearer.target_tool_mass_kg.has_value());
   ASSERT_TRUE(tool.config.wearer.target_tool_mass_kg.has_value());

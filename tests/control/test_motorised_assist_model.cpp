@@ -42,7 +42,7 @@ TEST(MotorisedAssist, AtEachLevelTheTorqueIsTheTorqueModelsCurve) {
 
 TEST(MotorisedAssist, ModeTravelsAreTheTorqueLevelTable) {
   const Wearer& w = fakes::testWearer();
-  EXPECT_EQ(kModel.targetTorque(), calcTargetTorque(w));
+  EXPECT_EQ(kModel.targetTorque(), calcAssistTarget(w));
   for (double beta : kBetas) {
     const torque::MotorisedLevels t = kModel.levelTable(beta);
     const ModeTravels m = kModel.calcModeTravels(beta);

@@ -51,7 +51,7 @@ TEST(MeshUnits, APartInMetresReadInMillimetresIsTooSmallAndMetresWouldFit) {
   EXPECT_EQ(
       w[0],
       "mesh 'cuff' is 0.15 mm across read in millimetres, implausibly small for an arm-borne part "
-      "(expected 2 mm to 1 m); read in metres it would be 150 mm (--unit m)");
+      "(expected 2 mm to 1 m); read in metres it would be 150 mm (unit m)");
 }
 
 TEST(MeshUnits, APartInMillimetresReadInMetresIsTooLargeAndMillimetresWouldFit) {
@@ -61,7 +61,7 @@ TEST(MeshUnits, APartInMillimetresReadInMetresIsTooLargeAndMillimetresWouldFit) 
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0],
             "mesh 'cuff' is 150 m across read in metres, implausibly large for an arm-borne part "
-            "(expected 2 mm to 1 m); read in millimetres it would be 150 mm (--unit mm)");
+            "(expected 2 mm to 1 m); read in millimetres it would be 150 mm (unit mm)");
 }
 
 TEST(MeshUnits, APartTooLargeInEveryUnitNamesNone) {

@@ -182,3 +182,19 @@ TEST(Media, PhotoSizeIsForPhotosOnly) {
   EXPECT_NE(errorOf([&] { readPhotoSize(dir + "/v.avi"); }).find("is a video"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+// D-ONE-15: the missing-marker words both front ends show, from core.
+TEST(Media, MissingMarkersInWords) {
+  const MarkerSetup setup;
+  EXPECT_EQ(describeMissingMarker(MarkedSegment::Trunk, setup, 3, 10),
+            "trunk marker (DICT_4X4_50 id 0) missing in 3 of 10 frames");
+  VideoMeasurement v;
+  v.time_s = {0.0, 0.1, 0.2, 0.3};
+  EXPECT_EQ(describeMissingMarkers(v, setup), "");
+  v.frames_missing = {0, 2, 4};
+  EXPECT_EQ(describeMissingMarkers(v, setup),
+            toLabel(static_cast<MarkedSegment>(1)) + " marker (DICT_4X4_50 id " +
+                std::to_string(setup.ids[1]) + ") missing in 2 of 4 frames; " +
+                toLabel(static_cast<MarkedSegment>(2)) + " marker (DICT_4X4_50 id " +
+                std::to_string(setup.ids[2]) + ") missing in 4 of 4 frames");
+}

@@ -92,7 +92,7 @@ TEST(ProjectResults, AStatureEditKeepsThePulleysSensitivitiesButNotTheMotorisedO
   motorised.update(m);
   EXPECT_EQ(motorised.counts().sensitivities, 2);  // tau_low followed the wearer
   EXPECT_NEAR(motorised.mechanismValues()[torque::motorised_param::kTauLow],
-              calcTargetTorque(makeWearer({1.75, 85.0})), 1e-12);
+              calcAssistTarget(makeWearer({1.75, 85.0})), 1e-12);
 }
 
 TEST(ProjectResults, TorqueLimitsAreTheTorqueZonesAtTheWearersElevation) {
@@ -124,4 +124,16 @@ TEST(ProjectResults, BadInputIsAResultNotAThrow) {
   missing.mechanism->preset = "nope";
   r.update(missing);
   EXPECT_NE(r.mechanism().error.find("nope"), std::string::npos);
+}
+
+// D-ONE-15: the torque view draws the half-load curve and the target where the results say.
+TEST(ProjectResults, TheLoadCarriesTheShareCurveAndTheTargetAngle) {
+  Results r(&presets());
+  r.update(projectWith("motorised_hit_sase"));
+  const LoadResult& load = r.load();
+  ASSERT_EQ(load.share_Nm.size(), load.torque_Nm.size());
+  for (std::size_t i = 0; i < load.torque_Nm.size(); ++i)
+    EXPECT_EQ(load.share_Nm[i], kAssistShare * load.torque_Nm[i]);
+  EXPECT_EQ(load.target_angle_rad, kAssistReferenceAngleRad);
+  EXPECT_DOUBLE_EQ(load.target_torque_Nm, calcAssistTarget(load.wearer));
 }

@@ -10,6 +10,7 @@
 #include "exo/common/units.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/pulley.hpp"
+#include "exo/torque/pulley_geometry.hpp"
 
 using namespace exo;
 using namespace exo::torque;
@@ -39,7 +40,7 @@ TEST_P(TableIII, LowLevelPeakTorqueEqualsTauD) {
     const MotorisedLevels t = calcLevelTable(w, degToRad(beta), MotorisedMechanism().defaults());
     ASSERT_EQ(t.levels.size(), 4u);
     const double peak = t.levels[1].peak_torque_Nm;
-    EXPECT_NEAR(peak, calcTargetTorque(w), 1e-3 * calcTargetTorque(w)) << "beta " << beta;
+    EXPECT_NEAR(peak, calcAssistTarget(w), 1e-3 * calcAssistTarget(w)) << "beta " << beta;
     EXPECT_NEAR(peak, row.tau_d_Nm, 0.02 * row.tau_d_Nm) << "beta " << beta;
   }
 }
@@ -101,6 +102,9 @@ TEST(Motorised, Seed002EquationsForTheSetPataStroke) {
     const double d = 0.040 * (std::tan(degToRad(30.0)) + std::tan(degToRad(beta)));  // eq. 1
     EXPECT_NEAR(t.pulley_travel_m, d, 1e-15);
     EXPECT_NEAR(t.pata_nut_travel_m, -d / std::tan(degToRad(45.0)), 1e-15);  // eq. 2
+    // The one function of eq. 1-2 (D-ONE-15): the level table's number, bit for bit.
+    EXPECT_EQ(t.pata_nut_travel_m, calcPataNutTravel(p, degToRad(beta)));
+    EXPECT_EQ(calcRailPosition(0.040, degToRad(beta)), 0.040 * std::tan(degToRad(beta)));
     const double dc = d + 0.014;
     EXPECT_NEAR(t.inner_tangent_m, std::sqrt(dc * dc - 0.014 * 0.014), 1e-12);  // eq. 3-4
     // eq. 9: at the PATA the spring extension is x_n + l_0 + l_p and K (...) r = tau.
@@ -152,7 +156,7 @@ TEST(Motorised, MetadataIsComplete) {
   EXPECT_EQ(m.findParamsProblem(m.defaults()), "");
   // Default low-level torque: 0.5 tau_load(90 deg) of the paper's 1.70 m, 70 kg reference.
   EXPECT_NEAR(m.defaults()[mp::kTauLow],
-              calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})),
+              calcAssistTarget(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009})),
               1e-12);
 }
 

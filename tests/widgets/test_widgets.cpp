@@ -66,7 +66,7 @@ class TestWidgets : public QObject {
   }
 
   void editorSignalsOnlyRealChanges() {
-    ParamEditor e(wearerParams()[0]);
+    ParamEditor e(wearerParams()[wearer_param::kHeight]);
     QSignalSpy spy(&e, &ParamEditor::valueSiChanged);
     e.setValueSi(1.80);
     QCOMPARE(spy.count(), 1);

@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 
+#include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/units.hpp"
 #include "exo/control/preview_policy.hpp"
 
@@ -38,7 +39,7 @@ QString controllerSummaryHtml(const control::PreviewOutcome& o, const control::D
   else
     t += row(tr("Captured PATA"), tr("none"));
   t += row(tr("Level 1 target τd"), tr("%1 N·m").arg(r.target_torque_Nm, 0, 'f', 2),
-           tr("50 % of τload(90°)"));
+           tr("%1 of τload(90°)").arg(QString::fromStdString(describeAssistShare())));
   if (c.level_steps > 0) {
     t += row(tr("Nut travel per level (%1 steps)").arg(c.level_steps),
              tr("%1 mm").arg(c.mean_step_m * 1e3, 0, 'f', 3),

@@ -158,8 +158,8 @@ void FitPanel::buildInputs() {
   };
   const auto& wp = wearerParams();
   const auto& lp = loadCaseParams();
-  height_ = editor(wp[0], request_.wearer.height_m);
-  mass_ = editor(wp[1], request_.wearer.mass_kg);
+  height_ = editor(wp[wearer_param::kHeight], request_.wearer.height_m);
+  mass_ = editor(wp[wearer_param::kMass], request_.wearer.mass_kg);
   sex_ = new QComboBox;
   sex_->setObjectName("fit_sex");
   sex_->addItem(tr("male"), "m");

@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "exo/common/check.hpp"
+#include "exo/common/hold_window.hpp"
 #include "exo/common/units.hpp"
 #include "exo/imaging/joint_angles.hpp"
 #include "exo/imaging/marker_sheet.hpp"
@@ -277,7 +278,7 @@ void MeasurePanel::remeasure() {
           if (photo)
             showPhoto(*photo_result, setup);
           else
-            showVideo(*video_result);
+            showVideo(*video_result, setup);
         } catch (const Cancelled&) {
           showWarning(
               tr("Measurement cancelled: nothing was measured. Open the file again to "
@@ -358,7 +359,8 @@ QString MeasurePanel::romComparison(double measured_rad) const {
   return s;
 }
 
-void MeasurePanel::showVideo(const VideoMeasurement& v) {
+void MeasurePanel::showVideo(const VideoMeasurement& v, const MarkerSetup& setup) {
+  const QString rule = QString::fromStdString(describeHoldRule("°"));
   const std::size_t n = v.time_s.size();
   file_label_->setText(
       tr("%1 — video, %2 frames at %3 fps").arg(path_).arg(n).arg(v.fps, 0, 'g', 4));
@@ -408,7 +410,7 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
 
   if (v.held) {
     task_angle_ = v.held->mean_rad;
-    const double t0 = v.held->start_s, t1 = t0 + 1.0;  // 1 s windows (SPEC 4.3)
+    const double t0 = v.held->start_s, t1 = t0 + kHoldWindowS;  // SPEC 4.3
     plot_->setCurve("task", tr("Task %1").arg(deg(v.held->mean_rad)), {t0, t1},
                     {radToDeg(v.held->mean_rad), radToDeg(v.held->mean_rad)},
                     QPen(kTaskColor, 3.0));
@@ -421,7 +423,7 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
     upper->setParent(task_window_);  // QAreaSeries does not own its edge series
     lower->setParent(task_window_);
     task_window_->setObjectName("task_window");
-    task_window_->setName(tr("Held 1 s"));
+    task_window_->setName(tr("Held %1").arg(QString::fromStdString(describeHoldWindow())));
     QColor fill = kTaskColor;
     fill.setAlpha(45);
     task_window_->setBrush(fill);
@@ -429,23 +431,17 @@ void MeasurePanel::showVideo(const VideoMeasurement& v) {
     plot_->chart()->addSeries(task_window_);
     task_window_->attachAxis(plot_->axisX());
     task_window_->attachAxis(plot_->axisY());
-    task_->setText(
-        tr("Task angle (first 1 s window held within 10°): <b>%1</b>, %2–%3 s, spread %4")
-            .arg(deg(v.held->mean_rad))
-            .arg(t0, 0, 'f', 2)
-            .arg(t1, 0, 'f', 2)
-            .arg(deg(v.held->spread_rad)));
+    task_->setText(tr("Task angle (first %1): <b>%2</b>, %3–%4 s, spread %5")
+                       .arg(rule)
+                       .arg(deg(v.held->mean_rad))
+                       .arg(t0, 0, 'f', 2)
+                       .arg(t1, 0, 'f', 2)
+                       .arg(deg(v.held->spread_rad)));
   } else {
-    task_->setText(tr("Task angle: none (no 1 s window held within 10°)"));
+    task_->setText(tr("Task angle: none (no %1)").arg(rule));
   }
-  QStringList missing;
-  for (int i = 0; i < kMarkedSegmentCount; ++i)
-    if (const std::size_t k = v.frames_missing[static_cast<std::size_t>(i)]; k > 0)
-      missing << tr("%1 marker missing in %2 of %3 frames")
-                     .arg(QString::fromStdString(toLabel(static_cast<MarkedSegment>(i))))
-                     .arg(k)
-                     .arg(n);
-  if (!missing.isEmpty()) showWarning(missing.join("; "));
+  if (const std::string missing = describeMissingMarkers(v, setup); !missing.empty())
+    showWarning(QString::fromStdString(missing));
 }
 
 void MeasurePanel::showPicked() {

@@ -38,16 +38,14 @@ void showLoad(CurvePlot& plot, const project::LoadResult& load, double task_rad)
   if (!load.error.empty() || load.torque_Nm.empty()) return;
   const std::vector<double> theta_deg = toDegrees(load.theta_rad);
   plot.setCurve("load", QObject::tr("Arm load"), theta_deg, load.torque_Nm, QPen(kBlue, 2.5));
-  std::vector<double> half(load.torque_Nm.size());
-  std::transform(load.torque_Nm.begin(), load.torque_Nm.end(), half.begin(),
-                 [](double t) { return 0.5 * t; });
-  plot.setCurve("load_half", QObject::tr("50 % of load"), theta_deg, half,
-                QPen(kBlue, 1.5, Qt::DashLine));
+  plot.setCurve("load_half",
+                QObject::tr("%1 of load").arg(QString::fromStdString(describeAssistShare())),
+                theta_deg, load.share_Nm, QPen(kBlue, 1.5, Qt::DashLine));
   // Each marker its own shape, so the legend tells them apart (D-LIVE-4).
   plot.setMarker("load_peak", QObject::tr("Peak load"), radToDeg(load.peak.angle_rad),
                  load.peak.torque_Nm, kBlue, QScatterSeries::MarkerShapeCircle);
-  plot.setMarker("target", QObject::tr("Device target"), 90.0, load.target_torque_Nm, kRed,
-                 QScatterSeries::MarkerShapeRectangle);
+  plot.setMarker("target", QObject::tr("Device target"), radToDeg(load.target_angle_rad),
+                 load.target_torque_Nm, kRed, QScatterSeries::MarkerShapeRectangle);
   // The task line spans the load's range; the y axis follows the curves, so it never widens it.
   const double top = *std::max_element(load.torque_Nm.begin(), load.torque_Nm.end());
   const double task_deg = radToDeg(task_rad);

@@ -30,8 +30,8 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   using namespace load_case_param;
   const auto& wp = wearerParams();
   const auto& lp = loadCaseParams();
-  height_ = new ParamEditor(wp[0]);
-  mass_ = new ParamEditor(wp[1]);
+  height_ = new ParamEditor(wp[wearer_param::kHeight]);
+  mass_ = new ParamEditor(wp[wearer_param::kMass]);
   sex_ = new QComboBox;
   sex_->setObjectName("sex");
   for (const auto& [value, key, label] : sexChoices())
@@ -54,8 +54,8 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
 
   auto* wearer_box = new QGroupBox(tr("Wearer"));
   auto* wf = new QFormLayout(wearer_box);
-  addParamRow(wf, labelFor(wp[0]), height_);
-  addParamRow(wf, labelFor(wp[1]), mass_);
+  addParamRow(wf, labelFor(wp[wearer_param::kHeight]), height_);
+  addParamRow(wf, labelFor(wp[wearer_param::kMass]), mass_);
   wf->addRow(tr("Sex"), sex_);
   wf->addRow(tr("Segment table"), table_);
 

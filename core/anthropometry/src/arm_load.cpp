@@ -214,21 +214,19 @@ LoadPeak calcLoadPeak(const LoadMoments& m) {
   return best;
 }
 
-double calcTargetTorque(const Wearer& wearer, double fraction) {
-  return fraction * calcLoadTorque(wearer, LoadCase{}, kPi / 2.0);
+std::string describeAssistShare() {
+  return formatNumber(kAssistShare * 100.0) + " %";
 }
 
-double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double fraction) {
-  LoadCase with_tool;
-  with_tool.tool_mass_kg = tool_mass_kg;  // at the hand COM, straight arm
-  return fraction * calcLoadTorque(wearer, with_tool, kPi / 2.0);
+double calcReferenceLoad(const Wearer& wearer, const AssistTarget& target) {
+  LoadCase ref;  // straight arm (seed 002 eq. 6-7); the tool at the hand COM; the parts (D-PART-8)
+  if (target.with_tool) ref.tool_mass_kg = target.tool_mass_kg;
+  ref.device_masses = target.device_parts;
+  return calcLoadTorque(wearer, ref, kAssistReferenceAngleRad);
 }
 
 double calcAssistTarget(const Wearer& wearer, const AssistTarget& target) {
-  LoadCase at90;  // straight arm (seed 002 eq. 6-7); the tool at the hand COM; the parts (D-PART-8)
-  if (target.with_tool) at90.tool_mass_kg = target.tool_mass_kg;
-  at90.device_masses = target.device_parts;
-  return 0.5 * calcLoadTorque(wearer, at90, kPi / 2.0);
+  return kAssistShare * calcReferenceLoad(wearer, target);
 }
 
 bool isArmOnlyTarget(const AssistTarget& target) {

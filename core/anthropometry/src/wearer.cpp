@@ -29,8 +29,8 @@ double Wearer::armLength() const {
 
 Wearer makeWearer(const WearerSpec& spec) {
   const auto& params = wearerParams();
-  checkParam(params[0], spec.height_m);
-  checkParam(params[1], spec.mass_kg);
+  checkParam(params[wearer_param::kHeight], spec.height_m);
+  checkParam(params[wearer_param::kMass], spec.mass_kg);
   Wearer w;
   w.spec = spec;
   const SegmentTable& table = getSegmentTable(spec.table, spec.sex);

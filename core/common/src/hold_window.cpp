@@ -5,8 +5,18 @@
 #include <string>
 
 #include "exo/common/check.hpp"
+#include "exo/common/format.hpp"
 
 namespace exo {
+
+std::string describeHoldWindow(double window_s) {
+  return formatNumber(window_s) + " s";
+}
+
+std::string describeHoldRule(std::string_view degree, double window_s, double max_spread_rad) {
+  return describeHoldWindow(window_s) + " window held within " +
+         formatNumber(radToDeg(max_spread_rad)) + std::string(degree);
+}
 
 std::optional<HeldWindow> findHeldWindow(const std::vector<double>& time_s,
                                          const std::vector<double>& angle_rad, double window_s,

@@ -14,7 +14,7 @@ namespace exo::config {
 namespace {
 WearerRecord wearerRecord(const WearerSpec& spec, const AssistTarget& target = {}) {
   const Wearer w = makeWearer(spec);  // InputError names the field
-  WearerRecord r{spec, calcTargetTorque(w, 1.0), std::nullopt, {}};
+  WearerRecord r{spec, calcReferenceLoad(w), std::nullopt, {}};
   if (target.with_tool) r.target_tool_mass_kg = target.tool_mass_kg;
   r.target_device_parts = partRecordsOf(target.device_parts);  // D-PART-8
   return r;

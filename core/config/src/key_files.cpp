@@ -73,7 +73,8 @@ KeyPaths keyPathsIn(const std::string& dir) {
     else if (home != nullptr && *home != '\0')
       d = std::string(home) + "/.config/exostudio";
     else
-      throw std::runtime_error("no key directory: set XDG_CONFIG_HOME or HOME, or pass --dir");
+      throw std::runtime_error(
+          "no key directory: set XDG_CONFIG_HOME or HOME, or choose a key directory");
   }
   return {d, d + "/device-signing.key", d + "/device-signing.pub"};
 }
@@ -96,9 +97,9 @@ void writeKeyPair(const KeyPaths& paths, const KeyPair& keys, bool force) {
   if (!force) {
     for (const auto& p : {paths.secret_path, paths.public_path})
       if (fs::exists(p))
-        throw InputError("dir", "key file '" + p +
-                                    "' already exists; refusing to overwrite it "
-                                    "(pass --force to replace the studio's key pair)");
+        throw InputError("overwrite_keys", "key file '" + p +
+                                               "' already exists; refusing to overwrite it "
+                                               "(replacing the studio's key pair must be asked)");
   }
   std::error_code ec;
   fs::create_directories(paths.dir, ec);

@@ -180,8 +180,8 @@ FieldNode wearerSection() {
   return object(
       "wearer", "the wearer the assistance is made for",
       {
-          realOf(wearerParams()[0], "height_m", "stature H (m)"),
-          realOf(wearerParams()[1], "mass_kg", "body mass M (kg)"),
+          realOf(wearerParams()[wearer_param::kHeight], "height_m", "stature H (m)"),
+          realOf(wearerParams()[wearer_param::kMass], "mass_kg", "body mass M (kg)"),
           text("sex", StringRule::Enum, "sex of the segment table", keysOf(sexChoices())),
           text("segment_table", StringRule::Enum, "anthropometric table",
                keysOf(segmentTableChoices())),

@@ -117,13 +117,13 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
   std::string load_words = "the wearer's arm load";
   try {
     const Wearer wearer = makeWearer(c.wearer.spec);
-    load90 = calcTargetTorque(wearer, 1.0);
+    load90 = calcReferenceLoad(wearer);
     const AssistTarget target{c.wearer.target_tool_mass_kg.has_value(),
                               c.wearer.target_tool_mass_kg.value_or(0.0),
                               devicePartsOf(c.wearer.target_device_parts)};  // D-PART-8
     tau_low = torque::motorisedSetForWearer(wearer, torque::ParamValues(mp::kCount, 0.0),
                                             target)[mp::kTauLow];
-    load_ref = isArmOnlyTarget(target) ? load90 : 2.0 * tau_low;
+    load_ref = calcReferenceLoad(wearer, target);  // what tau_low is kAssistShare of
     const bool tool = target.with_tool, parts = !target.device_parts.empty();
     if (tool && parts) load_words = "the load of the wearer's arm, tool and the device's parts";
     if (tool && !parts) load_words = "the load of the wearer's arm and tool";
@@ -208,8 +208,8 @@ std::vector<std::string> validateConfig(const DeviceConfig& c) {
   if (tau_low > 0.0 && !c.levels.empty() &&
       std::fabs(c.levels[0].peak_torque_Nm - tau_low) > 1e-6 * tau_low)
     out.push_back("levels[0].peak_torque_Nm = " + nm(c.levels[0].peak_torque_Nm) +
-                  " is not the low level of this wearer: tau_low = 0.5 tau_load(90 deg) = " +
-                  nm(tau_low) + " (+-1e-6 relative)");
+                  " is not the low level of this wearer: tau_low = " + formatNumber(kAssistShare) +
+                  " tau_load(90 deg) = " + nm(tau_low) + " (+-1e-6 relative)");
   return out;
 }
 

@@ -18,10 +18,10 @@ DisplayUnit unit(const char* si, const char* sym, double scale) {
 const std::vector<ParamField<ModeParams>>& fields() {
   using P = ModeParams;
   static const std::vector<ParamField<P>> f = {
-      {{"window_s", "Capture window", "w", unit("s", "s", 1), 1.0, 0.1, 10, 0.1, 2,
+      {{"window_s", "Capture window", "w", unit("s", "s", 1), kHoldWindowS, 0.1, 10, 0.1, 2,
         "PATA capture window length (HIT-SASE: 1 s)"},
        &P::window_s},
-      {{"max_spread_rad", "Capture spread limit", "max-min", units::degree(), degToRad(10.0),
+      {{"max_spread_rad", "Capture spread limit", "max-min", units::degree(), kHoldSpreadRad,
         degToRad(0.5), degToRad(45.0), degToRad(0.5), 1,
         "A window is held when max - min is below this (HIT-SASE: 10 deg)"},
        &P::max_spread_rad},

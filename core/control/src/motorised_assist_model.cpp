@@ -132,7 +132,7 @@ double MotorisedAssistModel::calcBetaForPata(double pata_rad) const {
 }
 
 double MotorisedAssistModel::calcRodNutTravel(double beta_rad) const {
-  return -torque::calcPulleyTravel(p_[mp::kR2], beta_rad) / std::tan(p_[mp::kDelta]);  // eq. 1-2
+  return torque::calcPataNutTravel(p_, beta_rad);  // eq. 1-2
 }
 
 ModeTravels MotorisedAssistModel::calcModeTravels(double beta_rad) const {

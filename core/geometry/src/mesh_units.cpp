@@ -148,7 +148,7 @@ std::vector<std::string> findSizeWarnings(const Mesh& mesh, LengthUnit unit) {
                   " for an arm-borne part (expected 2 mm to 1 m)";
   if (!better.empty())
     w += "; read in " + std::string(unitName(parseLengthUnit(better))) + " it would be " +
-         formatLength(raw * metresPer(parseLengthUnit(better))) + " (--unit " + better + ")";
+         formatLength(raw * metresPer(parseLengthUnit(better))) + " (unit " + better + ")";
   return {w};
 }
 

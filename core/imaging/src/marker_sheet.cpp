@@ -58,7 +58,7 @@ MarkerSheetLayout calcMarkerSheetLayout(const MarkerSheetSpec& spec) {
     throw InputError("ids", std::to_string(spec.ids.size()) + " markers of " +
                                 formatNumber(spec.marker_m * 1000.0) + " mm do not fit one " +
                                 toLabel(spec.page) + " page: " + std::to_string(fit) +
-                                " do; give fewer ids or a smaller --size-mm");
+                                " do; give fewer ids or a smaller marker size");
   for (std::size_t i = 0; i < spec.ids.size(); ++i) {
     const auto col = static_cast<double>(static_cast<int>(i) % cols);
     const auto row = static_cast<double>(static_cast<int>(i) / cols);

@@ -119,7 +119,7 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
   if (!(v.fps >= 0.1 && v.fps <= 1000.0))
     throw InputError("fps", "Video frame rate (fps) = " + formatNumber(v.fps) +
                                 " 1/s read from \"" + path +
-                                "\" is not usable: expected 0.1 to 1000; give it with --fps");
+                                "\" is not usable: expected 0.1 to 1000; give the frame rate");
   cv::Mat frame;
   std::size_t index = 0;
   // The container's count may be missing or wrong: the fraction is capped below 1 until done.
@@ -150,10 +150,9 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
     std::string what;
     for (int i = 0; i < 2; ++i) {
       const auto seg = static_cast<MarkedSegment>(i);
-      what += (what.empty() ? "" : "; ") + toLabel(seg) + " marker (" + options.setup.dictionary +
-              " id " + std::to_string(options.setup.idOf(seg)) + ") missing in " +
-              std::to_string(v.frames_missing[static_cast<std::size_t>(i)]) + " of " +
-              std::to_string(index) + " frames";
+      what += (what.empty() ? "" : "; ") +
+              describeMissingMarker(seg, options.setup,
+                                    v.frames_missing[static_cast<std::size_t>(i)], index);
     }
     throw InputError("markers", "no frame of \"" + path +
                                     "\" shows both the trunk and the upper-arm marker, so shoulder "
@@ -164,6 +163,22 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
   if (!v.elbow.angle_rad.empty()) v.elbow_max = calcTraceMaximum(v.elbow);
   v.held = findHeldPosture(v.shoulder);
   return v;
+}
+
+std::string describeMissingMarker(MarkedSegment segment, const MarkerSetup& setup,
+                                  std::size_t frames_missing, std::size_t frames) {
+  return toLabel(segment) + " marker (" + setup.dictionary + " id " +
+         std::to_string(setup.idOf(segment)) + ") missing in " + std::to_string(frames_missing) +
+         " of " + std::to_string(frames) + " frames";
+}
+
+std::string describeMissingMarkers(const VideoMeasurement& video, const MarkerSetup& setup) {
+  std::string out;
+  for (int i = 0; i < kMarkedSegmentCount; ++i)
+    if (const std::size_t k = video.frames_missing[static_cast<std::size_t>(i)]; k > 0)
+      out += (out.empty() ? "" : "; ") +
+             describeMissingMarker(static_cast<MarkedSegment>(i), setup, k, video.time_s.size());
+  return out;
 }
 
 }  // namespace exo::imaging

@@ -92,8 +92,9 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
         return formatNumber(displayMin(m)) + " to " + formatNumber(displayMax(m)) + " " +
                m.unit.symbol;
       };
-      throw InputError("task_deg", "the semi-active device needs --task-deg (the task angle, " +
-                                       range(task) + ") or --beta-deg (" + range(beta) + ")");
+      throw InputError("task_or_beta", "the semi-active device needs the task angle (" +
+                                           range(task) + ") or the rail angle beta (" +
+                                           range(beta) + ")");
     }
     in.semi.wearer = wearer.spec;
     in.semi.mechanism = config::mechanismRecordOf(in.model);
@@ -126,10 +127,11 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
     return out;
   }
   if (rail.task_rad)
-    throw InputError("task_deg", "--task-deg applies to the semi-active device only");
+    throw InputError("task_deg", "the task angle applies to the semi-active device only");
   if (rail.beta_rad) {
     if (in.kind != config::DeviceKind::PassivePulley)
-      throw InputError("beta_deg", "--beta-deg applies to the semi-active and pulley devices");
+      throw InputError("beta_deg",
+                       "the rail angle beta applies to the semi-active and pulley devices");
     checkParam(torque::PulleyMechanism().params()[torque::pulley_param::kBeta], *rail.beta_rad,
                "Rail angle", "beta_deg");
     in.passive.settings.beta_rad = *rail.beta_rad;

@@ -115,9 +115,11 @@ class Salvage {
     const WearerSpec fallback;
     const json* o = object(file, "wearer", "", false, "the default wearer is used");
     if (!o) return;
-    unknownKeys(*o, "wearer", {wearerParams()[0].key, wearerParams()[1].key, "sex", "table"});
-    w.height_m = number(*o, wearerParams()[0], "wearer", fallback.height_m);
-    w.mass_kg = number(*o, wearerParams()[1], "wearer", fallback.mass_kg);
+    unknownKeys(*o, "wearer",
+                {wearerParams()[wearer_param::kHeight].key, wearerParams()[wearer_param::kMass].key,
+                 "sex", "table"});
+    w.height_m = number(*o, wearerParams()[wearer_param::kHeight], "wearer", fallback.height_m);
+    w.mass_kg = number(*o, wearerParams()[wearer_param::kMass], "wearer", fallback.mass_kg);
     if (auto s = text(*o, "sex", "wearer", "'" + toString(fallback.sex) + "' is used instead")) {
       try {
         w.sex = parseSex(*s);

@@ -109,6 +109,8 @@ void Results::recomputeLoad() {
     const LoadMoments m = calcLoadMoments(r.wearer, project_.task);  // checks the task once
     r.theta_rad = plotGrid();
     r.torque_Nm = calcLoadCurve(r.wearer, project_.task, r.theta_rad);
+    r.share_Nm.reserve(r.torque_Nm.size());
+    for (const double t : r.torque_Nm) r.share_Nm.push_back(kAssistShare * t);
     r.peak = calcLoadPeak(m);
     r.target_torque_Nm = calcAssistTarget(r.wearer, project::assistTargetOf(project_));
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);

@@ -15,14 +15,15 @@ ParamValues motorisedSetForWearer(const Wearer& wearer, ParamValues values,
   if (values.size() != kCount)
     throw InputError("params", "the motorised model takes " + std::to_string(kCount) +
                                    " parameter values, got " + std::to_string(values.size()));
-  // seed 002 eq. 7: 50 % of tau_load(90 deg); with the tool when the fitter chose it (D-FIT-4)
-  // and the device's parts on the arm (D-PART-8)
-  if (isArmOnlyTarget(target)) {
-    values[kTauLow] = calcTargetTorque(wearer);
+  // seed 002 eq. 7: kAssistShare of tau_load(90 deg); with the tool when the fitter chose it
+  // (D-FIT-4) and the device's parts on the arm (D-PART-8)
+  const double tau_low = calcAssistTarget(wearer, target);
+  if (isArmOnlyTarget(target)) {  // seed 002 as published: set as is, as it always was
+    values[kTauLow] = tau_low;
     return values;
   }
   const MotorisedMechanism mech;
-  return setParam(mech, std::move(values), "tau_low", calcAssistTarget(wearer, target));
+  return setParam(mech, std::move(values), "tau_low", tau_low);
 }
 
 ParamValues setForWearer(const std::string& mechanism_id, const Wearer& wearer, ParamValues values,

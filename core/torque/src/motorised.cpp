@@ -47,7 +47,7 @@ namespace {
 /// 70 kg (seed 002, section IV), with the studio's wearer model.
 double defaultTauLow() {
   static const double tau =
-      calcTargetTorque(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009}));
+      calcAssistTarget(makeWearer({1.70, 70.0, Sex::Male, SegmentTableId::Winter2009}));
   return tau;
 }
 

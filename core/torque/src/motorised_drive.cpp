@@ -61,6 +61,11 @@ double calcPulleyTravel(double r2_m, double beta_rad) {
   return r2_m * (std::tan(degToRad(30.0)) + std::tan(beta_rad));
 }
 
+double calcPataNutTravel(const ParamValues& params, double beta_rad) {
+  using namespace motorised_param;
+  return -calcPulleyTravel(params[kR2], beta_rad) / std::tan(params[kDelta]);
+}
+
 double calcInnerTangent(double pulley_travel_m, double radius_m) {
   const double dc = pulley_travel_m + 2.0 * radius_m;
   return std::sqrt(std::max(0.0, dc * dc - 4.0 * radius_m * radius_m));
@@ -104,7 +109,7 @@ MotorisedLevels calcLevelTable(const Wearer& wearer, double beta_rad, const Para
     throw InputError("params", "motorised set is invalid: " + why);
   const Setting s = calcSetting(p);
   t.pulley_travel_m = calcPulleyTravel(p[kR2], beta_rad);
-  t.pata_nut_travel_m = -t.pulley_travel_m / std::tan(p[kDelta]);
+  t.pata_nut_travel_m = calcPataNutTravel(p, beta_rad);
   t.pata_motor_angle_rad = calcMotorAngle(t.pata_nut_travel_m);
   t.pata_encoder_counts = calcEncoderCounts(t.pata_nut_travel_m);
   t.inner_tangent_m = s.inner_tangent_m;

@@ -190,9 +190,13 @@ std::string findPulleyLayoutProblem(const PulleyGeometry& g) {
   return {};
 }
 
+double calcRailPosition(double r2_m, double beta_rad) {
+  return r2_m * std::tan(beta_rad);
+}
+
 RopeSolver::RopeSolver(const PulleyGeometry& g) : g_(g) {
   const double R = g.radius;
-  pulley3_ = {-g.r2, g.r2 * std::tan(g.beta)};  // docs/decisions.md D-TORQUE-B-2
+  pulley3_ = {-g.r2, calcRailPosition(g.r2, g.beta)};  // docs/decisions.md D-TORQUE-B-2
   if (g.exit == RopeExit::GuidePulley) {
     pulley4_ = pulley3_ - Vec2{0.0, kGuideSpacing};
     leave3_fixed_ = pulley3_ - Vec2{R, 0.0};

@@ -82,7 +82,7 @@ class MeasurePanel : public QWidget {
   void showError(const QString& text);
   void showWarning(const QString& text);
   void showPhoto(const imaging::PhotoMeasurement& m, const imaging::MarkerSetup& setup);
-  void showVideo(const imaging::VideoMeasurement& v);
+  void showVideo(const imaging::VideoMeasurement& v, const imaging::MarkerSetup& setup);
   void showPicked();
   QString romComparison(double measured_rad) const;
 

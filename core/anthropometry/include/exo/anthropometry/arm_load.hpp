@@ -30,6 +30,7 @@
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/common/csv.hpp"
 #include "exo/common/param.hpp"
+#include "exo/common/units.hpp"
 
 namespace exo {
 
@@ -118,13 +119,15 @@ struct LoadPeak {
 };
 LoadPeak calcLoadPeak(const LoadMoments& m);
 
-/// The semi-active device's desired peak torque tau_d = 0.5 tau_load(90 deg) for a straight arm
-/// without tool (seed 002, eq. 6-7; SPEC table III).
-double calcTargetTorque(const Wearer& wearer, double fraction = 0.5);
+/// Seed 002's rule for the semi-active device (eq. 6-7, SPEC table III): the assist target is
+/// this share of the load at the reference angle, straight arm. The one place of both numbers:
+/// the target, the device file's check, the torque view's half-load curve and the words "50 %"
+/// all come from here (docs/decisions.md D-ONE-15).
+inline constexpr double kAssistShare = 0.5;
+inline constexpr double kAssistReferenceAngleRad = kPi / 2.0;  ///< 90 deg
 
-/// The same rule with a tool of `tool_mass_kg` held at the hand (straight arm, 90 deg): the
-/// tool-inclusive target the fitting page shows beside seed 002's (SPEC 9).
-double calcToolInclusiveTarget(const Wearer& wearer, double tool_mass_kg, double fraction = 0.5);
+/// The share as the words show it: "50 %".
+std::string describeAssistShare();
 
 /// What the semi-active device's target follows (SPEC 9): seed 002's rule (the arm alone,
 /// the default), or the fitter's choice of the same rule with the task's tool at the hand. Kept
@@ -138,10 +141,14 @@ struct AssistTarget {
   bool operator==(const AssistTarget&) const = default;
 };
 
-/// 50 % of the load at 90 deg, straight arm, under `target`: the arm, the tool at the hand when
-/// chosen, and the device's parts. With neither, calcTargetTorque. InputError for a part that
-/// does not fit the wearer (checkDevicePart).
-double calcAssistTarget(const Wearer& wearer, const AssistTarget& target);
+/// The load at the reference angle (90 deg), straight arm, under `target`: the arm, the tool at
+/// the hand when chosen, and the device's parts (N m). InputError for a part that does not fit
+/// the wearer (checkDevicePart).
+double calcReferenceLoad(const Wearer& wearer, const AssistTarget& target = {});
+
+/// The assist target kAssistShare * calcReferenceLoad(wearer, target) (N m): with the default
+/// target, seed 002's tau_d = 0.5 tau_load(90 deg) of the arm alone.
+double calcAssistTarget(const Wearer& wearer, const AssistTarget& target = {});
 
 /// Whether `target` is seed 002's rule as published: the arm alone, no tool and no parts.
 bool isArmOnlyTarget(const AssistTarget& target);

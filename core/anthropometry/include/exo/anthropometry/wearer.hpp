@@ -22,7 +22,11 @@ struct WearerSpec {
 };
 
 /// Metadata of the numeric wearer inputs: "height_m" (1.20-2.30 m), "mass_kg" (30-250 kg).
+/// In this order (wearer_param::k...).
 const std::vector<ParamMeta>& wearerParams();
+namespace wearer_param {
+enum : std::size_t { kHeight = 0, kMass };
+}
 
 /// One arm segment, SI. Distances along the segment from its proximal joint.
 struct SegmentParams {

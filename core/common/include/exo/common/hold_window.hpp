@@ -5,11 +5,26 @@
 // `max_spread_rad` is the held posture, and its mean is the task angle.
 
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "exo/common/units.hpp"
 
 namespace exo {
+
+/// The rule's defaults (seed 002, HIT-SASE): a 1 s window held within 10 deg. The one place of
+/// both numbers and of the words that say them (docs/decisions.md D-ONE-15).
+inline constexpr double kHoldWindowS = 1.0;
+inline constexpr double kHoldSpreadRad = degToRad(10.0);
+
+/// The window's length in words: "1 s".
+std::string describeHoldWindow(double window_s = kHoldWindowS);
+
+/// The rule in words: "1 s window held within 10 deg". `degree` is how the front end writes the
+/// unit after the number (" deg" on the CLI, "°" in the studio).
+std::string describeHoldRule(std::string_view degree = " deg", double window_s = kHoldWindowS,
+                             double max_spread_rad = kHoldSpreadRad);
 
 struct HeldWindow {
   std::size_t first = 0;    ///< index of the window's first sample
@@ -24,7 +39,7 @@ struct HeldWindow {
 /// is only judged once the trace reaches its end, so a trailing partial window never counts.
 std::optional<HeldWindow> findHeldWindow(const std::vector<double>& time_s,
                                          const std::vector<double>& angle_rad,
-                                         double window_s = 1.0,
-                                         double max_spread_rad = degToRad(10.0));
+                                         double window_s = kHoldWindowS,
+                                         double max_spread_rad = kHoldSpreadRad);
 
 }  // namespace exo

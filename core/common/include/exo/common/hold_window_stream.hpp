@@ -17,7 +17,8 @@ namespace exo {
 class HeldWindowTracker {
  public:
   /// InputError unless window_s and max_spread_rad are finite and positive.
-  explicit HeldWindowTracker(double window_s = 1.0, double max_spread_rad = degToRad(10.0));
+  explicit HeldWindowTracker(double window_s = kHoldWindowS,
+                             double max_spread_rad = kHoldSpreadRad);
 
   /// Feeds one sample (time in s, angle in rad). Returns the held window when this sample
   /// closes the first qualifying one; afterwards the result stays (found()) and further samples

@@ -32,8 +32,8 @@
 namespace exo::control {
 
 struct ModeParams {
-  double window_s = 1.0;                        ///< capture window (seed 002: 1 s)
-  double max_spread_rad = 0.17453292519943295;  ///< capture spread limit (seed 002: 10 deg)
+  double window_s = kHoldWindowS;          ///< capture window (seed 002: 1 s)
+  double max_spread_rad = kHoldSpreadRad;  ///< capture spread limit (seed 002: 10 deg)
   double free_slack_m = 1e-3;        ///< free mode: nut this far below the slack limit (assumption)
   double nut_min_m = -80e-3;         ///< spindle stroke, lower end (assumption)
   double nut_max_m = 50e-3;          ///< spindle stroke, upper end (assumption)

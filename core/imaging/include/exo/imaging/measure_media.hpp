@@ -79,4 +79,12 @@ VideoMeasurement measureVideo(const std::string& path, const MeasureOptions& opt
 /// only when every such frame has the elbow too.
 CsvTable makeVideoAngleTable(const VideoMeasurement& video);
 
+/// One marker's absence in words: "trunk marker (DICT_4X4_50 id 0) missing in 3 of 10 frames".
+std::string describeMissingMarker(MarkedSegment segment, const MarkerSetup& setup,
+                                  std::size_t frames_missing, std::size_t frames);
+
+/// describeMissingMarker for every marker missing in some of the video's frames, joined by
+/// "; ": the warning both front ends show. Empty when every frame shows every marker.
+std::string describeMissingMarkers(const VideoMeasurement& video, const MarkerSetup& setup);
+
 }  // namespace exo::imaging

@@ -44,7 +44,11 @@ struct LoadResult {
   std::vector<double> theta_rad;  ///< 0-180 deg in 0.5 deg steps
   std::vector<double> torque_Nm;  ///< tau_load at each angle
   LoadPeak peak;
-  double target_torque_Nm = 0.0;  ///< 0.5 tau_load(90 deg), straight arm (with the tool if chosen)
+  /// kAssistShare of tau_load at each angle (the torque view's "50 % of load" curve)
+  std::vector<double> share_Nm;
+  /// kAssistShare tau_load(kAssistReferenceAngleRad), straight arm (with the tool if chosen)
+  double target_torque_Nm = 0.0;
+  double target_angle_rad = kAssistReferenceAngleRad;  ///< where the target is taken (90 deg)
   double inertia_kgm2 = 0.0;
   /// About this wearer for the device in use (torque::findWearerWarnings).
   std::vector<torque::WearerWarning> warnings;

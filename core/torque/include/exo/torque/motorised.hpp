@@ -70,6 +70,9 @@ ForceArm calcForceArm(const PulleyGeometry& g);
 
 /// Pulley travel on the rail d = r2 (tan 30 deg + tan beta) (m), seed 002 eq. 1.
 double calcPulleyTravel(double r2_m, double beta_rad);
+/// Nut travel that puts pulley 3 at beta, x_n = -d / tan(delta) with d = calcPulleyTravel (m),
+/// seed 002 eq. 1-2. `params` are the motorised values (motorised_param; r2 and delta used).
+double calcPataNutTravel(const ParamValues& params, double beta_rad);
 /// Inner tangent l_p = sqrt(d_c^2 - (R2 + R3)^2), d_c = d + R2 + R3 (m), seed 002 eq. 3-4.
 double calcInnerTangent(double pulley_travel_m, double radius_m);
 /// Nut travel for low level x_n = tau / (r K) - l_0 - l_p (m), seed 002 eq. 9.

@@ -82,6 +82,10 @@ PulleyGeometry ropeGeometryOf(const std::vector<double>& values, RopeExit exit);
 /// when fine, otherwise the reason naming the parameters.
 std::string findPulleyLayoutProblem(const PulleyGeometry& g);
 
+/// Pulley 3's position on the guide rail, y = r2 tan(beta) (m): where the rail puts it for the
+/// angle beta seen from O (D-TORQUE-B-2).
+double calcRailPosition(double r2_m, double beta_rad);
+
 /// What a torque curve needs of the rope at one angle (RopeSolver::span): no drawing points and
 /// no message, so the curve's inner loop builds no string (docs/decisions.md D-BENCH-2).
 struct RopeSpan {
