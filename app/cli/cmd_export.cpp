@@ -33,6 +33,7 @@
 #include "exo/torque/motorised.hpp"
 #include "exo/torque/preset.hpp"
 #include "export_output.hpp"
+#include "field_flags.hpp"
 #include "number_flags.hpp"
 #include "output.hpp"
 #include "part_flags.hpp"
@@ -164,10 +165,10 @@ void checkExportFiles(const ExportFlags& f) {
                      "device file, which keeps the one it replaces as FILE.previous");
   std::vector<NamedFile> outputs = {{"-o", f.output}, {"-o's backup", f.output + ".previous"}};
   for (const NamedFile& c : csvOutput(f.out)) outputs.push_back(c);
-  checkFiles(
-      outputs,
-      {{"--preset", f.preset.value_or("")}, {"the signing key", keyPathsIn(f.key_dir).secret_path}},
-      f.out.json);
+  checkFiles(outputs,
+             {{"--preset", f.preset.value_or("")},
+              {"the signing key", keyPathsForCli(f.key_dir, "--key-dir").secret_path}},
+             f.out.json);
 }
 
 // The file's inputs: the preset's, then the identity flags, --set, the target and the parts.
@@ -211,7 +212,7 @@ ExportRequest exportRequest(const ExportFlags& f, Targets t, const Wearer& weare
   });
   rq.studio_version = kVersion;
   rq.path = f.output;
-  rq.keys = keyPathsIn(f.key_dir);
+  rq.keys = keyPathsForCli(f.key_dir, "--key-dir");
   rq.key_use = KeyUse::LoadExisting;
   return rq;
 }

@@ -83,7 +83,7 @@ TEST(ExportDevice, BadInputAndAMissingKeyAreRefusalsNotExceptions) {
   rq.rail = {};  // the semi-active device needs the task angle or beta
   ExportReport r = exportDevice(rq);
   EXPECT_EQ(r.refusal, ExportRefusal::BadInput);
-  EXPECT_EQ(r.field, "task_deg");
+  EXPECT_EQ(r.field, "task_or_beta");  // D-ONE-18: the CLI maps it to its two flags
   EXPECT_FALSE(r.device_kind);
 
   rq = studioRequest(dir);
