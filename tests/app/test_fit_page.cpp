@@ -55,6 +55,15 @@ widgets::FitPanel* page(studio::MainWindow& w) {
   return w.fitPage()->panel();
 }
 
+// Exports the page's device file into `dir` and reads it back (null when nothing was written:
+// the page's outcome says why).
+nlohmann::json exportFromPage(studio::MainWindow& w, const QTemporaryDir& dir) {
+  const QString device = dir.filePath("device.json");
+  if (!w.fitPage()->exportTo(device, dir.filePath("keys")).written) return nullptr;
+  std::ifstream in(device.toStdString());
+  return nlohmann::json::parse(in);
+}
+
 // The fitter: a 1.62 m, 58 kg woman, a 110 deg task, HIT-SASE.
 void typeTheWearer(studio::MainWindow& w) {
   widgets::FitPanel* p = page(w);
@@ -248,11 +257,8 @@ class TestFitPage : public QObject {
     const double tau_low = w.document()->mechanismValues()[torque::motorised_param::kTauLow];
     QVERIFY(std::abs(tau_low - f.target_with_tool_Nm) < 1e-12);
     QTemporaryDir dir;
-    const QString device = dir.filePath("device.json");
-    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
-    QVERIFY2(r.written, qPrintable(r.reasons.join("; ")));
-    std::ifstream in(device.toStdString());
-    const nlohmann::json file = nlohmann::json::parse(in);
+    const nlohmann::json file = exportFromPage(w, dir);
+    QVERIFY2(!file.is_null(), qPrintable(page(w)->outcome()));
     QCOMPARE(file["body"]["wearer"]["target_tool_mass_kg"].get<double>(), 1.5);
     w.document()->undoStack()->undo();
     QVERIFY(!w.document()->project().target_with_tool);
@@ -299,11 +305,8 @@ class TestFitPage : public QObject {
     QVERIFY(std::abs(w.document()->project().task.task_angle_rad - degToRad(95.0)) < 1e-12);
     choose(p->deviceBox(), "motorised_hit_sase");
     QTemporaryDir dir;
-    const QString device = dir.filePath("device.json");
-    const studio::DeviceExportResult r = w.fitPage()->exportTo(device, dir.filePath("keys"));
-    QVERIFY2(r.written, qPrintable(r.reasons.join("; ")));
-    std::ifstream in(device.toStdString());
-    const nlohmann::json file = nlohmann::json::parse(in);
+    const nlohmann::json file = exportFromPage(w, dir);
+    QVERIFY2(!file.is_null(), qPrintable(page(w)->outcome()));
     QCOMPARE(file["body"]["wearer"]["height_m"].get<double>(), 1.68);
     // The file keeps 9 significant digits (D-CONFIG-3).
     QVERIFY2(std::abs(file["body"]["pata"]["task_angle_rad"].get<double>() - degToRad(95.0)) < 1e-8,
