@@ -139,10 +139,10 @@ class MainWindow : public QMainWindow {
   DeviceExporter* exporter_;
   Autosaver* autosave_;
   UserPresets* user_presets_;
-  std::uint64_t shown_rom_version_ = 0;  ///< the document's ROM design version the ROM view shows
-  int shown_load_count_ = -1;            ///< the document's load recompute the plot shows
-  CoalescedCall* summary_update_;        ///< the summary's text, out of the way of fast edits
-  bool summary_narrow_ = false;          ///< the summary in two columns (a narrow window)
+  std::uint64_t shown_rom_version_ = 0;   ///< the document's ROM design version the ROM view shows
+  std::uint64_t shown_load_version_ = 0;  ///< the version of the load result the plot shows
+  CoalescedCall* summary_update_;         ///< the summary's text, out of the way of fast edits
+  bool summary_narrow_ = false;           ///< the summary in two columns (a narrow window)
   QTabWidget* tabs_;
   widgets::CurvePlot* plot_;
   QString ghosts_of_;  ///< the preset whose earlier shapes the plot's ghosts are

@@ -44,6 +44,7 @@ void MainWindow::showResult() {
   }
   updateTitle();
   const LoadResult& r = doc_->loadResult();
+  panel_->showLoadResult(r);  // the segment tables compared, what each part adds
   if (!r.error.empty()) {
     panel_->setMessage(QString::fromStdString(r.error), true);
     statusBar()->showMessage(tr("Input rejected: the plot shows the last valid wearer"));
@@ -51,8 +52,8 @@ void MainWindow::showResult() {
   }
   panel_->setMessage(QString::fromStdString(r.warnings.empty() ? "" : r.warnings.front().text),
                      false);
-  if (doc_->recomputeCounts().load != shown_load_count_) {  // unchanged by a device edit
-    shown_load_count_ = doc_->recomputeCounts().load;       // (D-BENCH-5)
+  if (doc_->versions().load != shown_load_version_) {  // unchanged by a device edit
+    shown_load_version_ = doc_->versions().load;       // (D-BENCH-5)
     widgets::showLoad(*plot_, r, doc_->loadCase().task_angle_rad);
   }
   showMechanism();

@@ -13,6 +13,7 @@
 #include <QValueAxis>
 
 #include "exo/common/units.hpp"
+#include "exo/project/results.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/rom_map.hpp"
 #include "exo/widgets/curve_plot.hpp"
@@ -153,7 +154,15 @@ class TestWidgets : public QObject {
     QVERIFY(p.loadCase() == expected);
     auto* list = p.findChild<QListWidget*>("parts_list");
     QCOMPARE(list->count(), 2);
-    QVERIFY(list->item(1)->text().contains("arm link 0.12 kg: +"));
+    // What each part adds is the document's load result (issue 21): given it, the list says it.
+    const std::vector<torque::Preset> no_presets;
+    project::Results results(&no_presets);
+    results.update(p.applyTo(project::Project{}));
+    p.setValues(p.wearerSpec(), p.loadCase());  // the document's echo
+    p.showLoadResult(results.load());
+    QVERIFY2(list->item(1)->text().contains("arm link 0.12 kg: +"),
+             qPrintable(list->item(1)->text()));
+    QVERIFY(p.tableComparison()->text().contains("de Leva"));
     // The task angle is part of the task.
     p.findChild<ParamEditor*>("task_angle_rad")->setValue(110.0);
     QCOMPARE(spy.count(), 3);

@@ -168,25 +168,21 @@ void PartsEditor::setParts(const Wearer* wearer, const LoadCase& load) {
   showSelected();
 }
 
+void PartsEditor::setEffects(std::vector<PartEffect> effects) {
+  effects_ = std::move(effects);
+  showList();
+}
+
 void PartsEditor::showList() {
   const QSignalBlocker block(list_);
   const int row = list_->currentRow();
   list_->clear();
-  std::vector<PartEffect> effects;
-  if (wearer_) {
-    try {
-      LoadCase l = load_;
-      l.device_masses = parts_;
-      effects = calcPartEffects(*wearer_, l);
-    } catch (const InputError&) {
-      // A part out of range: the list names the parts; the message line says why.
-    }
-  }
+  // The effects are the document's, for its parts: until it has this list, names and masses.
+  const bool current = effects_.size() == parts_.size() && load_.device_masses == parts_;
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const DevicePart& p = parts_[i];
-    QString text = i < effects.size()
-                       ? q(describePartEffect(effects[i]))
-                       : tr("%1 %2 kg").arg(q(p.name), q(formatNumber(p.mass_kg, 2)));
+    QString text = current ? q(describePartEffect(effects_[i]))
+                           : tr("%1 %2 kg").arg(q(p.name), q(formatNumber(p.mass_kg, 2)));
     text += tr(" (%1, %2 m%3)")
                 .arg(p.segment == ArmSegment::kForearm ? tr("forearm") : tr("upper arm"))
                 .arg(q(formatNumber(p.distance_m, 3)))

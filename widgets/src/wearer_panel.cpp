@@ -93,10 +93,8 @@ WearerPanel::WearerPanel(QWidget* parent) : QWidget(parent) {
   last_wearer_ = wearerSpec();
   last_load_ = loadCase();
   showParts();
-  showTableComparison();
   connect(parts_, &PartsEditor::edited, this, [this](const QString& undo_label) {
     last_load_ = loadCase();
-    showTableComparison();
     emit edited(undo_label);  // the parts editor names its own step ("Add part “cuff”")
   });
   for (ParamEditor* e : {height_, mass_, elbow_, tool_mass_, tool_distance_, task_angle_}) {
@@ -152,17 +150,19 @@ void WearerPanel::setValues(const WearerSpec& wearer, const LoadCase& load) {
   last_wearer_ = wearerSpec();
   showParts();
   last_load_ = loadCase();
-  showTableComparison();
 }
 
-void WearerPanel::showTableComparison() {
-  std::vector<TableLoad> both;
-  try {
-    both = compareSegmentTables(wearerSpec(), loadCase());
-  } catch (const InputError& e) {
-    tables_->setText(tr("Not shown: %1").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+void WearerPanel::showLoadResult(const project::LoadResult& result) {
+  if (!result.error.empty()) {
+    tables_->setText(tr("Not shown: %1").arg(QString::fromStdString(result.error).toHtmlEscaped()));
     return;
   }
+  showTableComparison(result.tables);
+  parts_->setEffects(result.part_effects);
+}
+
+void WearerPanel::showTableComparison(const std::vector<TableLoad>& both) {
+  if (both.size() != 2) return;
   const WearerSpec chosen = wearerSpec();
   auto cell = [&](const TableLoad& t, const QString& text) {
     return t.table == chosen.table ? "<b>" + text + "</b>" : text;

@@ -104,6 +104,7 @@ void Results::update(const project::Project& p) {
 
 void Results::recomputeLoad() {
   ++counts_.load;
+  ++versions_.load;
   try {
     LoadResult r;
     r.wearer = makeWearer(project_.wearer);
@@ -117,6 +118,8 @@ void Results::recomputeLoad() {
     r.inertia_kgm2 = calcArmInertia(r.wearer, project_.task);
     r.warnings = torque::findWearerWarnings(project_.wearer,
                                             project_.mechanism ? project_.mechanism->id : "");
+    r.tables = compareSegmentTables(project_.wearer, project_.task);
+    r.part_effects = calcPartEffects(r.wearer, project_.task);
     load_ = std::move(r);
   } catch (const InputError& e) {
     load_.error = e.what();

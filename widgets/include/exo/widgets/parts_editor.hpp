@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/part_effect.hpp"
 #include "exo/anthropometry/wearer.hpp"
 
 class QComboBox;
@@ -31,6 +32,9 @@ class PartsEditor : public QGroupBox {
   const std::vector<DevicePart>& parts() const { return parts_; }
   /// Shows `load`'s parts for `wearer` without emitting edited().
   void setParts(const Wearer* wearer, const LoadCase& load);
+  /// What each part adds (the document's load result, in the parts' order): the list says it
+  /// while the parts are these.
+  void setEffects(std::vector<PartEffect> effects);
   /// Reads `path` as a mesh part in the unit and material chosen in the import row; false and a
   /// message naming the file and the problem when it cannot be read.
   bool importMeshFile(const QString& path);
@@ -50,6 +54,7 @@ class PartsEditor : public QGroupBox {
 
   std::vector<DevicePart> parts_;
   std::optional<Wearer> wearer_;
+  std::vector<PartEffect> effects_;
   LoadCase load_;
   QListWidget* list_;
   QPushButton* add_;

@@ -12,6 +12,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/project/project_file.hpp"
+#include "exo/project/results.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -34,6 +35,9 @@ class WearerPanel : public QWidget {
   void setValues(const WearerSpec& wearer, const LoadCase& load);
   /// A line under the form: a fit warning (amber) or an input error (red); empty hides it.
   void setMessage(const QString& text, bool is_error);
+  /// The document's load result: Winter against de Leva (the load at 90° and the peak) and what
+  /// each part adds. The panel computes none of it (issue 21: results are the document's).
+  void showLoadResult(const project::LoadResult& result);
   /// Winter against de Leva for the shown wearer and task: the load at 90° and the peak.
   QLabel* tableComparison() const { return tables_; }
 
@@ -48,7 +52,7 @@ class WearerPanel : public QWidget {
  private:
   void emitIfChanged(const QString& field_label);
   void showParts();
-  void showTableComparison();
+  void showTableComparison(const std::vector<TableLoad>& both);
 
   ParamEditor* height_;
   ParamEditor* mass_;

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "exo/anthropometry/arm_load.hpp"
+#include "exo/anthropometry/part_effect.hpp"
+#include "exo/anthropometry/table_comparison.hpp"
 #include "exo/anthropometry/wearer.hpp"
 #include "exo/project/project_file.hpp"
 #include "exo/rom/ranges.hpp"
@@ -34,6 +36,8 @@ namespace exo::project {
 /// A version number per input part of the project: a part's number grows when it changes.
 struct PartVersions {
   std::uint64_t wearer = 0, task = 0, mechanism = 0, rom_design = 0, controller = 0;
+  /// The load result's own version: up each time it is computed (a view redraws on it).
+  std::uint64_t load = 0;
   bool operator==(const PartVersions&) const = default;
 };
 
@@ -52,6 +56,10 @@ struct LoadResult {
   double inertia_kgm2 = 0.0;
   /// About this wearer for the device in use (torque::findWearerWarnings).
   std::vector<torque::WearerWarning> warnings;
+  /// The same wearer and task with each segment table, Winter first (the wearer panel's
+  /// comparison), and what each device part adds, in the task's order.
+  std::vector<TableLoad> tables;
+  std::vector<PartEffect> part_effects;
   std::string error;
 };
 
