@@ -149,6 +149,23 @@ TEST(MeshLoadErrors, APlyHeaderWithAStrayLineIsRefusedBeforeAssimpSeesIt) {
   EXPECT_EQ(m.triangles.size(), 1u);
 }
 
+// Found by fuzz_mesh_loader (this stop's CI rehearsal): the magic in another case ("Ply") went
+// past the header check, and assimp, which matches it in any case, hung on the header.
+TEST(MeshLoadErrors, APlyMagicInAnyCaseIsCheckedToo) {
+  const std::string hung =
+      "Ply\nformat ascii 1\xac"
+      "0\nelement vertexL 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+      "end_headsly0 0 0\n10 0 0\n0 10 0\n0 0 _indices\nend_hrty float y\nprop 2 3\n";
+  for (const char* hint : {"ply", "stl", "obj", "gltf", "glb"})
+    EXPECT_THROW(loadMeshFromMemory(hung, hint, LengthUnit::kMillimetre), InputError) << hint;
+  try {
+    (void)loadMeshFromMemory(hung, "ply", LengthUnit::kMillimetre);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("header line 1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshLoadErrors, StepAndIgesSayHowToExportAMesh) {
   for (const char* ext : {".step", ".STP", ".iges", ".igs"}) {
     const std::string path = std::string("/some/where/cuff") + ext;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -125,10 +126,18 @@ struct SceneWalk {
 // Debian's assimp 5.2.5 loops for ever on an ASCII PLY header with a line it does not know (found
 // by fuzz_mesh_loader), so a PLY header is checked here first: every line up to end_header must
 // start with a PLY keyword. Applied to any data that starts with the PLY magic, whatever the
-// extension (assimp picks its reader by content as well). `head` is the data's first bytes.
+// extension (assimp picks its reader by content as well). `head` is the data's first bytes. The
+// magic is matched in any case, as assimp does: "Ply" reached its reader unchecked and hung it
+// (found by fuzz_mesh_loader); the first line itself must then be "ply" or "PLY".
 constexpr std::size_t kPlyHeaderLimit = 1'000'000;
+bool startsWithPlyMagic(std::string_view head) {
+  if (head.size() < 3) return false;
+  for (std::size_t i = 0; i < 3; ++i)
+    if (std::tolower(static_cast<unsigned char>(head[i])) != "ply"[i]) return false;
+  return true;
+}
 void checkPlyHeader(std::string_view head, const std::string& file) {
-  if (head.size() < 3 || (head.substr(0, 3) != "ply" && head.substr(0, 3) != "PLY")) return;
+  if (!startsWithPlyMagic(head)) return;
   std::size_t line_no = 0;
   for (std::size_t pos = 0; pos < head.size();) {
     std::size_t end = head.find('\n', pos);
