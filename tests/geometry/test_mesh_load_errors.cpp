@@ -166,6 +166,30 @@ TEST(MeshLoadErrors, APlyMagicInAnyCaseIsCheckedToo) {
   }
 }
 
+// Issue 23: a 320-byte PLY claiming 10^9 vertices made assimp reserve 11.8 GB. A header whose
+// elements add up to more rows than the bytes after it is refused first.
+TEST(MeshLoadErrors, APlyClaimingMoreRowsThanItsBytesIsRefusedFirst) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const std::string data = header + std::string(200, '\0');
+  try {
+    (void)loadMeshFromMemory(data, "ply", LengthUnit::kMillimetre);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("1000000001 element rows, more than the 200 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  // The shipped seeds still load (rows within their bytes).
+  const std::string ok =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n10 0 0\n0 10 0\n3 0 1 2\n";
+  EXPECT_EQ(loadMeshFromMemory(ok, "ply", LengthUnit::kMillimetre).triangles.size(), 1u);
+}
+
 TEST(MeshLoadErrors, StepAndIgesSayHowToExportAMesh) {
   for (const char* ext : {".step", ".STP", ".iges", ".igs"}) {
     const std::string path = std::string("/some/where/cuff") + ext;

@@ -7,6 +7,7 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -136,9 +137,13 @@ bool startsWithPlyMagic(std::string_view head) {
     if (std::tolower(static_cast<unsigned char>(head[i])) != "ply"[i]) return false;
   return true;
 }
-void checkPlyHeader(std::string_view head, const std::string& file) {
+// Every element row takes at least one byte, whatever the format: a header whose elements add
+// up to more rows than the bytes after it is refused before assimp reserves room for them (a
+// 320-byte PLY claiming 10^9 vertices took 11.8 GB; issue 23, D-MESH-12).
+void checkPlyHeader(std::string_view head, std::uint64_t total_size, const std::string& file) {
   if (!startsWithPlyMagic(head)) return;
   std::size_t line_no = 0;
+  std::uint64_t rows = 0;
   for (std::size_t pos = 0; pos < head.size();) {
     std::size_t end = head.find('\n', pos);
     if (end == std::string_view::npos) break;
@@ -147,7 +152,26 @@ void checkPlyHeader(std::string_view head, const std::string& file) {
     pos = end + 1;
     ++line_no;
     const std::string_view word = line.substr(0, line.find_first_of(" \t"));
-    if (word == "end_header") return;
+    if (word == "end_header") {
+      const std::uint64_t after = total_size > pos ? total_size - pos : 0;
+      if (rows > after)
+        fail(file, "it is not a valid PLY file: its header declares " + std::to_string(rows) +
+                       " element rows, more than the " + std::to_string(after) +
+                       " bytes after it can hold");
+      return;
+    }
+    if (word == "element") {  // "element NAME COUNT": a count that is no number is assimp's
+      const std::size_t last = line.find_last_of(" \t");
+      std::uint64_t count = 0;
+      bool digits = last != std::string_view::npos && last + 1 < line.size();
+      for (std::size_t i = last + 1; digits && i < line.size(); ++i) {
+        const char c = line[i];
+        digits = c >= '0' && c <= '9';
+        count = std::min<std::uint64_t>(count * 10 + static_cast<std::uint64_t>(c - '0'),
+                                        std::uint64_t{1} << 62);  // saturates: refused below
+      }
+      if (digits) rows = std::min<std::uint64_t>(rows + count, std::uint64_t{1} << 62);
+    }
     if (line_no == 1 ? (word != "ply" && word != "PLY")
                      : (word != "format" && word != "comment" && word != "obj_info" &&
                         word != "element" && word != "property" && !word.empty()))
@@ -191,7 +215,7 @@ Mesh loadMesh(const std::string& path, LengthUnit unit) {
   std::string head(std::min<std::size_t>(size, kPlyHeaderLimit), '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  checkPlyHeader(head, path);
+  checkPlyHeader(head, size, path);
   Assimp::Importer importer;
   try {
     const aiScene* scene = postProcess(importer, importer.ReadFile(path, kReadFlags), path);
@@ -212,7 +236,7 @@ Mesh loadMeshFromMemory(std::string_view bytes, std::string_view hint_extension,
     fail(file, "the data is " + std::to_string(bytes.size() / 1'000'000) +
                    " MB, over the limit of 200 MB");
   if (bytes.empty()) fail(file, "the data is empty");
-  checkPlyHeader(bytes.substr(0, kPlyHeaderLimit), file);
+  checkPlyHeader(bytes.substr(0, kPlyHeaderLimit), bytes.size(), file);
   Assimp::Importer importer;
   try {
     const aiScene* scene = postProcess(
