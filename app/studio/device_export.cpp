@@ -100,9 +100,19 @@ DeviceExportResult exportDeviceConfig(const StudioDocument& doc, const QString& 
 DeviceExporter::DeviceExporter(QWidget* window, StudioDocument* doc, QStatusBar* status)
     : QObject(window), window_(window), doc_(doc), status_(status) {}
 
+std::optional<DeviceExportResult> fieldsRefusal(QWidget* window, const QString& path) {
+  QStringList refused = widgets::refusedFields(window);
+  if (refused.isEmpty()) return std::nullopt;
+  DeviceExportResult r;  // the project is not what the screen says (issue 21)
+  r.path = path;
+  r.reasons = std::move(refused);
+  r.fields_refused = true;
+  return r;
+}
+
 void DeviceExporter::exportInteractively() {
-  if (const QStringList refused = widgets::refusedFields(window_); !refused.isEmpty()) {
-    exportTo(QString());  // says why, writes nothing
+  if (const auto refused = fieldsRefusal(window_, QString())) {
+    present(*refused);  // says why before asking for a file; writes nothing
     return;
   }
   QString path = QFileDialog::getSaveFileName(window_, tr("Export device configuration"), QString(),
@@ -113,15 +123,17 @@ void DeviceExporter::exportInteractively() {
 }
 
 DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& key_dir) {
-  // A field showing text it does not take: the project is not what the screen says (issue 21).
-  DeviceExportResult r;
-  r.path = path;
-  r.reasons = widgets::refusedFields(window_);
-  r.fields_refused = !r.reasons.isEmpty();
-  if (!r.fields_refused)
-    r = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  const auto refused = fieldsRefusal(window_, path);
+  const DeviceExportResult r =
+      refused ? *refused
+              : exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
+  present(r);
+  return r;
+}
+
+void DeviceExporter::present(const DeviceExportResult& r) {
   status_->showMessage(r.written
-                           ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(path).fileName(), r.sha256)
+                           ? tr("Wrote %1 (sha256 %2)").arg(QFileInfo(r.path).fileName(), r.sha256)
                            : tr("Device configuration refused: %n reason(s)", "",
                                 static_cast<int>(r.reasons.size())));
   if (dialog_) dialog_->deleteLater();
@@ -140,7 +152,6 @@ DeviceExportResult DeviceExporter::exportTo(const QString& path, const QString& 
   dialog_->setWindowModality(Qt::NonModal);
   dialog_->setAttribute(Qt::WA_DeleteOnClose, false);
   dialog_->show();  // non-modal: never blocks (tests read the text)
-  return r;
 }
 
 }  // namespace exo::studio

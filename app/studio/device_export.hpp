@@ -50,6 +50,11 @@ struct DeviceExportResult {
 /// The studio's key directory, the CLI's default: config::keyPathsIn("").dir.
 QString studioKeyDir();
 
+/// An export of nothing because a field of `window` shows text it does not take (its messages
+/// as the reasons, fields_refused set); nullopt when every field's text is its value
+/// (widgets::refusedFields, which commits what is typed first). Both export actions ask it.
+std::optional<DeviceExportResult> fieldsRefusal(QWidget* window, const QString& path);
+
 /// project::exportDevice of `doc`'s project (project::exportInputsOf) to `path` with the key
 /// pair in `key_dir` (created when missing): a file already at `path` is kept as
 /// `path.previous` and the result lists the changes by meaning. Never throws.
@@ -70,6 +75,9 @@ class DeviceExporter : public QObject {
   QMessageBox* lastDialog() const { return dialog_; }
 
  private:
+  /// The outcome in the status bar and in the non-modal message box.
+  void present(const DeviceExportResult& r);
+
   QWidget* window_;
   StudioDocument* doc_;
   QStatusBar* status_;

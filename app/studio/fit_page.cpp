@@ -6,7 +6,6 @@
 #include "exo/common/check.hpp"
 #include "exo/fitting/fit_project.hpp"
 #include "exo/widgets/fitting_report.hpp"
-#include "exo/widgets/param_editor.hpp"
 #include "studio_document.hpp"
 #include "studio_settings.hpp"
 
@@ -43,12 +42,15 @@ FitPage::FitPage(QWidget* window, StudioDocument* doc)
 }
 
 bool FitPage::refusesFields(const QString& what) {
-  const QStringList refused = widgets::refusedFields(window_);
-  if (refused.isEmpty()) return false;
+  const auto refused = fieldsRefusal(window_, QString());
+  if (refused) showFieldsRefused(what, refused->reasons);
+  return refused.has_value();
+}
+
+void FitPage::showFieldsRefused(const QString& what, const QStringList& refused) {
   panel_->showOutcome(tr("%1: a field shows a value that is not taken.").arg(what) + "<br>" +
                           refused.join(" ").toHtmlEscaped(),
                       false);
-  return true;
 }
 
 void FitPage::printInteractively() {
@@ -87,13 +89,9 @@ project::Project FitPage::applyTo(project::Project project) const {
 }
 
 DeviceExportResult FitPage::exportTo(const QString& path, const QString& key_dir) {
-  if (const QStringList refused = widgets::refusedFields(window_); !refused.isEmpty()) {
-    DeviceExportResult r;  // nothing written: the page says why
-    r.path = path;
-    r.reasons = refused;
-    r.fields_refused = true;
-    refusesFields(tr("Nothing was exported"));
-    return r;
+  if (const auto refused = fieldsRefusal(window_, path)) {  // nothing written: the page says why
+    showFieldsRefused(tr("Nothing was exported"), refused->reasons);
+    return *refused;
   }
   last_export_ = exportDeviceConfig(*doc_, path, key_dir.isEmpty() ? studioKeyDir() : key_dir);
   exported_ = doc_->project();

@@ -51,6 +51,7 @@ class FitPage : public QObject {
   /// True (and the page says `what` and why) while a field of the window shows text it does
   /// not take: print and export never use a value other than the one on screen (issue 21).
   bool refusesFields(const QString& what);
+  void showFieldsRefused(const QString& what, const QStringList& refused);
 
   QWidget* window_;
   StudioDocument* doc_;

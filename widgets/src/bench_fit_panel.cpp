@@ -1,5 +1,4 @@
 #include "exo/widgets/bench_fit_panel.hpp"
-#include "exo/project/edits.hpp"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -14,6 +13,7 @@
 #include "exo/anthropometry/arm_load.hpp"
 #include "exo/common/check.hpp"
 #include "exo/common/units.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/widgets/curve_plot.hpp"
 #include "exo/widgets/long_task.hpp"
 #include "exo/widgets/message_line.hpp"

@@ -4,7 +4,6 @@
 // thread and draws what came back.
 
 #include "exo/widgets/controller_panel.hpp"
-#include "exo/project/edits.hpp"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -23,6 +22,7 @@
 #include "exo/control/motorised_assist_model.hpp"
 #include "exo/control/preview_policy.hpp"
 #include "exo/control/preview_setup.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/torque/mechanism_info.hpp"
 #include "exo/torque/motorised.hpp"
 #include "exo/widgets/controller_plots.hpp"

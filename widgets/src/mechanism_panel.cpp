@@ -1,5 +1,4 @@
 #include "exo/widgets/mechanism_panel.hpp"
-#include "exo/project/edits.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -15,6 +14,7 @@
 #include <cmath>
 
 #include "exo/common/units.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/torque/pulley_beta.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/param_form.hpp"

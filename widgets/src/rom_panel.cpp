@@ -1,5 +1,4 @@
 #include "exo/widgets/rom_panel.hpp"
-#include "exo/project/edits.hpp"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -8,6 +7,7 @@
 #include <cmath>
 
 #include "exo/common/check.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/rom/ranges.hpp"
 #include "exo/rom/reference.hpp"
 #include "exo/rom/torque_limits.hpp"

@@ -1,5 +1,4 @@
 #include "exo/widgets/wearer_panel.hpp"
-#include "exo/project/edits.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -15,6 +14,7 @@
 #include "exo/common/units.hpp"
 
 #include "exo/common/format.hpp"
+#include "exo/project/edits.hpp"
 #include "exo/widgets/param_editor.hpp"
 #include "exo/widgets/parts_editor.hpp"
 #include "exo/widgets/theme.hpp"

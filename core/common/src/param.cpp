@@ -68,8 +68,10 @@ void checkParam(const ParamMeta& meta, double value_si) {
 
 void checkParam(const ParamMeta& meta, double value_si, const std::string& label,
                 const std::string& field) {
-  // The value as a person states it too: beta = -30 deg typed, converted to SI and back, is
-  // -30.000000000000004 (D-ONE-9).
+  // Inside the range as stored: taken at once (the population checks millions of values). Only
+  // near a bound does the stated number decide: beta = -30 deg typed, converted to SI and back,
+  // is -30.000000000000004 (D-ONE-9). Rounding is monotone, so both ways agree inside.
+  if (value_si >= meta.min_value && value_si <= meta.max_value) return;
   requireInRange(label, field, stated(meta.unit.toDisplay(value_si)), displayMin(meta),
                  displayMax(meta), meta.unit.symbol);
 }

@@ -5,6 +5,7 @@
 #include "exo/project/device_export.hpp"
 
 #include <filesystem>
+#include <utility>
 
 #include "exo/common/atomic_file.hpp"
 #include "exo/common/check.hpp"
@@ -57,21 +58,36 @@ std::string defaultPresetName(config::DeviceKind kind) {
                                                 : config::passivePresetName(kind);
 }
 
+namespace {
+// The one table of which generator each device kind is built on (D-ONE-13 keeps it here, in the
+// device file's vocabulary).
+constexpr std::pair<const char*, config::DeviceKind> kDeviceKinds[] = {
+    {"motorised", config::DeviceKind::SemiActive},
+    {"pulley", config::DeviceKind::PassivePulley},
+    {"spring_cam", config::DeviceKind::PassiveSpringCam},
+};
+}  // namespace
+
 std::optional<config::DeviceKind> deviceKindForMechanism(const std::string& mechanism_id) {
-  if (mechanism_id == "motorised") return config::DeviceKind::SemiActive;
-  if (mechanism_id == "pulley") return config::DeviceKind::PassivePulley;
-  if (mechanism_id == "spring_cam") return config::DeviceKind::PassiveSpringCam;
+  for (const auto& [id, kind] : kDeviceKinds)
+    if (mechanism_id == id) return kind;
   return std::nullopt;
+}
+
+std::string mechanismForDeviceKind(config::DeviceKind kind) {
+  for (const auto& [id, k] : kDeviceKinds)
+    if (k == kind) return id;
+  throw InputError("device.kind", "no generator builds the device kind " + config::toString(kind));
 }
 
 ExportInputs exportInputsFromPreset(config::DeviceKind kind, const torque::Preset& preset) {
   ExportInputs in;
   in.kind = kind;
   if (kind == config::DeviceKind::SemiActive) {
-    if (preset.mechanism != "motorised")
-      throw InputError("preset",
-                       preset.origin + ": mechanism '" + preset.mechanism +
-                           "' does not fit the semi-active device (expected 'motorised')");
+    if (deviceKindForMechanism(preset.mechanism) != config::DeviceKind::SemiActive)
+      throw InputError("preset", preset.origin + ": mechanism '" + preset.mechanism +
+                                     "' does not fit the semi-active device (expected '" +
+                                     mechanismForDeviceKind(kind) + "')");
     in.model = preset.params;
     in.semi.limits = config::semiActiveLimitsOf(in.model);
   } else {
@@ -146,36 +162,18 @@ config::ReadResult exportAndVerify(const std::string& path, const config::Device
                                    const config::SecretKey& secret) {
   config::exportConfigFile(path, config,
                            secret);  // validates first: UnsafeConfigError, nothing written
-  // Read the file back as the device will (signature with our own public key).
-  const config::PublicKey own = config::publicKeyOf(secret);
+  return readBackAsDevice(path, config::publicKeyOf(secret));  // with our own public key
+}
+
+config::ReadResult readBackAsDevice(const std::string& path, const config::PublicKey& key) {
   config::ReadOptions back;
-  back.public_key = &own;
+  back.public_key = &key;
   config::ReadResult check = config::readConfigFile(path, back);
   if (!check.ok())
     throw std::runtime_error(
         "the written file does not read back: " +
         (check.messages.empty() ? toString(check.status) : check.messages.front()));
   return check;
-}
-
-ExportOutcome exportReplacing(const std::string& path, const config::DeviceConfig& config,
-                              const config::SecretKey& secret) {
-  std::vector<std::string> reasons = config::validateConfig(config);
-  if (!reasons.empty())
-    throw config::UnsafeConfigError(std::move(reasons));  // before anything is touched
-  ExportOutcome out;
-  std::optional<config::ReadResult> old;
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec)) {
-    out.previous_path = path + ".previous";
-    writeFileAtomic(*out.previous_path, readFile(path));
-    old = config::readForDiff(path);
-    if (old->body.is_null()) old.reset();
-    out.replaced_unreadable = !old;
-  }
-  out.back = exportAndVerify(path, config, secret);
-  if (old) out.changes = config::diffConfigs(*old, out.back).changes;
-  return out;
 }
 
 StudioKey loadOrCreateKeyPair(const config::KeyPaths& paths) {

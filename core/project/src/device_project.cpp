@@ -33,9 +33,7 @@ Project projectFromDevice(const config::DeviceConfig& device, const Project& bas
       !sameParts(config::partRecordsOf(base.task.device_masses), device.wearer.target_device_parts))
     p.task.device_masses = config::devicePartsOf(device.wearer.target_device_parts);
   const config::DeviceKind kind = device.device.kind;
-  const std::string mechanism = kind == config::DeviceKind::SemiActive      ? "motorised"
-                                : kind == config::DeviceKind::PassivePulley ? "pulley"
-                                                                            : "spring_cam";
+  const std::string mechanism = mechanismForDeviceKind(kind);
   if (!p.mechanism || p.mechanism->id != mechanism)
     p.mechanism = ProjectMechanism{mechanism, defaultPresetName(kind), {}};
   auto& params = p.mechanism->params;

@@ -80,14 +80,7 @@ ExportReport exportDevice(const ExportRequest& request) {
     const std::optional<config::ReadResult> old = keepPrevious(request.path, r);
     // Already validated: written as it stands, then read back as the device reads it.
     writeFileAtomic(request.path, config::encodeConfigFile(config, &key.secret));
-    config::ReadOptions back;
-    back.public_key = &key.public_key;
-    const config::ReadResult check = config::readConfigFile(request.path, back);
-    if (!check.ok())
-      return refused(
-          std::move(r), ExportRefusal::Failed,
-          "the written file does not read back: " +
-              (check.messages.empty() ? toString(check.status) : check.messages.front()));
+    const config::ReadResult check = readBackAsDevice(request.path, key.public_key);
     r.sha256 = check.sha256;
     if (old) r.changes = config::diffConfigs(*old, check).changes;
   } catch (const std::exception& e) {

@@ -7,9 +7,7 @@
 //                           motorised model for the wearer and rail setting, or the passive
 //                           settings sheet (not yet validated)
 //   exportAndVerify         validate (every reason), sign, write atomically, read back as the
-//                           device does
-//   exportReplacing         exportAndVerify, keeping a file already there as NAME.previous and
-//                           listing what changed by meaning
+//                           device does (readBackAsDevice)
 //   loadOrCreateKeyPair     the studio's Ed25519 pair, created on first use (secret key 0600)
 //
 // Everything is SI; the messages of bad input name the field, the value and the range.
@@ -66,6 +64,8 @@ std::string defaultPresetName(config::DeviceKind kind);
 /// The device kind a mechanism id exports as: "motorised" -> semi-active, "pulley" -> passive
 /// pulley, "spring_cam" -> passive spring-cam; nullopt for any other id.
 std::optional<config::DeviceKind> deviceKindForMechanism(const std::string& mechanism_id);
+/// Its inverse, from the same one table: the mechanism id a device kind is built on.
+std::string mechanismForDeviceKind(config::DeviceKind kind);
 
 /// The inputs of `kind` from `preset` (its params as given, so a studio passes the project's
 /// edited values). Semi-active: limits from the model (semiActiveLimitsOf). Passive:
@@ -103,20 +103,10 @@ BuiltConfig buildDeviceConfig(ExportInputs in, const Wearer& wearer, const RailS
 config::ReadResult exportAndVerify(const std::string& path, const config::DeviceConfig& config,
                                    const config::SecretKey& secret);
 
-/// What exportReplacing did.
-struct ExportOutcome {
-  config::ReadResult back;                   ///< the written file as the device reads it
-  std::optional<std::string> previous_path;  ///< path + ".previous" when a file was replaced
-  bool replaced_unreadable = false;          ///< the replaced file was no readable configuration
-  std::vector<config::FieldChange> changes;  ///< old -> new by meaning (diffConfigs)
-};
-
-/// exportAndVerify; a file already at `path` is first copied atomically to `path.previous`
-/// (only after validation passed, so a refused export touches nothing) and the outcome lists
-/// what changed by meaning: what an engineer checks before the file goes on the device
-/// (D-STUDIO-CONTROL-5; both front ends).
-ExportOutcome exportReplacing(const std::string& path, const config::DeviceConfig& config,
-                              const config::SecretKey& secret);
+/// The file at `path` read as the device reads it, its signature checked with `key`;
+/// std::runtime_error ("the written file does not read back: ...") unless it reads back ok.
+/// The last step of every export (exportAndVerify, exportDevice).
+config::ReadResult readBackAsDevice(const std::string& path, const config::PublicKey& key);
 
 /// The studio's key pair in `paths`.
 struct StudioKey {
